@@ -1,0 +1,5 @@
+//! The Kinetica sandbox binary.
+
+fn main() {
+    println!("kinetica-sandbox {}", env!("CARGO_PKG_VERSION"));
+}

@@ -1,0 +1,9 @@
+//! Kinetica: the Flash animation model and the techniques of *Making Things Move!* in Rust.
+//!
+//! This crate re-exports [`kinetica_core`] (geometry, the drawing API, the display list and
+//! the motion math) and [`kinetica_render`] (the CPU and GPU backends).
+#![doc = include_str!("../README.md")]
+
+pub use kinetica_core as core;
+pub use kinetica_core::*;
+pub use kinetica_render as render;
