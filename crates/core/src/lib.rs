@@ -1,10 +1,19 @@
 //! Kinetica's pure core: the Flash animation model without a GPU or a window.
 //!
 //! - [`geom`]: points, rectangles, affine matrices, colour transforms and colour helpers.
+//! - [`display`]: the display list — an arena of display objects with Flash's properties,
+//!   containers, coordinates, bounds and hit tests.
+//! - [`events`]: event types with Flash's strings, the event object, `Keyboard` codes.
+//! - [`stage`]: dispatch, input, drag, the frame loop, virtual clock, timers and the seeded RNG.
+//! - [`filters`]: filter parameters as data.
 //!
 //! Numbers are `f64`, like ActionScript's `Number`; angles in the Flash API are degrees,
 //! clockwise-positive because y points down, while the math helpers take radians.
 
+pub mod display;
+pub mod events;
+pub mod filters;
 pub mod geom;
+pub mod stage;
 
 pub use geom::{ColorTransform, Matrix, MatrixError, Point, Rectangle};

@@ -1,0 +1,757 @@
+//! The runtime: the stage with its display list, listeners and event dispatch, input, drag,
+//! focus, the fixed-step frame loop, the virtual clock, timers and the seeded RNG.
+//!
+//! # User state without `Rc<RefCell<…>>`
+//!
+//! A [`Stage<S>`] is generic over the program's own state `S`. Listeners are closures of type
+//! `FnMut(&mut S, &mut Stage<S>, &mut Event) -> ListenerResult`, and every call that can run
+//! listeners ([`advance_frame`](Stage::advance_frame), [`dispatch_event`](Stage::dispatch_event),
+//! …) takes the state as `&mut S`. So a listener sees the program's state *and* the whole
+//! stage (display list, other listeners, timers, drag) as two plain mutable borrows — no shared
+//! ownership in user code:
+//!
+//! ```
+//! use kinetica_core::stage::Stage;
+//! use kinetica_core::events::EventType;
+//!
+//! struct Game { vx: f64, frames: u32 }
+//! let mut game = Game { vx: 5.0, frames: 0 };
+//! let mut stage: Stage<Game> = Stage::new(550.0, 400.0);
+//! stage.set_pixel_snap(kinetica_core::display::PixelSnap::Exact);
+//! let ball = stage.create_sprite();
+//! stage.add_child(stage.root(), ball).unwrap();
+//! stage.add_event_listener(ball, EventType::EnterFrame, move |game: &mut Game, stage, _event| {
+//!     let b = stage.get_mut(ball)?;
+//!     b.set_x(b.x() + game.vx);
+//!     game.frames += 1;
+//!     Ok(())
+//! });
+//! stage.advance_frame(&mut game);
+//! stage.advance_frame(&mut game);
+//! assert_eq!(stage.get(ball).unwrap().x(), 10.0);
+//! assert_eq!(game.frames, 2);
+//! ```
+//!
+//! Programs whose state lives in one struct implement [`Demo`] instead and run in a
+//! [`Player`]; its hooks are ordinary listeners underneath, so both styles mix freely.
+//!
+//! # Listener identity
+//!
+//! Rust closures have no identity, so a listener is named by a [`ListenerId`]. Create one with
+//! [`Stage::listener`] and register it on as many targets and types as needed, exactly like
+//! passing the same function to several `addEventListener` calls; registering the same
+//! (target, type, listener, use_capture) twice is a no-op, and
+//! [`remove_event_listener`](Stage::remove_event_listener) takes the id.
+//! [`add_event_listener`](Stage::add_event_listener) is the one-shot shorthand: it creates the
+//! listener, registers it, and frees it when its last registration is removed.
+//!
+//! # Dispatch rules
+//!
+//! - Path fixed at dispatch start: capture from the stage down to the target's parent
+//!   (`use_capture` listeners only), the target, then bubbling back up (bubbling events only).
+//! - On each object: priority (higher first), then registration order. The object's list is
+//!   copied when the event reaches it: listeners added meanwhile wait for the next event,
+//!   listeners removed meanwhile still run this once (Flash's documented rule).
+//! - Removing a child, or the target itself, during dispatch is safe: the path is a list of
+//!   ids; a disposed object on it is skipped.
+//! - A listener is never re-entered: if it dispatches an event that would call itself, that
+//!   inner call skips it.
+//! - ADDED / REMOVED / ADDED_TO_STAGE / REMOVED_FROM_STAGE and RESIZE are delivered right after
+//!   the listener that caused them returns (or at the next dispatch or frame when the change
+//!   was made outside any listener), in the order the changes happened.
+//! - An `Err` returned by a listener does not stop the player, as Flash's uncaught errors do
+//!   not: it is recorded in [`listener_errors`](Stage::listener_errors).
+
+mod demo;
+mod input;
+mod rng;
+mod script;
+mod timer;
+
+pub use demo::{Demo, Player};
+pub use input::RawInput;
+pub use rng::Pcg32;
+pub use script::{InputScript, ScriptError, ScriptLine};
+pub use timer::{Timer, TimerId};
+
+use crate::display::{DisplayError, DisplayList, ObjectId, PixelSnap};
+use crate::events::{Dispatcher, Event, EventPhase, EventType};
+use input::InputState;
+use slotmap::SlotMap;
+use std::collections::{HashMap, VecDeque};
+use std::fmt;
+use std::ops::{Deref, DerefMut};
+
+/// What a listener returns: `Ok(())`, or any error, which is recorded and does not stop the
+/// player.
+pub type ListenerResult = Result<(), Box<dyn std::error::Error>>;
+
+type Callback<S> = Box<dyn FnMut(&mut S, &mut Stage<S>, &mut Event) -> ListenerResult>;
+
+slotmap::new_key_type! {
+    /// Names a listener function; see the module docs on listener identity.
+    pub struct ListenerId;
+}
+
+/// Why a stage operation failed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StageError {
+    /// A display-list error (stale id, not a child, …).
+    Display(DisplayError),
+    /// The listener id was released.
+    StaleListener,
+    /// The timer id was disposed.
+    StaleTimer,
+    /// A timer delay that is negative or not finite (Flash throws a RangeError).
+    BadDelay,
+    /// A stage size or frame rate that is not positive and finite.
+    BadSetting,
+}
+
+impl fmt::Display for StageError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            StageError::Display(e) => e.fmt(f),
+            StageError::StaleListener => write!(f, "listener id is stale: it was released"),
+            StageError::StaleTimer => write!(f, "timer id is stale: the timer was disposed"),
+            StageError::BadDelay => {
+                write!(f, "timer delay must be a finite number of ms, 0 or more")
+            }
+            StageError::BadSetting => {
+                write!(f, "stage sizes and the frame rate must be positive, finite numbers")
+            }
+        }
+    }
+}
+
+impl std::error::Error for StageError {}
+
+impl From<DisplayError> for StageError {
+    fn from(e: DisplayError) -> Self {
+        StageError::Display(e)
+    }
+}
+
+/// Flash's `StageQuality`; renderers map it to anti-aliasing (MSAA samples on the GPU).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum StageQuality {
+    /// No anti-aliasing.
+    Low,
+    /// 2× anti-aliasing.
+    Medium,
+    /// 4× anti-aliasing (Flash's default).
+    #[default]
+    High,
+    /// The best the backend offers.
+    Best,
+}
+
+/// A listener's `Err`, as recorded by the stage.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ListenerFailure {
+    /// Frame number when it happened (0 before the first frame).
+    pub frame: u64,
+    /// The event being dispatched.
+    pub event: EventType,
+    /// The error's message.
+    pub message: String,
+}
+
+struct CallbackSlot<S> {
+    f: Option<Callback<S>>,
+    auto: bool,
+    registrations: usize,
+}
+
+#[derive(Debug, Clone, Copy)]
+struct Registration {
+    listener: ListenerId,
+    use_capture: bool,
+    priority: i32,
+}
+
+/// The stage: display list root, listeners, input, time and randomness for one program.
+/// Derefs to its [`DisplayList`], so tree and property calls read `stage.add_child(…)`.
+pub struct Stage<S = ()> {
+    display: DisplayList,
+    width: f64,
+    height: f64,
+    frame_rate: f64,
+    background: u32,
+    quality: StageQuality,
+    focus: Option<ObjectId>,
+    callbacks: SlotMap<ListenerId, CallbackSlot<S>>,
+    registry: HashMap<(Dispatcher, EventType), Vec<Registration>>,
+    type_counts: HashMap<EventType, usize>,
+    enter_frame_targets: Vec<Dispatcher>,
+    pool: Vec<Vec<ListenerId>>,
+    errors: Vec<ListenerFailure>,
+    pending_stage: Vec<Event>,
+    flushing: bool,
+    queue: VecDeque<RawInput>,
+    input: InputState,
+    frame: u64,
+    clock_base_ms: f64,
+    frames_at_rate: u64,
+    timers: SlotMap<TimerId, Timer>,
+    timer_order: Vec<TimerId>,
+    timer_cap: u32,
+    rng: Pcg32,
+}
+
+impl<S> fmt::Debug for Stage<S> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("Stage")
+            .field("size", &(self.width, self.height))
+            .field("frame_rate", &self.frame_rate)
+            .field("frame", &self.frame)
+            .field("objects", &self.display.len())
+            .field("listeners", &self.callbacks.len())
+            .finish_non_exhaustive()
+    }
+}
+
+impl<S> Deref for Stage<S> {
+    type Target = DisplayList;
+    fn deref(&self) -> &DisplayList {
+        &self.display
+    }
+}
+
+impl<S> DerefMut for Stage<S> {
+    fn deref_mut(&mut self) -> &mut DisplayList {
+        &mut self.display
+    }
+}
+
+impl<S> Default for Stage<S> {
+    /// 550×400 (the Flash IDE default), 30 fps, white, twips on, seed 0.
+    fn default() -> Self {
+        Stage::new(550.0, 400.0)
+    }
+}
+
+impl<S> Stage<S> {
+    /// A stage of `width × height` pixels at 30 fps, white background, twip snapping on, RNG
+    /// seed 0. Non-positive or non-finite sizes fall back to 550×400.
+    pub fn new(width: f64, height: f64) -> Self {
+        let ok = |v: f64| v.is_finite() && v > 0.0;
+        let (width, height) =
+            if ok(width) && ok(height) { (width, height) } else { (550.0, 400.0) };
+        Stage {
+            display: DisplayList::new(),
+            width,
+            height,
+            frame_rate: 30.0,
+            background: 0xFFFFFF,
+            quality: StageQuality::High,
+            focus: None,
+            callbacks: SlotMap::with_key(),
+            registry: HashMap::new(),
+            type_counts: HashMap::new(),
+            enter_frame_targets: Vec::new(),
+            pool: Vec::new(),
+            errors: Vec::new(),
+            pending_stage: Vec::new(),
+            flushing: false,
+            queue: VecDeque::new(),
+            input: InputState::default(),
+            frame: 0,
+            clock_base_ms: 0.0,
+            frames_at_rate: 0,
+            timers: SlotMap::with_key(),
+            timer_order: Vec::new(),
+            timer_cap: 10,
+            rng: Pcg32::new(0),
+        }
+    }
+
+    /// The display list (also reachable through `Deref`).
+    pub fn display(&self) -> &DisplayList {
+        &self.display
+    }
+    /// Mutable display list.
+    pub fn display_mut(&mut self) -> &mut DisplayList {
+        &mut self.display
+    }
+
+    // ---- settings -----------------------------------------------------------------------
+
+    /// Stage width in pixels (Flash `stageWidth`).
+    pub fn stage_width(&self) -> f64 {
+        self.width
+    }
+    /// Stage height in pixels.
+    pub fn stage_height(&self) -> f64 {
+        self.height
+    }
+    /// Resizes the stage and queues a RESIZE event to the stage root (delivered at the next
+    /// dispatch point). Same size: nothing happens.
+    ///
+    /// # Errors
+    /// `BadSetting` for sizes that are not positive and finite.
+    pub fn set_stage_size(&mut self, width: f64, height: f64) -> Result<(), StageError> {
+        if !(width.is_finite() && height.is_finite() && width > 0.0 && height > 0.0) {
+            return Err(StageError::BadSetting);
+        }
+        if (width, height) != (self.width, self.height) {
+            self.width = width;
+            self.height = height;
+            self.pending_stage.push(Event::of(EventType::Resize));
+        }
+        Ok(())
+    }
+    /// Frames per second of the fixed step.
+    pub fn frame_rate(&self) -> f64 {
+        self.frame_rate
+    }
+    /// Changes the frame rate; the virtual clock keeps its current time and continues at the
+    /// new step.
+    ///
+    /// # Errors
+    /// `BadSetting` unless `fps` is positive and finite.
+    pub fn set_frame_rate(&mut self, fps: f64) -> Result<(), StageError> {
+        if !(fps.is_finite() && fps > 0.0) {
+            return Err(StageError::BadSetting);
+        }
+        self.clock_base_ms = self.clock_ms();
+        self.frames_at_rate = 0;
+        self.frame_rate = fps;
+        Ok(())
+    }
+    /// Background colour, 24-bit RGB.
+    pub fn background_color(&self) -> u32 {
+        self.background
+    }
+    /// Sets the background colour; only the low 24 bits are used, as in Flash.
+    pub fn set_background_color(&mut self, rgb: u32) {
+        self.background = rgb & 0xFF_FFFF;
+    }
+    /// Rendering quality.
+    pub fn quality(&self) -> StageQuality {
+        self.quality
+    }
+    /// Sets the rendering quality.
+    pub fn set_quality(&mut self, q: StageQuality) {
+        self.quality = q;
+    }
+    /// Switches twip snapping for every object (see [`PixelSnap`]).
+    pub fn set_pixel_snap(&mut self, snap: PixelSnap) {
+        self.display.set_pixel_snap(snap);
+    }
+    /// The object receiving key events, if any (Flash `stage.focus`).
+    pub fn focus(&self) -> Option<ObjectId> {
+        self.focus.filter(|&f| self.display.is_alive(f))
+    }
+    /// Gives keyboard focus to `obj` (`None` sends keys to the stage).
+    ///
+    /// # Errors
+    /// `StaleId` for a disposed object.
+    pub fn set_focus(&mut self, obj: Option<ObjectId>) -> Result<(), StageError> {
+        if let Some(o) = obj {
+            self.display.get(o)?;
+        }
+        self.focus = obj;
+        Ok(())
+    }
+
+    // ---- time and randomness ---------------------------------------------------------------
+
+    /// Number of frames advanced so far.
+    pub fn frame(&self) -> u64 {
+        self.frame
+    }
+    fn clock_ms(&self) -> f64 {
+        self.clock_base_ms + self.frames_at_rate as f64 * 1000.0 / self.frame_rate
+    }
+    /// Virtual milliseconds since start, whole ms as Flash's `getTimer()`. Frame `n` runs at
+    /// time `n · 1000 / frame_rate`.
+    pub fn get_timer(&self) -> u64 {
+        // Tolerate float noise so 30 frames at 30 fps read exactly 1000.
+        (self.clock_ms() + 1e-9).floor() as u64
+    }
+    /// The next number in [0, 1) from the stage's seeded generator (`Math.random()`).
+    pub fn random(&mut self) -> f64 {
+        self.rng.next_f64()
+    }
+    /// Restarts the generator from `seed`.
+    pub fn set_seed(&mut self, seed: u64) {
+        self.rng = Pcg32::new(seed);
+    }
+    /// The generator itself, for other distributions.
+    pub fn rng(&mut self) -> &mut Pcg32 {
+        &mut self.rng
+    }
+
+    // ---- listeners ------------------------------------------------------------------------
+
+    /// Creates a listener that can be registered on any number of targets and types; it lives
+    /// until [`release_listener`](Self::release_listener).
+    pub fn listener<F>(&mut self, f: F) -> ListenerId
+    where
+        F: FnMut(&mut S, &mut Stage<S>, &mut Event) -> ListenerResult + 'static,
+    {
+        self.callbacks.insert(CallbackSlot { f: Some(Box::new(f)), auto: false, registrations: 0 })
+    }
+
+    /// Flash's `addEventListener(type, f)` for a one-off closure: bubble/target phase,
+    /// priority 0. The listener is freed when its registration is removed. A stale target
+    /// registers nothing (the returned id is then already released).
+    pub fn add_event_listener<F>(
+        &mut self,
+        target: impl Into<Dispatcher>,
+        kind: EventType,
+        f: F,
+    ) -> ListenerId
+    where
+        F: FnMut(&mut S, &mut Stage<S>, &mut Event) -> ListenerResult + 'static,
+    {
+        let id = self.listener(f);
+        self.callbacks[id].auto = true;
+        if self.add_listener_with(target, kind, id, false, 0).is_err() {
+            self.callbacks.remove(id);
+        }
+        id
+    }
+
+    /// Registers `listener` for `kind` on `target` (bubble/target phase, priority 0).
+    ///
+    /// # Errors
+    /// A stale target, timer or listener.
+    pub fn add_listener(
+        &mut self,
+        target: impl Into<Dispatcher>,
+        kind: EventType,
+        listener: ListenerId,
+    ) -> Result<(), StageError> {
+        self.add_listener_with(target, kind, listener, false, 0)
+    }
+
+    /// Full `addEventListener(type, listener, useCapture, priority)`. Registering the same
+    /// (target, kind, listener, use_capture) again does nothing, whatever the priority.
+    ///
+    /// # Errors
+    /// A stale target, timer or listener.
+    pub fn add_listener_with(
+        &mut self,
+        target: impl Into<Dispatcher>,
+        kind: EventType,
+        listener: ListenerId,
+        use_capture: bool,
+        priority: i32,
+    ) -> Result<(), StageError> {
+        let target = target.into();
+        self.check_dispatcher(target)?;
+        if !self.callbacks.contains_key(listener) {
+            return Err(StageError::StaleListener);
+        }
+        let list = self.registry.entry((target, kind)).or_default();
+        if list.iter().any(|r| r.listener == listener && r.use_capture == use_capture) {
+            return Ok(());
+        }
+        let first = list.is_empty();
+        // Stable insertion: after every registration of the same or higher priority.
+        let at = list.iter().position(|r| r.priority < priority).unwrap_or(list.len());
+        list.insert(at, Registration { listener, use_capture, priority });
+        self.callbacks[listener].registrations += 1;
+        if first && kind == EventType::EnterFrame {
+            self.enter_frame_targets.push(target);
+        }
+        let count = self.type_counts.entry(kind).or_insert(0);
+        *count += 1;
+        if *count == 1 {
+            self.display.set_watch(kind, true);
+        }
+        Ok(())
+    }
+
+    fn check_dispatcher(&self, d: Dispatcher) -> Result<(), StageError> {
+        match d {
+            Dispatcher::Object(o) => self.display.get(o).map(|_| ()).map_err(StageError::from),
+            Dispatcher::Timer(t) => {
+                if self.timers.contains_key(t) {
+                    Ok(())
+                } else {
+                    Err(StageError::StaleTimer)
+                }
+            }
+        }
+    }
+
+    /// Flash `removeEventListener`: removes that registration; returns whether there was one
+    /// (removing something never registered is a silent no-op, as in Flash).
+    pub fn remove_event_listener(
+        &mut self,
+        target: impl Into<Dispatcher>,
+        kind: EventType,
+        listener: ListenerId,
+        use_capture: bool,
+    ) -> bool {
+        let key = (target.into(), kind);
+        let Some(list) = self.registry.get_mut(&key) else { return false };
+        let Some(i) =
+            list.iter().position(|r| r.listener == listener && r.use_capture == use_capture)
+        else {
+            return false;
+        };
+        list.remove(i);
+        let now_empty = list.is_empty();
+        if now_empty {
+            self.registry.remove(&key);
+            if kind == EventType::EnterFrame {
+                self.enter_frame_targets.retain(|&t| t != key.0);
+            }
+        }
+        if let Some(c) = self.type_counts.get_mut(&kind) {
+            *c -= 1;
+            if *c == 0 {
+                self.display.set_watch(kind, false);
+            }
+        }
+        if let Some(slot) = self.callbacks.get_mut(listener) {
+            slot.registrations -= 1;
+            if slot.auto && slot.registrations == 0 {
+                self.callbacks.remove(listener);
+            }
+        }
+        true
+    }
+
+    /// Removes every registration of `listener` and frees it; its id goes stale.
+    pub fn release_listener(&mut self, listener: ListenerId) {
+        let keys: Vec<((Dispatcher, EventType), bool)> = self
+            .registry
+            .iter()
+            .flat_map(|(k, v)| {
+                v.iter().filter(|r| r.listener == listener).map(|r| (*k, r.use_capture))
+            })
+            .collect();
+        for ((t, kind), cap) in keys {
+            self.remove_event_listener(t, kind, listener, cap);
+        }
+        self.callbacks.remove(listener);
+    }
+
+    fn remove_all_for(&mut self, d: Dispatcher) {
+        let keys: Vec<(EventType, ListenerId, bool)> = self
+            .registry
+            .iter()
+            .filter(|(k, _)| k.0 == d)
+            .flat_map(|(k, v)| v.iter().map(|r| (k.1, r.listener, r.use_capture)))
+            .collect();
+        for (kind, l, cap) in keys {
+            self.remove_event_listener(d, kind, l, cap);
+        }
+    }
+
+    /// Flash `hasEventListener`: whether `target` itself has a listener for `kind`.
+    pub fn has_event_listener(&self, target: impl Into<Dispatcher>, kind: EventType) -> bool {
+        self.registry.contains_key(&(target.into(), kind))
+    }
+
+    /// Flash `willTrigger`: whether `target` or any ancestor has a listener for `kind`.
+    pub fn will_trigger(&self, target: impl Into<Dispatcher>, kind: EventType) -> bool {
+        let target = target.into();
+        if self.has_event_listener(target, kind) {
+            return true;
+        }
+        match target {
+            Dispatcher::Object(o) => self
+                .display
+                .ancestors(o)
+                .unwrap_or_default()
+                .into_iter()
+                .any(|a| self.has_event_listener(a, kind)),
+            Dispatcher::Timer(_) => false,
+        }
+    }
+
+    /// Errors returned by listeners so far.
+    pub fn listener_errors(&self) -> &[ListenerFailure] {
+        &self.errors
+    }
+    /// Takes the recorded listener errors.
+    pub fn take_listener_errors(&mut self) -> Vec<ListenerFailure> {
+        std::mem::take(&mut self.errors)
+    }
+
+    // ---- dispatch ---------------------------------------------------------------------------
+
+    /// Flash `dispatchEvent`: sends `event` to `target` through capture, target and bubble
+    /// phases, and returns it (phase flags as left by the listeners).
+    pub fn dispatch_event(
+        &mut self,
+        state: &mut S,
+        target: impl Into<Dispatcher>,
+        event: Event,
+    ) -> Event {
+        let target = target.into();
+        let mut event = event;
+        self.flush(state);
+        let path = match target {
+            Dispatcher::Object(o) => {
+                if self.type_counts.get(&event.kind()).is_none_or(|&c| c == 0) {
+                    event.target = Some(target);
+                    return event;
+                }
+                self.display.ancestors(o).unwrap_or_default()
+            }
+            Dispatcher::Timer(_) => Vec::new(),
+        };
+        self.dispatch_along(state, target, &path, &mut event);
+        self.flush(state);
+        event
+    }
+
+    /// Dispatch with a given ancestor path (nearest first).
+    fn dispatch_along(
+        &mut self,
+        state: &mut S,
+        target: Dispatcher,
+        path: &[ObjectId],
+        event: &mut Event,
+    ) {
+        event.target = Some(target);
+        event.stop = false;
+        event.stop_now = false;
+        event.phase = EventPhase::Capturing;
+        for &a in path.iter().rev() {
+            self.dispatch_at(state, Dispatcher::Object(a), event, true);
+            if event.stop {
+                return;
+            }
+        }
+        event.phase = EventPhase::AtTarget;
+        self.dispatch_at(state, target, event, false);
+        if event.stop || !event.bubbles() {
+            return;
+        }
+        event.phase = EventPhase::Bubbling;
+        for &a in path {
+            self.dispatch_at(state, Dispatcher::Object(a), event, false);
+            if event.stop {
+                return;
+            }
+        }
+    }
+
+    /// Runs the listeners of one object for one phase, from a copy of its list.
+    fn dispatch_at(&mut self, state: &mut S, node: Dispatcher, event: &mut Event, capture: bool) {
+        if let Dispatcher::Object(o) = node
+            && !self.display.is_alive(o)
+        {
+            return;
+        }
+        let Some(list) = self.registry.get(&(node, event.kind())) else { return };
+        let mut buf = self.pool.pop().unwrap_or_default();
+        buf.extend(list.iter().filter(|r| r.use_capture == capture).map(|r| r.listener));
+        event.current_target = Some(node);
+        for &id in &buf {
+            self.call(state, id, event);
+            if event.stop_now {
+                break;
+            }
+        }
+        buf.clear();
+        self.pool.push(buf);
+    }
+
+    fn call(&mut self, state: &mut S, id: ListenerId, event: &mut Event) {
+        let Some(mut f) = self.callbacks.get_mut(id).and_then(|s| s.f.take()) else {
+            return;
+        };
+        let result = f(state, self, event);
+        if let Some(slot) = self.callbacks.get_mut(id) {
+            slot.f = Some(f);
+        }
+        if let Err(e) = result {
+            self.errors.push(ListenerFailure {
+                frame: self.frame,
+                event: event.kind(),
+                message: e.to_string(),
+            });
+        }
+        self.flush(state);
+    }
+
+    /// Delivers queued tree events (ADDED, REMOVED, …) and RESIZE now. Called by every
+    /// dispatch and frame; call it yourself after changing the tree outside any listener if
+    /// you need those events before the next frame.
+    pub fn flush(&mut self, state: &mut S) {
+        if self.flushing {
+            return;
+        }
+        self.flushing = true;
+        loop {
+            if !self.pending_stage.is_empty() {
+                let events = std::mem::take(&mut self.pending_stage);
+                let root = self.display.root();
+                for mut e in events {
+                    self.dispatch_along(state, Dispatcher::Object(root), &[], &mut e);
+                }
+                continue;
+            }
+            if self.display.has_tree_events() {
+                for te in self.display.take_tree_events() {
+                    if !self.display.is_alive(te.target) {
+                        continue;
+                    }
+                    let mut e = Event::of(te.kind);
+                    self.dispatch_along(state, Dispatcher::Object(te.target), &te.path, &mut e);
+                }
+                continue;
+            }
+            break;
+        }
+        self.flushing = false;
+    }
+
+    // ---- lifetime ---------------------------------------------------------------------------
+
+    /// Destroys `id` and its descendants (see [`DisplayList::dispose`]) and drops their
+    /// listener registrations, focus, hover and drag state.
+    ///
+    /// # Errors
+    /// A stale id, or the stage root.
+    pub fn dispose(&mut self, id: ObjectId) -> Result<(), StageError> {
+        let gone = self.display.dispose(id)?;
+        for o in gone {
+            self.remove_all_for(Dispatcher::Object(o));
+            self.input.forget(o);
+            if self.focus == Some(o) {
+                self.focus = None;
+            }
+        }
+        Ok(())
+    }
+
+    // ---- the frame loop ---------------------------------------------------------------------
+
+    /// One fixed step, in Flash's order: the clock moves to this frame's time; queued input is
+    /// dispatched (each pointer move applying the drag); the active drag is applied once more;
+    /// ENTER_FRAME is broadcast to every listening object, on the list or not, in the order
+    /// they first registered for it; timers due by now fire.
+    pub fn advance_frame(&mut self, state: &mut S) {
+        self.frame += 1;
+        self.frames_at_rate += 1;
+        self.flush(state);
+        self.process_input(state);
+        self.apply_drag();
+        self.broadcast_enter_frame(state);
+        self.fire_timers(state);
+        self.flush(state);
+    }
+
+    fn broadcast_enter_frame(&mut self, state: &mut S) {
+        let targets = self.enter_frame_targets.clone();
+        for t in targets {
+            let mut e = Event::of(EventType::EnterFrame);
+            e.target = Some(t);
+            e.phase = EventPhase::AtTarget;
+            self.dispatch_at(state, t, &mut e, false);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests;

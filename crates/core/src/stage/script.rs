@@ -1,0 +1,264 @@
+//! A plain-text input script: one raw input per line, tagged with the frame that receives it,
+//! so any interaction can be replayed exactly by tests and the CLI.
+//!
+//! ```text
+//! # frame  event    arguments
+//! 1        move     120 100        # pointer to (120, 100)
+//! 1        down     120 100
+//! 4        up       220 150
+//! 5        wheel    100 100 -3     # x y delta
+//! 6        keydown  65 97          # key code, optional char code
+//! 7        keyup    65
+//! ```
+//!
+//! Frames count from 1: a line for frame `n` is queued just before the stage's `n`-th
+//! [`advance_frame`](super::Stage::advance_frame). Lines must be in frame order; `#` starts a
+//! comment; blank lines are ignored.
+
+use super::{RawInput, Stage};
+use std::fmt;
+
+/// One parsed line.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ScriptLine {
+    /// The frame (1-based) whose input queue gets this event.
+    pub frame: u64,
+    /// The event.
+    pub input: RawInput,
+}
+
+/// A parse error, with the 1-based line number.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ScriptError {
+    /// Line number in the script text (1-based).
+    pub line: usize,
+    /// What is wrong with it.
+    pub message: String,
+}
+
+impl fmt::Display for ScriptError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "input script line {}: {}", self.line, self.message)
+    }
+}
+
+impl std::error::Error for ScriptError {}
+
+/// A parsed input script.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct InputScript {
+    lines: Vec<ScriptLine>,
+}
+
+impl InputScript {
+    /// Parses script text.
+    ///
+    /// # Errors
+    /// The first bad line: an unknown event word, a wrong number of arguments, a number that
+    /// does not parse or is not finite, frame 0, or a frame lower than the line before.
+    pub fn parse(text: &str) -> Result<InputScript, ScriptError> {
+        let mut lines = Vec::new();
+        let mut last = 0u64;
+        for (i, raw) in text.lines().enumerate() {
+            let n = i + 1;
+            let err = |message: String| ScriptError { line: n, message };
+            let body = raw.split('#').next().unwrap_or("").trim();
+            if body.is_empty() {
+                continue;
+            }
+            let words: Vec<&str> = body.split_whitespace().collect();
+            let frame: u64 = words[0]
+                .parse()
+                .map_err(|_| err(format!("frame number expected, found '{}'", words[0])))?;
+            if frame == 0 {
+                return Err(err("frames count from 1".into()));
+            }
+            if frame < last {
+                return Err(err(format!(
+                    "frame {frame} comes after frame {last}; lines must be in frame order"
+                )));
+            }
+            last = frame;
+            let Some(&word) = words.get(1) else {
+                return Err(err("event name expected after the frame number".into()));
+            };
+            let args = &words[2..];
+            let num = |k: usize| -> Result<f64, ScriptError> {
+                let s = args[k];
+                match s.parse::<f64>() {
+                    Ok(v) if v.is_finite() => Ok(v),
+                    _ => Err(err(format!(
+                        "argument {} of '{word}' must be a finite number, found '{s}'",
+                        k + 1
+                    ))),
+                }
+            };
+            let int = |k: usize| -> Result<i64, ScriptError> {
+                args[k].parse::<i64>().map_err(|_| {
+                    err(format!(
+                        "argument {} of '{word}' must be an integer, found '{}'",
+                        k + 1,
+                        args[k]
+                    ))
+                })
+            };
+            let code = |k: usize| -> Result<u32, ScriptError> {
+                let v = int(k)?;
+                u32::try_from(v).map_err(|_| err(format!("key code {v} is out of range")))
+            };
+            let arity = |lo: usize, hi: usize| -> Result<(), ScriptError> {
+                if args.len() < lo || args.len() > hi {
+                    let want = if lo == hi { format!("{lo}") } else { format!("{lo} or {hi}") };
+                    Err(err(format!("'{word}' takes {want} arguments, found {}", args.len())))
+                } else {
+                    Ok(())
+                }
+            };
+            let input = match word {
+                "move" | "down" | "up" => {
+                    arity(2, 2)?;
+                    let (x, y) = (num(0)?, num(1)?);
+                    match word {
+                        "move" => RawInput::PointerMove { x, y },
+                        "down" => RawInput::PointerDown { x, y },
+                        _ => RawInput::PointerUp { x, y },
+                    }
+                }
+                "wheel" => {
+                    arity(3, 3)?;
+                    let delta = i32::try_from(int(2)?)
+                        .map_err(|_| err("wheel delta is out of range".into()))?;
+                    RawInput::Wheel { x: num(0)?, y: num(1)?, delta }
+                }
+                "keydown" | "keyup" => {
+                    arity(1, 2)?;
+                    let key_code = code(0)?;
+                    let char_code = if args.len() == 2 { code(1)? } else { 0 };
+                    if word == "keydown" {
+                        RawInput::KeyDown { key_code, char_code }
+                    } else {
+                        RawInput::KeyUp { key_code, char_code }
+                    }
+                }
+                other => {
+                    return Err(err(format!(
+                        "unknown event '{other}' (expected move, down, up, wheel, keydown or keyup)"
+                    )));
+                }
+            };
+            lines.push(ScriptLine { frame, input });
+        }
+        Ok(InputScript { lines })
+    }
+
+    /// Appends a line; it must not go back in frame order (such a line is ignored and `false`
+    /// returned), and frame 0 is refused the same way.
+    pub fn push(&mut self, frame: u64, input: RawInput) -> bool {
+        if frame == 0 || self.lines.last().is_some_and(|l| l.frame > frame) {
+            return false;
+        }
+        self.lines.push(ScriptLine { frame, input });
+        true
+    }
+
+    /// All lines, in order.
+    pub fn lines(&self) -> &[ScriptLine] {
+        &self.lines
+    }
+
+    /// The inputs for one frame.
+    pub fn inputs_for(&self, frame: u64) -> impl Iterator<Item = RawInput> + '_ {
+        self.lines.iter().filter(move |l| l.frame == frame).map(|l| l.input)
+    }
+
+    /// The last frame with input (0 for an empty script).
+    pub fn last_frame(&self) -> u64 {
+        self.lines.last().map_or(0, |l| l.frame)
+    }
+}
+
+impl fmt::Display for InputScript {
+    /// Writes the script back in the text format; parsing the output gives the same script.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        for l in &self.lines {
+            match l.input {
+                RawInput::PointerMove { x, y } => writeln!(f, "{} move {x} {y}", l.frame)?,
+                RawInput::PointerDown { x, y } => writeln!(f, "{} down {x} {y}", l.frame)?,
+                RawInput::PointerUp { x, y } => writeln!(f, "{} up {x} {y}", l.frame)?,
+                RawInput::Wheel { x, y, delta } => {
+                    writeln!(f, "{} wheel {x} {y} {delta}", l.frame)?
+                }
+                RawInput::KeyDown { key_code, char_code } => {
+                    writeln!(f, "{} keydown {key_code} {char_code}", l.frame)?
+                }
+                RawInput::KeyUp { key_code, char_code } => {
+                    writeln!(f, "{} keyup {key_code} {char_code}", l.frame)?
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+impl<S> Stage<S> {
+    /// Advances frames up to and including `last_frame`, queuing each script line just
+    /// before the frame it names (lines for frames already past are not replayed).
+    pub fn run_script(&mut self, state: &mut S, script: &InputScript, last_frame: u64) {
+        while self.frame() < last_frame {
+            let next = self.frame() + 1;
+            for input in script.inputs_for(next) {
+                self.queue_input(input);
+            }
+            self.advance_frame(state);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parses_and_round_trips() {
+        let text = "# demo\n1 move 120 100\n1 down 120 100 # press\n\n4 up 220.5 150\n5 wheel 1 2 -3\n6 keydown 65 97\n7 keyup 65\n";
+        let s = InputScript::parse(text).unwrap();
+        assert_eq!(s.lines().len(), 6);
+        assert_eq!(
+            s.lines()[2],
+            ScriptLine { frame: 4, input: RawInput::PointerUp { x: 220.5, y: 150.0 } }
+        );
+        assert_eq!(s.lines()[5].input, RawInput::KeyUp { key_code: 65, char_code: 0 });
+        assert_eq!(s.last_frame(), 7);
+        assert_eq!(InputScript::parse(&s.to_string()).unwrap(), s);
+    }
+
+    #[test]
+    fn clear_errors() {
+        let cases = [
+            ("x move 1 2", 1, "frame number expected"),
+            ("0 move 1 2", 1, "frames count from 1"),
+            ("2 move 1 2\n1 move 1 2", 2, "frame order"),
+            ("1 jump 1 2", 1, "unknown event 'jump'"),
+            ("1 move 1", 1, "takes 2 arguments, found 1"),
+            ("1 move 1 nan", 1, "finite number"),
+            ("1 keydown -4", 1, "out of range"),
+            ("1 keydown 65 97 3", 1, "1 or 2 arguments"),
+            ("1", 1, "event name expected"),
+            ("1 wheel 0 0 1.5", 1, "must be an integer"),
+        ];
+        for (text, line, needle) in cases {
+            let e = InputScript::parse(text).unwrap_err();
+            assert_eq!(e.line, line, "{text}");
+            assert!(e.to_string().contains(needle), "{text}: {e}");
+        }
+    }
+
+    #[test]
+    fn push_keeps_order() {
+        let mut s = InputScript::default();
+        assert!(s.push(2, RawInput::PointerMove { x: 0.0, y: 0.0 }));
+        assert!(!s.push(1, RawInput::PointerMove { x: 0.0, y: 0.0 }));
+        assert!(!s.push(0, RawInput::PointerMove { x: 0.0, y: 0.0 }));
+        assert_eq!(s.lines().len(), 1);
+    }
+}
