@@ -188,6 +188,7 @@ pub struct Stage<S = ()> {
     errors: Vec<ListenerFailure>,
     pending_stage: Vec<Event>,
     flushing: bool,
+    current: Option<ListenerId>,
     queue: VecDeque<RawInput>,
     input: InputState,
     frame: u64,
@@ -254,6 +255,7 @@ impl<S> Stage<S> {
             errors: Vec::new(),
             pending_stage: Vec::new(),
             flushing: false,
+            current: None,
             queue: VecDeque::new(),
             input: InputState::default(),
             frame: 0,
@@ -566,6 +568,12 @@ impl<S> Stage<S> {
         }
     }
 
+    /// The listener now running, so a closure can remove itself (EasingOff removes its own
+    /// ENTER_FRAME listener): `stage.remove_event_listener(t, kind, stage.current_listener()?, false)`.
+    pub fn current_listener(&self) -> Option<ListenerId> {
+        self.current
+    }
+
     /// Errors returned by listeners so far.
     pub fn listener_errors(&self) -> &[ListenerFailure] {
         &self.errors
@@ -660,7 +668,9 @@ impl<S> Stage<S> {
         let Some(mut f) = self.callbacks.get_mut(id).and_then(|s| s.f.take()) else {
             return;
         };
+        let outer = self.current.replace(id);
         let result = f(state, self, event);
+        self.current = outer;
         if let Some(slot) = self.callbacks.get_mut(id) {
             slot.f = Some(f);
         }
