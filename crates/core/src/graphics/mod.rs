@@ -1,0 +1,403 @@
+//! Flash's drawing API (`flash.display.Graphics`) as a recorder that builds a retained,
+//! renderer-neutral model of fill and stroke paths; it never rasterizes.
+//!
+//! - [`Graphics`]: the drawing methods, with Flash's rules, plus bounds and hit tests.
+//! - [`PathItem`], [`FillPath`], [`StrokePath`], [`Contour`], [`Segment`]: the model renderers
+//!   read, in paint order.
+//! - [`LineStyle`], [`Fill`], [`Gradient`] and the Flash style enums.
+
+mod bounds;
+mod commands;
+mod curves;
+mod hit;
+mod path;
+mod shapes;
+mod style;
+
+pub use commands::{GraphicsError, GraphicsPathCommand, TriangleCulling};
+pub use curves::control_point_through;
+pub use path::{
+    Contour, DEFAULT_TOLERANCE, FillPath, MAX_FLATTEN_STEPS, PathItem, Segment, StrokePath,
+};
+pub use style::{
+    BitmapFill, BitmapId, CapsStyle, Fill, FillRule, Gradient, GradientOptions, GradientStop,
+    GradientType, InterpolationMethod, JointStyle, LineScaleMode, LineStyle, MAX_THICKNESS,
+    SpreadMethod,
+};
+
+use crate::geom::{Matrix, Point, Rectangle};
+use bounds::Extent;
+
+/// The fill that drawing commands currently add to.
+#[derive(Debug, Clone)]
+struct ActiveFill {
+    fill: Fill,
+    rule: FillRule,
+    /// Index of its entry in `items`, made on the first segment.
+    item: Option<usize>,
+    /// Where the current contour began: the target of the closing line.
+    start: Point,
+    contour_open: bool,
+}
+
+/// The line style that drawing commands currently stroke with.
+#[derive(Debug, Clone)]
+struct ActiveStroke {
+    style: LineStyle,
+    paint: Fill,
+    item: Option<usize>,
+    contour_open: bool,
+}
+
+/// A drawing recorded through Flash's drawing API.
+///
+/// Commands build [`PathItem`]s in paint order: a fill and the strokes drawn while it is
+/// open go on top of what came before, and strokes begun inside a fill paint above it.
+/// The rules Flash follows, reproduced here:
+///
+/// - The pen starts at (0, 0), and [`clear`](Self::clear) puts it back there and forgets the
+///   line style and fill.
+/// - With no line style, lines are invisible (they only move the pen); fills need none.
+/// - [`end_fill`](Self::end_fill) closes an open fill contour with a straight line to its
+///   start, stroked with the line style current at that moment. Beginning a new fill ends
+///   the previous one the same way. A fill never ended is still drawn, as closed.
+/// - [`move_to`](Self::move_to) inside a fill starts a new contour; the fill treats the
+///   previous one as closed, but no closing stroke is drawn for it.
+/// - Fills are even-odd unless [`draw_path`](Self::draw_path) asks for non-zero.
+/// - A command with a non-finite coordinate is dropped whole: no segment, no pen move.
+///
+/// Every accepted call bumps [`version`](Self::version), so renderers can cache by it.
+/// Bounds are kept up to date as segments arrive, so [`bounds`](Self::bounds) and
+/// [`rect`](Self::rect) cost O(1) and recording stays linear.
+#[derive(Debug, Clone, Default)]
+pub struct Graphics {
+    items: Vec<PathItem>,
+    /// Geometry extent of each item, parallel to `items`, for quick rejection.
+    extents: Vec<Extent>,
+    version: u64,
+    pen: Point,
+    fill: Option<ActiveFill>,
+    stroke: Option<ActiveStroke>,
+    /// All geometry, strokes at zero width (getRect).
+    rect_extent: Extent,
+    /// All geometry, strokes inflated by half their width (getBounds).
+    bounds_extent: Extent,
+}
+
+impl Graphics {
+    /// An empty drawing with the pen at (0, 0), no line style and no fill.
+    pub fn new() -> Self {
+        Graphics::default()
+    }
+
+    /// A counter bumped by every accepted call; equal versions mean an unchanged drawing.
+    pub fn version(&self) -> u64 {
+        self.version
+    }
+
+    /// Whether nothing has been drawn: no segment in any fill or stroke.
+    pub fn is_empty(&self) -> bool {
+        self.items.is_empty()
+    }
+
+    /// The recorded paths in paint order, bottom first.
+    pub fn paths(&self) -> &[PathItem] {
+        &self.items
+    }
+
+    /// Where the next segment starts.
+    pub fn pen(&self) -> Point {
+        self.pen
+    }
+
+    /// The current line style, or `None` when lines are invisible.
+    pub fn line_style_current(&self) -> Option<&LineStyle> {
+        self.stroke.as_ref().map(|s| &s.style)
+    }
+
+    /// The fill being drawn, or `None` between `end_fill` and the next `begin_*fill`.
+    pub fn fill_current(&self) -> Option<&Fill> {
+        self.fill.as_ref().map(|f| &f.fill)
+    }
+
+    /// Local bounds with strokes included, as Flash's `getBounds(self)`; `None` when empty.
+    ///
+    /// Curves count by their true extrema. Strokes widen the box by half their thickness
+    /// (a hairline as 1 unit wide), which is exact for round caps and joins, Flash's
+    /// defaults; square caps and miter joins can reach further.
+    pub fn bounds(&self) -> Option<Rectangle> {
+        self.bounds_extent.to_rect()
+    }
+
+    /// Local bounds of the geometry without stroke widths, as Flash's `getRect(self)`;
+    /// `None` when empty. Stroke-only paths count by their centre lines.
+    pub fn rect(&self) -> Option<Rectangle> {
+        self.rect_extent.to_rect()
+    }
+
+    /// Whether the drawn shape covers `p` (local coordinates), as
+    /// `hitTestPoint(x, y, true)` needs: inside a fill by its fill rule (curves exact,
+    /// transparent fills included), or within half a stroke's width of its centre line
+    /// (hairlines 1 unit wide; every stroke tested as round-capped and round-joined).
+    /// A non-finite point hits nothing.
+    pub fn hit_test(&self, p: Point) -> bool {
+        if !p.is_finite() || !self.bounds_extent.contains(p) {
+            return false;
+        }
+        self.items.iter().zip(&self.extents).any(|(item, ext)| match item {
+            PathItem::Fill(f) => ext.contains(p) && hit::fill_contains(&f.contours, f.rule, p),
+            PathItem::Stroke(s) => {
+                let hw = s.style.half_width();
+                ext.inflated(hw).contains(p) && hit::stroke_contains(&s.contours, hw, p)
+            }
+        })
+    }
+
+    fn bump(&mut self) {
+        self.version = self.version.wrapping_add(1);
+    }
+
+    /// Removes everything drawn, forgets the line style and fill, and puts the pen back at
+    /// (0, 0) (T56).
+    pub fn clear(&mut self) {
+        let version = self.version;
+        *self = Graphics::default();
+        self.version = version;
+        self.bump();
+    }
+
+    /// Sets the style of lines drawn from now on (Flash `lineStyle(thickness, color, alpha)`),
+    /// other options at Flash's defaults; see [`LineStyle::new`] for the rounding and
+    /// clamping. A NaN thickness means no thickness given: lines become invisible, as
+    /// `lineStyle()` with no arguments.
+    pub fn line_style(&mut self, thickness: f64, color: u32, alpha: f64) {
+        if thickness.is_nan() {
+            self.clear_line_style();
+            return;
+        }
+        self.line_style_with(LineStyle::new(thickness, color, alpha));
+    }
+
+    /// Sets the full line style, optional tail included; the fields are normalised as by
+    /// [`LineStyle::new`] and [`LineStyle::with_miter_limit`].
+    pub fn line_style_with(&mut self, style: LineStyle) {
+        let style = style.normalized();
+        let paint = Fill::solid(style.color, style.alpha);
+        self.stroke = Some(ActiveStroke { style, paint, item: None, contour_open: false });
+        self.bump();
+    }
+
+    /// Makes lines drawn from now on invisible, as Flash's `lineStyle()` with no arguments.
+    pub fn clear_line_style(&mut self) {
+        self.stroke = None;
+        self.bump();
+    }
+
+    /// Paints lines drawn from now on with a gradient instead of the line style's colour
+    /// (Flash `lineGradientStyle`); thickness and the rest stay.
+    ///
+    /// Ignored, as in Flash, when there is no line style, or when [`Gradient::new`] rejects
+    /// the arrays (different lengths, none at all) or the matrix.
+    pub fn line_gradient_style(
+        &mut self,
+        kind: GradientType,
+        colors: &[u32],
+        alphas: &[f64],
+        ratios: &[f64],
+        options: &GradientOptions,
+    ) {
+        let Some(stroke) = &self.stroke else { return };
+        let Some(g) = Gradient::new(kind, colors, alphas, ratios, options) else { return };
+        let style = stroke.style;
+        self.stroke =
+            Some(ActiveStroke { style, paint: Fill::Gradient(g), item: None, contour_open: false });
+        self.bump();
+    }
+
+    /// Lifts the pen and puts it at (x, y); draws nothing. Dropped if either is not finite.
+    pub fn move_to(&mut self, x: f64, y: f64) {
+        let p = Point::new(x, y);
+        if !p.is_finite() {
+            return;
+        }
+        self.pen = p;
+        if let Some(f) = &mut self.fill {
+            f.start = p;
+            f.contour_open = false;
+        }
+        if let Some(s) = &mut self.stroke {
+            s.contour_open = false;
+        }
+        self.bump();
+    }
+
+    /// A straight line from the pen to (x, y), which becomes the pen. Dropped if either is
+    /// not finite.
+    pub fn line_to(&mut self, x: f64, y: f64) {
+        self.segment(Segment::Line { to: Point::new(x, y) });
+    }
+
+    /// A quadratic Bézier from the pen through control (cx, cy) to (x, y) (Flash `curveTo`).
+    /// Dropped if any coordinate is not finite.
+    pub fn curve_to(&mut self, cx: f64, cy: f64, x: f64, y: f64) {
+        self.segment(Segment::Quad { ctrl: Point::new(cx, cy), to: Point::new(x, y) });
+    }
+
+    /// A cubic Bézier from the pen with controls (c1x, c1y) and (c2x, c2y) to (x, y) (Flash
+    /// `cubicCurveTo`). Dropped if any coordinate is not finite.
+    pub fn cubic_curve_to(&mut self, c1x: f64, c1y: f64, c2x: f64, c2y: f64, x: f64, y: f64) {
+        self.segment(Segment::Cubic {
+            ctrl1: Point::new(c1x, c1y),
+            ctrl2: Point::new(c2x, c2y),
+            to: Point::new(x, y),
+        });
+    }
+
+    /// Starts a solid fill (Flash `beginFill(color, alpha)`, alpha 1 by default in Flash:
+    /// pass 1.0). Ends any fill in progress first. The colour keeps its low 24 bits; alpha
+    /// clamps to 0..=1 and NaN gives 1.
+    pub fn begin_fill(&mut self, color: u32, alpha: f64) {
+        self.start_fill(Some(Fill::solid(color, alpha)));
+    }
+
+    /// Starts a gradient fill (Flash `beginGradientFill`). Ends any fill in progress first.
+    ///
+    /// When [`Gradient::new`] rejects the input (arrays of different lengths, no colours, a
+    /// non-finite matrix), Flash fails silently: the previous fill still ends, and what is
+    /// drawn next has no fill at all; the line style is untouched.
+    pub fn begin_gradient_fill(
+        &mut self,
+        kind: GradientType,
+        colors: &[u32],
+        alphas: &[f64],
+        ratios: &[f64],
+        options: &GradientOptions,
+    ) {
+        let g = Gradient::new(kind, colors, alphas, ratios, options);
+        self.start_fill(g.map(Fill::Gradient));
+    }
+
+    /// Starts a bitmap fill (Flash `beginBitmapFill(bitmap, matrix, repeat, smooth)`; Flash's
+    /// defaults are no matrix, `repeat = true`, `smooth = false`). `None` as matrix is the
+    /// identity. Ends any fill in progress first; a non-finite matrix gives no fill.
+    pub fn begin_bitmap_fill(
+        &mut self,
+        bitmap: BitmapId,
+        matrix: Option<Matrix>,
+        repeat: bool,
+        smooth: bool,
+    ) {
+        let matrix = matrix.unwrap_or_default();
+        let fill = matrix.is_finite().then_some(Fill::Bitmap(BitmapFill {
+            bitmap,
+            matrix,
+            repeat,
+            smooth,
+        }));
+        self.start_fill(fill);
+    }
+
+    /// Ends the fill in progress: an open contour is closed with a line back to its start,
+    /// stroked with the current line style (T62). Without a fill it does nothing but bump
+    /// the version.
+    pub fn end_fill(&mut self) {
+        self.close_fill();
+        self.fill = None;
+        self.bump();
+    }
+
+    fn close_fill(&mut self) {
+        let Some(f) = &self.fill else { return };
+        if f.item.is_some() && f.contour_open && self.pen != f.start {
+            let start = f.start;
+            self.segment(Segment::Line { to: start });
+        }
+    }
+
+    fn start_fill(&mut self, fill: Option<Fill>) {
+        self.close_fill();
+        self.fill = fill.map(|fill| ActiveFill {
+            fill,
+            rule: FillRule::EvenOdd,
+            item: None,
+            start: self.pen,
+            contour_open: false,
+        });
+        // Strokes from here on paint above the new fill.
+        if let Some(s) = &mut self.stroke {
+            s.item = None;
+            s.contour_open = false;
+        }
+        self.bump();
+    }
+
+    /// Sets the fill rule of the fill in progress (used by `draw_path`).
+    fn set_fill_rule(&mut self, rule: FillRule) {
+        if let Some(f) = &mut self.fill {
+            f.rule = rule;
+            if let Some(PathItem::Fill(fp)) = f.item.map(|i| &mut self.items[i]) {
+                fp.rule = rule;
+            }
+        }
+    }
+
+    /// Adds a segment from the pen to the active fill and stroke, then moves the pen.
+    fn segment(&mut self, seg: Segment) {
+        if !seg.is_finite() {
+            return;
+        }
+        let from = self.pen;
+        let mut seg_ext = Extent::EMPTY;
+        seg_ext.add_point(from);
+        seg_ext.add_segment(from, &seg);
+        if let Some(f) = &mut self.fill {
+            let idx = *f.item.get_or_insert_with(|| {
+                self.items.push(PathItem::Fill(FillPath {
+                    fill: f.fill.clone(),
+                    rule: f.rule,
+                    contours: Vec::new(),
+                }));
+                self.extents.push(Extent::EMPTY);
+                f.contour_open = false;
+                self.items.len() - 1
+            });
+            push_into(&mut self.items[idx], &mut f.contour_open, from, seg);
+            self.extents[idx].union(&seg_ext);
+            self.bounds_extent.union(&seg_ext);
+        }
+        if let Some(s) = &mut self.stroke {
+            let idx = *s.item.get_or_insert_with(|| {
+                self.items.push(PathItem::Stroke(StrokePath {
+                    style: s.style,
+                    paint: s.paint.clone(),
+                    contours: Vec::new(),
+                }));
+                self.extents.push(Extent::EMPTY);
+                s.contour_open = false;
+                self.items.len() - 1
+            });
+            push_into(&mut self.items[idx], &mut s.contour_open, from, seg);
+            self.extents[idx].union(&seg_ext);
+            self.bounds_extent.union(&seg_ext.inflated(s.style.half_width()));
+        }
+        if self.fill.is_some() || self.stroke.is_some() {
+            self.rect_extent.union(&seg_ext);
+        }
+        self.pen = seg.end();
+        self.bump();
+    }
+}
+
+fn push_into(item: &mut PathItem, contour_open: &mut bool, from: Point, seg: Segment) {
+    let contours = item.contours_mut();
+    if !*contour_open || contours.is_empty() {
+        contours.push(Contour::new(from));
+        *contour_open = true;
+    }
+    if let Some(c) = contours.last_mut() {
+        c.segments.push(seg);
+    }
+}
+
+#[cfg(test)]
+mod tests;
