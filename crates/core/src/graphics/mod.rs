@@ -9,6 +9,7 @@
 mod bounds;
 mod commands;
 mod curves;
+mod gradient;
 mod hit;
 mod path;
 mod shapes;

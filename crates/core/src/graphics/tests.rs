@@ -894,3 +894,167 @@ fn million_segments_record_bound_and_hit_in_linear_time() {
     assert!(g.hit_test(p(500.0, 5.0)));
     assert!(!g.hit_test(p(500.0, 20.0)));
 }
+
+mod props {
+    //! Point-in-shape against brute-force references built a different way: winding by
+    //! summing angles around a finely flattened outline, and distance to that outline.
+
+    use super::*;
+    use proptest::prelude::*;
+
+    /// Winding number of the closed polyline around `q`, by summing the turning angles.
+    fn angle_winding(poly: &[Point], q: Point) -> i64 {
+        let n = poly.len();
+        let mut total = 0.0;
+        for i in 0..n {
+            let (a, b) = (poly[i] - q, poly[(i + 1) % n] - q);
+            total += (a.x * b.y - a.y * b.x).atan2(a.dot(b));
+        }
+        (total / std::f64::consts::TAU).round() as i64
+    }
+
+    fn distance_to_polyline(poly: &[Point], q: Point, closed: bool) -> f64 {
+        let n = poly.len();
+        let edges = if closed { n } else { n - 1 };
+        (0..edges)
+            .map(|i| super::super::hit::distance_to_line(q, poly[i], poly[(i + 1) % n]))
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    fn coord() -> impl Strategy<Value = f64> {
+        -100.0..100.0f64
+    }
+
+    fn point() -> impl Strategy<Value = Point> {
+        (coord(), coord()).prop_map(|(x, y)| Point::new(x, y))
+    }
+
+    #[derive(Debug, Clone)]
+    enum Cmd {
+        Line(Point),
+        Quad(Point, Point),
+        Cubic(Point, Point, Point),
+    }
+
+    fn cmd(curves: bool) -> BoxedStrategy<Cmd> {
+        if curves {
+            prop_oneof![
+                point().prop_map(Cmd::Line),
+                (point(), point()).prop_map(|(c, e)| Cmd::Quad(c, e)),
+                (point(), point(), point()).prop_map(|(a, b, e)| Cmd::Cubic(a, b, e)),
+            ]
+            .boxed()
+        } else {
+            point().prop_map(Cmd::Line).boxed()
+        }
+    }
+
+    fn draw(g: &mut Graphics, start: Point, cmds: &[Cmd]) {
+        g.move_to(start.x, start.y);
+        for c in cmds {
+            match *c {
+                Cmd::Line(e) => g.line_to(e.x, e.y),
+                Cmd::Quad(c, e) => g.curve_to(c.x, c.y, e.x, e.y),
+                Cmd::Cubic(a, b, e) => g.cubic_curve_to(a.x, a.y, b.x, b.y, e.x, e.y),
+            }
+        }
+    }
+
+    fn check_fill(
+        start: Point,
+        cmds: &[Cmd],
+        rule: FillRule,
+        probes: &[Point],
+    ) -> Result<(), TestCaseError> {
+        let mut g = Graphics::new();
+        g.begin_fill(0, 1.0);
+        draw(&mut g, start, cmds);
+        if rule == FillRule::NonZero {
+            g.draw_path(&[], &[], FillRule::NonZero);
+        }
+        g.end_fill();
+        let poly = g.paths()[0].flatten(1e-4).remove(0);
+        for &q in probes {
+            // Skip probes so close to the outline that flattening could decide them.
+            if distance_to_polyline(&poly, q, true) < 1e-2 {
+                continue;
+            }
+            let w = angle_winding(&poly, q);
+            let expected = match rule {
+                FillRule::EvenOdd => w % 2 != 0,
+                FillRule::NonZero => w != 0,
+            };
+            prop_assert_eq!(g.hit_test(q), expected, "probe {:?}, winding {}", q, w);
+        }
+        Ok(())
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(128))]
+
+        #[test]
+        fn polygon_fill_matches_angle_winding(
+            start in point(),
+            cmds in prop::collection::vec(cmd(false), 2..12),
+            probes in prop::collection::vec(point(), 32),
+            non_zero in any::<bool>(),
+        ) {
+            let rule = if non_zero { FillRule::NonZero } else { FillRule::EvenOdd };
+            check_fill(start, &cmds, rule, &probes)?;
+        }
+
+        #[test]
+        fn curved_fill_matches_angle_winding(
+            start in point(),
+            cmds in prop::collection::vec(cmd(true), 1..6),
+            probes in prop::collection::vec(point(), 32),
+            non_zero in any::<bool>(),
+        ) {
+            let rule = if non_zero { FillRule::NonZero } else { FillRule::EvenOdd };
+            check_fill(start, &cmds, rule, &probes)?;
+        }
+
+        #[test]
+        fn stroke_hit_matches_distance(
+            start in point(),
+            cmds in prop::collection::vec(cmd(true), 1..6),
+            probes in prop::collection::vec(point(), 32),
+            thickness in 0.0..40.0f64,
+        ) {
+            let mut g = Graphics::new();
+            g.line_style(thickness, 0, 1.0);
+            draw(&mut g, start, &cmds);
+            let hw = g.line_style_current().unwrap().half_width();
+            let poly = g.paths()[0].flatten(1e-4).remove(0);
+            for &q in &probes {
+                let d = distance_to_polyline(&poly, q, false);
+                if (d - hw).abs() < 1e-2 {
+                    continue;
+                }
+                prop_assert_eq!(g.hit_test(q), d <= hw, "probe {:?} at {} vs {}", q, d, hw);
+            }
+        }
+
+        #[test]
+        fn bounds_hold_every_flattened_point(
+            start in point(),
+            cmds in prop::collection::vec(cmd(true), 1..6),
+            thickness in 0.0..20.0f64,
+        ) {
+            let mut g = Graphics::new();
+            g.line_style(thickness, 0, 1.0);
+            draw(&mut g, start, &cmds);
+            let r = g.rect().unwrap();
+            let b = g.bounds().unwrap();
+            let hw = g.line_style_current().unwrap().half_width();
+            let pts = g.paths()[0].flatten(1e-3).remove(0);
+            let tight = Rectangle::from_points(pts.iter().copied()).unwrap();
+            // rect() holds the curve and is no bigger than the curve's own extent.
+            prop_assert!(r.x <= tight.x + 1e-9 && r.y <= tight.y + 1e-9);
+            prop_assert!(r.right() >= tight.right() - 1e-9 && r.bottom() >= tight.bottom() - 1e-9);
+            prop_assert!(tight.x - r.x < 1e-2 && tight.y - r.y < 1e-2);
+            prop_assert!(r.right() - tight.right() < 1e-2 && r.bottom() - tight.bottom() < 1e-2);
+            prop_assert!((b.x - (r.x - hw)).abs() < 1e-9 && (b.width - (r.width + 2.0 * hw)).abs() < 1e-9);
+        }
+    }
+}
