@@ -1,6 +1,8 @@
 //! Kinetica's pure core: the Flash animation model without a GPU or a window.
 //!
 //! - [`geom`]: points, rectangles, affine matrices, colour transforms and colour helpers.
+//! - [`graphics`]: Flash's drawing API recorded as a retained model of fill and stroke
+//!   paths, with bounds, hit tests and flattening.
 //! - [`display`]: the display list — an arena of display objects with Flash's properties,
 //!   containers, coordinates, bounds and hit tests.
 //! - [`events`]: event types with Flash's strings, the event object, `Keyboard` codes.
@@ -14,6 +16,10 @@ pub mod display;
 pub mod events;
 pub mod filters;
 pub mod geom;
+pub mod graphics;
 pub mod stage;
 
+pub use display::{DisplayError, DisplayList, DisplayObject, ObjectId};
 pub use geom::{ColorTransform, Matrix, MatrixError, Point, Rectangle};
+pub use graphics::Graphics;
+pub use stage::{Demo, Player, Stage};

@@ -47,9 +47,13 @@ fn order_table_bubbling_event() {
     assert_eq!(
         t,
         [
-            "stage:capture", "a:capture", "b:capture", // capture: stage down to the parent
-            "c:target",                                 // capture listeners do not run at target
-            "b:bubble", "a:bubble", "stage:bubble",     // bubble back up
+            "stage:capture",
+            "a:capture",
+            "b:capture", // capture: stage down to the parent
+            "c:target",  // capture listeners do not run at target
+            "b:bubble",
+            "a:bubble",
+            "stage:bubble", // bubble back up
         ]
     );
     assert_eq!(e.target(), Some(Dispatcher::Object(c)));
@@ -147,7 +151,10 @@ fn t42_removed_listener_is_not_called_others_are() {
     s.add_listener(o, EventType::MouseUp, h1).unwrap();
     s.add_listener(o, EventType::MouseUp, h2).unwrap();
     assert!(s.remove_event_listener(o, EventType::MouseUp, h1, false));
-    assert!(!s.remove_event_listener(o, EventType::MouseUp, h1, false), "second removal is a no-op");
+    assert!(
+        !s.remove_event_listener(o, EventType::MouseUp, h1, false),
+        "second removal is a no-op"
+    );
     assert!(!s.remove_event_listener(o, EventType::MouseUp, h2, true), "wrong phase is a no-op");
     let mut t = Trace::new();
     s.dispatch_event(&mut t, o, Event::of(EventType::MouseUp));
@@ -192,7 +199,15 @@ fn removing_or_disposing_the_target_mid_dispatch_is_safe() {
     s.dispatch_event(&mut t, c, Event::of(EventType::MouseDown));
     assert_eq!(
         t,
-        ["stage:capture", "a:capture", "b:capture", "c:target", "b:bubble", "a:bubble", "stage:bubble"]
+        [
+            "stage:capture",
+            "a:capture",
+            "b:capture",
+            "c:target",
+            "b:bubble",
+            "a:bubble",
+            "stage:bubble"
+        ]
     );
     assert_eq!(s.parent(c).unwrap(), None);
 
@@ -318,7 +333,12 @@ fn tree_events_arrive_after_the_change() {
     let g = s.create_sprite();
     s.add_child(c, g).unwrap();
     for (o, name) in [(root, "root"), (p, "p"), (c, "c"), (g, "g")] {
-        for kind in [EventType::Added, EventType::AddedToStage, EventType::Removed, EventType::RemovedFromStage] {
+        for kind in [
+            EventType::Added,
+            EventType::AddedToStage,
+            EventType::Removed,
+            EventType::RemovedFromStage,
+        ] {
             let l = s.listener(move |t: &mut Trace, _s, e| {
                 let tgt = if e.target_object() == Some(o) { "self" } else { "child" };
                 t.push(format!("{name}:{}:{tgt}", e.kind()));
@@ -334,9 +354,14 @@ fn tree_events_arrive_after_the_change() {
     assert_eq!(
         t,
         [
-            "p:added:self", "root:added:child", "p:addedToStage:self",
-            "c:added:self", "p:added:child", "root:added:child",
-            "c:addedToStage:self", "g:addedToStage:self",
+            "p:added:self",
+            "root:added:child",
+            "p:addedToStage:self",
+            "c:added:self",
+            "p:added:child",
+            "root:added:child",
+            "c:addedToStage:self",
+            "g:addedToStage:self",
         ]
     );
     t.clear();
@@ -345,8 +370,11 @@ fn tree_events_arrive_after_the_change() {
     assert_eq!(
         t,
         [
-            "c:removed:self", "p:removed:child", "root:removed:child",
-            "c:removedFromStage:self", "g:removedFromStage:self",
+            "c:removed:self",
+            "p:removed:child",
+            "root:removed:child",
+            "c:removedFromStage:self",
+            "g:removedFromStage:self",
         ]
     );
 }

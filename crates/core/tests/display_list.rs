@@ -158,9 +158,16 @@ fn ch09_bounds_and_hit_tests() {
     assert!(!l.hit_test_point(b1, 320.0, 200.0, true).unwrap());
     // getBounds(self) and height.
     let r = l.get_bounds(b1, b1).unwrap();
-    assert_eq!((r.left(), r.right(), r.top(), r.bottom(), r.width), (-40.0, 40.0, -40.0, 40.0, 80.0));
-    assert_eq!(l.height(b1).unwrap(), 80.0);
-    assert_eq!(l.get_bounds(b1, root).unwrap(), Rectangle::new(235.0, 160.0, 80.0, 80.0));
+    // (The drawn circle's extremes carry 1 ulp of trig noise, hence the tolerance.)
+    for (got, want) in [(r.left(), -40.0), (r.right(), 40.0), (r.top(), -40.0), (r.bottom(), 40.0)]
+    {
+        assert!(close(got, want), "{r:?}");
+    }
+    assert!(close(l.height(b1).unwrap(), 80.0));
+    let w = l.get_bounds(b1, root).unwrap();
+    assert!(
+        close(w.x, 235.0) && close(w.y, 160.0) && close(w.width, 80.0) && close(w.height, 80.0)
+    );
     // Invisible objects still hit in hitTestPoint; detached ones never do with shapeFlag.
     l.get_mut(b1).unwrap().set_visible(false);
     assert!(l.hit_test_point(b1, 280.0, 205.0, true).unwrap());
@@ -316,7 +323,10 @@ fn container_method_errors() {
     assert_eq!(l.set_child_index(p, c, 2), Err(DisplayError::IndexOutOfRange { index: 2, len: 2 }));
     assert_eq!(l.set_child_index(p, shape, 0), Err(DisplayError::NotAChild));
     assert_eq!(l.swap_children(p, c, shape), Err(DisplayError::NotAChild));
-    assert_eq!(l.swap_children_at(p, 0, 9), Err(DisplayError::IndexOutOfRange { index: 9, len: 2 }));
+    assert_eq!(
+        l.swap_children_at(p, 0, 9),
+        Err(DisplayError::IndexOutOfRange { index: 9, len: 2 })
+    );
     l.swap_children_at(p, 0, 1).unwrap();
     assert_eq!(l.get(p).unwrap().children(), &[c, other]);
     l.swap_children(p, c, other).unwrap();

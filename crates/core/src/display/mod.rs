@@ -18,12 +18,11 @@
 //! - Tree changes record Flash's ADDED / REMOVED / ADDED_TO_STAGE / REMOVED_FROM_STAGE events
 //!   for the [`Stage`](crate::stage::Stage) to deliver (only for types someone listens to).
 
-mod graphics_stub;
 mod list;
 mod object;
 mod spatial;
 
-pub use graphics_stub::Graphics;
+pub use crate::graphics::Graphics;
 pub use list::{DisplayError, DisplayList, TreeEvent};
 pub use object::{BitmapRef, DisplayObject, ObjectKind, PixelSnap, normalize_degrees};
 
