@@ -716,6 +716,51 @@ impl<S> Stage<S> {
         self.flushing = false;
     }
 
+    // ---- tree shorthands ---------------------------------------------------------------------
+
+    // These forward to the display list. They exist so `stage.add_child(stage.root(), b)`
+    // compiles: a method found through `DerefMut` borrows the stage before its arguments are
+    // read, an inherent one does not.
+
+    /// [`DisplayList::add_child`].
+    ///
+    /// # Errors
+    /// As `DisplayList::add_child`.
+    pub fn add_child(&mut self, parent: ObjectId, child: ObjectId) -> Result<(), DisplayError> {
+        self.display.add_child(parent, child)
+    }
+    /// [`DisplayList::add_child_at`].
+    ///
+    /// # Errors
+    /// As `DisplayList::add_child_at`.
+    pub fn add_child_at(
+        &mut self,
+        parent: ObjectId,
+        child: ObjectId,
+        index: usize,
+    ) -> Result<(), DisplayError> {
+        self.display.add_child_at(parent, child, index)
+    }
+    /// [`DisplayList::remove_child`].
+    ///
+    /// # Errors
+    /// As `DisplayList::remove_child`.
+    pub fn remove_child(&mut self, parent: ObjectId, child: ObjectId) -> Result<(), DisplayError> {
+        self.display.remove_child(parent, child)
+    }
+    /// [`DisplayList::set_child_index`].
+    ///
+    /// # Errors
+    /// As `DisplayList::set_child_index`.
+    pub fn set_child_index(
+        &mut self,
+        parent: ObjectId,
+        child: ObjectId,
+        index: usize,
+    ) -> Result<(), DisplayError> {
+        self.display.set_child_index(parent, child, index)
+    }
+
     // ---- lifetime ---------------------------------------------------------------------------
 
     /// Destroys `id` and its descendants (see [`DisplayList::dispose`]) and drops their
@@ -763,5 +808,3 @@ impl<S> Stage<S> {
     }
 }
 
-#[cfg(test)]
-mod tests;
