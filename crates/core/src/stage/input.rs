@@ -135,29 +135,29 @@ impl<S> Stage<S> {
     fn handle_input(&mut self, state: &mut S, input: RawInput) {
         match input {
             RawInput::PointerMove { x, y } => {
-                if self.move_pointer(state, x, y) {
-                    self.mouse_event(state, EventType::MouseMove, 0);
+                if let Some(t) = self.move_pointer(state, x, y) {
+                    self.mouse_event(state, t, EventType::MouseMove, 0);
                 }
             }
             RawInput::PointerDown { x, y } => {
-                if self.move_pointer(state, x, y) {
+                if let Some(t) = self.move_pointer(state, x, y) {
                     self.input.button_down = true;
-                    let t = self.mouse_event(state, EventType::MouseDown, 0);
+                    let t = self.mouse_event(state, t, EventType::MouseDown, 0);
                     self.input.press = Some(t);
                 }
             }
             RawInput::PointerUp { x, y } => {
-                if self.move_pointer(state, x, y) {
+                if let Some(t) = self.move_pointer(state, x, y) {
                     self.input.button_down = false;
-                    let t = self.mouse_event(state, EventType::MouseUp, 0);
+                    let t = self.mouse_event(state, t, EventType::MouseUp, 0);
                     if self.input.press.take() == Some(t) {
                         self.click(state, t);
                     }
                 }
             }
             RawInput::Wheel { x, y, delta } => {
-                if self.move_pointer(state, x, y) {
-                    self.mouse_event(state, EventType::MouseWheel, delta);
+                if let Some(t) = self.move_pointer(state, x, y) {
+                    self.mouse_event(state, t, EventType::MouseWheel, delta);
                 }
             }
             RawInput::KeyDown { key_code, char_code } => {
@@ -187,12 +187,12 @@ impl<S> Stage<S> {
         }
     }
 
-    /// Updates the pointer, the drag and hover (OVER/OUT, ROLL_OVER/OUT). Non-finite
-    /// coordinates are dropped (returns false).
-    fn move_pointer(&mut self, state: &mut S, x: f64, y: f64) -> bool {
+    /// Updates the pointer, the drag and hover (OVER/OUT, ROLL_OVER/OUT) and returns the
+    /// object under the pointer. Non-finite coordinates are dropped (`None`).
+    fn move_pointer(&mut self, state: &mut S, x: f64, y: f64) -> Option<ObjectId> {
         let p = Point::new(x, y);
         if !p.is_finite() {
-            return false;
+            return None;
         }
         self.display.set_mouse_position(p);
         self.apply_drag();
@@ -203,8 +203,10 @@ impl<S> Stage<S> {
         if new != old {
             self.input.hover = new;
             self.hover_change(state, old, new);
+            // Over/out listeners may have moved things: look again.
+            return Some(self.display.mouse_target(p));
         }
-        true
+        Some(target)
     }
 
     fn chain(&self, o: Option<ObjectId>) -> Vec<ObjectId> {
@@ -232,9 +234,10 @@ impl<S> Stage<S> {
         }
     }
 
-    /// Sends a mouse event to the object under the pointer; returns that target.
-    fn mouse_event(&mut self, state: &mut S, kind: EventType, delta: i32) -> ObjectId {
-        let t = self.display.mouse_target(self.display.mouse_position());
+    /// Sends a mouse event to the object under the pointer, `t`, if it still exists
+    /// (otherwise to the stage); returns the object that got it.
+    fn mouse_event(&mut self, state: &mut S, t: ObjectId, kind: EventType, delta: i32) -> ObjectId {
+        let t = if self.display.is_alive(t) { t } else { self.display.root() };
         self.mouse_event_to(state, t, kind, delta, None);
         t
     }
