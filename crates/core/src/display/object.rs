@@ -2,7 +2,7 @@
 
 use super::{Graphics, ObjectId};
 use crate::filters::BitmapFilter;
-use crate::geom::{ColorTransform, Matrix};
+use crate::geom::{ColorTransform, Matrix, Point};
 
 /// How `x` and `y` are stored: Flash keeps positions in twips (1/20 px).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -304,6 +304,18 @@ impl DisplayObject {
             self.y,
         )
     }
+    /// Maps a point from the parent's space into this object's space; `None` when a zero
+    /// scale collapses the transform. Unrotated objects skip the general inverse.
+    pub(crate) fn parent_to_local(&self, p: Point) -> Option<Point> {
+        if self.rotation == 0.0 && self.skew == 0.0 {
+            if self.scale_x == 0.0 || self.scale_y == 0.0 {
+                return None;
+            }
+            return Some(Point::new((p.x - self.x) / self.scale_x, (p.y - self.y) / self.scale_y));
+        }
+        self.matrix().inverse().map(|inv| inv.transform_point(p))
+    }
+
     /// Assigns `transform.matrix`: position (snapped), rotation, scales and skew are read
     /// out of it as Flash does. A matrix holding NaN or infinities is ignored.
     pub fn set_matrix(&mut self, m: Matrix) {

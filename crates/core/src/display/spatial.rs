@@ -317,8 +317,8 @@ impl DisplayList {
                 return true;
             }
             for &c in &o.children {
-                if let Some(inv) = self.objects[c].matrix().inverse() {
-                    stack.push((c, inv.transform_point(p)));
+                if let Some(q) = self.objects[c].parent_to_local(p) {
+                    stack.push((c, q));
                 }
             }
         }
@@ -341,8 +341,8 @@ impl DisplayList {
         let mut stack: Vec<(ObjectId, Point)> = Vec::new();
         let push_children = |stack: &mut Vec<(ObjectId, Point)>, n: ObjectId, q: Point| {
             for &c in self.objects[n].children.iter().rev() {
-                if let Some(inv) = self.objects[c].matrix().inverse() {
-                    stack.push((c, inv.transform_point(q)));
+                if let Some(local) = self.objects[c].parent_to_local(q) {
+                    stack.push((c, local));
                 }
             }
         };
@@ -399,8 +399,7 @@ impl DisplayList {
             if !co.visible {
                 continue;
             }
-            let Some(inv) = co.matrix().inverse() else { continue };
-            let local = inv.transform_point(q);
+            let Some(local) = co.parent_to_local(q) else { continue };
             if co.kind.is_interactive() {
                 if co.mouse_enabled && (!co.mouse_children || co.hit_area.is_some()) {
                     if hit_area_or_subtree(c, local) {

@@ -63,6 +63,7 @@
 //!   not: it is recorded in [`listener_errors`](Stage::listener_errors).
 
 mod demo;
+mod fast_hash;
 mod input;
 mod rng;
 mod script;
@@ -78,7 +79,8 @@ use crate::display::{DisplayError, DisplayList, ObjectId, PixelSnap};
 use crate::events::{Dispatcher, Event, EventPhase, EventType};
 use input::InputState;
 use slotmap::SlotMap;
-use std::collections::{HashMap, VecDeque};
+use fast_hash::FastMap;
+use std::collections::VecDeque;
 use std::fmt;
 use std::ops::{Deref, DerefMut};
 
@@ -181,8 +183,8 @@ pub struct Stage<S = ()> {
     quality: StageQuality,
     focus: Option<ObjectId>,
     callbacks: SlotMap<ListenerId, CallbackSlot<S>>,
-    registry: HashMap<(Dispatcher, EventType), Vec<Registration>>,
-    type_counts: HashMap<EventType, usize>,
+    registry: FastMap<(Dispatcher, EventType), Vec<Registration>>,
+    type_counts: FastMap<EventType, usize>,
     enter_frame_targets: Vec<Dispatcher>,
     pool: Vec<Vec<ListenerId>>,
     errors: Vec<ListenerFailure>,
@@ -248,8 +250,8 @@ impl<S> Stage<S> {
             quality: StageQuality::High,
             focus: None,
             callbacks: SlotMap::with_key(),
-            registry: HashMap::new(),
-            type_counts: HashMap::new(),
+            registry: FastMap::default(),
+            type_counts: FastMap::default(),
             enter_frame_targets: Vec::new(),
             pool: Vec::new(),
             errors: Vec::new(),
