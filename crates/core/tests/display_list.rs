@@ -516,3 +516,104 @@ fn one_hundred_thousand_siblings() {
     assert_eq!(l.mouse_target(Point::new(50_000.5, 0.5)), c);
     assert_eq!(l.remove_children(c, ..).unwrap().len(), 100_000);
 }
+
+#[test]
+fn bitmaps_are_boxes_and_not_containers() {
+    use kinetica_core::display::BitmapRef;
+    let mut l = list();
+    let root = l.root();
+    let bm = l.create_bitmap(BitmapRef { key: 7, width: 40, height: 30 });
+    l.add_child(root, bm).unwrap();
+    l.get_mut(bm).unwrap().set_position(10.0, 20.0);
+    assert_eq!(l.get_bounds(bm, root).unwrap(), Rectangle::new(10.0, 20.0, 40.0, 30.0));
+    assert!(l.hit_test_point(bm, 49.0, 49.0, true).unwrap());
+    assert!(!l.hit_test_point(bm, 51.0, 49.0, true).unwrap());
+    let s = l.create_sprite();
+    assert_eq!(l.add_child(bm, s), Err(DisplayError::NotAContainer));
+    // Not interactive: a click on it goes to its container (here the stage).
+    assert_eq!(l.mouse_target(Point::new(20.0, 30.0)), root);
+    assert_eq!(l.get(bm).unwrap().bitmap().map(|b| b.key), Some(7));
+}
+
+mod properties {
+    use super::*;
+    use proptest::prelude::*;
+
+    #[derive(Debug, Clone)]
+    enum Op {
+        Add(usize, usize),
+        AddAt(usize, usize, usize),
+        Remove(usize, usize),
+        SetIndex(usize, usize, usize),
+        Swap(usize, usize, usize),
+    }
+
+    fn op() -> impl Strategy<Value = Op> {
+        prop_oneof![
+            (0..9usize, 0..9usize).prop_map(|(a, b)| Op::Add(a, b)),
+            (0..9usize, 0..9usize, 0..6usize).prop_map(|(a, b, i)| Op::AddAt(a, b, i)),
+            (0..9usize, 0..9usize).prop_map(|(a, b)| Op::Remove(a, b)),
+            (0..9usize, 0..9usize, 0..6usize).prop_map(|(a, b, i)| Op::SetIndex(a, b, i)),
+            (0..9usize, 0..9usize, 0..9usize).prop_map(|(a, b, c)| Op::Swap(a, b, c)),
+        ]
+    }
+
+    proptest! {
+        /// Whatever sequence of container calls runs (errors included), the tree stays a
+        /// tree: parent links match child lists, nobody appears twice, no cycles.
+        #[test]
+        fn container_calls_keep_a_tree(ops in proptest::collection::vec(op(), 1..60)) {
+            let mut l = list();
+            let mut ids = vec![l.root()];
+            for _ in 0..8 {
+                ids.push(l.create_sprite());
+            }
+            for o in ops {
+                let _ = match o {
+                    Op::Add(a, b) => l.add_child(ids[a], ids[b]),
+                    Op::AddAt(a, b, i) => l.add_child_at(ids[a], ids[b], i),
+                    Op::Remove(a, b) => l.remove_child(ids[a], ids[b]),
+                    Op::SetIndex(a, b, i) => l.set_child_index(ids[a], ids[b], i),
+                    Op::Swap(a, b, c) => l.swap_children(ids[a], ids[b], ids[c]),
+                };
+            }
+            let mut seen = std::collections::HashSet::new();
+            for &p in &ids {
+                for &c in l.get(p).unwrap().children() {
+                    prop_assert_eq!(l.parent(c).unwrap(), Some(p));
+                    prop_assert!(seen.insert(c), "child listed twice");
+                }
+            }
+            for &c in &ids[1..] {
+                if let Some(p) = l.parent(c).unwrap() {
+                    prop_assert!(l.get(p).unwrap().children().contains(&c));
+                }
+                prop_assert!(!l.ancestors(c).unwrap().contains(&c), "cycle");
+            }
+        }
+
+        /// global_to_local undoes local_to_global through any invertible nesting.
+        #[test]
+        fn local_global_round_trip(
+            xs in proptest::collection::vec((-500.0..500.0f64, -500.0..500.0f64, -720.0..720.0f64, 0.1..4.0f64, 0.1..4.0f64), 1..6),
+            px in -100.0..100.0f64, py in -100.0..100.0f64,
+        ) {
+            let mut l = list();
+            let mut parent = l.root();
+            for (x, y, r, sx, sy) in xs {
+                let s = l.create_sprite();
+                let o = l.get_mut(s).unwrap();
+                o.set_position(x, y);
+                o.set_rotation(r);
+                o.set_scale_x(sx);
+                o.set_scale_y(sy);
+                l.add_child(parent, s).unwrap();
+                parent = s;
+            }
+            let g = l.local_to_global(parent, Point::new(px, py)).unwrap();
+            let back = l.global_to_local(parent, g).unwrap();
+            prop_assert!((back.x - px).abs() < 1e-6 && (back.y - py).abs() < 1e-6);
+            prop_assert!(l.get(parent).unwrap().rotation() > -180.0 && l.get(parent).unwrap().rotation() <= 180.0);
+        }
+    }
+}

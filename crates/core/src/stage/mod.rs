@@ -77,9 +77,9 @@ pub use timer::{Timer, TimerId};
 
 use crate::display::{DisplayError, DisplayList, ObjectId, PixelSnap};
 use crate::events::{Dispatcher, Event, EventPhase, EventType};
+use fast_hash::FastMap;
 use input::InputState;
 use slotmap::SlotMap;
-use fast_hash::FastMap;
 use std::collections::VecDeque;
 use std::fmt;
 use std::ops::{Deref, DerefMut};
