@@ -6,8 +6,103 @@ use super::path::{Contour, Segment, cubic_at, quad_at};
 use super::style::FillRule;
 use crate::geom::Point;
 
+/// Segments per chunk of an [`ItemIndex`].
+const CHUNK: usize = 32;
+
+/// A spatial summary of one path item, kept up to date as segments arrive: the item's
+/// extent and, for each run of up to [`CHUNK`] consecutive segments of one contour, their
+/// joint extent, so a query skips whole runs that cannot matter and stays fast on long
+/// paths.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct ItemIndex {
+    pub extent: Extent,
+    chunks: Vec<Chunk>,
+}
+
+#[derive(Debug, Clone, Copy)]
+struct Chunk {
+    contour: usize,
+    first: usize,
+    len: usize,
+    extent: Extent,
+}
+
+impl ItemIndex {
+    /// Records segment `seg` of contour `contour`, whose drawn extent is `ext`.
+    pub fn push(&mut self, contour: usize, seg: usize, ext: &Extent) {
+        self.extent.union(ext);
+        if let Some(last) = self.chunks.last_mut()
+            && last.contour == contour
+            && last.first + last.len == seg
+            && last.len < CHUNK
+        {
+            last.len += 1;
+            last.extent.union(ext);
+            return;
+        }
+        self.chunks.push(Chunk { contour, first: seg, len: 1, extent: *ext });
+    }
+
+    /// Each chunk that passes `keep`, as (start point, segments).
+    fn runs<'a>(
+        &'a self,
+        contours: &'a [Contour],
+        keep: impl Fn(&Extent) -> bool + 'a,
+    ) -> impl Iterator<Item = (Point, &'a [Segment])> + 'a {
+        self.chunks.iter().filter(move |c| keep(&c.extent)).filter_map(move |c| {
+            let contour = contours.get(c.contour)?;
+            let segs = contour.segments.get(c.first..c.first + c.len)?;
+            let from =
+                if c.first == 0 { contour.start } else { contour.segments[c.first - 1].end() };
+            Some((from, segs))
+        })
+    }
+
+    /// [`fill_contains`] using the index.
+    pub fn fill_contains(&self, contours: &[Contour], rule: FillRule, p: Point) -> bool {
+        if !self.extent.contains(p) {
+            return false;
+        }
+        let mut w = 0;
+        // A run can only cross the ray if it spans the point's y and reaches right of it.
+        let keep = |e: &Extent| p.y >= e.min_y && p.y <= e.max_y && e.max_x > p.x;
+        for (mut from, segs) in self.runs(contours, keep) {
+            for seg in segs {
+                w += segment_winding(from, seg, p);
+                from = seg.end();
+            }
+        }
+        for c in contours {
+            let end = c.end();
+            if end != c.start {
+                w += line_winding(end, c.start, p);
+            }
+        }
+        match rule {
+            FillRule::EvenOdd => w % 2 != 0,
+            FillRule::NonZero => w != 0,
+        }
+    }
+
+    /// [`stroke_contains`] using the index.
+    pub fn stroke_contains(&self, contours: &[Contour], half_width: f64, p: Point) -> bool {
+        if !self.extent.inflated(half_width).contains(p) {
+            return false;
+        }
+        let keep = |e: &Extent| e.inflated(half_width).contains(p);
+        self.runs(contours, keep).any(|(mut from, segs)| {
+            segs.iter().any(|seg| {
+                let hit = segment_within(from, seg, p, half_width);
+                from = seg.end();
+                hit
+            })
+        })
+    }
+}
+
 /// Whether `p` is inside the closed contours under `rule`; each contour is closed by a
 /// straight line from its end back to its start.
+#[cfg(test)]
 pub(crate) fn fill_contains(contours: &[Contour], rule: FillRule, p: Point) -> bool {
     let mut winding = 0i64;
     for c in contours {
@@ -21,6 +116,7 @@ pub(crate) fn fill_contains(contours: &[Contour], rule: FillRule, p: Point) -> b
 
 /// Signed count of crossings of the ray from `p` towards +x with the closed contour;
 /// downward crossings (y increasing) count +1.
+#[cfg(test)]
 pub(crate) fn contour_winding(c: &Contour, p: Point) -> i64 {
     let mut w = 0;
     for (from, seg) in c.segments_from() {
@@ -51,10 +147,10 @@ fn segment_winding(from: Point, seg: &Segment, p: Point) -> i64 {
     if p.y < hull.min_y || p.y > hull.max_y || hull.max_x <= p.x {
         return 0;
     }
+    let all_right = hull.min_x > p.x;
     match *seg {
         Segment::Line { to } => line_winding(from, to, p),
         Segment::Quad { ctrl, to } => {
-            let eval = |t: f64| quad_at(from, ctrl, to, t);
             let den = from.y - 2.0 * ctrl.y + to.y;
             let split = if den != 0.0 {
                 let t = (from.y - ctrl.y) / den;
@@ -62,20 +158,27 @@ fn segment_winding(from: Point, seg: &Segment, p: Point) -> i64 {
             } else {
                 None
             };
-            monotone_pieces_winding(&eval, [split, None], from, to, p)
+            let eval = |t: f64| quad_at(from, ctrl, to, t);
+            let solve = |t0: f64, t1: f64| quad_root(from.y, ctrl.y, to.y, p.y, t0, t1);
+            monotone_pieces_winding(all_right, &eval, &solve, [split, None], from, to, p)
         }
         Segment::Cubic { ctrl1, ctrl2, to } => {
+            let q = [from, ctrl1, ctrl2, to];
             let eval = |t: f64| cubic_at(from, ctrl1, ctrl2, to, t);
+            let solve = |t0: f64, t1: f64| cubic_root(q, p.y, t0, t1);
             let splits = cubic_axis_extrema(from.y, ctrl1.y, ctrl2.y, to.y);
-            monotone_pieces_winding(&eval, splits, from, to, p)
+            monotone_pieces_winding(all_right, &eval, &solve, splits, from, to, p)
         }
     }
 }
 
 /// Winding of a curve cut at its y-extrema into pieces monotone in y; on each piece the
-/// crossing with the ray's line is unique and found by bisection.
+/// crossing with the ray's line is unique, and `solve(t0, t1)` finds its parameter. With
+/// `all_right` (the whole curve lies right of the point) no crossing needs solving.
 fn monotone_pieces_winding(
+    all_right: bool,
     eval: &dyn Fn(f64) -> Point,
+    solve: &dyn Fn(f64, f64) -> f64,
     splits: [Option<f64>; 2],
     from: Point,
     to: Point,
@@ -104,11 +207,8 @@ fn monotone_pieces_winding(
         } else {
             0
         };
-        if dir != 0 {
-            let x = crossing_x(eval, t0, t1, a.y < b.y, p.y);
-            if x > p.x {
-                w += dir;
-            }
+        if dir != 0 && (all_right || eval(solve(t0, t1)).x > p.x) {
+            w += dir;
         }
         t0 = t1;
         a = b;
@@ -116,21 +216,64 @@ fn monotone_pieces_winding(
     w
 }
 
-/// x where the y-monotone piece `t0..t1` reaches `y`.
-fn crossing_x(eval: &dyn Fn(f64) -> Point, mut lo: f64, mut hi: f64, rising: bool, y: f64) -> f64 {
-    for _ in 0..60 {
-        let mid = 0.5 * (lo + hi);
-        if mid <= lo || mid >= hi {
+/// The parameter in `t0..=t1` where the quadratic with y control values `y0, y1, y2`
+/// reaches `y`, from the closed-form roots.
+fn quad_root(y0: f64, y1: f64, y2: f64, y: f64, t0: f64, t1: f64) -> f64 {
+    let a = y0 - 2.0 * y1 + y2;
+    let b = 2.0 * (y1 - y0);
+    let c = y0 - y;
+    let scale = y0.abs().max(y1.abs()).max(y2.abs()).max(1.0);
+    let t = if a.abs() <= scale * 1e-12 {
+        if b == 0.0 { t0 } else { -c / b }
+    } else {
+        let sq = (b * b - 4.0 * a * c).max(0.0).sqrt();
+        let q = -0.5 * (b + if b < 0.0 { -sq } else { sq });
+        let r1 = q / a;
+        let r2 = if q != 0.0 { c / q } else { r1 };
+        // The root inside the piece, or the one nearest to it.
+        let off = |r: f64| (t0 - r).max(r - t1).max(0.0);
+        if off(r1) <= off(r2) { r1 } else { r2 }
+    };
+    if t.is_finite() { t.clamp(t0, t1) } else { 0.5 * (t0 + t1) }
+}
+
+/// The parameter in `t0..=t1` where the cubic (monotone in y there) reaches `y`: Newton's
+/// method kept inside a shrinking bracket, bisecting whenever a step would leave it.
+fn cubic_root(q: [Point; 4], y: f64, t0: f64, t1: f64) -> f64 {
+    let (y0, y1, y2, y3) = (q[0].y, q[1].y, q[2].y, q[3].y);
+    let at = |t: f64| {
+        let mt = 1.0 - t;
+        y0 * mt * mt * mt + 3.0 * y1 * mt * mt * t + 3.0 * y2 * mt * t * t + y3 * t * t * t
+    };
+    let slope = |t: f64| {
+        let mt = 1.0 - t;
+        3.0 * ((y1 - y0) * mt * mt + 2.0 * (y2 - y1) * mt * t + (y3 - y2) * t * t)
+    };
+    let rising = at(t1) > at(t0);
+    let (mut lo, mut hi) = (t0, t1);
+    let mut t = 0.5 * (lo + hi);
+    for _ in 0..64 {
+        let f = at(t) - y;
+        if f == 0.0 {
             break;
         }
-        let below = eval(mid).y < y;
-        if below == rising {
-            lo = mid;
+        if (f < 0.0) == rising {
+            lo = t;
         } else {
-            hi = mid;
+            hi = t;
         }
+        let d = slope(t);
+        let mut next = t - f / d;
+        if !(next > lo && next < hi) {
+            next = 0.5 * (lo + hi);
+        }
+        if (next - t).abs() <= 1e-15 || hi - lo <= 1e-15 {
+            t = next;
+            break;
+        }
+        t = next;
     }
-    eval(0.5 * (lo + hi)).x
+    t
 }
 
 /// Distance from `p` to the line segment `a`–`b`.
@@ -139,16 +282,6 @@ pub(crate) fn distance_to_line(p: Point, a: Point, b: Point) -> f64 {
     let len2 = ab.dot(ab);
     let t = if len2 > 0.0 { ((p - a).dot(ab) / len2).clamp(0.0, 1.0) } else { 0.0 };
     Point::distance(p, a + ab * t)
-}
-
-/// Whether any point of the contours' centre lines lies within `half_width` of `p`.
-pub(crate) fn stroke_contains(contours: &[Contour], half_width: f64, p: Point) -> bool {
-    contours.iter().any(|c| {
-        if c.segments.is_empty() {
-            return false;
-        }
-        c.segments_from().any(|(from, seg)| segment_within(from, seg, p, half_width))
-    })
 }
 
 /// Whether the segment passes within `r` of `p`. Curves are halved until a piece is

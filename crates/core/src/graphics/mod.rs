@@ -5,6 +5,25 @@
 //! - [`PathItem`], [`FillPath`], [`StrokePath`], [`Contour`], [`Segment`]: the model renderers
 //!   read, in paint order.
 //! - [`LineStyle`], [`Fill`], [`Gradient`] and the Flash style enums.
+//!
+//! ```
+//! use kinetica_core::{Graphics, Point, Rectangle};
+//!
+//! // The book's Arrow: outlined, filled yellow, pointing to +x.
+//! let mut g = Graphics::new();
+//! g.line_style(1.0, 0x000000, 1.0);
+//! g.begin_fill(0xFFFF00, 1.0);
+//! g.move_to(-50.0, -25.0);
+//! for (x, y) in [(0.0, -25.0), (0.0, -50.0), (50.0, 0.0), (0.0, 50.0), (0.0, 25.0), (-50.0, 25.0)] {
+//!     g.line_to(x, y);
+//! }
+//! g.end_fill(); // closes back to (-50, -25), stroked with the current line style
+//!
+//! assert_eq!(g.rect(), Some(Rectangle::new(-50.0, -50.0, 100.0, 100.0)));
+//! assert_eq!(g.bounds(), Some(Rectangle::new(-50.5, -50.5, 101.0, 101.0)));
+//! assert!(g.hit_test(Point::new(40.0, 0.0)));
+//! assert!(!g.hit_test(Point::new(-40.0, 40.0)));
+//! ```
 
 mod bounds;
 mod commands;
@@ -28,6 +47,7 @@ pub use style::{
 
 use crate::geom::{Matrix, Point, Rectangle};
 use bounds::Extent;
+use hit::ItemIndex;
 
 /// The fill that drawing commands currently add to.
 #[derive(Debug, Clone)]
@@ -73,8 +93,8 @@ struct ActiveStroke {
 #[derive(Debug, Clone, Default)]
 pub struct Graphics {
     items: Vec<PathItem>,
-    /// Geometry extent of each item, parallel to `items`, for quick rejection.
-    extents: Vec<Extent>,
+    /// Spatial summary of each item, parallel to `items`, for fast hit tests.
+    index: Vec<ItemIndex>,
     version: u64,
     pen: Point,
     fill: Option<ActiveFill>,
@@ -112,12 +132,12 @@ impl Graphics {
     }
 
     /// The current line style, or `None` when lines are invisible.
-    pub fn line_style_current(&self) -> Option<&LineStyle> {
+    pub fn current_line_style(&self) -> Option<&LineStyle> {
         self.stroke.as_ref().map(|s| &s.style)
     }
 
     /// The fill being drawn, or `None` between `end_fill` and the next `begin_*fill`.
-    pub fn fill_current(&self) -> Option<&Fill> {
+    pub fn current_fill(&self) -> Option<&Fill> {
         self.fill.as_ref().map(|f| &f.fill)
     }
 
@@ -145,12 +165,9 @@ impl Graphics {
         if !p.is_finite() || !self.bounds_extent.contains(p) {
             return false;
         }
-        self.items.iter().zip(&self.extents).any(|(item, ext)| match item {
-            PathItem::Fill(f) => ext.contains(p) && hit::fill_contains(&f.contours, f.rule, p),
-            PathItem::Stroke(s) => {
-                let hw = s.style.half_width();
-                ext.inflated(hw).contains(p) && hit::stroke_contains(&s.contours, hw, p)
-            }
+        self.items.iter().zip(&self.index).any(|(item, index)| match item {
+            PathItem::Fill(f) => index.fill_contains(&f.contours, f.rule, p),
+            PathItem::Stroke(s) => index.stroke_contains(&s.contours, s.style.half_width(), p),
         })
     }
 
@@ -358,12 +375,12 @@ impl Graphics {
                     rule: f.rule,
                     contours: Vec::new(),
                 }));
-                self.extents.push(Extent::EMPTY);
+                self.index.push(ItemIndex::default());
                 f.contour_open = false;
                 self.items.len() - 1
             });
-            push_into(&mut self.items[idx], &mut f.contour_open, from, seg);
-            self.extents[idx].union(&seg_ext);
+            let (c, k) = push_into(&mut self.items[idx], &mut f.contour_open, from, seg);
+            self.index[idx].push(c, k, &seg_ext);
             self.bounds_extent.union(&seg_ext);
         }
         if let Some(s) = &mut self.stroke {
@@ -373,12 +390,12 @@ impl Graphics {
                     paint: s.paint.clone(),
                     contours: Vec::new(),
                 }));
-                self.extents.push(Extent::EMPTY);
+                self.index.push(ItemIndex::default());
                 s.contour_open = false;
                 self.items.len() - 1
             });
-            push_into(&mut self.items[idx], &mut s.contour_open, from, seg);
-            self.extents[idx].union(&seg_ext);
+            let (c, k) = push_into(&mut self.items[idx], &mut s.contour_open, from, seg);
+            self.index[idx].push(c, k, &seg_ext);
             self.bounds_extent.union(&seg_ext.inflated(s.style.half_width()));
         }
         if self.fill.is_some() || self.stroke.is_some() {
@@ -389,15 +406,23 @@ impl Graphics {
     }
 }
 
-fn push_into(item: &mut PathItem, contour_open: &mut bool, from: Point, seg: Segment) {
+/// Appends `seg` to the item's open contour (starting one at `from` if needed) and returns
+/// the (contour, segment) indices it landed at.
+fn push_into(
+    item: &mut PathItem,
+    contour_open: &mut bool,
+    from: Point,
+    seg: Segment,
+) -> (usize, usize) {
     let contours = item.contours_mut();
     if !*contour_open || contours.is_empty() {
         contours.push(Contour::new(from));
         *contour_open = true;
     }
-    if let Some(c) = contours.last_mut() {
-        c.segments.push(seg);
-    }
+    let ci = contours.len() - 1;
+    let c = &mut contours[ci];
+    c.segments.push(seg);
+    (ci, c.segments.len() - 1)
 }
 
 #[cfg(test)]

@@ -159,6 +159,16 @@ impl Contour {
         })
     }
 
+    /// Tight bounds of the drawn contour (curves by their true extrema), computed afresh.
+    pub fn bounds(&self) -> Rectangle {
+        let mut e = Extent::EMPTY;
+        e.add_point(self.start);
+        for (from, s) in self.segments_from() {
+            e.add_segment(from, s);
+        }
+        e.to_rect().unwrap_or_default()
+    }
+
     /// The contour as a polyline within `tolerance` of it, starting at `start`; see
     /// [`Segment::flatten_into`].
     pub fn flatten(&self, tolerance: f64) -> Vec<Point> {
@@ -212,6 +222,19 @@ impl PathItem {
             PathItem::Fill(f) => &f.contours,
             PathItem::Stroke(s) => &s.contours,
         }
+    }
+
+    /// Tight bounds of the item's geometry without stroke width (curves by their true
+    /// extrema), computed afresh from the contours; `None` when there are none.
+    pub fn geometry_bounds(&self) -> Option<Rectangle> {
+        let mut e = Extent::EMPTY;
+        for c in self.contours() {
+            e.add_point(c.start);
+            for (from, s) in c.segments_from() {
+                e.add_segment(from, s);
+            }
+        }
+        e.to_rect()
     }
 
     /// Every contour flattened to a polyline within `tolerance`; see

@@ -47,8 +47,8 @@ fn new_is_empty_with_pen_at_origin() {
     assert_eq!(g.bounds(), None);
     assert_eq!(g.rect(), None);
     assert!(!g.hit_test(Point::ZERO));
-    assert!(g.line_style_current().is_none());
-    assert!(g.fill_current().is_none());
+    assert!(g.current_line_style().is_none());
+    assert!(g.current_fill().is_none());
 }
 
 #[test]
@@ -62,8 +62,8 @@ fn clear_resets_everything() {
     assert!(!g.is_empty());
     g.clear();
     assert!(g.paths().is_empty());
-    assert!(g.line_style_current().is_none());
-    assert!(g.fill_current().is_none());
+    assert!(g.current_line_style().is_none());
+    assert!(g.current_fill().is_none());
     assert_eq!(g.pen(), Point::ZERO);
     assert_eq!(g.bounds(), None);
     g.line_to(100.0, 100.0);
@@ -93,7 +93,7 @@ fn line_style_one_is_black_opaque_one_pixel() {
     // T58
     let mut g = Graphics::new();
     g.line_style(1.0, 0, 1.0);
-    let s = g.line_style_current().unwrap();
+    let s = g.current_line_style().unwrap();
     assert_eq!((s.thickness, s.color, s.alpha), (1.0, 0x000000, 1.0));
     assert_eq!(*s, LineStyle::new(1.0, 0, 1.0));
 }
@@ -118,11 +118,11 @@ fn zero_or_negative_thickness_is_a_hairline() {
 fn thickness_is_rounded_and_clamped() {
     let mut g = Graphics::new();
     g.line_style(2.6, 0, 1.0);
-    assert_eq!(g.line_style_current().unwrap().thickness, 3.0);
+    assert_eq!(g.current_line_style().unwrap().thickness, 3.0);
     g.line_style(1000.0, 0, 1.0);
-    assert_eq!(g.line_style_current().unwrap().thickness, 255.0);
+    assert_eq!(g.current_line_style().unwrap().thickness, 255.0);
     g.line_style(f64::INFINITY, 0, 1.0);
-    assert_eq!(g.line_style_current().unwrap().thickness, 255.0);
+    assert_eq!(g.current_line_style().unwrap().thickness, 255.0);
     g.line_to(0.0, 100.0);
     assert_eq!(g.bounds(), Some(Rectangle::new(-127.5, -127.5, 255.0, 355.0)));
     assert_eq!(g.rect(), Some(Rectangle::new(0.0, 0.0, 0.0, 100.0)));
@@ -139,7 +139,7 @@ fn no_line_style_means_invisible_lines() {
     g.line_to(100.0, 100.0);
     assert!(g.is_empty());
     g.line_style(f64::NAN, 0, 1.0);
-    assert!(g.line_style_current().is_none(), "NaN thickness = lineStyle() with no width");
+    assert!(g.current_line_style().is_none(), "NaN thickness = lineStyle() with no width");
     g.line_to(0.0, 0.0);
     assert!(g.is_empty());
     assert_eq!(g.pen(), Point::ZERO);
@@ -150,11 +150,11 @@ fn begin_fill_alpha_rules() {
     // T61: Flash's default alpha is 1; NaN (an argument left out) gives 1 as well.
     let mut g = Graphics::new();
     g.begin_fill(0xFF0000, f64::NAN);
-    assert_eq!(g.fill_current(), Some(&Fill::Solid { color: 0xFF0000, alpha: 1.0 }));
+    assert_eq!(g.current_fill(), Some(&Fill::Solid { color: 0xFF0000, alpha: 1.0 }));
     g.begin_fill(0xFFFF_0000, 5.0);
-    assert_eq!(g.fill_current(), Some(&Fill::Solid { color: 0xFF0000, alpha: 1.0 }));
+    assert_eq!(g.current_fill(), Some(&Fill::Solid { color: 0xFF0000, alpha: 1.0 }));
     g.begin_fill(0x123456, -0.5);
-    assert_eq!(g.fill_current(), Some(&Fill::Solid { color: 0x123456, alpha: 0.0 }));
+    assert_eq!(g.current_fill(), Some(&Fill::Solid { color: 0x123456, alpha: 0.0 }));
 }
 
 #[test]
@@ -183,7 +183,7 @@ fn end_fill_closes_with_current_line_style() {
     // The triangle is filled: below the diagonal y = x, and not above it.
     assert!(g.hit_test(p(80.0, 20.0)));
     assert!(!g.hit_test(p(20.0, 60.0)));
-    assert!(g.fill_current().is_none());
+    assert!(g.current_fill().is_none());
 }
 
 #[test]
@@ -575,7 +575,7 @@ fn mismatched_gradient_gives_no_fill() {
         &[0.0, 128.0, 255.0],
         &GradientOptions::default(),
     );
-    assert!(g.fill_current().is_none());
+    assert!(g.current_fill().is_none());
     g.draw_rect(0.0, 0.0, 100.0, 100.0);
     g.end_fill();
     assert!(fills(&g).is_empty());
@@ -617,7 +617,7 @@ fn bitmap_fill_is_recorded() {
     let mut g = Graphics::new();
     g.begin_bitmap_fill(BitmapId(7), None, true, false);
     assert_eq!(
-        g.fill_current(),
+        g.current_fill(),
         Some(&Fill::Bitmap(BitmapFill {
             bitmap: BitmapId(7),
             matrix: Matrix::IDENTITY,
@@ -629,7 +629,7 @@ fn bitmap_fill_is_recorded() {
     assert!(g.hit_test(p(5.0, 5.0)));
     let bad = Matrix::new(f64::INFINITY, 0.0, 0.0, 1.0, 0.0, 0.0);
     g.begin_bitmap_fill(BitmapId(8), Some(bad), false, true);
-    assert!(g.fill_current().is_none());
+    assert!(g.current_fill().is_none());
 }
 
 #[test]
@@ -637,7 +637,7 @@ fn line_gradient_style_paints_strokes() {
     let mut g = Graphics::new();
     let o = GradientOptions::default();
     g.line_gradient_style(GradientType::Linear, &[0, 0xFF], &[1.0, 1.0], &[0.0, 255.0], &o);
-    assert!(g.line_style_current().is_none(), "ignored without a line style");
+    assert!(g.current_line_style().is_none(), "ignored without a line style");
     g.line_style(4.0, 0x00FF00, 1.0);
     g.line_to(10.0, 0.0);
     g.line_gradient_style(GradientType::Linear, &[0, 0xFF], &[1.0, 1.0], &[0.0, 255.0], &o);
@@ -666,8 +666,8 @@ fn line_style_with_keeps_the_tail() {
     assert_eq!(strokes(&g)[0].style, style);
     let raw = LineStyle { thickness: -1.0, alpha: f64::NAN, ..style };
     g.line_style_with(raw);
-    assert!(g.line_style_current().unwrap().is_hairline());
-    assert_eq!(g.line_style_current().unwrap().alpha, 1.0);
+    assert!(g.current_line_style().unwrap().is_hairline());
+    assert_eq!(g.current_line_style().unwrap().alpha, 1.0);
 }
 
 #[test]
@@ -1024,7 +1024,7 @@ mod props {
             let mut g = Graphics::new();
             g.line_style(thickness, 0, 1.0);
             draw(&mut g, start, &cmds);
-            let hw = g.line_style_current().unwrap().half_width();
+            let hw = g.current_line_style().unwrap().half_width();
             let poly = g.paths()[0].flatten(1e-4).remove(0);
             for &q in &probes {
                 let d = distance_to_polyline(&poly, q, false);
@@ -1046,7 +1046,7 @@ mod props {
             draw(&mut g, start, &cmds);
             let r = g.rect().unwrap();
             let b = g.bounds().unwrap();
-            let hw = g.line_style_current().unwrap().half_width();
+            let hw = g.current_line_style().unwrap().half_width();
             let pts = g.paths()[0].flatten(1e-3).remove(0);
             let tight = Rectangle::from_points(pts.iter().copied()).unwrap();
             // rect() holds the curve and is no bigger than the curve's own extent.
@@ -1054,7 +1054,61 @@ mod props {
             prop_assert!(r.right() >= tight.right() - 1e-9 && r.bottom() >= tight.bottom() - 1e-9);
             prop_assert!(tight.x - r.x < 1e-2 && tight.y - r.y < 1e-2);
             prop_assert!(r.right() - tight.right() < 1e-2 && r.bottom() - tight.bottom() < 1e-2);
+            prop_assert_eq!(g.paths()[0].geometry_bounds(), Some(r));
+            prop_assert_eq!(g.paths()[0].contours()[0].bounds(), r);
             prop_assert!((b.x - (r.x - hw)).abs() < 1e-9 && (b.width - (r.width + 2.0 * hw)).abs() < 1e-9);
         }
     }
+}
+
+#[test]
+fn chunked_index_agrees_with_a_full_scan_on_long_paths() {
+    // 1,000 quadratics and cubics in one contour, plus a few shorter ones: the indexed
+    // hit test must give what scanning every segment gives.
+    let mut g = Graphics::new();
+    g.line_style(3.0, 0, 1.0);
+    g.begin_fill(0, 1.0);
+    g.move_to(100.0, 0.0);
+    for i in 0..1000 {
+        let a0 = i as f64 / 1000.0 * std::f64::consts::TAU;
+        let a1 = (i + 1) as f64 / 1000.0 * std::f64::consts::TAU;
+        let r = |a: f64| 100.0 + 30.0 * (a * 12.0).sin();
+        let am = (a0 + a1) / 2.0;
+        if i % 2 == 0 {
+            g.curve_to(
+                r(am) * 1.05 * am.cos(),
+                r(am) * 1.05 * am.sin(),
+                r(a1) * a1.cos(),
+                r(a1) * a1.sin(),
+            );
+        } else {
+            let (b, c) = (a0 + (a1 - a0) / 3.0, a0 + 2.0 * (a1 - a0) / 3.0);
+            g.cubic_curve_to(
+                r(b) * b.cos(),
+                r(b) * b.sin(),
+                r(c) * 0.98 * c.cos(),
+                r(c) * c.sin(),
+                r(a1) * a1.cos(),
+                r(a1) * a1.sin(),
+            );
+        }
+    }
+    g.draw_circle(0.0, 0.0, 20.0);
+    g.end_fill();
+    let PathItem::Fill(f) = &g.paths()[0] else { panic!() };
+    let PathItem::Stroke(s) = &g.paths()[1] else { panic!() };
+    let mut inside = 0;
+    for i in 0..6400 {
+        let q = p((i % 80) as f64 * 3.3 - 132.0, (i / 80) as f64 * 3.3 - 132.0);
+        let fill = super::hit::fill_contains(&f.contours, f.rule, q);
+        let stroke = s.contours.iter().any(|c| {
+            c.segments_from().any(|(from, seg)| super::hit::segment_within(from, seg, q, 1.5))
+        });
+        assert_eq!(g.hit_test(q), fill || stroke, "{q:?}");
+        inside += usize::from(fill);
+    }
+    // The ring between the circle and the flower is filled; the hole is not.
+    assert!(inside > 1000 && inside < 5000, "{inside}");
+    assert!(!g.hit_test(p(0.0, 0.0)));
+    assert!(g.hit_test(p(50.0, 0.0)));
 }
