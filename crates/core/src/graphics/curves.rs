@@ -5,7 +5,8 @@ use super::Graphics;
 use crate::geom::Point;
 
 /// The control point that makes the quadratic from `p0` to `p2` pass through `through` at
-/// its middle (t = ½): `2·through − (p0 + p2)/2` (T65).
+/// its middle (t = ½): `2·through − (p0 + p2)/2` (T65). Non-finite input gives a
+/// non-finite point, which `curve_to` then drops.
 pub fn control_point_through(p0: Point, through: Point, p2: Point) -> Point {
     Point::new(through.x * 2.0 - (p0.x + p2.x) / 2.0, through.y * 2.0 - (p0.y + p2.y) / 2.0)
 }

@@ -111,7 +111,8 @@ impl Graphics {
         Graphics::default()
     }
 
-    /// A counter bumped by every accepted call; equal versions mean an unchanged drawing.
+    /// A counter bumped by every accepted call, `clear` included: while it stays the same,
+    /// this drawing has not changed, so renderers can cache per (object, version).
     pub fn version(&self) -> u64 {
         self.version
     }

@@ -1112,3 +1112,47 @@ fn chunked_index_agrees_with_a_full_scan_on_long_paths() {
     assert!(!g.hit_test(p(0.0, 0.0)));
     assert!(g.hit_test(p(50.0, 0.0)));
 }
+
+#[test]
+fn round_rect_negative_size_mirrors() {
+    let mut g = Graphics::new();
+    g.begin_fill(0, 1.0);
+    g.draw_round_rect(100.0, 60.0, -100.0, -60.0, 20.0, Some(10.0));
+    let mut h = Graphics::new();
+    h.begin_fill(0, 1.0);
+    h.draw_round_rect(0.0, 0.0, 100.0, 60.0, 20.0, Some(10.0));
+    assert!(near(g.rect().unwrap(), h.rect().unwrap()));
+    assert!(near(g.rect().unwrap(), Rectangle::new(0.0, 0.0, 100.0, 60.0)));
+    for q in [p(0.5, 0.5), p(99.5, 59.5), p(50.0, 30.0), p(5.0, 5.0), p(2.0, 1.0)] {
+        assert_eq!(g.hit_test(q), h.hit_test(q), "{q:?}");
+    }
+    assert!(!g.hit_test(p(0.5, 0.5)) && g.hit_test(p(50.0, 30.0)));
+}
+
+#[test]
+fn helpers_with_bad_points_drop_only_the_bad_curves() {
+    let mut pts = nine_points();
+    pts[3] = p(f64::NAN, 0.0);
+    let mut g = Graphics::new();
+    g.line_style(1.0, 0, 1.0);
+    g.multi_curve_naive(&pts);
+    // Curve 2 (control p3) is dropped; the pen stays at p2 and curves 3 and 4 go on.
+    let c = &strokes(&g)[0].contours[0];
+    assert_eq!(c.segments.len(), 3);
+    assert!(c.segments.iter().all(Segment::is_finite));
+    g.multi_curve_closed(&[p(0.0, 0.0), p(f64::INFINITY, 1.0), p(2.0, 2.0)]);
+    for item in g.paths() {
+        assert!(item.contours().iter().all(|c| c.start.is_finite()));
+    }
+}
+
+#[test]
+fn line_gradient_style_with_empty_arrays_is_ignored() {
+    let mut g = Graphics::new();
+    g.line_style(2.0, 0xFF, 1.0);
+    let v = g.version();
+    g.line_gradient_style(GradientType::Radial, &[], &[], &[], &GradientOptions::default());
+    assert_eq!(g.version(), v);
+    g.line_to(5.0, 5.0);
+    assert_eq!(strokes(&g)[0].paint, Fill::Solid { color: 0xFF, alpha: 1.0 });
+}
