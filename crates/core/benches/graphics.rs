@@ -3,27 +3,46 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use kinetica_core::Point;
-use kinetica_core::graphics::{Graphics, PathItem};
+use kinetica_core::graphics::{Graphics, PathItem, Segment};
 use std::f64::consts::TAU;
 use std::hint::black_box;
 
 const SEGMENTS: usize = 1000;
 
-/// A closed wavy flower of quadratic curves around the origin, radius 100 ± 30.
-fn record() -> Graphics {
+/// Control and end points of a closed wavy flower of quadratics around the origin,
+/// radius 100 ± 30, starting and ending at (100, 0).
+fn flower() -> Vec<[f64; 4]> {
+    (0..SEGMENTS)
+        .map(|i| {
+            let a0 = i as f64 / SEGMENTS as f64 * TAU;
+            let a1 = (i + 1) as f64 / SEGMENTS as f64 * TAU;
+            let am = (a0 + a1) / 2.0;
+            let r = |a: f64| 100.0 + 30.0 * (a * 12.0).sin();
+            let (rm, r1) = (r(am) * 1.01, r(a1));
+            [rm * am.cos(), rm * am.sin(), r1 * a1.cos(), r1 * a1.sin()]
+        })
+        .collect()
+}
+
+/// Records the flower as one filled path.
+fn record(curves: &[[f64; 4]]) -> Graphics {
     let mut g = Graphics::new();
     g.begin_fill(0xFF0000, 1.0);
     g.move_to(100.0, 0.0);
-    for i in 0..SEGMENTS {
-        let a0 = i as f64 / SEGMENTS as f64 * TAU;
-        let a1 = (i + 1) as f64 / SEGMENTS as f64 * TAU;
-        let am = (a0 + a1) / 2.0;
-        let r = |a: f64| 100.0 + 30.0 * (a * 12.0).sin();
-        let (rm, r1) = (r(am) * 1.01, r(a1));
-        g.curve_to(rm * am.cos(), rm * am.sin(), r1 * a1.cos(), r1 * a1.sin());
+    for &[cx, cy, x, y] in curves {
+        g.curve_to(cx, cy, x, y);
     }
     g.end_fill();
     g
+}
+
+/// Baseline recording: the same segments pushed into a plain vector, no rules, no bounds.
+fn record_plain(curves: &[[f64; 4]]) -> Vec<Segment> {
+    let mut v = Vec::new();
+    for &[cx, cy, x, y] in curves {
+        v.push(Segment::Quad { ctrl: Point::new(cx, cy), to: Point::new(x, y) });
+    }
+    v
 }
 
 fn queries() -> Vec<Point> {
@@ -61,12 +80,17 @@ fn sampled_bounds(item: &PathItem) -> (f64, f64, f64, f64) {
 }
 
 fn bench(c: &mut Criterion) {
-    let g = record();
+    let curves = flower();
+    let g = record(&curves);
     let item = &g.paths()[0];
     let poly = item.flatten(0.05).remove(0);
     let qs = queries();
     let mut group = c.benchmark_group("graphics");
-    group.bench_function("record_1000_quads", |b| b.iter(|| black_box(record())));
+    group.bench_function("record_1000_quads", |b| b.iter(|| black_box(record(black_box(&curves)))));
+    group.bench_function("baseline_record_plain_vec", |b| {
+        b.iter(|| black_box(record_plain(black_box(&curves))))
+    });
+    group.bench_function("bounds_cached", |b| b.iter(|| black_box(black_box(&g).bounds())));
     group.bench_function("bounds_exact_extrema", |b| b.iter(|| black_box(item.geometry_bounds())));
     group.bench_function("baseline_bounds_sampled_16", |b| {
         b.iter(|| black_box(sampled_bounds(item)))
