@@ -1156,3 +1156,10 @@ fn line_gradient_style_with_empty_arrays_is_ignored() {
     g.line_to(5.0, 5.0);
     assert_eq!(strokes(&g)[0].paint, Fill::Solid { color: 0xFF, alpha: 1.0 });
 }
+
+#[test]
+fn graphics_can_be_shared_across_threads() {
+    fn check<T: Send + Sync + Clone + Default + std::fmt::Debug>() {}
+    check::<Graphics>();
+    check::<PathItem>();
+}
