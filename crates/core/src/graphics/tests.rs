@@ -1159,7 +1159,8 @@ fn line_gradient_style_with_empty_arrays_is_ignored() {
 
 #[test]
 fn graphics_can_be_shared_across_threads() {
-    fn check<T: Send + Sync + Clone + Default + std::fmt::Debug>() {}
+    fn check<T: Send + Sync + Clone + std::fmt::Debug>() {}
     check::<Graphics>();
     check::<PathItem>();
+    let _ = Graphics::default();
 }
