@@ -257,7 +257,8 @@ pub enum EventPhase {
 /// The mouse details of a `MouseEvent`.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct MouseData {
-    /// Pointer x in the target's local space (Flash `localX`).
+    /// Pointer x in the target's local space (Flash `localX`); NaN in the corner case of a
+    /// target whose transform has scale 0 (it has no local space).
     pub local_x: f64,
     /// Pointer y in the target's local space.
     pub local_y: f64,
