@@ -814,3 +814,34 @@ fn non_finite_pointer_input_is_dropped() {
     assert!(t.is_empty());
     assert_eq!(s.mouse_position(), kinetica_core::geom::Point::ZERO);
 }
+
+#[test]
+fn over_fires_when_an_object_moves_under_a_still_pointer() {
+    let mut s: Stage<Trace> = stage();
+    let root = s.root();
+    let b = ball(&mut s, root, 20.0, 50.0, 50.0);
+    trace_on(&mut s, b, EventType::MouseOver, "ball");
+    trace_on(&mut s, b, EventType::RollOut, "ball");
+    let mut t = Trace::new();
+    s.pointer_move(200.0, 200.0);
+    s.advance_frame(&mut t);
+    assert!(t.is_empty());
+    s.get_mut(b).unwrap().set_position(200.0, 200.0);
+    s.advance_frame(&mut t);
+    assert_eq!(t, ["mouseOver - ball"]);
+    s.get_mut(b).unwrap().set_visible(false);
+    s.advance_frame(&mut t);
+    assert_eq!(t, ["mouseOver - ball", "rollOut - ball"]);
+}
+
+#[test]
+fn only_interactive_objects_take_focus() {
+    let mut s: Stage<()> = stage();
+    let shape = s.create_shape();
+    assert_eq!(s.set_focus(Some(shape)), Err(StageError::NotInteractive));
+    let sprite = s.create_sprite();
+    s.set_focus(Some(sprite)).unwrap();
+    assert_eq!(s.focus(), Some(sprite));
+    s.set_focus(None).unwrap();
+    assert_eq!(s.focus(), None);
+}

@@ -251,7 +251,8 @@ impl DisplayList {
 
     /// Adds `child` on top of `parent`'s children. A child that already has a parent is
     /// moved (one parent only, keeping its local x/y, so its stage position jumps by the
-    /// parents' offset — T36); re-adding to the same parent moves it to the top.
+    /// parents' offset — T36); re-adding to the same parent moves it to the top and records
+    /// no ADDED/REMOVED (it never left).
     ///
     /// # Errors
     /// A stale id, a non-container parent, adding an object to itself or to one of its own

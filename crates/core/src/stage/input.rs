@@ -209,6 +209,24 @@ impl<S> Stage<S> {
         Some(target)
     }
 
+    /// Re-checks what lies under a pointer that did not move (objects moved or appeared under
+    /// it) and sends the over/out events. Skipped when nobody listens for them.
+    pub(super) fn refresh_hover(&mut self, state: &mut S) {
+        let kinds =
+            [EventType::MouseOver, EventType::MouseOut, EventType::RollOver, EventType::RollOut];
+        if !kinds.iter().any(|k| self.type_counts.get(k).is_some_and(|&c| c > 0)) {
+            return;
+        }
+        let root = self.display.root();
+        let target = self.display.mouse_target(self.display.mouse_position());
+        let new = (target != root).then_some(target);
+        let old = self.input.hover.filter(|&o| self.display.is_alive(o));
+        if new != old {
+            self.input.hover = new;
+            self.hover_change(state, old, new);
+        }
+    }
+
     fn chain(&self, o: Option<ObjectId>) -> Vec<ObjectId> {
         let Some(o) = o else { return Vec::new() };
         let mut v = vec![o];

@@ -108,6 +108,8 @@ pub enum StageError {
     BadDelay,
     /// A stage size or frame rate that is not positive and finite.
     BadSetting,
+    /// Only sprites and the stage can take keyboard focus (Flash's `InteractiveObject`).
+    NotInteractive,
 }
 
 impl fmt::Display for StageError {
@@ -121,6 +123,9 @@ impl fmt::Display for StageError {
             }
             StageError::BadSetting => {
                 write!(f, "stage sizes and the frame rate must be positive, finite numbers")
+            }
+            StageError::NotInteractive => {
+                write!(f, "only sprites and the stage can take keyboard focus")
             }
         }
     }
@@ -350,10 +355,12 @@ impl<S> Stage<S> {
     /// Gives keyboard focus to `obj` (`None` sends keys to the stage).
     ///
     /// # Errors
-    /// `StaleId` for a disposed object.
+    /// `StaleId` for a disposed object, `NotInteractive` for a Shape or Bitmap.
     pub fn set_focus(&mut self, obj: Option<ObjectId>) -> Result<(), StageError> {
-        if let Some(o) = obj {
-            self.display.get(o)?;
+        if let Some(o) = obj
+            && !self.display.get(o)?.kind().is_interactive()
+        {
+            return Err(StageError::NotInteractive);
         }
         self.focus = obj;
         Ok(())
@@ -786,7 +793,8 @@ impl<S> Stage<S> {
 
     /// One fixed step, in Flash's order: the clock moves to this frame's time; queued input is
     /// dispatched (each pointer move applying the drag); the active drag is applied once more;
-    /// ENTER_FRAME is broadcast to every listening object, on the list or not, in the order
+    /// if something moved under a still pointer, MOUSE_OVER/OUT and ROLL_OVER/OUT follow (only
+    /// when someone listens for them); ENTER_FRAME is broadcast to every listening object, on the list or not, in the order
     /// they first registered for it; timers due by now fire.
     pub fn advance_frame(&mut self, state: &mut S) {
         self.frame += 1;
@@ -794,6 +802,7 @@ impl<S> Stage<S> {
         self.flush(state);
         self.process_input(state);
         self.apply_drag();
+        self.refresh_hover(state);
         self.broadcast_enter_frame(state);
         self.fire_timers(state);
         self.flush(state);
