@@ -845,3 +845,69 @@ fn only_interactive_objects_take_focus() {
     s.set_focus(None).unwrap();
     assert_eq!(s.focus(), None);
 }
+
+#[test]
+fn rotational_velocity_reads_back_normalised() {
+    // ch05-08 §5.1 RotationalVelocity: rotation = 5n; frame 36 → 180, frame 37 → −175.
+    let mut s: Stage<Vec<f64>> = stage();
+    let root = s.root();
+    let arrow = ball(&mut s, root, 10.0, 275.0, 200.0);
+    s.add_event_listener(arrow, EventType::EnterFrame, move |v: &mut Vec<f64>, st, _e| {
+        let o = st.get_mut(arrow)?;
+        o.set_rotation(o.rotation() + 5.0);
+        v.push(o.rotation());
+        Ok(())
+    });
+    let mut v = Vec::new();
+    for _ in 0..37 {
+        s.advance_frame(&mut v);
+    }
+    assert_eq!((v[35], v[36]), (180.0, -175.0));
+}
+
+#[test]
+fn drag_and_move_2_resets_velocity_on_press() {
+    // ch05-08 §5.5 DragAndMove2: MOUSE_DOWN zeroes the velocity and unregisters the motion;
+    // after MOUSE_UP the first frame gives vy = 0.5, vx = 0.
+    struct Dm {
+        ball: ObjectId,
+        vx: f64,
+        vy: f64,
+        motion: Option<kinetica_core::stage::ListenerId>,
+    }
+    let mut s: Stage<Dm> = stage();
+    let root = s.root();
+    let b = ball(&mut s, root, 40.0, 100.0, 100.0);
+    let motion = s.listener(|d: &mut Dm, st, _e| {
+        d.vy += 0.5;
+        let o = st.get_mut(d.ball)?;
+        o.set_position(o.x() + d.vx, o.y() + d.vy);
+        Ok(())
+    });
+    s.add_listener(root, EventType::EnterFrame, motion).unwrap();
+    s.add_event_listener(b, EventType::MouseDown, |d: &mut Dm, st, _e| {
+        d.vx = 0.0;
+        d.vy = 0.0;
+        st.start_drag(d.ball, false, None)?;
+        let root = st.root();
+        st.remove_event_listener(root, EventType::EnterFrame, d.motion.expect("set"), false);
+        Ok(())
+    });
+    s.add_event_listener(root, EventType::MouseUp, |d: &mut Dm, st, _e| {
+        st.stop_drag();
+        let root = st.root();
+        st.add_listener(root, EventType::EnterFrame, d.motion.expect("set"))?;
+        Ok(())
+    });
+    let mut d = Dm { ball: b, vx: 3.0, vy: 0.0, motion: Some(motion) };
+    s.advance_frame(&mut d);
+    let (x, y) = (s.get(b).unwrap().x(), s.get(b).unwrap().y());
+    s.pointer_down(x, y);
+    for _ in 0..3 {
+        s.advance_frame(&mut d);
+        assert_eq!((s.get(b).unwrap().x(), s.get(b).unwrap().y()), (x, y), "still while held");
+    }
+    s.pointer_up(x, y);
+    s.advance_frame(&mut d);
+    assert_eq!((d.vx, d.vy), (0.0, 0.5));
+}
