@@ -414,3 +414,34 @@ fn a_listener_is_never_re_entered() {
     s.dispatch_event(&mut n, o, Event::new(kind, false));
     assert_eq!(n, 1);
 }
+
+#[test]
+fn disposing_a_branch_drops_its_listeners() {
+    let mut s: Stage<u32> = Stage::default();
+    let root = s.root();
+    let layer = s.create_sprite();
+    s.add_child(root, layer).unwrap();
+    let mut kids = Vec::new();
+    for _ in 0..20_000 {
+        let k = s.create_sprite();
+        s.add_child(layer, k).unwrap();
+        s.add_event_listener(k, EventType::EnterFrame, |n: &mut u32, _s, _e| {
+            *n += 1;
+            Ok(())
+        });
+        kids.push(k);
+    }
+    let keep = s.create_sprite();
+    s.add_event_listener(keep, EventType::EnterFrame, |n: &mut u32, _s, _e| {
+        *n += 1;
+        Ok(())
+    });
+    let mut n = 0;
+    s.advance_frame(&mut n);
+    assert_eq!(n, 20_001);
+    s.dispose(layer).unwrap();
+    assert!(!s.has_event_listener(kids[0], EventType::EnterFrame));
+    n = 0;
+    s.advance_frame(&mut n);
+    assert_eq!(n, 1, "only the surviving listener runs");
+}

@@ -498,7 +498,20 @@ impl<S> Stage<S> {
         listener: ListenerId,
         use_capture: bool,
     ) -> bool {
-        let key = (target.into(), kind);
+        self.unregister(target.into(), kind, listener, use_capture, true)
+    }
+
+    /// Removes one registration. `fix_broadcast` false leaves the ENTER_FRAME target list to
+    /// a caller that removes many at once and cleans it in one pass.
+    fn unregister(
+        &mut self,
+        target: Dispatcher,
+        kind: EventType,
+        listener: ListenerId,
+        use_capture: bool,
+        fix_broadcast: bool,
+    ) -> bool {
+        let key = (target, kind);
         let Some(list) = self.registry.get_mut(&key) else { return false };
         let Some(i) =
             list.iter().position(|r| r.listener == listener && r.use_capture == use_capture)
@@ -506,11 +519,10 @@ impl<S> Stage<S> {
             return false;
         };
         list.remove(i);
-        let now_empty = list.is_empty();
-        if now_empty {
+        if list.is_empty() {
             self.registry.remove(&key);
-            if kind == EventType::EnterFrame {
-                self.enter_frame_targets.retain(|&t| t != key.0);
+            if kind == EventType::EnterFrame && fix_broadcast {
+                self.enter_frame_targets.retain(|&t| t != target);
             }
         }
         if let Some(c) = self.type_counts.get_mut(&kind) {
@@ -543,16 +555,20 @@ impl<S> Stage<S> {
         self.callbacks.remove(listener);
     }
 
-    fn remove_all_for(&mut self, d: Dispatcher) {
-        let keys: Vec<(EventType, ListenerId, bool)> = self
+    /// Drops every registration on the dispatchers `gone` accepts, in one pass over the
+    /// tables (disposing a big branch stays linear).
+    fn remove_all_for(&mut self, gone: impl Fn(Dispatcher) -> bool) {
+        let keys: Vec<(Dispatcher, EventType, ListenerId, bool)> = self
             .registry
             .iter()
-            .filter(|(k, _)| k.0 == d)
-            .flat_map(|(k, v)| v.iter().map(|r| (k.1, r.listener, r.use_capture)))
+            .filter(|(k, _)| gone(k.0))
+            .flat_map(|(k, v)| v.iter().map(|r| (k.0, k.1, r.listener, r.use_capture)))
             .collect();
-        for (kind, l, cap) in keys {
-            self.remove_event_listener(d, kind, l, cap);
+        for (d, kind, l, cap) in keys {
+            self.unregister(d, kind, l, cap, false);
         }
+        let registry = &self.registry;
+        self.enter_frame_targets.retain(|&t| registry.contains_key(&(t, EventType::EnterFrame)));
     }
 
     /// Flash `hasEventListener`: whether `target` itself has a listener for `kind`.
@@ -779,8 +795,9 @@ impl<S> Stage<S> {
     /// A stale id, or the stage root.
     pub fn dispose(&mut self, id: ObjectId) -> Result<(), StageError> {
         let gone = self.display.dispose(id)?;
+        let dead: std::collections::HashSet<ObjectId> = gone.iter().copied().collect();
+        self.remove_all_for(|d| matches!(d, Dispatcher::Object(o) if dead.contains(&o)));
         for o in gone {
-            self.remove_all_for(Dispatcher::Object(o));
             self.input.forget(o);
             if self.focus == Some(o) {
                 self.focus = None;

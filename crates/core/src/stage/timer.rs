@@ -170,7 +170,7 @@ impl<S> Stage<S> {
     pub fn dispose_timer(&mut self, id: TimerId) -> Result<(), StageError> {
         self.timers.remove(id).ok_or(StageError::StaleTimer)?;
         self.timer_order.retain(|&t| t != id);
-        self.remove_all_for(Dispatcher::Timer(id));
+        self.remove_all_for(|d| d == Dispatcher::Timer(id));
         Ok(())
     }
 
