@@ -317,6 +317,11 @@ fn container_method_errors() {
     l.get_mut(c).unwrap().set_name("ball");
     assert_eq!(l.get_child_by_name(p, "ball").unwrap(), Some(c));
     assert_eq!(l.get_child_by_name(p, "nope").unwrap(), None);
+    assert_eq!(l.get_child_by_name(shape, "ball"), Err(DisplayError::NotAContainer));
+    assert_eq!(l.get_objects_under_point(shape, Point::ZERO), Err(DisplayError::NotAContainer));
+    l.get_mut(p).unwrap().set_scale_x(0.0);
+    assert_eq!(l.get_objects_under_point(p, Point::ZERO), Err(DisplayError::NotInvertible));
+    l.get_mut(p).unwrap().set_scale_x(1.0);
     assert_eq!(l.get_child_index(root, c), Err(DisplayError::NotAChild));
 
     // set_child_index / swaps
@@ -350,6 +355,15 @@ fn container_method_errors() {
     assert_eq!(l.contains(p, gone), Err(DisplayError::StaleId));
     assert_eq!(l.mouse_x(gone), Err(DisplayError::StaleId));
     assert_eq!(l.get_bounds(gone, root), Err(DisplayError::StaleId));
+    assert_eq!(l.get_bounds(p, gone), Err(DisplayError::StaleId));
+    assert_eq!(l.get_child_by_name(gone, "x"), Err(DisplayError::StaleId));
+    assert_eq!(l.get_objects_under_point(gone, Point::ZERO), Err(DisplayError::StaleId));
+    assert_eq!(l.remove_children(gone, ..), Err(DisplayError::StaleId));
+    assert_eq!(l.set_child_index(p, gone, 0), Err(DisplayError::StaleId));
+    assert_eq!(l.swap_children_at(gone, 0, 0), Err(DisplayError::StaleId));
+    assert_eq!(l.hit_test_object(p, gone), Err(DisplayError::StaleId));
+    assert_eq!(l.hit_test_point(gone, 0.0, 0.0, true), Err(DisplayError::StaleId));
+    assert_eq!(l.set_width(gone, 1.0), Err(DisplayError::StaleId));
     assert_eq!(l.dispose(gone), Err(DisplayError::StaleId));
     assert_eq!(l.dispose(root), Err(DisplayError::DisposeStage));
     // every error has a message that names the problem
