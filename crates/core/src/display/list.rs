@@ -72,14 +72,14 @@ impl std::error::Error for DisplayError {}
 
 /// A tree change waiting to be dispatched by the stage.
 #[derive(Debug, Clone, PartialEq)]
-pub struct TreeEvent {
+pub(crate) struct TreeEvent {
     /// ADDED, REMOVED, ADDED_TO_STAGE or REMOVED_FROM_STAGE.
-    pub kind: EventType,
+    pub(crate) kind: EventType,
     /// The object the event is about.
-    pub target: ObjectId,
+    pub(crate) target: ObjectId,
     /// Its ancestors at the time of the change, nearest first (the capture/bubble path of
     /// ADDED and REMOVED; empty for the stage events, which do not bubble).
-    pub path: Vec<ObjectId>,
+    pub(crate) path: Vec<ObjectId>,
 }
 
 /// The arena of display objects and the tree rooted at the stage.
@@ -529,12 +529,12 @@ impl DisplayList {
     }
 
     /// Takes the recorded tree events, oldest first.
-    pub fn take_tree_events(&mut self) -> Vec<TreeEvent> {
+    pub(crate) fn take_tree_events(&mut self) -> Vec<TreeEvent> {
         std::mem::take(&mut self.pending)
     }
 
     /// Whether tree events are waiting.
-    pub fn has_tree_events(&self) -> bool {
+    pub(crate) fn has_tree_events(&self) -> bool {
         !self.pending.is_empty()
     }
 

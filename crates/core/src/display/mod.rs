@@ -23,7 +23,7 @@ mod object;
 mod spatial;
 
 pub use crate::graphics::Graphics;
-pub use list::{DisplayError, DisplayList, TreeEvent};
+pub use list::{DisplayError, DisplayList};
 pub use object::{BitmapRef, DisplayObject, ObjectKind, PixelSnap, normalize_degrees};
 
 slotmap::new_key_type! {
