@@ -3,12 +3,23 @@
 //! - [`geom`]: points, rectangles, affine matrices, colour transforms and colour helpers.
 //! - [`graphics`]: Flash's drawing API recorded as a retained model of fill and stroke
 //!   paths, with bounds, hit tests and flattening.
+//! - [`display`]: the display list — an arena of display objects with Flash's properties,
+//!   containers, coordinates, bounds and hit tests.
+//! - [`events`]: event types with Flash's strings, the event object, `Keyboard` codes.
+//! - [`stage`]: dispatch, input, drag, the frame loop, virtual clock, timers and the seeded RNG.
+//! - [`filters`]: filter parameters as data.
 //!
 //! Numbers are `f64`, like ActionScript's `Number`; angles in the Flash API are degrees,
 //! clockwise-positive because y points down, while the math helpers take radians.
 
+pub mod display;
+pub mod events;
+pub mod filters;
 pub mod geom;
 pub mod graphics;
+pub mod stage;
 
+pub use display::{DisplayError, DisplayList, DisplayObject, ObjectId};
 pub use geom::{ColorTransform, Matrix, MatrixError, Point, Rectangle};
 pub use graphics::Graphics;
+pub use stage::{Demo, Player, Stage};
