@@ -8,18 +8,23 @@
 //! - [`events`]: event types with Flash's strings, the event object, `Keyboard` codes.
 //! - [`stage`]: dispatch, input, drag, the frame loop, virtual clock, timers and the seeded RNG.
 //! - [`filters`]: filter parameters as data.
+//! - [`bitmap`]: BitmapData pixels and the library that owns them.
+//! - [`render_list`]: the visible tree flattened in paint order, what renderers read.
 //!
 //! Numbers are `f64`, like ActionScript's `Number`; angles in the Flash API are degrees,
 //! clockwise-positive because y points down, while the math helpers take radians.
 
+pub mod bitmap;
 pub mod display;
 pub mod events;
 pub mod filters;
 pub mod geom;
 pub mod graphics;
+pub mod render_list;
 pub mod stage;
 
 pub use display::{DisplayError, DisplayList, DisplayObject, ObjectId};
 pub use geom::{ColorTransform, Matrix, MatrixError, Point, Rectangle};
 pub use graphics::Graphics;
+pub use render_list::RenderList;
 pub use stage::{Demo, Player, Stage};

@@ -1,4 +1,13 @@
-//! Kinetica's renderers. The CPU (tiny-skia) and GPU (wgpu) backends arrive with their
-//! issues; for now this crate re-exports the core types a renderer consumes.
+//! Kinetica's renderers: they draw a [`RenderList`](kinetica_core::RenderList) into pixels.
+//!
+//! - [`cpu`]: the CPU backend on tiny-skia, headless, to an `image::RgbaImage` or PNG.
+//! - [`compare`]: per-channel image comparison for golden-image and parity tests.
 
+pub mod compare;
+pub mod cpu;
+mod error;
+
+pub use compare::{Comparison, Tolerance, compare};
+pub use cpu::CpuRenderer;
+pub use error::{MAX_DIMENSION, RenderError};
 pub use kinetica_core as core;

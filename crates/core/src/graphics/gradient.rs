@@ -20,7 +20,13 @@ impl Gradient {
         if !p.is_finite() {
             return None;
         }
-        let g = self.matrix.inverse()?.transform_point(p);
+        Some(self.position_in_square(self.matrix.inverse()?.transform_point(p)))
+    }
+
+    /// The gradient position, 0..=1 after the spread method, of a point `g` already in
+    /// gradient-square coordinates (−819.2..819.2 before the matrix). Renderers that map
+    /// whole pixel rows invert the matrix once and call this per pixel.
+    pub fn position_in_square(&self, g: Point) -> f64 {
         let r = GRADIENT_HALF_SIZE;
         let raw = match self.kind {
             GradientType::Linear => (g.x + r) / (2.0 * r),
@@ -39,14 +45,15 @@ impl Gradient {
                 }
             }
         };
-        Some(match self.spread {
+        match self.spread {
+            _ if raw.is_nan() => 0.0,
             SpreadMethod::Pad => raw.clamp(0.0, 1.0),
             SpreadMethod::Repeat => raw.rem_euclid(1.0),
             SpreadMethod::Reflect => {
                 let m = raw.rem_euclid(2.0);
                 if m > 1.0 { 2.0 - m } else { m }
             }
-        })
+        }
     }
 
     /// The straight (non-premultiplied) `0xAARRGGBB` colour at local point `p`, or `None`
@@ -56,10 +63,21 @@ impl Gradient {
     /// colours hold. Between two stops colour channels blend in sRGB (`Rgb`) or in linear
     /// light (`LinearRgb`), and alpha blends linearly.
     pub fn color_at(&self, p: Point) -> Option<u32> {
-        let t = self.position_at(p)? * 255.0;
+        Some(self.color_at_position(self.position_at(p)?))
+    }
+
+    /// Flash's 256-entry lookup table: entry `i` is the straight `0xAARRGGBB` colour at
+    /// position `i / 255`. Both renderers sample gradients through it, as Flash does.
+    pub fn ramp(&self) -> [u32; 256] {
+        std::array::from_fn(|i| self.color_at_position(i as f64 / 255.0))
+    }
+
+    /// The straight `0xAARRGGBB` colour at gradient position `t` (0..=1); transparent black
+    /// when the gradient has no stops.
+    pub fn color_at_position(&self, t: f64) -> u32 {
+        let t = t * 255.0;
         let stops = &self.stops;
-        let first = stops.first()?;
-        let last = stops.last()?;
+        let (Some(first), Some(last)) = (stops.first(), stops.last()) else { return 0 };
         let (a, b, f) = if t <= f64::from(first.ratio) {
             (first, first, 0.0)
         } else if t >= f64::from(last.ratio) {
@@ -82,7 +100,7 @@ impl Gradient {
             v.round().clamp(0.0, 255.0) as u32
         };
         let alpha = ((a.alpha + (b.alpha - a.alpha) * f) * 255.0).round().clamp(0.0, 255.0) as u32;
-        Some(alpha << 24 | channel(16) << 16 | channel(8) << 8 | channel(0))
+        alpha << 24 | channel(16) << 16 | channel(8) << 8 | channel(0)
     }
 }
 
@@ -123,6 +141,18 @@ mod tests {
 
     fn close(a: [i32; 4], b: [i32; 4], tol: i32) -> bool {
         a.iter().zip(&b).all(|(u, v)| (u - v).abs() <= tol)
+    }
+
+    #[test]
+    fn ramp_is_the_sampled_gradient() {
+        let g = white_red(Matrix::gradient_box(100.0, 100.0, 0.0, 0.0, 0.0));
+        let ramp = g.ramp();
+        assert_eq!(ramp[0], 0xFFFFFFFF);
+        assert_eq!(ramp[255], 0xFFFF0000);
+        assert_eq!(ramp[128], 0xFFFF7F7F);
+        assert_eq!(g.position_in_square(Point::new(-2000.0, 0.0)), 0.0);
+        assert_eq!(g.position_in_square(Point::new(0.0, 0.0)), 0.5);
+        assert_eq!(g.position_in_square(Point::new(f64::NAN, 0.0)), 0.0);
     }
 
     #[test]

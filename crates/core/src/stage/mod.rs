@@ -75,7 +75,8 @@ pub use rng::Pcg32;
 pub use script::{InputScript, ScriptError, ScriptLine};
 pub use timer::{Timer, TimerId};
 
-use crate::display::{DisplayError, DisplayList, ObjectId, PixelSnap};
+use crate::bitmap::{BitmapData, BitmapLibrary};
+use crate::display::{BitmapRef, DisplayError, DisplayList, ObjectId, PixelSnap};
 use crate::events::{Dispatcher, Event, EventPhase, EventType};
 use fast_hash::FastMap;
 use input::InputState;
@@ -200,6 +201,7 @@ pub struct Stage<S = ()> {
     timer_order: Vec<TimerId>,
     timer_cap: u32,
     rng: Pcg32,
+    bitmaps: BitmapLibrary,
 }
 
 impl<S> fmt::Debug for Stage<S> {
@@ -267,7 +269,26 @@ impl<S> Stage<S> {
             timer_order: Vec::new(),
             timer_cap: 10,
             rng: Pcg32::new(0),
+            bitmaps: BitmapLibrary::new(),
         }
+    }
+
+    /// The BitmapData this stage's `Bitmap` objects and bitmap fills refer to.
+    pub fn bitmaps(&self) -> &BitmapLibrary {
+        &self.bitmaps
+    }
+
+    /// The bitmap library, for adding, changing or disposing of BitmapData.
+    pub fn bitmaps_mut(&mut self) -> &mut BitmapLibrary {
+        &mut self.bitmaps
+    }
+
+    /// Stores `data` and creates a `Bitmap` object showing it (Flash `new Bitmap(data)`);
+    /// the object is not on the list until added.
+    pub fn create_bitmap_from(&mut self, data: BitmapData) -> ObjectId {
+        let bitmap = BitmapRef { key: 0, width: data.width(), height: data.height() };
+        let key = self.bitmaps.insert(data);
+        self.display.create_bitmap(BitmapRef { key, ..bitmap })
     }
 
     /// The display list (also reachable through `Deref`).

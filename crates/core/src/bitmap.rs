@@ -1,0 +1,292 @@
+//! Bitmap pixels: `BitmapData` (Flash's `flash.display.BitmapData`) and the library that
+//! owns them, which `Bitmap` display objects and bitmap fills refer to by key.
+
+use crate::geom::Rectangle;
+use std::collections::HashMap;
+use std::fmt;
+
+/// Largest width or height Flash Player 10 accepts for a BitmapData.
+pub const MAX_SIDE: u32 = 8191;
+/// Largest pixel count Flash Player 10 accepts for a BitmapData.
+pub const MAX_PIXELS: u64 = 16_777_215;
+
+/// Why a BitmapData could not be made.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum BitmapError {
+    /// A side is 0, or past [`MAX_SIDE`], or the area past [`MAX_PIXELS`].
+    InvalidSize {
+        /// Requested width.
+        width: u32,
+        /// Requested height.
+        height: u32,
+    },
+    /// The pixel buffer does not hold `width × height` values.
+    BufferSize {
+        /// Values expected.
+        expected: usize,
+        /// Values given.
+        actual: usize,
+    },
+}
+
+impl fmt::Display for BitmapError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            BitmapError::InvalidSize { width, height } => write!(
+                f,
+                "invalid BitmapData size {width}×{height}: each side must be 1..={MAX_SIDE} and the area at most {MAX_PIXELS} pixels"
+            ),
+            BitmapError::BufferSize { expected, actual } => {
+                write!(f, "pixel buffer holds {actual} values, expected {expected}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for BitmapError {}
+
+/// A rectangle of pixels stored as straight (non-premultiplied) `0xAARRGGBB` values.
+///
+/// An opaque BitmapData (`transparent == false`) keeps every alpha at 0xFF, as Flash does.
+/// Reads and writes outside the bitmap are ignored; fractional coordinates truncate.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BitmapData {
+    width: u32,
+    height: u32,
+    transparent: bool,
+    pixels: Vec<u32>,
+    version: u64,
+}
+
+impl BitmapData {
+    /// A bitmap filled with `fill_color` (`0xAARRGGBB`; alpha forced to 0xFF when opaque).
+    ///
+    /// # Errors
+    /// [`BitmapError::InvalidSize`] for a zero side or one past Flash's limits.
+    pub fn new(width: u32, height: u32, transparent: bool, fill_color: u32) -> Result<Self, BitmapError> {
+        check_size(width, height)?;
+        let fill = if transparent { fill_color } else { fill_color | 0xFF00_0000 };
+        Ok(BitmapData { width, height, transparent, pixels: vec![fill; (width * height) as usize], version: 0 })
+    }
+
+    /// A bitmap over existing straight ARGB pixels, row by row.
+    ///
+    /// # Errors
+    /// [`BitmapError::InvalidSize`] as for [`new`](Self::new), or
+    /// [`BitmapError::BufferSize`] when `pixels` is not `width × height` long.
+    pub fn from_argb(width: u32, height: u32, transparent: bool, mut pixels: Vec<u32>) -> Result<Self, BitmapError> {
+        check_size(width, height)?;
+        let expected = (width * height) as usize;
+        if pixels.len() != expected {
+            return Err(BitmapError::BufferSize { expected, actual: pixels.len() });
+        }
+        if !transparent {
+            pixels.iter_mut().for_each(|p| *p |= 0xFF00_0000);
+        }
+        Ok(BitmapData { width, height, transparent, pixels, version: 0 })
+    }
+
+    /// Width in pixels.
+    pub fn width(&self) -> u32 {
+        self.width
+    }
+    /// Height in pixels.
+    pub fn height(&self) -> u32 {
+        self.height
+    }
+    /// Whether pixels carry their own alpha.
+    pub fn transparent(&self) -> bool {
+        self.transparent
+    }
+    /// The whole bitmap as a rectangle at the origin.
+    pub fn rect(&self) -> Rectangle {
+        Rectangle::new(0.0, 0.0, self.width as f64, self.height as f64)
+    }
+    /// Bumped by every change, so renderers can cache uploads.
+    pub fn version(&self) -> u64 {
+        self.version
+    }
+    /// The pixels, row by row, as straight `0xAARRGGBB`.
+    pub fn pixels(&self) -> &[u32] {
+        &self.pixels
+    }
+
+    fn index(&self, x: f64, y: f64) -> Option<usize> {
+        let (x, y) = (x.trunc(), y.trunc());
+        let inside = x >= 0.0 && y >= 0.0 && x < self.width as f64 && y < self.height as f64;
+        inside.then(|| y as usize * self.width as usize + x as usize)
+    }
+
+    /// The `0xAARRGGBB` pixel at (x, y), or 0 outside the bitmap (Flash `getPixel32`).
+    pub fn get_pixel32(&self, x: f64, y: f64) -> u32 {
+        self.index(x, y).map_or(0, |i| self.pixels[i])
+    }
+
+    /// The `0xRRGGBB` pixel at (x, y), alpha dropped, or 0 outside (Flash `getPixel`).
+    pub fn get_pixel(&self, x: f64, y: f64) -> u32 {
+        self.get_pixel32(x, y) & 0xFF_FFFF
+    }
+
+    /// Sets the pixel at (x, y) to `0xAARRGGBB`; ignored outside the bitmap.
+    pub fn set_pixel32(&mut self, x: f64, y: f64, argb: u32) {
+        if let Some(i) = self.index(x, y) {
+            self.pixels[i] = if self.transparent { argb } else { argb | 0xFF00_0000 };
+            self.version += 1;
+        }
+    }
+
+    /// Sets the colour at (x, y), keeping its alpha; ignored outside the bitmap.
+    pub fn set_pixel(&mut self, x: f64, y: f64, rgb: u32) {
+        if let Some(i) = self.index(x, y) {
+            self.pixels[i] = (self.pixels[i] & 0xFF00_0000) | (rgb & 0xFF_FFFF);
+            self.version += 1;
+        }
+    }
+
+    /// Fills the part of `rect` inside the bitmap with `argb` (Flash `fillRect`); a
+    /// non-finite or empty rectangle changes nothing.
+    pub fn fill_rect(&mut self, rect: Rectangle, argb: u32) {
+        let finite = [rect.x, rect.y, rect.width, rect.height].iter().all(|v| v.is_finite());
+        let r = rect.intersection(&self.rect());
+        if !finite || r.is_empty() {
+            return;
+        }
+        let color = if self.transparent { argb } else { argb | 0xFF00_0000 };
+        let (x0, y0) = (r.x.floor() as usize, r.y.floor() as usize);
+        let (x1, y1) = (r.right().ceil() as usize, r.bottom().ceil() as usize);
+        for y in y0..y1.min(self.height as usize) {
+            let row = y * self.width as usize;
+            self.pixels[row + x0..row + x1.min(self.width as usize)].fill(color);
+        }
+        self.version += 1;
+    }
+}
+
+fn check_size(width: u32, height: u32) -> Result<(), BitmapError> {
+    let ok = width >= 1
+        && height >= 1
+        && width <= MAX_SIDE
+        && height <= MAX_SIDE
+        && u64::from(width) * u64::from(height) <= MAX_PIXELS;
+    if ok { Ok(()) } else { Err(BitmapError::InvalidSize { width, height }) }
+}
+
+/// Owns every BitmapData of a stage under a `u64` key, the key that `Bitmap` objects
+/// ([`BitmapRef::key`](crate::display::BitmapRef)) and bitmap fills
+/// ([`BitmapId`](crate::graphics::BitmapId)) carry.
+#[derive(Debug, Clone, Default)]
+pub struct BitmapLibrary {
+    next: u64,
+    bitmaps: HashMap<u64, BitmapData>,
+}
+
+impl BitmapLibrary {
+    /// An empty library.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Stores `data` and returns its key.
+    pub fn insert(&mut self, data: BitmapData) -> u64 {
+        let key = self.next;
+        self.next += 1;
+        self.bitmaps.insert(key, data);
+        key
+    }
+
+    /// The bitmap under `key`, if any.
+    pub fn get(&self, key: u64) -> Option<&BitmapData> {
+        self.bitmaps.get(&key)
+    }
+
+    /// The bitmap under `key` for changing, if any.
+    pub fn get_mut(&mut self, key: u64) -> Option<&mut BitmapData> {
+        self.bitmaps.get_mut(&key)
+    }
+
+    /// Removes and returns the bitmap under `key` (Flash `dispose`).
+    pub fn remove(&mut self, key: u64) -> Option<BitmapData> {
+        self.bitmaps.remove(&key)
+    }
+
+    /// How many bitmaps are stored.
+    pub fn len(&self) -> usize {
+        self.bitmaps.len()
+    }
+
+    /// Whether no bitmap is stored.
+    pub fn is_empty(&self) -> bool {
+        self.bitmaps.is_empty()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn opaque_and_transparent_pixels() {
+        // T90.
+        let red = BitmapData::new(100, 100, false, 0xFF0000).unwrap();
+        assert_eq!(red.get_pixel(0.0, 0.0), 0xFF0000);
+        assert_eq!(red.get_pixel32(99.0, 99.0), 0xFFFF0000);
+        // T91.
+        let mut clear = BitmapData::new(20, 20, true, 0).unwrap();
+        assert_eq!(clear.get_pixel32(3.0, 3.0), 0);
+        clear.set_pixel32(10.0, 10.0, 0xFF336699);
+        assert_eq!(clear.get_pixel32(10.0, 10.0), 0xFF336699);
+        assert_eq!(clear.get_pixel(10.9, 10.2), 0x336699);
+        assert_eq!(clear.version(), 1);
+    }
+
+    #[test]
+    fn out_of_range_is_ignored() {
+        // T93.
+        let mut b = BitmapData::new(4, 4, true, 0).unwrap();
+        for (x, y) in [(-1.0, 0.0), (4.0, 0.0), (0.0, 4.0), (f64::NAN, 1.0), (f64::INFINITY, 1.0)] {
+            b.set_pixel32(x, y, 0xFFFFFFFF);
+            assert_eq!(b.get_pixel32(x, y), 0);
+        }
+        assert!(b.pixels().iter().all(|&p| p == 0));
+        assert_eq!(b.version(), 0);
+        b.set_pixel32(-0.5, 0.0, 0xFF000001);
+        assert_eq!(b.get_pixel32(0.0, 0.0), 0xFF000001, "-0.5 truncates to 0");
+    }
+
+    #[test]
+    fn sizes_and_buffers() {
+        assert!(BitmapData::new(0, 5, true, 0).is_err());
+        assert!(BitmapData::new(8192, 1, true, 0).is_err());
+        assert!(BitmapData::new(8191, 2049, true, 0).is_err());
+        let e = BitmapData::new(16384, 16384, true, 0).unwrap_err();
+        assert!(e.to_string().contains("16384×16384"));
+        let e = BitmapData::from_argb(2, 2, true, vec![0; 3]).unwrap_err();
+        assert_eq!(e, BitmapError::BufferSize { expected: 4, actual: 3 });
+        let b = BitmapData::from_argb(1, 1, false, vec![0x00123456]).unwrap();
+        assert_eq!(b.get_pixel32(0.0, 0.0), 0xFF123456);
+    }
+
+    #[test]
+    fn fill_rect_clips() {
+        let mut b = BitmapData::new(4, 3, false, 0).unwrap();
+        b.fill_rect(Rectangle::new(2.0, 1.0, 10.0, 10.0), 0x00FF00);
+        assert_eq!(b.get_pixel32(3.0, 2.0), 0xFF00FF00);
+        assert_eq!(b.get_pixel32(1.0, 2.0), 0xFF000000);
+        b.fill_rect(Rectangle::new(f64::NAN, 0.0, 1.0, 1.0), 0xFFFFFF);
+        b.fill_rect(Rectangle::new(0.0, 0.0, -1.0, 1.0), 0xFFFFFF);
+        assert_eq!(b.get_pixel32(0.0, 0.0), 0xFF000000);
+    }
+
+    #[test]
+    fn library_keys() {
+        let mut lib = BitmapLibrary::new();
+        let a = lib.insert(BitmapData::new(1, 1, true, 1).unwrap());
+        let b = lib.insert(BitmapData::new(1, 1, true, 2).unwrap());
+        assert_ne!(a, b);
+        assert_eq!(lib.get(b).unwrap().get_pixel32(0.0, 0.0), 2);
+        lib.get_mut(a).unwrap().set_pixel32(0.0, 0.0, 7);
+        assert_eq!(lib.remove(a).unwrap().get_pixel32(0.0, 0.0), 7);
+        assert!(lib.get(a).is_none());
+        assert_eq!(lib.len(), 1);
+    }
+}

@@ -1,0 +1,204 @@
+//! The render list: the visible display tree flattened in paint order, the one thing a
+//! render backend reads.
+//!
+//! Each item carries everything needed to draw it without looking at the tree again: the
+//! world matrix, the colour transform with every ancestor's folded in (`alpha` is part
+//! of it), the filters, and what to draw — a [`Graphics`] (with a cache key of object id
+//! and version) or a bitmap. Both backends read the same list, so they draw the same thing.
+
+use crate::bitmap::BitmapLibrary;
+use crate::display::{BitmapRef, DisplayList, ObjectId, ObjectKind};
+use crate::filters::BitmapFilter;
+use crate::geom::{ColorTransform, Matrix};
+use crate::graphics::Graphics;
+use crate::stage::{Stage, StageQuality};
+
+/// Identifies one version of one object's drawing, so backends can cache tessellations and
+/// uploads: equal keys mean equal commands.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct GraphicsKey {
+    /// The object that owns the Graphics.
+    pub object: ObjectId,
+    /// [`Graphics::version`] when the list was made.
+    pub version: u64,
+}
+
+/// What one render item draws.
+#[derive(Debug, Clone, Copy)]
+pub enum RenderContent<'a> {
+    /// Vector drawing.
+    Graphics {
+        /// The drawing.
+        graphics: &'a Graphics,
+        /// Its cache key.
+        key: GraphicsKey,
+    },
+    /// A `Bitmap` object's pixels, looked up in [`RenderList::bitmaps`].
+    Bitmap(BitmapRef),
+}
+
+/// One thing to draw, in stage coordinates.
+#[derive(Debug, Clone, Copy)]
+pub struct RenderItem<'a> {
+    /// The object this item comes from.
+    pub object: ObjectId,
+    /// Local to stage coordinates.
+    pub matrix: Matrix,
+    /// The concatenated colour transform, alpha included.
+    pub color_transform: ColorTransform,
+    /// The object's own filters (applied by backends that support them).
+    pub filters: &'a [BitmapFilter],
+    /// What to draw.
+    pub content: RenderContent<'a>,
+}
+
+/// A frame's drawing, bottom to top, with the stage settings a backend needs.
+#[derive(Debug, Clone)]
+pub struct RenderList<'a> {
+    /// Stage width in pixels.
+    pub width: f64,
+    /// Stage height in pixels.
+    pub height: f64,
+    /// `0xRRGGBB` painted under everything.
+    pub background: u32,
+    /// Anti-aliasing level.
+    pub quality: StageQuality,
+    /// Items in paint order: later items are drawn on top.
+    pub items: Vec<RenderItem<'a>>,
+    /// Pixels for bitmap items and bitmap fills.
+    pub bitmaps: &'a BitmapLibrary,
+}
+
+impl<'a> RenderList<'a> {
+    /// Flattens the tree under `display.root()` for a stage of the given size.
+    ///
+    /// Invisible objects and their subtrees are skipped; so is any object whose effective
+    /// alpha multiplier and offset make it fully transparent, and any whose matrix holds a
+    /// non-finite number. The walk is iterative, so depth is limited only by memory.
+    pub fn new(display: &'a DisplayList, bitmaps: &'a BitmapLibrary, width: f64, height: f64) -> Self {
+        let mut items = Vec::new();
+        let mut stack = vec![(display.root(), Matrix::IDENTITY, ColorTransform::IDENTITY)];
+        while let Some((id, parent_matrix, parent_ct)) = stack.pop() {
+            let Ok(obj) = display.get(id) else { continue };
+            if !obj.visible() {
+                continue;
+            }
+            let matrix = if obj.kind() == ObjectKind::Stage { parent_matrix } else { obj.matrix().then(&parent_matrix) };
+            // The object's `alpha` is its colour transform's alpha multiplier, as in Flash.
+            let mut ct = parent_ct;
+            ct.concat(&obj.color_transform());
+            let invisible = ct.alpha_multiplier <= 0.0 && ct.alpha_offset <= 0.0;
+            if invisible || !matrix.is_finite() {
+                continue;
+            }
+            let content = match obj.bitmap() {
+                Some(b) => Some(RenderContent::Bitmap(b)),
+                None if !obj.graphics().is_empty() => Some(RenderContent::Graphics {
+                    graphics: obj.graphics(),
+                    key: GraphicsKey { object: id, version: obj.graphics().version() },
+                }),
+                None => None,
+            };
+            if let Some(content) = content {
+                items.push(RenderItem { object: id, matrix, color_transform: ct, filters: obj.filters(), content });
+            }
+            // Children are pushed in reverse so the first child is drawn first, above the
+            // container's own graphics.
+            for &child in obj.children().iter().rev() {
+                stack.push((child, matrix, ct));
+            }
+        }
+        RenderList {
+            width,
+            height,
+            background: 0xFFFFFF,
+            quality: StageQuality::default(),
+            items,
+            bitmaps,
+        }
+    }
+}
+
+impl<S> Stage<S> {
+    /// This frame's render list: the stage's size, background and quality, its bitmaps, and
+    /// the visible tree in paint order.
+    pub fn render_list(&self) -> RenderList<'_> {
+        let mut list = RenderList::new(self.display(), self.bitmaps(), self.stage_width(), self.stage_height());
+        list.background = self.background_color();
+        list.quality = self.quality();
+        list
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn draw_square(stage: &mut Stage, id: ObjectId) {
+        let g = stage.get_mut(id).unwrap().graphics_mut();
+        g.begin_fill(0xFF0000, 1.0);
+        g.draw_rect(0.0, 0.0, 10.0, 10.0);
+    }
+
+    #[test]
+    fn paint_order_and_concatenation() {
+        let mut stage: Stage = Stage::new(100.0, 100.0);
+        let root = stage.root();
+        let parent = stage.create_sprite();
+        let a = stage.create_shape();
+        let b = stage.create_shape();
+        for id in [parent, a, b] {
+            draw_square(&mut stage, id);
+        }
+        stage.add_child(root, parent).unwrap();
+        stage.add_child(parent, a).unwrap();
+        stage.add_child(parent, b).unwrap();
+        stage.get_mut(parent).unwrap().set_position(10.0, 20.0);
+        stage.get_mut(parent).unwrap().set_alpha(0.5);
+        stage.get_mut(b).unwrap().set_position(5.0, 0.0);
+        stage.get_mut(b).unwrap().set_alpha(0.5);
+        let list = stage.render_list();
+        let order: Vec<_> = list.items.iter().map(|i| i.object).collect();
+        assert_eq!(order, vec![parent, a, b], "a container's graphics draw beneath its children");
+        let ib = &list.items[2];
+        assert_eq!((ib.matrix.tx, ib.matrix.ty), (15.0, 20.0));
+        assert_eq!(ib.color_transform.alpha_multiplier, 0.25);
+        assert_eq!((list.width, list.height, list.background), (100.0, 100.0, 0xFFFFFF));
+        match ib.content {
+            RenderContent::Graphics { key, .. } => assert_eq!(key.object, b),
+            RenderContent::Bitmap(_) => panic!("expected graphics"),
+        }
+    }
+
+    #[test]
+    fn invisible_and_transparent_subtrees_are_skipped() {
+        let mut stage: Stage = Stage::new(100.0, 100.0);
+        let root = stage.root();
+        let hidden = stage.create_sprite();
+        let child = stage.create_shape();
+        let clear = stage.create_shape();
+        draw_square(&mut stage, child);
+        draw_square(&mut stage, clear);
+        stage.add_child(root, hidden).unwrap();
+        stage.add_child(hidden, child).unwrap();
+        stage.add_child(root, clear).unwrap();
+        stage.get_mut(hidden).unwrap().set_visible(false);
+        stage.get_mut(clear).unwrap().set_alpha(0.0);
+        assert!(stage.render_list().items.is_empty());
+        stage.get_mut(hidden).unwrap().set_visible(true);
+        assert_eq!(stage.render_list().items.len(), 1);
+    }
+
+    #[test]
+    fn deep_trees_flatten_without_recursion() {
+        let mut stage: Stage = Stage::new(10.0, 10.0);
+        let mut parent = stage.root();
+        for _ in 0..100_000 {
+            let s = stage.create_sprite();
+            stage.add_child(parent, s).unwrap();
+            parent = s;
+        }
+        draw_square(&mut stage, parent);
+        assert_eq!(stage.render_list().items.len(), 1);
+    }
+}

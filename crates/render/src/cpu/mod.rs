@@ -1,0 +1,174 @@
+//! The CPU backend: draws a render list with tiny-skia, headlessly.
+
+mod paint;
+mod path;
+mod stroke;
+
+use crate::error::{MAX_DIMENSION, RenderError};
+use image::RgbaImage;
+use kinetica_core::bitmap::BitmapLibrary;
+use kinetica_core::graphics::{Fill, FillRule, PathItem};
+use kinetica_core::render_list::{RenderContent, RenderItem, RenderList};
+use kinetica_core::stage::StageQuality;
+use kinetica_core::{ColorTransform, Matrix, Point};
+use paint::Source;
+use std::path::Path as FsPath;
+use tiny_skia::{Color, FilterQuality, Paint, Pixmap, PixmapPaint, Rect, Transform};
+
+/// Draws render lists into pixels on the CPU.
+///
+/// It holds no GPU state and no caches that change the output, so the same list always gives
+/// the same pixels.
+#[derive(Debug, Default)]
+pub struct CpuRenderer {
+    _private: (),
+}
+
+impl CpuRenderer {
+    /// A renderer.
+    pub fn new() -> Self {
+        CpuRenderer::default()
+    }
+
+    /// Renders `list` at the stage's size on its background colour.
+    ///
+    /// # Errors
+    /// [`RenderError::InvalidSize`] when the stage is empty or larger than
+    /// [`MAX_DIMENSION`](crate::MAX_DIMENSION) on a side.
+    pub fn render(&mut self, list: &RenderList<'_>) -> Result<RgbaImage, RenderError> {
+        self.render_scaled(list, 1.0)
+    }
+
+    /// Renders `list` with every length multiplied by `scale` (2 gives a crisp 2× screenshot).
+    ///
+    /// # Errors
+    /// [`RenderError::InvalidScale`] for a scale that is not positive and finite, and
+    /// [`RenderError::InvalidSize`] as for [`render`](Self::render), after scaling.
+    pub fn render_scaled(&mut self, list: &RenderList<'_>, scale: f64) -> Result<RgbaImage, RenderError> {
+        if !(scale.is_finite() && scale > 0.0) {
+            return Err(RenderError::InvalidScale(scale));
+        }
+        let (w, h) = ((list.width * scale).ceil(), (list.height * scale).ceil());
+        let mut pixmap = new_pixmap(w, h)?;
+        self.draw(list, &mut pixmap, &Matrix::scaling(scale, scale));
+        Ok(to_image(pixmap))
+    }
+
+    /// Renders `list` and writes it as a PNG file.
+    ///
+    /// # Errors
+    /// As [`render`](Self::render), or [`RenderError::Image`] if the file cannot be written.
+    pub fn render_png(&mut self, list: &RenderList<'_>, path: impl AsRef<FsPath>) -> Result<(), RenderError> {
+        self.render(list)?.save(path)?;
+        Ok(())
+    }
+
+    /// Fills `target` with the background and draws every item, mapping stage coordinates
+    /// through `view`. Items whose matrix collapses or holds non-finite numbers are skipped.
+    pub fn draw(&mut self, list: &RenderList<'_>, target: &mut Pixmap, view: &Matrix) {
+        let (r, g, b) = kinetica_core::geom::color::extract24(list.background);
+        target.fill(Color::from_rgba8(r as u8, g as u8, b as u8, 255));
+        let view_scale = (view.a.hypot(view.b) * view.c.hypot(view.d)).sqrt();
+        let ctx = Context {
+            anti_alias: list.quality != StageQuality::Low,
+            bitmaps: list.bitmaps,
+            view_scale,
+            clip: Rect::from_xywh(0.0, 0.0, target.width() as f32, target.height() as f32),
+        };
+        for item in &list.items {
+            let device = item.matrix.then(view);
+            if device.is_finite() {
+                ctx.item(target, item, &device);
+            }
+        }
+    }
+}
+
+struct Context<'a> {
+    anti_alias: bool,
+    bitmaps: &'a BitmapLibrary,
+    view_scale: f64,
+    clip: Option<Rect>,
+}
+
+impl Context<'_> {
+    fn item(&self, target: &mut Pixmap, item: &RenderItem<'_>, device: &Matrix) {
+        let ct = &item.color_transform;
+        match item.content {
+            RenderContent::Graphics { graphics, .. } => {
+                for p in graphics.paths() {
+                    match p {
+                        PathItem::Fill(f) => self.fill(target, f, device, ct),
+                        PathItem::Stroke(s) => self.stroke(target, s, device, ct),
+                    }
+                }
+            }
+            RenderContent::Bitmap(b) => {
+                let Some(pm) = self.bitmaps.get(b.key).and_then(|d| paint::bitmap_pixmap(d, ct)) else { return };
+                let paint = PixmapPaint { quality: FilterQuality::Nearest, ..PixmapPaint::default() };
+                target.draw_pixmap(0, 0, pm.as_ref(), &paint, paint::transform(device), None);
+            }
+        }
+    }
+
+    fn paint<'s>(&self, source: &'s Source, path_transform: &Matrix) -> Option<Paint<'s>> {
+        Some(Paint { shader: source.shader(path_transform)?, anti_alias: self.anti_alias, ..Paint::default() })
+    }
+
+    fn source(&self, fill: &Fill, device: &Matrix, ct: &ColorTransform, area: Rect) -> Option<Source> {
+        let area = self.clip.and_then(|c| c.intersect(&area))?;
+        Source::new(fill, device, ct, area, |b| {
+            let data = self.bitmaps.get(b.bitmap.0)?;
+            paint::bitmap_pixmap(data, ct)
+        })
+    }
+
+    fn fill(&self, target: &mut Pixmap, f: &kinetica_core::graphics::FillPath, device: &Matrix, ct: &ColorTransform) {
+        let Some(path) = path::build(&f.contours, true, |p| device.transform_point(p)) else { return };
+        let Some(source) = self.source(&f.fill, device, ct, path.bounds()) else { return };
+        let Some(paint) = self.paint(&source, &Matrix::IDENTITY) else { return };
+        let rule = match f.rule {
+            FillRule::EvenOdd => tiny_skia::FillRule::EvenOdd,
+            FillRule::NonZero => tiny_skia::FillRule::Winding,
+        };
+        target.fill_path(&path, &paint, rule, Transform::identity(), None);
+    }
+
+    fn stroke(&self, target: &mut Pixmap, s: &kinetica_core::graphics::StrokePath, device: &Matrix, ct: &ColorTransform) {
+        let plan = stroke::plan(&s.style, device, self.view_scale);
+        let width = f64::from(plan.stroke.width);
+        let (built, path_transform) = if plan.device_space {
+            let map = |p: Point| {
+                let q = device.transform_point(p);
+                if s.style.pixel_hinting { stroke::hint(q, width) } else { q }
+            };
+            (path::build(&s.contours, false, map), Matrix::IDENTITY)
+        } else {
+            (path::build(&s.contours, false, |p| p), *device)
+        };
+        let Some(path) = built else { return };
+        // The paint must cover the stroke's outline in device space.
+        let reach = if plan.device_space { width.max(1.0) } else { width * (device.a.hypot(device.b).max(device.c.hypot(device.d))) };
+        let Some(bounds) = path.bounds().transform(paint::transform(&path_transform)) else { return };
+        let pad = (reach / 2.0 + 1.0) as f32 * if s.style.joints == kinetica_core::graphics::JointStyle::Miter { s.style.miter_limit as f32 } else { 1.0 };
+        let Some(area) = Rect::from_ltrb(bounds.left() - pad, bounds.top() - pad, bounds.right() + pad, bounds.bottom() + pad) else { return };
+        let Some(source) = self.source(&s.paint, device, ct, area) else { return };
+        let Some(paint) = self.paint(&source, &path_transform) else { return };
+        target.stroke_path(&path, &paint, &plan.stroke, paint::transform(&path_transform), None);
+    }
+}
+
+fn new_pixmap(w: f64, h: f64) -> Result<Pixmap, RenderError> {
+    let ok = |v: f64| v.is_finite() && v >= 1.0 && v <= f64::from(MAX_DIMENSION);
+    if !(ok(w) && ok(h)) {
+        return Err(RenderError::InvalidSize { width: w, height: h });
+    }
+    Pixmap::new(w as u32, h as u32).ok_or(RenderError::InvalidSize { width: w, height: h })
+}
+
+/// Premultiplied pixmap to straight-alpha RGBA image.
+fn to_image(pixmap: Pixmap) -> RgbaImage {
+    let (w, h) = (pixmap.width(), pixmap.height());
+    let data = pixmap.take_demultiplied();
+    RgbaImage::from_raw(w, h, data).unwrap_or_else(|| RgbaImage::new(w, h))
+}

@@ -1,0 +1,105 @@
+//! Paints for fills and strokes: solid colours, Flash gradients and bitmap patterns, each
+//! with the item's colour transform applied.
+
+use kinetica_core::bitmap::BitmapData;
+use kinetica_core::geom::color;
+use kinetica_core::graphics::{BitmapFill, Fill, Gradient};
+use kinetica_core::{ColorTransform, Matrix, Point};
+use tiny_skia::{Color, FilterQuality, Pattern, Pixmap, PremultipliedColorU8, Rect, Shader, SpreadMode, Transform};
+
+/// Converts a kinetica matrix to tiny-skia's `f32` transform.
+pub(crate) fn transform(m: &Matrix) -> Transform {
+    Transform::from_row(m.a as f32, m.b as f32, m.c as f32, m.d as f32, m.tx as f32, m.ty as f32)
+}
+
+/// A straight `0xAARRGGBB` colour as premultiplied bytes.
+fn premultiply(argb: u32) -> PremultipliedColorU8 {
+    let (a, r, g, b) = color::extract32(argb);
+    let pm = |c: u32| ((c * a + 127) / 255) as u8;
+    PremultipliedColorU8::from_rgba(pm(r), pm(g), pm(b), a as u8).unwrap_or(PremultipliedColorU8::TRANSPARENT)
+}
+
+/// Straight ARGB pixels with the colour transform applied, as a premultiplied pixmap.
+pub(crate) fn bitmap_pixmap(data: &BitmapData, ct: &ColorTransform) -> Option<Pixmap> {
+    let mut pm = Pixmap::new(data.width(), data.height())?;
+    let identity = ct.is_identity();
+    for (dst, &src) in pm.pixels_mut().iter_mut().zip(data.pixels()) {
+        *dst = premultiply(if identity { src } else { ct.apply(src) });
+    }
+    Some(pm)
+}
+
+/// A fill's paint source. Gradients are rendered per device pixel into a scratch pixmap
+/// covering `area`, through Flash's 256-entry ramp, so every gradient kind, spread and
+/// interpolation is exact and matches the GPU shader's arithmetic.
+pub(crate) enum Source {
+    /// One colour.
+    Solid(Color),
+    /// Device-space pixels and where their top-left lands.
+    Pixels(Pixmap, Point),
+    /// A bitmap fill: pixels, bitmap-to-device matrix, tiling and smoothing.
+    Bitmap(Pixmap, Matrix, bool, bool),
+}
+
+impl Source {
+    /// The paint of `fill` for an item drawn with `device` (local to device pixels), covering
+    /// the device rectangle `area`. `None` when nothing is drawn (a collapsed gradient matrix,
+    /// a missing bitmap, fully transparent).
+    pub(crate) fn new(
+        fill: &Fill,
+        device: &Matrix,
+        ct: &ColorTransform,
+        area: Rect,
+        bitmap: impl Fn(&BitmapFill) -> Option<Pixmap>,
+    ) -> Option<Source> {
+        match fill {
+            Fill::Solid { color, alpha } => {
+                let (a, r, g, b) = color::extract32(ct.apply(color::argb(*color, *alpha)));
+                (a > 0).then(|| Source::Solid(Color::from_rgba8(r as u8, g as u8, b as u8, a as u8)))
+            }
+            Fill::Gradient(gradient) => gradient_pixels(gradient, device, ct, area),
+            Fill::Bitmap(b) => {
+                let pixmap = bitmap(b)?;
+                Some(Source::Bitmap(pixmap, b.matrix.then(device), b.repeat, b.smooth))
+            }
+        }
+    }
+
+    /// The shader, for geometry drawn with path transform `path_transform` (tiny-skia moves
+    /// shaders along with the path, so device-space sources are moved back first).
+    pub(crate) fn shader(&self, path_transform: &Matrix) -> Option<Shader<'_>> {
+        let undo = path_transform.inverse()?;
+        Some(match self {
+            Source::Solid(c) => Shader::SolidColor(*c),
+            Source::Pixels(pm, at) => Pattern::new(
+                pm.as_ref(),
+                SpreadMode::Pad,
+                FilterQuality::Nearest,
+                1.0,
+                transform(&Matrix::translation(at.x, at.y).then(&undo)),
+            ),
+            Source::Bitmap(pm, m, repeat, smooth) => Pattern::new(
+                pm.as_ref(),
+                if *repeat { SpreadMode::Repeat } else { SpreadMode::Pad },
+                if *smooth { FilterQuality::Bilinear } else { FilterQuality::Nearest },
+                1.0,
+                transform(&m.then(&undo)),
+            ),
+        })
+    }
+}
+
+fn gradient_pixels(g: &Gradient, device: &Matrix, ct: &ColorTransform, area: Rect) -> Option<Source> {
+    let to_square = g.matrix.then(device).inverse()?;
+    let ramp = g.ramp().map(|c| premultiply(ct.apply(c)));
+    let (x0, y0) = (area.left().floor().max(0.0), area.top().floor().max(0.0));
+    let (w, h) = ((area.right().ceil() - x0).max(1.0) as u32, (area.bottom().ceil() - y0).max(1.0) as u32);
+    let mut pm = Pixmap::new(w, h)?;
+    let width = w as usize;
+    for (i, px) in pm.pixels_mut().iter_mut().enumerate() {
+        let centre = Point::new(x0 as f64 + (i % width) as f64 + 0.5, y0 as f64 + (i / width) as f64 + 0.5);
+        let t = g.position_in_square(to_square.transform_point(centre));
+        *px = ramp[(t * 255.0).round().clamp(0.0, 255.0) as usize];
+    }
+    Some(Source::Pixels(pm, Point::new(x0 as f64, y0 as f64)))
+}

@@ -1,0 +1,205 @@
+//! The book's drawing facts checked on CPU-rendered pixels (spec ch01-04 §5.5–5.7), and the
+//! renderer's documented answers to bad input.
+
+#[path = "golden/scenes.rs"]
+#[allow(dead_code)]
+mod scenes;
+
+use image::{Rgba, RgbaImage};
+use kinetica::graphics::{GradientOptions, GradientType};
+use kinetica::render::{CpuRenderer, RenderError};
+use kinetica::{Matrix, Stage};
+use scenes::{gfx, sprite};
+
+fn render(stage: &Stage) -> RgbaImage {
+    CpuRenderer::new().render(&stage.render_list()).expect("renders")
+}
+
+fn near(p: &Rgba<u8>, rgb: [u8; 3], tol: u8) -> bool {
+    (0..3).all(|i| p.0[i].abs_diff(rgb[i]) <= tol)
+}
+
+#[test]
+fn white_to_red_gradient_square() {
+    // T74.
+    let img = render(&scenes::gradient_fill());
+    assert!(near(img.get_pixel(0, 50), [255, 255, 255], 3), "{:?}", img.get_pixel(0, 50));
+    assert!(near(img.get_pixel(99, 50), [255, 0, 0], 3), "{:?}", img.get_pixel(99, 50));
+    assert!(near(img.get_pixel(50, 50), [255, 128, 128], 3), "{:?}", img.get_pixel(50, 50));
+    assert!(near(img.get_pixel(150, 150), [255, 255, 255], 0), "background outside the square");
+}
+
+#[test]
+fn gradient_box_away_from_the_shape_is_all_red() {
+    // T75 and T76.
+    let img = render(&scenes::gradient_fill_all_red());
+    for y in 100..200 {
+        for x in 100..200 {
+            assert_eq!(img.get_pixel(x, y).0, [255, 0, 0, 255], "({x}, {y})");
+        }
+    }
+    let fixed = render(&scenes::gradient_fill_fixed());
+    assert!(near(fixed.get_pixel(100, 150), [255, 255, 255], 3));
+    assert!(near(fixed.get_pixel(199, 150), [255, 0, 0], 3));
+}
+
+#[test]
+fn mismatched_gradient_arrays_draw_nothing() {
+    // T77.
+    let mut st: Stage = Stage::new(100.0, 100.0);
+    let s = sprite(&mut st, 0.0, 0.0);
+    let g = gfx(&mut st, s);
+    g.begin_gradient_fill(
+        GradientType::Linear,
+        &[0xFF0000, 0x00FF00, 0x0000FF],
+        &[1.0, 1.0],
+        &[0.0, 128.0, 255.0],
+        &GradientOptions::with_matrix(Matrix::gradient_box(100.0, 100.0, 0.0, 0.0, 0.0)),
+    );
+    g.draw_rect(0.0, 0.0, 100.0, 100.0);
+    g.end_fill();
+    assert!(render(&st).pixels().all(|p| p.0 == [255, 255, 255, 255]));
+}
+
+#[test]
+fn three_stop_blend_and_vertical_gradients() {
+    // T78: the middle of [white, blue, red] at [0, 128, 255] is blue.
+    let img = render(&scenes::gradient_rotations());
+    assert!(near(img.get_pixel(85, 160), [0, 0, 255], 4), "{:?}", img.get_pixel(85, 160));
+    // T79: black fading to transparent over white.
+    assert!(near(img.get_pixel(181, 160), [0, 0, 0], 4));
+    assert!(near(img.get_pixel(328, 160), [255, 255, 255], 4));
+    // T80: π/2 runs top (white) to bottom (red); −π/2 the other way; π right to left.
+    assert!(near(img.get_pixel(125, 11), [255, 255, 255], 8));
+    assert!(near(img.get_pixel(125, 78), [255, 0, 0], 8));
+    assert!(near(img.get_pixel(205, 11), [255, 0, 0], 8));
+    assert!(near(img.get_pixel(318, 45), [255, 255, 255], 8));
+}
+
+#[test]
+fn radial_centre_is_the_first_colour() {
+    // T81: centre is the first colour, the box's corner (past w/2) the last.
+    let img = render(&scenes::gradient_radial_focal());
+    assert!(near(img.get_pixel(60, 60), [255, 255, 0], 8), "{:?}", img.get_pixel(60, 60));
+    assert!(near(img.get_pixel(11, 11), [0, 0, 128], 0));
+}
+
+#[test]
+fn self_intersecting_fill_leaves_a_hole() {
+    // T63: even-odd through lineTo leaves the pentagram's centre empty; non-zero fills it.
+    let img = render(&scenes::fill_rules());
+    assert_eq!(img.get_pixel(65, 68).0, [255, 255, 255, 255]);
+    assert!(near(img.get_pixel(195, 68), [0xCC, 0x66, 0x33], 0));
+    assert!(near(img.get_pixel(65, 22), [0x33, 0x66, 0xCC], 0), "a point of the star is filled");
+}
+
+#[test]
+fn test_ellipse_of_chapter_two() {
+    // T69: drawEllipse(100, 100, 100, 100) covers (150, 150), not (105, 105).
+    let mut st: Stage = Stage::new(250.0, 250.0);
+    let s = sprite(&mut st, 0.0, 0.0);
+    let g = gfx(&mut st, s);
+    g.begin_fill(0xFF0000, 1.0);
+    g.draw_ellipse(100.0, 100.0, 100.0, 100.0);
+    g.end_fill();
+    let img = render(&st);
+    assert_eq!(img.get_pixel(150, 150).0, [255, 0, 0, 255]);
+    assert_eq!(img.get_pixel(105, 105).0, [255, 255, 255, 255]);
+    assert_eq!(img.get_pixel(99, 150).0, [255, 255, 255, 255]);
+}
+
+#[test]
+fn negative_image_and_nested_alpha() {
+    // T82: 0x336699 becomes 0xCC9966.
+    let img = render(&scenes::negative_image());
+    assert_eq!(img.get_pixel(140, 110).0, [0xCC, 0x99, 0x66, 255]);
+    assert_eq!(img.get_pixel(20, 110).0, [0, 255, 255, 255]);
+    // Parent 0.5 × child 0.5: red at 25% over (blue at 50% over white).
+    let img = render(&scenes::nested_alpha());
+    let p = img.get_pixel(100, 80).0;
+    let expect = [255.0 * 0.25 + 127.5 * 0.75, 127.5 * 0.75, 255.0 * 0.75];
+    for i in 0..3 {
+        assert!((p[i] as f64 - expect[i]).abs() <= 3.0, "{p:?} vs {expect:?}");
+    }
+}
+
+#[test]
+fn hairline_stays_one_pixel_at_ten_times() {
+    // T59.
+    let img = render(&scenes::hairline_scaled());
+    // The hairline's left edge at x = 10 + 10·1 = 20: count red-ish pixels across row 100.
+    let red: Vec<u32> = (0..220).filter(|&x| {
+        let p = img.get_pixel(x, 100).0;
+        p[0] > 150 && p[1] < 150
+    }).collect();
+    assert!(!red.is_empty() && red.len() <= 4, "hairline columns {red:?}");
+    // The 1-unit line scaled ×10 is about 10 px tall.
+    let dark = (0..220).filter(|&y| img.get_pixel(100, y).0[0] < 100).count();
+    assert!((9..=11).contains(&dark), "{dark}");
+}
+
+#[test]
+fn twice_the_size_for_screenshots() {
+    let st = scenes::gradient_fill();
+    let img = CpuRenderer::new().render_scaled(&st.render_list(), 2.0).unwrap();
+    assert_eq!(img.dimensions(), (400, 400));
+    assert!(near(img.get_pixel(198, 100), [255, 0, 0], 3));
+    assert!(near(img.get_pixel(1, 100), [255, 255, 255], 3));
+}
+
+#[test]
+fn bad_input_is_an_error_or_nothing() {
+    let st: Stage = Stage::new(100.0, 100.0);
+    let mut r = CpuRenderer::new();
+    // Too large: an Err above the documented limit, not an allocation.
+    let mut list = st.render_list();
+    list.width = 16384.0;
+    list.height = 16384.0;
+    let e = r.render(&list).unwrap_err();
+    assert!(matches!(e, RenderError::InvalidSize { .. }));
+    assert!(e.to_string().contains("8192"), "{e}");
+    list.width = 0.0;
+    assert!(r.render(&list).is_err());
+    list.width = f64::NAN;
+    assert!(r.render(&list).is_err());
+    assert!(matches!(r.render_scaled(&st.render_list(), -1.0), Err(RenderError::InvalidScale(_))));
+    assert!(r.render_scaled(&st.render_list(), f64::INFINITY).is_err());
+
+    // NaN matrix, an empty path, a one-stop gradient: drawn sensibly, no panic.
+    let mut st: Stage = Stage::new(60.0, 60.0);
+    let a = sprite(&mut st, 0.0, 0.0);
+    let g = gfx(&mut st, a);
+    g.begin_fill(0xFF0000, 1.0);
+    g.draw_rect(0.0, 0.0, 10.0, 10.0);
+    g.end_fill();
+    st.get_mut(a).unwrap().set_matrix(Matrix::new(f64::NAN, 0.0, 0.0, 1.0, 0.0, 0.0));
+    let b = sprite(&mut st, 0.0, 0.0);
+    let g = gfx(&mut st, b);
+    g.begin_fill(0x00FF00, 1.0);
+    g.move_to(5.0, 5.0);
+    g.end_fill();
+    g.begin_gradient_fill(
+        GradientType::Radial,
+        &[0x0000FF],
+        &[1.0],
+        &[0.0],
+        &GradientOptions::with_matrix(Matrix::gradient_box(20.0, 20.0, 0.0, 30.0, 30.0)),
+    );
+    g.draw_rect(30.0, 30.0, 20.0, 20.0);
+    g.end_fill();
+    let c = sprite(&mut st, 0.0, 0.0);
+    let g = gfx(&mut st, c);
+    g.begin_gradient_fill(
+        GradientType::Linear,
+        &[0xFF0000, 0x00FF00],
+        &[1.0, 1.0],
+        &[0.0, 255.0],
+        &GradientOptions::with_matrix(Matrix::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0)),
+    );
+    g.draw_rect(0.0, 40.0, 10.0, 10.0);
+    g.end_fill();
+    let img = render(&st);
+    assert_eq!(img.get_pixel(5, 5).0, [255, 0, 0, 255], "the NaN matrix is ignored; the square stays");
+    assert_eq!(img.get_pixel(40, 40).0, [0, 0, 255, 255], "one stop paints its colour");
+    assert_eq!(img.get_pixel(5, 45).0, [255, 255, 255, 255], "a collapsed gradient draws nothing");
+}
