@@ -34,7 +34,11 @@ fn golden_scenes_match() {
             continue;
         }
         let Ok(expected) = image::open(&expected_path) else {
-            failures.push(format!("{}: no expected image at {}", scene.name, expected_path.display()));
+            failures.push(format!(
+                "{}: no expected image at {}",
+                scene.name,
+                expected_path.display()
+            ));
             actual.save(dir().join(format!("{}.actual.png", scene.name))).ok();
             continue;
         };

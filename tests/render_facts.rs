@@ -128,10 +128,12 @@ fn hairline_stays_one_pixel_at_ten_times() {
     // T59.
     let img = render(&scenes::hairline_scaled());
     // The hairline's left edge at x = 10 + 10·1 = 20: count red-ish pixels across row 100.
-    let red: Vec<u32> = (0..220).filter(|&x| {
-        let p = img.get_pixel(x, 100).0;
-        p[0] > 150 && p[1] < 150
-    }).collect();
+    let red: Vec<u32> = (0..220)
+        .filter(|&x| {
+            let p = img.get_pixel(x, 100).0;
+            p[0] > 150 && p[1] < 150
+        })
+        .collect();
     assert!(!red.is_empty() && red.len() <= 4, "hairline columns {red:?}");
     // The 1-unit line scaled ×10 is about 10 px tall.
     let dark = (0..220).filter(|&y| img.get_pixel(100, y).0[0] < 100).count();
@@ -199,7 +201,11 @@ fn bad_input_is_an_error_or_nothing() {
     g.draw_rect(0.0, 40.0, 10.0, 10.0);
     g.end_fill();
     let img = render(&st);
-    assert_eq!(img.get_pixel(5, 5).0, [255, 0, 0, 255], "the NaN matrix is ignored; the square stays");
+    assert_eq!(
+        img.get_pixel(5, 5).0,
+        [255, 0, 0, 255],
+        "the NaN matrix is ignored; the square stays"
+    );
     assert_eq!(img.get_pixel(40, 40).0, [0, 0, 255, 255], "one stop paints its colour");
     assert_eq!(img.get_pixel(5, 45).0, [255, 255, 255, 255], "a collapsed gradient draws nothing");
 }

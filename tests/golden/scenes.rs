@@ -3,8 +3,8 @@
 
 use kinetica::bitmap::BitmapData;
 use kinetica::graphics::{
-    BitmapId, CapsStyle, FillRule, GradientOptions, GradientType, GraphicsPathCommand, InterpolationMethod,
-    JointStyle, LineScaleMode, LineStyle, SpreadMethod,
+    BitmapId, CapsStyle, FillRule, GradientOptions, GradientType, GraphicsPathCommand,
+    InterpolationMethod, JointStyle, LineScaleMode, LineStyle, SpreadMethod,
 };
 use kinetica::render::Tolerance;
 use kinetica::stage::StageQuality;
@@ -23,16 +23,48 @@ pub struct Scene {
 /// Every scene, in README order.
 pub const SCENES: &[Scene] = &[
     Scene { name: "gradient_fill", build: gradient_fill, tolerance: Tolerance::new(1, 0) },
-    Scene { name: "gradient_fill_all_red", build: gradient_fill_all_red, tolerance: Tolerance::new(1, 0) },
-    Scene { name: "gradient_fill_fixed", build: gradient_fill_fixed, tolerance: Tolerance::new(1, 0) },
-    Scene { name: "gradient_rotations", build: gradient_rotations, tolerance: Tolerance::new(1, 0) },
-    Scene { name: "gradient_radial_focal", build: gradient_radial_focal, tolerance: Tolerance::new(1, 0) },
-    Scene { name: "gradient_spread_interpolation", build: gradient_spread, tolerance: Tolerance::new(1, 0) },
-    Scene { name: "curve_through_point", build: curve_through_point, tolerance: Tolerance::new(1, 0) },
+    Scene {
+        name: "gradient_fill_all_red",
+        build: gradient_fill_all_red,
+        tolerance: Tolerance::new(1, 0),
+    },
+    Scene {
+        name: "gradient_fill_fixed",
+        build: gradient_fill_fixed,
+        tolerance: Tolerance::new(1, 0),
+    },
+    Scene {
+        name: "gradient_rotations",
+        build: gradient_rotations,
+        tolerance: Tolerance::new(1, 0),
+    },
+    Scene {
+        name: "gradient_radial_focal",
+        build: gradient_radial_focal,
+        tolerance: Tolerance::new(1, 0),
+    },
+    Scene {
+        name: "gradient_spread_interpolation",
+        build: gradient_spread,
+        tolerance: Tolerance::new(1, 0),
+    },
+    Scene {
+        name: "curve_through_point",
+        build: curve_through_point,
+        tolerance: Tolerance::new(1, 0),
+    },
     Scene { name: "multi_curves", build: multi_curves, tolerance: Tolerance::new(1, 0) },
     Scene { name: "fill_rules", build: fill_rules, tolerance: Tolerance::new(1, 0) },
-    Scene { name: "strokes_caps_joints", build: strokes_caps_joints, tolerance: Tolerance::new(1, 0) },
-    Scene { name: "stroke_scale_modes", build: stroke_scale_modes, tolerance: Tolerance::new(1, 0) },
+    Scene {
+        name: "strokes_caps_joints",
+        build: strokes_caps_joints,
+        tolerance: Tolerance::new(1, 0),
+    },
+    Scene {
+        name: "stroke_scale_modes",
+        build: stroke_scale_modes,
+        tolerance: Tolerance::new(1, 0),
+    },
     Scene { name: "hairline_scaled_10x", build: hairline_scaled, tolerance: Tolerance::new(1, 0) },
     Scene { name: "gradient_stroke", build: gradient_stroke, tolerance: Tolerance::new(1, 0) },
     Scene { name: "transforms", build: transforms, tolerance: Tolerance::new(1, 0) },
@@ -113,7 +145,12 @@ pub fn gradient_rotations() -> Stage {
     let mut st = stage(340.0, 230.0);
     let s = sprite(&mut st, 0.0, 0.0);
     let g = gfx(&mut st, s);
-    let angles = [std::f64::consts::FRAC_PI_4, std::f64::consts::FRAC_PI_2, -std::f64::consts::FRAC_PI_2, std::f64::consts::PI];
+    let angles = [
+        std::f64::consts::FRAC_PI_4,
+        std::f64::consts::FRAC_PI_2,
+        -std::f64::consts::FRAC_PI_2,
+        std::f64::consts::PI,
+    ];
     for (i, r) in angles.into_iter().enumerate() {
         let x = 10.0 + i as f64 * 80.0;
         white_red(g, Matrix::gradient_box(70.0, 70.0, r, x, 10.0));
@@ -151,7 +188,13 @@ pub fn gradient_radial_focal() -> Stage {
         let h = if i == 2 { 50.0 } else { w };
         let mut o = GradientOptions::with_matrix(Matrix::gradient_box(w, h, 0.0, x, 10.0));
         o.focal_point_ratio = focal;
-        g.begin_gradient_fill(GradientType::Radial, &[0xFFFF00, 0x008000, 0x000080], &[1.0, 1.0, 1.0], &[0.0, 128.0, 255.0], &o);
+        g.begin_gradient_fill(
+            GradientType::Radial,
+            &[0xFFFF00, 0x008000, 0x000080],
+            &[1.0, 1.0, 1.0],
+            &[0.0, 128.0, 255.0],
+            &o,
+        );
         g.draw_rect(x, 10.0, 100.0, 100.0);
         g.end_fill();
     }
@@ -163,19 +206,35 @@ pub fn gradient_spread() -> Stage {
     let mut st = stage(320.0, 150.0);
     let s = sprite(&mut st, 0.0, 0.0);
     let g = gfx(&mut st, s);
-    for (i, spread) in [SpreadMethod::Pad, SpreadMethod::Reflect, SpreadMethod::Repeat].into_iter().enumerate() {
+    for (i, spread) in
+        [SpreadMethod::Pad, SpreadMethod::Reflect, SpreadMethod::Repeat].into_iter().enumerate()
+    {
         let y = 10.0 + i as f64 * 30.0;
         let mut o = GradientOptions::with_matrix(Matrix::gradient_box(60.0, 20.0, 0.0, 40.0, y));
         o.spread = spread;
-        g.begin_gradient_fill(GradientType::Linear, &[0x0000FF, 0xFFFF00], &[1.0, 1.0], &[0.0, 255.0], &o);
+        g.begin_gradient_fill(
+            GradientType::Linear,
+            &[0x0000FF, 0xFFFF00],
+            &[1.0, 1.0],
+            &[0.0, 255.0],
+            &o,
+        );
         g.draw_rect(10.0, y, 300.0, 20.0);
         g.end_fill();
     }
-    for (i, interpolation) in [InterpolationMethod::Rgb, InterpolationMethod::LinearRgb].into_iter().enumerate() {
+    for (i, interpolation) in
+        [InterpolationMethod::Rgb, InterpolationMethod::LinearRgb].into_iter().enumerate()
+    {
         let y = 100.0 + i as f64 * 22.0;
         let mut o = GradientOptions::with_matrix(Matrix::gradient_box(300.0, 20.0, 0.0, 10.0, y));
         o.interpolation = interpolation;
-        g.begin_gradient_fill(GradientType::Linear, &[0xFF0000, 0x00FF00], &[1.0, 1.0], &[0.0, 255.0], &o);
+        g.begin_gradient_fill(
+            GradientType::Linear,
+            &[0xFF0000, 0x00FF00],
+            &[1.0, 1.0],
+            &[0.0, 255.0],
+            &o,
+        );
         g.draw_rect(10.0, y, 300.0, 20.0);
         g.end_fill();
     }
@@ -198,10 +257,20 @@ pub fn curve_through_point() -> Stage {
 }
 
 fn nine_points() -> Vec<Point> {
-    [(20.0, 150.0), (60.0, 30.0), (110.0, 160.0), (150.0, 60.0), (190.0, 140.0), (230.0, 20.0), (270.0, 170.0), (320.0, 70.0), (360.0, 150.0)]
-        .into_iter()
-        .map(Point::from)
-        .collect()
+    [
+        (20.0, 150.0),
+        (60.0, 30.0),
+        (110.0, 160.0),
+        (150.0, 60.0),
+        (190.0, 140.0),
+        (230.0, 20.0),
+        (270.0, 170.0),
+        (320.0, 70.0),
+        (360.0, 150.0),
+    ]
+    .into_iter()
+    .map(Point::from)
+    .collect()
 }
 
 /// MultiCurves 1–3 on the same nine points: naive (spiky), smooth, closed and filled.
@@ -230,10 +299,12 @@ pub fn multi_curves() -> Stage {
 }
 
 fn star(cx: f64, cy: f64, r: f64) -> Vec<f64> {
-    (0..5).flat_map(|i| {
-        let a = -std::f64::consts::FRAC_PI_2 + i as f64 * 4.0 * std::f64::consts::PI / 5.0;
-        [cx + r * a.cos(), cy + r * a.sin()]
-    }).collect()
+    (0..5)
+        .flat_map(|i| {
+            let a = -std::f64::consts::FRAC_PI_2 + i as f64 * 4.0 * std::f64::consts::PI / 5.0;
+            [cx + r * a.cos(), cy + r * a.sin()]
+        })
+        .collect()
 }
 
 /// A pentagram through lineTo (even-odd: hollow centre) and through draw_path with
@@ -273,7 +344,12 @@ pub fn strokes_caps_joints() -> Stage {
     ];
     for (i, (caps, joints, miter)) in styles.into_iter().enumerate() {
         let x = 25.0 + i as f64 * 78.0;
-        g.line_style_with(LineStyle::new(14.0, 0x336699, 1.0).with_caps(caps).with_joints(joints).with_miter_limit(miter));
+        g.line_style_with(
+            LineStyle::new(14.0, 0x336699, 1.0)
+                .with_caps(caps)
+                .with_joints(joints)
+                .with_miter_limit(miter),
+        );
         g.move_to(x, 170.0);
         g.line_to(x + 20.0, 30.0);
         g.line_to(x + 45.0, 170.0);
@@ -289,7 +365,12 @@ pub fn strokes_caps_joints() -> Stage {
 /// normal, none, vertical, horizontal.
 pub fn stroke_scale_modes() -> Stage {
     let mut st = stage(300.0, 260.0);
-    let modes = [LineScaleMode::Normal, LineScaleMode::None, LineScaleMode::Vertical, LineScaleMode::Horizontal];
+    let modes = [
+        LineScaleMode::Normal,
+        LineScaleMode::None,
+        LineScaleMode::Vertical,
+        LineScaleMode::Horizontal,
+    ];
     for (i, mode) in modes.into_iter().enumerate() {
         let s = sprite(&mut st, 30.0, 20.0 + i as f64 * 60.0);
         st.get_mut(s).unwrap().set_scale_x(3.0);
@@ -361,7 +442,9 @@ pub fn transforms() -> Stage {
 }
 
 fn colour_bars(g: &mut Graphics, w: f64) {
-    for (i, c) in [0xFF0000, 0x00FF00, 0x0000FF, 0x336699, 0xFFFFFF, 0x000000].into_iter().enumerate() {
+    for (i, c) in
+        [0xFF0000, 0x00FF00, 0x0000FF, 0x336699, 0xFFFFFF, 0x000000].into_iter().enumerate()
+    {
         g.begin_fill(c, 1.0);
         g.draw_rect(i as f64 * w, 0.0, w, 60.0);
         g.end_fill();
@@ -376,7 +459,9 @@ pub fn negative_image() -> Stage {
     colour_bars(gfx(&mut st, a), 40.0);
     let b = sprite(&mut st, 10.0, 80.0);
     colour_bars(gfx(&mut st, b), 40.0);
-    st.get_mut(b).unwrap().set_color_transform(ColorTransform::new(-1.0, -1.0, -1.0, 1.0, 255.0, 255.0, 255.0, 0.0));
+    st.get_mut(b)
+        .unwrap()
+        .set_color_transform(ColorTransform::new(-1.0, -1.0, -1.0, 1.0, 255.0, 255.0, 255.0, 0.0));
     st
 }
 
@@ -399,7 +484,8 @@ pub fn nested_alpha() -> Stage {
 }
 
 fn checker() -> BitmapData {
-    let pixels = (0..64).map(|i| if (i % 8 < 4) ^ (i / 8 < 4) { 0xFFCC3333 } else { 0x80FFFFFF }).collect();
+    let pixels =
+        (0..64).map(|i| if (i % 8 < 4) ^ (i / 8 < 4) { 0xFFCC3333 } else { 0x80FFFFFF }).collect();
     BitmapData::from_argb(8, 8, true, pixels).expect("8×8 is valid")
 }
 
@@ -451,7 +537,13 @@ pub fn combined() -> Stage {
     let g = gfx(&mut st, c);
     let mut o = GradientOptions::with_matrix(Matrix::gradient_box(160.0, 80.0, 0.0, -80.0, -40.0));
     o.spread = SpreadMethod::Reflect;
-    g.begin_gradient_fill(GradientType::Radial, &[0xFFFFFF, 0x3399FF], &[0.9, 0.6], &[0.0, 200.0], &o);
+    g.begin_gradient_fill(
+        GradientType::Radial,
+        &[0xFFFFFF, 0x3399FF],
+        &[0.9, 0.6],
+        &[0.0, 200.0],
+        &o,
+    );
     g.draw_ellipse(-80.0, -40.0, 160.0, 80.0);
     g.end_fill();
     g.line_style(3.0, 0x333333, 1.0);

@@ -63,10 +63,21 @@ impl BitmapData {
     ///
     /// # Errors
     /// [`BitmapError::InvalidSize`] for a zero side or one past Flash's limits.
-    pub fn new(width: u32, height: u32, transparent: bool, fill_color: u32) -> Result<Self, BitmapError> {
+    pub fn new(
+        width: u32,
+        height: u32,
+        transparent: bool,
+        fill_color: u32,
+    ) -> Result<Self, BitmapError> {
         check_size(width, height)?;
         let fill = if transparent { fill_color } else { fill_color | 0xFF00_0000 };
-        Ok(BitmapData { width, height, transparent, pixels: vec![fill; (width * height) as usize], version: 0 })
+        Ok(BitmapData {
+            width,
+            height,
+            transparent,
+            pixels: vec![fill; (width * height) as usize],
+            version: 0,
+        })
     }
 
     /// A bitmap over existing straight ARGB pixels, row by row.
@@ -74,7 +85,12 @@ impl BitmapData {
     /// # Errors
     /// [`BitmapError::InvalidSize`] as for [`new`](Self::new), or
     /// [`BitmapError::BufferSize`] when `pixels` is not `width × height` long.
-    pub fn from_argb(width: u32, height: u32, transparent: bool, mut pixels: Vec<u32>) -> Result<Self, BitmapError> {
+    pub fn from_argb(
+        width: u32,
+        height: u32,
+        transparent: bool,
+        mut pixels: Vec<u32>,
+    ) -> Result<Self, BitmapError> {
         check_size(width, height)?;
         let expected = (width * height) as usize;
         if pixels.len() != expected {

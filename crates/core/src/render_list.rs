@@ -75,7 +75,12 @@ impl<'a> RenderList<'a> {
     /// Invisible objects and their subtrees are skipped; so is any object whose effective
     /// alpha multiplier and offset make it fully transparent, and any whose matrix holds a
     /// non-finite number. The walk is iterative, so depth is limited only by memory.
-    pub fn new(display: &'a DisplayList, bitmaps: &'a BitmapLibrary, width: f64, height: f64) -> Self {
+    pub fn new(
+        display: &'a DisplayList,
+        bitmaps: &'a BitmapLibrary,
+        width: f64,
+        height: f64,
+    ) -> Self {
         let mut items = Vec::new();
         let mut stack = vec![(display.root(), Matrix::IDENTITY, ColorTransform::IDENTITY)];
         while let Some((id, parent_matrix, parent_ct)) = stack.pop() {
@@ -83,7 +88,11 @@ impl<'a> RenderList<'a> {
             if !obj.visible() {
                 continue;
             }
-            let matrix = if obj.kind() == ObjectKind::Stage { parent_matrix } else { obj.matrix().then(&parent_matrix) };
+            let matrix = if obj.kind() == ObjectKind::Stage {
+                parent_matrix
+            } else {
+                obj.matrix().then(&parent_matrix)
+            };
             // The object's `alpha` is its colour transform's alpha multiplier, as in Flash.
             let mut ct = parent_ct;
             ct.concat(&obj.color_transform());
@@ -100,7 +109,13 @@ impl<'a> RenderList<'a> {
                 None => None,
             };
             if let Some(content) = content {
-                items.push(RenderItem { object: id, matrix, color_transform: ct, filters: obj.filters(), content });
+                items.push(RenderItem {
+                    object: id,
+                    matrix,
+                    color_transform: ct,
+                    filters: obj.filters(),
+                    content,
+                });
             }
             // Children are pushed in reverse so the first child is drawn first, above the
             // container's own graphics.
@@ -123,7 +138,12 @@ impl<S> Stage<S> {
     /// This frame's render list: the stage's size, background and quality, its bitmaps, and
     /// the visible tree in paint order.
     pub fn render_list(&self) -> RenderList<'_> {
-        let mut list = RenderList::new(self.display(), self.bitmaps(), self.stage_width(), self.stage_height());
+        let mut list = RenderList::new(
+            self.display(),
+            self.bitmaps(),
+            self.stage_width(),
+            self.stage_height(),
+        );
         list.background = self.background_color();
         list.quality = self.quality();
         list

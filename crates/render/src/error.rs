@@ -29,7 +29,9 @@ impl fmt::Display for RenderError {
                 f,
                 "cannot render a {width}×{height} image: each side must be 1..={MAX_DIMENSION} pixels"
             ),
-            RenderError::InvalidScale(s) => write!(f, "render scale {s} is not a positive finite number"),
+            RenderError::InvalidScale(s) => {
+                write!(f, "render scale {s} is not a positive finite number")
+            }
             RenderError::Image(e) => write!(f, "image output failed: {e}"),
         }
     }

@@ -44,7 +44,11 @@ impl CpuRenderer {
     /// # Errors
     /// [`RenderError::InvalidScale`] for a scale that is not positive and finite, and
     /// [`RenderError::InvalidSize`] as for [`render`](Self::render), after scaling.
-    pub fn render_scaled(&mut self, list: &RenderList<'_>, scale: f64) -> Result<RgbaImage, RenderError> {
+    pub fn render_scaled(
+        &mut self,
+        list: &RenderList<'_>,
+        scale: f64,
+    ) -> Result<RgbaImage, RenderError> {
         if !(scale.is_finite() && scale > 0.0) {
             return Err(RenderError::InvalidScale(scale));
         }
@@ -58,7 +62,11 @@ impl CpuRenderer {
     ///
     /// # Errors
     /// As [`render`](Self::render), or [`RenderError::Image`] if the file cannot be written.
-    pub fn render_png(&mut self, list: &RenderList<'_>, path: impl AsRef<FsPath>) -> Result<(), RenderError> {
+    pub fn render_png(
+        &mut self,
+        list: &RenderList<'_>,
+        path: impl AsRef<FsPath>,
+    ) -> Result<(), RenderError> {
         self.render(list)?.save(path)?;
         Ok(())
     }
@@ -104,18 +112,32 @@ impl Context<'_> {
                 }
             }
             RenderContent::Bitmap(b) => {
-                let Some(pm) = self.bitmaps.get(b.key).and_then(|d| paint::bitmap_pixmap(d, ct)) else { return };
-                let paint = PixmapPaint { quality: FilterQuality::Nearest, ..PixmapPaint::default() };
+                let Some(pm) = self.bitmaps.get(b.key).and_then(|d| paint::bitmap_pixmap(d, ct))
+                else {
+                    return;
+                };
+                let paint =
+                    PixmapPaint { quality: FilterQuality::Nearest, ..PixmapPaint::default() };
                 target.draw_pixmap(0, 0, pm.as_ref(), &paint, paint::transform(device), None);
             }
         }
     }
 
     fn paint<'s>(&self, source: &'s Source, path_transform: &Matrix) -> Option<Paint<'s>> {
-        Some(Paint { shader: source.shader(path_transform)?, anti_alias: self.anti_alias, ..Paint::default() })
+        Some(Paint {
+            shader: source.shader(path_transform)?,
+            anti_alias: self.anti_alias,
+            ..Paint::default()
+        })
     }
 
-    fn source(&self, fill: &Fill, device: &Matrix, ct: &ColorTransform, area: Rect) -> Option<Source> {
+    fn source(
+        &self,
+        fill: &Fill,
+        device: &Matrix,
+        ct: &ColorTransform,
+        area: Rect,
+    ) -> Option<Source> {
         let area = self.clip.and_then(|c| c.intersect(&area))?;
         Source::new(fill, device, ct, area, |b| {
             let data = self.bitmaps.get(b.bitmap.0)?;
@@ -123,8 +145,16 @@ impl Context<'_> {
         })
     }
 
-    fn fill(&self, target: &mut Pixmap, f: &kinetica_core::graphics::FillPath, device: &Matrix, ct: &ColorTransform) {
-        let Some(path) = path::build(&f.contours, true, |p| device.transform_point(p)) else { return };
+    fn fill(
+        &self,
+        target: &mut Pixmap,
+        f: &kinetica_core::graphics::FillPath,
+        device: &Matrix,
+        ct: &ColorTransform,
+    ) {
+        let Some(path) = path::build(&f.contours, true, |p| device.transform_point(p)) else {
+            return;
+        };
         let Some(source) = self.source(&f.fill, device, ct, path.bounds()) else { return };
         let Some(paint) = self.paint(&source, &Matrix::IDENTITY) else { return };
         let rule = match f.rule {
@@ -134,7 +164,13 @@ impl Context<'_> {
         target.fill_path(&path, &paint, rule, Transform::identity(), None);
     }
 
-    fn stroke(&self, target: &mut Pixmap, s: &kinetica_core::graphics::StrokePath, device: &Matrix, ct: &ColorTransform) {
+    fn stroke(
+        &self,
+        target: &mut Pixmap,
+        s: &kinetica_core::graphics::StrokePath,
+        device: &Matrix,
+        ct: &ColorTransform,
+    ) {
         let plan = stroke::plan(&s.style, device, self.view_scale);
         let width = f64::from(plan.stroke.width);
         let (built, path_transform) = if plan.device_space {
@@ -148,10 +184,28 @@ impl Context<'_> {
         };
         let Some(path) = built else { return };
         // The paint must cover the stroke's outline in device space.
-        let reach = if plan.device_space { width.max(1.0) } else { width * (device.a.hypot(device.b).max(device.c.hypot(device.d))) };
-        let Some(bounds) = path.bounds().transform(paint::transform(&path_transform)) else { return };
-        let pad = (reach / 2.0 + 1.0) as f32 * if s.style.joints == kinetica_core::graphics::JointStyle::Miter { s.style.miter_limit as f32 } else { 1.0 };
-        let Some(area) = Rect::from_ltrb(bounds.left() - pad, bounds.top() - pad, bounds.right() + pad, bounds.bottom() + pad) else { return };
+        let reach = if plan.device_space {
+            width.max(1.0)
+        } else {
+            width * (device.a.hypot(device.b).max(device.c.hypot(device.d)))
+        };
+        let Some(bounds) = path.bounds().transform(paint::transform(&path_transform)) else {
+            return;
+        };
+        let pad = (reach / 2.0 + 1.0) as f32
+            * if s.style.joints == kinetica_core::graphics::JointStyle::Miter {
+                s.style.miter_limit as f32
+            } else {
+                1.0
+            };
+        let Some(area) = Rect::from_ltrb(
+            bounds.left() - pad,
+            bounds.top() - pad,
+            bounds.right() + pad,
+            bounds.bottom() + pad,
+        ) else {
+            return;
+        };
         let Some(source) = self.source(&s.paint, device, ct, area) else { return };
         let Some(paint) = self.paint(&source, &path_transform) else { return };
         target.stroke_path(&path, &paint, &plan.stroke, paint::transform(&path_transform), None);

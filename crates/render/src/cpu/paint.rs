@@ -5,7 +5,10 @@ use kinetica_core::bitmap::BitmapData;
 use kinetica_core::geom::color;
 use kinetica_core::graphics::{BitmapFill, Fill, Gradient};
 use kinetica_core::{ColorTransform, Matrix, Point};
-use tiny_skia::{Color, FilterQuality, Pattern, Pixmap, PremultipliedColorU8, Rect, Shader, SpreadMode, Transform};
+use tiny_skia::{
+    Color, FilterQuality, Pattern, Pixmap, PremultipliedColorU8, Rect, Shader, SpreadMode,
+    Transform,
+};
 
 /// Converts a kinetica matrix to tiny-skia's `f32` transform.
 pub(crate) fn transform(m: &Matrix) -> Transform {
@@ -16,7 +19,8 @@ pub(crate) fn transform(m: &Matrix) -> Transform {
 fn premultiply(argb: u32) -> PremultipliedColorU8 {
     let (a, r, g, b) = color::extract32(argb);
     let pm = |c: u32| ((c * a + 127) / 255) as u8;
-    PremultipliedColorU8::from_rgba(pm(r), pm(g), pm(b), a as u8).unwrap_or(PremultipliedColorU8::TRANSPARENT)
+    PremultipliedColorU8::from_rgba(pm(r), pm(g), pm(b), a as u8)
+        .unwrap_or(PremultipliedColorU8::TRANSPARENT)
 }
 
 /// Straight ARGB pixels with the colour transform applied, as a premultiplied pixmap.
@@ -55,7 +59,8 @@ impl Source {
         match fill {
             Fill::Solid { color, alpha } => {
                 let (a, r, g, b) = color::extract32(ct.apply(color::argb(*color, *alpha)));
-                (a > 0).then(|| Source::Solid(Color::from_rgba8(r as u8, g as u8, b as u8, a as u8)))
+                (a > 0)
+                    .then(|| Source::Solid(Color::from_rgba8(r as u8, g as u8, b as u8, a as u8)))
             }
             Fill::Gradient(gradient) => gradient_pixels(gradient, device, ct, area),
             Fill::Bitmap(b) => {
@@ -89,15 +94,22 @@ impl Source {
     }
 }
 
-fn gradient_pixels(g: &Gradient, device: &Matrix, ct: &ColorTransform, area: Rect) -> Option<Source> {
+fn gradient_pixels(
+    g: &Gradient,
+    device: &Matrix,
+    ct: &ColorTransform,
+    area: Rect,
+) -> Option<Source> {
     let to_square = g.matrix.then(device).inverse()?;
     let ramp = g.ramp().map(|c| premultiply(ct.apply(c)));
     let (x0, y0) = (area.left().floor().max(0.0), area.top().floor().max(0.0));
-    let (w, h) = ((area.right().ceil() - x0).max(1.0) as u32, (area.bottom().ceil() - y0).max(1.0) as u32);
+    let (w, h) =
+        ((area.right().ceil() - x0).max(1.0) as u32, (area.bottom().ceil() - y0).max(1.0) as u32);
     let mut pm = Pixmap::new(w, h)?;
     let width = w as usize;
     for (i, px) in pm.pixels_mut().iter_mut().enumerate() {
-        let centre = Point::new(x0 as f64 + (i % width) as f64 + 0.5, y0 as f64 + (i / width) as f64 + 0.5);
+        let centre =
+            Point::new(x0 as f64 + (i % width) as f64 + 0.5, y0 as f64 + (i / width) as f64 + 0.5);
         let t = g.position_in_square(to_square.transform_point(centre));
         *px = ramp[(t * 255.0).round().clamp(0.0, 255.0) as usize];
     }

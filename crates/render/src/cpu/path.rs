@@ -10,7 +10,11 @@ use tiny_skia::{Path, PathBuilder};
 /// their start are closed, so strokes join there and cap elsewhere. Contours without
 /// segments draw nothing and are left out. `None` when nothing remains or a mapped point is
 /// not finite.
-pub(crate) fn build(contours: &[Contour], close_all: bool, map: impl Fn(Point) -> Point) -> Option<Path> {
+pub(crate) fn build(
+    contours: &[Contour],
+    close_all: bool,
+    map: impl Fn(Point) -> Point,
+) -> Option<Path> {
     let mut pb = PathBuilder::new();
     let f = |p: Point| {
         let q = map(p);
