@@ -1,0 +1,1 @@
+//! Collision detection and response (chapters 9–11).
