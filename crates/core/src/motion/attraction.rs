@@ -96,7 +96,8 @@ impl NodeSpring {
         let dx = b.pos.x - a.pos.x;
         let dy = b.pos.y - a.pos.y;
         let dist = (dx * dx + dy * dy).sqrt();
-        if !(dist < self.min_dist) {
+        let in_range = dist < self.min_dist; // false for NaN too
+        if !in_range {
             return None;
         }
         let ax = dx * self.spring;

@@ -185,7 +185,7 @@ pub(crate) mod tests {
     fn conversions() {
         // T1, T2
         assert!((rad_to_deg(1.0) - 57.2958).abs() < 1e-4);
-        assert!((2.0 * PI - 6.2832).abs() < 1e-4);
+        assert_eq!(format!("{:.4}", 2.0 * PI), "6.2832");
         assert_eq!(deg_to_rad(180.0), PI);
         assert_eq!(deg_to_rad(90.0), PI / 2.0);
         assert!((rad_to_deg(1.0) - 57.29578).abs() < 1e-5);
@@ -259,7 +259,7 @@ pub(crate) mod tests {
         // T19
         let mut w = Wave::new(0.0, 1.0, 0.1);
         let mut values = Vec::new();
-        while w.angle < 2.0 * PI {
+        while w.angle < std::f64::consts::TAU {
             values.push(w.next_value());
         }
         assert_eq!(values.len(), 63);
