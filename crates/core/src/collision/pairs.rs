@@ -388,6 +388,33 @@ mod tests {
         assert_eq!(g.pairs.capacity(), cap);
     }
 
+    #[test]
+    fn grid_and_all_pairs_steps_give_identical_bodies() {
+        use crate::collision::billiard::{Response, collide_pairs};
+        use crate::motion::Body;
+        let mut r = crate::motion::random::tests::rng(42);
+        let start: Vec<Body> = (0..3000)
+            .map(|_| {
+                let rad = 2.0 + 8.0 * r();
+                Body::new(r() * 800.0, r() * 600.0, rad).with_velocity(r() * 10.0 - 5.0, r() * 10.0 - 5.0).with_mass(rad)
+            })
+            .collect();
+        let (mut a, mut g) = (start.clone(), start);
+        let (mut all, mut grid) = (AllPairs::default(), Grid::default());
+        for _ in 0..5 {
+            for b in a.iter_mut().chain(g.iter_mut()) {
+                b.advance();
+            }
+            let pa = all.find_pairs(a.iter().map(|b| (b.pos, b.radius)));
+            let na = collide_pairs(&mut a, pa, Response::default());
+            let pg = grid.find_pairs(g.iter().map(|b| (b.pos, b.radius)));
+            let ng = collide_pairs(&mut g, pg, Response::default());
+            assert!(na > 0);
+            assert_eq!(na, ng);
+            assert_eq!(a, g);
+        }
+    }
+
     fn scene(max_n: usize) -> impl Strategy<Value = Vec<(Point, f64)>> {
         (1..=max_n, 10.0..1000.0f64).prop_flat_map(|(n, size)| {
             prop::collection::vec(((0.0..size), (0.0..size * 0.75), 2.0..10.0f64), n)
