@@ -1,9 +1,11 @@
 //! Collision and gravity steps: the book's all-pairs loop against the grid broad phase.
 //!
-//! `collision_step/all_pairs` is the baseline: move, bounce off the walls, find the
-//! overlapping pairs with the book's `j = i + 1` loop, resolve them with momentum conservation.
-//! `collision_step/grid` does the same with the uniform grid; both produce identical bodies
-//! (checked before measuring). `gravity/pair_distances` is the floor for mutual gravity: the
+//! `broad_phase/*` only finds the overlapping pairs (all-pairs is the baseline).
+//! `collision_step/all_pairs` is the baseline of a whole step: move, bounce off the walls,
+//! find the overlapping pairs with the book's `j = i + 1` loop, resolve them with momentum
+//! conservation (`Response::FAST`). `collision_step/grid` does the same with the uniform grid;
+//! both produce identical bodies (checked before measuring). `grid_trig` resolves with the
+//! book's atan2/sin/cos instead. `gravity/pair_distances` is the floor for mutual gravity: the
 //! same pair loop computing only squared distances.
 
 use criterion::{BatchSize, BenchmarkId, Criterion, criterion_group, criterion_main};
@@ -40,7 +42,7 @@ fn scene(n: usize) -> Vec<Body> {
 
 const STAGE: Bounds = Bounds::stage(800.0, 600.0);
 
-fn step<B: BroadPhase>(bodies: &mut [Body], broad: &mut B) -> usize {
+fn step<B: BroadPhase>(bodies: &mut [Body], broad: &mut B, response: Response) -> usize {
     for b in bodies.iter_mut() {
         b.advance();
         STAGE.bounce(&mut b.pos, &mut b.vel, Point::new(b.radius, b.radius), -1.0);
@@ -48,28 +50,71 @@ fn step<B: BroadPhase>(bodies: &mut [Body], broad: &mut B) -> usize {
     let pairs = broad.find_pairs(bodies.iter().map(|b| (b.pos, b.radius)));
     // The pair list borrows the broad phase, not the bodies.
     let pairs: &[(usize, usize)] = pairs;
-    collide_pairs(bodies, pairs, Response::default())
+    collide_pairs(bodies, pairs, response)
+}
+
+fn broad_phase(c: &mut Criterion) {
+    let mut group = c.benchmark_group("broad_phase");
+    for n in [100usize, 1000, 5000] {
+        let circles: Vec<(Point, f64)> = scene(n).iter().map(|b| (b.pos, b.radius)).collect();
+        let mut all = AllPairs::default();
+        let mut grid = Grid::default();
+        assert_eq!(
+            all.find_pairs(circles.iter().copied()).to_vec(),
+            grid.find_pairs(circles.iter().copied())
+        );
+        group.bench_with_input(BenchmarkId::new("all_pairs", n), &circles, |bch, s| {
+            bch.iter(|| black_box(all.find_pairs(s.iter().copied()).len()))
+        });
+        group.bench_with_input(BenchmarkId::new("grid", n), &circles, |bch, s| {
+            bch.iter(|| black_box(grid.find_pairs(s.iter().copied()).len()))
+        });
+    }
+    group.finish();
 }
 
 fn collision(c: &mut Criterion) {
     let mut group = c.benchmark_group("collision_step");
     for n in [100usize, 1000, 5000] {
         let start = scene(n);
-        let (mut a, mut g) = (start.clone(), start.clone());
-        let (na, ng) = (step(&mut a, &mut AllPairs::default()), step(&mut g, &mut Grid::default()));
-        assert_eq!((na, &a), (ng, &g), "grid and all-pairs steps must agree");
+        for response in [Response::FAST, Response::default()] {
+            let (mut a, mut g) = (start.clone(), start.clone());
+            let na = step(&mut a, &mut AllPairs::default(), response);
+            let ng = step(&mut g, &mut Grid::default(), response);
+            assert_eq!((na, &a), (ng, &g), "grid and all-pairs steps must agree");
+        }
         let mut all = AllPairs::default();
         group.bench_with_input(BenchmarkId::new("all_pairs", n), &start, |bch, s| {
-            bch.iter_batched_ref(|| s.clone(), |b| black_box(step(b, &mut all)), BatchSize::SmallInput)
+            bch.iter_batched_ref(
+                || s.clone(),
+                |b| black_box(step(b, &mut all, Response::FAST)),
+                BatchSize::SmallInput,
+            )
         });
         let mut grid = Grid::default();
         group.bench_with_input(BenchmarkId::new("grid", n), &start, |bch, s| {
-            bch.iter_batched_ref(|| s.clone(), |b| black_box(step(b, &mut grid)), BatchSize::SmallInput)
+            bch.iter_batched_ref(
+                || s.clone(),
+                |b| black_box(step(b, &mut grid, Response::FAST)),
+                BatchSize::SmallInput,
+            )
+        });
+        // The same grid step resolving with atan2/sin/cos, as the book does.
+        group.bench_with_input(BenchmarkId::new("grid_trig", n), &start, |bch, s| {
+            bch.iter_batched_ref(
+                || s.clone(),
+                |b| black_box(step(b, &mut grid, Response::default())),
+                BatchSize::SmallInput,
+            )
         });
         if n <= 1000 {
             // The book's literal loop (test and resolve in one pass), for reference.
             group.bench_with_input(BenchmarkId::new("book_sequential", n), &start, |bch, s| {
-                bch.iter_batched_ref(|| s.clone(), |b| black_box(collide_all(b, Response::BOOK)), BatchSize::SmallInput)
+                bch.iter_batched_ref(
+                    || s.clone(),
+                    |b| black_box(collide_all(b, Response::BOOK)),
+                    BatchSize::SmallInput,
+                )
             });
         }
     }
@@ -94,11 +139,15 @@ fn gravity(c: &mut Criterion) {
             })
         });
         group.bench_with_input(BenchmarkId::new("gravitate_all", n), &start, |bch, s| {
-            bch.iter_batched_ref(|| s.clone(), |b| black_box(gravitate_all(b)), BatchSize::SmallInput)
+            bch.iter_batched_ref(
+                || s.clone(),
+                |b| black_box(gravitate_all(b)),
+                BatchSize::SmallInput,
+            )
         });
     }
     group.finish();
 }
 
-criterion_group!(benches, collision, gravity);
+criterion_group!(benches, broad_phase, collision, gravity);
 criterion_main!(benches);

@@ -92,6 +92,9 @@ pub struct Response {
     pub separation: Separation,
     /// Only resolve pairs whose rotated velocities bring them closer (`vel0.x > vel1.x`).
     pub approach_only: bool,
+    /// Build the rotation from `dx / dist`, `dy / dist` instead of `atan2`, `sin` and `cos`
+    /// ([`Rotation::from_offset`]): the same physics within rounding, several times cheaper.
+    pub trig_free: bool,
 }
 
 impl Response {
@@ -100,12 +103,17 @@ impl Response {
         exchange: Exchange::Momentum,
         separation: Separation::Overlap,
         approach_only: false,
+        trig_free: false,
     };
+    /// The default (book + approach-only) with the trig-free rotation: the fast choice for
+    /// crowds.
+    pub const FAST: Response = Response { approach_only: true, trig_free: true, ..Response::BOOK };
     /// Billiard3/4: momentum, velocity separation, every overlapping pair.
     pub const BILLIARD4: Response = Response {
         exchange: Exchange::Momentum,
         separation: Separation::Velocity,
         approach_only: false,
+        trig_free: false,
     };
 }
 
@@ -148,7 +156,11 @@ pub fn collide(b0: &mut Body, b1: &mut Body, response: Response) -> bool {
     }
     let dx = b1.pos.x - b0.pos.x;
     let dy = b1.pos.y - b0.pos.y;
-    let rot = Rotation::new(dy.atan2(dx));
+    let rot = if response.trig_free {
+        Rotation::from_offset(dx, dy)
+    } else {
+        Rotation::new(dy.atan2(dx))
+    };
     let mut pos0 = Point::ZERO;
     let mut pos1 = rot.reverse(Point::new(dx, dy));
     let mut vel0 = rot.reverse(b0.vel);
@@ -329,6 +341,26 @@ mod tests {
     }
 
     #[test]
+    fn trig_free_matches_within_rounding() {
+        let (a0, a1) = overlapping_pair();
+        for (trig, fast) in [
+            (Response::BOOK, Response { trig_free: true, ..Response::BOOK }),
+            (Response::default(), Response::FAST),
+        ] {
+            let (mut b0, mut b1) = (a0, a1);
+            let (mut c0, mut c1) = (a0, a1);
+            assert!(collide(&mut b0, &mut b1, trig) && collide(&mut c0, &mut c1, fast));
+            for (x, y) in [(b0.pos, c0.pos), (b1.pos, c1.pos), (b0.vel, c0.vel), (b1.vel, c1.vel)] {
+                assert!((x - y).length() < 1e-12);
+            }
+        }
+        let mut a = Body::new(50.0, 50.0, 10.0);
+        let mut b = Body::new(50.0, 50.0, 10.0);
+        assert!(collide(&mut a, &mut b, Response { trig_free: true, ..Response::BOOK }));
+        assert!(close(distance(a.pos, b.pos), 20.0, 1e-12)); // coincident: identity rotation, no NaN
+    }
+
+    #[test]
     fn two_d_oblique_unequal() {
         // 5.5 oblique: b0 r20 m2 (0,0) v(2,0); b1 r20 m1 (100,10) v(−2,0); move then check
         let run = |response: Response| {
@@ -477,7 +509,7 @@ mod tests {
             .prop_map(|(x, y, vx, vy, r, m)| Body::new(x, y, r).with_velocity(vx, vy).with_mass(m))
     }
 
-    fn responses() -> [Response; 6] {
+    fn responses() -> [Response; 7] {
         let swap = |r: Response| Response { exchange: Exchange::Swap, ..r };
         [
             Response::BOOK,
@@ -486,6 +518,7 @@ mod tests {
             swap(Response::BOOK),
             swap(Response::BILLIARD4),
             swap(Response::default()),
+            Response::FAST,
         ]
     }
 

@@ -100,8 +100,9 @@ impl BroadPhase for AllPairs {
 ///
 /// Each call picks a cell size from the radii (twice the largest radius, or 16× the mean if a
 /// few circles are much bigger), buckets the centres with a counting sort, and tests each
-/// circle only against its own and the neighbouring cells. Circles larger than half a cell are
-/// tested against everything. Circles that can never hit anything under [`circles_hit`]
+/// circle only against the circles in its own and the neighbouring cells. Circles larger than half a cell are
+/// tested against everything. Indices are held as `u32` internally (scenes up to 2³²
+/// circles). Circles that can never hit anything under [`circles_hit`]
 /// (non-finite centre, NaN or −∞ radius) are skipped.
 ///
 /// Exactness: two circles that hit are less than one cell apart on each axis, and the cell
@@ -128,9 +129,21 @@ pub struct Grid {
     cell_of: Vec<u32>,
     cell_start: Vec<u32>,
     cursor: Vec<u32>,
-    order: Vec<u32>,
+    sorted: Vec<Slot>,
+    raw: Vec<(u32, u32)>,
+    by_second: Vec<(u32, u32)>,
+    counts: Vec<usize>,
     pairs: Vec<(usize, usize)>,
     last_cell: f64,
+}
+
+/// A circle copied into cell order, so neighbouring cells are contiguous in memory.
+#[derive(Debug, Clone, Copy)]
+struct Slot {
+    x: f64,
+    y: f64,
+    r: f64,
+    index: u32,
 }
 
 const MARGIN: f64 = 1e-4;
@@ -190,59 +203,95 @@ impl Grid {
         }
         self.cursor.clear();
         self.cursor.extend_from_slice(&self.cell_start[..ncells]);
-        self.order.clear();
-        self.order.resize(self.normal.len(), 0);
+        self.sorted.clear();
+        self.sorted.resize(self.normal.len(), Slot { x: 0.0, y: 0.0, r: 0.0, index: 0 });
         for (n, &id) in self.cell_of.iter().enumerate() {
             let slot = &mut self.cursor[id as usize];
-            self.order[*slot as usize] = self.normal[n];
+            let i = self.normal[n];
+            let k = &c[i as usize];
+            self.sorted[*slot as usize] = Slot { x: k.x, y: k.y, r: k.r, index: i };
             *slot += 1;
         }
 
-        // Each cell against itself and its four "forward" neighbours (E, SW, S, SE), so every
-        // pair of adjacent cells is visited once.
+        // Each cell against itself and its forward neighbours: east, and the three cells of
+        // the row below (contiguous in cell order). Every adjacent pair of cells is visited
+        // once. The inner loop is branch-free: each candidate is written, and kept only if it
+        // hits.
         let starts = &self.cell_start;
-        let order = &self.order;
-        let pairs = &mut self.pairs;
-        let span = |id: usize| &order[starts[id] as usize..starts[id + 1] as usize];
+        let sorted = &self.sorted;
+        let raw = &mut self.raw;
+        let mut len = 0usize;
+        let mut test = |sa: &Slot, range: std::ops::Range<usize>| {
+            if raw.len() < len + range.len() {
+                raw.resize((len + range.len()).max(2 * raw.len()).max(64), (0, 0));
+            }
+            let pa = Point::new(sa.x, sa.y);
+            for sb in &sorted[range] {
+                let hit = circles_hit(pa, sa.r, Point::new(sb.x, sb.y), sb.r);
+                raw[len] = (sa.index.min(sb.index), sa.index.max(sb.index));
+                len += hit as usize;
+            }
+        };
+        let cell = |id: usize| starts[id] as usize..starts[id + 1] as usize;
         for cy in 0..ny {
             for cx in 0..nx {
                 let id = cx + cy * nx;
-                let here = span(id);
+                let here = cell(id);
                 if here.is_empty() {
                     continue;
                 }
-                for (a, &i) in here.iter().enumerate() {
-                    let ci = &c[i as usize];
-                    for &j in &here[a + 1..] {
-                        if ci.hits(&c[j as usize]) {
-                            pairs.push(ordered(i, j));
-                        }
-                    }
-                }
-                let mut neighbour = |nid: usize| {
-                    let there = span(nid);
-                    for &i in here {
-                        let ci = &c[i as usize];
-                        for &j in there {
-                            if ci.hits(&c[j as usize]) {
-                                pairs.push(ordered(i, j));
-                            }
-                        }
-                    }
+                let east = if cx + 1 < nx { cell(id + 1) } else { 0..0 };
+                let below = if cy + 1 < ny {
+                    let row = (cy + 1) * nx;
+                    starts[row + cx.saturating_sub(1)] as usize
+                        ..starts[row + (cx + 2).min(nx)] as usize
+                } else {
+                    0..0
                 };
-                if cx + 1 < nx {
-                    neighbour(id + 1);
-                }
-                if cy + 1 < ny {
-                    if cx > 0 {
-                        neighbour(id + nx - 1);
-                    }
-                    neighbour(id + nx);
-                    if cx + 1 < nx {
-                        neighbour(id + nx + 1);
-                    }
+                for a in here.clone() {
+                    let sa = &sorted[a];
+                    test(sa, a + 1..here.end);
+                    test(sa, east.clone());
+                    test(sa, below.clone());
                 }
             }
+        }
+
+        // Two stable counting sorts (by second index, then by first) put the pairs in the
+        // all-pairs order in linear time.
+        let n = self.circles.len();
+        let raw = &self.raw[..len];
+        let counts = &mut self.counts;
+        let by_second = &mut self.by_second;
+        counts.clear();
+        counts.resize(n + 1, 0);
+        for &(_, j) in raw {
+            counts[j as usize + 1] += 1;
+        }
+        for k in 0..n {
+            counts[k + 1] += counts[k];
+        }
+        by_second.clear();
+        by_second.resize(len, (0, 0));
+        for &p in raw {
+            let slot = &mut counts[p.1 as usize];
+            by_second[*slot] = p;
+            *slot += 1;
+        }
+        counts.clear();
+        counts.resize(n + 1, 0);
+        for &(i, _) in by_second.iter() {
+            counts[i as usize + 1] += 1;
+        }
+        for k in 0..n {
+            counts[k + 1] += counts[k];
+        }
+        let base = self.pairs.len();
+        self.pairs.resize(base + len, (0, 0));
+        for &(i, j) in by_second.iter() {
+            let slot = &mut counts[i as usize];
+            self.pairs[base + *slot] = (i as usize, j as usize);
+            *slot += 1;
         }
         true
     }
@@ -299,7 +348,10 @@ impl BroadPhase for Grid {
             }
         }
 
-        self.pairs.sort_unstable();
+        // Grid pairs are already in order; oversize ones have to be merged in.
+        if !self.oversize.is_empty() {
+            self.pairs.sort_unstable();
+        }
         &self.pairs
     }
 }
@@ -396,7 +448,9 @@ mod tests {
         let start: Vec<Body> = (0..3000)
             .map(|_| {
                 let rad = 2.0 + 8.0 * r();
-                Body::new(r() * 800.0, r() * 600.0, rad).with_velocity(r() * 10.0 - 5.0, r() * 10.0 - 5.0).with_mass(rad)
+                Body::new(r() * 800.0, r() * 600.0, rad)
+                    .with_velocity(r() * 10.0 - 5.0, r() * 10.0 - 5.0)
+                    .with_mass(rad)
             })
             .collect();
         let (mut a, mut g) = (start.clone(), start);

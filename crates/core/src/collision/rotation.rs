@@ -31,6 +31,28 @@ impl Rotation {
         Rotation { sin: angle.sin(), cos: angle.cos() }
     }
 
+    /// The rotation by the angle of the vector `(dx, dy)`, without trigonometry:
+    /// `cos = dx / d`, `sin = dy / d` (the book's "trig-free" optimisation).
+    ///
+    /// Equal to `Rotation::new(dy.atan2(dx))` in exact arithmetic, within an ulp or so in
+    /// `f64`, and several times faster. The zero vector (and a non-finite length) gives the
+    /// identity, as `atan2(0, 0) = 0` does, instead of 0/0.
+    ///
+    /// ```
+    /// use kinetica_core::collision::rotation::Rotation;
+    /// let r = Rotation::from_offset(30.0, 40.0);
+    /// assert_eq!((r.cos, r.sin), (0.6, 0.8));
+    /// assert_eq!(Rotation::from_offset(0.0, 0.0), Rotation { sin: 0.0, cos: 1.0 });
+    /// ```
+    pub fn from_offset(dx: f64, dy: f64) -> Self {
+        let d = (dx * dx + dy * dy).sqrt();
+        if d > 0.0 && d.is_finite() {
+            Rotation { sin: dy / d, cos: dx / d }
+        } else {
+            Rotation { sin: 0.0, cos: 1.0 }
+        }
+    }
+
     /// Forward (by +angle): `x' = cos·x − sin·y`, `y' = cos·y + sin·x`.
     #[inline]
     pub fn forward(&self, p: Point) -> Point {
