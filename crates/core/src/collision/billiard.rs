@@ -14,7 +14,6 @@
 //!
 //! Every exchange here is elastic: momentum and kinetic energy are both conserved.
 
-use super::hit::circles_hit;
 use super::rotation::Rotation;
 use crate::geom::Point;
 use crate::motion::Body;
@@ -130,7 +129,7 @@ fn body_ok(b: &Body) -> bool {
 /// The book's `checkCollision` for two balls: if they overlap, exchange momentum along the
 /// line between their centres and separate them. Returns whether it resolved a collision.
 ///
-/// Steps, in the book's order: distance test ([`circles_hit`]); `angle = atan2(dy, dx)`;
+/// Steps, in the book's order: distance test (the [`circles_hit`](super::hit::circles_hit) expression); `angle = atan2(dy, dx)`;
 /// reverse-rotate ball 1's offset and both velocities; exchange the x velocities; separate;
 /// rotate back; set ball 1's position from ball 0's *old* position, then ball 0's; rotate the
 /// velocities back.
@@ -147,17 +146,25 @@ fn body_ok(b: &Body) -> bool {
 /// assert!(a.vel.x.abs() < 1e-12 && (b.vel.x - 2.0).abs() < 1e-12); // equal masses swap
 /// ```
 pub fn collide(b0: &mut Body, b1: &mut Body, response: Response) -> bool {
-    if !circles_hit(b0.pos, b0.radius, b1.pos, b1.radius) {
+    // The same expression as `circles_hit`, kept inline to reuse `dist`.
+    let dx = b1.pos.x - b0.pos.x;
+    let dy = b1.pos.y - b0.pos.y;
+    let dist = (dx * dx + dy * dy).sqrt();
+    let touching = dist < b0.radius + b1.radius;
+    if !touching {
         return false;
     }
     let m_sum = b0.mass + b1.mass;
     if !body_ok(b0) || !body_ok(b1) || (response.exchange == Exchange::Momentum && m_sum == 0.0) {
         return false;
     }
-    let dx = b1.pos.x - b0.pos.x;
-    let dy = b1.pos.y - b0.pos.y;
     let rot = if response.trig_free {
-        Rotation::from_offset(dx, dy)
+        // Rotation::from_offset, without recomputing the distance
+        if dist > 0.0 {
+            Rotation { sin: dy / dist, cos: dx / dist }
+        } else {
+            Rotation { sin: 0.0, cos: 1.0 }
+        }
     } else {
         Rotation::new(dy.atan2(dx))
     };

@@ -98,16 +98,16 @@ impl BroadPhase for AllPairs {
 
 /// A uniform-grid broad phase that finds exactly the pairs [`AllPairs`] finds.
 ///
-/// Each call picks a cell size from the radii (twice the largest radius, or 16× the mean if a
-/// few circles are much bigger), buckets the centres with a counting sort, and tests each
+/// Each call picks a cell size from the radii (the largest radius, or 16× the mean if a few
+/// circles are much bigger), buckets the centres with a counting sort, and tests each
 /// circle only against the circles in its own and the neighbouring cells. Circles larger than half a cell are
 /// tested against everything. Indices are held as `u32` internally (scenes up to 2³²
 /// circles). Circles that can never hit anything under [`circles_hit`]
 /// (non-finite centre, NaN or −∞ radius) are skipped.
 ///
-/// Exactness: two circles that hit are less than one cell apart on each axis, and the cell
+/// Exactness: two circles that hit are less than two cells apart on each axis, and the cell
 /// size carries a relative margin of 1e-4 and is kept at least 2⁻³² of the largest
-/// coordinate, so floating-point rounding in the bucketing cannot push such a pair two
+/// coordinate, so floating-point rounding in the bucketing cannot push such a pair three
 /// cells apart. The grid is also capped at 4 cells per circle (it grows the cells instead), so
 /// memory stays linear however sparse the scene.
 ///
@@ -147,6 +147,9 @@ struct Slot {
 }
 
 const MARGIN: f64 = 1e-4;
+/// How many cells a hitting pair can be apart on one axis. Cells of one radius (reach 2)
+/// search a 5×5 block, about 30% less area than 3×3 cells of one diameter.
+const REACH: usize = 2;
 
 impl Grid {
     /// The side length of the cells used by the last call (0 before any call, or when no
@@ -174,7 +177,8 @@ impl Grid {
         if !(spanx.is_finite() && spany.is_finite()) {
             return false;
         }
-        let mut cell = (2.0 * half * (1.0 + MARGIN)).max(max_abs * 2f64.powi(-32));
+        // A hit needs |dx| < r0 + r1 ≤ 2·half = REACH cells (plus the margin's slack).
+        let mut cell = (2.0 * half / REACH as f64 * (1.0 + MARGIN)).max(max_abs * 2f64.powi(-32));
         let cap = (4 * self.normal.len()).max(16) as f64;
         while (spanx / cell + 1.0) * (spany / cell + 1.0) > cap {
             cell *= 2.0;
@@ -213,9 +217,9 @@ impl Grid {
             *slot += 1;
         }
 
-        // Each cell against itself and its forward neighbours: east, and the three cells of
-        // the row below (contiguous in cell order). Every adjacent pair of cells is visited
-        // once. The inner loop is branch-free: each candidate is written, and kept only if it
+        // Each cell against itself and its forward neighbours (east in its row, then the rows
+        // below; runs of cells in a row are contiguous in cell order). Every pair of nearby
+        // cells is visited once. The inner loop is branch-free: each candidate is written, and kept only if it
         // hits.
         let starts = &self.cell_start;
         let sorted = &self.sorted;
@@ -240,19 +244,26 @@ impl Grid {
                 if here.is_empty() {
                     continue;
                 }
-                let east = if cx + 1 < nx { cell(id + 1) } else { 0..0 };
-                let below = if cy + 1 < ny {
-                    let row = (cy + 1) * nx;
-                    starts[row + cx.saturating_sub(1)] as usize
-                        ..starts[row + (cx + 2).min(nx)] as usize
-                } else {
-                    0..0
+                // REACH cells to the east in this row, then REACH rows below, each the
+                // contiguous run of cells cx − REACH ..= cx + REACH.
+                let east =
+                    starts[id + 1] as usize..starts[cy * nx + (cx + 1 + REACH).min(nx)] as usize;
+                let below = |dy: usize| {
+                    if cy + dy < ny {
+                        let row = (cy + dy) * nx;
+                        starts[row + cx.saturating_sub(REACH)] as usize
+                            ..starts[row + (cx + 1 + REACH).min(nx)] as usize
+                    } else {
+                        0..0
+                    }
                 };
+                let (below1, below2) = (below(1), below(2));
                 for a in here.clone() {
                     let sa = &sorted[a];
                     test(sa, a + 1..here.end);
                     test(sa, east.clone());
-                    test(sa, below.clone());
+                    test(sa, below1.clone());
+                    test(sa, below2.clone());
                 }
             }
         }
