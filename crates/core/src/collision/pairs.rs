@@ -196,8 +196,9 @@ impl Grid {
             let k = &c[i as usize];
             // Clamping is monotone and moves an index by at most the rounding slop, so
             // neighbours stay neighbours.
-            let cx = (((k.x - minx) / cell).floor().max(0.0) as usize).min(nx - 1);
-            let cy = (((k.y - miny) / cell).floor().max(0.0) as usize).min(ny - 1);
+            // x − min ≥ 0, so the truncating cast is the floor (and avoids a libm call).
+            let cx = (((k.x - minx) / cell) as usize).min(nx - 1);
+            let cy = (((k.y - miny) / cell) as usize).min(ny - 1);
             let id = (cx + cy * nx) as u32;
             self.cell_of.push(id);
             self.cell_start[id as usize + 1] += 1;
@@ -232,7 +233,7 @@ impl Grid {
             let pa = Point::new(sa.x, sa.y);
             for sb in &sorted[range] {
                 let hit = circles_hit(pa, sa.r, Point::new(sb.x, sb.y), sb.r);
-                raw[len] = (sa.index.min(sb.index), sa.index.max(sb.index));
+                raw[len] = (sa.index, sb.index);
                 len += hit as usize;
             }
         };
@@ -271,6 +272,9 @@ impl Grid {
         // Two stable counting sorts (by second index, then by first) put the pairs in the
         // all-pairs order in linear time.
         let n = self.circles.len();
+        for p in &mut self.raw[..len] {
+            *p = (p.0.min(p.1), p.0.max(p.1));
+        }
         let raw = &self.raw[..len];
         let counts = &mut self.counts;
         let by_second = &mut self.by_second;
