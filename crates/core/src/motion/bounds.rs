@@ -350,6 +350,24 @@ mod tests {
     }
 
     #[test]
+    fn boxes_land_on_the_floor() {
+        // 9–12 §5.10 Boxes: gravity 0.2 from y = 0; y = 0.1·n(n+1); only the floor stops it
+        let stage = Bounds::new(0.0, f64::NEG_INFINITY, W, H);
+        for (h, frame, rest) in [(50.0, 61, 375.0), (25.0, 62, 387.5), (10.0, 63, 395.0)] {
+            let (mut p, mut v) = (Point::new(100.0, 0.0), Point::ZERO);
+            let half = Point::new(25.0, h / 2.0);
+            let landed = (1..200).find(|&n| {
+                v.y += 0.2;
+                p += v;
+                assert!((p.y - 0.1 * (n * (n + 1)) as f64).abs() < 1e-9 || n >= frame);
+                stage.bounce(&mut p, &mut v, half, 0.0).y
+            });
+            assert_eq!(landed, Some(frame));
+            assert_eq!((p.y, v.y), (rest, 0.0));
+        }
+    }
+
+    #[test]
     fn nan_is_never_out() {
         let stage = Bounds::stage(W, H);
         let (mut p, mut v) = (Point::new(f64::NAN, f64::NAN), Point::new(1.0, 1.0));

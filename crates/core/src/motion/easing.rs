@@ -191,6 +191,16 @@ mod tests {
             rot = ease(rot, 270.0, 0.2);
             assert!((rot - r).abs() < 1e-9);
         }
+        // 5.7 Rotation with Flash's (−180, 180] read-back never settles: it cycles
+        let mut rot: f64 = 90.0;
+        let book = [
+            126.0, 154.8, 177.84, -163.73, -76.98, -7.59, 47.93, 92.35, 127.88, 156.3, 179.04,
+            -162.77,
+        ];
+        for r in book {
+            rot = crate::motion::trig::normalize_degrees(ease(rot, 270.0, 0.2));
+            assert!((rot - r).abs() < 0.01, "{rot} vs {r}");
+        }
         // 5.7 Alpha 0 → 1
         let mut a = 0.0;
         for v in [0.2, 0.36, 0.488] {
