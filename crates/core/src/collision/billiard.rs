@@ -92,7 +92,9 @@ pub struct Response {
     /// Only resolve pairs whose rotated velocities bring them closer (`vel0.x > vel1.x`).
     pub approach_only: bool,
     /// Build the rotation from `dx / dist`, `dy / dist` instead of `atan2`, `sin` and `cos`
-    /// ([`Rotation::from_offset`]): the same physics within rounding, several times cheaper.
+    /// (as [`Rotation::from_offset`]), and with `approach_only` test the approach as
+    /// `(v0 − v1)·d > 0` before rotating anything: the same physics within rounding, several
+    /// times cheaper.
     pub trig_free: bool,
 }
 
@@ -159,9 +161,16 @@ pub fn collide(b0: &mut Body, b1: &mut Body, response: Response) -> bool {
         return false;
     }
     let rot = if response.trig_free {
-        // Rotation::from_offset, without recomputing the distance
         if dist > 0.0 {
-            Rotation { sin: dy / dist, cos: dx / dist }
+            // Cheap early out: the rotated relative velocity is (v0 − v1)·d / dist.
+            let rel = (b0.vel.x - b1.vel.x) * dx + (b0.vel.y - b1.vel.y) * dy;
+            let approaching = rel > 0.0;
+            if response.approach_only && !approaching {
+                return false;
+            }
+            // Rotation::from_offset with one division instead of two
+            let inv = 1.0 / dist;
+            Rotation { sin: dy * inv, cos: dx * inv }
         } else {
             Rotation { sin: 0.0, cos: 1.0 }
         }
