@@ -10,16 +10,22 @@
 //! - [`filters`]: filter parameters as data.
 //! - [`bitmap`]: BitmapData pixels and the library that owns them.
 //! - [`render_list`]: the visible tree flattened in paint order, what renderers read.
+//! - [`motion`]: the book's motion math: trigonometry, velocity, edges, friction, easing,
+//!   springs, attraction, randomness and time-based motion.
+//! - [`collision`]: hit tests, pair loops and a grid broad phase, coordinate rotation, bouncing
+//!   off angled lines and billiard-ball physics.
 //!
 //! Numbers are `f64`, like ActionScript's `Number`; angles in the Flash API are degrees,
 //! clockwise-positive because y points down, while the math helpers take radians.
 
 pub mod bitmap;
+pub mod collision;
 pub mod display;
 pub mod events;
 pub mod filters;
 pub mod geom;
 pub mod graphics;
+pub mod motion;
 pub mod render_list;
 pub mod stage;
 
