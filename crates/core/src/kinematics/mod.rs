@@ -1,0 +1,47 @@
+//! Forward and inverse kinematics (chapters 13 and 14): segments, chains, walking, reaching,
+//! dragging and the two-segment law-of-cosines solver, as math on plain data.
+//!
+//! A [`Segment`] is a limb with a pivot, a length and a rotation in degrees; chains are plain
+//! slices of segments. Nothing here draws: [`Segment::drawing`] and [`Segment::outline`] describe
+//! the shape for whichever drawing API replays them.
+
+mod cosines;
+mod forward;
+mod inverse;
+mod segment;
+
+pub use cosines::{CosinesPose, Elbow, IkError, solve_two_segment, solve_two_segment_book, triangle_angle};
+pub use forward::{
+    FloorRule, GALLOP_PHASE, GRAVITY, JointMode, Leg, ParamRange, WALK_PHASE, WalkParams, WalkStep,
+    Walker, chain_tip, pin_to, pose_chain,
+};
+pub use inverse::{BouncingBall, drag, drag_chain, point_at, position, reach, reach_chain, touches};
+pub use segment::{
+    Circle, DEFAULT_SEGMENT_COLOR, PIN_RADIUS, RoundRect, Segment, SegmentDrawing, normalize_degrees,
+};
+
+use std::fmt;
+
+/// Why a chain operation was refused.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum KinematicsError {
+    /// A per-segment array did not have one entry per segment.
+    LengthMismatch {
+        /// Number of segments in the chain.
+        segments: usize,
+        /// Number of values given.
+        values: usize,
+    },
+}
+
+impl fmt::Display for KinematicsError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            KinematicsError::LengthMismatch { segments, values } => {
+                write!(f, "chain has {segments} segments but {values} values were given")
+            }
+        }
+    }
+}
+
+impl std::error::Error for KinematicsError {}
