@@ -45,7 +45,7 @@ impl std::error::Error for IkError {}
 /// negative or not finite, or `opposite` is negative or not finite.
 pub fn triangle_angle(adjacent1: f64, adjacent2: f64, opposite: f64) -> Option<f64> {
     let ok = |v: f64| v.is_finite() && v > 0.0;
-    if !ok(adjacent1) || !ok(adjacent2) || !(opposite.is_finite() && opposite >= 0.0) {
+    if !ok(adjacent1) || !ok(adjacent2) || !opposite.is_finite() || opposite < 0.0 {
         return None;
     }
     let cos = (adjacent1 * adjacent1 + adjacent2 * adjacent2 - opposite * opposite)
@@ -88,7 +88,16 @@ impl CosinesPose {
     }
 }
 
-fn pose(base: Point, a: f64, b: f64, target: Point, elbow: Elbow, c: f64, big_b: f64, big_c: f64) -> CosinesPose {
+/// Builds the pose from the triangle `(c, B, C)`.
+fn pose(
+    base: Point,
+    a: f64,
+    b: f64,
+    target: Point,
+    elbow: Elbow,
+    triangle: (f64, f64, f64),
+) -> CosinesPose {
+    let (c, big_b, big_c) = triangle;
     let d = (target.y - base.y).atan2(target.x - base.x);
     let (base_rad, e) = match elbow {
         Elbow::Clockwise => (d + big_b, d + big_b + PI + big_c),
@@ -112,11 +121,17 @@ fn pose(base: Point, a: f64, b: f64, target: Point, elbow: Elbow, c: f64, big_b:
 ///
 /// `a` is the base segment's length and `b` the end segment's. Kept to reproduce the book's
 /// failures: a target on the base (c = 0), or closer than `|a − b|`, gives NaN angles.
-pub fn solve_two_segment_book(base: Point, a: f64, b: f64, target: Point, elbow: Elbow) -> CosinesPose {
+pub fn solve_two_segment_book(
+    base: Point,
+    a: f64,
+    b: f64,
+    target: Point,
+    elbow: Elbow,
+) -> CosinesPose {
     let c = Point::distance(base, target).min(a + b);
     let big_b = ((b * b - a * a - c * c) / (-2.0 * a * c)).acos();
     let big_c = ((c * c - a * a - b * b) / (-2.0 * a * b)).acos();
-    pose(base, a, b, target, elbow, c, big_b, big_c)
+    pose(base, a, b, target, elbow, (c, big_b, big_c))
 }
 
 /// Solves the two-segment arm with its base pivot at `base` (base segment length `a`, end
@@ -151,7 +166,7 @@ pub fn solve_two_segment(
     let clamp = |v: f64| v.clamp(-1.0, 1.0);
     let big_b = clamp((b * b - a * a - c * c) / (-2.0 * a * c)).acos();
     let big_c = clamp((c * c - a * a - b * b) / (-2.0 * a * b)).acos();
-    Ok(pose(base, a, b, target, elbow, c, big_b, big_c))
+    Ok(pose(base, a, b, target, elbow, (c, big_b, big_c)))
 }
 
 #[cfg(test)]
@@ -190,8 +205,11 @@ mod tests {
     #[test]
     fn target_100_0() {
         // §5.7: B = C = 60°, D = 0.
-        let p = solve_two_segment(O, 100.0, 100.0, Point::new(100.0, 0.0), Elbow::Clockwise).unwrap();
-        assert!((deg(p.base_angle) - 60.0).abs() < 1e-9 && (deg(p.elbow_angle) - 60.0).abs() < 1e-9);
+        let p =
+            solve_two_segment(O, 100.0, 100.0, Point::new(100.0, 0.0), Elbow::Clockwise).unwrap();
+        assert!(
+            (deg(p.base_angle) - 60.0).abs() < 1e-9 && (deg(p.elbow_angle) - 60.0).abs() < 1e-9
+        );
         assert_eq!(p.direction, 0.0);
         assert!((p.base_rotation - 60.0).abs() < 1e-9);
         assert!(near(p.elbow, 50.0, 86.6025404, 1e-7));
@@ -247,7 +265,8 @@ mod tests {
     #[test]
     fn beyond_reach_is_a_straight_arm() {
         // §5.7: target (300, 0).
-        let p = solve_two_segment(O, 100.0, 100.0, Point::new(300.0, 0.0), Elbow::Clockwise).unwrap();
+        let p =
+            solve_two_segment(O, 100.0, 100.0, Point::new(300.0, 0.0), Elbow::Clockwise).unwrap();
         assert_eq!(p.reach, 200.0);
         assert_eq!(p.base_angle, 0.0);
         assert!((deg(p.elbow_angle) - 180.0).abs() < 1e-12);
@@ -284,7 +303,9 @@ mod tests {
     #[test]
     fn bad_input_errors() {
         let t = Point::new(1.0, 1.0);
-        for (a, b) in [(0.0, 1.0), (1.0, -1.0), (f64::NAN, 1.0), (1.0, f64::INFINITY), (f64::MAX, f64::MAX)] {
+        for (a, b) in
+            [(0.0, 1.0), (1.0, -1.0), (f64::NAN, 1.0), (1.0, f64::INFINITY), (f64::MAX, f64::MAX)]
+        {
             assert_eq!(solve_two_segment(O, a, b, t, Elbow::Clockwise), Err(IkError::BadLength));
         }
         let nan = Point::new(f64::NAN, 0.0);
@@ -299,7 +320,8 @@ mod tests {
         // Cosines.as: base segment at the stage centre.
         let base = Point::new(275.0, 200.0);
         let mouse = Point::new(395.0, 250.0);
-        let (mut seg1, mut seg0) = (Segment::new(100.0, 20.0).at(275.0, 200.0), Segment::new(100.0, 20.0));
+        let (mut seg1, mut seg0) =
+            (Segment::new(100.0, 20.0).at(275.0, 200.0), Segment::new(100.0, 20.0));
         let p = solve_two_segment(base, 100.0, 100.0, mouse, Elbow::Clockwise).unwrap();
         p.apply(&mut seg1, &mut seg0);
         assert!((seg0.rotation() - normalize_degrees(333.1614668)).abs() < 1e-7);

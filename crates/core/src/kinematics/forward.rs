@@ -124,6 +124,8 @@ impl WalkParams {
     /// Calf range slider: 0 to 90, default 45.
     pub const CALF_RANGE: ParamRange = ParamRange { min: 0.0, max: 90.0, default: 45.0 };
     /// Calf offset slider: −3.14 to 3.14, default −1.57 (not exactly −π/2).
+    // The book's slider uses these rounded numbers, and the golden values depend on them.
+    #[allow(clippy::approx_constant)]
     pub const CALF_OFFSET: ParamRange = ParamRange { min: -3.14, max: 3.14, default: -1.57 };
 
     /// Thigh rotation at `cycle`: `sin(cycle)·thigh_range + thigh_base`, degrees.
@@ -297,7 +299,7 @@ impl Walker {
     fn check_floor(&mut self, i: usize) -> bool {
         let bottom = self.calf_bottom(i);
         // `>` is false for NaN, so a NaN pose never moves the body.
-        if !(bottom > self.floor) {
+        if bottom.is_nan() || bottom <= self.floor {
             return false;
         }
         let dy = bottom - self.floor;
@@ -416,6 +418,7 @@ mod tests {
     }
 
     #[test]
+    #[allow(clippy::approx_constant)]
     fn table_13_1_ranges() {
         // §5.3 / Table 13-1.
         let t = [
@@ -435,6 +438,7 @@ mod tests {
     }
 
     #[test]
+    #[allow(clippy::approx_constant)]
     fn slider_mapping() {
         // §5.2: handle.y with a 94-px travel.
         let cases = [

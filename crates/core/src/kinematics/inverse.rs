@@ -262,8 +262,12 @@ mod tests {
     fn play_ball_frames() {
         // §5.5 PlayBall: g 0.5, bounce −0.9, r 40, 550×400.
         let mut b = BouncingBall::play_ball();
-        let expected =
-            [(40.0, 40.0, -9.0, -0.45), (40.0, 40.05, 8.1, 0.05), (48.1, 40.6, 8.1, 0.55), (56.2, 41.65, 8.1, 1.05)];
+        let expected = [
+            (40.0, 40.0, -9.0, -0.45),
+            (40.0, 40.05, 8.1, 0.05),
+            (48.1, 40.6, 8.1, 0.55),
+            (56.2, 41.65, 8.1, 1.05),
+        ];
         for (x, y, vx, vy) in expected {
             b.step(0.5, -0.9, 550.0, 400.0);
             assert!(near(b.position(), x, y, 1e-9), "{b:?}");
@@ -273,7 +277,9 @@ mod tests {
         assert!(!b.kick_if_touched(Point::new(1000.0, 1000.0), 0.5));
         assert_eq!(b, before);
         assert!(b.kick_if_touched(b.position(), 0.75));
-        assert!((b.vx - (before.vx + 0.5)).abs() < 1e-12 && (b.vy - (before.vy - 1.0)).abs() < 1e-12);
+        assert!(
+            (b.vx - (before.vx + 0.5)).abs() < 1e-12 && (b.vy - (before.vy - 1.0)).abs() < 1e-12
+        );
         // Exactly one radius away is not a touch (strict <).
         assert!(!touches(Point::new(b.x + 40.0, b.y), &b));
     }

@@ -10,14 +10,19 @@ mod forward;
 mod inverse;
 mod segment;
 
-pub use cosines::{CosinesPose, Elbow, IkError, solve_two_segment, solve_two_segment_book, triangle_angle};
+pub use cosines::{
+    CosinesPose, Elbow, IkError, solve_two_segment, solve_two_segment_book, triangle_angle,
+};
 pub use forward::{
     FloorRule, GALLOP_PHASE, GRAVITY, JointMode, Leg, ParamRange, WALK_PHASE, WalkParams, WalkStep,
     Walker, chain_tip, pin_to, pose_chain,
 };
-pub use inverse::{BouncingBall, drag, drag_chain, point_at, position, reach, reach_chain, touches};
+pub use inverse::{
+    BouncingBall, drag, drag_chain, point_at, position, reach, reach_chain, touches,
+};
 pub use segment::{
-    Circle, DEFAULT_SEGMENT_COLOR, PIN_RADIUS, RoundRect, Segment, SegmentDrawing, normalize_degrees,
+    Circle, DEFAULT_SEGMENT_COLOR, PIN_RADIUS, RoundRect, Segment, SegmentDrawing,
+    normalize_degrees,
 };
 
 use std::fmt;

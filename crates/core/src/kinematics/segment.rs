@@ -304,7 +304,10 @@ mod tests {
         // §5.1: 450 → 90, 300 → −60, 405 → 45; the pin does not change.
         let mut s = Segment::new(100.0, 20.0).at(5.0, 7.0);
         for (set, read) in [(450.0, 90.0), (300.0, -60.0), (405.0, 45.0), (-180.0, 180.0)] {
-            let raw = Point::new(5.0 + 100.0 * f64::to_radians(set).cos(), 7.0 + 100.0 * f64::to_radians(set).sin());
+            let raw = Point::new(
+                5.0 + 100.0 * f64::to_radians(set).cos(),
+                7.0 + 100.0 * f64::to_radians(set).sin(),
+            );
             s.set_rotation(set);
             assert_eq!(s.rotation(), read);
             assert!(near(s.pin(), raw.x, raw.y, 1e-9));

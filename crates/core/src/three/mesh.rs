@@ -154,7 +154,11 @@ impl Mesh {
         for (i, t) in triangles.iter().enumerate() {
             for index in [t.a, t.b, t.c] {
                 if index >= points.len() {
-                    return Err(MeshError::IndexOutOfRange { triangle: i, index, points: points.len() });
+                    return Err(MeshError::IndexOutOfRange {
+                        triangle: i,
+                        index,
+                        points: points.len(),
+                    });
                 }
             }
         }
@@ -280,7 +284,11 @@ mod tests {
     #[test]
     fn depth_is_minimum_z() {
         // Ch17 fact 24.
-        let d = triangle_depth(Vec3::new(0.0, 0.0, 200.0), Vec3::new(0.0, 0.0, 250.0), Vec3::new(0.0, 0.0, 300.0));
+        let d = triangle_depth(
+            Vec3::new(0.0, 0.0, 200.0),
+            Vec3::new(0.0, 0.0, 250.0),
+            Vec3::new(0.0, 0.0, 300.0),
+        );
         assert_eq!(d, 200.0);
     }
 

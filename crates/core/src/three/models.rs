@@ -28,7 +28,12 @@ fn mesh(points: Vec<Point3D>, tris: &[[usize; 3]], color: impl Fn(usize) -> u32)
 
 /// `Square3D`: four corners of a 200 × 200 square at z = 100, for a closed outline. No centre.
 pub fn square() -> Vec<Point3D> {
-    points(&[(-100.0, -100.0, 100.0), (100.0, -100.0, 100.0), (100.0, 100.0, 100.0), (-100.0, 100.0, 100.0)])
+    points(&[
+        (-100.0, -100.0, 100.0),
+        (100.0, -100.0, 100.0),
+        (100.0, 100.0, 100.0),
+        (-100.0, 100.0, 100.0),
+    ])
 }
 
 /// `SpinningE`: the 12-corner outline of a letter E at z = 100, without a centre offset. Its
@@ -288,15 +293,23 @@ mod tests {
         for (k, &(x, y)) in A_XY.iter().enumerate() {
             assert_eq!((flat.points[k].x, flat.points[k].y, flat.points[k].z), (x, y, 100.0));
             assert_eq!((ex.points[k].x, ex.points[k].y, ex.points[k].z), (x, y, -50.0));
-            assert_eq!((ex.points[11 + k].x, ex.points[11 + k].y, ex.points[11 + k].z), (x, y, 50.0));
+            assert_eq!(
+                (ex.points[11 + k].x, ex.points[11 + k].y, ex.points[11 + k].z),
+                (x, y, 50.0)
+            );
         }
         assert_eq!(flat.triangles[6], Triangle::new(9, 5, 10, 0xffcccc));
         assert_eq!(ex.triangles[43], Triangle::new(8, 19, 21, 0xcccc66));
         assert_eq!(ex.triangles[11], Triangle::new(11, 19, 12, 0xcc6666));
         assert_eq!(ex.triangles[0].color, 0x6666cc);
         let printed = extruded_a(ExtrudedAPalette::PrintedListing);
-        assert_eq!((printed.triangles[30].color, printed.triangles[31].color), (0xcccccc, 0xc00000));
-        assert!(extruded_a(ExtrudedAPalette::default()).triangles.iter().all(|t| t.color == 0xcccccc));
+        assert_eq!(
+            (printed.triangles[30].color, printed.triangles[31].color),
+            (0xcccccc, 0xc00000)
+        );
+        assert!(
+            extruded_a(ExtrudedAPalette::default()).triangles.iter().all(|t| t.color == 0xcccccc)
+        );
     }
 
     #[test]
@@ -321,15 +334,22 @@ mod tests {
         assert_eq!(xyz(0), (200.0, 0.0, -100.0));
         assert_eq!(xyz(1), (200.0, 0.0, 100.0));
         let p2 = xyz(2);
-        assert!((p2.0 - 190.2113032590307).abs() < 1e-12 && (p2.1 - 61.803398874989476).abs() < 1e-12);
+        assert!(
+            (p2.0 - 190.2113032590307).abs() < 1e-12 && (p2.1 - 61.803398874989476).abs() < 1e-12
+        );
         let p39 = xyz(39);
-        assert!((p39.0 - 190.2113032590307).abs() < 1e-12 && (p39.1 + 61.80339887498953).abs() < 1e-12);
+        assert!(
+            (p39.0 - 190.2113032590307).abs() < 1e-12 && (p39.1 + 61.80339887498953).abs() < 1e-12
+        );
         let idx = |t: usize| [c.triangles[t].a, c.triangles[t].b, c.triangles[t].c];
         assert_eq!(idx(0), [0, 3, 1]);
         assert_eq!(idx(1), [0, 2, 3]);
         assert_eq!(idx(38), [38, 1, 39]);
         assert_eq!(idx(39), [38, 0, 1]);
-        assert_eq!(cylinder(2, CylinderWinding::Corrected), Err(MeshError::TooFewFaces { min: 3, got: 2 }));
+        assert_eq!(
+            cylinder(2, CylinderWinding::Corrected),
+            Err(MeshError::TooFewFaces { min: 3, got: 2 })
+        );
     }
 
     #[test]

@@ -186,8 +186,7 @@ mod tests {
     #[test]
     fn velocity_with_friction() {
         // Ch15 fact 15.
-        let mut b = Body3D::default();
-        b.velocity = Vec3::new(1.0, 0.0, 0.0);
+        let mut b = Body3D { velocity: Vec3::new(1.0, 0.0, 0.0), ..Body3D::default() };
         b.step_with_friction(0.98);
         assert_eq!((b.position.x, b.velocity.x), (1.0, 0.98));
         b.step_with_friction(0.98);

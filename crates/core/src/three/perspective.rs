@@ -70,10 +70,8 @@ impl Perspective {
     /// gives `None`.
     pub fn project(&self, p: Vec3) -> Option<Projection> {
         let scale = self.scale(p.z)?;
-        let screen = Point::new(
-            self.vanishing_point.x + p.x * scale,
-            self.vanishing_point.y + p.y * scale,
-        );
+        let screen =
+            Point::new(self.vanishing_point.x + p.x * scale, self.vanishing_point.y + p.y * scale);
         screen.is_finite().then_some(Projection { screen, scale })
     }
 }

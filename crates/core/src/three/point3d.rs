@@ -34,14 +34,7 @@ impl Default for Point3D {
 impl Point3D {
     /// A vertex at (x, y, z) with focal length 250, vanishing point (0, 0) and no centre offset.
     pub const fn new(x: f64, y: f64, z: f64) -> Point3D {
-        Point3D {
-            x,
-            y,
-            z,
-            fl: BOOK_FOCAL_LENGTH,
-            vanishing_point: Point::ZERO,
-            center: Vec3::ZERO,
-        }
+        Point3D { x, y, z, fl: BOOK_FOCAL_LENGTH, vanishing_point: Point::ZERO, center: Vec3::ZERO }
     }
 
     /// The model-space position.

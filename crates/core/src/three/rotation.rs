@@ -57,14 +57,26 @@ mod tests {
     #[test]
     fn quarter_turns() {
         // Ch15 facts 8–10.
-        assert!(near(rotate_y(Vec3::new(100.0, 0.0, 0.0), FRAC_PI_2), Vec3::new(0.0, 0.0, 100.0), 1e-12));
+        assert!(near(
+            rotate_y(Vec3::new(100.0, 0.0, 0.0), FRAC_PI_2),
+            Vec3::new(0.0, 0.0, 100.0),
+            1e-12
+        ));
         assert!(near(
             rotate_y(Vec3::new(-100.0, -100.0, -100.0), FRAC_PI_2),
             Vec3::new(100.0, -100.0, -100.0),
             1e-12
         ));
-        assert!(near(rotate_x(Vec3::new(0.0, 100.0, 0.0), FRAC_PI_2), Vec3::new(0.0, 0.0, 100.0), 1e-12));
-        assert!(near(rotate_z(Vec3::new(100.0, 0.0, 0.0), FRAC_PI_2), Vec3::new(0.0, 100.0, 0.0), 1e-12));
+        assert!(near(
+            rotate_x(Vec3::new(0.0, 100.0, 0.0), FRAC_PI_2),
+            Vec3::new(0.0, 0.0, 100.0),
+            1e-12
+        ));
+        assert!(near(
+            rotate_z(Vec3::new(100.0, 0.0, 0.0), FRAC_PI_2),
+            Vec3::new(0.0, 100.0, 0.0),
+            1e-12
+        ));
     }
 
     #[test]
