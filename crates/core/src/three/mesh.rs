@@ -121,7 +121,9 @@ pub struct Face {
 #[derive(Debug, Clone, Default)]
 pub struct FaceList {
     faces: Vec<Face>,
+    unsorted: Vec<Face>,
     screen: Vec<Option<Point>>,
+    keyed: Vec<(i64, usize)>,
 }
 
 impl FaceList {
@@ -263,7 +265,11 @@ impl Mesh {
             });
         }
         if options.depth_sort {
-            super::sort_by_depth(&mut list.faces, |f| f.depth);
+            // Sort small (key, index) pairs, then gather, rather than moving whole faces.
+            super::zsort::sort_keyed(list.faces.iter().map(|f| f.depth), &mut list.keyed);
+            std::mem::swap(&mut list.faces, &mut list.unsorted);
+            list.faces.clear();
+            list.faces.extend(list.keyed.iter().map(|&(_, i)| list.unsorted[i]));
         }
     }
 }
