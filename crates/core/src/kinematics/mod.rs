@@ -4,6 +4,21 @@
 //! A [`Segment`] is a limb with a pivot, a length and a rotation in degrees; chains are plain
 //! slices of segments. Nothing here draws: [`Segment::drawing`] and [`Segment::outline`] describe
 //! the shape for whichever drawing API replays them.
+//!
+//! ```
+//! use kinetica_core::geom::Point;
+//! use kinetica_core::kinematics::{Elbow, Segment, solve_two_segment};
+//!
+//! // Cosines.as: the upper arm's pivot at the stage centre, the hand at the mouse.
+//! let base = Point::new(275.0, 200.0);
+//! let mouse = Point::new(395.0, 250.0);
+//! let pose = solve_two_segment(base, 100.0, 100.0, mouse, Elbow::Clockwise)?;
+//! let mut upper = Segment::new(100.0, 20.0).at(base.x, base.y);
+//! let mut lower = Segment::new(100.0, 20.0);
+//! pose.apply(&mut upper, &mut lower);
+//! assert!(Point::distance(lower.pin(), mouse) < 1e-9);
+//! # Ok::<(), kinetica_core::kinematics::IkError>(())
+//! ```
 
 mod cosines;
 mod forward;

@@ -88,7 +88,7 @@ mod tests {
 
     #[test]
     fn adjust_color_truncates() {
-        // Ch17 fact 41.
+        // ch15-17 fact 41.
         assert_eq!(adjust_color(0xFF0000, 0.5), 0x7F0000);
         assert_eq!(adjust_color(0xFFFFFF, 0.5), 0x7F7F7F);
         assert_eq!(adjust_color(0xCCCCCC, 0.5), 0x666666);
@@ -106,7 +106,7 @@ mod tests {
 
     #[test]
     fn brightness_clamp() {
-        // Ch17 fact 43.
+        // ch15-17 fact 43.
         assert_eq!(Light::new(0.0, 0.0, 0.0, 2.0).brightness(), 1.0);
         let mut l = Light::default();
         assert_eq!((l.x, l.y, l.z, l.brightness()), (-100.0, -100.0, -100.0, 1.0));
@@ -120,7 +120,7 @@ mod tests {
 
     #[test]
     fn factor_by_angle() {
-        // Ch17 fact 40: parallel 0, antiparallel full, perpendicular half.
+        // ch15-17 fact 40: parallel 0, antiparallel full, perpendicular half.
         let n = Vec3::new(0.0, 0.0, 1.0);
         assert_eq!(Light::new(0.0, 0.0, 100.0, 1.0).factor(n), 0.0);
         assert_eq!(Light::new(0.0, 0.0, -100.0, 1.0).factor(n), 1.0);

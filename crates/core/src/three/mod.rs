@@ -5,6 +5,21 @@
 //! The frame is the book's: x right, y **down**, z **into** the screen; the eye sits at
 //! `z = −focal_length`. Angles are radians. Everything that cannot be drawn (at or behind the
 //! eye) is reported as `None` rather than projected to infinity.
+//!
+//! ```
+//! use kinetica_core::three::{Light, RenderOptions, models};
+//!
+//! // One frame of the lit cube: spin, then fill the faces in the order given.
+//! let mut cube = models::cube();
+//! cube.set_vanishing_point(275.0, 200.0);
+//! cube.rotate_x(0.6);
+//! cube.rotate_y(0.6);
+//! let faces = cube.render(Some(&Light::default()), RenderOptions::default());
+//! assert_eq!(faces.len(), 6); // three faces of two triangles turned toward the viewer
+//! for face in &faces {
+//!     let _fill = (face.points, face.color);
+//! }
+//! ```
 
 mod light;
 mod mesh;

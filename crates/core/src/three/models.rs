@@ -267,7 +267,7 @@ mod tests {
 
     #[test]
     fn counts() {
-        // Ch16 fact 25.
+        // ch15-17 fact 25.
         assert_eq!(square().len(), 4);
         assert_eq!(letter_e().len(), 12);
         for (m, p, t) in [
@@ -287,7 +287,7 @@ mod tests {
 
     #[test]
     fn a_data() {
-        // Ch16 facts 26–28.
+        // ch15-17 fact 26–28.
         let flat = letter_a();
         let ex = extruded_a(ExtrudedAPalette::Faces);
         for (k, &(x, y)) in A_XY.iter().enumerate() {
@@ -314,7 +314,7 @@ mod tests {
 
     #[test]
     fn cube_and_pyramid_data() {
-        // Ch16 facts 29–30.
+        // ch15-17 fact 29–30.
         let c = cube();
         assert_eq!((c.points[2].x, c.points[2].y, c.points[2].z), (100.0, 100.0, -100.0));
         assert_eq!((c.points[6].x, c.points[6].y, c.points[6].z), (100.0, 100.0, 100.0));
@@ -328,7 +328,7 @@ mod tests {
 
     #[test]
     fn cylinder_data() {
-        // Ch16 fact 31.
+        // ch15-17 fact 31.
         let c = cylinder(20, CylinderWinding::Printed).unwrap();
         let xyz = |i: usize| (c.points[i].x, c.points[i].y, c.points[i].z);
         assert_eq!(xyz(0), (200.0, 0.0, -100.0));
@@ -354,7 +354,7 @@ mod tests {
 
     #[test]
     fn cube_screen_positions() {
-        // Ch15/16 fact 7: vp (275, 200), centre (0, 0, 200).
+        // ch15-17 fact 7: vp (275, 200), centre (0, 0, 200).
         let mut c = cube();
         c.set_vanishing_point(275.0, 200.0);
         let expected = [
@@ -375,7 +375,7 @@ mod tests {
 
     #[test]
     fn culling_at_rest() {
-        // Ch17 facts 33–37.
+        // ch15-17 fact 33–37.
         let mut c = cube();
         c.set_vanishing_point(275.0, 200.0);
         assert_eq!(front_facing(&c), vec![0, 1]);
@@ -419,7 +419,7 @@ mod tests {
 
     #[test]
     fn depths_and_sort() {
-        // Ch17 fact 24: ExtrudedA at rest: 0–10 depth −50, 11–21 50, sides −50; descending
+        // ch15-17 fact 24: ExtrudedA at rest: 0–10 depth −50, 11–21 50, sides −50; descending
         // sort puts 11–21 first.
         let ex = extruded_a(ExtrudedAPalette::Faces);
         for t in 0..44 {
@@ -435,7 +435,7 @@ mod tests {
 
     #[test]
     fn cube_normals_and_light() {
-        // Ch17 facts 38–39, 42.
+        // ch15-17 fact 38–39, 42.
         let c = cube();
         assert_eq!(c.normal(0), Some(Vec3::new(0.0, 0.0, 40000.0)));
         let light = Light::default();

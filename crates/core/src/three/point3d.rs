@@ -120,7 +120,7 @@ mod tests {
 
     #[test]
     fn screen_with_centre_and_vp() {
-        // Ch15 fact 5.
+        // ch15-17 fact 5.
         let mut p = Point3D::new(100.0, 0.0, 0.0);
         p.set_vanishing_point(275.0, 200.0);
         p.set_center(0.0, 0.0, 200.0);
@@ -132,7 +132,7 @@ mod tests {
 
     #[test]
     fn defaults() {
-        // Ch15 fact 6.
+        // ch15-17 fact 6.
         let p = Point3D::default();
         assert_eq!((p.fl, p.vanishing_point, p.center), (250.0, Point::ZERO, Vec3::ZERO));
         assert_eq!(p.screen_x(), 0.0);
