@@ -7,7 +7,8 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use kinetica_core::geom::Point;
 use kinetica_core::three::models::{self, CylinderWinding, ExtrudedAPalette};
 use kinetica_core::three::{
-    FaceList, Light, Mesh, Perspective, RenderOptions, Vec3, depth_order, rotate_x, rotate_y,
+    DepthSorter, FaceList, Light, Mesh, Perspective, RenderOptions, Vec3, depth_order, rotate_x,
+    rotate_y,
 };
 use std::hint::black_box;
 
@@ -91,6 +92,20 @@ fn point_cloud(c: &mut Criterion) {
                 depths.push(p.z);
             }
             black_box((&screen, depth_order(&depths)));
+        })
+    });
+    let mut pts = cloud.clone();
+    let mut sorter = DepthSorter::new();
+    group.bench_function("rotate_project_sort_coherent", |b| {
+        b.iter(|| {
+            screen.clear();
+            depths.clear();
+            for p in &mut pts {
+                *p = rotate_y(rotate_x(*p, ANGLE_X), ANGLE_Y);
+                screen.push(view.project(*p));
+                depths.push(p.z);
+            }
+            black_box((&screen, sorter.sort(&depths)));
         })
     });
     group.finish();
