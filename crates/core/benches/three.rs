@@ -7,8 +7,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use kinetica_core::geom::Point;
 use kinetica_core::three::models::{self, CylinderWinding, ExtrudedAPalette};
 use kinetica_core::three::{
-    DepthSorter, FaceList, Light, Mesh, Perspective, RenderOptions, Vec3, depth_order, rotate_x,
-    rotate_y,
+    FaceList, Light, Mesh, Perspective, RenderOptions, Vec3, depth_order, rotate_x, rotate_y,
 };
 use std::hint::black_box;
 
@@ -37,6 +36,16 @@ fn mesh_group(c: &mut Criterion, name: &str, mut mesh: Mesh) {
     });
     let mut m = mesh.clone();
     let mut list = FaceList::new();
+    let cull_only = RenderOptions { cull_back_faces: true, depth_sort: false };
+    group.bench_function("rotate_project_cull", |b| {
+        b.iter(|| {
+            m.rotate_x(ANGLE_X);
+            m.rotate_y(ANGLE_Y);
+            m.render_into(None, cull_only, &mut list);
+            black_box(list.faces());
+        })
+    });
+    let mut m = mesh.clone();
     group.bench_function("rotate_project_cull_sort_light", |b| {
         b.iter(|| {
             m.rotate_x(ANGLE_X);
@@ -92,20 +101,6 @@ fn point_cloud(c: &mut Criterion) {
                 depths.push(p.z);
             }
             black_box((&screen, depth_order(&depths)));
-        })
-    });
-    let mut pts = cloud.clone();
-    let mut sorter = DepthSorter::new();
-    group.bench_function("rotate_project_sort_coherent", |b| {
-        b.iter(|| {
-            screen.clear();
-            depths.clear();
-            for p in &mut pts {
-                *p = rotate_y(rotate_x(*p, ANGLE_X), ANGLE_Y);
-                screen.push(view.project(*p));
-                depths.push(p.z);
-            }
-            black_box((&screen, sorter.sort(&depths)));
         })
     });
     group.finish();

@@ -41,4 +41,4 @@ pub use perspective::{BOOK_FOCAL_LENGTH, Perspective, Projection, perspective_sc
 pub use point3d::Point3D;
 pub use rotation::{rotate_x, rotate_y, rotate_z, spin_from_mouse};
 pub use vec3::Vec3;
-pub use zsort::{DepthSorter, depth_order, sort_by_depth};
+pub use zsort::{depth_order, sort_by_depth};

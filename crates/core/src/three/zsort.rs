@@ -30,37 +30,6 @@ pub fn depth_order(depths: &[f64]) -> Vec<usize> {
     keyed.into_iter().map(|(_, i)| i).collect()
 }
 
-/// A depth sort that keeps last frame's order as the starting point of the next: objects move
-/// little between frames, so the input is nearly sorted and the sort has little to do.
-///
-/// The result is always exactly [`depth_order`]'s, whatever the previous frames were.
-#[derive(Debug, Clone, Default)]
-pub struct DepthSorter {
-    keyed: Vec<(i64, usize)>,
-    order: Vec<usize>,
-}
-
-impl DepthSorter {
-    /// A sorter with no history.
-    pub fn new() -> DepthSorter {
-        DepthSorter::default()
-    }
-
-    /// Indices of `depths`, farthest first, ties by index, NaN last (as [`depth_order`]).
-    pub fn sort(&mut self, depths: &[f64]) -> &[usize] {
-        if self.order.len() != depths.len() {
-            self.order.clear();
-            self.order.extend(0..depths.len());
-        }
-        self.keyed.clear();
-        self.keyed.extend(self.order.iter().map(|&i| (sort_key(depths[i]), i)));
-        self.keyed.sort_unstable_by_key(|&(k, i)| (Reverse(k), i));
-        self.order.clear();
-        self.order.extend(self.keyed.iter().map(|&(_, i)| i));
-        &self.order
-    }
-}
-
 /// Sorts `items` in place, farthest (largest `depth`) first, stably; NaN depths count as −∞
 /// and go last.
 pub fn sort_by_depth<T>(items: &mut [T], mut depth: impl FnMut(&T) -> f64) {
@@ -94,17 +63,6 @@ mod tests {
     }
 
     proptest! {
-        #[test]
-        fn sorter_matches_depth_order_frame_after_frame(
-            frames in proptest::collection::vec(proptest::collection::vec(-50.0..50.0f64, 0..60), 1..6),
-        ) {
-            let mut sorter = DepthSorter::new();
-            for z in &frames {
-                let z: Vec<f64> = z.iter().map(|v| v.round()).collect();
-                prop_assert_eq!(sorter.sort(&z), &depth_order(&z)[..]);
-            }
-        }
-
         #[test]
         fn matches_a_stable_sort(z in proptest::collection::vec(-1e3..1e3f64, 0..200), dup in 0usize..5) {
             // Force ties by rounding some values.
