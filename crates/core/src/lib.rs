@@ -14,6 +14,9 @@
 //!   springs, attraction, randomness and time-based motion.
 //! - [`collision`]: hit tests, pair loops and a grid broad phase, coordinate rotation, bouncing
 //!   off angled lines and billiard-ball physics.
+//! - [`kinematics`]: segments, forward and inverse kinematics, walking (chapters 13–14).
+//! - [`three`]: the book's 3D engine: perspective, rotation, culling, lighting, models (15–17).
+//! - [`matrices`]: matrix arithmetic and matrices as transforms (chapter 18).
 //!
 //! Numbers are `f64`, like ActionScript's `Number`; angles in the Flash API are degrees,
 //! clockwise-positive because y points down, while the math helpers take radians.
@@ -25,9 +28,12 @@ pub mod events;
 pub mod filters;
 pub mod geom;
 pub mod graphics;
+pub mod kinematics;
+pub mod matrices;
 pub mod motion;
 pub mod render_list;
 pub mod stage;
+pub mod three;
 
 pub use display::{DisplayError, DisplayList, DisplayObject, ObjectId};
 pub use geom::{ColorTransform, Matrix, MatrixError, Point, Rectangle};
