@@ -1,5 +1,22 @@
-//! The Kinetica sandbox binary.
+//! The `kinetica-sandbox` binary: parses the command line, then runs a command or opens the app.
 
-fn main() {
-    println!("kinetica-sandbox {}", env!("CARGO_PKG_VERSION"));
+use std::process::ExitCode;
+
+fn main() -> ExitCode {
+    let mut stdout = std::io::stdout().lock();
+    let result =
+        kinetica_sandbox::run(std::env::args_os(), &mut stdout).and_then(|action| match action {
+            kinetica_sandbox::Action::Done => Ok(()),
+            kinetica_sandbox::Action::OpenApp(options) => {
+                drop(stdout);
+                kinetica_sandbox::app::open(options)
+            }
+        });
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("kinetica-sandbox: {e}");
+            ExitCode::from(e.code)
+        }
+    }
 }

@@ -1,0 +1,592 @@
+//! The desktop app: the catalog on the left, the stage in the centre, parameters, time
+//! controls, trace and overlays on the right, the frame-time graph at the bottom.
+//!
+//! The stage is drawn by the CPU backend and uploaded as an egui texture whenever the demo
+//! advances; the demo advances on a fixed step (its frame rate times the speed), not once
+//! per UI refresh.
+
+mod graph;
+pub mod keys;
+pub mod overlay;
+pub mod view;
+
+use crate::clock::{FixedStep, SPEED_RANGE};
+use crate::demo_api::{self as demos, DemoEntry, Overlay, RunningDemo};
+use crate::error::CliError;
+use eframe::egui::{
+    self, Color32, ColorImage, Event, EventFilter, Id, Key, Modifiers, PointerButton, Rect, Sense,
+    Stroke, StrokeKind, TextureHandle, TextureOptions, ViewportCommand, pos2, vec2,
+};
+use graph::{FrameTimes, Sample};
+use kinetica_core::stage::RawInput;
+use kinetica_render::CpuRenderer;
+use std::collections::VecDeque;
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
+use view::StageView;
+
+/// Trace lines kept in the console.
+const TRACE_LINES: usize = 500;
+
+/// How the app starts.
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct AppOptions {
+    /// The demo shown first (the catalog's first when `None`).
+    pub demo: Option<String>,
+    /// The seed demos start with.
+    pub seed: u64,
+    /// Close the window after this many demo frames.
+    pub quit_after_frames: Option<u64>,
+    /// A file that gets the stage's window rectangle and input counts, rewritten as they
+    /// change, for scripted tests of the real window.
+    pub smoke_log: Option<PathBuf>,
+}
+
+/// The message printed when there is no display to open a window on.
+pub const NO_DISPLAY: &str = "no display found (DISPLAY and WAYLAND_DISPLAY are unset); render \
+     headlessly instead: kinetica-sandbox render ID --frames N --out FILE.png";
+
+/// Opens the window and runs until it closes.
+///
+/// # Errors
+/// [`NO_DISPLAY`] when there is no display, or the windowing error when the window or its
+/// graphics context cannot be created.
+pub fn open(options: AppOptions) -> Result<(), CliError> {
+    let has = |v: &str| std::env::var_os(v).is_some_and(|s| !s.is_empty());
+    if cfg!(target_os = "linux") && !has("DISPLAY") && !has("WAYLAND_DISPLAY") {
+        return Err(CliError::failure(NO_DISPLAY));
+    }
+    let native = eframe::NativeOptions {
+        viewport: egui::ViewportBuilder::default()
+            .with_title("Kinetica sandbox")
+            .with_inner_size([1280.0, 760.0])
+            .with_min_inner_size([800.0, 500.0]),
+        renderer: eframe::Renderer::Wgpu,
+        ..Default::default()
+    };
+    eframe::run_native(
+        "Kinetica sandbox",
+        native,
+        Box::new(move |cc| Ok(Box::new(SandboxApp::new(cc, options)))),
+    )
+    .map_err(|e| {
+        CliError::failure(format!(
+            "cannot open the window: {e}; render headlessly instead: kinetica-sandbox render ID \
+             --frames N --out FILE.png"
+        ))
+    })
+}
+
+/// Counters and geometry for [`AppOptions::smoke_log`].
+#[derive(Debug, Default, PartialEq)]
+struct SmokeState {
+    /// Stage rectangle in physical window pixels: x, y, width, height.
+    stage_px: [i64; 4],
+    pointer_inputs: u64,
+    key_inputs: u64,
+    frames: u64,
+    demo: String,
+}
+
+/// The running app.
+struct SandboxApp {
+    entry: &'static DemoEntry,
+    demo: Box<dyn RunningDemo>,
+    seed: u64,
+    clock: FixedStep,
+    renderer: CpuRenderer,
+    texture: Option<TextureHandle>,
+    /// The demo frame the texture shows, `None` when it must be redrawn.
+    texture_frame: Option<u64>,
+    search: String,
+    trace: VecDeque<String>,
+    show_bounds: bool,
+    show_velocity: bool,
+    times: FrameTimes,
+    last_tick: Option<Instant>,
+    /// What draws the UI, from the adapter, and whether that is a software fallback.
+    adapter: String,
+    software: bool,
+    message: String,
+    stage_id: Id,
+    pointer_pressed: bool,
+    modifiers: Modifiers,
+    frames_run: u64,
+    quit_after_frames: Option<u64>,
+    smoke_log: Option<PathBuf>,
+    smoke: SmokeState,
+    smoke_written: Option<String>,
+}
+
+impl SandboxApp {
+    fn new(cc: &eframe::CreationContext<'_>, options: AppOptions) -> Self {
+        let entry = options.demo.as_deref().and_then(demos::find).unwrap_or(&demos::catalog()[0]);
+        let (adapter, software) = match &cc.wgpu_render_state {
+            Some(rs) => describe_adapter(&rs.adapter.get_info()),
+            None => ("no wgpu adapter".to_string(), true),
+        };
+        let demo = entry.start(options.seed);
+        let clock = FixedStep::new(demo.frame_rate(), true);
+        SandboxApp {
+            entry,
+            demo,
+            seed: options.seed,
+            clock,
+            renderer: CpuRenderer::new(),
+            texture: None,
+            texture_frame: None,
+            search: String::new(),
+            trace: VecDeque::new(),
+            show_bounds: false,
+            show_velocity: true,
+            times: FrameTimes::new(),
+            last_tick: None,
+            adapter,
+            software,
+            message: String::new(),
+            stage_id: Id::unique("kinetica-stage"),
+            pointer_pressed: false,
+            modifiers: Modifiers::NONE,
+            frames_run: 0,
+            quit_after_frames: options.quit_after_frames,
+            smoke_log: options.smoke_log,
+            smoke: SmokeState::default(),
+            smoke_written: None,
+        }
+    }
+
+    /// Starts `entry` (or restarts the current demo) with the current seed.
+    fn switch_to(&mut self, entry: &'static DemoEntry) {
+        self.entry = entry;
+        self.demo = entry.start(self.seed);
+        self.clock.set_fps(self.demo.frame_rate());
+        self.clock.restart();
+        self.trace.clear();
+        self.texture_frame = None;
+        self.pointer_pressed = false;
+        self.message = format!("opened {}", entry.info.id);
+    }
+
+    fn reset(&mut self) {
+        self.demo.reset(self.seed);
+        self.clock.restart();
+        self.trace.clear();
+        self.texture_frame = None;
+        self.message = format!("reset with seed {}", self.seed);
+    }
+
+    fn step_frames(&mut self, n: u32) {
+        for _ in 0..n {
+            self.demo.advance_frame();
+            self.frames_run += 1;
+        }
+        for line in self.demo.take_trace() {
+            if self.trace.len() == TRACE_LINES {
+                self.trace.pop_front();
+            }
+            self.trace.push_back(line);
+        }
+    }
+
+    fn queue(&mut self, input: RawInput) {
+        match input {
+            RawInput::KeyDown { .. } | RawInput::KeyUp { .. } => self.smoke.key_inputs += 1,
+            _ => self.smoke.pointer_inputs += 1,
+        }
+        self.demo.queue_input(input);
+    }
+
+    /// Renders the stage into the texture if the demo changed since the last upload.
+    fn refresh_texture(&mut self, ctx: &egui::Context) -> f64 {
+        let frame = self.demo.frame();
+        if self.texture.is_some() && self.texture_frame == Some(frame) {
+            return 0.0;
+        }
+        let t0 = Instant::now();
+        match self.renderer.render(&self.demo.render_list()) {
+            Ok(img) => {
+                let size = [img.width() as usize, img.height() as usize];
+                let color = ColorImage::from_rgba_unmultiplied(size, img.as_raw());
+                match &mut self.texture {
+                    Some(t) => t.set(color, TextureOptions::LINEAR),
+                    None => {
+                        self.texture =
+                            Some(ctx.load_texture("stage", color, TextureOptions::LINEAR))
+                    }
+                }
+            }
+            Err(e) => self.message = format!("render failed: {e}"),
+        }
+        self.texture_frame = Some(frame);
+        t0.elapsed().as_secs_f64() * 1000.0
+    }
+
+    fn screenshot(&mut self) {
+        let path = PathBuf::from(format!(
+            "kinetica-{}-frame{}.png",
+            self.entry.info.id,
+            self.demo.frame()
+        ));
+        self.message = match self.renderer.render(&self.demo.render_list()) {
+            Ok(img) => match img.save(&path) {
+                Ok(()) => format!("saved {}", path.display()),
+                Err(e) => format!("cannot save {}: {e}", path.display()),
+            },
+            Err(e) => format!("cannot render: {e}"),
+        };
+    }
+
+    fn catalog_panel(&mut self, ui: &mut egui::Ui) {
+        ui.heading("Demos");
+        ui.add(egui::TextEdit::singleline(&mut self.search).hint_text("search"));
+        ui.separator();
+        let needle = self.search.to_lowercase();
+        let mut chosen = None;
+        egui::ScrollArea::vertical().show(ui, |ui| {
+            let mut chapter = None;
+            for entry in demos::catalog() {
+                let i = &entry.info;
+                let hay = format!("{} {} {}", i.id, i.name, i.description).to_lowercase();
+                if !needle.is_empty() && !hay.contains(&needle) {
+                    continue;
+                }
+                if chapter != Some(i.chapter) {
+                    chapter = Some(i.chapter);
+                    ui.add_space(4.0);
+                    ui.strong(format!("Chapter {}", i.chapter));
+                }
+                let selected = std::ptr::eq(entry, self.entry);
+                if ui.selectable_label(selected, i.name).on_hover_text(i.description).clicked() {
+                    chosen = Some(entry);
+                }
+            }
+        });
+        if let Some(entry) = chosen {
+            self.switch_to(entry);
+        }
+    }
+
+    fn controls_panel(&mut self, ui: &mut egui::Ui) {
+        let info = *self.demo.info();
+        ui.heading(info.name);
+        ui.label(info.description);
+        if !info.hints.is_empty() {
+            ui.label(egui::RichText::new(info.hints).italics());
+        }
+        ui.separator();
+
+        ui.strong("Time");
+        ui.horizontal(|ui| {
+            let playing = self.clock.playing();
+            if ui.button(if playing { "Pause" } else { "Play" }).clicked() {
+                self.clock.set_playing(!playing);
+            }
+            if ui.add_enabled(!playing, egui::Button::new("Step")).clicked() {
+                self.step_frames(1);
+            }
+        });
+        let mut speed = self.clock.speed();
+        let slider = egui::Slider::new(&mut speed, SPEED_RANGE).logarithmic(true).text("speed ×");
+        if ui.add(slider).changed() {
+            self.clock.set_speed(speed);
+        }
+        ui.horizontal(|ui| {
+            ui.label("seed");
+            ui.add(egui::DragValue::new(&mut self.seed));
+            if ui.button("Reset").clicked() {
+                self.reset();
+            }
+        });
+        ui.label(format!("frame {} at {} fps", self.demo.frame(), self.clock.fps()));
+        ui.separator();
+
+        ui.strong("Parameters");
+        if info.params.is_empty() {
+            ui.label("none");
+        }
+        for spec in info.params {
+            let mut v = self.demo.param(spec.name).unwrap_or(spec.default);
+            let mut slider = egui::Slider::new(&mut v, spec.min..=spec.max).text(spec.label);
+            if spec.step > 0.0 {
+                slider = slider.step_by(spec.step);
+            }
+            if ui.add(slider).changed()
+                && let Err(e) = self.demo.set_param(spec.name, v)
+            {
+                self.message = format!("{}: {e}", spec.name);
+            }
+        }
+        ui.separator();
+
+        ui.strong("Overlays");
+        ui.checkbox(&mut self.show_bounds, "bounds boxes");
+        ui.checkbox(&mut self.show_velocity, "velocity vectors");
+        if ui.button("Screenshot").clicked() {
+            self.screenshot();
+        }
+        ui.separator();
+
+        ui.horizontal(|ui| {
+            ui.strong("Trace");
+            if ui.small_button("clear").clicked() {
+                self.trace.clear();
+            }
+        });
+        egui::ScrollArea::vertical().stick_to_bottom(true).auto_shrink([false, false]).show(
+            ui,
+            |ui| {
+                for line in &self.trace {
+                    ui.monospace(line);
+                }
+            },
+        );
+    }
+
+    fn graph_panel(&self, ui: &mut egui::Ui) {
+        let mean = self.times.mean();
+        ui.horizontal(|ui| {
+            ui.label(format!(
+                "frame {:.1} ms   demo step {:.2} ms   stage render {:.2} ms",
+                mean.frame_ms, mean.step_ms, mean.render_ms
+            ));
+        });
+        let (rect, _) = ui.allocate_exact_size(vec2(ui.available_width(), 48.0), Sense::hover());
+        let painter = ui.painter_at(rect);
+        painter.rect_filled(rect, 2.0, ui.visuals().extreme_bg_color);
+        let top = self.times.ceiling_ms();
+        let n = self.times.samples().len().max(2) as f32;
+        let point = |i: usize, ms: f64| {
+            let x = rect.left() + rect.width() * (i as f32 / (n - 1.0));
+            pos2(x, rect.bottom() - rect.height() * (ms / top) as f32)
+        };
+        // A guide at the demo's frame interval.
+        let budget = 1000.0 / (self.clock.fps() * self.clock.speed());
+        if budget < top {
+            let y = point(0, budget).y;
+            painter.hline(rect.x_range(), y, Stroke::new(1.0, Color32::from_gray(90)));
+        }
+        let frame: Vec<_> =
+            self.times.samples().enumerate().map(|(i, s)| point(i, s.frame_ms)).collect();
+        let work: Vec<_> = self
+            .times
+            .samples()
+            .enumerate()
+            .map(|(i, s)| point(i, s.step_ms + s.render_ms))
+            .collect();
+        painter.line(frame, Stroke::new(1.0, Color32::LIGHT_BLUE));
+        painter.line(work, Stroke::new(1.0, Color32::from_rgb(255, 160, 60)));
+    }
+
+    fn status_bar(&self, ui: &mut egui::Ui) {
+        ui.horizontal(|ui| {
+            let backend = if self.software {
+                format!("no GPU adapter: CPU fallback ({}); stage on the CPU backend", self.adapter)
+            } else {
+                format!("UI on {}; stage on the CPU backend", self.adapter)
+            };
+            ui.label(backend);
+            ui.separator();
+            ui.label(format!("{} · frame {}", self.entry.info.id, self.demo.frame()));
+            if ui.memory(|m| m.has_focus(self.stage_id)) {
+                ui.separator();
+                ui.label("keys go to the stage (Esc returns them)");
+            }
+            if !self.message.is_empty() {
+                ui.separator();
+                ui.label(&self.message);
+            }
+        });
+    }
+
+    /// Lays out the stage, feeds it this frame's input, advances the clock and paints.
+    fn stage_panel(&mut self, ui: &mut egui::Ui, dt: f64) -> (f64, f64) {
+        let (w, h) = self.demo.stage_size();
+        let view = StageView::fit(ui.available_rect_before_wrap(), vec2(w as f32, h as f32));
+        let response = ui.interact(view.rect, self.stage_id, Sense::click_and_drag());
+        if response.clicked() || response.drag_started() {
+            response.request_focus();
+        }
+        let focused = response.has_focus();
+        if focused {
+            // While the stage has focus, Tab and the arrows are the demo's keys; Esc still
+            // hands focus back to egui.
+            let filter = EventFilter {
+                tab: true,
+                horizontal_arrows: true,
+                vertical_arrows: true,
+                escape: false,
+            };
+            ui.memory_mut(|m| m.set_focus_lock_filter(self.stage_id, filter));
+        }
+        self.feed_input(ui, &view, focused);
+
+        let t0 = Instant::now();
+        let n = self.clock.tick(dt);
+        self.step_frames(n);
+        let step_ms = t0.elapsed().as_secs_f64() * 1000.0;
+        let render_ms = self.refresh_texture(ui.ctx());
+
+        let painter = ui.painter_at(ui.max_rect());
+        if let Some(t) = &self.texture {
+            let uv = Rect::from_min_max(pos2(0.0, 0.0), pos2(1.0, 1.0));
+            painter.image(t.id(), view.rect, uv, Color32::WHITE);
+        }
+        let outline =
+            if focused { ui.visuals().selection.stroke } else { Stroke::new(1.0, Color32::GRAY) };
+        painter.rect_stroke(view.rect, 0.0, outline, StrokeKind::Outside);
+        self.paint_overlays(&painter, &view);
+
+        let ppp = ui.ctx().pixels_per_point();
+        let r = view.rect;
+        self.smoke.stage_px = [
+            (r.min.x * ppp).round() as i64,
+            (r.min.y * ppp).round() as i64,
+            (r.width() * ppp).round() as i64,
+            (r.height() * ppp).round() as i64,
+        ];
+        (step_ms, render_ms)
+    }
+
+    fn feed_input(&mut self, ui: &egui::Ui, view: &StageView, focused: bool) {
+        let (events, modifiers) = ui.input(|i| (i.events.clone(), i.modifiers));
+        for event in events {
+            match event {
+                Event::PointerMoved(p) if view.contains(p) || self.pointer_pressed => {
+                    let (x, y) = view.to_stage(p);
+                    self.queue(RawInput::PointerMove { x, y });
+                }
+                Event::PointerButton { pos, button: PointerButton::Primary, pressed, .. } => {
+                    let (x, y) = view.to_stage(pos);
+                    if pressed && view.contains(pos) {
+                        self.pointer_pressed = true;
+                        self.queue(RawInput::PointerDown { x, y });
+                    } else if !pressed && self.pointer_pressed {
+                        self.pointer_pressed = false;
+                        self.queue(RawInput::PointerUp { x, y });
+                    }
+                }
+                Event::MouseWheel { delta, .. } if delta.y != 0.0 => {
+                    if let Some(p) = ui.input(|i| i.pointer.hover_pos())
+                        && view.contains(p)
+                    {
+                        let (x, y) = view.to_stage(p);
+                        // Flash counts wheel lines, positive away from the user.
+                        let delta =
+                            delta.y.signum() as i32 * (delta.y.abs().ceil() as i32).clamp(1, 3);
+                        self.queue(RawInput::Wheel { x, y, delta });
+                    }
+                }
+                Event::Key { key, pressed, modifiers, .. } if focused => {
+                    if key == Key::Escape && pressed {
+                        continue;
+                    }
+                    if let Some(key_code) = keys::key_code(key) {
+                        let char_code = keys::char_code(key, modifiers);
+                        self.queue(if pressed {
+                            RawInput::KeyDown { key_code, char_code }
+                        } else {
+                            RawInput::KeyUp { key_code, char_code }
+                        });
+                    }
+                }
+                _ => {}
+            }
+        }
+        if focused {
+            for (key_code, down) in keys::modifier_changes(self.modifiers, modifiers) {
+                self.queue(if down {
+                    RawInput::KeyDown { key_code, char_code: 0 }
+                } else {
+                    RawInput::KeyUp { key_code, char_code: 0 }
+                });
+            }
+        }
+        self.modifiers = modifiers;
+    }
+
+    fn paint_overlays(&self, painter: &egui::Painter, view: &StageView) {
+        if self.show_bounds {
+            let stroke = Stroke::new(1.0, Color32::from_rgb(0, 160, 255));
+            for r in overlay::item_bounds(&self.demo.render_list()) {
+                let rect = Rect::from_min_max(
+                    view.to_screen(r.x, r.y),
+                    view.to_screen(r.x + r.width, r.y + r.height),
+                );
+                painter.rect_stroke(rect, 0.0, stroke, StrokeKind::Middle);
+            }
+        }
+        if self.show_velocity {
+            let stroke = Stroke::new(1.5, Color32::from_rgb(230, 0, 120));
+            for o in self.demo.overlays() {
+                match o {
+                    Overlay::Velocity { x, y, vx, vy } => {
+                        // Ten frames' worth of motion, so slow objects still show an arrow.
+                        let from = view.to_screen(x, y);
+                        let to = view.to_screen(x + vx * 10.0, y + vy * 10.0);
+                        if (to - from).length() > 0.5 {
+                            painter.arrow(from, to - from, stroke);
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    fn write_smoke_log(&mut self) {
+        let Some(path) = &self.smoke_log else { return };
+        self.smoke.frames = self.frames_run;
+        self.smoke.demo = self.entry.info.id.to_string();
+        let s = &self.smoke;
+        let text = format!(
+            "demo {}\nstage {} {} {} {}\npointer_inputs {}\nkey_inputs {}\nframes {}\n",
+            s.demo,
+            s.stage_px[0],
+            s.stage_px[1],
+            s.stage_px[2],
+            s.stage_px[3],
+            s.pointer_inputs,
+            s.key_inputs,
+            s.frames
+        );
+        if self.smoke_written.as_deref() != Some(text.as_str()) {
+            // Written whole to a temporary file and renamed, so a reader never sees half.
+            let tmp = path.with_extension("tmp");
+            if std::fs::write(&tmp, &text).and_then(|()| std::fs::rename(&tmp, path)).is_ok() {
+                self.smoke_written = Some(text);
+            }
+        }
+    }
+}
+
+impl eframe::App for SandboxApp {
+    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        let now = Instant::now();
+        let dt = self.last_tick.map_or(0.0, |t| (now - t).as_secs_f64());
+        self.last_tick = Some(now);
+
+        let quit = ui.input(|i| i.modifiers.command && i.key_pressed(Key::Q));
+        egui::Panel::bottom("status").show(ui, |ui| self.status_bar(ui));
+        egui::Panel::bottom("graph").resizable(false).show(ui, |ui| self.graph_panel(ui));
+        egui::Panel::left("catalog").default_size(220.0).show(ui, |ui| self.catalog_panel(ui));
+        egui::Panel::right("controls").default_size(300.0).show(ui, |ui| self.controls_panel(ui));
+        let (step_ms, render_ms) =
+            egui::CentralPanel::default().show(ui, |ui| self.stage_panel(ui, dt)).inner;
+        self.times.push(Sample { frame_ms: dt * 1000.0, step_ms, render_ms });
+        self.write_smoke_log();
+
+        let done = self.quit_after_frames.is_some_and(|n| self.frames_run >= n);
+        if quit || done {
+            ui.ctx().send_viewport_cmd(ViewportCommand::Close);
+        } else if self.clock.playing() {
+            let wait = self.clock.until_next_frame();
+            ui.ctx().request_repaint_after(Duration::from_secs_f64(wait));
+        }
+    }
+}
+
+/// A status line for the adapter egui draws with, and whether it is a software renderer
+/// (no GPU: wgpu fell back to a CPU implementation such as llvmpipe).
+fn describe_adapter(info: &eframe::wgpu::AdapterInfo) -> (String, bool) {
+    let software = info.device_type == eframe::wgpu::DeviceType::Cpu;
+    (format!("wgpu {:?} on {}", info.backend, info.name), software)
+}

@@ -1,0 +1,228 @@
+//! The command line: `kinetica-sandbox [--demo ID]` opens the app, `list` prints the
+//! catalog, `render` runs a demo headlessly. [`run`] does the work and returns errors as
+//! values, so tests drive it in-process.
+
+use crate::demo_api as demos;
+use crate::error::CliError;
+use crate::headless::{self, Backend, RenderJob};
+use clap::{Args, Parser, Subcommand};
+use kinetica_core::stage::InputScript;
+use std::ffi::OsString;
+use std::io::Write;
+use std::path::PathBuf;
+
+/// Browse and play the demos of *Making Things Move!*, or render them headlessly.
+#[derive(Debug, Parser)]
+#[command(name = "kinetica-sandbox", version, about)]
+pub struct Cli {
+    /// What to do; without a command the app opens.
+    #[command(subcommand)]
+    pub command: Option<Command>,
+    /// Open the app on this demo.
+    #[arg(long, value_name = "ID")]
+    pub demo: Option<String>,
+    /// The seed the app starts demos with.
+    #[arg(long, value_name = "S", default_value_t = 1)]
+    pub seed: u64,
+    /// Close the app after this many demo frames (for scripted runs).
+    #[arg(long, value_name = "N")]
+    pub quit_after_frames: Option<u64>,
+    /// Write the stage's window rectangle and input counts to this file (for the smoke test).
+    #[arg(long, value_name = "FILE", hide = true)]
+    pub smoke_log: Option<PathBuf>,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Print the demos, one per line: id, chapter, name, input kind.
+    List,
+    /// Run a demo for N frames without a window and write PNG and/or GIF files.
+    Render(RenderArgs),
+}
+
+/// Options of `render`.
+#[derive(Debug, Args)]
+pub struct RenderArgs {
+    /// The demo id (see `list`).
+    pub id: String,
+    /// Frames to advance before the image; 0 renders the initial state.
+    #[arg(long, value_name = "N", default_value_t = 0)]
+    pub frames: u64,
+    /// The PNG to write.
+    #[arg(long, value_name = "FILE.png")]
+    pub out: Option<PathBuf>,
+    /// Seed for the demo's random numbers.
+    #[arg(long, value_name = "S", default_value_t = 1)]
+    pub seed: u64,
+    /// An input script replayed into the stage (one `FRAME EVENT ARGS…` per line).
+    #[arg(long, value_name = "SCRIPT")]
+    pub input: Option<PathBuf>,
+    /// The renderer.
+    #[arg(long, value_enum, default_value_t = Backend::Cpu)]
+    pub backend: Backend,
+    /// Output pixels per stage pixel.
+    #[arg(long, value_name = "K", default_value_t = 1.0)]
+    pub scale: f64,
+    /// Also write an animated GIF of the run.
+    #[arg(long, value_name = "FILE.gif")]
+    pub gif: Option<PathBuf>,
+    /// Put every K-th frame into the GIF.
+    #[arg(long, value_name = "K", default_value_t = 1, requires = "gif")]
+    pub every: u64,
+    /// Set a parameter before the run (repeatable).
+    #[arg(long = "set", value_name = "NAME=VALUE", value_parser = parse_setting)]
+    pub set: Vec<(String, f64)>,
+}
+
+/// Parses `NAME=VALUE` with a finite number.
+fn parse_setting(s: &str) -> Result<(String, f64), String> {
+    let (name, value) =
+        s.split_once('=').ok_or_else(|| format!("expected NAME=VALUE, got '{s}'"))?;
+    let name = name.trim();
+    if name.is_empty() {
+        return Err(format!("expected NAME=VALUE, got '{s}'"));
+    }
+    let v: f64 = value.trim().parse().map_err(|_| format!("'{value}' is not a number"))?;
+    if !v.is_finite() {
+        return Err(format!("'{value}' is not a finite number"));
+    }
+    Ok((name.to_string(), v))
+}
+
+/// What [`run`] decided the process should do once parsing and headless work are done.
+#[derive(Debug)]
+pub enum Action {
+    /// Nothing left: the command finished (its output already written).
+    Done,
+    /// Open the app with these settings.
+    OpenApp(crate::app::AppOptions),
+}
+
+/// Parses `args` (program name first) and runs `list` or `render`, writing normal output to
+/// `out`. Opening the app is left to the caller, which gets [`Action::OpenApp`].
+///
+/// # Errors
+/// A [`CliError`] with a one-line message for a bad command line, an unknown demo, an
+/// unreadable script or a file that cannot be written.
+pub fn run<I, T>(args: I, out: &mut dyn Write) -> Result<Action, CliError>
+where
+    I: IntoIterator<Item = T>,
+    T: Into<OsString> + Clone,
+{
+    let cli = match Cli::try_parse_from(args) {
+        Ok(cli) => cli,
+        Err(e) => return help_or_error(e, out),
+    };
+    match cli.command {
+        None => {
+            if let Some(id) = &cli.demo {
+                headless::find_demo(id)?;
+            }
+            Ok(Action::OpenApp(crate::app::AppOptions {
+                demo: cli.demo,
+                seed: cli.seed,
+                quit_after_frames: cli.quit_after_frames,
+                smoke_log: cli.smoke_log,
+            }))
+        }
+        Some(Command::List) => {
+            list(out)?;
+            Ok(Action::Done)
+        }
+        Some(Command::Render(args)) => {
+            let report = headless::render(&job(args)?)?;
+            let mut lines = Vec::new();
+            if let Some((path, w, h)) = &report.png {
+                lines.push(format!("wrote {} ({w}x{h}, frame {})", path.display(), report.frame));
+            }
+            if let Some((path, n)) = &report.gif {
+                lines.push(format!("wrote {} ({n} frames)", path.display()));
+            }
+            for l in lines {
+                writeln!(out, "{l}").map_err(|e| CliError::failure(format!("stdout: {e}")))?;
+            }
+            Ok(Action::Done)
+        }
+    }
+}
+
+/// `--help` and `--version` print and succeed; anything else is a one-line usage error.
+fn help_or_error(e: clap::Error, out: &mut dyn Write) -> Result<Action, CliError> {
+    use clap::error::ErrorKind;
+    match e.kind() {
+        ErrorKind::DisplayHelp
+        | ErrorKind::DisplayVersion
+        | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+            write!(out, "{}", e.render()).map_err(|e| CliError::failure(format!("stdout: {e}")))?;
+            Ok(Action::Done)
+        }
+        _ => {
+            let text = e.render().to_string();
+            // clap's first line holds the error; the rest is usage and tips.
+            let first = text.lines().next().unwrap_or("invalid arguments").trim();
+            let first = first.strip_prefix("error: ").unwrap_or(first);
+            Err(CliError::usage(format!("{first} (see --help)")))
+        }
+    }
+}
+
+/// Builds the render job, reading the input script.
+fn job(args: RenderArgs) -> Result<RenderJob, CliError> {
+    let input = match &args.input {
+        Some(path) => {
+            let text = std::fs::read_to_string(path).map_err(|e| {
+                CliError::failure(format!("cannot read input script {}: {e}", path.display()))
+            })?;
+            Some(
+                InputScript::parse(&text)
+                    .map_err(|e| CliError::failure(format!("{}: {e}", path.display())))?,
+            )
+        }
+        None => None,
+    };
+    Ok(RenderJob {
+        id: args.id,
+        frames: args.frames,
+        out: args.out,
+        seed: args.seed,
+        input,
+        backend: args.backend,
+        scale: args.scale,
+        gif: args.gif,
+        every: args.every,
+        params: args.set,
+    })
+}
+
+/// Prints the catalog: `id  chapter  name  input`.
+fn list(out: &mut dyn Write) -> Result<(), CliError> {
+    for entry in demos::catalog() {
+        let i = &entry.info;
+        writeln!(out, "{}\t{}\t{}\t{:?}", i.id, i.chapter, i.name, i.input)
+            .map_err(|e| CliError::failure(format!("stdout: {e}")))?;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn settings_parse() {
+        assert_eq!(parse_setting("spring=0.1"), Ok(("spring".to_string(), 0.1)));
+        assert_eq!(parse_setting(" k = -2 "), Ok(("k".to_string(), -2.0)));
+        assert!(parse_setting("spring").is_err());
+        assert!(parse_setting("=3").is_err());
+        assert!(parse_setting("k=abc").is_err());
+        assert!(parse_setting("k=NaN").is_err());
+        assert!(parse_setting("k=inf").is_err());
+    }
+
+    #[test]
+    fn clap_definition_is_consistent() {
+        use clap::CommandFactory;
+        Cli::command().debug_assert();
+    }
+}

@@ -1,0 +1,152 @@
+//! The fixed-step clock: how many demo frames to advance for a span of wall time, so a demo
+//! runs at its own frame rate times the chosen speed whatever the display refreshes at.
+
+/// Slowest and fastest playback speeds the app offers.
+pub const SPEED_RANGE: std::ops::RangeInclusive<f64> = 0.1..=4.0;
+
+/// Most demo frames advanced for one UI frame. After a stall (a dragged window, a slow
+/// frame) the clock drops the backlog instead of racing to catch up.
+pub const MAX_STEPS_PER_TICK: u32 = 8;
+
+/// Accumulates wall time and hands out whole demo frames.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FixedStep {
+    fps: f64,
+    speed: f64,
+    playing: bool,
+    /// Demo frames owed but not yet advanced, in frames (fractional).
+    owed: f64,
+}
+
+impl FixedStep {
+    /// A paused-or-playing clock for a demo running at `fps`. A frame rate that is not
+    /// positive and finite is treated as 30, Flash's usual default.
+    pub fn new(fps: f64, playing: bool) -> Self {
+        let mut clock = FixedStep { fps: 30.0, speed: 1.0, playing, owed: 0.0 };
+        clock.set_fps(fps);
+        clock
+    }
+
+    /// The demo's frame rate.
+    pub fn fps(&self) -> f64 {
+        self.fps
+    }
+
+    /// Changes the frame rate; invalid rates are ignored.
+    pub fn set_fps(&mut self, fps: f64) {
+        if fps.is_finite() && fps > 0.0 {
+            self.fps = fps;
+        }
+    }
+
+    /// The playback speed multiplier.
+    pub fn speed(&self) -> f64 {
+        self.speed
+    }
+
+    /// Sets the speed, clamped to [`SPEED_RANGE`]; NaN is ignored.
+    pub fn set_speed(&mut self, speed: f64) {
+        if !speed.is_nan() {
+            self.speed = speed.clamp(*SPEED_RANGE.start(), *SPEED_RANGE.end());
+        }
+    }
+
+    /// Whether time advances.
+    pub fn playing(&self) -> bool {
+        self.playing
+    }
+
+    /// Plays or pauses. Pausing forgets any partial frame so resuming starts clean.
+    pub fn set_playing(&mut self, playing: bool) {
+        self.playing = playing;
+        if !playing {
+            self.owed = 0.0;
+        }
+    }
+
+    /// Forgets any partial frame (after a reset or a demo switch).
+    pub fn restart(&mut self) {
+        self.owed = 0.0;
+    }
+
+    /// Seconds of wall time until the next demo frame is due, for scheduling a repaint.
+    pub fn until_next_frame(&self) -> f64 {
+        ((1.0 - self.owed.fract()) / (self.fps * self.speed)).max(0.0)
+    }
+
+    /// Adds `dt` seconds of wall time and returns how many demo frames to advance now.
+    /// Negative or non-finite spans count as zero.
+    pub fn tick(&mut self, dt: f64) -> u32 {
+        if !self.playing || !dt.is_finite() || dt <= 0.0 {
+            return 0;
+        }
+        self.owed += dt * self.fps * self.speed;
+        let whole = self.owed.floor();
+        self.owed -= whole;
+        if whole > MAX_STEPS_PER_TICK as f64 {
+            self.owed = 0.0;
+            return MAX_STEPS_PER_TICK;
+        }
+        whole as u32
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn thirty_fps_on_a_sixty_hz_display() {
+        let mut c = FixedStep::new(30.0, true);
+        let total: u32 = (0..60).map(|_| c.tick(1.0 / 60.0)).sum();
+        // One second of 60 Hz refreshes gives 30 demo frames, give or take rounding.
+        assert!((29..=30).contains(&total), "{total}");
+    }
+
+    #[test]
+    fn refresh_rate_does_not_change_the_frame_count() {
+        let run = |hz: f64| {
+            let mut c = FixedStep::new(24.0, true);
+            (0..(hz as usize * 2)).map(|_| c.tick(1.0 / hz)).sum::<u32>()
+        };
+        let (a, b, c) = (run(30.0), run(75.0), run(144.0));
+        assert!((47..=48).contains(&a) && (47..=48).contains(&b) && (47..=48).contains(&c));
+    }
+
+    #[test]
+    fn speed_scales_and_clamps() {
+        let mut c = FixedStep::new(30.0, true);
+        c.set_speed(2.0);
+        assert_eq!(c.tick(1.0), 8); // 60 owed, but capped per tick
+        c.set_speed(0.5);
+        assert_eq!(c.tick(0.2), 3);
+        c.set_speed(100.0);
+        assert_eq!(c.speed(), 4.0);
+        c.set_speed(0.0);
+        assert_eq!(c.speed(), 0.1);
+        c.set_speed(f64::NAN);
+        assert_eq!(c.speed(), 0.1);
+    }
+
+    #[test]
+    fn paused_and_bad_spans_advance_nothing() {
+        let mut c = FixedStep::new(30.0, false);
+        assert_eq!(c.tick(1.0), 0);
+        c.set_playing(true);
+        assert_eq!(c.tick(-1.0), 0);
+        assert_eq!(c.tick(f64::NAN), 0);
+        assert_eq!(c.tick(f64::INFINITY), 0);
+        assert_eq!(c.tick(0.1), 3);
+    }
+
+    #[test]
+    fn invalid_fps_falls_back_to_thirty() {
+        let mut c = FixedStep::new(f64::NAN, true);
+        assert_eq!(c.fps(), 30.0);
+        c.set_fps(-5.0);
+        assert_eq!(c.fps(), 30.0);
+        c.set_fps(60.0);
+        assert_eq!(c.tick(0.05), 3);
+        assert!(c.until_next_frame() > 0.0 && c.until_next_frame() <= 1.0 / 60.0 + 1e-12);
+    }
+}

@@ -1,0 +1,208 @@
+//! The `render` command: runs a demo without a window and writes a PNG of its last frame
+//! and, on request, an animated GIF of the run.
+
+use crate::demo_api::{self as demos, DemoEntry, RunningDemo};
+use crate::error::CliError;
+use image::codecs::gif::{GifEncoder, Repeat};
+use image::{Delay, Frame, RgbaImage};
+use kinetica_core::stage::InputScript;
+use kinetica_render::CpuRenderer;
+use std::fs::File;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+/// Most frames one GIF may hold; a longer run needs a larger `--every`.
+pub const MAX_GIF_FRAMES: u64 = 1000;
+
+/// Which renderer draws the stage.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
+pub enum Backend {
+    /// tiny-skia on the CPU (always available, the reference).
+    #[default]
+    Cpu,
+    /// wgpu on the GPU (only in builds with the `gpu` feature).
+    Gpu,
+}
+
+/// Everything `render` needs, already parsed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RenderJob {
+    /// The demo id.
+    pub id: String,
+    /// Frames to advance before the PNG (0 renders the initial state).
+    pub frames: u64,
+    /// The PNG to write.
+    pub out: Option<PathBuf>,
+    /// The seed for the demo's random numbers.
+    pub seed: u64,
+    /// Input replayed into the stage, by frame.
+    pub input: Option<InputScript>,
+    /// The renderer.
+    pub backend: Backend,
+    /// Output pixels per stage pixel.
+    pub scale: f64,
+    /// The animated GIF to write.
+    pub gif: Option<PathBuf>,
+    /// A GIF frame every this many demo frames.
+    pub every: u64,
+    /// Parameters set before the run, in order.
+    pub params: Vec<(String, f64)>,
+}
+
+/// What a finished render wrote.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RenderReport {
+    /// The demo frame the PNG shows.
+    pub frame: u64,
+    /// The PNG's size in pixels, if one was written.
+    pub png: Option<(PathBuf, u32, u32)>,
+    /// The GIF and its frame count, if one was written.
+    pub gif: Option<(PathBuf, u64)>,
+}
+
+/// Looks a demo up by id; an unknown id gives a usage error naming the closest ids.
+pub fn find_demo(id: &str) -> Result<&'static DemoEntry, CliError> {
+    demos::find(id).ok_or_else(|| {
+        let close = demos::closest_ids(id);
+        if close.is_empty() {
+            CliError::usage(format!("unknown demo '{id}' (run `kinetica-sandbox list`)"))
+        } else {
+            CliError::usage(format!("unknown demo '{id}'; did you mean {}?", close.join(", ")))
+        }
+    })
+}
+
+/// Applies `NAME=VALUE` settings after checking each against the demo's declared range.
+pub fn apply_params(demo: &mut dyn RunningDemo, params: &[(String, f64)]) -> Result<(), CliError> {
+    for (name, value) in params {
+        let info = demo.info();
+        let Some(spec) = info.params.iter().find(|p| p.name == name) else {
+            let names: Vec<&str> = info.params.iter().map(|p| p.name).collect();
+            let known = if names.is_empty() { "none".to_string() } else { names.join(", ") };
+            return Err(CliError::usage(format!(
+                "demo '{}' has no parameter '{name}' (its parameters: {known})",
+                info.id
+            )));
+        };
+        if !(spec.min..=spec.max).contains(value) {
+            return Err(CliError::usage(format!(
+                "parameter '{name}' = {value} is outside {}..={}",
+                spec.min, spec.max
+            )));
+        }
+        demo.set_param(name, *value)
+            .map_err(|e| CliError::usage(format!("parameter '{name}': {e}")))?;
+    }
+    Ok(())
+}
+
+/// Runs the job: start the demo, set parameters, advance `frames` frames feeding the script,
+/// and write the requested files.
+pub fn render(job: &RenderJob) -> Result<RenderReport, CliError> {
+    if job.backend == Backend::Gpu {
+        return Err(CliError::failure("GPU backend not available in this build"));
+    }
+    if job.out.is_none() && job.gif.is_none() {
+        return Err(CliError::usage("render needs --out FILE.png, --gif FILE.gif or both"));
+    }
+    if !(job.scale.is_finite() && job.scale > 0.0) {
+        return Err(CliError::usage(format!("--scale must be positive, got {}", job.scale)));
+    }
+    if job.every == 0 {
+        return Err(CliError::usage("--every must be at least 1"));
+    }
+    let gif_frames = job.frames / job.every + 1;
+    if job.gif.is_some() && gif_frames > MAX_GIF_FRAMES {
+        return Err(CliError::usage(format!(
+            "the GIF would hold {gif_frames} frames (at most {MAX_GIF_FRAMES}); raise --every"
+        )));
+    }
+    let entry = find_demo(&job.id)?;
+    let mut demo = entry.start(job.seed);
+    apply_params(demo.as_mut(), &job.params)?;
+
+    let mut renderer = CpuRenderer::new();
+    // The GIF is encoded into memory and written at the end; its file is created first so a
+    // bad path fails before a long run rather than after.
+    let mut gif_file = match &job.gif {
+        Some(path) => Some((path, File::create(path).map_err(|e| write_error(path, &e))?)),
+        None => None,
+    };
+    let mut gif_bytes = Vec::new();
+    let mut gif = match &gif_file {
+        Some((path, _)) => Some(GifSink::new(&mut gif_bytes, path, demo.frame_rate(), job.every)?),
+        None => None,
+    };
+    if let Some(sink) = &mut gif {
+        sink.push(draw(&mut renderer, demo.as_ref(), job.scale)?)?;
+    }
+    for f in 1..=job.frames {
+        if let Some(script) = &job.input {
+            for input in script.inputs_for(f) {
+                demo.queue_input(input);
+            }
+        }
+        demo.advance_frame();
+        if let Some(sink) = &mut gif
+            && f % job.every == 0
+        {
+            sink.push(draw(&mut renderer, demo.as_ref(), job.scale)?)?;
+        }
+    }
+    let gif_frames = gif.map(|sink| sink.frames);
+    let gif = match (gif_file.as_mut(), gif_frames) {
+        (Some((path, file)), Some(frames)) => {
+            file.write_all(&gif_bytes).map_err(|e| write_error(path, &e))?;
+            Some((path.to_path_buf(), frames))
+        }
+        _ => None,
+    };
+
+    let png = match &job.out {
+        Some(path) => {
+            let img = draw(&mut renderer, demo.as_ref(), job.scale)?;
+            let (w, h) = img.dimensions();
+            img.save(path).map_err(|e| write_error(path, &e))?;
+            Some((path.clone(), w, h))
+        }
+        None => None,
+    };
+    Ok(RenderReport { frame: demo.frame(), png, gif })
+}
+
+fn write_error(path: &Path, e: &dyn std::fmt::Display) -> CliError {
+    CliError::failure(format!("cannot write {}: {e}", path.display()))
+}
+
+/// Draws the demo's current frame.
+fn draw(r: &mut CpuRenderer, demo: &dyn RunningDemo, scale: f64) -> Result<RgbaImage, CliError> {
+    r.render_scaled(&demo.render_list(), scale)
+        .map_err(|e| CliError::failure(format!("cannot render frame {}: {e}", demo.frame())))
+}
+
+/// An animated GIF encoded frame by frame, so long runs do not hold every image.
+struct GifSink<'a> {
+    path: &'a Path,
+    encoder: GifEncoder<&'a mut Vec<u8>>,
+    delay: Delay,
+    frames: u64,
+}
+
+impl<'a> GifSink<'a> {
+    fn new(out: &'a mut Vec<u8>, path: &'a Path, fps: f64, every: u64) -> Result<Self, CliError> {
+        // Speed 20 of 1..=30: a fraction of the slowest quantiser's time, still smooth colour.
+        let mut encoder = GifEncoder::new_with_speed(out, 20);
+        encoder.set_repeat(Repeat::Infinite).map_err(|e| write_error(path, &e))?;
+        let fps = if fps.is_finite() && fps > 0.0 { fps } else { 30.0 };
+        let delay = Delay::from_saturating_duration(Duration::from_secs_f64(every as f64 / fps));
+        Ok(GifSink { path, encoder, delay, frames: 0 })
+    }
+
+    fn push(&mut self, img: RgbaImage) -> Result<(), CliError> {
+        let frame = Frame::from_parts(img, 0, 0, self.delay);
+        self.encoder.encode_frame(frame).map_err(|e| write_error(self.path, &e))?;
+        self.frames += 1;
+        Ok(())
+    }
+}

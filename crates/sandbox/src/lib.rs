@@ -1,0 +1,18 @@
+//! The Kinetica sandbox: a desktop app for browsing and playing the book's demos, and a
+//! command line that renders any of them headlessly.
+//!
+//! - [`cli`]: argument parsing and the `list` and `render` commands, as [`cli::run`].
+//! - [`headless`]: running a demo without a window into PNG and GIF files.
+//! - [`app`]: the eframe app.
+//! - [`clock`]: the fixed-step clock that paces demo frames.
+//! - [`error`]: the one-line error type and exit codes.
+
+pub mod app;
+pub mod cli;
+pub mod clock;
+mod demo_api;
+pub mod error;
+pub mod headless;
+
+pub use cli::{Action, run};
+pub use error::CliError;
