@@ -1,4 +1,30 @@
 //! The demos of *Foundation ActionScript 3.0 Animation: Making Things Move!*, ported to
-//! Kinetica. The registry and the demos arrive with the sandbox issue.
+//! Kinetica, and the registry the sandbox and the CLI run them through.
+//!
+//! - [`registry`]: the catalog ([`catalog`], [`find`], [`closest_ids`]), what a demo
+//!   declares ([`DemoInfo`], [`ParamSpec`], [`InputKind`]) and a running demo behind the
+//!   object-safe [`RunningDemo`] trait.
+//! - [`helpers`]: the book's helper classes (Ball, Arrow, …).
+//! - [`chapters`]: the demos, one module per chapter, one type per demo.
+//!
+//! Every demo runs on a stage with [`PixelSnap::Exact`](kinetica_core::display::PixelSnap)
+//! positions, so its numbers match the spec's testable facts exactly.
+
+pub mod chapters;
+pub mod helpers;
+pub mod registry;
 
 pub use kinetica_core as core;
+pub use registry::{
+    BookDemo, DemoEntry, DemoError, DemoInfo, InputKind, Overlay, ParamSpec, RunningDemo, catalog,
+    closest_ids, find, lookup,
+};
+
+use chapters::{ch02, ch05, ch06};
+
+/// The catalog, in book order.
+static CATALOG: &[DemoEntry] = &[
+    DemoEntry::of::<ch02::KeyCodes>(),
+    DemoEntry::of::<ch05::Velocity1>(),
+    DemoEntry::of::<ch06::Bouncing>(),
+];

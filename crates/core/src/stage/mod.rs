@@ -207,6 +207,7 @@ pub struct Stage<S = ()> {
     timer_cap: u32,
     rng: Pcg32,
     bitmaps: BitmapLibrary,
+    trace: Vec<String>,
 }
 
 impl<S> fmt::Debug for Stage<S> {
@@ -275,6 +276,7 @@ impl<S> Stage<S> {
             timer_cap: 10,
             rng: Pcg32::new(0),
             bitmaps: BitmapLibrary::new(),
+            trace: Vec::new(),
         }
     }
 
@@ -413,6 +415,32 @@ impl<S> Stage<S> {
     /// The generator itself, for other distributions.
     pub fn rng(&mut self) -> &mut Pcg32 {
         &mut self.rng
+    }
+
+    // ---- trace ------------------------------------------------------------------------------
+
+    /// Flash `trace(line)`: appends one line to the stage's trace log (the sandbox console
+    /// and tests read it). Format numbers with [`crate::trace::format_number`] or write
+    /// `kinetica_core::trace!(stage, "x:", x)`, which joins its arguments with spaces as
+    /// Flash does.
+    pub fn trace(&mut self, line: impl Into<String>) {
+        self.trace.push(line.into());
+    }
+    /// The lines traced since the last [`take_trace`](Self::take_trace).
+    pub fn trace_log(&self) -> &[String] {
+        &self.trace
+    }
+    /// Takes the traced lines, leaving the log empty.
+    pub fn take_trace(&mut self) -> Vec<String> {
+        std::mem::take(&mut self.trace)
+    }
+    /// The graphics of `id` (`sprite.graphics` in the book), the one-call form of
+    /// `stage.get_mut(id)?.graphics_mut()`.
+    ///
+    /// # Errors
+    /// `StaleId` for a disposed object.
+    pub fn graphics(&mut self, id: ObjectId) -> Result<&mut crate::Graphics, DisplayError> {
+        Ok(self.display.get_mut(id)?.graphics_mut())
     }
 
     // ---- listeners ------------------------------------------------------------------------

@@ -1,0 +1,81 @@
+//! The book's helper classes (Ball, Arrow, Ship …) as small structs that own a sprite on a
+//! stage, so the demos read like the listings.
+
+use kinetica_core::geom::Point;
+use kinetica_core::{DisplayError, ObjectId, Stage};
+
+/// The book's `Ball`: a filled circle sprite centred on its registration point, with the
+/// velocity and mass the later chapters add. `Default` is a placeholder whose id is stale
+/// (every stage call on it is an `Err`) until a demo's `init` replaces it.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Ball {
+    /// The sprite.
+    pub id: ObjectId,
+    /// Radius in pixels.
+    pub radius: f64,
+    /// Fill colour.
+    pub color: u32,
+    /// Velocity, pixels per frame.
+    pub vel: Point,
+    /// Mass (chapter 11).
+    pub mass: f64,
+}
+
+impl Ball {
+    /// `new Ball(radius, color)` added to the stage root at (0, 0).
+    ///
+    /// # Errors
+    /// None in practice; the display calls are fallible in general.
+    pub fn new<S>(stage: &mut Stage<S>, radius: f64, color: u32) -> Result<Ball, DisplayError> {
+        let id = stage.create_sprite();
+        let g = stage.graphics(id)?;
+        g.begin_fill(color, 1.0);
+        g.draw_circle(0.0, 0.0, radius);
+        g.end_fill();
+        let root = stage.root();
+        stage.add_child(root, id)?;
+        Ok(Ball { id, radius, color, vel: Point::ZERO, mass: 1.0 })
+    }
+
+    /// The same ball placed at (x, y).
+    ///
+    /// # Errors
+    /// `StaleId`.
+    pub fn at<S>(self, stage: &mut Stage<S>, x: f64, y: f64) -> Result<Ball, DisplayError> {
+        stage.get_mut(self.id)?.set_position(x, y);
+        Ok(self)
+    }
+
+    /// The sprite's (x, y).
+    ///
+    /// # Errors
+    /// `StaleId`.
+    pub fn pos<S>(&self, stage: &Stage<S>) -> Result<Point, DisplayError> {
+        let o = stage.get(self.id)?;
+        Ok(Point::new(o.x(), o.y()))
+    }
+
+    /// Moves the sprite to `p`.
+    ///
+    /// # Errors
+    /// `StaleId`.
+    pub fn set_pos<S>(&self, stage: &mut Stage<S>, p: Point) -> Result<(), DisplayError> {
+        stage.get_mut(self.id)?.set_position(p.x, p.y);
+        Ok(())
+    }
+
+    /// `x += vx; y += vy`, returning the new position.
+    ///
+    /// # Errors
+    /// `StaleId`.
+    pub fn advance<S>(&self, stage: &mut Stage<S>) -> Result<Point, DisplayError> {
+        let p = self.pos(stage)? + self.vel;
+        self.set_pos(stage, p)?;
+        Ok(p)
+    }
+
+    /// The half-size for edge tests: (radius, radius).
+    pub fn half(&self) -> Point {
+        Point::new(self.radius, self.radius)
+    }
+}

@@ -1,0 +1,116 @@
+//! The registry's contract: ids, parameters, errors, reproducibility.
+
+use kinetica_demos::{DemoError, InputKind, catalog, closest_ids, find, lookup};
+use kinetica_render::CpuRenderer;
+use std::collections::HashSet;
+
+#[test]
+fn every_id_is_in_the_spec_index_and_unique() {
+    let spec: HashSet<&str> = include_str!("spec_ids.txt")
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.is_empty())
+        .collect();
+    let mut seen = HashSet::new();
+    for e in catalog() {
+        let info = e.info;
+        assert!(spec.contains(info.id), "{} is not in spec/demos.md", info.id);
+        assert!(seen.insert(info.id), "{} registered twice", info.id);
+        assert!(info.id.starts_with(&format!("ch{:02}-", info.chapter)), "{}", info.id);
+        assert!(!info.name.is_empty() && !info.description.is_empty());
+        assert!(info.width > 0.0 && info.height > 0.0 && info.frame_rate > 0.0);
+        assert_eq!(info.input == InputKind::None, info.input_hint.is_empty(), "{}", info.id);
+        assert!(std::ptr::eq(find(info.id).unwrap().info, info));
+    }
+}
+
+#[test]
+fn catalog_is_in_book_order() {
+    let chapters: Vec<u8> = catalog().iter().map(|e| e.info.chapter).collect();
+    assert!(chapters.windows(2).all(|w| w[0] <= w[1]), "{chapters:?}");
+}
+
+#[test]
+fn parameter_defaults_lie_inside_their_ranges() {
+    for e in catalog() {
+        let mut names = HashSet::new();
+        for p in e.info.params {
+            assert!(names.insert(p.name), "{}: duplicate parameter {}", e.info.id, p.name);
+            assert!(p.min <= p.default && p.default <= p.max, "{}: {}", e.info.id, p.name);
+            assert!(p.step > 0.0 && p.step <= p.max - p.min, "{}: {}", e.info.id, p.name);
+            assert!(p.check(p.default).is_ok());
+        }
+        let demo = e.create(1).unwrap();
+        for p in e.info.params {
+            assert_eq!(demo.param(p.name), Some(p.default), "{}: {}", e.info.id, p.name);
+        }
+        assert_eq!(demo.param("no-such-parameter"), None);
+    }
+}
+
+#[test]
+fn set_param_rejects_bad_input_and_changes_nothing() {
+    for e in catalog() {
+        let mut demo = e.create(3).unwrap();
+        let err = demo.set_param("no-such-parameter", 1.0).unwrap_err();
+        assert!(matches!(err, DemoError::UnknownParam { .. }));
+        assert!(err.to_string().contains("no-such-parameter"), "{err}");
+        for p in e.info.params {
+            for bad in [f64::NAN, f64::INFINITY, p.max + 1.0, p.min - 1.0] {
+                assert!(demo.set_param(p.name, bad).is_err(), "{}: {} = {bad}", e.info.id, p.name);
+                assert_eq!(demo.param(p.name), Some(p.default));
+            }
+            demo.set_param(p.name, p.max).unwrap();
+            assert_eq!(demo.param(p.name), Some(p.max));
+        }
+    }
+    let mut demo = find("ch05-velocity1").unwrap().create(0).unwrap();
+    let msg = demo.set_param("vx", 99.0).unwrap_err().to_string();
+    assert_eq!(msg, "parameter vx = 99 is outside its range [-20, 20]");
+    let msg = demo.set_param("vx", f64::NAN).unwrap_err().to_string();
+    assert_eq!(msg, "parameter vx must be a finite number, got NaN");
+}
+
+#[test]
+fn unknown_ids_get_suggestions() {
+    let err = lookup("ch05-velocty1").unwrap_err();
+    assert_eq!(err.to_string(), "unknown demo id 'ch05-velocty1'; did you mean ch05-velocity1?");
+    assert_eq!(closest_ids("bouncing", 3), ["ch06-bouncing"]);
+    assert!(closest_ids("zzzzzzzzzzzzzzzzzzzzzzzzzzzz", 3).is_empty());
+    assert!(find("").is_none());
+}
+
+fn pixels(demo: &dyn kinetica_demos::RunningDemo) -> Vec<u8> {
+    CpuRenderer::new().render(&demo.render_list()).unwrap().into_raw()
+}
+
+#[test]
+fn same_seed_same_pixels_after_reset() {
+    for e in catalog() {
+        let mut demo = e.create(42).unwrap();
+        // Some input, so interactive demos do something.
+        demo.pointer_move(300.0, 150.0);
+        demo.key_down(38, 0);
+        for _ in 0..20 {
+            demo.advance_frame();
+        }
+        let first = pixels(demo.as_ref());
+        demo.reset(42).unwrap();
+        assert_eq!(demo.frame(), 0);
+        assert_eq!(demo.seed(), 42);
+        demo.pointer_move(300.0, 150.0);
+        demo.key_down(38, 0);
+        for _ in 0..20 {
+            demo.advance_frame();
+        }
+        assert!(pixels(demo.as_ref()) == first, "{}: reset(42) differs", e.info.id);
+        assert!(demo.take_errors().is_empty(), "{}", e.info.id);
+    }
+}
+
+#[test]
+fn a_restarting_or_live_parameter_survives_reset() {
+    let mut demo = find("ch06-bouncing").unwrap().create(5).unwrap();
+    demo.set_param("bounce", -0.5).unwrap();
+    demo.reset(6).unwrap();
+    assert_eq!(demo.param("bounce"), Some(-0.5));
+}
