@@ -2,7 +2,7 @@
 //! stage, so the demos read like the listings.
 
 use kinetica_core::geom::Point;
-use kinetica_core::{DisplayError, ObjectId, Stage};
+use kinetica_core::{DisplayError, Graphics, ObjectId, Stage};
 
 /// The book's `Ball`: a filled circle sprite centred on its registration point, with the
 /// velocity and mass the later chapters add. `Default` is a placeholder whose id is stale
@@ -77,5 +77,57 @@ impl Ball {
     /// The half-size for edge tests: (radius, radius).
     pub fn half(&self) -> Point {
         Point::new(self.radius, self.radius)
+    }
+}
+
+/// Creates a sprite on the stage root, drawn by `draw`, and returns its id (the book's
+/// `var s:Sprite = new Sprite(); addChild(s); s.graphics…`).
+///
+/// # Errors
+/// None in practice; the display calls are fallible in general.
+pub fn sprite<S>(
+    stage: &mut Stage<S>,
+    draw: impl FnOnce(&mut Graphics),
+) -> Result<ObjectId, DisplayError> {
+    let id = stage.create_sprite();
+    draw(stage.graphics(id)?);
+    let root = stage.root();
+    stage.add_child(root, id)?;
+    Ok(id)
+}
+
+/// The book's `Arrow` (chapter 3): a yellow arrow with a 1 px black outline pointing along
+/// +x, bounds [−50, 50]², area 5000 px² (T71). Returns the sprite, on the stage root.
+///
+/// # Errors
+/// None in practice.
+pub fn arrow<S>(stage: &mut Stage<S>) -> Result<ObjectId, DisplayError> {
+    sprite(stage, |g| {
+        g.line_style(1.0, 0, 1.0);
+        g.begin_fill(0xFFFF00, 1.0);
+        g.move_to(-50.0, -25.0);
+        for (x, y) in [(0.0, -25.0), (0.0, -50.0), (50.0, 0.0), (0.0, 50.0), (0.0, 25.0)] {
+            g.line_to(x, y);
+        }
+        g.line_to(-50.0, 25.0);
+        g.line_to(-50.0, -25.0);
+        g.end_fill();
+    })
+}
+
+/// The book's `Ship` (chapter 5): white strokes only, pointing along +x; `draw_ship(g, true)`
+/// adds the flame.
+pub fn draw_ship(g: &mut Graphics, show_flame: bool) {
+    g.clear();
+    g.line_style(1.0, 0xFFFFFF, 1.0);
+    g.move_to(10.0, 0.0);
+    g.line_to(-10.0, 10.0);
+    g.line_to(-5.0, 0.0);
+    g.line_to(-10.0, -10.0);
+    g.line_to(10.0, 0.0);
+    if show_flame {
+        g.move_to(-7.5, -5.0);
+        g.line_to(-15.0, 0.0);
+        g.line_to(-7.5, 5.0);
     }
 }

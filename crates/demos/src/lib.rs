@@ -17,14 +17,20 @@ pub mod registry;
 pub use kinetica_core as core;
 pub use registry::{
     BookDemo, DemoEntry, DemoError, DemoInfo, InputKind, Overlay, ParamSpec, RunningDemo, catalog,
-    closest_ids, find, lookup,
+    closest_ids, find, lookup, start,
 };
 
-use chapters::{ch02, ch05, ch06};
+use chapters::{ch02, ch03, ch04, ch05, ch06};
 
 /// The catalog, in book order.
 static CATALOG: &[DemoEntry] = &[
+    DemoEntry::of::<ch02::Reparenting>(),
     DemoEntry::of::<ch02::KeyCodes>(),
+    DemoEntry::of::<ch03::RotateToMouse>(),
+    DemoEntry::of::<ch04::DrawingCurves>(),
+    DemoEntry::of::<ch04::GradientFillRadial>(),
     DemoEntry::of::<ch05::Velocity1>(),
+    DemoEntry::of::<ch05::ShipSim>(),
+    DemoEntry::of::<ch06::Fountain>(),
     DemoEntry::of::<ch06::Bouncing>(),
 ];

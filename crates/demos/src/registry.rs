@@ -415,22 +415,34 @@ struct Runner<D: BookDemo> {
     seed: u64,
 }
 
+/// Starts demo type `D` as the registry does (stage size, background, frame rate, exact
+/// positions, `seed`, every parameter at its default, `init` run) but keeps its concrete
+/// type, so tests and games can read the demo's own state.
+///
+/// # Errors
+/// [`DemoError::Init`] if the demo's init fails (a bug).
+pub fn start<D: BookDemo>(seed: u64) -> Result<Player<D>, DemoError> {
+    start_with(seed, &D::INFO.params.iter().map(|p| p.default).collect::<Vec<_>>())
+}
+
+fn start_with<D: BookDemo>(seed: u64, values: &[f64]) -> Result<Player<D>, DemoError> {
+    let info = D::INFO;
+    let mut stage = Stage::new(info.width, info.height);
+    stage.set_pixel_snap(PixelSnap::Exact);
+    stage.set_background_color(info.background);
+    // Frame rates come from static catalog entries; a bad one keeps 30 fps.
+    let _ = stage.set_frame_rate(info.frame_rate);
+    stage.set_seed(seed);
+    let mut demo = D::default();
+    for (spec, &v) in info.params.iter().zip(values) {
+        demo.set_param(spec.name, v);
+    }
+    Player::new(demo, stage).map_err(|e| DemoError::Init { demo: info.id, message: e.to_string() })
+}
+
 impl<D: BookDemo> Runner<D> {
     fn start(seed: u64, values: Vec<f64>) -> Result<Self, DemoError> {
-        let info = D::INFO;
-        let mut stage = Stage::new(info.width, info.height);
-        stage.set_pixel_snap(PixelSnap::Exact);
-        stage.set_background_color(info.background);
-        // Frame rates come from static catalog entries; a bad one falls back to 30 fps.
-        let _ = stage.set_frame_rate(info.frame_rate);
-        stage.set_seed(seed);
-        let mut demo = D::default();
-        for (spec, &v) in info.params.iter().zip(&values) {
-            demo.set_param(spec.name, v);
-        }
-        let player = Player::new(demo, stage)
-            .map_err(|e| DemoError::Init { demo: info.id, message: e.to_string() })?;
-        Ok(Runner { player, values, seed })
+        Ok(Runner { player: start_with(seed, &values)?, values, seed })
     }
 }
 

@@ -97,6 +97,13 @@ pub struct Ship {
     pub friction: f64,
 }
 
+impl Default for Ship {
+    /// A ship at rest at (0, 0), heading right, with no friction.
+    fn default() -> Self {
+        Ship::new(Point::ZERO)
+    }
+}
+
 impl Ship {
     /// The book's turn rate for LEFT/RIGHT, degrees per frame.
     pub const TURN_SPEED: f64 = 5.0;

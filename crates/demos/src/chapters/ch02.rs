@@ -1,10 +1,49 @@
 //! Chapter 2, the basics of ActionScript 3 animation: events, the display list, keys.
 
-use crate::helpers::Ball;
+use crate::helpers::{Ball, sprite};
 use crate::registry::{BookDemo, DemoInfo, InputKind};
 use kinetica_core::events::{Event, EventType, Keyboard};
 use kinetica_core::stage::ListenerResult;
-use kinetica_core::{Demo, Stage};
+use kinetica_core::{Demo, ObjectId, Stage};
+
+/// Reparenting: two outline boxes at (60, 60) and (170, 60); the red ball (r = 40) starts as
+/// a child of the first. Clicking the ball adds it to the second box: its local (0, 0) is
+/// kept, so it jumps 110 px right with its graphics intact (T36).
+#[derive(Debug, Default)]
+pub struct Reparenting {
+    /// The two boxes.
+    pub parents: [ObjectId; 2],
+    /// The ball.
+    pub ball: Ball,
+}
+
+impl Demo for Reparenting {
+    fn init(&mut self, stage: &mut Stage<Self>) -> ListenerResult {
+        for (i, x) in [60.0, 170.0].into_iter().enumerate() {
+            self.parents[i] = sprite(stage, |g| {
+                g.line_style(1.0, 0, 1.0);
+                g.draw_rect(-50.0, -50.0, 100.0, 100.0);
+            })?;
+            stage.get_mut(self.parents[i])?.set_position(x, 60.0);
+        }
+        self.ball = Ball::new(stage, 40.0, 0xFF0000)?;
+        stage.add_child(self.parents[0], self.ball.id)?;
+        stage.add_event_listener(self.ball.id, EventType::Click, |me: &mut Self, stage, _| {
+            Ok(stage.add_child(me.parents[1], me.ball.id)?)
+        });
+        Ok(())
+    }
+}
+
+impl BookDemo for Reparenting {
+    const INFO: &'static DemoInfo = &DemoInfo::new(
+        "ch02-reparenting",
+        "Reparenting",
+        2,
+        "Clicking the ball moves it from one box to the other",
+    )
+    .input(InputKind::Mouse, "click the ball");
+}
 
 /// KeyCodes: a red ball (r = 40) at the centre; each arrow KEY_DOWN (auto-repeat included)
 /// moves it 10 px; other keys do nothing.
