@@ -2,7 +2,6 @@
 //! catalog, `render` runs a demo headlessly. [`run`] does the work and returns errors as
 //! values, so tests drive it in-process.
 
-use crate::demo_api as demos;
 use crate::error::CliError;
 use crate::headless::{self, Backend, RenderJob};
 use clap::{Args, Parser, Subcommand};
@@ -70,6 +69,9 @@ pub struct RenderArgs {
     /// Put every K-th frame into the GIF.
     #[arg(long, value_name = "K", default_value_t = 1, requires = "gif")]
     pub every: u64,
+    /// Print the lines the demo traced, before the summary.
+    #[arg(long)]
+    pub trace: bool,
     /// Set a parameter before the run (repeatable).
     #[arg(long = "set", value_name = "NAME=VALUE", value_parser = parse_setting)]
     pub set: Vec<(String, f64)>,
@@ -131,8 +133,12 @@ where
             Ok(Action::Done)
         }
         Some(Command::Render(args)) => {
+            let print_trace = args.trace;
             let report = headless::render(&job(args)?)?;
             let mut lines = Vec::new();
+            if print_trace {
+                lines.extend(report.trace.iter().cloned());
+            }
             if let Some((path, w, h)) = &report.png {
                 lines.push(format!("wrote {} ({w}x{h}, frame {})", path.display(), report.frame));
             }
@@ -159,9 +165,16 @@ fn help_or_error(e: clap::Error, out: &mut dyn Write) -> Result<Action, CliError
         }
         _ => {
             let text = e.render().to_string();
-            // clap's first line holds the error; the rest is usage and tips.
-            let first = text.lines().next().unwrap_or("invalid arguments").trim();
-            let first = first.strip_prefix("error: ").unwrap_or(first);
+            // clap's message runs until the usage block; tips inside it are worth keeping.
+            let body: Vec<&str> = text
+                .lines()
+                .take_while(|l| !l.starts_with("Usage:"))
+                .map(str::trim)
+                .filter(|l| !l.is_empty())
+                .collect();
+            let body = body.join(" ").replace(" tip: ", "; tip: ");
+            let first = body.strip_prefix("error: ").unwrap_or(&body);
+            let first = if first.is_empty() { "invalid arguments" } else { first };
             Err(CliError::usage(format!("{first} (see --help)")))
         }
     }
@@ -197,9 +210,9 @@ fn job(args: RenderArgs) -> Result<RenderJob, CliError> {
 
 /// Prints the catalog: `id  chapter  name  input`.
 fn list(out: &mut dyn Write) -> Result<(), CliError> {
-    for entry in demos::catalog() {
-        let i = &entry.info;
-        writeln!(out, "{}\t{}\t{}\t{:?}", i.id, i.chapter, i.name, i.input)
+    for entry in kinetica_demos::catalog() {
+        let i = entry.info;
+        writeln!(out, "{:<28} {:>2}  {:<24} {}", i.id, i.chapter, i.name, i.input)
             .map_err(|e| CliError::failure(format!("stdout: {e}")))?;
     }
     Ok(())

@@ -1,11 +1,11 @@
 //! The `render` command: runs a demo without a window and writes a PNG of its last frame
 //! and, on request, an animated GIF of the run.
 
-use crate::demo_api::{self as demos, DemoEntry, RunningDemo};
 use crate::error::CliError;
 use image::codecs::gif::{GifEncoder, Repeat};
 use image::{Delay, Frame, RgbaImage};
 use kinetica_core::stage::InputScript;
+use kinetica_demos::{DemoEntry, RunningDemo};
 use kinetica_render::CpuRenderer;
 use std::fs::File;
 use std::io::Write;
@@ -59,40 +59,25 @@ pub struct RenderReport {
     pub png: Option<(PathBuf, u32, u32)>,
     /// The GIF and its frame count, if one was written.
     pub gif: Option<(PathBuf, u64)>,
+    /// The lines the demo traced during the run, listener errors included.
+    pub trace: Vec<String>,
 }
 
 /// Looks a demo up by id; an unknown id gives a usage error naming the closest ids.
 pub fn find_demo(id: &str) -> Result<&'static DemoEntry, CliError> {
-    demos::find(id).ok_or_else(|| {
-        let close = demos::closest_ids(id);
-        if close.is_empty() {
-            CliError::usage(format!("unknown demo '{id}' (run `kinetica-sandbox list`)"))
-        } else {
-            CliError::usage(format!("unknown demo '{id}'; did you mean {}?", close.join(", ")))
-        }
-    })
+    kinetica_demos::lookup(id)
+        .map_err(|e| CliError::usage(format!("{e} (see `kinetica-sandbox list`)")))
 }
 
-/// Applies `NAME=VALUE` settings after checking each against the demo's declared range.
+/// Starts a demo, mapping a failing `init` (a demo bug) to a runtime error.
+pub fn start_demo(entry: &DemoEntry, seed: u64) -> Result<Box<dyn RunningDemo>, CliError> {
+    entry.create(seed).map_err(|e| CliError::failure(e.to_string()))
+}
+
+/// Applies `NAME=VALUE` settings in order; the demo checks each name and range.
 pub fn apply_params(demo: &mut dyn RunningDemo, params: &[(String, f64)]) -> Result<(), CliError> {
     for (name, value) in params {
-        let info = demo.info();
-        let Some(spec) = info.params.iter().find(|p| p.name == name) else {
-            let names: Vec<&str> = info.params.iter().map(|p| p.name).collect();
-            let known = if names.is_empty() { "none".to_string() } else { names.join(", ") };
-            return Err(CliError::usage(format!(
-                "demo '{}' has no parameter '{name}' (its parameters: {known})",
-                info.id
-            )));
-        };
-        if !(spec.min..=spec.max).contains(value) {
-            return Err(CliError::usage(format!(
-                "parameter '{name}' = {value} is outside {}..={}",
-                spec.min, spec.max
-            )));
-        }
-        demo.set_param(name, *value)
-            .map_err(|e| CliError::usage(format!("parameter '{name}': {e}")))?;
+        demo.set_param(name, *value).map_err(|e| CliError::usage(e.to_string()))?;
     }
     Ok(())
 }
@@ -119,10 +104,11 @@ pub fn render(job: &RenderJob) -> Result<RenderReport, CliError> {
         )));
     }
     let entry = find_demo(&job.id)?;
-    let mut demo = entry.start(job.seed);
+    let mut demo = start_demo(entry, job.seed)?;
     apply_params(demo.as_mut(), &job.params)?;
 
     let mut renderer = CpuRenderer::new();
+    let mut trace = demo.take_trace();
     // The GIF is encoded into memory and written at the end; its file is created first so a
     // bad path fails before a long run rather than after.
     let mut gif_file = match &job.gif {
@@ -131,7 +117,9 @@ pub fn render(job: &RenderJob) -> Result<RenderReport, CliError> {
     };
     let mut gif_bytes = Vec::new();
     let mut gif = match &gif_file {
-        Some((path, _)) => Some(GifSink::new(&mut gif_bytes, path, demo.frame_rate(), job.every)?),
+        Some((path, _)) => {
+            Some(GifSink::new(&mut gif_bytes, path, demo.info().frame_rate, job.every)?)
+        }
         None => None,
     };
     if let Some(sink) = &mut gif {
@@ -144,6 +132,8 @@ pub fn render(job: &RenderJob) -> Result<RenderReport, CliError> {
             }
         }
         demo.advance_frame();
+        trace.extend(demo.take_trace());
+        trace.extend(demo.take_errors().into_iter().map(|e| format!("error: {e}")));
         if let Some(sink) = &mut gif
             && f % job.every == 0
         {
@@ -168,7 +158,7 @@ pub fn render(job: &RenderJob) -> Result<RenderReport, CliError> {
         }
         None => None,
     };
-    Ok(RenderReport { frame: demo.frame(), png, gif })
+    Ok(RenderReport { frame: demo.frame(), png, gif, trace })
 }
 
 fn write_error(path: &Path, e: &dyn std::fmt::Display) -> CliError {

@@ -10,7 +10,6 @@
 pub mod app;
 pub mod cli;
 pub mod clock;
-mod demo_api;
 pub mod error;
 pub mod headless;
 

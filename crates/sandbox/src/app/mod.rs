@@ -11,7 +11,6 @@ pub mod overlay;
 pub mod view;
 
 use crate::clock::{FixedStep, SPEED_RANGE};
-use crate::demo_api::{self as demos, DemoEntry, Overlay, RunningDemo};
 use crate::error::CliError;
 use eframe::egui::{
     self, Color32, ColorImage, Event, EventFilter, Id, Key, Modifiers, PointerButton, Rect, Sense,
@@ -19,6 +18,7 @@ use eframe::egui::{
 };
 use graph::{FrameTimes, Sample};
 use kinetica_core::stage::RawInput;
+use kinetica_demos::{self as demos, DemoEntry, Overlay, RunningDemo};
 use kinetica_render::CpuRenderer;
 use std::collections::VecDeque;
 use std::path::PathBuf;
@@ -56,6 +56,13 @@ pub fn open(options: AppOptions) -> Result<(), CliError> {
     if cfg!(target_os = "linux") && !has("DISPLAY") && !has("WAYLAND_DISPLAY") {
         return Err(CliError::failure(NO_DISPLAY));
     }
+    let entry = match options.demo.as_deref() {
+        Some(id) => crate::headless::find_demo(id)?,
+        None => {
+            demos::catalog().first().ok_or_else(|| CliError::failure("the catalog is empty"))?
+        }
+    };
+    let demo = crate::headless::start_demo(entry, options.seed)?;
     let native = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
             .with_title("Kinetica sandbox")
@@ -67,7 +74,7 @@ pub fn open(options: AppOptions) -> Result<(), CliError> {
     eframe::run_native(
         "Kinetica sandbox",
         native,
-        Box::new(move |cc| Ok(Box::new(SandboxApp::new(cc, options)))),
+        Box::new(move |cc| Ok(Box::new(SandboxApp::new(cc, entry, demo, options)))),
     )
     .map_err(|e| {
         CliError::failure(format!(
@@ -119,14 +126,17 @@ struct SandboxApp {
 }
 
 impl SandboxApp {
-    fn new(cc: &eframe::CreationContext<'_>, options: AppOptions) -> Self {
-        let entry = options.demo.as_deref().and_then(demos::find).unwrap_or(&demos::catalog()[0]);
+    fn new(
+        cc: &eframe::CreationContext<'_>,
+        entry: &'static DemoEntry,
+        demo: Box<dyn RunningDemo>,
+        options: AppOptions,
+    ) -> Self {
         let (adapter, software) = match &cc.wgpu_render_state {
             Some(rs) => describe_adapter(&rs.adapter.get_info()),
             None => ("no wgpu adapter".to_string(), true),
         };
-        let demo = entry.start(options.seed);
-        let clock = FixedStep::new(demo.frame_rate(), true);
+        let clock = FixedStep::new(demo.info().frame_rate, true);
         SandboxApp {
             entry,
             demo,
@@ -157,9 +167,16 @@ impl SandboxApp {
 
     /// Starts `entry` (or restarts the current demo) with the current seed.
     fn switch_to(&mut self, entry: &'static DemoEntry) {
+        let demo = match entry.create(self.seed) {
+            Ok(d) => d,
+            Err(e) => {
+                self.message = e.to_string();
+                return;
+            }
+        };
         self.entry = entry;
-        self.demo = entry.start(self.seed);
-        self.clock.set_fps(self.demo.frame_rate());
+        self.demo = demo;
+        self.clock.set_fps(entry.info.frame_rate);
         self.clock.restart();
         self.trace.clear();
         self.texture_frame = None;
@@ -168,11 +185,13 @@ impl SandboxApp {
     }
 
     fn reset(&mut self) {
-        self.demo.reset(self.seed);
         self.clock.restart();
         self.trace.clear();
         self.texture_frame = None;
-        self.message = format!("reset with seed {}", self.seed);
+        self.message = match self.demo.reset(self.seed) {
+            Ok(()) => format!("reset with seed {}", self.seed),
+            Err(e) => e.to_string(),
+        };
     }
 
     fn step_frames(&mut self, n: u32) {
@@ -180,7 +199,8 @@ impl SandboxApp {
             self.demo.advance_frame();
             self.frames_run += 1;
         }
-        for line in self.demo.take_trace() {
+        let errors = self.demo.take_errors().into_iter().map(|e| format!("error: {e}"));
+        for line in self.demo.take_trace().into_iter().chain(errors) {
             if self.trace.len() == TRACE_LINES {
                 self.trace.pop_front();
             }
@@ -267,11 +287,11 @@ impl SandboxApp {
     }
 
     fn controls_panel(&mut self, ui: &mut egui::Ui) {
-        let info = *self.demo.info();
+        let info = self.demo.info();
         ui.heading(info.name);
         ui.label(info.description);
-        if !info.hints.is_empty() {
-            ui.label(egui::RichText::new(info.hints).italics());
+        if !info.input_hint.is_empty() {
+            ui.label(egui::RichText::new(info.input_hint).italics());
         }
         ui.separator();
 
@@ -320,7 +340,7 @@ impl SandboxApp {
 
         ui.strong("Overlays");
         ui.checkbox(&mut self.show_bounds, "bounds boxes");
-        ui.checkbox(&mut self.show_velocity, "velocity vectors");
+        ui.checkbox(&mut self.show_velocity, "velocity vectors and guides");
         if ui.button("Screenshot").clicked() {
             self.screenshot();
         }
@@ -517,15 +537,23 @@ impl SandboxApp {
         }
         if self.show_velocity {
             let stroke = Stroke::new(1.5, Color32::from_rgb(230, 0, 120));
+            let guide = Stroke::new(1.0, Color32::from_rgb(0, 170, 90));
             for o in self.demo.overlays() {
                 match o {
-                    Overlay::Velocity { x, y, vx, vy } => {
+                    Overlay::Velocity { at, velocity } => {
                         // Ten frames' worth of motion, so slow objects still show an arrow.
-                        let from = view.to_screen(x, y);
-                        let to = view.to_screen(x + vx * 10.0, y + vy * 10.0);
-                        if (to - from).length() > 0.5 {
+                        let from = view.to_screen(at.x, at.y);
+                        let to = view.to_screen(at.x + velocity.x * 10.0, at.y + velocity.y * 10.0);
+                        if (to - from).length() > 0.5 && (to - from).length().is_finite() {
                             painter.arrow(from, to - from, stroke);
                         }
+                    }
+                    Overlay::Segment { from, to } => {
+                        let (a, b) = (view.to_screen(from.x, from.y), view.to_screen(to.x, to.y));
+                        painter.line_segment([a, b], guide);
+                    }
+                    Overlay::Marker { at } => {
+                        painter.circle_stroke(view.to_screen(at.x, at.y), 4.0, guide);
                     }
                 }
             }

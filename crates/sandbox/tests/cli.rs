@@ -1,0 +1,298 @@
+//! The command line, in-process through `run` and as the real binary: `list`, `render` to
+//! PNG and GIF with every option, and each error case exiting non-zero with one line.
+
+use image::AnimationDecoder;
+use image::codecs::gif::GifDecoder;
+use kinetica_sandbox::error::{EXIT_FAILURE, EXIT_USAGE};
+use kinetica_sandbox::{Action, CliError, run};
+use std::path::PathBuf;
+use std::process::Command;
+
+/// A fresh scratch directory for one test.
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("kinetica-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Runs the CLI in-process; returns stdout or the error.
+fn cli(args: &[&str]) -> Result<String, CliError> {
+    let mut out = Vec::new();
+    let mut argv = vec!["kinetica-sandbox"];
+    argv.extend_from_slice(args);
+    match run(argv, &mut out)? {
+        Action::Done => Ok(String::from_utf8(out).unwrap()),
+        Action::OpenApp(o) => panic!("expected a command, got the app with {o:?}"),
+    }
+}
+
+fn usage_error(args: &[&str]) -> String {
+    let e = cli(args).expect_err("should fail");
+    assert_eq!(e.code, EXIT_USAGE, "{args:?}: {e}");
+    assert!(!e.message.contains('\n'), "one line: {e:?}");
+    e.message
+}
+
+fn failure(args: &[&str]) -> String {
+    let e = cli(args).expect_err("should fail");
+    assert_eq!(e.code, EXIT_FAILURE, "{args:?}: {e}");
+    assert!(!e.message.contains('\n'), "one line: {e:?}");
+    e.message
+}
+
+fn png(path: &std::path::Path) -> image::RgbaImage {
+    image::open(path).unwrap().to_rgba8()
+}
+
+#[test]
+fn list_prints_every_demo_with_chapter_name_and_input() {
+    let out = cli(&["list"]).unwrap();
+    let lines: Vec<&str> = out.lines().collect();
+    let catalog = kinetica_demos::catalog();
+    assert_eq!(lines.len(), catalog.len());
+    for (line, entry) in lines.iter().zip(catalog) {
+        let fields: Vec<&str> = line.split_whitespace().collect();
+        let i = entry.info;
+        assert_eq!(fields, [i.id, &i.chapter.to_string(), i.name, i.input.as_str()]);
+    }
+    assert!(out.contains("ch05-ship-sim") && out.contains("keyboard"));
+}
+
+#[test]
+fn render_writes_the_stage_at_the_requested_frame() {
+    let dir = scratch("frames");
+    let (f0, f30, f30b) = (dir.join("f0.png"), dir.join("f30.png"), dir.join("f30b.png"));
+    let out = cli(&["render", "ch05-velocity1", "--out", f0.to_str().unwrap()]).unwrap();
+    assert_eq!(out.trim(), format!("wrote {} (550x400, frame 0)", f0.display()));
+    let out = cli(&["render", "ch05-velocity1", "--frames", "30", "--out", f30.to_str().unwrap()])
+        .unwrap();
+    assert!(out.contains("frame 30"), "{out}");
+    cli(&["render", "ch05-velocity1", "--frames", "30", "--out", f30b.to_str().unwrap()]).unwrap();
+    let (a, b, c) = (png(&f0), png(&f30), png(&f30b));
+    assert_eq!(a.dimensions(), (550, 400));
+    assert_ne!(a, b, "the ball moved in 30 frames");
+    assert_eq!(b, c, "same seed, same frames: same pixels");
+}
+
+#[test]
+fn scale_multiplies_the_output_size() {
+    let dir = scratch("scale");
+    let half = dir.join("half.png");
+    let out = cli(&["render", "ch06-bouncing", "--scale", "0.5", "--out", half.to_str().unwrap()])
+        .unwrap();
+    assert!(out.contains("(275x200"), "{out}");
+    assert_eq!(png(&half).dimensions(), (275, 200));
+    let double = dir.join("double.png");
+    cli(&["render", "ch06-bouncing", "--scale", "2", "--out", double.to_str().unwrap()]).unwrap();
+    assert_eq!(png(&double).dimensions(), (1100, 800));
+}
+
+#[test]
+fn gif_holds_every_kth_frame() {
+    let dir = scratch("gif");
+    let gif = dir.join("run.gif");
+    let out = cli(&[
+        "render",
+        "ch06-bouncing",
+        "--frames",
+        "12",
+        "--gif",
+        gif.to_str().unwrap(),
+        "--every",
+        "3",
+        "--scale",
+        "0.25",
+    ])
+    .unwrap();
+    // Frames 0, 3, 6, 9 and 12.
+    assert_eq!(out.trim(), format!("wrote {} (5 frames)", gif.display()));
+    let decoder =
+        GifDecoder::new(std::io::BufReader::new(std::fs::File::open(&gif).unwrap())).unwrap();
+    let frames = decoder.into_frames().collect_frames().unwrap();
+    assert_eq!(frames.len(), 5);
+    assert_eq!(frames[0].buffer().dimensions(), (138, 100));
+    // 3 frames at 30 fps = 100 ms per GIF frame.
+    assert_eq!(frames[1].delay().numer_denom_ms(), (100, 1));
+    assert_ne!(frames[0].buffer(), frames[4].buffer());
+}
+
+#[test]
+fn input_script_drives_the_demo() {
+    let dir = scratch("input");
+    let script = dir.join("mouse.txt");
+    std::fs::write(&script, "# point at the bottom left\n1 move 20 380\n").unwrap();
+    let (still, moved) = (dir.join("still.png"), dir.join("moved.png"));
+    let id = "ch03-rotate-to-mouse";
+    cli(&["render", id, "--frames", "2", "--out", still.to_str().unwrap()]).unwrap();
+    cli(&[
+        "render",
+        id,
+        "--frames",
+        "2",
+        "--input",
+        script.to_str().unwrap(),
+        "--out",
+        moved.to_str().unwrap(),
+    ])
+    .unwrap();
+    assert_ne!(png(&still), png(&moved), "the arrow turned to the scripted pointer");
+}
+
+#[test]
+fn set_changes_a_parameter() {
+    let dir = scratch("set");
+    let (a, b) = (dir.join("a.png"), dir.join("b.png"));
+    cli(&["render", "ch05-velocity1", "--frames", "10", "--out", a.to_str().unwrap()]).unwrap();
+    cli(&[
+        "render",
+        "ch05-velocity1",
+        "--frames",
+        "10",
+        "--set",
+        "vx=-5",
+        "--out",
+        b.to_str().unwrap(),
+    ])
+    .unwrap();
+    assert_ne!(png(&a), png(&b));
+}
+
+#[test]
+fn trace_flag_adds_no_lines_for_a_silent_demo() {
+    let dir = scratch("trace");
+    let png = dir.join("k.png");
+    let args = ["render", "ch06-bouncing", "--frames", "3", "--out", png.to_str().unwrap()];
+    let plain = cli(&args).unwrap();
+    let mut with = args.to_vec();
+    with.push("--trace");
+    assert_eq!(cli(&with).unwrap(), plain);
+}
+
+#[test]
+fn unknown_ids_suggest_the_closest() {
+    let m = usage_error(&["render", "ch05-shipsim", "--out", "x.png"]);
+    assert!(m.contains("ch05-ship-sim"), "{m}");
+    let m = usage_error(&["--demo", "ch06-bouncng"]);
+    assert!(m.contains("ch06-bouncing"), "{m}");
+    let m = usage_error(&["render", "zzzzzzzzzzzzzzzzzz", "--out", "x.png"]);
+    assert!(m.contains("unknown demo"), "{m}");
+}
+
+#[test]
+fn bad_options_are_usage_errors() {
+    let dir = scratch("bad");
+    let out = dir.join("x.png");
+    let out = out.to_str().unwrap();
+    let id = "ch06-bouncing";
+    assert!(usage_error(&["render", id, "--frobnicate"]).contains("--frobnicate"));
+    assert!(usage_error(&["render", id, "--frames", "-3", "--out", out]).contains("-3"));
+    assert!(usage_error(&["render", id, "--frames", "many", "--out", out]).contains("many"));
+    assert!(usage_error(&["render", id, "--backend", "vulkan", "--out", out]).contains("vulkan"));
+    assert!(usage_error(&["render", id]).contains("--out"));
+    assert!(usage_error(&["render", id, "--scale", "0", "--out", out]).contains("--scale"));
+    assert!(usage_error(&["render", id, "--scale", "NaN", "--out", out]).contains("--scale"));
+    assert!(usage_error(&["render", id, "--every", "2", "--out", out]).contains("--gif"));
+    let gif = dir.join("x.gif");
+    let gif = gif.to_str().unwrap();
+    assert!(usage_error(&["render", id, "--gif", gif, "--every", "0"]).contains("--every"));
+    let m = usage_error(&["render", id, "--frames", "5000", "--gif", gif]);
+    assert!(m.contains("raise --every"), "{m}");
+    assert!(usage_error(&["render", id, "--set", "bounce", "--out", out]).contains("NAME=VALUE"));
+    assert!(usage_error(&["render", id, "--set", "bounce=x", "--out", out]).contains("number"));
+    let m = usage_error(&["render", id, "--set", "spring=0.1", "--out", out]);
+    assert!(m.contains("bounce"), "lists the demo's parameters: {m}");
+    let m = usage_error(&["render", id, "--set", "bounce=3", "--out", out]);
+    assert!(m.contains("range"), "{m}");
+    assert!(usage_error(&["launch"]).contains("launch"));
+    assert!(!out.is_empty() && !std::path::Path::new(out).exists(), "nothing written");
+}
+
+#[test]
+fn scripts_and_files_that_fail_are_runtime_errors() {
+    let dir = scratch("io");
+    let out = dir.join("x.png");
+    let out = out.to_str().unwrap();
+    let id = "ch06-bouncing";
+    let missing = dir.join("missing.txt");
+    let m = failure(&["render", id, "--input", missing.to_str().unwrap(), "--out", out]);
+    assert!(m.contains("cannot read input script"), "{m}");
+    let bad = dir.join("bad.txt");
+    std::fs::write(&bad, "1 move 10 10\n2 jump 5 5\n").unwrap();
+    let m = failure(&["render", id, "--input", bad.to_str().unwrap(), "--out", out]);
+    assert!(m.contains("line 2"), "{m}");
+    let m = failure(&["render", id, "--out", dir.join("no/such/dir/x.png").to_str().unwrap()]);
+    assert!(m.contains("cannot write"), "{m}");
+    let m = failure(&["render", id, "--gif", dir.join("no/such/x.gif").to_str().unwrap()]);
+    assert!(m.contains("cannot write"), "{m}");
+}
+
+#[test]
+fn gpu_backend_is_a_clear_error_without_the_feature() {
+    let dir = scratch("gpu");
+    let out = dir.join("g.png");
+    let e = cli(&["render", "ch06-bouncing", "--backend", "gpu", "--out", out.to_str().unwrap()]);
+    let e = e.expect_err("no gpu in this build");
+    assert_eq!(e.message, "GPU backend not available in this build");
+    assert_eq!(e.code, EXIT_FAILURE);
+}
+
+#[test]
+fn help_and_version_succeed() {
+    let help = cli(&["--help"]).unwrap();
+    assert!(help.contains("render") && help.contains("list"), "{help}");
+    let help = cli(&["render", "--help"]).unwrap();
+    assert!(help.contains("--gif") && help.contains("--every") && help.contains("--set"));
+    assert!(cli(&["--version"]).unwrap().contains(env!("CARGO_PKG_VERSION")));
+}
+
+#[test]
+fn no_command_opens_the_app_with_its_options() {
+    let mut out = Vec::new();
+    let argv = ["kinetica-sandbox", "--demo", "ch05-ship-sim", "--seed", "9"];
+    match run(argv, &mut out).unwrap() {
+        Action::OpenApp(o) => {
+            assert_eq!(o.demo.as_deref(), Some("ch05-ship-sim"));
+            assert_eq!(o.seed, 9);
+            assert_eq!(o.quit_after_frames, None);
+        }
+        Action::Done => panic!("expected the app"),
+    }
+}
+
+/// The real binary: exit codes and a single stderr line.
+fn binary(args: &[&str], remove_display: bool) -> (i32, String, String) {
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_kinetica-sandbox"));
+    cmd.args(args);
+    if remove_display {
+        cmd.env_remove("DISPLAY").env_remove("WAYLAND_DISPLAY");
+    }
+    let o = cmd.output().unwrap();
+    let text = |b: Vec<u8>| String::from_utf8(b).unwrap();
+    (o.status.code().unwrap_or(-1), text(o.stdout), text(o.stderr))
+}
+
+#[test]
+fn binary_without_a_display_points_to_render() {
+    let (code, _, err) = binary(&[], true);
+    assert_eq!(code, i32::from(EXIT_FAILURE));
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.contains("no display") && err.contains("kinetica-sandbox render"), "{err}");
+    let (code, _, err) = binary(&["--demo", "ch05-ship-sim"], true);
+    assert_eq!(code, i32::from(EXIT_FAILURE), "{err}");
+}
+
+#[test]
+fn binary_errors_are_one_line_with_non_zero_status() {
+    let (code, out, err) = binary(&["render", "nope-demo", "--out", "x.png"], true);
+    assert_eq!(code, i32::from(EXIT_USAGE));
+    assert!(out.is_empty());
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.starts_with("kinetica-sandbox: unknown demo"), "{err}");
+    let (code, _, err) = binary(&["--no-such-flag"], true);
+    assert_eq!(code, i32::from(EXIT_USAGE));
+    assert_eq!(err.lines().count(), 1, "{err}");
+    let (code, out, _) = binary(&["list"], true);
+    assert_eq!(code, 0);
+    assert_eq!(out.lines().count(), kinetica_demos::catalog().len());
+}
