@@ -2,6 +2,8 @@
 //! stage, so the demos read like the listings.
 
 use kinetica_core::geom::Point;
+use kinetica_core::kinematics::Segment;
+use kinetica_core::motion::Body;
 use kinetica_core::{DisplayError, Graphics, ObjectId, Stage};
 
 /// The book's `Ball`: a filled circle sprite centred on its registration point, with the
@@ -130,4 +132,112 @@ pub fn draw_ship(g: &mut Graphics, show_flame: bool) {
         g.line_to(-15.0, 0.0);
         g.line_to(-7.5, 5.0);
     }
+}
+
+/// A `Ball` sprite (filled circle of `body.radius`) for each body, added to the stage root in
+/// order and placed at the body's position; returns their ids. For demos that keep their
+/// physics in [`Body`] records and copy positions to the sprites each frame with [`sync`].
+///
+/// # Errors
+/// None in practice.
+pub fn ball_sprites<S>(
+    stage: &mut Stage<S>,
+    bodies: &[Body],
+    mut color: impl FnMut(usize) -> u32,
+) -> Result<Vec<ObjectId>, DisplayError> {
+    let mut ids = Vec::with_capacity(bodies.len());
+    for (i, b) in bodies.iter().enumerate() {
+        let ball = Ball::new(stage, b.radius, color(i))?;
+        ball.set_pos(stage, b.pos)?;
+        ids.push(ball.id);
+    }
+    Ok(ids)
+}
+
+/// Copies each body's position to its sprite.
+///
+/// # Errors
+/// `StaleId` if a sprite was disposed.
+pub fn sync<S>(
+    stage: &mut Stage<S>,
+    ids: &[ObjectId],
+    bodies: &[Body],
+) -> Result<(), DisplayError> {
+    for (&id, b) in ids.iter().zip(bodies) {
+        stage.get_mut(id)?.set_position(b.pos.x, b.pos.y);
+    }
+    Ok(())
+}
+
+/// Velocity overlays for a set of bodies.
+pub fn body_overlays(bodies: &[Body]) -> Vec<crate::Overlay> {
+    bodies.iter().map(|b| crate::Overlay::Velocity { at: b.pos, velocity: b.vel }).collect()
+}
+
+/// The book's `Segment` sprite: replays [`Segment::drawing`] (a white capsule with a hairline
+/// outline and two unfilled pin circles) into a new sprite on the stage root, placed like
+/// `seg`. Keep it in step with [`place_segment`].
+///
+/// # Errors
+/// None in practice.
+pub fn segment_sprite<S>(stage: &mut Stage<S>, seg: &Segment) -> Result<ObjectId, DisplayError> {
+    let d = seg.drawing();
+    let id = sprite(stage, |g| {
+        g.line_style(d.line_thickness, d.line_color, 1.0);
+        g.begin_fill(d.fill, 1.0);
+        let b = d.body;
+        g.draw_round_rect(b.x, b.y, b.width, b.height, b.ellipse_width, Some(b.ellipse_height));
+        g.end_fill();
+        for pin in d.pins {
+            g.draw_circle(pin.x, pin.y, pin.radius);
+        }
+    })?;
+    place_segment(stage, id, seg)?;
+    Ok(id)
+}
+
+/// Copies a segment's position and rotation to its sprite.
+///
+/// # Errors
+/// `StaleId`.
+pub fn place_segment<S>(
+    stage: &mut Stage<S>,
+    id: ObjectId,
+    seg: &Segment,
+) -> Result<(), DisplayError> {
+    let o = stage.get_mut(id)?;
+    o.set_position(seg.x, seg.y);
+    o.set_rotation(seg.rotation());
+    Ok(())
+}
+
+/// The chapter 16–17 `Triangle.draw`: fills each face (screen corners, its colour, `alpha`),
+/// closing the path back to the first corner, in the given order. Clear `g` first.
+pub fn draw_faces(g: &mut Graphics, faces: &[kinetica_core::three::Face], alpha: f64) {
+    for f in faces {
+        let [a, b, c] = f.points;
+        g.begin_fill(f.color, alpha);
+        g.move_to(a.x, a.y);
+        g.line_to(b.x, b.y);
+        g.line_to(c.x, c.y);
+        g.line_to(a.x, a.y);
+        g.end_fill();
+    }
+}
+
+/// Flash `sortZ`: restacks `ids` (all children of `parent`) farthest first, so the largest
+/// depth is at the bottom (stable for equal depths).
+///
+/// # Errors
+/// `StaleId` or `NotAChild`.
+pub fn z_sort<S>(
+    stage: &mut Stage<S>,
+    parent: ObjectId,
+    ids: &[ObjectId],
+    depths: &[f64],
+) -> Result<(), DisplayError> {
+    for (i, k) in kinetica_core::three::depth_order(depths).into_iter().enumerate() {
+        stage.set_child_index(parent, ids[k], i)?;
+    }
+    Ok(())
 }

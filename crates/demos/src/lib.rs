@@ -20,7 +20,7 @@ pub use registry::{
     closest_ids, find, lookup, start,
 };
 
-use chapters::{ch02, ch03, ch04, ch05, ch06};
+use chapters::*;
 
 /// The catalog, in book order.
 static CATALOG: &[DemoEntry] = &[
@@ -33,4 +33,17 @@ static CATALOG: &[DemoEntry] = &[
     DemoEntry::of::<ch05::ShipSim>(),
     DemoEntry::of::<ch06::Fountain>(),
     DemoEntry::of::<ch06::Bouncing>(),
+    DemoEntry::of::<ch07::Throwing>(),
+    DemoEntry::of::<ch08::Chain>(),
+    DemoEntry::of::<ch09::PointHitTestShape>(),
+    DemoEntry::of::<ch10::AngleBounceFinal>(),
+    DemoEntry::of::<ch11::MultiBilliard2>(),
+    DemoEntry::of::<ch12::NodeGardenLines>(),
+    DemoEntry::of::<ch13::RealWalk>(),
+    DemoEntry::of::<ch14::PlayBall>(),
+    DemoEntry::of::<ch15::Trees2>(),
+    DemoEntry::of::<ch16::CubeMoveCenter>(),
+    DemoEntry::of::<ch17::ExtrudedALighting>(),
+    DemoEntry::of::<ch18::SkewXY>(),
+    DemoEntry::of::<ch19::TimeBased>(),
 ];

@@ -87,6 +87,13 @@ pub struct NodeSpring {
     pub use_mass: bool,
 }
 
+impl Default for NodeSpring {
+    /// NodeGarden's constants: range 100, spring 0.001, no mass.
+    fn default() -> Self {
+        NodeSpring { min_dist: 100.0, spring: 0.001, use_mass: false }
+    }
+}
+
 impl NodeSpring {
     /// Springs one pair together if in range; returns the connecting line's alpha,
     /// `1 − dist / min_dist`, or `None` when out of range (no force, no line).

@@ -25,7 +25,7 @@ pub fn per_second_squared(per_frame2: f64, fps: f64) -> f64 {
 /// assert_eq!(clock.elapsed_seconds(100), 0.1);
 /// assert_eq!(clock.elapsed_seconds(250), 0.15);
 /// ```
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct FrameClock {
     /// The last reading, in milliseconds.
     pub last_ms: u64,
