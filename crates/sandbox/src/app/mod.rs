@@ -91,6 +91,8 @@ struct SmokeState {
     stage_px: [i64; 4],
     pointer_inputs: u64,
     key_inputs: u64,
+    /// The last pointer position sent to the stage, in stage pixels.
+    pointer_last: (f64, f64),
     frames: u64,
     demo: String,
 }
@@ -211,7 +213,13 @@ impl SandboxApp {
     fn queue(&mut self, input: RawInput) {
         match input {
             RawInput::KeyDown { .. } | RawInput::KeyUp { .. } => self.smoke.key_inputs += 1,
-            _ => self.smoke.pointer_inputs += 1,
+            RawInput::PointerMove { x, y }
+            | RawInput::PointerDown { x, y }
+            | RawInput::PointerUp { x, y }
+            | RawInput::Wheel { x, y, .. } => {
+                self.smoke.pointer_inputs += 1;
+                self.smoke.pointer_last = (x, y);
+            }
         }
         self.demo.queue_input(input);
     }
@@ -330,10 +338,12 @@ impl SandboxApp {
             if spec.step > 0.0 {
                 slider = slider.step_by(spec.step);
             }
-            if ui.add(slider).changed()
-                && let Err(e) = self.demo.set_param(spec.name, v)
-            {
-                self.message = format!("{}: {e}", spec.name);
+            if ui.add(slider).changed() {
+                // A restarting parameter rebuilds the stage, maybe at the same frame number.
+                self.texture_frame = None;
+                if let Err(e) = self.demo.set_param(spec.name, v) {
+                    self.message = e.to_string();
+                }
             }
         }
         ui.separator();
@@ -400,7 +410,10 @@ impl SandboxApp {
     fn status_bar(&self, ui: &mut egui::Ui) {
         ui.horizontal(|ui| {
             let backend = if self.software {
-                format!("no GPU adapter: CPU fallback ({}); stage on the CPU backend", self.adapter)
+                format!(
+                    "no GPU adapter: software fallback ({}); stage on the CPU backend",
+                    self.adapter
+                )
             } else {
                 format!("UI on {}; stage on the CPU backend", self.adapter)
             };
@@ -565,16 +578,13 @@ impl SandboxApp {
         self.smoke.frames = self.frames_run;
         self.smoke.demo = self.entry.info.id.to_string();
         let s = &self.smoke;
+        let (w, h) = self.demo.stage_size();
+        let [x, y, pw, ph] = s.stage_px;
+        let (px, py) = s.pointer_last;
         let text = format!(
-            "demo {}\nstage {} {} {} {}\npointer_inputs {}\nkey_inputs {}\nframes {}\n",
-            s.demo,
-            s.stage_px[0],
-            s.stage_px[1],
-            s.stage_px[2],
-            s.stage_px[3],
-            s.pointer_inputs,
-            s.key_inputs,
-            s.frames
+            "demo {}\nstage {x} {y} {pw} {ph}\nstage_size {w} {h}\npointer_inputs {}\n\
+             pointer_last {px:.1} {py:.1}\nkey_inputs {}\nframes {}\n",
+            s.demo, s.pointer_inputs, s.key_inputs, s.frames
         );
         if self.smoke_written.as_deref() != Some(text.as_str()) {
             // Written whole to a temporary file and renamed, so a reader never sees half.
