@@ -334,9 +334,11 @@ impl SandboxApp {
         }
         for spec in info.params {
             let mut v = self.demo.param(spec.name).unwrap_or(spec.default);
-            let mut slider = egui::Slider::new(&mut v, spec.min..=spec.max).text(spec.label);
+            // The label goes above the slider so long labels wrap instead of widening the panel.
+            ui.add(egui::Label::new(spec.label).wrap());
+            let mut slider = egui::Slider::new(&mut v, spec.min..=spec.max);
             if spec.step > 0.0 {
-                slider = slider.step_by(spec.step);
+                slider = slider.step_by(spec.step).fixed_decimals(decimals(spec.step));
             }
             if ui.add(slider).changed() {
                 // A restarting parameter rebuilds the stage, maybe at the same frame number.
@@ -449,7 +451,12 @@ impl SandboxApp {
                 vertical_arrows: true,
                 escape: false,
             };
-            ui.memory_mut(|m| m.set_focus_lock_filter(self.stage_id, filter));
+            ui.memory_mut(|m| {
+                m.set_focus_lock_filter(self.stage_id, filter);
+                // egui installs the filter only from the frame after focus arrives; cancel
+                // any arrow or Tab navigation it already read from this frame's keys.
+                m.move_focus(egui::FocusDirection::None);
+            });
         }
         self.feed_input(ui, &view, focused);
 
@@ -459,7 +466,7 @@ impl SandboxApp {
         let step_ms = t0.elapsed().as_secs_f64() * 1000.0;
         let render_ms = self.refresh_texture(ui.ctx());
 
-        let painter = ui.painter_at(ui.max_rect());
+        let painter = ui.painter_at(view.rect.expand(2.0));
         if let Some(t) = &self.texture {
             let uv = Rect::from_min_max(pos2(0.0, 0.0), pos2(1.0, 1.0));
             painter.image(t.id(), view.rect, uv, Color32::WHITE);
@@ -467,7 +474,7 @@ impl SandboxApp {
         let outline =
             if focused { ui.visuals().selection.stroke } else { Stroke::new(1.0, Color32::GRAY) };
         painter.rect_stroke(view.rect, 0.0, outline, StrokeKind::Outside);
-        self.paint_overlays(&painter, &view);
+        self.paint_overlays(&ui.painter_at(view.rect), &view);
 
         let ppp = ui.ctx().pixels_per_point();
         let r = view.rect;
@@ -622,9 +629,32 @@ impl eframe::App for SandboxApp {
     }
 }
 
+/// Decimal places that show a slider step exactly (1 → 0, 0.05 → 2), at most 4.
+fn decimals(step: f64) -> usize {
+    (0..4)
+        .find(|&d| {
+            let x = step * 10f64.powi(d as i32);
+            (x - x.round()).abs() < 1e-9
+        })
+        .unwrap_or(4)
+}
+
 /// A status line for the adapter egui draws with, and whether it is a software renderer
 /// (no GPU: wgpu fell back to a CPU implementation such as llvmpipe).
 fn describe_adapter(info: &eframe::wgpu::AdapterInfo) -> (String, bool) {
     let software = info.device_type == eframe::wgpu::DeviceType::Cpu;
     (format!("wgpu {:?} on {}", info.backend, info.name), software)
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn slider_decimals_follow_the_step() {
+        assert_eq!(super::decimals(1.0), 0);
+        assert_eq!(super::decimals(0.5), 1);
+        assert_eq!(super::decimals(0.05), 2);
+        assert_eq!(super::decimals(0.001), 3);
+        assert_eq!(super::decimals(0.29), 2);
+        assert_eq!(super::decimals(1.0 / 3.0), 4);
+    }
 }
