@@ -21,7 +21,7 @@ pub enum Backend {
     /// tiny-skia on the CPU (always available, the reference).
     #[default]
     Cpu,
-    /// wgpu on the GPU (only in builds with the `gpu` feature).
+    /// wgpu on the GPU; this build has no GPU backend yet and reports an error.
     Gpu,
 }
 
