@@ -74,7 +74,13 @@ pub fn open(options: AppOptions) -> Result<(), CliError> {
     eframe::run_native(
         "Kinetica sandbox",
         native,
-        Box::new(move |cc| Ok(Box::new(SandboxApp::new(cc, entry, demo, options)))),
+        Box::new(move |cc| {
+            let (adapter, software) = match &cc.wgpu_render_state {
+                Some(rs) => describe_adapter(&rs.adapter.get_info()),
+                None => ("no wgpu adapter".to_string(), true),
+            };
+            Ok(Box::new(SandboxApp::new(entry, demo, options, adapter, software)))
+        }),
     )
     .map_err(|e| {
         CliError::failure(format!(
@@ -129,15 +135,12 @@ struct SandboxApp {
 
 impl SandboxApp {
     fn new(
-        cc: &eframe::CreationContext<'_>,
         entry: &'static DemoEntry,
         demo: Box<dyn RunningDemo>,
         options: AppOptions,
+        adapter: String,
+        software: bool,
     ) -> Self {
-        let (adapter, software) = match &cc.wgpu_render_state {
-            Some(rs) => describe_adapter(&rs.adapter.get_info()),
-            None => ("no wgpu adapter".to_string(), true),
-        };
         let clock = FixedStep::new(demo.info().frame_rate, true);
         SandboxApp {
             entry,
@@ -433,6 +436,25 @@ impl SandboxApp {
         });
     }
 
+    /// While the stage has focus, Tab and the arrows are the demo's keys (Esc still hands
+    /// focus back to egui). Runs before any widget: egui moves focus as the widgets of the
+    /// frame register, and installs a lock filter only from the frame after focus arrived.
+    fn keep_keys_on_stage(&self, ui: &egui::Ui) {
+        let id = self.stage_id;
+        ui.memory_mut(|m| {
+            if m.has_focus(id) {
+                let filter = EventFilter {
+                    tab: true,
+                    horizontal_arrows: true,
+                    vertical_arrows: true,
+                    escape: false,
+                };
+                m.set_focus_lock_filter(id, filter);
+                m.move_focus(egui::FocusDirection::None);
+            }
+        });
+    }
+
     /// Lays out the stage, feeds it this frame's input, advances the clock and paints.
     fn stage_panel(&mut self, ui: &mut egui::Ui, dt: f64) -> (f64, f64) {
         let (w, h) = self.demo.stage_size();
@@ -442,22 +464,6 @@ impl SandboxApp {
             response.request_focus();
         }
         let focused = response.has_focus();
-        if focused {
-            // While the stage has focus, Tab and the arrows are the demo's keys; Esc still
-            // hands focus back to egui.
-            let filter = EventFilter {
-                tab: true,
-                horizontal_arrows: true,
-                vertical_arrows: true,
-                escape: false,
-            };
-            ui.memory_mut(|m| {
-                m.set_focus_lock_filter(self.stage_id, filter);
-                // egui installs the filter only from the frame after focus arrives; cancel
-                // any arrow or Tab navigation it already read from this frame's keys.
-                m.move_focus(egui::FocusDirection::None);
-            });
-        }
         self.feed_input(ui, &view, focused);
 
         let t0 = Instant::now();
@@ -608,7 +614,14 @@ impl eframe::App for SandboxApp {
         let now = Instant::now();
         let dt = self.last_tick.map_or(0.0, |t| (now - t).as_secs_f64());
         self.last_tick = Some(now);
+        self.show(ui, dt);
+    }
+}
 
+impl SandboxApp {
+    /// One UI frame, `dt` seconds of wall time after the previous one.
+    fn show(&mut self, ui: &mut egui::Ui, dt: f64) {
+        self.keep_keys_on_stage(ui);
         let quit = ui.input(|i| i.modifiers.command && i.key_pressed(Key::Q));
         egui::Panel::bottom("status").show(ui, |ui| self.status_bar(ui));
         egui::Panel::bottom("graph").resizable(false).show(ui, |ui| self.graph_panel(ui));
@@ -648,6 +661,139 @@ fn describe_adapter(info: &eframe::wgpu::AdapterInfo) -> (String, bool) {
 
 #[cfg(test)]
 mod tests {
+    use super::*;
+    use eframe::egui::{Event, Key, Modifiers, PointerButton, Pos2, RawInput};
+
+    /// Drives the app through egui without a window: each call is one UI frame.
+    struct Harness {
+        ctx: egui::Context,
+        app: SandboxApp,
+    }
+
+    impl Harness {
+        fn new(id: &str) -> Harness {
+            let entry = demos::find(id).unwrap();
+            let demo = entry.create(1).unwrap();
+            let app = SandboxApp::new(entry, demo, AppOptions::default(), "test".into(), true);
+            Harness { ctx: egui::Context::default(), app }
+        }
+
+        fn frame(&mut self, dt: f64, events: Vec<Event>) {
+            let input = RawInput {
+                screen_rect: Some(Rect::from_min_size(Pos2::ZERO, vec2(1280.0, 760.0))),
+                events,
+                focused: true,
+                ..Default::default()
+            };
+            let app = &mut self.app;
+            let mut out = self.ctx.run_ui(input, |ui| app.show(ui, dt));
+            // No painter here: the texture uploads are dropped on purpose.
+            out.textures_delta.clear();
+        }
+
+        /// The stage's rectangle on screen (points; the test context has 1 pixel per point).
+        fn stage_rect(&self) -> Rect {
+            let [x, y, w, h] = self.app.smoke.stage_px.map(|v| v as f32);
+            Rect::from_min_size(pos2(x, y), vec2(w, h))
+        }
+
+        fn focused(&self) -> bool {
+            self.ctx.memory(|m| m.has_focus(self.app.stage_id))
+        }
+    }
+
+    fn key(key: Key, pressed: bool) -> Event {
+        Event::Key { key, physical_key: None, pressed, repeat: false, modifiers: Modifiers::NONE }
+    }
+
+    fn button(pos: Pos2, pressed: bool) -> Event {
+        Event::PointerButton {
+            pos,
+            button: PointerButton::Primary,
+            pressed,
+            modifiers: Modifiers::NONE,
+        }
+    }
+
+    #[test]
+    fn clicks_map_to_stage_pixels_and_take_the_keyboard() {
+        let mut h = Harness::new("ch05-ship-sim");
+        h.app.clock.set_playing(false);
+        h.frame(0.0, vec![]);
+        h.frame(0.0, vec![]);
+        let r = h.stage_rect();
+        assert!(r.width() > 100.0 && r.height() > 100.0, "{r:?}");
+        let scale = r.width() / 550.0;
+        assert!((r.height() / 400.0 - scale).abs() < 0.01, "aspect ratio kept: {r:?}");
+
+        // Before the click, keys belong to egui: none reach the stage.
+        h.frame(0.0, vec![key(Key::ArrowRight, true), key(Key::ArrowRight, false)]);
+        assert_eq!(h.app.smoke.key_inputs, 0);
+        assert!(!h.focused());
+
+        // A click a quarter of the way in lands on stage pixel (137.5, 100).
+        let p = r.min + r.size() / 4.0;
+        h.frame(0.0, vec![Event::PointerMoved(p), button(p, true)]);
+        h.frame(0.0, vec![button(p, false)]);
+        let (x, y) = h.app.smoke.pointer_last;
+        assert!((x - 137.5).abs() < 1.0 && (y - 100.0).abs() < 1.0, "({x}, {y})");
+        assert_eq!(h.app.smoke.pointer_inputs, 3, "move, down, up");
+        assert!(h.focused(), "the click gives the stage focus");
+
+        // Now arrows and Tab go to the demo, and focus stays on the stage.
+        h.frame(0.0, vec![key(Key::ArrowRight, true), key(Key::Tab, true)]);
+        h.frame(0.0, vec![key(Key::ArrowRight, false), key(Key::Tab, false)]);
+        assert_eq!(h.app.smoke.key_inputs, 4);
+        assert!(h.focused());
+
+        // Esc hands the keyboard back to egui.
+        h.frame(0.0, vec![key(Key::Escape, true)]);
+        h.frame(0.0, vec![key(Key::ArrowUp, true)]);
+        assert!(!h.focused());
+        assert_eq!(h.app.smoke.key_inputs, 4);
+
+        // Moves outside the stage are not the stage's business.
+        h.frame(0.0, vec![Event::PointerMoved(pos2(1.0, 1.0))]);
+        assert_eq!(h.app.smoke.pointer_inputs, 3);
+    }
+
+    #[test]
+    fn demo_frames_follow_the_clock_not_the_refresh_rate() {
+        let mut h = Harness::new("ch05-velocity1");
+        for _ in 0..120 {
+            h.frame(1.0 / 120.0, vec![]);
+        }
+        // One second at 30 fps, whatever the 120 Hz UI does.
+        assert!((29..=30).contains(&h.app.demo.frame()), "{}", h.app.demo.frame());
+        h.app.clock.set_speed(2.0);
+        let before = h.app.demo.frame();
+        for _ in 0..30 {
+            h.frame(1.0 / 30.0, vec![]);
+        }
+        let n = h.app.demo.frame() - before;
+        assert!((59..=60).contains(&n), "{n}");
+        h.app.clock.set_playing(false);
+        let before = h.app.demo.frame();
+        h.frame(1.0, vec![]);
+        assert_eq!(h.app.demo.frame(), before, "paused");
+    }
+
+    #[test]
+    fn switching_and_resetting_restart_the_demo() {
+        let mut h = Harness::new("ch05-velocity1");
+        h.frame(0.5, vec![]);
+        h.frame(0.5, vec![]);
+        assert!(h.app.demo.frame() > 0);
+        h.app.seed = 7;
+        h.app.reset();
+        assert_eq!((h.app.demo.frame(), h.app.demo.seed()), (0, 7));
+        h.app.switch_to(demos::find("ch06-bouncing").unwrap());
+        assert_eq!(h.app.demo.info().id, "ch06-bouncing");
+        assert_eq!(h.app.demo.frame(), 0);
+        h.frame(0.0, vec![]);
+        assert!(h.app.texture.is_some(), "the stage was uploaded");
+    }
+
     #[test]
     fn slider_decimals_follow_the_step() {
         assert_eq!(super::decimals(1.0), 0);
