@@ -596,8 +596,13 @@ impl SandboxApp {
         let (px, py) = s.pointer_last;
         let text = format!(
             "demo {}\nstage {x} {y} {pw} {ph}\nstage_size {w} {h}\npointer_inputs {}\n\
-             pointer_last {px:.1} {py:.1}\nkey_inputs {}\nframes {}\n",
-            s.demo, s.pointer_inputs, s.key_inputs, s.frames
+             pointer_last {px:.1} {py:.1}\nkey_inputs {}\nframes {}\nadapter {}{}\n",
+            s.demo,
+            s.pointer_inputs,
+            s.key_inputs,
+            s.frames,
+            self.adapter,
+            if self.software { " (software)" } else { "" }
         );
         if self.smoke_written.as_deref() != Some(text.as_str()) {
             // Written whole to a temporary file and renamed, so a reader never sees half.
