@@ -3,7 +3,7 @@
 use crate::helpers::{place_segment, segment_sprite};
 use crate::registry::{BookDemo, DemoInfo, Overlay, ParamSpec};
 use kinetica_core::geom::Point;
-use kinetica_core::kinematics::{WalkParams, Walker};
+use kinetica_core::kinematics::{GRAVITY, ParamRange, WalkParams, Walker};
 use kinetica_core::stage::ListenerResult;
 use kinetica_core::{Demo, ObjectId, Stage};
 
@@ -51,6 +51,11 @@ impl Demo for RealWalk {
     }
 }
 
+/// A book slider as a parameter, with the core's range and default.
+const fn slider(name: &'static str, label: &'static str, r: ParamRange, step: f64) -> ParamSpec {
+    ParamSpec::new(name, label, r.min, r.max, r.default, step)
+}
+
 impl BookDemo for RealWalk {
     const INFO: &'static DemoInfo = &DemoInfo::new(
         "ch13-real-walk",
@@ -59,12 +64,12 @@ impl BookDemo for RealWalk {
         "Gravity, floor, foot thrust and wrap: the legs really walk",
     )
     .params(&[
-        ParamSpec::new("speed", "Speed", 0.0, 0.3, 0.12, 0.01),
-        ParamSpec::new("thigh_range", "Thigh range", 0.0, 90.0, 45.0, 1.0),
-        ParamSpec::new("thigh_base", "Thigh base", 0.0, 180.0, 90.0, 1.0),
-        ParamSpec::new("calf_range", "Calf range", 0.0, 90.0, 45.0, 1.0),
-        ParamSpec::new("calf_offset", "Calf offset", -3.14, 3.14, -1.57, 0.01),
-        ParamSpec::new("gravity", "Gravity", 0.0, 1.0, 0.2, 0.01),
+        slider("speed", "Speed", WalkParams::SPEED, 0.01),
+        slider("thigh_range", "Thigh range", WalkParams::THIGH_RANGE, 1.0),
+        slider("thigh_base", "Thigh base", WalkParams::THIGH_BASE, 1.0),
+        slider("calf_range", "Calf range", WalkParams::CALF_RANGE, 1.0),
+        slider("calf_offset", "Calf offset", WalkParams::CALF_OFFSET, 0.01),
+        slider("gravity", "Gravity", GRAVITY, 0.01),
     ]);
 
     fn set_param(&mut self, name: &str, value: f64) {

@@ -11,7 +11,8 @@ use kinetica_core::{Demo, Stage};
 /// TimeBased: a red ball (r = 40) from the centre with a velocity of (300, −300) px per
 /// **second**, moved each frame by `v · elapsed`, the `getTimer()` time since the last
 /// frame, and bouncing off the walls with `bounce` −0.7. The stage runs at 10 fps (the
-/// book's `stage.frameRate = 10`); change `fps` and the ball keeps the same speed.
+/// book's `stage.frameRate = 10`); restart it at another `fps` and the ball keeps the same
+/// speed.
 #[derive(Debug, Default)]
 pub struct TimeBased {
     /// The ball; `vel` is in px per second.
@@ -35,9 +36,6 @@ impl Demo for TimeBased {
     }
 
     fn enter_frame(&mut self, stage: &mut Stage<Self>) -> ListenerResult {
-        if stage.frame_rate() != self.fps {
-            stage.set_frame_rate(self.fps)?;
-        }
         let dt = self.clock.elapsed_seconds(stage.get_timer());
         let mut pos = self.ball.pos(stage)? + self.ball.vel * dt;
         let walls = Bounds::stage(stage.stage_width(), stage.stage_height());
@@ -56,7 +54,7 @@ impl BookDemo for TimeBased {
     )
     .frame_rate(10.0)
     .params(&[
-        ParamSpec::new("fps", "Frame rate", 1.0, 120.0, 10.0, 1.0),
+        ParamSpec::new("fps", "Frame rate", 1.0, 120.0, 10.0, 1.0).restarting(),
         ParamSpec::new("bounce", "Bounce", -1.0, 0.0, -0.7, 0.05),
     ]);
 

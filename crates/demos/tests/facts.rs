@@ -1,0 +1,424 @@
+//! Each demo against the spec's testable facts (ids cited), through its concrete state.
+//! Input is queued the way a window or a script delivers it, then frames advance.
+
+use kinetica_core::events::Keyboard;
+use kinetica_core::geom::Point;
+use kinetica_core::motion::Body;
+use kinetica_core::stage::RawInput;
+use kinetica_core::{Demo, Player};
+use kinetica_demos::chapters::*;
+use kinetica_demos::{BookDemo, start};
+use kinetica_render::CpuRenderer;
+
+fn player<D: BookDemo>(seed: u64) -> Player<D> {
+    start::<D>(seed).expect("demo starts")
+}
+
+fn key_down<D: Demo>(p: &mut Player<D>, key_code: u32) {
+    p.stage.queue_input(RawInput::KeyDown { key_code, char_code: 0 });
+}
+
+fn key_up<D: Demo>(p: &mut Player<D>, key_code: u32) {
+    p.stage.queue_input(RawInput::KeyUp { key_code, char_code: 0 });
+}
+
+fn pointer<D: Demo>(p: &mut Player<D>, x: f64, y: f64) {
+    p.stage.queue_input(RawInput::PointerMove { x, y });
+}
+
+fn pos<D: Demo>(p: &Player<D>, id: kinetica_core::ObjectId) -> Point {
+    let o = p.stage.get(id).unwrap();
+    Point::new(o.x(), o.y())
+}
+
+fn near(a: f64, b: f64, tol: f64) -> bool {
+    (a - b).abs() <= tol
+}
+
+fn pixel<D: Demo>(p: &Player<D>, x: u32, y: u32) -> [u8; 4] {
+    CpuRenderer::new().render(&p.stage.render_list()).unwrap().get_pixel(x, y).0
+}
+
+#[test]
+fn key_codes_moves_ten_pixels_per_arrow() {
+    // T33
+    let mut p = player::<ch02::KeyCodes>(0);
+    let ball = p.demo.ball.id;
+    assert_eq!(pos(&p, ball), Point::new(275.0, 200.0));
+    key_down(&mut p, Keyboard::UP);
+    p.advance_frame();
+    assert_eq!(pos(&p, ball), Point::new(275.0, 190.0));
+    key_down(&mut p, Keyboard::LEFT);
+    p.advance_frame();
+    assert_eq!(pos(&p, ball), Point::new(265.0, 190.0));
+    key_down(&mut p, Keyboard::A);
+    key_up(&mut p, Keyboard::LEFT);
+    p.advance_frame();
+    assert_eq!(pos(&p, ball), Point::new(265.0, 190.0));
+}
+
+#[test]
+fn reparenting_moves_the_ball_into_the_second_box() {
+    // T36
+    let mut p = player::<ch02::Reparenting>(0);
+    let (ball, [box1, box2]) = (p.demo.ball.id, p.demo.parents);
+    let global =
+        |p: &Player<ch02::Reparenting>| p.stage.local_to_global(ball, Point::ZERO).unwrap();
+    assert_eq!(global(&p), Point::new(60.0, 60.0));
+    let version = p.stage.get(ball).unwrap().graphics().version();
+    p.stage.queue_input(RawInput::PointerMove { x: 70.0, y: 50.0 });
+    p.stage.queue_input(RawInput::PointerDown { x: 70.0, y: 50.0 });
+    p.stage.queue_input(RawInput::PointerUp { x: 70.0, y: 50.0 });
+    p.advance_frame();
+    assert_eq!(global(&p), Point::new(170.0, 60.0));
+    assert_eq!(p.stage.num_children(box1).unwrap(), 0);
+    assert_eq!(p.stage.num_children(box2).unwrap(), 1);
+    assert_eq!(pos(&p, ball), Point::ZERO, "local position kept");
+    assert_eq!(p.stage.get(ball).unwrap().graphics().version(), version, "graphics intact");
+}
+
+#[test]
+fn rotate_to_mouse_points_at_the_mouse() {
+    let mut p = player::<ch03::RotateToMouse>(0);
+    let arrow = p.demo.arrow;
+    pointer(&mut p, 175.0, 200.0);
+    p.advance_frame();
+    // T16: atan2, mouse to the left → 180 (pointing at it, not away).
+    assert_eq!(p.stage.get(arrow).unwrap().rotation(), 180.0);
+    pointer(&mut p, 275.0, 300.0);
+    p.advance_frame();
+    // T17: mouse straight below → +90.
+    assert_eq!(p.stage.get(arrow).unwrap().rotation(), 90.0);
+}
+
+#[test]
+fn drawing_curves_gets_halfway_to_the_control_point() {
+    // T64: P0 (100,200), control = mouse (200,0), P2 (300,200) → B(½) = (200,100).
+    let mut p = player::<ch04::DrawingCurves>(0);
+    pointer(&mut p, 200.0, 0.0);
+    p.advance_frame();
+    let dark = |px: [u8; 4]| px[0] < 160;
+    assert!(dark(pixel(&p, 200, 100)), "the curve passes (200, 100)");
+    assert!(!dark(pixel(&p, 200, 50)), "it does not reach the control point");
+    assert!(!dark(pixel(&p, 200, 0)));
+}
+
+#[test]
+fn radial_gradient_is_white_in_the_middle_red_at_the_edge() {
+    // T81
+    let p = player::<ch04::GradientFillRadial>(0);
+    let c = pixel(&p, 50, 50);
+    assert!(c[0] >= 252 && c[1] >= 250 && c[2] >= 250, "{c:?}");
+    let corner = pixel(&p, 5, 5);
+    assert!(corner[0] >= 252 && corner[1] <= 3 && corner[2] <= 3, "{corner:?}");
+}
+
+#[test]
+fn velocity1_moves_five_pixels_a_frame() {
+    // ch05-08 §5.1: x = 50 + 5n; frame 10 → 100, y stays 100.
+    let mut p = player::<ch05::Velocity1>(0);
+    p.run_frames(10);
+    assert_eq!(pos(&p, p.demo.ball.id), Point::new(100.0, 100.0));
+}
+
+#[test]
+fn ship_sim_thrust_and_turns() {
+    // ch05-08 §5.2: UP held 10 frames → vx = 2, x = W/2 + 11, flame; KEY_UP → flame gone.
+    let mut p = player::<ch05::ShipSim>(0);
+    assert_eq!(ch05::ShipSim::INFO.background, 0x000000);
+    key_down(&mut p, Keyboard::UP);
+    p.run_frames(10);
+    assert!(near(p.demo.ship.vel.x, 2.0, 1e-12) && near(p.demo.ship.vel.y, 0.0, 1e-12));
+    assert!(near(pos(&p, p.demo.sprite).x, 286.0, 1e-9));
+    let left = |p: &Player<ch05::ShipSim>| {
+        p.stage.get(p.demo.sprite).unwrap().graphics().bounds().unwrap().left()
+    };
+    assert!(left(&p) < -14.0, "flame drawn");
+    key_up(&mut p, Keyboard::UP);
+    p.advance_frame();
+    assert!(left(&p) > -11.0, "flame gone");
+    assert_eq!(p.demo.ship.thrust, 0.0);
+    assert!(near(p.demo.ship.vel.x, 2.0, 1e-12), "velocity kept");
+    // RIGHT held 18 frames → rotation 90.
+    key_down(&mut p, Keyboard::RIGHT);
+    p.run_frames(18);
+    assert!(near(p.stage.get(p.demo.sprite).unwrap().rotation(), 90.0, 1e-9));
+}
+
+#[test]
+fn fountain_particle_regenerates_on_frame_40() {
+    // ch05-08 §5.3: vy0 = −10 → apex H − 95 (frames 19–20), regenerates on frame 40.
+    let mut p = player::<ch06::Fountain>(3);
+    assert_eq!(p.demo.balls.len(), 100);
+    p.demo.balls[0].vel = Point::new(0.0, -10.0);
+    let id = p.demo.balls[0].id;
+    let mut min_y = f64::INFINITY;
+    for _ in 0..39 {
+        p.advance_frame();
+        min_y = min_y.min(pos(&p, id).y);
+    }
+    assert_eq!(min_y, 305.0);
+    assert_eq!(p.demo.balls[0].vel.y, 9.5, "frame 39 still on stage");
+    p.advance_frame();
+    let v = p.demo.balls[0].vel;
+    assert!(v.y > -20.0 && v.y <= -10.0 && (-1.0..1.0).contains(&v.x), "relaunched: {v:?}");
+    assert_eq!(pos(&p, id), Point::new(275.0, 400.0));
+    assert_eq!(p.stage.num_children(p.stage.root()).unwrap(), 100);
+}
+
+#[test]
+fn bouncing_off_the_right_wall() {
+    // ch05-08 §5.3: x = 520, vx = 5 → x = 510, vx = −5 (bounce −1) or −3.5 (−0.7).
+    for (bounce, vx) in [(-1.0, -5.0), (-0.7, -3.5)] {
+        let mut p = player::<ch06::Bouncing>(1);
+        p.demo.set_param("bounce", bounce);
+        p.stage.get_mut(p.demo.ball.id).unwrap().set_position(520.0, 200.0);
+        p.demo.ball.vel = Point::new(5.0, 0.0);
+        p.advance_frame();
+        assert_eq!(pos(&p, p.demo.ball.id).x, 510.0);
+        assert_eq!(p.demo.ball.vel.x, vx);
+    }
+}
+
+#[test]
+fn throwing_releases_with_the_last_frames_motion() {
+    // ch05-08 §5.5: dragged 150 → 170 in one frame gives vx = 20; the next frame after the
+    // release moves on by that velocity with gravity added.
+    let mut p = player::<ch07::Throwing>(2);
+    let ball = p.demo.ball.id;
+    pointer(&mut p, 275.0, 200.0);
+    p.stage.queue_input(RawInput::PointerDown { x: 275.0, y: 200.0 });
+    p.advance_frame();
+    assert!(p.demo.tracker.is_some(), "the press hit the ball");
+    assert_eq!(p.demo.ball.vel, Point::ZERO, "still pointer: no throw velocity");
+    pointer(&mut p, 295.0, 190.0);
+    p.advance_frame();
+    pointer(&mut p, 315.0, 180.0);
+    p.advance_frame();
+    assert_eq!(p.demo.ball.vel, Point::new(20.0, -10.0));
+    p.stage.queue_input(RawInput::PointerUp { x: 315.0, y: 180.0 });
+    p.advance_frame();
+    assert_eq!(pos(&p, ball), Point::new(335.0, 170.5));
+    assert_eq!(p.demo.ball.vel, Point::new(20.0, -9.5));
+}
+
+#[test]
+fn chain_hangs_fifty_pixels_per_link() {
+    // ch05-08 §5.8: mouse at (100,100) → (100,150), (100,200), (100,250).
+    let mut p = player::<ch08::Chain>(0);
+    pointer(&mut p, 100.0, 100.0);
+    p.run_frames(400);
+    for (ball, y) in p.demo.balls.iter().zip([150.0, 200.0, 250.0]) {
+        let at = pos(&p, ball.id);
+        assert!(near(at.x, 100.0, 1e-6) && near(at.y, y, 1e-6), "{at:?}");
+    }
+}
+
+#[test]
+fn point_hit_test_uses_the_shape() {
+    // ch09-12 §5.6: (305,230) is inside the box but 42.43 from the centre → no hit;
+    // (280,205) → hit.
+    let mut p = player::<ch09::PointHitTestShape>(0);
+    pointer(&mut p, 305.0, 230.0);
+    p.run_frames(3);
+    assert!(p.stage.take_trace().is_empty());
+    pointer(&mut p, 280.0, 205.0);
+    p.run_frames(2);
+    assert_eq!(p.stage.take_trace(), ["hit", "hit"]);
+}
+
+#[test]
+fn angle_bounce_final_first_bounce_on_frame_23() {
+    // ch09-12 §5.3 with the line held at 30° (mouse x = W/2 − 300): first bounce at frame 23.
+    let mut p = player::<ch10::AngleBounceFinal>(0);
+    pointer(&mut p, -25.0, 200.0);
+    p.run_frames(22);
+    assert!(near(pos(&p, p.demo.ball.id).y, 175.9, 1e-9), "frame 22: free fall");
+    p.advance_frame();
+    let (at, v) = (pos(&p, p.demo.ball.id), p.demo.ball.vel);
+    assert_eq!(p.stage.get(p.demo.line).unwrap().rotation(), 30.0);
+    assert!(near(at.x, 100.0521815275, 1e-9) && near(at.y, 182.7096189432, 1e-9), "{at:?}");
+    assert!(near(v.x, 4.7804602289, 1e-9) && near(v.y, -1.38, 1e-9), "{v:?}");
+}
+
+#[test]
+fn multi_billiard2_setup_and_overlap_fix() {
+    let mut p = player::<ch11::MultiBilliard2>(4);
+    // Catalog row: 20 balls, radius in [20, 70), mass = radius.
+    assert_eq!(p.demo.balls.len(), 20);
+    assert!(p.demo.balls.iter().all(|b| (20.0..70.0).contains(&b.radius) && b.mass == b.radius));
+    // ch09-12 §5.5 oblique case, moved 200 px from the walls: first hit at frame 16; with the
+    // overlap fix the balls end exactly touching, velocities (−166/349, −240/349), (1030/349, 480/349).
+    let a = Body::new(200.0, 200.0, 20.0).with_mass(2.0).with_velocity(2.0, 0.0);
+    let b = Body::new(300.0, 210.0, 20.0).with_mass(1.0).with_velocity(-2.0, 0.0);
+    p.demo.balls = vec![a, b];
+    p.run_frames(16);
+    let [a, b] = [p.demo.balls[0], p.demo.balls[1]];
+    assert!(near(a.vel.x, -166.0 / 349.0, 1e-12) && near(a.vel.y, -240.0 / 349.0, 1e-12));
+    assert!(near(b.vel.x, 1030.0 / 349.0, 1e-12) && near(b.vel.y, 480.0 / 349.0, 1e-12));
+    assert!(near(Point::distance(a.pos, b.pos), 40.0, 1e-9));
+    assert!(near(a.pos.x, 231.5765472691, 1e-9) && near(b.pos.y, 210.5881287929, 1e-9));
+}
+
+#[test]
+fn node_garden_pair_springs_and_fades() {
+    // ch09-12 §5.8: A (100,100), B (150,100) → A.vx += 0.05, B.vx −= 0.05, line alpha 0.5.
+    let mut p = player::<ch12::NodeGardenLines>(5);
+    assert_eq!(p.demo.nodes.len(), 30);
+    p.demo.nodes = vec![Body::new(100.0, 100.0, 5.0), Body::new(150.0, 100.0, 5.0)];
+    p.advance_frame();
+    assert!(near(p.demo.nodes[0].vel.x, 0.05, 1e-15) && near(p.demo.nodes[1].vel.x, -0.05, 1e-15));
+    assert_eq!(p.demo.lines, [(0, 1, 0.5)]);
+    let root = p.stage.root();
+    assert_eq!(p.stage.get(root).unwrap().graphics().paths().len(), 1, "one line drawn");
+}
+
+#[test]
+fn real_walk_falls_then_lands_on_frame_45() {
+    // ch13-14-18-19 §5.6
+    let mut p = player::<ch13::RealWalk>(0);
+    let thigh = |p: &Player<ch13::RealWalk>| p.demo.walker.as_ref().unwrap().legs[0].thigh;
+    p.advance_frame();
+    assert!(near(p.demo.walker.as_ref().unwrap().vy, 0.2, 1e-12));
+    assert!(near(thigh(&p).y, 100.2, 1e-12) && thigh(&p).x == 200.0);
+    p.advance_frame();
+    assert!(near(thigh(&p).y, 100.6, 1e-12));
+    assert_eq!(pos(&p, p.demo.ids[0]), Point::new(thigh(&p).x, thigh(&p).y), "sprite follows");
+    p.run_frames(42);
+    assert_eq!(p.demo.walker.as_ref().unwrap().vx, 0.0, "no contact before frame 45");
+    p.advance_frame();
+    assert_ne!(p.demo.walker.as_ref().unwrap().vx, 0.0, "first contact on frame 45");
+    p.run_frames(5);
+    let w = p.demo.walker.as_ref().unwrap();
+    assert!(near(w.vx, 5.9940, 1e-3) && near(w.vy, -2.0018, 1e-3), "frame 50: {} {}", w.vx, w.vy);
+}
+
+#[test]
+fn real_walk_sliders_are_parameters() {
+    let mut demo = kinetica_demos::find("ch13-real-walk").unwrap().create(0).unwrap();
+    let names: Vec<&str> = demo.info().params.iter().map(|p| p.name).collect();
+    assert_eq!(
+        names,
+        ["speed", "thigh_range", "thigh_base", "calf_range", "calf_offset", "gravity"]
+    );
+    demo.set_param("gravity", 0.0).unwrap();
+    for _ in 0..50 {
+        demo.advance_frame();
+    }
+    assert_eq!(demo.param("gravity"), Some(0.0));
+}
+
+#[test]
+fn play_ball_ball_escapes_the_corner() {
+    // ch13-14-18-19 §5.5 PlayBall ball: f1 (40,40) v(−9,−0.45) … f4 (56.2, 41.65).
+    let mut p = player::<ch14::PlayBall>(0);
+    let ball = |p: &Player<ch14::PlayBall>| p.demo.ball.unwrap();
+    p.advance_frame();
+    let b = ball(&p);
+    assert_eq!((b.x, b.y, b.vx), (40.0, 40.0, -9.0));
+    assert!(near(b.vy, -0.45, 1e-12));
+    p.run_frames(3);
+    let b = ball(&p);
+    assert!(near(b.x, 56.2, 1e-9) && near(b.y, 41.65, 1e-9), "{b:?}");
+    assert_eq!(pos(&p, p.demo.sprite.id), Point::new(b.x, b.y));
+    // The base never moves; the chain stays joined.
+    let segs = &p.demo.segments;
+    assert_eq!(segs[5].position(), Point::new(275.0, 400.0));
+    for i in 1..segs.len() {
+        assert!(Point::distance(segs[i].pin(), segs[i - 1].position()) < 1e-9);
+    }
+}
+
+#[test]
+fn trees2_terminal_velocities() {
+    // ch15-17 fact 18: v = 49·(a − 0.3) vertically; vz with UP held → −49.
+    let mut p = player::<ch15::Trees2>(6);
+    assert_eq!(p.demo.trees.len(), 100);
+    p.run_frames(1500);
+    assert!(near(p.demo.vel.y, -14.7, 1e-6), "idle: {}", p.demo.vel.y);
+    key_down(&mut p, Keyboard::UP);
+    key_down(&mut p, Keyboard::SPACE);
+    p.run_frames(1500);
+    assert!(near(p.demo.vel.y, 34.3, 1e-6) && near(p.demo.vel.z, -49.0, 1e-6));
+    // ch15-17 fact 17 (wrap) and the floor: every tree stays in range.
+    assert!(p.demo.trees.iter().all(|t| t.y >= 50.0 && t.z >= -250.0 && t.z <= 9750.0));
+    key_up(&mut p, Keyboard::UP);
+    p.advance_frame();
+    assert_eq!(p.demo.acc.z, 0.0);
+}
+
+#[test]
+fn cube_move_center_translates_the_cube() {
+    // ch15-17 fact 7: at rest corner 0 projects to (203.5714, 128.5714).
+    let mut p = player::<ch16::CubeMoveCenter>(0);
+    p.advance_frame();
+    let corner = |p: &Player<ch16::CubeMoveCenter>| {
+        p.demo.cube.as_ref().unwrap().points[0].screen().unwrap()
+    };
+    let c = corner(&p);
+    assert!(near(c.x, 203.5714, 1e-4) && near(c.y, 128.5714, 1e-4), "no spin at the centre: {c:?}");
+    key_down(&mut p, Keyboard::RIGHT);
+    key_down(&mut p, Keyboard::RIGHT);
+    key_down(&mut p, Keyboard::DOWN);
+    p.advance_frame();
+    // Centre (10, 5, 200): corner 0 = 275 + (−90)·250/350, 200 + (−95)·250/350.
+    let c = corner(&p);
+    assert!(
+        near(c.x, 275.0 - 90.0 * 250.0 / 350.0, 1e-9)
+            && near(c.y, 200.0 - 95.0 * 250.0 / 350.0, 1e-9)
+    );
+    let root = p.stage.root();
+    assert_eq!(p.stage.get(root).unwrap().graphics().paths().len(), 12, "no culling: 12 triangles");
+}
+
+#[test]
+fn extruded_a_lighting_draws_the_front_faces_shaded() {
+    // ch15-17 fact 36: at rest exactly 21 triangles face the viewer; all 0xcccccc (P18), lit.
+    let mut p = player::<ch17::ExtrudedALighting>(0);
+    p.advance_frame();
+    let root = p.stage.root();
+    assert_eq!(p.stage.get(root).unwrap().graphics().paths().len(), 21);
+    let model = p.demo.model.as_ref().unwrap();
+    assert!(model.triangles.iter().all(|t| t.color == 0xcccccc));
+    let faces = model.render(Some(&p.demo.light), Default::default());
+    assert!(faces.iter().all(|f| f.color != 0xcccccc && f.light_factor.is_some()));
+    p.demo.set_param("brightness", 0.0);
+    p.advance_frame();
+    // Brightness 0: every face black (ch15-17 fact 41, factor 0).
+    assert_eq!(pixel(&p, 275, 200), [0, 0, 0, 255]);
+}
+
+#[test]
+fn skew_xy_matrix_follows_the_mouse() {
+    // ch13-14-18-19 §5.8: mouse offset (+100, +50) → Matrix(1, 0.5, 1, 1, 275, 200).
+    let mut p = player::<ch18::SkewXY>(0);
+    pointer(&mut p, 375.0, 250.0);
+    p.advance_frame();
+    let m = p.stage.get(p.demo.boxed).unwrap().matrix();
+    for (from, to) in [
+        ((50.0, 50.0), (375.0, 275.0)),
+        ((50.0, -50.0), (275.0, 175.0)),
+        ((-50.0, 50.0), (275.0, 225.0)),
+    ] {
+        let q = m.transform_point(from.into());
+        assert!(near(q.x, to.0, 1e-9) && near(q.y, to.1, 1e-9), "{from:?} → {q:?}");
+    }
+}
+
+#[test]
+fn time_based_speed_is_the_same_at_any_frame_rate() {
+    // ch13-14-18-19 §5.9: 300 px/s; 100 ms at 10 fps → 30 px; three frames at 30 fps too.
+    let mut p = player::<ch19::TimeBased>(0);
+    assert_eq!(p.stage.frame_rate(), 10.0);
+    p.advance_frame();
+    assert_eq!(pos(&p, p.demo.ball.id), Point::new(305.0, 170.0));
+    let mut q = kinetica_demos::find("ch19-time-based").unwrap().create(0).unwrap();
+    q.set_param("fps", 30.0).unwrap();
+    for _ in 0..3 {
+        q.advance_frame();
+    }
+    let Some(kinetica_demos::Overlay::Velocity { at, .. }) = q.overlays().first().copied() else {
+        panic!("TimeBased shows its velocity")
+    };
+    assert!(near(at.x, 305.0, 1e-9) && near(at.y, 170.0, 1e-9), "{at:?}");
+}
