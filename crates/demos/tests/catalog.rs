@@ -114,3 +114,61 @@ fn a_restarting_or_live_parameter_survives_reset() {
     demo.reset(6).unwrap();
     assert_eq!(demo.param("bounce"), Some(-0.5));
 }
+
+#[test]
+fn a_restarting_parameter_rebuilds_the_demo_with_the_same_seed() {
+    let mut demo = find("ch06-fountain").unwrap().create(9).unwrap();
+    demo.advance_frame();
+    demo.set_param("count", 5.0).unwrap();
+    assert_eq!(demo.frame(), 0, "restarted");
+    assert_eq!(demo.seed(), 9);
+    assert_eq!(demo.render_list().items.len(), 5, "five particles");
+    let first = pixels(demo.as_ref());
+    demo.reset(9).unwrap();
+    assert_eq!(demo.param("count"), Some(5.0));
+    assert!(pixels(demo.as_ref()) == first);
+    // A live parameter does not restart.
+    demo.advance_frame();
+    demo.set_param("gravity", 1.0).unwrap();
+    assert_eq!(demo.frame(), 1);
+}
+
+#[test]
+fn traces_and_overlays_reach_the_sandbox() {
+    let mut demo = find("ch09-point-hit-test-shape").unwrap().create(0).unwrap();
+    demo.pointer_move(280.0, 205.0);
+    demo.advance_frame();
+    assert_eq!(demo.take_trace(), ["hit"]);
+    assert!(demo.take_trace().is_empty());
+    let mut demo = find("ch06-bouncing").unwrap().create(0).unwrap();
+    let overlays = demo.overlays();
+    assert!(matches!(overlays[..], [kinetica_demos::Overlay::Velocity { .. }]));
+    assert_eq!(demo.stage_size(), (550.0, 400.0));
+    assert_eq!(demo.background(), 0xFFFFFF);
+    assert_eq!(find("ch05-ship-sim").unwrap().create(0).unwrap().background(), 0x000000);
+    demo.key_down(38, 0);
+    demo.wheel(1.0, 1.0, 3);
+    demo.pointer_down(1.0, 1.0);
+    demo.pointer_up(1.0, 1.0);
+    demo.key_up(38, 0);
+    demo.advance_frame();
+    assert!(demo.take_errors().is_empty());
+    assert!(format!("{:?}", demo).contains("ch06-bouncing"));
+}
+
+#[test]
+fn input_kinds_match_the_spec_index() {
+    use InputKind::*;
+    let expect = [
+        ("ch02-key-codes", Keyboard),
+        ("ch02-reparenting", Mouse),
+        ("ch05-ship-sim", Keyboard),
+        ("ch06-fountain", None),
+        ("ch13-real-walk", None),
+        ("ch16-cube-move-center", Both),
+    ];
+    for (id, kind) in expect {
+        assert_eq!(find(id).unwrap().info.input, kind, "{id}");
+    }
+    assert_eq!(find("ch19-time-based").unwrap().info.frame_rate, 10.0);
+}

@@ -10,12 +10,18 @@ use kinetica_core::{Demo, Stage};
 /// springing to the one before's *already updated* position (`spring` 0.1, `friction` 0.8,
 /// `gravity` 5), joined by a 1 px black line drawn on the document under them. With the mouse
 /// still they settle 50 px apart below it.
-#[derive(Debug, Default)]
+#[derive(Debug)]
 pub struct Chain {
     /// The balls, ball0 first.
     pub balls: [Ball; 3],
-    /// Spring, friction and gravity.
-    pub spring: Option<Spring>,
+    /// Spring constant, friction and gravity.
+    pub spring: Spring,
+}
+
+impl Default for Chain {
+    fn default() -> Self {
+        Chain { balls: Default::default(), spring: Spring::new(0.1, 0.8).with_gravity(5.0) }
+    }
 }
 
 impl Demo for Chain {
@@ -27,12 +33,11 @@ impl Demo for Chain {
     }
 
     fn enter_frame(&mut self, stage: &mut Stage<Self>) -> ListenerResult {
-        let spring = self.spring.ok_or("no spring")?;
         let mouse = stage.mouse_position();
         let mut line = vec![mouse];
         for ball in &mut self.balls {
             let mut pos = ball.pos(stage)?;
-            spring.step(&mut pos, &mut ball.vel, line[line.len() - 1]);
+            self.spring.step(&mut pos, &mut ball.vel, line[line.len() - 1]);
             ball.set_pos(stage, pos)?;
             line.push(pos);
         }
@@ -59,7 +64,7 @@ impl BookDemo for Chain {
             ]);
 
     fn set_param(&mut self, name: &str, value: f64) {
-        let s = self.spring.get_or_insert(Spring::new(0.1, 0.8).with_gravity(5.0));
+        let s = &mut self.spring;
         match name {
             "spring" => s.stiffness = value,
             "friction" => s.friction = value,
