@@ -330,6 +330,9 @@ pub trait RunningDemo {
     fn stage_size(&self) -> (f64, f64);
     /// The stage's background colour, 0xRRGGBB.
     fn background(&self) -> u32;
+    /// The stage's current frame rate (a demo may change it, e.g. TimeBased's `fps`); a
+    /// player should step at this rate.
+    fn frame_rate(&self) -> f64;
     /// Queues one raw input (stage pixels) for the next frame.
     fn queue_input(&mut self, input: RawInput);
     /// Replays `script` up to and including frame `last_frame` (see
@@ -464,6 +467,9 @@ impl<D: BookDemo> RunningDemo for Runner<D> {
     }
     fn background(&self) -> u32 {
         self.player.stage.background_color()
+    }
+    fn frame_rate(&self) -> f64 {
+        self.player.stage.frame_rate()
     }
     fn queue_input(&mut self, input: RawInput) {
         self.player.stage.queue_input(input);

@@ -170,5 +170,9 @@ fn input_kinds_match_the_spec_index() {
     for (id, kind) in expect {
         assert_eq!(find(id).unwrap().info.input, kind, "{id}");
     }
-    assert_eq!(find("ch19-time-based").unwrap().info.frame_rate, 10.0);
+    let mut timed = find("ch19-time-based").unwrap().create(0).unwrap();
+    assert_eq!((timed.info().frame_rate, timed.frame_rate()), (10.0, 10.0));
+    timed.set_param("fps", 60.0).unwrap();
+    assert_eq!(timed.frame_rate(), 60.0);
+    assert_eq!(find("ch05-velocity1").unwrap().create(0).unwrap().frame_rate(), 30.0);
 }
