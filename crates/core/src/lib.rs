@@ -17,7 +17,7 @@
 //! - [`kinematics`]: segments, forward and inverse kinematics, walking (chapters 13–14).
 //! - [`three`]: the book's 3D engine: perspective, rotation, culling, lighting, models (15–17).
 //! - [`matrices`]: matrix arithmetic and matrices as transforms (chapter 18).
-//! - [`trace`]: Flash's `trace` number formatting and the `trace!` macro.
+//! - [`trace`](mod@trace): Flash's `trace` number formatting and the `trace!` macro.
 //!
 //! Numbers are `f64`, like ActionScript's `Number`; angles in the Flash API are degrees,
 //! clockwise-positive because y points down, while the math helpers take radians.

@@ -20,7 +20,7 @@
 //! - [`reset`](RunningDemo::reset) rebuilds the demo from scratch with a seed, keeping the
 //!   current parameter values. Same seed, same parameters, same input: same pixels.
 //! - [`take_trace`](RunningDemo::take_trace) drains the lines the demo `trace`d (Flash's
-//!   number formatting, see [`kinetica_core::trace`]).
+//!   number formatting, see [`kinetica_core::trace`](mod@kinetica_core::trace)).
 //! - [`overlays`](RunningDemo::overlays) gives optional debug shapes the demo knows about
 //!   (velocity vectors, the line a ball bounces on); bounds boxes the sandbox computes itself
 //!   from the render list.
