@@ -20,7 +20,7 @@
 //! - [`reset`](RunningDemo::reset) rebuilds the demo from scratch with a seed, keeping the
 //!   current parameter values. Same seed, same parameters, same input: same pixels.
 //! - [`take_trace`](RunningDemo::take_trace) drains the lines the demo `trace`d (Flash's
-//!   number formatting, see [`kinetica_core::trace`]).
+//!   number formatting, see [`kinetica_core::trace`](mod@kinetica_core::trace)).
 //! - [`overlays`](RunningDemo::overlays) gives optional debug shapes the demo knows about
 //!   (velocity vectors, the line a ball bounces on); bounds boxes the sandbox computes itself
 //!   from the render list.
@@ -330,6 +330,9 @@ pub trait RunningDemo {
     fn stage_size(&self) -> (f64, f64);
     /// The stage's background colour, 0xRRGGBB.
     fn background(&self) -> u32;
+    /// The stage's current frame rate (a demo may change it, e.g. TimeBased's `fps`); a
+    /// player should step at this rate.
+    fn frame_rate(&self) -> f64;
     /// Queues one raw input (stage pixels) for the next frame.
     fn queue_input(&mut self, input: RawInput);
     /// Replays `script` up to and including frame `last_frame` (see
@@ -464,6 +467,9 @@ impl<D: BookDemo> RunningDemo for Runner<D> {
     }
     fn background(&self) -> u32 {
         self.player.stage.background_color()
+    }
+    fn frame_rate(&self) -> f64 {
+        self.player.stage.frame_rate()
     }
     fn queue_input(&mut self, input: RawInput) {
         self.player.stage.queue_input(input);
