@@ -117,9 +117,7 @@ pub fn render(job: &RenderJob) -> Result<RenderReport, CliError> {
     };
     let mut gif_bytes = Vec::new();
     let mut gif = match &gif_file {
-        Some((path, _)) => {
-            Some(GifSink::new(&mut gif_bytes, path, demo.info().frame_rate, job.every)?)
-        }
+        Some((path, _)) => Some(GifSink::new(&mut gif_bytes, path, demo.frame_rate(), job.every)?),
         None => None,
     };
     if let Some(sink) = &mut gif {

@@ -159,14 +159,25 @@ fn set_changes_a_parameter() {
 }
 
 #[test]
-fn trace_flag_adds_no_lines_for_a_silent_demo() {
+fn trace_prints_what_the_demo_traced() {
     let dir = scratch("trace");
-    let png = dir.join("k.png");
-    let args = ["render", "ch06-bouncing", "--frames", "3", "--out", png.to_str().unwrap()];
-    let plain = cli(&args).unwrap();
-    let mut with = args.to_vec();
-    with.push("--trace");
-    assert_eq!(cli(&with).unwrap(), plain);
+    let png = dir.join("h.png");
+    let render = |script_text: &str, trace: bool| {
+        let script = dir.join("mouse.txt");
+        std::fs::write(&script, script_text).unwrap();
+        let mut args = vec!["render", "ch09-point-hit-test-shape", "--frames", "3"];
+        args.extend(["--input", script.to_str().unwrap(), "--out", png.to_str().unwrap()]);
+        if trace {
+            args.push("--trace");
+        }
+        cli(&args).unwrap()
+    };
+    let summary = format!("wrote {} (550x400, frame 3)\n", png.display());
+    // The pointer over the ball's centre: one "hit" per frame, then the summary.
+    assert_eq!(render("1 move 275 200\n", true), format!("hit\nhit\nhit\n{summary}"));
+    assert_eq!(render("1 move 275 200\n", false), summary, "no --trace, no trace lines");
+    // Inside the ball's bounding box but outside its shape: no hit with shapeFlag.
+    assert_eq!(render("1 move 312 237\n", true), summary);
 }
 
 #[test]

@@ -141,7 +141,7 @@ impl SandboxApp {
         adapter: String,
         software: bool,
     ) -> Self {
-        let clock = FixedStep::new(demo.info().frame_rate, true);
+        let clock = FixedStep::new(demo.frame_rate(), true);
         SandboxApp {
             entry,
             demo,
@@ -181,7 +181,7 @@ impl SandboxApp {
         };
         self.entry = entry;
         self.demo = demo;
-        self.clock.set_fps(entry.info.frame_rate);
+        self.clock.set_fps(self.demo.frame_rate());
         self.clock.restart();
         self.trace.clear();
         self.texture_frame = None;
@@ -467,6 +467,8 @@ impl SandboxApp {
         self.feed_input(ui, &view, focused);
 
         let t0 = Instant::now();
+        // A demo may change its own frame rate (a parameter of TimeBased does).
+        self.clock.set_fps(self.demo.frame_rate());
         let n = self.clock.tick(dt);
         self.step_frames(n);
         let step_ms = t0.elapsed().as_secs_f64() * 1000.0;
