@@ -131,6 +131,8 @@ struct SandboxApp {
     smoke_log: Option<PathBuf>,
     smoke: SmokeState,
     smoke_written: Option<String>,
+    /// Where the screenshot button saves (the current directory).
+    screenshot_dir: PathBuf,
 }
 
 impl SandboxApp {
@@ -167,6 +169,7 @@ impl SandboxApp {
             smoke_log: options.smoke_log,
             smoke: SmokeState::default(),
             smoke_written: None,
+            screenshot_dir: PathBuf::from("."),
         }
     }
 
@@ -253,11 +256,8 @@ impl SandboxApp {
     }
 
     fn screenshot(&mut self) {
-        let path = PathBuf::from(format!(
-            "kinetica-{}-frame{}.png",
-            self.entry.info.id,
-            self.demo.frame()
-        ));
+        let name = format!("kinetica-{}-frame{}.png", self.entry.info.id, self.demo.frame());
+        let path = self.screenshot_dir.join(name);
         self.message = match self.renderer.render(&self.demo.render_list()) {
             Ok(img) => match img.save(&path) {
                 Ok(()) => format!("saved {}", path.display()),
@@ -799,6 +799,23 @@ mod tests {
         assert_eq!(h.app.demo.frame(), 0);
         h.frame(0.0, vec![]);
         assert!(h.app.texture.is_some(), "the stage was uploaded");
+    }
+
+    #[test]
+    fn screenshot_saves_the_stage_at_its_own_size() {
+        let dir = std::env::temp_dir().join(format!("kinetica-shot-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let mut h = Harness::new("ch06-bouncing");
+        h.app.screenshot_dir = dir.clone();
+        h.frame(0.1, vec![]);
+        h.app.screenshot();
+        let path = dir.join(format!("kinetica-ch06-bouncing-frame{}.png", h.app.demo.frame()));
+        assert_eq!(h.app.message, format!("saved {}", path.display()));
+        assert_eq!(image::open(&path).unwrap().to_rgba8().dimensions(), (550, 400));
+        h.app.screenshot_dir = dir.join("missing");
+        h.app.screenshot();
+        assert!(h.app.message.starts_with("cannot save"), "{}", h.app.message);
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 
     #[test]
