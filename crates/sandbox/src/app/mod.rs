@@ -126,6 +126,9 @@ struct SandboxApp {
     stage_id: Id,
     pointer_pressed: bool,
     modifiers: Modifiers,
+    /// Keys the stage saw go down and not up, released for it when it loses focus so a demo
+    /// never keeps a key held that the user let go of elsewhere.
+    held_keys: std::collections::BTreeSet<u32>,
     frames_run: u64,
     quit_after_frames: Option<u64>,
     smoke_log: Option<PathBuf>,
@@ -164,6 +167,7 @@ impl SandboxApp {
             stage_id: Id::unique("kinetica-stage"),
             pointer_pressed: false,
             modifiers: Modifiers::NONE,
+            held_keys: Default::default(),
             frames_run: 0,
             quit_after_frames: options.quit_after_frames,
             smoke_log: options.smoke_log,
@@ -189,6 +193,7 @@ impl SandboxApp {
         self.trace.clear();
         self.texture_frame = None;
         self.pointer_pressed = false;
+        self.held_keys.clear();
         self.message = format!("opened {}", entry.info.id);
     }
 
@@ -196,6 +201,7 @@ impl SandboxApp {
         self.clock.restart();
         self.trace.clear();
         self.texture_frame = None;
+        self.held_keys.clear();
         self.message = match self.demo.reset(self.seed) {
             Ok(()) => format!("reset with seed {}", self.seed),
             Err(e) => e.to_string(),
@@ -218,7 +224,14 @@ impl SandboxApp {
 
     fn queue(&mut self, input: RawInput) {
         match input {
-            RawInput::KeyDown { .. } | RawInput::KeyUp { .. } => self.smoke.key_inputs += 1,
+            RawInput::KeyDown { key_code, .. } => {
+                self.smoke.key_inputs += 1;
+                self.held_keys.insert(key_code);
+            }
+            RawInput::KeyUp { key_code, .. } => {
+                self.smoke.key_inputs += 1;
+                self.held_keys.remove(&key_code);
+            }
             RawInput::PointerMove { x, y }
             | RawInput::PointerDown { x, y }
             | RawInput::PointerUp { x, y }
@@ -548,6 +561,10 @@ impl SandboxApp {
                     RawInput::KeyUp { key_code, char_code: 0 }
                 });
             }
+        } else {
+            for key_code in std::mem::take(&mut self.held_keys) {
+                self.queue(RawInput::KeyUp { key_code, char_code: 0 });
+            }
         }
         self.modifiers = modifiers;
     }
@@ -753,11 +770,14 @@ mod tests {
         assert_eq!(h.app.smoke.key_inputs, 4);
         assert!(h.focused());
 
-        // Esc hands the keyboard back to egui.
+        // Esc hands the keyboard back to egui; a key still held is released for the demo.
+        h.frame(0.0, vec![key(Key::ArrowLeft, true)]);
+        assert_eq!(h.app.smoke.key_inputs, 5);
         h.frame(0.0, vec![key(Key::Escape, true)]);
         h.frame(0.0, vec![key(Key::ArrowUp, true)]);
         assert!(!h.focused());
-        assert_eq!(h.app.smoke.key_inputs, 4);
+        assert_eq!(h.app.smoke.key_inputs, 6, "only the release of Left");
+        assert!(h.app.held_keys.is_empty());
 
         // Moves outside the stage are not the stage's business.
         h.frame(0.0, vec![Event::PointerMoved(pos2(1.0, 1.0))]);
