@@ -125,6 +125,22 @@ mod tests {
         assert!((expect + 2.6548245744).abs() < 1e-9);
     }
 
+    proptest::proptest! {
+        #[test]
+        fn reverse_undoes_forward(x in -1e4..1e4f64, y in -1e4..1e4f64, angle in -10.0..10.0f64) {
+            let r = Rotation::new(angle);
+            let p = Point::new(x, y);
+            let back = r.reverse(r.forward(p));
+            let again = r.forward(r.reverse(p));
+            let tol = 1e-12 * (1.0 + p.length());
+            proptest::prop_assert!((back - p).length() < tol && (again - p).length() < tol);
+            // rotation keeps lengths, and the trig-free form is the same rotation
+            proptest::prop_assert!((r.forward(p).length() - p.length()).abs() < tol);
+            let f = Rotation::from_offset(angle.cos() * 3.0, angle.sin() * 3.0);
+            proptest::prop_assert!((f.sin - r.sin).abs() < 1e-12 && (f.cos - r.cos).abs() < 1e-12);
+        }
+    }
+
     #[test]
     fn matches_the_matrix_transform() {
         // forward rotation is Flash's rotation matrix; reverse is its inverse

@@ -8,6 +8,12 @@
 //!
 //! NaN coordinates compare false with every edge, so they are never "out" and never corrected:
 //! the same silent no-op Flash's own comparisons give.
+//!
+//! Book listing bugs this module does not copy (the spec's recommendation is the intent):
+//! ShipSimFriction's wrap moves the ship to just outside the edge it left, so it stays pinned
+//! there ([`Bounds::wrap`] moves it to the far side, as ShipSim2 does); Bubbles' right wall
+//! multiplies by `-bounce` and so never reflects ([`Bounds::bounce`] multiplies every wall by
+//! `bounce`); Removal's `i > 0` loop never handles item 0 ([`Bounds::remove_outside`] handles all).
 
 use crate::geom::{Point, Rectangle};
 
