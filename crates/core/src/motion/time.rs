@@ -132,9 +132,9 @@ impl Ticker {
             n = n.min(c);
         }
         if self.repeat_count > 0 {
-            n = n.min(self.repeat_count - self.current_count);
+            n = n.min(self.repeat_count.saturating_sub(self.current_count));
         }
-        self.current_count += n;
+        self.current_count = self.current_count.saturating_add(n);
         if self.repeat_count > 0 && self.current_count >= self.repeat_count {
             self.running = false;
         }
@@ -226,6 +226,12 @@ mod tests {
         t.start(0);
         assert_eq!(t.advance(1000, Some(10)), 10);
         assert_eq!(t.advance(2000, Some(10)), 10);
+        // fields edited by hand: a count already past the repeat count just stops
+        let mut t = Ticker::new(10, 5);
+        t.start(0);
+        t.current_count = 9;
+        assert_eq!(t.advance(100, None), 0);
+        assert!(!t.running);
         // delay 0 behaves as 1 ms
         let mut t = Ticker::new(0, 0);
         t.start(0);
