@@ -169,6 +169,8 @@ pub enum MatrixShapeError {
         /// Right operand (rows, columns).
         right: (usize, usize),
     },
+    /// The result would have more cells than `usize` can count.
+    TooLarge,
     /// Multiplication needs the left's columns to equal the right's rows.
     MulMismatch {
         /// Columns of the left operand.
@@ -189,6 +191,7 @@ impl fmt::Display for MatrixShapeError {
                 "cannot add a {}×{} matrix to a {}×{} matrix",
                 left.0, left.1, right.0, right.1
             ),
+            MatrixShapeError::TooLarge => write!(f, "the result has too many cells"),
             MatrixShapeError::MulMismatch { left_cols, right_rows } => write!(
                 f,
                 "cannot multiply: the left matrix has {left_cols} columns, the right {right_rows} rows"
@@ -208,9 +211,9 @@ pub struct DMatrix {
 }
 
 impl DMatrix {
-    /// A `rows × cols` matrix of zeros.
-    pub fn zeros(rows: usize, cols: usize) -> DMatrix {
-        DMatrix { rows, cols, data: vec![0.0; rows * cols] }
+    /// A `rows × cols` matrix of zeros, or `None` when `rows · cols` overflows `usize`.
+    pub fn zeros(rows: usize, cols: usize) -> Option<DMatrix> {
+        Some(DMatrix { rows, cols, data: vec![0.0; rows.checked_mul(cols)?] })
     }
 
     /// A matrix from its rows; no rows gives the 0 × 0 matrix.
@@ -273,12 +276,13 @@ impl DMatrix {
     /// The product `self · o`: each result cell is a row of `self` dotted with a column of `o`.
     ///
     /// # Errors
-    /// [`MatrixShapeError::MulMismatch`] unless `self.cols() == o.rows()`.
+    /// [`MatrixShapeError::MulMismatch`] unless `self.cols() == o.rows()`;
+    /// [`MatrixShapeError::TooLarge`] when the result's cell count overflows `usize`.
     pub fn mul(&self, o: &DMatrix) -> Result<DMatrix, MatrixShapeError> {
         if self.cols != o.rows {
             return Err(MatrixShapeError::MulMismatch { left_cols: self.cols, right_rows: o.rows });
         }
-        let mut r = DMatrix::zeros(self.rows, o.cols);
+        let mut r = DMatrix::zeros(self.rows, o.cols).ok_or(MatrixShapeError::TooLarge)?;
         for i in 0..self.rows {
             for j in 0..o.cols {
                 r.data[i * o.cols + j] = (0..self.cols)
@@ -530,7 +534,9 @@ mod tests {
         assert!(!e.to_string().is_empty());
         let empty = DMatrix::from_rows::<[f64; 0]>(&[]).unwrap();
         assert_eq!((empty.rows(), empty.cols()), (0, 0));
-        assert_eq!(empty.mul(&DMatrix::zeros(0, 4)).unwrap().cols(), 4);
+        assert_eq!(empty.mul(&DMatrix::zeros(0, 4).unwrap()).unwrap().cols(), 4);
+        assert_eq!(DMatrix::zeros(usize::MAX, 2), None);
+        assert!(!MatrixShapeError::TooLarge.to_string().is_empty());
         assert_eq!(DMatrix::default(), empty);
     }
 

@@ -231,10 +231,10 @@ impl Segment {
     }
 
     /// The capsule's outline as a closed polygon in the parent space, each semicircular end
-    /// split into `arc_steps` pieces (at least 1), clockwise on screen starting at the pivot's
+    /// split into `arc_steps` pieces (clamped to 1..=4096), clockwise on screen starting at the pivot's
     /// top tangent point. Useful for drawing without a round-rect primitive and for hit tests.
     pub fn outline(&self, arc_steps: usize) -> Vec<Point> {
-        let steps = arc_steps.max(1);
+        let steps = arc_steps.clamp(1, 4096);
         let r = self.thickness / 2.0;
         let m = self.matrix();
         let mut pts = Vec::with_capacity(2 * steps + 2);
@@ -363,5 +363,6 @@ mod tests {
             assert!((dist - 10.0).abs() < 1e-9);
         }
         assert_eq!(Segment::new(1.0, 1.0).outline(0).len(), 4);
+        assert_eq!(Segment::new(1.0, 1.0).outline(usize::MAX).len(), 2 * 4096 + 2);
     }
 }

@@ -61,10 +61,12 @@ pub enum MeshError {
         /// How many points the mesh has.
         points: usize,
     },
-    /// A generated model needs at least this many faces.
-    TooFewFaces {
-        /// The minimum.
+    /// A generated model was asked for a number of faces outside `min..=max`.
+    FaceCount {
+        /// The fewest allowed.
         min: usize,
+        /// The most allowed.
+        max: usize,
         /// What was asked for.
         got: usize,
     },
@@ -77,8 +79,8 @@ impl fmt::Display for MeshError {
                 f,
                 "triangle {triangle} uses vertex {index} but the mesh has only {points} points"
             ),
-            MeshError::TooFewFaces { min, got } => {
-                write!(f, "the model needs at least {min} faces, got {got}")
+            MeshError::FaceCount { min, max, got } => {
+                write!(f, "the model needs {min} to {max} faces, got {got}")
             }
         }
     }
@@ -318,7 +320,7 @@ mod tests {
         let lit = m.render(Some(&Light::default()), RenderOptions::default());
         assert_eq!((lit.len(), lit[0].color, lit[0].light_factor), (1, 0x000000, Some(0.0)));
         assert!(Mesh::default().render(None, RenderOptions::default()).is_empty());
-        assert!(!MeshError::TooFewFaces { min: 3, got: 1 }.to_string().is_empty());
+        assert!(!MeshError::FaceCount { min: 3, max: 9, got: 1 }.to_string().is_empty());
     }
 
     #[test]

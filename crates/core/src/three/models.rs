@@ -203,6 +203,10 @@ pub fn extruded_a(palette: ExtrudedAPalette) -> Mesh {
     })
 }
 
+/// The most faces [`cylinder`] generates (two million triangles), so that a wild count is an
+/// error rather than an allocation failure.
+pub const MAX_CYLINDER_FACES: usize = 1_000_000;
+
 /// Triangle order for [`cylinder`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum CylinderWinding {
@@ -219,10 +223,11 @@ pub enum CylinderWinding {
 /// of the `i`-th edge. The book uses 20 faces.
 ///
 /// # Errors
-/// [`MeshError::TooFewFaces`] below 3 faces, which cannot enclose anything.
+/// [`MeshError::FaceCount`] below 3 faces, which cannot enclose anything, or above
+/// [`MAX_CYLINDER_FACES`].
 pub fn cylinder(num_faces: usize, winding: CylinderWinding) -> Result<Mesh, MeshError> {
-    if num_faces < 3 {
-        return Err(MeshError::TooFewFaces { min: 3, got: num_faces });
+    if !(3..=MAX_CYLINDER_FACES).contains(&num_faces) {
+        return Err(MeshError::FaceCount { min: 3, max: MAX_CYLINDER_FACES, got: num_faces });
     }
     let mut pts = Vec::with_capacity(2 * num_faces);
     for i in 0..num_faces {
@@ -348,8 +353,10 @@ mod tests {
         assert_eq!(idx(39), [38, 0, 1]);
         assert_eq!(
             cylinder(2, CylinderWinding::Corrected),
-            Err(MeshError::TooFewFaces { min: 3, got: 2 })
+            Err(MeshError::FaceCount { min: 3, max: MAX_CYLINDER_FACES, got: 2 })
         );
+        assert!(cylinder(usize::MAX, CylinderWinding::Corrected).is_err());
+        assert_eq!(cylinder(3, CylinderWinding::Printed).unwrap().triangles.len(), 6);
     }
 
     #[test]
