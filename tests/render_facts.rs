@@ -209,3 +209,30 @@ fn bad_input_is_an_error_or_nothing() {
     assert_eq!(img.get_pixel(40, 40).0, [0, 0, 255, 255], "one stop paints its colour");
     assert_eq!(img.get_pixel(5, 45).0, [255, 255, 255, 255], "a collapsed gradient draws nothing");
 }
+
+#[test]
+fn colour_transform_clamps_gradients_per_pixel() {
+    // Clamping does not commute with blending: black→white under red offset +200 must give
+    // red 255 from the middle on (128 + 200 clamps), not the blend of clamped stops (227).
+    let mut st: Stage = Stage::new(100.0, 20.0);
+    let s = sprite(&mut st, 0.0, 0.0);
+    let g = gfx(&mut st, s);
+    g.begin_gradient_fill(
+        GradientType::Linear,
+        &[0x000000, 0xFFFFFF],
+        &[1.0, 1.0],
+        &[0.0, 255.0],
+        &GradientOptions::with_matrix(Matrix::gradient_box(100.0, 20.0, 0.0, 0.0, 0.0)),
+    );
+    g.draw_rect(0.0, 0.0, 100.0, 20.0);
+    g.end_fill();
+    let mut ct = kinetica::ColorTransform::IDENTITY;
+    ct.red_offset = 200.0;
+    st.get_mut(s).unwrap().set_color_transform(ct);
+    let img = render(&st);
+    let mid = img.get_pixel(50, 10).0;
+    assert_eq!(mid[0], 255, "{mid:?}");
+    assert!((mid[1] as i32 - 128).abs() <= 2, "{mid:?}");
+    let left = img.get_pixel(0, 10).0;
+    assert!((left[0] as i32 - 201).abs() <= 2, "{left:?}");
+}

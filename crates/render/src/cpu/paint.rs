@@ -3,11 +3,13 @@
 
 use kinetica_core::bitmap::BitmapData;
 use kinetica_core::geom::color;
-use kinetica_core::graphics::{BitmapFill, Fill, Gradient};
+use kinetica_core::graphics::{
+    BitmapFill, Fill, Gradient, GradientType, InterpolationMethod, SpreadMethod,
+};
 use kinetica_core::{ColorTransform, Matrix, Point};
 use tiny_skia::{
-    Color, FilterQuality, Pattern, Pixmap, PremultipliedColorU8, Rect, Shader, SpreadMode,
-    Transform,
+    Color, FilterQuality, GradientStop, LinearGradient, Pattern, Pixmap, PremultipliedColorU8,
+    RadialGradient, Rect, Shader, SpreadMode, Transform,
 };
 
 /// Converts a kinetica matrix to tiny-skia's `f32` transform.
@@ -33,12 +35,19 @@ pub(crate) fn bitmap_pixmap(data: &BitmapData, ct: &ColorTransform) -> Option<Pi
     Some(pm)
 }
 
-/// A fill's paint source. Gradients are rendered per device pixel into a scratch pixmap
-/// covering `area`, through Flash's 256-entry ramp, so every gradient kind, spread and
-/// interpolation is exact and matches the GPU shader's arithmetic.
+/// A fill's paint source.
+///
+/// Gradients blended in sRGB go to tiny-skia's own gradient shaders, which interpolate
+/// straight colours and premultiply afterwards exactly as Flash does; they differ from
+/// Flash's 256-entry ramp only by that ramp's quantisation (under one level per channel).
+/// Linear-RGB gradients, and colour transforms that would clamp a stop, are rendered per
+/// device pixel through [`Gradient::ramp`] instead, which is exact for every case.
 pub(crate) enum Source {
     /// One colour.
     Solid(Color),
+    /// A gradient tiny-skia draws itself: stops (colour transform applied) and the
+    /// gradient-square-to-device matrix.
+    Gradient(GradientSpec),
     /// Device-space pixels and where their top-left lands.
     Pixels(Pixmap, Point),
     /// A bitmap fill: pixels, bitmap-to-device matrix, tiling and smoothing.
@@ -62,7 +71,10 @@ impl Source {
                 (a > 0)
                     .then(|| Source::Solid(Color::from_rgba8(r as u8, g as u8, b as u8, a as u8)))
             }
-            Fill::Gradient(gradient) => gradient_pixels(gradient, device, ct, area),
+            Fill::Gradient(gradient) => match GradientSpec::new(gradient, device, ct) {
+                Some(spec) => Some(Source::Gradient(spec)),
+                None => gradient_pixels(gradient, device, ct, area),
+            },
             Fill::Bitmap(b) => {
                 let pixmap = bitmap(b)?;
                 Some(Source::Bitmap(pixmap, b.matrix.then(device), b.repeat, b.smooth))
@@ -76,6 +88,7 @@ impl Source {
         let undo = path_transform.inverse()?;
         Some(match self {
             Source::Solid(c) => Shader::SolidColor(*c),
+            Source::Gradient(spec) => spec.shader(&spec.to_device.then(&undo))?,
             Source::Pixels(pm, at) => Pattern::new(
                 pm.as_ref(),
                 SpreadMode::Pad,
@@ -91,6 +104,85 @@ impl Source {
                 transform(&m.then(&undo)),
             ),
         })
+    }
+}
+
+/// A gradient in the form tiny-skia's shaders take.
+pub(crate) struct GradientSpec {
+    kind: GradientType,
+    focal: f64,
+    spread: SpreadMode,
+    stops: Vec<GradientStop>,
+    to_device: Matrix,
+}
+
+impl GradientSpec {
+    /// `None` where tiny-skia cannot match Flash exactly: linear-RGB blending, or a colour
+    /// transform that clamps some stop (clamping does not commute with interpolation).
+    fn new(g: &Gradient, device: &Matrix, ct: &ColorTransform) -> Option<GradientSpec> {
+        let to_device = g.matrix.then(device);
+        // A collapsed matrix is left to the per-pixel path, which draws nothing for it.
+        if g.interpolation != InterpolationMethod::Rgb
+            || g.stops.is_empty()
+            || to_device.inverse().is_none()
+        {
+            return None;
+        }
+        let in_range = |v: f64, m: f64, o: f64| (0.0..=255.0).contains(&(v * m + o));
+        let mut stops = Vec::with_capacity(g.stops.len());
+        for s in &g.stops {
+            let (r, gr, b) = color::extract24(s.color);
+            let a = s.alpha * 255.0;
+            let exact = in_range(f64::from(r), ct.red_multiplier, ct.red_offset)
+                && in_range(f64::from(gr), ct.green_multiplier, ct.green_offset)
+                && in_range(f64::from(b), ct.blue_multiplier, ct.blue_offset)
+                && in_range(a, ct.alpha_multiplier, ct.alpha_offset);
+            if !exact {
+                return None;
+            }
+            let ch = |v: f64, m: f64, o: f64| ((v * m + o) / 255.0) as f32;
+            let c = Color::from_rgba(
+                ch(f64::from(r), ct.red_multiplier, ct.red_offset),
+                ch(f64::from(gr), ct.green_multiplier, ct.green_offset),
+                ch(f64::from(b), ct.blue_multiplier, ct.blue_offset),
+                ch(a, ct.alpha_multiplier, ct.alpha_offset),
+            )?;
+            stops.push(GradientStop::new(f32::from(s.ratio) / 255.0, c));
+        }
+        let spread = match g.spread {
+            SpreadMethod::Pad => SpreadMode::Pad,
+            SpreadMethod::Reflect => SpreadMode::Reflect,
+            SpreadMethod::Repeat => SpreadMode::Repeat,
+        };
+        Some(GradientSpec { kind: g.kind, focal: g.focal_point_ratio, spread, stops, to_device })
+    }
+
+    /// The shader with gradient-square coordinates mapped by `square_to_path`.
+    fn shader(&self, square_to_path: &Matrix) -> Option<Shader<'static>> {
+        const R: f32 = 819.2;
+        let ts = transform(square_to_path);
+        let stops = self.stops.clone();
+        match self.kind {
+            GradientType::Linear => LinearGradient::new(
+                tiny_skia::Point::from_xy(-R, 0.0),
+                tiny_skia::Point::from_xy(R, 0.0),
+                stops,
+                self.spread,
+                ts,
+            ),
+            GradientType::Radial => {
+                let focus = tiny_skia::Point::from_xy(self.focal as f32 * R, 0.0);
+                RadialGradient::new(
+                    focus,
+                    0.0,
+                    tiny_skia::Point::from_xy(0.0, 0.0),
+                    R,
+                    stops,
+                    self.spread,
+                    ts,
+                )
+            }
+        }
     }
 }
 
