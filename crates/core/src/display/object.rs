@@ -118,16 +118,7 @@ impl std::fmt::Debug for DisplayObject {
     }
 }
 
-/// Wraps degrees into (−180, 180], as Flash's `rotation` getter reads back.
-pub fn normalize_degrees(deg: f64) -> f64 {
-    let mut r = deg % 360.0;
-    if r > 180.0 {
-        r -= 360.0;
-    } else if r <= -180.0 {
-        r += 360.0;
-    }
-    r
-}
+pub use crate::motion::trig::normalize_degrees;
 
 impl DisplayObject {
     pub(crate) fn new(kind: ObjectKind, snap: PixelSnap) -> Self {

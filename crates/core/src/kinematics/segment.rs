@@ -2,21 +2,7 @@
 
 use crate::geom::{Matrix, Point, Rectangle};
 
-/// Maps any angle in degrees into (−180, 180], as Flash does when `rotation` is assigned.
-///
-/// `450 → 90`, `300 → −60`, `405 → 45`, `−180 → 180`. Non-finite input comes back unchanged.
-pub fn normalize_degrees(degrees: f64) -> f64 {
-    if !degrees.is_finite() {
-        return degrees;
-    }
-    let mut r = degrees % 360.0;
-    if r > 180.0 {
-        r -= 360.0;
-    } else if r <= -180.0 {
-        r += 360.0;
-    }
-    r
-}
+pub use crate::motion::trig::normalize_degrees;
 
 /// A rounded rectangle as Flash's `drawRoundRect(x, y, width, height, ellipse_width,
 /// ellipse_height)`: the last two are corner ellipse *diameters*.
