@@ -2,21 +2,7 @@
 
 use crate::geom::{Matrix, Point, Rectangle};
 
-/// Maps any angle in degrees into (−180, 180], as Flash does when `rotation` is assigned.
-///
-/// `450 → 90`, `300 → −60`, `405 → 45`, `−180 → 180`. Non-finite input comes back unchanged.
-pub fn normalize_degrees(degrees: f64) -> f64 {
-    if !degrees.is_finite() {
-        return degrees;
-    }
-    let mut r = degrees % 360.0;
-    if r > 180.0 {
-        r -= 360.0;
-    } else if r <= -180.0 {
-        r += 360.0;
-    }
-    r
-}
+pub use crate::motion::trig::normalize_degrees;
 
 /// A rounded rectangle as Flash's `drawRoundRect(x, y, width, height, ellipse_width,
 /// ellipse_height)`: the last two are corner ellipse *diameters*.
@@ -231,10 +217,10 @@ impl Segment {
     }
 
     /// The capsule's outline as a closed polygon in the parent space, each semicircular end
-    /// split into `arc_steps` pieces (at least 1), clockwise on screen starting at the pivot's
+    /// split into `arc_steps` pieces (clamped to 1..=4096), clockwise on screen starting at the pivot's
     /// top tangent point. Useful for drawing without a round-rect primitive and for hit tests.
     pub fn outline(&self, arc_steps: usize) -> Vec<Point> {
-        let steps = arc_steps.max(1);
+        let steps = arc_steps.clamp(1, 4096);
         let r = self.thickness / 2.0;
         let m = self.matrix();
         let mut pts = Vec::with_capacity(2 * steps + 2);
@@ -363,5 +349,6 @@ mod tests {
             assert!((dist - 10.0).abs() < 1e-9);
         }
         assert_eq!(Segment::new(1.0, 1.0).outline(0).len(), 4);
+        assert_eq!(Segment::new(1.0, 1.0).outline(usize::MAX).len(), 2 * 4096 + 2);
     }
 }
