@@ -15,6 +15,10 @@ use std::time::Duration;
 /// Most frames one GIF may hold; a longer run needs a larger `--every`.
 pub const MAX_GIF_FRAMES: u64 = 1000;
 
+/// Most frames one render may advance: about nine hours of a 30 fps demo, so a typo in
+/// `--frames` ends with a message instead of a run that never finishes.
+pub const MAX_FRAMES: u64 = 1_000_000;
+
 /// Which renderer draws the stage.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
 pub enum Backend {
@@ -93,6 +97,9 @@ pub fn render(job: &RenderJob) -> Result<RenderReport, CliError> {
     }
     if !(job.scale.is_finite() && job.scale > 0.0) {
         return Err(CliError::usage(format!("--scale must be positive, got {}", job.scale)));
+    }
+    if job.frames > MAX_FRAMES {
+        return Err(CliError::usage(format!("--frames must be at most {MAX_FRAMES}")));
     }
     if job.every == 0 {
         return Err(CliError::usage("--every must be at least 1"));

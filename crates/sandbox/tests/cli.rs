@@ -204,6 +204,8 @@ fn bad_options_are_usage_errors() {
     assert!(usage_error(&["render", id, "--scale", "0", "--out", out]).contains("--scale"));
     assert!(usage_error(&["render", id, "--scale", "NaN", "--out", out]).contains("--scale"));
     assert!(usage_error(&["render", id, "--every", "2", "--out", out]).contains("--gif"));
+    let m = usage_error(&["render", id, "--frames", "18446744073709551615", "--out", out]);
+    assert!(m.contains("at most 1000000"), "{m}");
     let gif = dir.join("x.gif");
     let gif = gif.to_str().unwrap();
     assert!(usage_error(&["render", id, "--gif", gif, "--every", "0"]).contains("--every"));
@@ -232,6 +234,8 @@ fn scripts_and_files_that_fail_are_runtime_errors() {
     std::fs::write(&bad, "1 move 10 10\n2 jump 5 5\n").unwrap();
     let m = failure(&["render", id, "--input", bad.to_str().unwrap(), "--out", out]);
     assert!(m.contains("line 2"), "{m}");
+    let m = failure(&["render", id, "--scale", "1000", "--out", out]);
+    assert!(m.contains("cannot render"), "a 550000-pixel-wide image: {m}");
     let m = failure(&["render", id, "--out", dir.join("no/such/dir/x.png").to_str().unwrap()]);
     assert!(m.contains("cannot write"), "{m}");
     let m = failure(&["render", id, "--gif", dir.join("no/such/x.gif").to_str().unwrap()]);
