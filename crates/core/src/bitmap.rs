@@ -192,7 +192,6 @@ fn check_size(width: u32, height: u32) -> Result<(), BitmapError> {
 /// ([`BitmapId`](crate::graphics::BitmapId)) carry.
 #[derive(Debug, Clone, Default)]
 pub struct BitmapLibrary {
-    next: u64,
     bitmaps: HashMap<u64, BitmapData>,
 }
 
@@ -202,10 +201,11 @@ impl BitmapLibrary {
         Self::default()
     }
 
-    /// Stores `data` and returns its key.
+    /// Stores `data` and returns its key. Keys are unique across every library in the
+    /// process, so a renderer drawing several stages can cache textures by key.
     pub fn insert(&mut self, data: BitmapData) -> u64 {
-        let key = self.next;
-        self.next += 1;
+        static NEXT_KEY: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+        let key = NEXT_KEY.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         self.bitmaps.insert(key, data);
         key
     }

@@ -1,13 +1,18 @@
 //! Kinetica's renderers: they draw a [`RenderList`](kinetica_core::RenderList) into pixels.
 //!
 //! - [`cpu`]: the CPU backend on tiny-skia, headless, to an `image::RgbaImage` or PNG.
+//! - `gpu` (cargo feature `gpu`): the wgpu backend with lyon tessellation and MSAA.
 //! - [`compare`]: per-channel image comparison for golden-image and parity tests.
 
 pub mod compare;
 pub mod cpu;
 mod error;
+#[cfg(feature = "gpu")]
+pub mod gpu;
 
 pub use compare::{Comparison, Tolerance, compare};
 pub use cpu::CpuRenderer;
 pub use error::{MAX_DIMENSION, RenderError};
+#[cfg(feature = "gpu")]
+pub use gpu::{GpuError, GpuRenderer, Renderer};
 pub use kinetica_core as core;

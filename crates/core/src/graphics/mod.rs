@@ -112,7 +112,9 @@ impl Graphics {
     }
 
     /// A counter bumped by every accepted call, `clear` included: while it stays the same,
-    /// this drawing has not changed, so renderers can cache per (object, version).
+    /// this drawing has not changed, so renderers can cache per (object, version). New
+    /// values come from one process-wide counter, so they only grow and no two drawings
+    /// are ever given the same one.
     pub fn version(&self) -> u64 {
         self.version
     }
@@ -172,8 +174,11 @@ impl Graphics {
         })
     }
 
+    /// Moves to a version no drawing in the process has had, so (object, version) stays a
+    /// unique cache key even across stages whose object ids coincide.
     fn bump(&mut self) {
-        self.version = self.version.wrapping_add(1);
+        static NEXT_VERSION: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
+        self.version = NEXT_VERSION.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     }
 
     /// Removes everything drawn, forgets the line style and fill, and puts the pen back at

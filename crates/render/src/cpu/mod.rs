@@ -2,7 +2,7 @@
 
 mod paint;
 mod path;
-mod stroke;
+pub(crate) mod stroke;
 
 use crate::error::{MAX_DIMENSION, RenderError};
 use image::RgbaImage;

@@ -1,0 +1,106 @@
+//! Finding an adapter and making a device, and watching it for loss and errors.
+
+use super::error::GpuError;
+use kinetica_core::stage::StageQuality;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex};
+
+/// A device and queue with what the renderer learned about them.
+pub(crate) struct Gpu {
+    pub device: wgpu::Device,
+    pub queue: wgpu::Queue,
+    /// The adapter's description, when this renderer chose the adapter.
+    pub adapter: Option<wgpu::AdapterInfo>,
+    /// MSAA sample counts the target format supports (always 1 and 4 without an adapter,
+    /// the counts WebGPU guarantees).
+    pub sample_counts: Vec<u32>,
+    lost: Arc<AtomicBool>,
+    errors: Arc<Mutex<Vec<String>>>,
+}
+
+impl Gpu {
+    /// Wraps a device, installing the loss and error watchers. wgpu's default error handler
+    /// panics; this one records the message so the frame returns an `Err`.
+    pub(crate) fn wrap(
+        device: wgpu::Device,
+        queue: wgpu::Queue,
+        adapter: Option<wgpu::AdapterInfo>,
+        sample_counts: Vec<u32>,
+    ) -> Gpu {
+        let lost = Arc::new(AtomicBool::new(false));
+        let errors = Arc::new(Mutex::new(Vec::new()));
+        let flag = lost.clone();
+        device.set_device_lost_callback(move |_, _| flag.store(true, Ordering::SeqCst));
+        let sink = errors.clone();
+        device.on_uncaptured_error(Arc::new(move |e: wgpu::Error| {
+            if let Ok(mut v) = sink.lock() {
+                v.push(e.to_string());
+            }
+        }));
+        Gpu { device, queue, adapter, sample_counts, lost, errors }
+    }
+
+    /// Finds an adapter (the backends in `WGPU_BACKEND` if set, else all; a high-performance
+    /// one first, then a fallback/software one) and opens a device on it.
+    pub(crate) fn headless(format: wgpu::TextureFormat) -> Result<Gpu, GpuError> {
+        let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
+        if let Some(b) = wgpu::Backends::from_env() {
+            desc.backends = b;
+        }
+        let backends = desc.backends;
+        let instance = wgpu::Instance::new(desc);
+        let request = |fallback| {
+            pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
+                power_preference: wgpu::PowerPreference::HighPerformance,
+                force_fallback_adapter: fallback,
+                compatible_surface: None,
+                apply_limit_buckets: false,
+            }))
+        };
+        let adapter = request(false)
+            .or_else(|_| request(true))
+            .map_err(|e| GpuError::NoAdapter(format!("backends {backends:?}: {e}")))?;
+        let info = adapter.get_info();
+        let limits = wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits());
+        let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+            label: Some("kinetica"),
+            required_features: wgpu::Features::empty(),
+            required_limits: limits,
+            ..Default::default()
+        }))
+        .map_err(|e| GpuError::RequestDevice(e.to_string()))?;
+        let flags = adapter.get_texture_format_features(format).flags;
+        let counts =
+            [1, 2, 4, 8].into_iter().filter(|&n| flags.sample_count_supported(n)).collect();
+        Ok(Gpu::wrap(device, queue, Some(info), counts))
+    }
+
+    /// Whether the device has been lost.
+    pub(crate) fn is_lost(&self) -> bool {
+        self.lost.load(Ordering::SeqCst)
+    }
+
+    /// Errors wgpu reported since the last call.
+    pub(crate) fn take_errors(&self) -> Vec<String> {
+        self.errors.lock().map(|mut v| std::mem::take(&mut *v)).unwrap_or_default()
+    }
+
+    /// MSAA samples for `quality`: Low 1, Medium 2, High 4, Best 8; a count the format lacks
+    /// becomes the next supported one up (at most 8), else the largest supported.
+    pub(crate) fn samples_for(&self, quality: StageQuality) -> u32 {
+        let wanted = match quality {
+            StageQuality::Low => return 1,
+            StageQuality::Medium => 2,
+            StageQuality::High => 4,
+            StageQuality::Best => 8,
+        };
+        let ok = |n: &&u32| **n <= 8;
+        self.sample_counts
+            .iter()
+            .filter(ok)
+            .copied()
+            .find(|&n| n >= wanted)
+            .or_else(|| self.sample_counts.iter().filter(ok).copied().max())
+            .unwrap_or(1)
+    }
+}

@@ -1,0 +1,253 @@
+//! One frame's draws: every path of every render item as a mesh (from the tessellation
+//! cache) plus a record of its matrix, colour transform and paint, grouped into batches.
+
+use super::cache::{MeshSpace, TessellationCache};
+use super::pipelines::PaintKind;
+use super::tessellate::{self, DEVICE_TOLERANCE, Mesh, Pen};
+use crate::cpu::stroke;
+use kinetica_core::geom::color;
+use kinetica_core::graphics::{Fill, Gradient, GradientType, PathItem, SpreadMethod};
+use kinetica_core::render_list::{GraphicsKey, RenderContent, RenderList};
+use kinetica_core::{ColorTransform, Matrix, Point};
+use std::collections::HashMap;
+use std::sync::Arc;
+
+/// Floats per record: six RGBA32F texels (see `shaders/common.wgsl`).
+pub(crate) const RECORD_FLOATS: usize = 24;
+
+/// What a draw's paint texture is.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum PaintSource<'a> {
+    /// No texture.
+    Solid,
+    /// Path `index` of drawing `key` is painted by `gradient`.
+    Gradient { key: GraphicsKey, index: usize, gradient: &'a Gradient },
+    /// The bitmap with this library key.
+    Bitmap(u64),
+}
+
+impl PaintSource<'_> {
+    pub(crate) fn kind(&self) -> PaintKind {
+        match self {
+            PaintSource::Solid => PaintKind::Solid,
+            PaintSource::Gradient { .. } => PaintKind::Gradient,
+            PaintSource::Bitmap(_) => PaintKind::Bitmap,
+        }
+    }
+}
+
+/// One mesh drawn with one record.
+pub(crate) struct Element<'a> {
+    pub mesh: Arc<Mesh>,
+    pub record: [f32; RECORD_FLOATS],
+    pub paint: PaintSource<'a>,
+}
+
+/// Builds frames; owns what persists between them on the CPU side.
+#[derive(Default)]
+pub(crate) struct FrameBuilder {
+    pub cache: TessellationCache,
+    quads: HashMap<(u32, u32), Arc<Mesh>>,
+}
+
+/// The larger axis scale of a matrix: what decides how finely curves must be flattened.
+fn scale_of(m: &Matrix) -> f64 {
+    m.a.hypot(m.b).max(m.c.hypot(m.d))
+}
+
+fn record(
+    mesh_to_device: &Matrix,
+    ct: &ColorTransform,
+    t4: [f64; 4],
+    paint_t: [f64; 2],
+    params: [f64; 4],
+) -> [f32; RECORD_FLOATS] {
+    let m = mesh_to_device;
+    let values = [
+        m.a,
+        m.b,
+        m.c,
+        m.d,
+        m.tx,
+        m.ty,
+        params[0],
+        params[1],
+        ct.red_multiplier,
+        ct.green_multiplier,
+        ct.blue_multiplier,
+        ct.alpha_multiplier,
+        ct.red_offset,
+        ct.green_offset,
+        ct.blue_offset,
+        ct.alpha_offset,
+        t4[0],
+        t4[1],
+        t4[2],
+        t4[3],
+        paint_t[0],
+        paint_t[1],
+        params[2],
+        params[3],
+    ];
+    values.map(|v| if v.is_finite() { v as f32 } else { 0.0 })
+}
+
+impl FrameBuilder {
+    /// Appends the draws of `list`, seen through `view` (stage to target pixels), to `out`.
+    pub(crate) fn build<'a>(
+        &mut self,
+        list: &RenderList<'a>,
+        view: &Matrix,
+        out: &mut Vec<Element<'a>>,
+    ) {
+        let view_scale = (view.a.hypot(view.b) * view.c.hypot(view.d)).sqrt();
+        self.cache.begin_frame();
+        for item in &list.items {
+            let device = item.matrix.then(view);
+            if !device.is_finite() {
+                continue;
+            }
+            let ct = &item.color_transform;
+            match item.content {
+                RenderContent::Graphics { graphics, key } => {
+                    for (index, path) in graphics.paths().iter().enumerate() {
+                        self.path(list, key, index, path, &device, view_scale, ct, out);
+                    }
+                }
+                RenderContent::Bitmap(b) => {
+                    let Some(data) = list.bitmaps.get(b.key) else { continue };
+                    let (w, h) = (data.width(), data.height());
+                    let mesh = self
+                        .quads
+                        .entry((w, h))
+                        .or_insert_with(|| Arc::new(Mesh::rect(w as f32, h as f32)))
+                        .clone();
+                    let params = [f64::from(w), f64::from(h), 0.0, 0.0];
+                    out.push(Element {
+                        mesh,
+                        record: record(&device, ct, [1.0, 0.0, 0.0, 1.0], [0.0, 0.0], params),
+                        paint: PaintSource::Bitmap(b.key),
+                    });
+                }
+            }
+        }
+        self.cache.end_frame();
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn path<'a>(
+        &mut self,
+        list: &RenderList<'a>,
+        key: GraphicsKey,
+        index: usize,
+        path: &'a PathItem,
+        device: &Matrix,
+        view_scale: f64,
+        ct: &ColorTransform,
+        out: &mut Vec<Element<'a>>,
+    ) {
+        let scale = scale_of(device);
+        let (mesh, mesh_to_device, paint) = match path {
+            PathItem::Fill(f) => {
+                if !(scale > 0.0 && scale.is_finite()) {
+                    return;
+                }
+                let mesh = self.cache.mesh(key, index, MeshSpace::Local { scale }, || {
+                    tessellate::fill(&f.contours, f.rule, DEVICE_TOLERANCE / scale, &|p| p)
+                });
+                (mesh, *device, &f.fill)
+            }
+            PathItem::Stroke(s) => {
+                let plan = stroke::plan(&s.style, device, view_scale);
+                let pen = Pen {
+                    // tiny-skia's width 0 is its 1-px hairline; here a 1-px device stroke.
+                    width: if plan.stroke.width == 0.0 {
+                        1.0
+                    } else {
+                        f64::from(plan.stroke.width)
+                    },
+                    caps: s.style.caps,
+                    joints: s.style.joints,
+                    miter_limit: s.style.miter_limit,
+                };
+                let contours = &s.contours;
+                if !plan.device_space {
+                    if !(scale > 0.0 && scale.is_finite()) {
+                        return;
+                    }
+                    let mesh = self.cache.mesh(key, index, MeshSpace::Local { scale }, || {
+                        tessellate::stroke(contours, &pen, DEVICE_TOLERANCE / scale, &|p| p)
+                    });
+                    (mesh, *device, &s.paint)
+                } else if s.style.pixel_hinting {
+                    let space = MeshSpace::Device {
+                        linear: [device.a, device.b, device.c, device.d],
+                        translation: Some([device.tx, device.ty]),
+                    };
+                    let map = |p: Point| stroke::hint(device.transform_point(p), pen.width);
+                    let mesh = self.cache.mesh(key, index, space, || {
+                        tessellate::stroke(contours, &pen, DEVICE_TOLERANCE, &map)
+                    });
+                    (mesh, Matrix::IDENTITY, &s.paint)
+                } else {
+                    // Mapped through the linear part only, so moving the object reuses it.
+                    let linear = Matrix::new(device.a, device.b, device.c, device.d, 0.0, 0.0);
+                    let space = MeshSpace::Device {
+                        linear: [device.a, device.b, device.c, device.d],
+                        translation: None,
+                    };
+                    let map = |p: Point| linear.transform_point(p);
+                    let mesh = self.cache.mesh(key, index, space, || {
+                        tessellate::stroke(contours, &pen, DEVICE_TOLERANCE, &map)
+                    });
+                    (mesh, Matrix::translation(device.tx, device.ty), &s.paint)
+                }
+            }
+        };
+        let Some(mesh) = mesh else { return };
+        let element = match paint {
+            Fill::Solid { color, alpha } => {
+                let (a, r, g, b) = color::extract32(color::argb(*color, *alpha));
+                let straight = [r, g, b, a].map(f64::from);
+                Element {
+                    mesh,
+                    record: record(&mesh_to_device, ct, straight, [0.0; 2], [0.0; 4]),
+                    paint: PaintSource::Solid,
+                }
+            }
+            Fill::Gradient(gradient) => {
+                let Some(to_square) = gradient.matrix.then(device).inverse() else { return };
+                let m = mesh_to_device.then(&to_square);
+                let kind = if gradient.kind == GradientType::Radial { 1.0 } else { 0.0 };
+                let spread = match gradient.spread {
+                    SpreadMethod::Pad => 0.0,
+                    SpreadMethod::Reflect => 1.0,
+                    SpreadMethod::Repeat => 2.0,
+                };
+                let params = [gradient.focal_point_ratio, 0.0, kind, spread];
+                Element {
+                    mesh,
+                    record: record(&mesh_to_device, ct, [m.a, m.b, m.c, m.d], [m.tx, m.ty], params),
+                    paint: PaintSource::Gradient { key, index, gradient },
+                }
+            }
+            Fill::Bitmap(b) => {
+                let Some(data) = list.bitmaps.get(b.bitmap.0) else { return };
+                let Some(to_bitmap) = b.matrix.then(device).inverse() else { return };
+                let m = mesh_to_device.then(&to_bitmap);
+                let params = [
+                    f64::from(data.width()),
+                    f64::from(data.height()),
+                    if b.repeat { 1.0 } else { 0.0 },
+                    if b.smooth { 1.0 } else { 0.0 },
+                ];
+                Element {
+                    mesh,
+                    record: record(&mesh_to_device, ct, [m.a, m.b, m.c, m.d], [m.tx, m.ty], params),
+                    paint: PaintSource::Bitmap(b.bitmap.0),
+                }
+            }
+        };
+        out.push(element);
+    }
+}

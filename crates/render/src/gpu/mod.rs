@@ -1,0 +1,777 @@
+//! The GPU backend (cargo feature `gpu`): draws a render list with wgpu.
+//!
+//! Paths are tessellated by lyon and cached per Graphics ([`cache`]), so a frame where only
+//! transforms and colour transforms change tessellates nothing. Each path becomes a mesh plus
+//! a small record (matrix, colour transform, paint) in a float texture; the WGSL programs in
+//! `crates/render/shaders/` apply the matrix, colour transform and paint per pixel, with the
+//! CPU backend's arithmetic (gradients sampled at pixel centres through Flash's 256-entry
+//! ramp, premultiplied blending on encoded values). Consecutive solid paths share one draw.
+//! Anti-aliasing is MSAA, chosen by the list's [`StageQuality`].
+//!
+//! Without any adapter [`GpuRenderer::new_headless`] returns [`GpuError::NoAdapter`];
+//! [`Renderer::gpu_or_cpu`] falls back to the [`CpuRenderer`] then.
+
+pub mod cache;
+mod context;
+mod error;
+mod frame;
+mod pipelines;
+mod tessellate;
+
+pub use error::GpuError;
+
+use crate::cpu::CpuRenderer;
+use crate::error::{MAX_DIMENSION, RenderError};
+use context::Gpu;
+use frame::{Element, FrameBuilder, PaintSource, RECORD_FLOATS};
+use image::RgbaImage;
+use kinetica_core::Matrix;
+use kinetica_core::render_list::{GraphicsKey, RenderList};
+use kinetica_core::stage::StageQuality;
+use pipelines::{PaintKind, Pipelines, Vertex};
+use std::collections::HashMap;
+use std::hash::{Hash, Hasher};
+use wgpu::util::DeviceExt;
+
+/// Records per row of the record texture (must match `shaders/common.wgsl`).
+const RECORDS_PER_ROW: usize = 256;
+const RECORD_TEXELS: usize = RECORD_FLOATS / 4;
+const ROW_FLOATS: usize = RECORDS_PER_ROW * RECORD_FLOATS;
+
+/// The format of the headless target: plain UNORM, so blending works on encoded values as
+/// it does on the CPU.
+pub const HEADLESS_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+
+struct GroupBuffers {
+    signature: Vec<u64>,
+    vertices: wgpu::Buffer,
+    indices: wgpu::Buffer,
+    index_count: u32,
+    frame: u64,
+}
+
+struct PaintTexture {
+    version: u64,
+    bind_group: wgpu::BindGroup,
+    frame: u64,
+}
+
+struct Records {
+    texture: wgpu::Texture,
+    bind_group: wgpu::BindGroup,
+    rows: usize,
+    uploaded: Vec<f32>,
+}
+
+struct Attachment {
+    size: (u32, u32, u32),
+    format: wgpu::TextureFormat,
+    texture: wgpu::Texture,
+    view: wgpu::TextureView,
+}
+
+/// One batch of the frame: a run of elements sharing a pipeline and paint texture.
+struct Draw {
+    kind: PaintKind,
+    group: u64,
+    paint: Option<PaintKey>,
+    first_record: u32,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, Hash)]
+enum PaintKey {
+    Ramp(GraphicsKey, usize),
+    Bitmap(u64),
+}
+
+/// Draws render lists with wgpu, headlessly (readback to an image) or into a texture view
+/// the host owns (an egui texture, a game's surface), on the host's device if it has one.
+pub struct GpuRenderer {
+    gpu: Gpu,
+    owns_device: bool,
+    format: wgpu::TextureFormat,
+    pipelines: Pipelines,
+    globals: wgpu::Buffer,
+    records: Option<Records>,
+    frames: FrameBuilder,
+    frame: u64,
+    groups: HashMap<u64, GroupBuffers>,
+    textures: HashMap<PaintKey, PaintTexture>,
+    msaa: Option<Attachment>,
+    resolve: Option<Attachment>,
+    draws_last_frame: usize,
+    elements: Vec<[f32; RECORD_FLOATS]>,
+}
+
+impl std::fmt::Debug for GpuRenderer {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("GpuRenderer")
+            .field("adapter", &self.adapter_name())
+            .field("format", &self.format)
+            .finish_non_exhaustive()
+    }
+}
+
+impl GpuRenderer {
+    /// A renderer on its own device, for headless rendering with [`render`](Self::render).
+    /// The adapter comes from `WGPU_BACKEND` (e.g. `vulkan`, `gl`) when set, else the best
+    /// of all backends, else a software fallback adapter.
+    ///
+    /// # Errors
+    /// [`GpuError::NoAdapter`] when no adapter exists, [`GpuError::RequestDevice`] when the
+    /// adapter cannot open a device.
+    pub fn new_headless() -> Result<GpuRenderer, GpuError> {
+        let gpu = Gpu::headless(HEADLESS_FORMAT)?;
+        Ok(GpuRenderer::from_gpu(gpu, HEADLESS_FORMAT, true))
+    }
+
+    /// A renderer on the host's device and queue (e.g. egui-wgpu's), drawing into views of
+    /// `format` with [`render_to_view`](Self::render_to_view). [`render`](Self::render) still
+    /// works and reads back through its own texture.
+    ///
+    /// Without the adapter the renderer assumes only the sample counts WebGPU guarantees
+    /// (1 and 4), so `Medium` and `Best` use 4. For `*Srgb` formats the shaders write linear
+    /// values, so opaque colours store the same bytes as the CPU backend; blending then
+    /// happens in linear light, so translucent edges differ slightly.
+    pub fn with_device(
+        device: wgpu::Device,
+        queue: wgpu::Queue,
+        format: wgpu::TextureFormat,
+    ) -> GpuRenderer {
+        GpuRenderer::from_gpu(Gpu::wrap(device, queue, None, vec![1, 4]), format, false)
+    }
+
+    fn from_gpu(gpu: Gpu, format: wgpu::TextureFormat, owns_device: bool) -> GpuRenderer {
+        let pipelines = Pipelines::new(&gpu.device);
+        let globals = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("kinetica globals"),
+            size: 16,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        GpuRenderer {
+            gpu,
+            owns_device,
+            format,
+            pipelines,
+            globals,
+            records: None,
+            frames: FrameBuilder::default(),
+            frame: 0,
+            groups: HashMap::new(),
+            textures: HashMap::new(),
+            msaa: None,
+            resolve: None,
+            draws_last_frame: 0,
+            elements: Vec::new(),
+        }
+    }
+
+    /// The adapter's name (e.g. "llvmpipe (LLVM 15.0.6, 256 bits)") and backend, when this
+    /// renderer chose the adapter.
+    pub fn adapter_name(&self) -> Option<String> {
+        self.gpu.adapter.as_ref().map(|a| format!("{} ({:?})", a.name, a.backend))
+    }
+
+    /// The adapter's full description, when this renderer chose the adapter.
+    pub fn adapter_info(&self) -> Option<&wgpu::AdapterInfo> {
+        self.gpu.adapter.as_ref()
+    }
+
+    /// The device drawn with.
+    pub fn device(&self) -> &wgpu::Device {
+        &self.gpu.device
+    }
+
+    /// The queue drawn with.
+    pub fn queue(&self) -> &wgpu::Queue {
+        &self.gpu.queue
+    }
+
+    /// MSAA samples per pixel used for `quality` on this device.
+    pub fn sample_count(&self, quality: StageQuality) -> u32 {
+        self.gpu.samples_for(quality)
+    }
+
+    /// How many path tessellations the last frame needed (0 when every mesh came from the
+    /// cache, as when only transforms and colour transforms change).
+    pub fn tessellations_last_frame(&self) -> usize {
+        self.frames.cache.last_frame()
+    }
+
+    /// How many draw calls the last frame issued (consecutive solid paths share one).
+    pub fn draw_calls_last_frame(&self) -> usize {
+        self.draws_last_frame
+    }
+
+    /// Turns the tessellation cache off (every frame tessellates everything) or back on; for
+    /// measuring what the cache saves.
+    pub fn set_tessellation_cache(&mut self, enabled: bool) {
+        self.frames.cache.disabled = !enabled;
+    }
+
+    /// Renders `list` at the stage's size on its background colour and reads it back.
+    ///
+    /// # Errors
+    /// [`GpuError::Render`] with [`RenderError::InvalidSize`] for an empty or oversized stage;
+    /// [`GpuError::DeviceLost`] when the device was lost (a headless renderer has already
+    /// made a new device, so the next call works); [`GpuError::Wgpu`] or
+    /// [`GpuError::Readback`] when the GPU reported an error.
+    pub fn render(&mut self, list: &RenderList<'_>) -> Result<RgbaImage, GpuError> {
+        self.render_scaled(list, 1.0)
+    }
+
+    /// Renders `list` with every length multiplied by `scale`, as
+    /// [`CpuRenderer::render_scaled`].
+    ///
+    /// # Errors
+    /// As [`render`](Self::render), and [`RenderError::InvalidScale`] for a scale that is not
+    /// positive and finite.
+    pub fn render_scaled(
+        &mut self,
+        list: &RenderList<'_>,
+        scale: f64,
+    ) -> Result<RgbaImage, GpuError> {
+        if !(scale.is_finite() && scale > 0.0) {
+            return Err(RenderError::InvalidScale(scale).into());
+        }
+        let (w, h) = ((list.width * scale).ceil(), (list.height * scale).ceil());
+        let ok = |v: f64| v.is_finite() && v >= 1.0 && v <= f64::from(MAX_DIMENSION);
+        if !(ok(w) && ok(h)) {
+            return Err(RenderError::InvalidSize { width: w, height: h }.into());
+        }
+        self.check_device()?;
+        let (w, h) = (w as u32, h as u32);
+        let format = HEADLESS_FORMAT;
+        let resolve = attachment(&self.gpu.device, &mut self.resolve, (w, h, 1), format, true);
+        let view = resolve.view.clone();
+        let texture = resolve.texture.clone();
+        self.draw(list, &view, (w, h), format, &Matrix::scaling(scale, scale))?;
+        self.read_back(&texture, w, h)
+    }
+
+    /// Draws `list` into `target` (a view of a `width`×`height` texture in the format given
+    /// to [`with_device`](Self::with_device), or [`HEADLESS_FORMAT`]), the stage scaled to
+    /// fill it. A 0×0 target (a minimised window) draws nothing and is not an error.
+    ///
+    /// # Errors
+    /// [`GpuError::DeviceLost`] or [`GpuError::Wgpu`] as for [`render`](Self::render).
+    pub fn render_to_view(
+        &mut self,
+        list: &RenderList<'_>,
+        target: &wgpu::TextureView,
+        width: u32,
+        height: u32,
+    ) -> Result<(), GpuError> {
+        if width == 0 || height == 0 || !(list.width > 0.0 && list.height > 0.0) {
+            return Ok(());
+        }
+        self.check_device()?;
+        let view = Matrix::scaling(f64::from(width) / list.width, f64::from(height) / list.height);
+        self.draw(list, target, (width, height), self.format, &view)
+    }
+
+    /// The CPU half of a frame without drawing: tessellation (through the cache), records
+    /// and batches, and their uploads. [`render_to_view`](Self::render_to_view) does this
+    /// and then encodes and submits the draws; benchmarks time it alone.
+    pub fn prepare(&mut self, list: &RenderList<'_>, view: &Matrix) -> usize {
+        self.prepare_draws(list, view).len()
+    }
+
+    fn check_device(&mut self) -> Result<(), GpuError> {
+        if !self.gpu.is_lost() {
+            return Ok(());
+        }
+        if self.owns_device
+            && let Ok(gpu) = Gpu::headless(HEADLESS_FORMAT)
+        {
+            *self = GpuRenderer::from_gpu(gpu, HEADLESS_FORMAT, true);
+        }
+        Err(GpuError::DeviceLost)
+    }
+
+    fn prepare_draws(&mut self, list: &RenderList<'_>, view: &Matrix) -> Vec<Draw> {
+        self.frame += 1;
+        let frame = self.frame;
+        let mut elements: Vec<Element<'_>> = Vec::new();
+        self.frames.build(list, view, &mut elements);
+        self.upload_records(&elements);
+        let device = &self.gpu.device;
+        let mut draws = Vec::new();
+        let mut start = 0;
+        while start < elements.len() {
+            let kind = elements[start].paint.kind();
+            let mut end = start + 1;
+            if kind == PaintKind::Solid {
+                while end < elements.len() && elements[end].paint.kind() == PaintKind::Solid {
+                    end += 1;
+                }
+            }
+            let run = &elements[start..end];
+            let signature: Vec<u64> = run.iter().map(|e| e.mesh.id).collect();
+            let mut hasher = std::collections::hash_map::DefaultHasher::new();
+            signature.hash(&mut hasher);
+            let group = hasher.finish();
+            let entry = self.groups.entry(group);
+            let buffers = match entry {
+                std::collections::hash_map::Entry::Occupied(o)
+                    if o.get().signature == signature =>
+                {
+                    o.into_mut()
+                }
+                e => {
+                    let built = build_group(device, run, signature);
+                    match e {
+                        std::collections::hash_map::Entry::Occupied(mut o) => {
+                            o.insert(built);
+                            o.into_mut()
+                        }
+                        std::collections::hash_map::Entry::Vacant(v) => v.insert(built),
+                    }
+                }
+            };
+            buffers.frame = frame;
+            let paint = match run[0].paint {
+                PaintSource::Solid => None,
+                PaintSource::Gradient { key, index, gradient } => {
+                    let k = PaintKey::Ramp(key, index);
+                    let t = self.textures.entry(k).or_insert_with(|| {
+                        let ramp: Vec<u8> = gradient
+                            .ramp()
+                            .iter()
+                            .flat_map(|&c| {
+                                let [a, r, g, b] = c.to_be_bytes();
+                                [r, g, b, a]
+                            })
+                            .collect();
+                        paint_texture(&self.gpu, &self.pipelines, 256, 1, &ramp, 0)
+                    });
+                    t.frame = frame;
+                    Some(k)
+                }
+                PaintSource::Bitmap(key) => {
+                    let k = PaintKey::Bitmap(key);
+                    let Some(data) = list.bitmaps.get(key) else {
+                        start = end;
+                        continue;
+                    };
+                    let fresh = self.textures.get(&k).is_some_and(|t| t.version == data.version());
+                    if !fresh {
+                        let texels: Vec<u8> = data
+                            .pixels()
+                            .iter()
+                            .flat_map(|&c| {
+                                let [a, r, g, b] = c.to_be_bytes();
+                                [r, g, b, a]
+                            })
+                            .collect();
+                        let t = paint_texture(
+                            &self.gpu,
+                            &self.pipelines,
+                            data.width(),
+                            data.height(),
+                            &texels,
+                            data.version(),
+                        );
+                        self.textures.insert(k, t);
+                    }
+                    if let Some(t) = self.textures.get_mut(&k) {
+                        t.frame = frame;
+                    }
+                    Some(k)
+                }
+            };
+            draws.push(Draw { kind, group, paint, first_record: start as u32 });
+            start = end;
+        }
+        self.groups.retain(|_, g| g.frame == frame);
+        self.textures.retain(|_, t| t.frame == frame);
+        self.elements.clear();
+        draws
+    }
+
+    /// Writes the frame's records, only the rows that differ from what the texture holds.
+    fn upload_records(&mut self, elements: &[Element<'_>]) {
+        let rows = elements.len().div_ceil(RECORDS_PER_ROW).max(1);
+        let device = &self.gpu.device;
+        if self.records.as_ref().is_none_or(|r| r.rows < rows) {
+            let rows = rows.next_power_of_two();
+            let texture = device.create_texture(&wgpu::TextureDescriptor {
+                label: Some("kinetica records"),
+                size: wgpu::Extent3d {
+                    width: (RECORDS_PER_ROW * RECORD_TEXELS) as u32,
+                    height: rows as u32,
+                    depth_or_array_layers: 1,
+                },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: wgpu::TextureFormat::Rgba32Float,
+                usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+                view_formats: &[],
+            });
+            let view = texture.create_view(&Default::default());
+            let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("kinetica globals"),
+                layout: &self.pipelines.globals_layout,
+                entries: &[
+                    wgpu::BindGroupEntry { binding: 0, resource: self.globals.as_entire_binding() },
+                    wgpu::BindGroupEntry {
+                        binding: 1,
+                        resource: wgpu::BindingResource::TextureView(&view),
+                    },
+                ],
+            });
+            self.records = Some(Records { texture, bind_group, rows, uploaded: Vec::new() });
+        }
+        let Some(records) = self.records.as_mut() else { return };
+        let mut data: Vec<f32> = Vec::with_capacity(rows * ROW_FLOATS);
+        for e in elements {
+            data.extend_from_slice(&e.record);
+        }
+        data.resize(rows * ROW_FLOATS, 0.0);
+        for row in 0..rows {
+            let span = row * ROW_FLOATS..(row + 1) * ROW_FLOATS;
+            if records.uploaded.get(span.clone()) == Some(&data[span.clone()]) {
+                continue;
+            }
+            self.gpu.queue.write_texture(
+                wgpu::TexelCopyTextureInfo {
+                    texture: &records.texture,
+                    mip_level: 0,
+                    origin: wgpu::Origin3d { x: 0, y: row as u32, z: 0 },
+                    aspect: wgpu::TextureAspect::All,
+                },
+                bytemuck::cast_slice(&data[span]),
+                wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some((ROW_FLOATS * 4) as u32),
+                    rows_per_image: None,
+                },
+                wgpu::Extent3d {
+                    width: (RECORDS_PER_ROW * RECORD_TEXELS) as u32,
+                    height: 1,
+                    depth_or_array_layers: 1,
+                },
+            );
+        }
+        records.uploaded = data;
+    }
+
+    fn draw(
+        &mut self,
+        list: &RenderList<'_>,
+        target: &wgpu::TextureView,
+        (w, h): (u32, u32),
+        format: wgpu::TextureFormat,
+        view: &Matrix,
+    ) -> Result<(), GpuError> {
+        let draws = self.prepare_draws(list, view);
+        let samples = self.gpu.samples_for(list.quality);
+        let srgb = u32::from(format.is_srgb());
+        let globals: [u32; 4] = [(w as f32).to_bits(), (h as f32).to_bits(), srgb, 0];
+        self.gpu.queue.write_buffer(&self.globals, 0, bytemuck::cast_slice(&globals));
+        for kind in [PaintKind::Solid, PaintKind::Gradient, PaintKind::Bitmap] {
+            self.pipelines.get(&self.gpu.device, format, samples, kind);
+        }
+        let msaa = (samples > 1).then(|| {
+            attachment(&self.gpu.device, &mut self.msaa, (w, h, samples), format, false)
+                .view
+                .clone()
+        });
+        let (r, g, b) = kinetica_core::geom::color::extract24(list.background);
+        let mut clear = [r, g, b].map(|c| f64::from(c) / 255.0);
+        if format.is_srgb() {
+            clear = clear
+                .map(|c| if c <= 0.04045 { c / 12.92 } else { ((c + 0.055) / 1.055).powf(2.4) });
+        }
+        let mut encoder = self
+            .gpu
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("kinetica") });
+        {
+            let (view, resolve_target) = match &msaa {
+                Some(m) => (m, Some(target)),
+                None => (target, None),
+            };
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("kinetica stage"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view,
+                    depth_slice: None,
+                    resolve_target,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color {
+                            r: clear[0],
+                            g: clear[1],
+                            b: clear[2],
+                            a: 1.0,
+                        }),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: None,
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            if let Some(records) = &self.records {
+                pass.set_bind_group(0, &records.bind_group, &[]);
+            }
+            let mut current = None;
+            for d in &draws {
+                let (Some(group), Some(pipeline)) =
+                    (self.groups.get(&d.group), self.pipelines.built(format, samples, d.kind))
+                else {
+                    continue;
+                };
+                if current != Some(d.kind) {
+                    pass.set_pipeline(pipeline);
+                    current = Some(d.kind);
+                }
+                if let Some(k) = d.paint {
+                    let Some(t) = self.textures.get(&k) else { continue };
+                    pass.set_bind_group(1, &t.bind_group, &[]);
+                }
+                pass.set_vertex_buffer(0, group.vertices.slice(..));
+                pass.set_index_buffer(group.indices.slice(..), wgpu::IndexFormat::Uint32);
+                pass.draw_indexed(0..group.index_count, 0, d.first_record..d.first_record + 1);
+            }
+        }
+        self.draws_last_frame = draws.len();
+        self.gpu.queue.submit([encoder.finish()]);
+        self.check_errors()
+    }
+
+    fn check_errors(&mut self) -> Result<(), GpuError> {
+        if self.gpu.is_lost() {
+            return self.check_device();
+        }
+        let errors = self.gpu.take_errors();
+        if errors.is_empty() { Ok(()) } else { Err(GpuError::Wgpu(errors.join("; "))) }
+    }
+
+    fn read_back(
+        &mut self,
+        texture: &wgpu::Texture,
+        w: u32,
+        h: u32,
+    ) -> Result<RgbaImage, GpuError> {
+        let device = &self.gpu.device;
+        let row = (w * 4).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
+            * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+        let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("kinetica readback"),
+            size: u64::from(row) * u64::from(h),
+            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let mut encoder =
+            device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("read") });
+        encoder.copy_texture_to_buffer(
+            wgpu::TexelCopyTextureInfo {
+                texture,
+                mip_level: 0,
+                origin: wgpu::Origin3d::ZERO,
+                aspect: wgpu::TextureAspect::All,
+            },
+            wgpu::TexelCopyBufferInfo {
+                buffer: &buffer,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(row),
+                    rows_per_image: Some(h),
+                },
+            },
+            wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 },
+        );
+        self.gpu.queue.submit([encoder.finish()]);
+        let (tx, rx) = std::sync::mpsc::channel();
+        buffer.map_async(wgpu::MapMode::Read, .., move |r| {
+            tx.send(r).ok();
+        });
+        device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| GpuError::Readback(e.to_string()))?;
+        self.check_errors()?;
+        rx.recv()
+            .map_err(|e| GpuError::Readback(e.to_string()))?
+            .map_err(|e| GpuError::Readback(e.to_string()))?;
+        let mapped = buffer.get_mapped_range(..).map_err(|e| GpuError::Readback(e.to_string()))?;
+        let mut pixels = Vec::with_capacity((w * h * 4) as usize);
+        for y in 0..h as usize {
+            let start = y * row as usize;
+            for px in mapped[start..start + w as usize * 4].chunks_exact(4) {
+                pixels.extend_from_slice(&demultiply([px[0], px[1], px[2], px[3]]));
+            }
+        }
+        drop(mapped);
+        buffer.unmap();
+        RgbaImage::from_raw(w, h, pixels)
+            .ok_or_else(|| GpuError::Readback("short image buffer".into()))
+    }
+}
+
+/// Premultiplied to straight alpha, rounding to nearest.
+fn demultiply([r, g, b, a]: [u8; 4]) -> [u8; 4] {
+    if a == 0 || a == 255 {
+        return if a == 0 { [0, 0, 0, 0] } else { [r, g, b, a] };
+    }
+    let f = |c: u8| ((u32::from(c) * 255 + u32::from(a) / 2) / u32::from(a)).min(255) as u8;
+    [f(r), f(g), f(b), a]
+}
+
+fn attachment<'s>(
+    device: &wgpu::Device,
+    slot: &'s mut Option<Attachment>,
+    size: (u32, u32, u32),
+    format: wgpu::TextureFormat,
+    readable: bool,
+) -> &'s Attachment {
+    if slot.as_ref().is_none_or(|a| a.size != size || a.format != format) {
+        let mut usage = wgpu::TextureUsages::RENDER_ATTACHMENT;
+        if readable {
+            usage |= wgpu::TextureUsages::COPY_SRC;
+        }
+        let texture = device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("kinetica target"),
+            size: wgpu::Extent3d { width: size.0, height: size.1, depth_or_array_layers: 1 },
+            mip_level_count: 1,
+            sample_count: size.2,
+            dimension: wgpu::TextureDimension::D2,
+            format,
+            usage,
+            view_formats: &[],
+        });
+        let view = texture.create_view(&Default::default());
+        *slot = Some(Attachment { size, format, texture, view });
+    }
+    slot.as_ref().expect("just filled")
+}
+
+fn build_group(device: &wgpu::Device, run: &[Element<'_>], signature: Vec<u64>) -> GroupBuffers {
+    let vertex_count: usize = run.iter().map(|e| e.mesh.vertices.len()).sum();
+    let index_count: usize = run.iter().map(|e| e.mesh.indices.len()).sum();
+    let mut vertices = Vec::with_capacity(vertex_count);
+    let mut indices = Vec::with_capacity(index_count);
+    for (item, e) in run.iter().enumerate() {
+        let base = vertices.len() as u32;
+        vertices
+            .extend(e.mesh.vertices.iter().map(|&position| Vertex { position, item: item as u32 }));
+        indices.extend(e.mesh.indices.iter().map(|i| i + base));
+    }
+    let vertices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        label: Some("kinetica vertices"),
+        contents: bytemuck::cast_slice(&vertices),
+        usage: wgpu::BufferUsages::VERTEX,
+    });
+    let index_count = indices.len() as u32;
+    let indices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        label: Some("kinetica indices"),
+        contents: bytemuck::cast_slice(&indices),
+        usage: wgpu::BufferUsages::INDEX,
+    });
+    GroupBuffers { signature, vertices, indices, index_count, frame: 0 }
+}
+
+fn paint_texture(
+    gpu: &Gpu,
+    pipelines: &Pipelines,
+    width: u32,
+    height: u32,
+    rgba: &[u8],
+    version: u64,
+) -> PaintTexture {
+    let size = wgpu::Extent3d { width, height, depth_or_array_layers: 1 };
+    let texture = gpu.device.create_texture_with_data(
+        &gpu.queue,
+        &wgpu::TextureDescriptor {
+            label: Some("kinetica paint"),
+            size,
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: wgpu::TextureFormat::Rgba8Unorm,
+            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+            view_formats: &[],
+        },
+        wgpu::util::TextureDataOrder::LayerMajor,
+        rgba,
+    );
+    let view = texture.create_view(&Default::default());
+    let bind_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some("kinetica paint"),
+        layout: &pipelines.texture_layout,
+        entries: &[wgpu::BindGroupEntry {
+            binding: 0,
+            resource: wgpu::BindingResource::TextureView(&view),
+        }],
+    });
+    PaintTexture { version, bind_group, frame: 0 }
+}
+
+/// Either backend: the GPU one when an adapter exists, else the CPU one — the fallback the
+/// sandbox and the `render` command use.
+#[derive(Debug)]
+pub enum Renderer {
+    /// wgpu.
+    Gpu(Box<GpuRenderer>),
+    /// tiny-skia.
+    Cpu(CpuRenderer),
+}
+
+impl Renderer {
+    /// The GPU backend if [`GpuRenderer::new_headless`] succeeds, else the CPU backend.
+    pub fn gpu_or_cpu() -> Renderer {
+        match GpuRenderer::new_headless() {
+            Ok(g) => Renderer::Gpu(Box::new(g)),
+            Err(_) => Renderer::Cpu(CpuRenderer::new()),
+        }
+    }
+
+    /// Whether this is the GPU backend.
+    pub fn is_gpu(&self) -> bool {
+        matches!(self, Renderer::Gpu(_))
+    }
+
+    /// Renders `list` at the stage's size with whichever backend this is.
+    ///
+    /// # Errors
+    /// As [`GpuRenderer::render`] or [`CpuRenderer::render`].
+    pub fn render(&mut self, list: &RenderList<'_>) -> Result<RgbaImage, GpuError> {
+        match self {
+            Renderer::Gpu(g) => g.render(list),
+            Renderer::Cpu(c) => Ok(c.render(list)?),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn demultiply_rounds_and_keeps_extremes() {
+        assert_eq!(demultiply([0, 0, 0, 0]), [0, 0, 0, 0]);
+        assert_eq!(demultiply([10, 20, 30, 255]), [10, 20, 30, 255]);
+        assert_eq!(demultiply([64, 0, 128, 128]), [128, 0, 255, 128]);
+    }
+
+    #[test]
+    fn every_shader_validates_with_naga() {
+        for kind in [PaintKind::Solid, PaintKind::Gradient, PaintKind::Bitmap] {
+            let source = pipelines::shader_source(kind);
+            let module = naga::front::wgsl::parse_str(&source)
+                .unwrap_or_else(|e| panic!("{kind:?}: {}", e.emit_to_string(&source)));
+            naga::valid::Validator::new(
+                naga::valid::ValidationFlags::all(),
+                naga::valid::Capabilities::empty(),
+            )
+            .validate(&module)
+            .unwrap_or_else(|e| panic!("{kind:?}: {}", e.emit_to_string(&source)));
+            for entry in ["vs_main", "fs_main"] {
+                assert!(module.entry_points.iter().any(|e| e.name == entry), "{kind:?} {entry}");
+            }
+        }
+    }
+}

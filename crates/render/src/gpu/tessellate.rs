@@ -1,0 +1,208 @@
+//! Fill and stroke paths of the drawing model as triangle meshes, through lyon.
+
+use kinetica_core::Point;
+use kinetica_core::graphics::{CapsStyle, Contour, FillRule, JointStyle, Segment};
+use lyon::math::point;
+use lyon::path::Path;
+use lyon::tessellation::{
+    BuffersBuilder, FillOptions, FillTessellator, FillVertex, LineCap, LineJoin, StrokeOptions,
+    StrokeTessellator, StrokeVertex, VertexBuffers,
+};
+use std::sync::atomic::{AtomicU64, Ordering};
+
+/// Flattening tolerance in device pixels at the scale a mesh was made for. Within the cache's
+/// ×2 scale band the error stays under twice this.
+pub(crate) const DEVICE_TOLERANCE: f64 = 0.1;
+
+/// Triangles in the space they were tessellated in (local or device), with a unique id so
+/// draw batches can tell whether their concatenated buffers are still current.
+#[derive(Debug)]
+pub(crate) struct Mesh {
+    /// Unique over the process; a new tessellation always gets a new id.
+    pub id: u64,
+    /// Vertex positions.
+    pub vertices: Vec<[f32; 2]>,
+    /// Triangle list indices into `vertices`.
+    pub indices: Vec<u32>,
+}
+
+fn next_id() -> u64 {
+    static NEXT: AtomicU64 = AtomicU64::new(1);
+    NEXT.fetch_add(1, Ordering::Relaxed)
+}
+
+impl Mesh {
+    fn from_buffers(b: VertexBuffers<[f32; 2], u32>) -> Mesh {
+        Mesh { id: next_id(), vertices: b.vertices, indices: b.indices }
+    }
+
+    /// Two triangles covering `0..w × 0..h` (a bitmap's pixel rectangle).
+    pub(crate) fn rect(w: f32, h: f32) -> Mesh {
+        Mesh {
+            id: next_id(),
+            vertices: vec![[0.0, 0.0], [w, 0.0], [w, h], [0.0, h]],
+            indices: vec![0, 1, 2, 0, 2, 3],
+        }
+    }
+
+    /// Whether there is nothing to draw.
+    pub(crate) fn is_empty(&self) -> bool {
+        self.indices.is_empty()
+    }
+}
+
+/// Builds a lyon path from `contours`, mapping points through `map`; closes every contour
+/// when `close_all` (fills) and otherwise only those returning exactly to their start, as the
+/// CPU backend does. `None` when a mapped point is not finite.
+fn build_path(contours: &[Contour], close_all: bool, map: &dyn Fn(Point) -> Point) -> Option<Path> {
+    let mut b = Path::builder();
+    let f = |p: Point| {
+        let q = map(p);
+        q.is_finite().then(|| point(q.x as f32, q.y as f32))
+    };
+    for c in contours.iter().filter(|c| !c.segments.is_empty()) {
+        b.begin(f(c.start)?);
+        for s in &c.segments {
+            match *s {
+                Segment::Line { to } => {
+                    b.line_to(f(to)?);
+                }
+                Segment::Quad { ctrl, to } => {
+                    b.quadratic_bezier_to(f(ctrl)?, f(to)?);
+                }
+                Segment::Cubic { ctrl1, ctrl2, to } => {
+                    b.cubic_bezier_to(f(ctrl1)?, f(ctrl2)?, f(to)?);
+                }
+            }
+        }
+        b.end(close_all || c.is_closed());
+    }
+    Some(b.build())
+}
+
+/// Tessellates a fill with `tolerance` (in the units of the mapped points). `None` when the
+/// geometry is not finite or lyon rejects it.
+pub(crate) fn fill(
+    contours: &[Contour],
+    rule: FillRule,
+    tolerance: f64,
+    map: &dyn Fn(Point) -> Point,
+) -> Option<Mesh> {
+    let path = build_path(contours, true, map)?;
+    let options = FillOptions::tolerance(tolerance as f32).with_fill_rule(match rule {
+        FillRule::EvenOdd => lyon::tessellation::FillRule::EvenOdd,
+        FillRule::NonZero => lyon::tessellation::FillRule::NonZero,
+    });
+    let mut buffers = VertexBuffers::new();
+    FillTessellator::new()
+        .tessellate_path(
+            &path,
+            &options,
+            &mut BuffersBuilder::new(&mut buffers, |v: FillVertex| v.position().to_array()),
+        )
+        .ok()?;
+    Some(Mesh::from_buffers(buffers))
+}
+
+/// The shape of a stroke's pen, in the units of the mapped points.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Pen {
+    /// Full width.
+    pub width: f64,
+    /// Ends of open contours.
+    pub caps: CapsStyle,
+    /// Corners.
+    pub joints: JointStyle,
+    /// Miter limit (≥ 1); past it a miter joint is bevelled.
+    pub miter_limit: f64,
+}
+
+/// Tessellates a stroke with pen `pen` and `tolerance`. `None` when the geometry is not
+/// finite or lyon rejects it.
+pub(crate) fn stroke(
+    contours: &[Contour],
+    pen: &Pen,
+    tolerance: f64,
+    map: &dyn Fn(Point) -> Point,
+) -> Option<Mesh> {
+    let path = build_path(contours, false, map)?;
+    let options = StrokeOptions::tolerance(tolerance as f32)
+        .with_line_width(pen.width as f32)
+        .with_line_cap(match pen.caps {
+            CapsStyle::None => LineCap::Butt,
+            CapsStyle::Round => LineCap::Round,
+            CapsStyle::Square => LineCap::Square,
+        })
+        .with_line_join(match pen.joints {
+            JointStyle::Round => LineJoin::Round,
+            JointStyle::Bevel => LineJoin::Bevel,
+            // lyon's Miter bevels past the limit, as Flash and tiny-skia do.
+            JointStyle::Miter => LineJoin::Miter,
+        })
+        .with_miter_limit(pen.miter_limit.max(1.0) as f32);
+    let mut buffers = VertexBuffers::new();
+    StrokeTessellator::new()
+        .tessellate_path(
+            &path,
+            &options,
+            &mut BuffersBuilder::new(&mut buffers, |v: StrokeVertex| v.position().to_array()),
+        )
+        .ok()?;
+    Some(Mesh::from_buffers(buffers))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn square(x: f64, y: f64, s: f64) -> Contour {
+        let mut c = Contour::new(Point::new(x, y));
+        for (px, py) in [(x + s, y), (x + s, y + s), (x, y + s), (x, y)] {
+            c.segments.push(Segment::Line { to: Point::new(px, py) });
+        }
+        c
+    }
+
+    fn area(m: &Mesh) -> f64 {
+        m.indices
+            .chunks(3)
+            .map(|t| {
+                let [a, b, c] = [0, 1, 2].map(|i| m.vertices[t[i] as usize]);
+                let cross = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+                f64::from(cross.abs()) / 2.0
+            })
+            .sum()
+    }
+
+    #[test]
+    fn fill_rules_differ_on_overlapping_squares() {
+        // Two overlapping squares wound the same way: even-odd leaves the 5×5 overlap out.
+        let c = [square(0.0, 0.0, 10.0), square(5.0, 5.0, 10.0)];
+        let id = |p| p;
+        let eo = fill(&c, FillRule::EvenOdd, 0.1, &id).unwrap();
+        let nz = fill(&c, FillRule::NonZero, 0.1, &id).unwrap();
+        assert!((area(&eo) - 150.0).abs() < 1e-3, "{}", area(&eo));
+        assert!((area(&nz) - 175.0).abs() < 1e-3, "{}", area(&nz));
+        assert_ne!(eo.id, nz.id);
+    }
+
+    #[test]
+    fn caps_add_area_to_open_strokes() {
+        let mut c = Contour::new(Point::new(0.0, 0.0));
+        c.segments.push(Segment::Line { to: Point::new(100.0, 0.0) });
+        let pen = |caps| Pen { width: 10.0, caps, joints: JointStyle::Round, miter_limit: 3.0 };
+        let id = |p| p;
+        let butt = area(&stroke(&[c.clone()], &pen(CapsStyle::None), 0.01, &id).unwrap());
+        let sq = area(&stroke(&[c.clone()], &pen(CapsStyle::Square), 0.01, &id).unwrap());
+        let round = area(&stroke(&[c], &pen(CapsStyle::Round), 0.01, &id).unwrap());
+        assert!((butt - 1000.0).abs() < 1e-2);
+        assert!((sq - 1100.0).abs() < 1e-2);
+        assert!((round - (1000.0 + std::f64::consts::PI * 25.0)).abs() < 0.5, "{round}");
+    }
+
+    #[test]
+    fn non_finite_geometry_gives_none() {
+        let c = [square(0.0, 0.0, 10.0)];
+        assert!(fill(&c, FillRule::EvenOdd, 0.1, &|_| Point::new(f64::NAN, 0.0)).is_none());
+    }
+}

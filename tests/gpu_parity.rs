@@ -1,0 +1,114 @@
+//! CPU/GPU parity: every golden scene drawn by the GPU backend on this machine's adapter
+//! and compared with the CPU backend's render of the same stage.
+//!
+//! Two tolerances per scene, both must hold:
+//! - `interior`: at most 3 levels per channel except on an outlier budget of anti-aliased
+//!   edge pixels. Interiors are computed with the same arithmetic on both backends (colour
+//!   transform, premultiplication, gradient ramp index per pixel centre), so a wrong ramp
+//!   entry, interpolation or spread shows up over whole areas and exceeds the budget.
+//! - `shape`: at most [`SHAPE_CHANNEL`] levels — what 4× MSAA's quarter steps of coverage
+//!   can differ from tiny-skia's analytic coverage on a full-contrast edge — except a small
+//!   budget. A missing cap, a wrong fill rule or a lost stroke changes whole pixels by far
+//!   more than that and fails.
+//!
+//! Without an adapter the test fails loudly: CI installs Mesa's lavapipe
+//! (`mesa-vulkan-drivers`) and llvmpipe; set `KINETICA_SKIP_GPU=1` to skip on purpose.
+#![cfg(feature = "gpu")]
+
+// The scenes' own tolerances are for CPU-versus-frozen-image checks; parity states its own.
+#[allow(dead_code)]
+#[path = "golden/scenes.rs"]
+mod scenes;
+
+use kinetica::render::{CpuRenderer, GpuRenderer, Tolerance, compare};
+use std::path::PathBuf;
+
+/// Largest channel difference the shape check allows on an edge pixel.
+const SHAPE_CHANNEL: u8 = 72;
+
+/// (interior budget, shape budget) in pixels per scene: the edge pixels counted on this
+/// machine's adapter, with headroom.
+fn budgets(name: &str) -> (usize, usize) {
+    // Measured on llvmpipe/lavapipe 2026-12-13 (interior, shape): gradients, colour
+    // transforms and alpha are exact (0, 0); the rest is edge anti-aliasing. Strokes of 1 px
+    // and less differ most: tiny-skia draws them with its hairline algorithm (1 px along
+    // the minor axis), the GPU as 1-px-wide triangles under MSAA.
+    match name {
+        "gradient_fill" | "gradient_fill_all_red" | "gradient_fill_fixed" => (0, 0),
+        "gradient_rotations" | "gradient_radial_focal" | "gradient_spread_interpolation" => (20, 0),
+        "negative_image" | "nested_alpha" => (0, 0),
+        "curve_through_point" => (750, 230), // 567, 171
+        "multi_curves" => (4800, 220),       // 3841, 164
+        "fill_rules" => (900, 10),           // 693, 0
+        "strokes_caps_joints" => (3600, 20), // 2900, 0
+        "stroke_scale_modes" => (100, 8),    // 50, 0
+        "hairline_scaled_10x" => (60, 8),    // 18, 0
+        "gradient_stroke" => (750, 20),      // 559, 8
+        "transforms" => (1400, 12),          // 1116, 1
+        "bitmaps" => (320, 20),              // 229, 7
+        "low_quality" => (30, 10),           // 0, 0
+        "combined" => (2000, 20),            // 1603, 5
+        _ => (0, 0),
+    }
+}
+
+fn out_dir() -> PathBuf {
+    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("gpu_parity");
+    std::fs::create_dir_all(&d).ok();
+    d
+}
+
+fn renderer() -> Option<GpuRenderer> {
+    match GpuRenderer::new_headless() {
+        Ok(r) => Some(r),
+        Err(e) if std::env::var_os("KINETICA_SKIP_GPU").is_some() => {
+            eprintln!("SKIPPING GPU parity (KINETICA_SKIP_GPU set): {e}");
+            None
+        }
+        Err(e) => panic!(
+            "GPU parity needs an adapter and found none: {e}\n\
+             install mesa-vulkan-drivers (lavapipe) or set KINETICA_SKIP_GPU=1 to skip"
+        ),
+    }
+}
+
+#[test]
+fn every_golden_scene_matches_the_cpu_backend() {
+    let Some(mut gpu) = renderer() else { return };
+    eprintln!("GPU parity on {}", gpu.adapter_name().unwrap_or_default());
+    let mut cpu = CpuRenderer::new();
+    let mut failures = Vec::new();
+    for scene in scenes::SCENES {
+        let stage = (scene.build)();
+        let list = stage.render_list();
+        let expected = cpu.render(&list).expect("CPU renders");
+        let actual = gpu.render(&list).unwrap_or_else(|e| panic!("{}: {e}", scene.name));
+        let (interior_budget, shape_budget) = budgets(scene.name);
+        let interior = compare(&expected, &actual, Tolerance::new(3, interior_budget));
+        let shape = compare(&expected, &actual, Tolerance::new(SHAPE_CHANNEL, shape_budget));
+        eprintln!(
+            "{:32} interior outliers {:5} / {:5}   shape outliers {:4} / {:4}   max {}",
+            scene.name,
+            interior.outliers,
+            interior_budget,
+            shape.outliers,
+            shape_budget,
+            interior.max_difference
+        );
+        if !(interior.passed && shape.passed) {
+            actual.save(out_dir().join(format!("{}.gpu.png", scene.name))).ok();
+            expected.save(out_dir().join(format!("{}.cpu.png", scene.name))).ok();
+            if let Some(d) = &interior.diff {
+                d.save(out_dir().join(format!("{}.diff.png", scene.name))).ok();
+            }
+            let which = if shape.passed { interior } else { shape };
+            failures.push(format!("{}: {which}", scene.name));
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "GPU differs from CPU (images in {}):\n{}",
+        out_dir().display(),
+        failures.join("\n")
+    );
+}
