@@ -1,0 +1,214 @@
+//! The GPU backend's own behaviour: the tessellation cache and its counter, batching,
+//! MSAA by quality, host devices and views, 0×0 targets, device loss, bad input, and the
+//! CPU fallback. Like the parity test, these fail loudly without an adapter unless
+//! `KINETICA_SKIP_GPU` is set.
+#![cfg(feature = "gpu")]
+
+use kinetica::graphics::{GradientOptions, GradientType};
+use kinetica::render::gpu::GpuError;
+use kinetica::render::{CpuRenderer, GpuRenderer, RenderError, Renderer, Tolerance, compare};
+use kinetica::stage::StageQuality;
+use kinetica::{Matrix, ObjectId, Stage};
+
+fn gpu() -> Option<GpuRenderer> {
+    match GpuRenderer::new_headless() {
+        Ok(r) => Some(r),
+        Err(e) if std::env::var_os("KINETICA_SKIP_GPU").is_some() => {
+            eprintln!("SKIPPING GPU test (KINETICA_SKIP_GPU set): {e}");
+            None
+        }
+        Err(e) => panic!("no GPU adapter ({e}); install mesa-vulkan-drivers"),
+    }
+}
+
+fn circle(stage: &mut Stage, x: f64, y: f64, color: u32) -> ObjectId {
+    let root = stage.root();
+    let s = stage.create_shape();
+    stage.add_child(root, s).unwrap();
+    let o = stage.get_mut(s).unwrap();
+    o.set_position(x, y);
+    let g = o.graphics_mut();
+    g.begin_fill(color, 1.0);
+    g.draw_circle(0.0, 0.0, 10.0);
+    g.end_fill();
+    s
+}
+
+#[test]
+fn only_changed_drawings_or_big_scale_changes_tessellate() {
+    let Some(mut r) = gpu() else { return };
+    let mut stage: Stage = Stage::new(100.0, 100.0);
+    let a = circle(&mut stage, 20.0, 20.0, 0xFF0000);
+    let b = circle(&mut stage, 60.0, 60.0, 0x0000FF);
+    r.render(&stage.render_list()).unwrap();
+    assert_eq!(r.tessellations_last_frame(), 2, "first frame tessellates both");
+    let o = stage.get_mut(a).unwrap();
+    o.set_position(30.0, 40.0);
+    o.set_rotation(45.0);
+    o.set_alpha(0.5);
+    o.set_scale_x(1.5);
+    r.render(&stage.render_list()).unwrap();
+    assert_eq!(r.tessellations_last_frame(), 0, "move, turn, fade and 1.5× reuse meshes");
+    stage.get_mut(a).unwrap().set_scale_x(3.0);
+    r.render(&stage.render_list()).unwrap();
+    assert_eq!(r.tessellations_last_frame(), 1, "3× leaves the ×2 band");
+    stage.get_mut(b).unwrap().graphics_mut().draw_rect(0.0, 0.0, 5.0, 5.0);
+    r.render(&stage.render_list()).unwrap();
+    assert_eq!(r.tessellations_last_frame(), 1, "new commands re-tessellate that object only");
+    r.set_tessellation_cache(false);
+    r.render(&stage.render_list()).unwrap();
+    assert_eq!(r.tessellations_last_frame(), 2);
+}
+
+#[test]
+fn consecutive_solid_items_share_one_draw() {
+    let Some(mut r) = gpu() else { return };
+    let mut stage: Stage = Stage::new(200.0, 200.0);
+    for i in 0..100 {
+        circle(&mut stage, (i % 10) as f64 * 20.0, (i / 10) as f64 * 20.0, i * 0x020301);
+    }
+    r.render(&stage.render_list()).unwrap();
+    assert_eq!(r.draw_calls_last_frame(), 1, "100 solid circles, one draw");
+    // A gradient in the middle splits the run: solid, gradient, solid.
+    let root = stage.root();
+    let s = stage.create_shape();
+    stage.add_child_at(root, s, 50).unwrap();
+    let g = stage.get_mut(s).unwrap().graphics_mut();
+    g.begin_gradient_fill(
+        GradientType::Linear,
+        &[0, 0xFFFFFF],
+        &[1.0, 1.0],
+        &[0.0, 255.0],
+        &GradientOptions::with_matrix(Matrix::gradient_box(50.0, 50.0, 0.0, 0.0, 0.0)),
+    );
+    g.draw_rect(0.0, 0.0, 50.0, 50.0);
+    r.render(&stage.render_list()).unwrap();
+    assert_eq!(r.draw_calls_last_frame(), 3);
+}
+
+#[test]
+fn quality_picks_msaa_samples() {
+    let Some(r) = gpu() else { return };
+    assert_eq!(r.sample_count(StageQuality::Low), 1);
+    assert_eq!(r.sample_count(StageQuality::High), 4, "4× is Flash's default and guaranteed");
+    assert!(r.sample_count(StageQuality::Medium) >= 2);
+    assert!(r.sample_count(StageQuality::Best) >= 4);
+    // Every quality renders without a wgpu error.
+    let mut r = r;
+    let mut stage: Stage = Stage::new(40.0, 40.0);
+    circle(&mut stage, 20.0, 20.0, 0x336699);
+    for q in [StageQuality::Low, StageQuality::Medium, StageQuality::High, StageQuality::Best] {
+        stage.set_quality(q);
+        let img = r.render(&stage.render_list()).unwrap();
+        assert_eq!(img.get_pixel(20, 20).0, [0x33, 0x66, 0x99, 255], "{q:?}");
+    }
+}
+
+fn target(device: &wgpu::Device, w: u32, h: u32, format: wgpu::TextureFormat) -> wgpu::TextureView {
+    device
+        .create_texture(&wgpu::TextureDescriptor {
+            label: Some("host texture"),
+            size: wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
+            view_formats: &[],
+        })
+        .create_view(&Default::default())
+}
+
+#[test]
+fn host_device_views_and_zero_sized_targets() {
+    let Some(mut headless) = gpu() else { return };
+    let mut stage: Stage = Stage::new(64.0, 48.0);
+    circle(&mut stage, 30.0, 20.0, 0xCC3300);
+    let list = stage.render_list();
+    let (device, queue) = (headless.device().clone(), headless.queue().clone());
+    for format in [wgpu::TextureFormat::Rgba8Unorm, wgpu::TextureFormat::Bgra8UnormSrgb] {
+        let mut host = GpuRenderer::with_device(device.clone(), queue.clone(), format);
+        assert_eq!(host.adapter_name(), None);
+        // A minimised window: nothing to draw, not an error, and the next frame works.
+        host.render_to_view(&list, &target(&device, 1, 1, format), 0, 0).unwrap();
+        host.render_to_view(&list, &target(&device, 128, 96, format), 128, 96).unwrap();
+        host.render_to_view(&list, &target(&device, 64, 48, format), 64, 48).unwrap();
+        // Headless readback on the host's device matches the renderer's own device.
+        let a = host.render(&list).unwrap();
+        let b = headless.render(&list).unwrap();
+        assert!(compare(&b, &a, Tolerance::EXACT).passed, "{format:?}");
+    }
+}
+
+#[test]
+fn a_lost_device_is_reported_then_replaced() {
+    let Some(mut r) = gpu() else { return };
+    let mut stage: Stage = Stage::new(32.0, 32.0);
+    circle(&mut stage, 16.0, 16.0, 0x00FF00);
+    let list = stage.render_list();
+    let before = r.render(&list).unwrap();
+    r.device().destroy();
+    // The loss surfaces as an error, never a panic or a garbage image...
+    assert!(matches!(r.render(&list), Err(GpuError::DeviceLost)));
+    // ...and the headless renderer draws again on a fresh device.
+    let after = r.render(&list).expect("renders on a new device");
+    assert!(compare(&before, &after, Tolerance::EXACT).passed);
+}
+
+#[test]
+fn bad_sizes_and_degenerate_items_are_errors_or_skipped() {
+    let Some(mut r) = gpu() else { return };
+    let stage: Stage = Stage::new(10.0, 10.0);
+    let mut empty = stage.render_list();
+    empty.width = 0.0;
+    assert!(matches!(r.render(&empty), Err(GpuError::Render(RenderError::InvalidSize { .. }))));
+    let mut stage: Stage = Stage::new(20.0, 20.0);
+    assert!(matches!(
+        r.render_scaled(&stage.render_list(), f64::NAN),
+        Err(GpuError::Render(RenderError::InvalidScale(_)))
+    ));
+    let flat = circle(&mut stage, 10.0, 10.0, 0xFF0000);
+    stage.get_mut(flat).unwrap().set_scale_x(0.0);
+    let img = r.render(&stage.render_list()).unwrap();
+    assert_eq!(img.get_pixel(10, 10).0, [255, 255, 255, 255], "a collapsed shape draws nothing");
+    let big = r.render_scaled(&stage.render_list(), 2.0).unwrap();
+    assert_eq!(big.dimensions(), (40, 40));
+}
+
+#[test]
+fn hairlines_stay_one_pixel_at_any_scale() {
+    let Some(mut r) = gpu() else { return };
+    for scale in [1.0, 10.0, 0.1] {
+        let mut stage: Stage = Stage::new(100.0, 40.0);
+        let root = stage.root();
+        let s = stage.create_sprite();
+        stage.add_child(root, s).unwrap();
+        let o = stage.get_mut(s).unwrap();
+        o.set_position(0.0, 20.5);
+        o.set_scale_x(scale);
+        o.set_scale_y(scale);
+        let g = o.graphics_mut();
+        g.line_style(0.0, 0x000000, 1.0);
+        g.move_to(10.0 / scale, 0.0);
+        g.line_to(90.0 / scale, 0.0);
+        let img = r.render(&stage.render_list()).unwrap();
+        let dark: Vec<u32> = (0..40).filter(|&y| img.get_pixel(50, y).0[0] < 128).collect();
+        assert_eq!(dark, vec![20], "scale {scale}");
+    }
+}
+
+#[test]
+fn the_fallback_renderer_draws_like_the_cpu_backend() {
+    let mut stage: Stage = Stage::new(50.0, 50.0);
+    circle(&mut stage, 25.0, 25.0, 0x3366CC);
+    let list = stage.render_list();
+    let mut auto = Renderer::gpu_or_cpu();
+    if std::env::var_os("KINETICA_SKIP_GPU").is_none() {
+        assert!(auto.is_gpu(), "this machine has an adapter");
+    }
+    let expected = CpuRenderer::new().render(&list).unwrap();
+    let actual = auto.render(&list).unwrap();
+    // Same interior; edges within MSAA's coverage steps.
+    assert!(compare(&expected, &actual, Tolerance::new(72, 0)).passed);
+    assert_eq!(actual.get_pixel(25, 25).0, [0x33, 0x66, 0xCC, 255]);
+}
