@@ -19,25 +19,41 @@ pub(crate) struct Gpu {
 }
 
 impl Gpu {
-    /// Wraps a device, installing the loss and error watchers. wgpu's default error handler
-    /// panics; this one records the message so the frame returns an `Err`.
+    /// Wraps a device. On a device of our own (`watch`) the loss callback and an error
+    /// handler are installed (wgpu's default handler panics; this one records the message);
+    /// a host's device keeps the host's handlers, and frames catch their own errors in
+    /// error scopes either way.
     pub(crate) fn wrap(
         device: wgpu::Device,
         queue: wgpu::Queue,
         adapter: Option<wgpu::AdapterInfo>,
         sample_counts: Vec<u32>,
+        watch: bool,
     ) -> Gpu {
         let lost = Arc::new(AtomicBool::new(false));
         let errors = Arc::new(Mutex::new(Vec::new()));
-        let flag = lost.clone();
-        device.set_device_lost_callback(move |_, _| flag.store(true, Ordering::SeqCst));
-        let sink = errors.clone();
-        device.on_uncaptured_error(Arc::new(move |e: wgpu::Error| {
-            if let Ok(mut v) = sink.lock() {
-                v.push(e.to_string());
-            }
-        }));
+        if watch {
+            let flag = lost.clone();
+            device.set_device_lost_callback(move |_, _| flag.store(true, Ordering::SeqCst));
+            let sink = errors.clone();
+            device.on_uncaptured_error(Arc::new(move |e: wgpu::Error| {
+                if let Ok(mut v) = sink.lock() {
+                    v.push(e.to_string());
+                }
+            }));
+        }
         Gpu { device, queue, adapter, sample_counts, lost, errors }
+    }
+
+    /// Runs `f` inside validation and out-of-memory error scopes, returning what they caught
+    /// along with the result.
+    pub(crate) fn scoped<T>(&self, f: impl FnOnce() -> T) -> (T, Option<String>) {
+        let oom = self.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
+        let validation = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let out = f();
+        let v = pollster::block_on(validation.pop());
+        let o = pollster::block_on(oom.pop());
+        (out, v.or(o).map(|e| e.to_string()))
     }
 
     /// Finds an adapter (the backends in `WGPU_BACKEND` if set, else all; a high-performance
@@ -72,7 +88,7 @@ impl Gpu {
         let flags = adapter.get_texture_format_features(format).flags;
         let counts =
             [1, 2, 4, 8].into_iter().filter(|&n| flags.sample_count_supported(n)).collect();
-        Ok(Gpu::wrap(device, queue, Some(info), counts))
+        Ok(Gpu::wrap(device, queue, Some(info), counts, true))
     }
 
     /// Whether the device has been lost.

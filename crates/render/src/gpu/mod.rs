@@ -138,7 +138,7 @@ impl GpuRenderer {
         queue: wgpu::Queue,
         format: wgpu::TextureFormat,
     ) -> GpuRenderer {
-        GpuRenderer::from_gpu(Gpu::wrap(device, queue, None, vec![1, 4]), format, false)
+        GpuRenderer::from_gpu(Gpu::wrap(device, queue, None, vec![1, 4], false), format, false)
     }
 
     fn from_gpu(gpu: Gpu, format: wgpu::TextureFormat, owns_device: bool) -> GpuRenderer {
@@ -274,8 +274,12 @@ impl GpuRenderer {
     /// The CPU half of a frame without drawing: tessellation (through the cache), records
     /// and batches, and their uploads. [`render_to_view`](Self::render_to_view) does this
     /// and then encodes and submits the draws; benchmarks time it alone.
+    ///
+    /// Returns the number of draw calls the frame would issue.
     pub fn prepare(&mut self, list: &RenderList<'_>, view: &Matrix) -> usize {
-        self.prepare_draws(list, view).len()
+        let draws = self.prepare_draws(list, view).len();
+        self.draws_last_frame = draws;
+        draws
     }
 
     fn check_device(&mut self) -> Result<(), GpuError> {
@@ -462,10 +466,32 @@ impl GpuRenderer {
         &mut self,
         list: &RenderList<'_>,
         target: &wgpu::TextureView,
-        (w, h): (u32, u32),
+        size: (u32, u32),
         format: wgpu::TextureFormat,
         view: &Matrix,
     ) -> Result<(), GpuError> {
+        let oom = self.gpu.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
+        let validation = self.gpu.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        self.encode(list, target, size, format, view);
+        let caught = pollster::block_on(validation.pop()).or(pollster::block_on(oom.pop()));
+        // A lost device fails validation too; report the loss, which is what to act on.
+        if self.gpu.is_lost() {
+            return self.check_device();
+        }
+        if let Some(e) = caught {
+            return Err(GpuError::Wgpu(e.to_string()));
+        }
+        self.check_errors()
+    }
+
+    fn encode(
+        &mut self,
+        list: &RenderList<'_>,
+        target: &wgpu::TextureView,
+        (w, h): (u32, u32),
+        format: wgpu::TextureFormat,
+        view: &Matrix,
+    ) {
         let draws = self.prepare_draws(list, view);
         let samples = self.gpu.samples_for(list.quality);
         let srgb = u32::from(format.is_srgb());
@@ -540,7 +566,6 @@ impl GpuRenderer {
         }
         self.draws_last_frame = draws.len();
         self.gpu.queue.submit([encoder.finish()]);
-        self.check_errors()
     }
 
     fn check_errors(&mut self) -> Result<(), GpuError> {
@@ -557,59 +582,69 @@ impl GpuRenderer {
         w: u32,
         h: u32,
     ) -> Result<RgbaImage, GpuError> {
-        let device = &self.gpu.device;
-        let row = (w * 4).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
-            * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-        let buffer = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("kinetica readback"),
-            size: u64::from(row) * u64::from(h),
-            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        let mut encoder =
-            device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("read") });
-        encoder.copy_texture_to_buffer(
-            wgpu::TexelCopyTextureInfo {
-                texture,
-                mip_level: 0,
-                origin: wgpu::Origin3d::ZERO,
-                aspect: wgpu::TextureAspect::All,
-            },
-            wgpu::TexelCopyBufferInfo {
-                buffer: &buffer,
-                layout: wgpu::TexelCopyBufferLayout {
-                    offset: 0,
-                    bytes_per_row: Some(row),
-                    rows_per_image: Some(h),
-                },
-            },
-            wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 },
-        );
-        self.gpu.queue.submit([encoder.finish()]);
-        let (tx, rx) = std::sync::mpsc::channel();
-        buffer.map_async(wgpu::MapMode::Read, .., move |r| {
-            tx.send(r).ok();
-        });
-        device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| GpuError::Readback(e.to_string()))?;
-        self.check_errors()?;
-        rx.recv()
-            .map_err(|e| GpuError::Readback(e.to_string()))?
-            .map_err(|e| GpuError::Readback(e.to_string()))?;
-        let mapped = buffer.get_mapped_range(..).map_err(|e| GpuError::Readback(e.to_string()))?;
-        let mut pixels = Vec::with_capacity((w * h * 4) as usize);
-        for y in 0..h as usize {
-            let start = y * row as usize;
-            for px in mapped[start..start + w as usize * 4].chunks_exact(4) {
-                pixels.extend_from_slice(&demultiply([px[0], px[1], px[2], px[3]]));
-            }
+        let (result, caught) = self.gpu.scoped(|| read_texture(&self.gpu, texture, w, h));
+        if self.gpu.is_lost() {
+            return self.check_device().and(Err(GpuError::DeviceLost));
         }
-        drop(mapped);
-        buffer.unmap();
-        RgbaImage::from_raw(w, h, pixels)
-            .ok_or_else(|| GpuError::Readback("short image buffer".into()))
+        if let Some(e) = caught {
+            return Err(GpuError::Wgpu(e));
+        }
+        self.check_errors()?;
+        result
     }
+}
+
+fn read_texture(gpu: &Gpu, texture: &wgpu::Texture, w: u32, h: u32) -> Result<RgbaImage, GpuError> {
+    let device = &gpu.device;
+    let row =
+        (w * 4).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+    let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("kinetica readback"),
+        size: u64::from(row) * u64::from(h),
+        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    let mut encoder =
+        device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("read") });
+    encoder.copy_texture_to_buffer(
+        wgpu::TexelCopyTextureInfo {
+            texture,
+            mip_level: 0,
+            origin: wgpu::Origin3d::ZERO,
+            aspect: wgpu::TextureAspect::All,
+        },
+        wgpu::TexelCopyBufferInfo {
+            buffer: &buffer,
+            layout: wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(row),
+                rows_per_image: Some(h),
+            },
+        },
+        wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 },
+    );
+    gpu.queue.submit([encoder.finish()]);
+    let (tx, rx) = std::sync::mpsc::channel();
+    buffer.map_async(wgpu::MapMode::Read, .., move |r| {
+        tx.send(r).ok();
+    });
+    device
+        .poll(wgpu::PollType::wait_indefinitely())
+        .map_err(|e| GpuError::Readback(e.to_string()))?;
+    rx.recv()
+        .map_err(|e| GpuError::Readback(e.to_string()))?
+        .map_err(|e| GpuError::Readback(e.to_string()))?;
+    let mapped = buffer.get_mapped_range(..).map_err(|e| GpuError::Readback(e.to_string()))?;
+    let mut pixels = Vec::with_capacity((w * h * 4) as usize);
+    for y in 0..h as usize {
+        let start = y * row as usize;
+        for px in mapped[start..start + w as usize * 4].chunks_exact(4) {
+            pixels.extend_from_slice(&demultiply([px[0], px[1], px[2], px[3]]));
+        }
+    }
+    drop(mapped);
+    buffer.unmap();
+    RgbaImage::from_raw(w, h, pixels).ok_or_else(|| GpuError::Readback("short image buffer".into()))
 }
 
 /// Premultiplied to straight alpha, rounding to nearest.
