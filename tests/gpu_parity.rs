@@ -31,18 +31,18 @@ const SHAPE_CHANNEL: u8 = 72;
 fn budgets(name: &str) -> (usize, usize) {
     // Measured on llvmpipe/lavapipe 2026-12-13 (interior, shape): gradients, colour
     // transforms and alpha are exact (0, 0); the rest is edge anti-aliasing. Strokes of 1 px
-    // and less differ most: tiny-skia draws them with its hairline algorithm (1 px along
-    // the minor axis), the GPU as 1-px-wide triangles under MSAA.
+    // and less differ most: both draw them as tiny-skia's hairlines (1 px along the minor
+    // axis, the same chords), but coverage is analytic on one and 4 samples on the other.
     match name {
         "gradient_fill" | "gradient_fill_all_red" | "gradient_fill_fixed" => (0, 0),
         "gradient_rotations" | "gradient_radial_focal" | "gradient_spread_interpolation" => (20, 0),
         "negative_image" | "nested_alpha" => (0, 0),
-        "curve_through_point" => (750, 230), // 567, 171
-        "multi_curves" => (4800, 220),       // 3841, 164
+        "curve_through_point" => (650, 40),  // 504, 23
+        "multi_curves" => (4800, 90),        // 3841, 61
         "fill_rules" => (900, 10),           // 693, 0
-        "strokes_caps_joints" => (3600, 20), // 2900, 0
+        "strokes_caps_joints" => (3600, 20), // 2892, 0
         "stroke_scale_modes" => (100, 8),    // 50, 0
-        "hairline_scaled_10x" => (60, 8),    // 18, 0
+        "hairline_scaled_10x" => (40, 6),    // 15, 1
         "gradient_stroke" => (750, 20),      // 559, 8
         "transforms" => (1400, 12),          // 1116, 1
         "bitmaps" => (320, 20),              // 229, 7
@@ -95,12 +95,15 @@ fn every_golden_scene_matches_the_cpu_backend() {
             shape_budget,
             interior.max_difference
         );
-        if !(interior.passed && shape.passed) {
+        let failed = !(interior.passed && shape.passed);
+        if failed || std::env::var_os("KINETICA_PARITY_SAVE").is_some() {
             actual.save(out_dir().join(format!("{}.gpu.png", scene.name))).ok();
             expected.save(out_dir().join(format!("{}.cpu.png", scene.name))).ok();
             if let Some(d) = &interior.diff {
                 d.save(out_dir().join(format!("{}.diff.png", scene.name))).ok();
             }
+        }
+        if failed {
             let which = if shape.passed { interior } else { shape };
             failures.push(format!("{}: {which}", scene.name));
         }

@@ -50,6 +50,26 @@ pub(crate) struct FrameBuilder {
     quads: HashMap<(u32, u32), Arc<Mesh>>,
 }
 
+/// tiny-skia's rule for strokes drawn as hairlines: width 0 always (full coverage); with
+/// anti-aliasing, any stroke whose pen, through the path's linear transform, is at most
+/// 1 px on both axes (by its fast length estimate), with coverage the pen's average size.
+fn hairline_coverage(width: f64, linear: &Matrix, anti_alias: bool) -> Option<f64> {
+    if width == 0.0 {
+        return Some(1.0);
+    }
+    if !anti_alias {
+        return None;
+    }
+    let fast_len = |p: Point| {
+        let (x, y) = (p.x.abs() as f32, p.y.abs() as f32);
+        let (big, small) = if x < y { (y, x) } else { (x, y) };
+        big + small * 0.5
+    };
+    let len0 = fast_len(linear.transform_point(Point::new(width, 0.0)));
+    let len1 = fast_len(linear.transform_point(Point::new(0.0, width)));
+    (len0 <= 1.0 && len1 <= 1.0).then(|| f64::from((len0 + len1) * 0.5))
+}
+
 /// The larger axis scale of a matrix: what decides how finely curves must be flattened.
 fn scale_of(m: &Matrix) -> f64 {
     m.a.hypot(m.b).max(m.c.hypot(m.d))
@@ -101,6 +121,7 @@ impl FrameBuilder {
         out: &mut Vec<Element<'a>>,
     ) {
         let view_scale = (view.a.hypot(view.b) * view.c.hypot(view.d)).sqrt();
+        let anti_alias = list.quality != kinetica_core::stage::StageQuality::Low;
         self.cache.begin_frame();
         for item in &list.items {
             let device = item.matrix.then(view);
@@ -111,7 +132,8 @@ impl FrameBuilder {
             match item.content {
                 RenderContent::Graphics { graphics, key } => {
                     for (index, path) in graphics.paths().iter().enumerate() {
-                        self.path(list, key, index, path, &device, view_scale, ct, out);
+                        let view = (view_scale, anti_alias);
+                        self.path(list, key, index, path, &device, view, ct, out);
                     }
                 }
                 RenderContent::Bitmap(b) => {
@@ -142,11 +164,14 @@ impl FrameBuilder {
         index: usize,
         path: &'a PathItem,
         device: &Matrix,
-        view_scale: f64,
+        (view_scale, anti_alias): (f64, bool),
         ct: &ColorTransform,
         out: &mut Vec<Element<'a>>,
     ) {
         let scale = scale_of(device);
+        // Thin strokes are drawn as hairlines with their alpha scaled by this, as tiny-skia
+        // does: the colour transform's alpha terms carry it into every paint's shader.
+        let mut coverage = 1.0;
         let (mesh, mesh_to_device, paint) = match path {
             PathItem::Fill(f) => {
                 if !(scale > 0.0 && scale.is_finite()) {
@@ -159,19 +184,42 @@ impl FrameBuilder {
             }
             PathItem::Stroke(s) => {
                 let plan = stroke::plan(&s.style, device, view_scale);
-                let pen = Pen {
-                    // tiny-skia's width 0 is its 1-px hairline; here a 1-px device stroke.
-                    width: if plan.stroke.width == 0.0 {
-                        1.0
+                let width = f64::from(plan.stroke.width);
+                let contours = &s.contours;
+                let hinted = plan.device_space && s.style.pixel_hinting;
+                // Where the mesh is built in device pixels: the linear part only (so moving
+                // the object reuses it) or, when hinted, the whole matrix.
+                let space = MeshSpace::Device {
+                    linear: [device.a, device.b, device.c, device.d],
+                    translation: hinted.then_some([device.tx, device.ty]),
+                };
+                let linear = Matrix::new(device.a, device.b, device.c, device.d, 0.0, 0.0);
+                let to_device = if hinted {
+                    Matrix::IDENTITY
+                } else {
+                    Matrix::translation(device.tx, device.ty)
+                };
+                let map = |p: Point| {
+                    if hinted {
+                        stroke::hint(device.transform_point(p), width)
                     } else {
-                        f64::from(plan.stroke.width)
-                    },
+                        linear.transform_point(p)
+                    }
+                };
+                let pen = Pen {
+                    width,
                     caps: s.style.caps,
                     joints: s.style.joints,
                     miter_limit: s.style.miter_limit,
                 };
-                let contours = &s.contours;
-                if !plan.device_space {
+                let path_linear = if plan.device_space { Matrix::IDENTITY } else { linear };
+                if let Some(cov) = hairline_coverage(width, &path_linear, anti_alias) {
+                    coverage = cov;
+                    let mesh = self.cache.mesh(key, index, space, || {
+                        tessellate::hairline(contours, s.style.caps, &map)
+                    });
+                    (mesh, to_device, &s.paint)
+                } else if !plan.device_space {
                     if !(scale > 0.0 && scale.is_finite()) {
                         return;
                     }
@@ -179,32 +227,26 @@ impl FrameBuilder {
                         tessellate::stroke(contours, &pen, DEVICE_TOLERANCE / scale, &|p| p)
                     });
                     (mesh, *device, &s.paint)
-                } else if s.style.pixel_hinting {
-                    let space = MeshSpace::Device {
-                        linear: [device.a, device.b, device.c, device.d],
-                        translation: Some([device.tx, device.ty]),
-                    };
-                    let map = |p: Point| stroke::hint(device.transform_point(p), pen.width);
-                    let mesh = self.cache.mesh(key, index, space, || {
-                        tessellate::stroke(contours, &pen, DEVICE_TOLERANCE, &map)
-                    });
-                    (mesh, Matrix::IDENTITY, &s.paint)
                 } else {
-                    // Mapped through the linear part only, so moving the object reuses it.
-                    let linear = Matrix::new(device.a, device.b, device.c, device.d, 0.0, 0.0);
-                    let space = MeshSpace::Device {
-                        linear: [device.a, device.b, device.c, device.d],
-                        translation: None,
-                    };
-                    let map = |p: Point| linear.transform_point(p);
                     let mesh = self.cache.mesh(key, index, space, || {
                         tessellate::stroke(contours, &pen, DEVICE_TOLERANCE, &map)
                     });
-                    (mesh, Matrix::translation(device.tx, device.ty), &s.paint)
+                    (mesh, to_device, &s.paint)
                 }
             }
         };
         let Some(mesh) = mesh else { return };
+        let faded;
+        let ct = if coverage < 1.0 {
+            faded = ColorTransform {
+                alpha_multiplier: ct.alpha_multiplier * coverage,
+                alpha_offset: ct.alpha_offset * coverage,
+                ..*ct
+            };
+            &faded
+        } else {
+            ct
+        };
         let element = match paint {
             Fill::Solid { color, alpha } => {
                 let (a, r, g, b) = color::extract32(color::argb(*color, *alpha));

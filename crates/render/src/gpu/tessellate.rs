@@ -151,6 +151,128 @@ pub(crate) fn stroke(
     Some(Mesh::from_buffers(buffers))
 }
 
+/// Tessellates a hairline the way tiny-skia rasterises one (and so as Flash's 1-px lines
+/// look): every flattened piece is a band 1 px tall along its minor axis (vertical for
+/// flat pieces, horizontal for steep ones), not a 1-px-wide rectangle; open contours with
+/// round or square caps are lengthened by π/8 or ½ px at each end. `map` takes points to
+/// device pixels. `None` when the geometry is not finite.
+pub(crate) fn hairline(
+    contours: &[Contour],
+    caps: CapsStyle,
+    map: &dyn Fn(Point) -> Point,
+) -> Option<Mesh> {
+    let outset = match caps {
+        CapsStyle::None => 0.0,
+        CapsStyle::Round => std::f64::consts::PI / 8.0,
+        CapsStyle::Square => 0.5,
+    };
+    let mut vertices: Vec<[f32; 2]> = Vec::new();
+    let mut indices = Vec::new();
+    for c in contours.iter().filter(|c| !c.segments.is_empty()) {
+        let mut mapped = Contour::new(map(c.start));
+        for s in &c.segments {
+            mapped.segments.push(match *s {
+                Segment::Line { to } => Segment::Line { to: map(to) },
+                Segment::Quad { ctrl, to } => Segment::Quad { ctrl: map(ctrl), to: map(to) },
+                Segment::Cubic { ctrl1, ctrl2, to } => {
+                    Segment::Cubic { ctrl1: map(ctrl1), ctrl2: map(ctrl2), to: map(to) }
+                }
+            });
+        }
+        let mut pts = hairline_points(&mapped);
+        if pts.iter().any(|p| !p.is_finite()) {
+            return None;
+        }
+        pts.dedup();
+        if outset > 0.0 && !c.is_closed() {
+            extend_end(&mut pts, outset);
+            pts.reverse();
+            extend_end(&mut pts, outset);
+        }
+        if pts.len() == 1 {
+            // A dot: tiny-skia draws nothing for a zero-length butt hairline.
+            continue;
+        }
+        for w in pts.windows(2) {
+            let (p0, p1) = (w[0], w[1]);
+            let d = p1 - p0;
+            let o =
+                if d.x.abs() >= d.y.abs() { Point::new(0.0, 0.5) } else { Point::new(0.5, 0.0) };
+            let base = vertices.len() as u32;
+            for q in [p0 + o, p1 + o, p1 - o, p0 - o] {
+                vertices.push([q.x as f32, q.y as f32]);
+            }
+            indices.extend_from_slice(&[base, base + 1, base + 2, base, base + 2, base + 3]);
+        }
+    }
+    Some(Mesh { id: next_id(), vertices, indices })
+}
+
+/// A device-space contour flattened as tiny-skia flattens hairlines — uniform steps in `t`,
+/// 2^level for quadratics and a power of two for cubics by its own flatness estimate — so the
+/// pixels land where the CPU backend puts them (these chords can be ½ px off the curve).
+fn hairline_points(c: &Contour) -> Vec<Point> {
+    let mut out = vec![c.start];
+    for (from, s) in c.segments_from() {
+        let steps = match *s {
+            Segment::Line { to } => {
+                out.push(to);
+                continue;
+            }
+            Segment::Quad { ctrl, .. } => {
+                let cheap = |a: f64, b: f64| {
+                    let (a, b) = (a.ceil() as u32, b.ceil() as u32);
+                    if a > b { a + (b >> 1) } else { b + (a >> 1) }
+                };
+                let to = s.end();
+                let d = cheap(
+                    ((from.x + to.x) / 2.0 - ctrl.x).abs(),
+                    ((from.y + to.y) / 2.0 - ctrl.y).abs(),
+                );
+                1usize << ((33 - d.leading_zeros()) >> 1).min(5)
+            }
+            Segment::Cubic { ctrl1, ctrl2, to } => {
+                let p13 = to * (1.0 / 3.0) + from * (2.0 / 3.0);
+                let p23 = from * (1.0 / 3.0) + to * (2.0 / 3.0);
+                let diff = [ctrl1 - p13, ctrl2 - p23]
+                    .iter()
+                    .fold(0.0f64, |m, d| m.max(d.x.abs()).max(d.y.abs()));
+                let mut tol = 1.0 / 8.0;
+                let mut level = 9;
+                for i in 0..9 {
+                    if diff < tol {
+                        level = i;
+                        break;
+                    }
+                    tol *= 4.0;
+                }
+                1usize << level
+            }
+        };
+        for i in 1..steps {
+            out.push(s.point_at(from, i as f64 / steps as f64));
+        }
+        out.push(s.end());
+    }
+    out
+}
+
+/// Moves the last point of `pts` outward along the final direction by `by`; a contour that
+/// is a single point becomes a horizontal piece, as tiny-skia's caps do.
+fn extend_end(pts: &mut Vec<Point>, by: f64) {
+    let Some(&last) = pts.last() else { return };
+    let dir = pts.iter().rev().find(|&&p| p != last).map(|&p| last - p);
+    match dir {
+        Some(d) => {
+            let len = d.x.hypot(d.y);
+            if let Some(end) = pts.last_mut() {
+                *end = last + d * (by / len);
+            }
+        }
+        None => pts.push(last + Point::new(by, 0.0)),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -198,6 +320,18 @@ mod tests {
         assert!((butt - 1000.0).abs() < 1e-2);
         assert!((sq - 1100.0).abs() < 1e-2);
         assert!((round - (1000.0 + std::f64::consts::PI * 25.0)).abs() < 0.5, "{round}");
+    }
+
+    #[test]
+    fn hairlines_are_one_pixel_along_the_minor_axis() {
+        // A 45° line 10 px across: the band is 1 px tall, so its area is 10, not 10·√2.
+        let mut c = Contour::new(Point::new(0.0, 0.0));
+        c.segments.push(Segment::Line { to: Point::new(10.0, 10.0) });
+        let butt = hairline(&[c.clone()], CapsStyle::None, &|p| p).unwrap();
+        assert!((area(&butt) - 10.0).abs() < 1e-4, "{}", area(&butt));
+        // Square caps add ½ px along the line at each end.
+        let square = hairline(&[c], CapsStyle::Square, &|p| p).unwrap();
+        assert!((area(&square) - (10.0 + 1.0 / 2f64.sqrt())).abs() < 1e-4, "{}", area(&square));
     }
 
     #[test]
