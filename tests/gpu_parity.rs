@@ -11,6 +11,14 @@
 //!   budget. A missing cap, a wrong fill rule or a lost stroke changes whole pixels by far
 //!   more than that and fails.
 //!
+//! Checked by breaking the backend on purpose (2026-12-13): swapping the fill rule fails
+//! `fill_rules` (1067 shape outliers); dropping caps fails `strokes_caps_joints` (370),
+//! `gradient_stroke`, `hairline_scaled_10x` and `combined`; reflect drawn as repeat fails
+//! `gradient_spread_interpolation` (2200); a ramp built in rgb instead of linear-rgb fails
+//! it too (1200, diff 73); dropping colour-transform offsets fails `negative_image`; a ramp
+//! index one off fails the interior check of `gradient_spread_interpolation` (360).
+//! `KINETICA_PARITY_SAVE=1` writes every pair of images to the target's tmp directory.
+//!
 //! Without an adapter the test fails loudly: CI installs Mesa's lavapipe
 //! (`mesa-vulkan-drivers`) and llvmpipe; set `KINETICA_SKIP_GPU=1` to skip on purpose.
 #![cfg(feature = "gpu")]
