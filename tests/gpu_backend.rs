@@ -35,6 +35,13 @@ fn circle(stage: &mut Stage, x: f64, y: f64, color: u32) -> ObjectId {
 }
 
 #[test]
+fn renderers_move_between_threads() {
+    fn send<T: Send>() {}
+    send::<GpuRenderer>();
+    send::<Renderer>();
+}
+
+#[test]
 fn only_changed_drawings_or_big_scale_changes_tessellate() {
     let Some(mut r) = gpu() else { return };
     let mut stage: Stage = Stage::new(100.0, 100.0);

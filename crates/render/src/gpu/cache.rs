@@ -28,7 +28,8 @@ pub(crate) enum MeshSpace {
     },
 }
 
-/// How far the scale may drift from the tessellated one before curves are re-flattened.
+/// How far the on-screen scale may drift (as a factor either way) from the one a mesh was
+/// tessellated for before its curves are flattened again.
 pub const SCALE_BAND: f64 = 2.0;
 
 impl MeshSpace {

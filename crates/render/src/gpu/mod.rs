@@ -1,7 +1,8 @@
 //! The GPU backend (cargo feature `gpu`): draws a render list with wgpu.
 //!
-//! Paths are tessellated by lyon and cached per Graphics ([`cache`]), so a frame where only
-//! transforms and colour transforms change tessellates nothing. Each path becomes a mesh plus
+//! Paths are tessellated by lyon and cached per Graphics (while the scale stays within
+//! [`SCALE_BAND`] of the one they were made for), so a frame where only transforms and
+//! colour transforms change tessellates nothing. Each path becomes a mesh plus
 //! a small record (matrix, colour transform, paint) in a float texture; the WGSL programs in
 //! `crates/render/shaders/` apply the matrix, colour transform and paint per pixel, with the
 //! CPU backend's arithmetic (gradients sampled at pixel centres through Flash's 256-entry
@@ -11,13 +12,14 @@
 //! Without any adapter [`GpuRenderer::new_headless`] returns [`GpuError::NoAdapter`];
 //! [`Renderer::gpu_or_cpu`] falls back to the [`CpuRenderer`] then.
 
-pub mod cache;
+mod cache;
 mod context;
 mod error;
 mod frame;
 mod pipelines;
 mod tessellate;
 
+pub use cache::SCALE_BAND;
 pub use error::GpuError;
 
 use crate::cpu::CpuRenderer;
@@ -100,7 +102,8 @@ pub struct GpuRenderer {
     msaa: Option<Attachment>,
     resolve: Option<Attachment>,
     draws_last_frame: usize,
-    elements: Vec<[f32; RECORD_FLOATS]>,
+    /// Paths dropped from the last frame because the record texture could not hold them.
+    overflow: Option<(usize, usize)>,
 }
 
 impl std::fmt::Debug for GpuRenderer {
@@ -163,7 +166,7 @@ impl GpuRenderer {
             msaa: None,
             resolve: None,
             draws_last_frame: 0,
-            elements: Vec::new(),
+            overflow: None,
         }
     }
 
@@ -299,6 +302,12 @@ impl GpuRenderer {
         let frame = self.frame;
         let mut elements: Vec<Element<'_>> = Vec::new();
         self.frames.build(list, view, &mut elements);
+        let max = RECORDS_PER_ROW * self.gpu.device.limits().max_texture_dimension_2d as usize;
+        self.overflow = None;
+        if elements.len() > max {
+            self.overflow = Some((elements.len(), max));
+            elements.clear();
+        }
         self.upload_records(&elements);
         let device = &self.gpu.device;
         let mut draws = Vec::new();
@@ -390,7 +399,6 @@ impl GpuRenderer {
         }
         self.groups.retain(|_, g| g.frame == frame);
         self.textures.retain(|_, t| t.frame == frame);
-        self.elements.clear();
         draws
     }
 
@@ -473,6 +481,9 @@ impl GpuRenderer {
         let oom = self.gpu.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
         let validation = self.gpu.device.push_error_scope(wgpu::ErrorFilter::Validation);
         self.encode(list, target, size, format, view);
+        if let Some((paths, max)) = self.overflow {
+            return Err(GpuError::TooManyPaths { paths, max });
+        }
         let caught = pollster::block_on(validation.pop()).or(pollster::block_on(oom.pop()));
         // A lost device fails validation too; report the loss, which is what to act on.
         if self.gpu.is_lost() {
