@@ -147,6 +147,80 @@ fn host_device_views_and_zero_sized_targets() {
     }
 }
 
+/// The raw texels of a `w`×`h` RGBA8 texture (either byte order, as stored).
+fn read_texels(device: &wgpu::Device, queue: &wgpu::Queue, t: &wgpu::Texture) -> Vec<[u8; 4]> {
+    let (w, h) = (t.width(), t.height());
+    let row = (w * 4).div_ceil(256) * 256;
+    let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+        label: None,
+        size: u64::from(row * h),
+        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    let mut enc = device.create_command_encoder(&Default::default());
+    enc.copy_texture_to_buffer(
+        t.as_image_copy(),
+        wgpu::TexelCopyBufferInfo {
+            buffer: &buffer,
+            layout: wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(row),
+                rows_per_image: None,
+            },
+        },
+        t.size(),
+    );
+    queue.submit([enc.finish()]);
+    buffer.map_async(wgpu::MapMode::Read, .., |r| r.expect("maps"));
+    device.poll(wgpu::PollType::wait_indefinitely()).unwrap();
+    let bytes = buffer.get_mapped_range(..).unwrap();
+    (0..h as usize)
+        .flat_map(|y| {
+            let start = y * row as usize;
+            bytes[start..start + w as usize * 4]
+                .chunks_exact(4)
+                .map(|c| [c[0], c[1], c[2], c[3]])
+                .collect::<Vec<_>>()
+        })
+        .collect()
+}
+
+#[test]
+fn srgb_host_views_store_the_cpu_backend_bytes() {
+    let Some(headless) = gpu() else { return };
+    let mut stage: Stage = Stage::new(40.0, 30.0);
+    stage.set_background_color(0x336699);
+    circle(&mut stage, 20.0, 15.0, 0xCC8844);
+    let list = stage.render_list();
+    let expected = CpuRenderer::new().render(&list).unwrap();
+    let (device, queue) = (headless.device().clone(), headless.queue().clone());
+    for format in [wgpu::TextureFormat::Rgba8UnormSrgb, wgpu::TextureFormat::Bgra8Unorm] {
+        let texture = device.create_texture(&wgpu::TextureDescriptor {
+            label: None,
+            size: wgpu::Extent3d { width: 40, height: 30, depth_or_array_layers: 1 },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+            view_formats: &[],
+        });
+        let mut host = GpuRenderer::with_device(device.clone(), queue.clone(), format);
+        host.render_to_view(&list, &texture.create_view(&Default::default()), 40, 30).unwrap();
+        let texels = read_texels(&device, &queue, &texture);
+        let rgba = |x: u32, y: u32| {
+            let t = texels[(y * 40 + x) as usize];
+            if format == wgpu::TextureFormat::Bgra8Unorm { [t[2], t[1], t[0], t[3]] } else { t }
+        };
+        for (x, y) in [(20, 15), (2, 2)] {
+            let want = expected.get_pixel(x, y).0;
+            let got = rgba(x, y);
+            let close = want.iter().zip(&got).all(|(a, b)| a.abs_diff(*b) <= 1);
+            assert!(close, "{format:?} at ({x}, {y}): CPU {want:?}, GPU {got:?}");
+        }
+    }
+}
+
 #[test]
 fn a_lost_device_is_reported_then_replaced() {
     let Some(mut r) = gpu() else { return };

@@ -116,6 +116,19 @@ fn every_golden_scene_matches_the_cpu_backend() {
             failures.push(format!("{}: {which}", scene.name));
         }
     }
+    // A 2× screenshot: hairlines become 2-px device strokes on both backends.
+    for (name, shape_budget) in [("combined", 24), ("hairline_scaled_10x", 20)] {
+        let scene = scenes::SCENES.iter().find(|s| s.name == name).expect("scene exists");
+        let stage = (scene.build)();
+        let list = stage.render_list();
+        let expected = cpu.render_scaled(&list, 2.0).expect("CPU renders");
+        let actual = gpu.render_scaled(&list, 2.0).expect("GPU renders");
+        let shape = compare(&expected, &actual, Tolerance::new(SHAPE_CHANNEL, shape_budget));
+        eprintln!("{name} at 2×: shape outliers {} / {shape_budget}", shape.outliers);
+        if !shape.passed {
+            failures.push(format!("{name} at 2×: {shape}"));
+        }
+    }
     assert!(
         failures.is_empty(),
         "GPU differs from CPU (images in {}):\n{}",
