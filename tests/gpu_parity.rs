@@ -116,6 +116,40 @@ fn every_golden_scene_matches_the_cpu_backend() {
             failures.push(format!("{}: {which}", scene.name));
         }
     }
+    // Beyond the goldens: a smoothed (bilinear), clamped bitmap fill, scaled and rotated, under
+    // a colour transform with alpha.
+    {
+        let mut stage = kinetica::Stage::new(160.0, 120.0);
+        let pixels =
+            (0..16u32).map(|i| 0xFF000000 | (i * 0x0F1020) | ((i % 3) * 0x700000)).collect();
+        let data = kinetica::bitmap::BitmapData::from_argb(4, 4, true, pixels).expect("4×4");
+        let key = stage.bitmaps_mut().insert(data);
+        let s = scenes::sprite(&mut stage, 80.0, 60.0);
+        let o = stage.get_mut(s).expect("live");
+        o.set_rotation(20.0);
+        o.set_color_transform(kinetica::ColorTransform::new(
+            0.9, 0.8, 1.0, 0.7, 10.0, 0.0, -20.0, 0.0,
+        ));
+        let g = o.graphics_mut();
+        let m = kinetica::Matrix::scaling(12.0, 12.0);
+        g.begin_bitmap_fill(kinetica::graphics::BitmapId(key), Some(m), false, true);
+        g.draw_rect(-70.0, -50.0, 140.0, 100.0);
+        g.end_fill();
+        let list = stage.render_list();
+        let expected = cpu.render(&list).expect("CPU renders");
+        let actual = gpu.render(&list).expect("GPU renders");
+        let interior = compare(&expected, &actual, Tolerance::new(3, 450));
+        let shape = compare(&expected, &actual, Tolerance::new(SHAPE_CHANNEL, 0));
+        eprintln!(
+            "smooth bitmap fill: interior outliers {} / 450, shape {} / 0, max {}",
+            interior.outliers, shape.outliers, interior.max_difference
+        );
+        if !(interior.passed && shape.passed) {
+            actual.save(out_dir().join("smooth_bitmap.gpu.png")).ok();
+            expected.save(out_dir().join("smooth_bitmap.cpu.png")).ok();
+            failures.push(format!("smooth bitmap fill: {interior}"));
+        }
+    }
     // A 2× screenshot: hairlines become 2-px device strokes on both backends.
     for (name, shape_budget) in [("combined", 24), ("hairline_scaled_10x", 20)] {
         let scene = scenes::SCENES.iter().find(|s| s.name == name).expect("scene exists");

@@ -1,6 +1,12 @@
 //! The tessellation cache: meshes per Graphics path, kept while the object's drawing
-//! ([`GraphicsKey`] version) is unchanged and the on-screen scale stays in the band it was
-//! tessellated for, so moving, rotating or fading an object costs no tessellation.
+//! ([`GraphicsKey`] version) is unchanged.
+//!
+//! Fills and normal strokes are tessellated in local space and reused while the on-screen
+//! scale stays within [`SCALE_BAND`] of the one they were flattened for, so moving, rotating
+//! or fading an object costs no tessellation. Strokes whose width is set in device pixels
+//! (hairlines and strokes thinner than a pixel, the `None`/`Vertical`/`Horizontal` scale
+//! modes) are tessellated in device space: reused while the object only moves, re-made when
+//! its rotation, scale or skew changes (and, with pixel hinting, when it moves).
 
 use super::tessellate::Mesh;
 use kinetica_core::display::ObjectId;
