@@ -293,3 +293,31 @@ fn the_fallback_renderer_draws_like_the_cpu_backend() {
     assert!(compare(&expected, &actual, Tolerance::new(72, 0)).passed);
     assert_eq!(actual.get_pixel(25, 25).0, [0x33, 0x66, 0xCC, 255]);
 }
+
+#[test]
+fn no_adapter_is_a_clear_error_and_the_fallback_is_the_cpu() {
+    const NAME: &str = "no_adapter_is_a_clear_error_and_the_fallback_is_the_cpu";
+    if std::env::var_os("KINETICA_NO_ADAPTER_CHILD").is_some() {
+        let e = GpuRenderer::new_headless().expect_err("no adapter for the Metal backend here");
+        assert!(matches!(e, GpuError::NoAdapter(_)), "{e}");
+        assert!(e.to_string().starts_with("no GPU adapter: backends"), "{e}");
+        assert!(!Renderer::gpu_or_cpu().is_gpu());
+        return;
+    }
+    if cfg!(target_os = "macos") {
+        return; // Metal exists there; the child below would find an adapter.
+    }
+    // Backend choice is read from the environment, so ask for one this OS lacks in a child.
+    let out = std::process::Command::new(std::env::current_exe().expect("test binary"))
+        .args(["--exact", NAME, "--nocapture", "--test-threads=1"])
+        .env("KINETICA_NO_ADAPTER_CHILD", "1")
+        .env("WGPU_BACKEND", "metal")
+        .output()
+        .expect("runs the child");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success() && stdout.contains("1 passed"),
+        "child failed:\n{stdout}\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
