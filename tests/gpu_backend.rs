@@ -70,27 +70,37 @@ fn only_changed_drawings_or_big_scale_changes_tessellate() {
 #[test]
 fn consecutive_solid_items_share_one_draw() {
     let Some(mut r) = gpu() else { return };
-    let mut stage: Stage = Stage::new(200.0, 200.0);
+    let mut stage: Stage = Stage::new(200.0, 260.0);
     for i in 0..100 {
         circle(&mut stage, (i % 10) as f64 * 20.0, (i / 10) as f64 * 20.0, i * 0x020301);
     }
     r.render(&stage.render_list()).unwrap();
     assert_eq!(r.draw_calls_last_frame(), 1, "100 solid circles, one draw");
-    // A gradient in the middle splits the run: solid, gradient, solid.
+    // Gradients in the middle split the run: solid, gradients (one atlas, one draw), solid.
     let root = stage.root();
-    let s = stage.create_shape();
-    stage.add_child_at(root, s, 50).unwrap();
-    let g = stage.get_mut(s).unwrap().graphics_mut();
-    g.begin_gradient_fill(
-        GradientType::Linear,
-        &[0, 0xFFFFFF],
-        &[1.0, 1.0],
-        &[0.0, 255.0],
-        &GradientOptions::with_matrix(Matrix::gradient_box(50.0, 50.0, 0.0, 0.0, 0.0)),
-    );
-    g.draw_rect(0.0, 0.0, 50.0, 50.0);
-    r.render(&stage.render_list()).unwrap();
+    let cpu = CpuRenderer::new().render(&stage.render_list()).unwrap();
+    for (i, colour) in [0xFF0000u32, 0x00FF00, 0x0000FF].into_iter().enumerate() {
+        let s = stage.create_shape();
+        stage.add_child_at(root, s, 50 + i).unwrap();
+        let o = stage.get_mut(s).unwrap();
+        o.set_position(i as f64 * 60.0, 205.0);
+        let g = o.graphics_mut();
+        g.begin_gradient_fill(
+            GradientType::Linear,
+            &[0, colour],
+            &[1.0, 1.0],
+            &[0.0, 255.0],
+            &GradientOptions::with_matrix(Matrix::gradient_box(50.0, 50.0, 0.0, 0.0, 0.0)),
+        );
+        g.draw_rect(0.0, 0.0, 50.0, 50.0);
+    }
+    let img = r.render(&stage.render_list()).unwrap();
     assert_eq!(r.draw_calls_last_frame(), 3);
+    // Each gradient reads its own ramp row: the right ends are red, green, blue.
+    assert_eq!(img.get_pixel(49, 230).0, [252, 0, 0, 255]);
+    assert_eq!(img.get_pixel(109, 230).0, [0, 252, 0, 255]);
+    assert_eq!(img.get_pixel(169, 230).0, [0, 0, 252, 255]);
+    assert_ne!(cpu, img);
 }
 
 #[test]
@@ -320,4 +330,53 @@ fn no_adapter_is_a_clear_error_and_the_fallback_is_the_cpu() {
         "child failed:\n{stdout}\n{}",
         String::from_utf8_lossy(&out.stderr)
     );
+}
+
+#[test]
+fn the_ramp_atlas_grows_and_reuses_rows() {
+    let Some(mut r) = gpu() else { return };
+    let mut stage: Stage = Stage::new(200.0, 200.0);
+    let root = stage.root();
+    let colour = |i: u32| (i * 2) << 16 | (255 - i * 2);
+    let mut ids = Vec::new();
+    for i in 0..100u32 {
+        let s = stage.create_shape();
+        stage.add_child(root, s).unwrap();
+        let o = stage.get_mut(s).unwrap();
+        o.set_position(f64::from(i % 10) * 20.0, f64::from(i / 10) * 20.0);
+        o.graphics_mut().begin_gradient_fill(
+            GradientType::Linear,
+            &[colour(i), colour(i)],
+            &[1.0, 1.0],
+            &[0.0, 255.0],
+            &GradientOptions::with_matrix(Matrix::gradient_box(20.0, 20.0, 0.0, 0.0, 0.0)),
+        );
+        o.graphics_mut().draw_rect(0.0, 0.0, 20.0, 20.0);
+        ids.push(s);
+    }
+    let check = |img: &image::RgbaImage, colour: &dyn Fn(u32) -> u32| {
+        for i in 0..100u32 {
+            let (x, y) = ((i % 10) * 20 + 10, (i / 10) * 20 + 10);
+            let c = colour(i);
+            let want = [(c >> 16) as u8, (c >> 8) as u8, c as u8, 255];
+            assert_eq!(img.get_pixel(x, y).0, want, "square {i}");
+        }
+    };
+    check(&r.render(&stage.render_list()).unwrap(), &colour);
+    assert_eq!(r.draw_calls_last_frame(), 1, "100 gradients, one draw");
+    // Redraw every other square with new colours: their rows are freed and reused.
+    let recolour = |i: u32| if i % 2 == 0 { 0x00FF00 | i } else { colour(i) };
+    for (i, &id) in ids.iter().enumerate().step_by(2) {
+        let g = stage.get_mut(id).unwrap().graphics_mut();
+        g.clear();
+        g.begin_gradient_fill(
+            GradientType::Linear,
+            &[recolour(i as u32); 2],
+            &[1.0, 1.0],
+            &[0.0, 255.0],
+            &GradientOptions::with_matrix(Matrix::gradient_box(20.0, 20.0, 0.0, 0.0, 0.0)),
+        );
+        g.draw_rect(0.0, 0.0, 20.0, 20.0);
+    }
+    check(&r.render(&stage.render_list()).unwrap(), &recolour);
 }

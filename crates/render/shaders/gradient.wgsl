@@ -1,7 +1,8 @@
 // Flash gradients: the pixel centre in the gradient square (−819.2..819.2), its position
 // after the spread method, and the colour from the 256-texel ramp of straight colours
-// (already blended in rgb or linear-rgb), then the colour transform.
-// Parameters: p0 = focal point ratio, p2 = kind (0 linear, 1 radial),
+// (already blended in rgb or linear-rgb), then the colour transform. Each gradient's ramp
+// is one row of the `ramp` atlas.
+// Parameters: p0 = focal point ratio, p1 = ramp row, p2 = kind (0 linear, 1 radial),
 // p3 = spread (0 pad, 1 reflect, 2 repeat).
 
 @group(1) @binding(0) var ramp: texture_2d<f32>;
@@ -45,6 +46,6 @@ fn fs_main(in: VsOut) -> @location(0) vec4<f32> {
     let t = spread(raw_position(in.paint, radial, in.params.x), u32(in.params.w + 0.5));
     // Rounds half up, as the CPU backend's f64::round does for non-negative values.
     let index = u32(clamp(floor(t * 255.0 + 0.5), 0.0, 255.0));
-    let straight = floor(textureLoad(ramp, vec2<u32>(index, 0u), 0) * 255.0 + 0.5);
+    let straight = floor(textureLoad(ramp, vec2<u32>(index, u32(in.params.y + 0.5)), 0) * 255.0 + 0.5);
     return output(transform_color(straight, in.color_mul, in.color_add));
 }

@@ -266,6 +266,7 @@ impl FrameBuilder {
                     SpreadMethod::Reflect => 1.0,
                     SpreadMethod::Repeat => 2.0,
                 };
+                // p1, the ramp's atlas row, is filled in once rows are assigned.
                 let params = [gradient.focal_point_ratio, 0.0, kind, spread];
                 Element {
                     mesh,

@@ -6,7 +6,8 @@
 //! a small record (matrix, colour transform, paint) in a float texture; the WGSL programs in
 //! `crates/render/shaders/` apply the matrix, colour transform and paint per pixel, with the
 //! CPU backend's arithmetic (gradients sampled at pixel centres through Flash's 256-entry
-//! ramp, premultiplied blending on encoded values). Consecutive solid paths share one draw.
+//! ramp, premultiplied blending on encoded values). Consecutive solid paths share one draw,
+//! and so do consecutive gradient paths (their ramps are rows of one atlas texture).
 //! Anti-aliasing is MSAA, chosen by the list's [`StageQuality`].
 //!
 //! Without any adapter [`GpuRenderer::new_headless`] returns [`GpuError::NoAdapter`];
@@ -17,6 +18,7 @@ mod context;
 mod error;
 mod frame;
 mod pipelines;
+mod ramps;
 mod tessellate;
 
 pub use cache::SCALE_BAND;
@@ -28,9 +30,10 @@ use context::Gpu;
 use frame::{Element, FrameBuilder, PaintSource, RECORD_FLOATS};
 use image::RgbaImage;
 use kinetica_core::Matrix;
-use kinetica_core::render_list::{GraphicsKey, RenderList};
+use kinetica_core::render_list::RenderList;
 use kinetica_core::stage::StageQuality;
 use pipelines::{PaintKind, Pipelines, Vertex};
+use ramps::RampAtlas;
 use std::collections::HashMap;
 use std::hash::{Hash, Hasher};
 use wgpu::util::DeviceExt;
@@ -82,7 +85,8 @@ struct Draw {
 
 #[derive(Clone, Copy, PartialEq, Eq, Hash)]
 enum PaintKey {
-    Ramp(GraphicsKey, usize),
+    /// The gradient ramp atlas.
+    Ramps,
     Bitmap(u64),
 }
 
@@ -99,6 +103,7 @@ pub struct GpuRenderer {
     frame: u64,
     groups: HashMap<u64, GroupBuffers>,
     textures: HashMap<PaintKey, PaintTexture>,
+    ramps: Option<RampAtlas>,
     msaa: Option<Attachment>,
     resolve: Option<Attachment>,
     draws_last_frame: usize,
@@ -163,6 +168,7 @@ impl GpuRenderer {
             frame: 0,
             groups: HashMap::new(),
             textures: HashMap::new(),
+            ramps: None,
             msaa: None,
             resolve: None,
             draws_last_frame: 0,
@@ -308,6 +314,12 @@ impl GpuRenderer {
             self.overflow = Some((elements.len(), max));
             elements.clear();
         }
+        if let Err(max) =
+            RampAtlas::assign(&mut self.ramps, &self.gpu, &self.pipelines, &mut elements)
+        {
+            self.overflow = Some((elements.len(), max));
+            elements.clear();
+        }
         self.upload_records(&elements);
         let device = &self.gpu.device;
         let mut draws = Vec::new();
@@ -315,8 +327,8 @@ impl GpuRenderer {
         while start < elements.len() {
             let kind = elements[start].paint.kind();
             let mut end = start + 1;
-            if kind == PaintKind::Solid {
-                while end < elements.len() && elements[end].paint.kind() == PaintKind::Solid {
+            if kind != PaintKind::Bitmap {
+                while end < elements.len() && elements[end].paint.kind() == kind {
                     end += 1;
                 }
             }
@@ -346,22 +358,7 @@ impl GpuRenderer {
             buffers.frame = frame;
             let paint = match run[0].paint {
                 PaintSource::Solid => None,
-                PaintSource::Gradient { key, index, gradient } => {
-                    let k = PaintKey::Ramp(key, index);
-                    let t = self.textures.entry(k).or_insert_with(|| {
-                        let ramp: Vec<u8> = gradient
-                            .ramp()
-                            .iter()
-                            .flat_map(|&c| {
-                                let [a, r, g, b] = c.to_be_bytes();
-                                [r, g, b, a]
-                            })
-                            .collect();
-                        paint_texture(&self.gpu, &self.pipelines, 256, 1, &ramp, 0)
-                    });
-                    t.frame = frame;
-                    Some(k)
-                }
+                PaintSource::Gradient { .. } => Some(PaintKey::Ramps),
                 PaintSource::Bitmap(key) => {
                     let k = PaintKey::Bitmap(key);
                     let Some(data) = list.bitmaps.get(key) else {
@@ -566,9 +563,16 @@ impl GpuRenderer {
                     pass.set_pipeline(pipeline);
                     current = Some(d.kind);
                 }
-                if let Some(k) = d.paint {
-                    let Some(t) = self.textures.get(&k) else { continue };
-                    pass.set_bind_group(1, &t.bind_group, &[]);
+                match d.paint {
+                    None => {}
+                    Some(PaintKey::Ramps) => {
+                        let Some(atlas) = &self.ramps else { continue };
+                        pass.set_bind_group(1, &atlas.bind_group, &[]);
+                    }
+                    Some(k) => {
+                        let Some(t) = self.textures.get(&k) else { continue };
+                        pass.set_bind_group(1, &t.bind_group, &[]);
+                    }
                 }
                 pass.set_vertex_buffer(0, group.vertices.slice(..));
                 pass.set_index_buffer(group.indices.slice(..), wgpu::IndexFormat::Uint32);
