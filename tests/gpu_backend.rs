@@ -365,7 +365,7 @@ fn the_ramp_atlas_grows_and_reuses_rows() {
     check(&r.render(&stage.render_list()).unwrap(), &colour);
     assert_eq!(r.draw_calls_last_frame(), 1, "100 gradients, one draw");
     // Redraw every other square with new colours: their rows are freed and reused.
-    let recolour = |i: u32| if i % 2 == 0 { 0x00FF00 | i } else { colour(i) };
+    let recolour = |i: u32| if i.is_multiple_of(2) { 0x00FF00 | i } else { colour(i) };
     for (i, &id) in ids.iter().enumerate().step_by(2) {
         let g = stage.get_mut(id).unwrap().graphics_mut();
         g.clear();
