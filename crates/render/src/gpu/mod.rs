@@ -208,7 +208,8 @@ impl GpuRenderer {
         self.frames.cache.last_frame()
     }
 
-    /// How many draw calls the last frame issued (consecutive solid paths share one).
+    /// How many draw calls the last frame issued (consecutive solid paths share one, and so
+    /// do consecutive gradient paths).
     pub fn draw_calls_last_frame(&self) -> usize {
         self.draws_last_frame
     }
