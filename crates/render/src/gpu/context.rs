@@ -101,22 +101,38 @@ impl Gpu {
         self.errors.lock().map(|mut v| std::mem::take(&mut *v)).unwrap_or_default()
     }
 
-    /// MSAA samples for `quality`: Low 1, Medium 2, High 4, Best 8; a count the format lacks
-    /// becomes the next supported one up (at most 8), else the largest supported.
+    /// MSAA samples for `quality` on this device; see [`pick_samples`].
     pub(crate) fn samples_for(&self, quality: StageQuality) -> u32 {
-        let wanted = match quality {
-            StageQuality::Low => return 1,
-            StageQuality::Medium => 2,
-            StageQuality::High => 4,
-            StageQuality::Best => 8,
-        };
-        let ok = |n: &&u32| **n <= 8;
-        self.sample_counts
-            .iter()
-            .filter(ok)
-            .copied()
-            .find(|&n| n >= wanted)
-            .or_else(|| self.sample_counts.iter().filter(ok).copied().max())
-            .unwrap_or(1)
+        pick_samples(&self.sample_counts, quality)
+    }
+}
+
+/// MSAA samples for `quality` given the counts a format supports: Low 1, Medium 2, High 4,
+/// Best 8; a count the format lacks becomes the next supported one up (at most 8), else the
+/// largest supported, else 1.
+pub(crate) fn pick_samples(supported: &[u32], quality: StageQuality) -> u32 {
+    let wanted = match quality {
+        StageQuality::Low => return 1,
+        StageQuality::Medium => 2,
+        StageQuality::High => 4,
+        StageQuality::Best => 8,
+    };
+    let usable = || supported.iter().copied().filter(|&n| (1..=8).contains(&n));
+    usable().filter(|&n| n >= wanted).min().or_else(|| usable().max()).unwrap_or(1)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn samples_follow_quality_within_what_the_format_supports() {
+        let all = [1, 2, 4, 8, 16];
+        let q = [StageQuality::Low, StageQuality::Medium, StageQuality::High, StageQuality::Best];
+        assert_eq!(q.map(|q| pick_samples(&all, q)), [1, 2, 4, 8]);
+        // Without the adapter only WebGPU's guaranteed 1 and 4: Medium and Best get 4.
+        assert_eq!(q.map(|q| pick_samples(&[1, 4], q)), [1, 4, 4, 4]);
+        assert_eq!(q.map(|q| pick_samples(&[1], q)), [1, 1, 1, 1]);
+        assert_eq!(q.map(|q| pick_samples(&[], q)), [1, 1, 1, 1]);
     }
 }
