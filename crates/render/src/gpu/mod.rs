@@ -11,69 +11,41 @@
 //! Anti-aliasing is MSAA, chosen by the list's [`StageQuality`].
 //!
 //! Without any adapter [`GpuRenderer::new_headless`] returns [`GpuError::NoAdapter`];
-//! [`Renderer::gpu_or_cpu`] falls back to the [`CpuRenderer`] then.
+//! [`Renderer::gpu_or_cpu`] falls back to the [`CpuRenderer`](crate::CpuRenderer) then.
 
 mod cache;
 mod context;
 mod error;
+mod fallback;
 mod frame;
 mod pipelines;
 mod ramps;
+mod resources;
 mod tessellate;
 
 pub use cache::SCALE_BAND;
 pub use error::GpuError;
+pub use fallback::Renderer;
 
-use crate::cpu::CpuRenderer;
 use crate::error::{MAX_DIMENSION, RenderError};
 use context::Gpu;
-use frame::{Element, FrameBuilder, PaintSource, RECORD_FLOATS};
+use frame::{Element, FrameBuilder, PaintSource};
 use image::RgbaImage;
 use kinetica_core::Matrix;
 use kinetica_core::render_list::RenderList;
 use kinetica_core::stage::StageQuality;
-use pipelines::{PaintKind, Pipelines, Vertex};
+use pipelines::{PaintKind, Pipelines};
 use ramps::RampAtlas;
+use resources::{
+    Attachment, GroupBuffers, PaintTexture, RECORDS_PER_ROW, Records, attachment, build_group,
+    paint_texture, read_texture,
+};
 use std::collections::HashMap;
 use std::hash::{Hash, Hasher};
-use wgpu::util::DeviceExt;
-
-/// Records per row of the record texture (must match `shaders/common.wgsl`).
-const RECORDS_PER_ROW: usize = 256;
-const RECORD_TEXELS: usize = RECORD_FLOATS / 4;
-const ROW_FLOATS: usize = RECORDS_PER_ROW * RECORD_FLOATS;
 
 /// The format of the headless target: plain UNORM, so blending works on encoded values as
 /// it does on the CPU.
 pub const HEADLESS_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
-
-struct GroupBuffers {
-    signature: Vec<u64>,
-    vertices: wgpu::Buffer,
-    indices: wgpu::Buffer,
-    index_count: u32,
-    frame: u64,
-}
-
-struct PaintTexture {
-    version: u64,
-    bind_group: wgpu::BindGroup,
-    frame: u64,
-}
-
-struct Records {
-    texture: wgpu::Texture,
-    bind_group: wgpu::BindGroup,
-    rows: usize,
-    uploaded: Vec<f32>,
-}
-
-struct Attachment {
-    size: (u32, u32, u32),
-    format: wgpu::TextureFormat,
-    texture: wgpu::Texture,
-    view: wgpu::TextureView,
-}
 
 /// One batch of the frame: a run of elements sharing a pipeline and paint texture.
 struct Draw {
@@ -232,7 +204,7 @@ impl GpuRenderer {
     }
 
     /// Renders `list` with every length multiplied by `scale`, as
-    /// [`CpuRenderer::render_scaled`].
+    /// [`CpuRenderer::render_scaled`](crate::CpuRenderer::render_scaled).
     ///
     /// # Errors
     /// As [`render`](Self::render), and [`RenderError::InvalidScale`] for a scale that is not
@@ -321,7 +293,7 @@ impl GpuRenderer {
             self.overflow = Some((elements.len(), max));
             elements.clear();
         }
-        self.upload_records(&elements);
+        Records::upload(&mut self.records, &self.gpu, &self.pipelines, &self.globals, &elements);
         let device = &self.gpu.device;
         let mut draws = Vec::new();
         let mut start = 0;
@@ -398,74 +370,6 @@ impl GpuRenderer {
         self.groups.retain(|_, g| g.frame == frame);
         self.textures.retain(|_, t| t.frame == frame);
         draws
-    }
-
-    /// Writes the frame's records, only the rows that differ from what the texture holds.
-    fn upload_records(&mut self, elements: &[Element<'_>]) {
-        let rows = elements.len().div_ceil(RECORDS_PER_ROW).max(1);
-        let device = &self.gpu.device;
-        if self.records.as_ref().is_none_or(|r| r.rows < rows) {
-            let rows = rows.next_power_of_two();
-            let texture = device.create_texture(&wgpu::TextureDescriptor {
-                label: Some("kinetica records"),
-                size: wgpu::Extent3d {
-                    width: (RECORDS_PER_ROW * RECORD_TEXELS) as u32,
-                    height: rows as u32,
-                    depth_or_array_layers: 1,
-                },
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format: wgpu::TextureFormat::Rgba32Float,
-                usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
-                view_formats: &[],
-            });
-            let view = texture.create_view(&Default::default());
-            let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some("kinetica globals"),
-                layout: &self.pipelines.globals_layout,
-                entries: &[
-                    wgpu::BindGroupEntry { binding: 0, resource: self.globals.as_entire_binding() },
-                    wgpu::BindGroupEntry {
-                        binding: 1,
-                        resource: wgpu::BindingResource::TextureView(&view),
-                    },
-                ],
-            });
-            self.records = Some(Records { texture, bind_group, rows, uploaded: Vec::new() });
-        }
-        let Some(records) = self.records.as_mut() else { return };
-        let mut data: Vec<f32> = Vec::with_capacity(rows * ROW_FLOATS);
-        for e in elements {
-            data.extend_from_slice(&e.record);
-        }
-        data.resize(rows * ROW_FLOATS, 0.0);
-        for row in 0..rows {
-            let span = row * ROW_FLOATS..(row + 1) * ROW_FLOATS;
-            if records.uploaded.get(span.clone()) == Some(&data[span.clone()]) {
-                continue;
-            }
-            self.gpu.queue.write_texture(
-                wgpu::TexelCopyTextureInfo {
-                    texture: &records.texture,
-                    mip_level: 0,
-                    origin: wgpu::Origin3d { x: 0, y: row as u32, z: 0 },
-                    aspect: wgpu::TextureAspect::All,
-                },
-                bytemuck::cast_slice(&data[span]),
-                wgpu::TexelCopyBufferLayout {
-                    offset: 0,
-                    bytes_per_row: Some((ROW_FLOATS * 4) as u32),
-                    rows_per_image: None,
-                },
-                wgpu::Extent3d {
-                    width: (RECORDS_PER_ROW * RECORD_TEXELS) as u32,
-                    height: 1,
-                    depth_or_array_layers: 1,
-                },
-            );
-        }
-        records.uploaded = data;
     }
 
     fn draw(
@@ -607,222 +511,5 @@ impl GpuRenderer {
         }
         self.check_errors()?;
         result
-    }
-}
-
-fn read_texture(gpu: &Gpu, texture: &wgpu::Texture, w: u32, h: u32) -> Result<RgbaImage, GpuError> {
-    let device = &gpu.device;
-    let row =
-        (w * 4).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-    let buffer = device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("kinetica readback"),
-        size: u64::from(row) * u64::from(h),
-        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-        mapped_at_creation: false,
-    });
-    let mut encoder =
-        device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("read") });
-    encoder.copy_texture_to_buffer(
-        wgpu::TexelCopyTextureInfo {
-            texture,
-            mip_level: 0,
-            origin: wgpu::Origin3d::ZERO,
-            aspect: wgpu::TextureAspect::All,
-        },
-        wgpu::TexelCopyBufferInfo {
-            buffer: &buffer,
-            layout: wgpu::TexelCopyBufferLayout {
-                offset: 0,
-                bytes_per_row: Some(row),
-                rows_per_image: Some(h),
-            },
-        },
-        wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 },
-    );
-    gpu.queue.submit([encoder.finish()]);
-    let (tx, rx) = std::sync::mpsc::channel();
-    buffer.map_async(wgpu::MapMode::Read, .., move |r| {
-        tx.send(r).ok();
-    });
-    device
-        .poll(wgpu::PollType::wait_indefinitely())
-        .map_err(|e| GpuError::Readback(e.to_string()))?;
-    rx.recv()
-        .map_err(|e| GpuError::Readback(e.to_string()))?
-        .map_err(|e| GpuError::Readback(e.to_string()))?;
-    let mapped = buffer.get_mapped_range(..).map_err(|e| GpuError::Readback(e.to_string()))?;
-    let mut pixels = Vec::with_capacity((w * h * 4) as usize);
-    for y in 0..h as usize {
-        let start = y * row as usize;
-        for px in mapped[start..start + w as usize * 4].chunks_exact(4) {
-            pixels.extend_from_slice(&demultiply([px[0], px[1], px[2], px[3]]));
-        }
-    }
-    drop(mapped);
-    buffer.unmap();
-    RgbaImage::from_raw(w, h, pixels).ok_or_else(|| GpuError::Readback("short image buffer".into()))
-}
-
-/// Premultiplied to straight alpha, rounding to nearest.
-fn demultiply([r, g, b, a]: [u8; 4]) -> [u8; 4] {
-    if a == 0 || a == 255 {
-        return if a == 0 { [0, 0, 0, 0] } else { [r, g, b, a] };
-    }
-    let f = |c: u8| ((u32::from(c) * 255 + u32::from(a) / 2) / u32::from(a)).min(255) as u8;
-    [f(r), f(g), f(b), a]
-}
-
-fn attachment<'s>(
-    device: &wgpu::Device,
-    slot: &'s mut Option<Attachment>,
-    size: (u32, u32, u32),
-    format: wgpu::TextureFormat,
-    readable: bool,
-) -> &'s Attachment {
-    if slot.as_ref().is_none_or(|a| a.size != size || a.format != format) {
-        let mut usage = wgpu::TextureUsages::RENDER_ATTACHMENT;
-        if readable {
-            usage |= wgpu::TextureUsages::COPY_SRC;
-        }
-        let texture = device.create_texture(&wgpu::TextureDescriptor {
-            label: Some("kinetica target"),
-            size: wgpu::Extent3d { width: size.0, height: size.1, depth_or_array_layers: 1 },
-            mip_level_count: 1,
-            sample_count: size.2,
-            dimension: wgpu::TextureDimension::D2,
-            format,
-            usage,
-            view_formats: &[],
-        });
-        let view = texture.create_view(&Default::default());
-        *slot = Some(Attachment { size, format, texture, view });
-    }
-    slot.as_ref().expect("just filled")
-}
-
-fn build_group(device: &wgpu::Device, run: &[Element<'_>], signature: Vec<u64>) -> GroupBuffers {
-    let vertex_count: usize = run.iter().map(|e| e.mesh.vertices.len()).sum();
-    let index_count: usize = run.iter().map(|e| e.mesh.indices.len()).sum();
-    let mut vertices = Vec::with_capacity(vertex_count);
-    let mut indices = Vec::with_capacity(index_count);
-    for (item, e) in run.iter().enumerate() {
-        let base = vertices.len() as u32;
-        vertices
-            .extend(e.mesh.vertices.iter().map(|&position| Vertex { position, item: item as u32 }));
-        indices.extend(e.mesh.indices.iter().map(|i| i + base));
-    }
-    let vertices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-        label: Some("kinetica vertices"),
-        contents: bytemuck::cast_slice(&vertices),
-        usage: wgpu::BufferUsages::VERTEX,
-    });
-    let index_count = indices.len() as u32;
-    let indices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-        label: Some("kinetica indices"),
-        contents: bytemuck::cast_slice(&indices),
-        usage: wgpu::BufferUsages::INDEX,
-    });
-    GroupBuffers { signature, vertices, indices, index_count, frame: 0 }
-}
-
-fn paint_texture(
-    gpu: &Gpu,
-    pipelines: &Pipelines,
-    width: u32,
-    height: u32,
-    rgba: &[u8],
-    version: u64,
-) -> PaintTexture {
-    let size = wgpu::Extent3d { width, height, depth_or_array_layers: 1 };
-    let texture = gpu.device.create_texture_with_data(
-        &gpu.queue,
-        &wgpu::TextureDescriptor {
-            label: Some("kinetica paint"),
-            size,
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format: wgpu::TextureFormat::Rgba8Unorm,
-            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
-            view_formats: &[],
-        },
-        wgpu::util::TextureDataOrder::LayerMajor,
-        rgba,
-    );
-    let view = texture.create_view(&Default::default());
-    let bind_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
-        label: Some("kinetica paint"),
-        layout: &pipelines.texture_layout,
-        entries: &[wgpu::BindGroupEntry {
-            binding: 0,
-            resource: wgpu::BindingResource::TextureView(&view),
-        }],
-    });
-    PaintTexture { version, bind_group, frame: 0 }
-}
-
-/// Either backend: the GPU one when an adapter exists, else the CPU one — the fallback the
-/// sandbox and the `render` command use.
-#[derive(Debug)]
-pub enum Renderer {
-    /// wgpu.
-    Gpu(Box<GpuRenderer>),
-    /// tiny-skia.
-    Cpu(CpuRenderer),
-}
-
-impl Renderer {
-    /// The GPU backend if [`GpuRenderer::new_headless`] succeeds, else the CPU backend.
-    pub fn gpu_or_cpu() -> Renderer {
-        match GpuRenderer::new_headless() {
-            Ok(g) => Renderer::Gpu(Box::new(g)),
-            Err(_) => Renderer::Cpu(CpuRenderer::new()),
-        }
-    }
-
-    /// Whether this is the GPU backend.
-    pub fn is_gpu(&self) -> bool {
-        matches!(self, Renderer::Gpu(_))
-    }
-
-    /// Renders `list` at the stage's size with whichever backend this is.
-    ///
-    /// # Errors
-    /// As [`GpuRenderer::render`] or [`CpuRenderer::render`].
-    pub fn render(&mut self, list: &RenderList<'_>) -> Result<RgbaImage, GpuError> {
-        match self {
-            Renderer::Gpu(g) => g.render(list),
-            Renderer::Cpu(c) => Ok(c.render(list)?),
-        }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn demultiply_rounds_and_keeps_extremes() {
-        assert_eq!(demultiply([0, 0, 0, 0]), [0, 0, 0, 0]);
-        assert_eq!(demultiply([10, 20, 30, 255]), [10, 20, 30, 255]);
-        assert_eq!(demultiply([64, 0, 128, 128]), [128, 0, 255, 128]);
-    }
-
-    #[test]
-    fn every_shader_validates_with_naga() {
-        for kind in [PaintKind::Solid, PaintKind::Gradient, PaintKind::Bitmap] {
-            let source = pipelines::shader_source(kind);
-            let module = naga::front::wgsl::parse_str(&source)
-                .unwrap_or_else(|e| panic!("{kind:?}: {}", e.emit_to_string(&source)));
-            naga::valid::Validator::new(
-                naga::valid::ValidationFlags::all(),
-                naga::valid::Capabilities::empty(),
-            )
-            .validate(&module)
-            .unwrap_or_else(|e| panic!("{kind:?}: {}", e.emit_to_string(&source)));
-            for entry in ["vs_main", "fs_main"] {
-                assert!(module.entry_points.iter().any(|e| e.name == entry), "{kind:?} {entry}");
-            }
-        }
     }
 }

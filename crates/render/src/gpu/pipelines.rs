@@ -176,3 +176,26 @@ impl Pipelines {
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_shader_validates_with_naga() {
+        for kind in [PaintKind::Solid, PaintKind::Gradient, PaintKind::Bitmap] {
+            let source = shader_source(kind);
+            let module = naga::front::wgsl::parse_str(&source)
+                .unwrap_or_else(|e| panic!("{kind:?}: {}", e.emit_to_string(&source)));
+            naga::valid::Validator::new(
+                naga::valid::ValidationFlags::all(),
+                naga::valid::Capabilities::empty(),
+            )
+            .validate(&module)
+            .unwrap_or_else(|e| panic!("{kind:?}: {}", e.emit_to_string(&source)));
+            for entry in ["vs_main", "fs_main"] {
+                assert!(module.entry_points.iter().any(|e| e.name == entry), "{kind:?} {entry}");
+            }
+        }
+    }
+}
