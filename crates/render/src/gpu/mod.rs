@@ -1,0 +1,515 @@
+//! The GPU backend (cargo feature `gpu`): draws a render list with wgpu.
+//!
+//! Paths are tessellated by lyon and cached per Graphics (while the scale stays within
+//! [`SCALE_BAND`] of the one they were made for), so a frame where only transforms and
+//! colour transforms change tessellates nothing. Each path becomes a mesh plus
+//! a small record (matrix, colour transform, paint) in a float texture; the WGSL programs in
+//! `crates/render/shaders/` apply the matrix, colour transform and paint per pixel, with the
+//! CPU backend's arithmetic (gradients sampled at pixel centres through Flash's 256-entry
+//! ramp, premultiplied blending on encoded values). Consecutive solid paths share one draw,
+//! and so do consecutive gradient paths (their ramps are rows of one atlas texture).
+//! Anti-aliasing is MSAA, chosen by the list's [`StageQuality`].
+//!
+//! Without any adapter [`GpuRenderer::new_headless`] returns [`GpuError::NoAdapter`];
+//! [`Renderer::gpu_or_cpu`] falls back to the [`CpuRenderer`](crate::CpuRenderer) then.
+
+mod cache;
+mod context;
+mod error;
+mod fallback;
+mod frame;
+mod pipelines;
+mod ramps;
+mod resources;
+mod tessellate;
+
+pub use cache::SCALE_BAND;
+pub use error::GpuError;
+pub use fallback::Renderer;
+
+use crate::error::{MAX_DIMENSION, RenderError};
+use context::Gpu;
+use frame::{Element, FrameBuilder, PaintSource};
+use image::RgbaImage;
+use kinetica_core::Matrix;
+use kinetica_core::render_list::RenderList;
+use kinetica_core::stage::StageQuality;
+use pipelines::{PaintKind, Pipelines};
+use ramps::RampAtlas;
+use resources::{
+    Attachment, GroupBuffers, PaintTexture, RECORDS_PER_ROW, Records, attachment, build_group,
+    paint_texture, read_texture,
+};
+use std::collections::HashMap;
+use std::hash::{Hash, Hasher};
+
+/// The format of the headless target: plain UNORM, so blending works on encoded values as
+/// it does on the CPU.
+pub const HEADLESS_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+
+/// One batch of the frame: a run of elements sharing a pipeline and paint texture.
+struct Draw {
+    kind: PaintKind,
+    group: u64,
+    paint: Option<PaintKey>,
+    first_record: u32,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, Hash)]
+enum PaintKey {
+    /// The gradient ramp atlas.
+    Ramps,
+    Bitmap(u64),
+}
+
+/// Draws render lists with wgpu, headlessly (readback to an image) or into a texture view
+/// the host owns (an egui texture, a game's surface), on the host's device if it has one.
+pub struct GpuRenderer {
+    gpu: Gpu,
+    owns_device: bool,
+    format: wgpu::TextureFormat,
+    pipelines: Pipelines,
+    globals: wgpu::Buffer,
+    records: Option<Records>,
+    frames: FrameBuilder,
+    frame: u64,
+    groups: HashMap<u64, GroupBuffers>,
+    textures: HashMap<PaintKey, PaintTexture>,
+    ramps: Option<RampAtlas>,
+    msaa: Option<Attachment>,
+    resolve: Option<Attachment>,
+    draws_last_frame: usize,
+    /// Paths dropped from the last frame because the record texture could not hold them.
+    overflow: Option<(usize, usize)>,
+}
+
+impl std::fmt::Debug for GpuRenderer {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("GpuRenderer")
+            .field("adapter", &self.adapter_name())
+            .field("format", &self.format)
+            .finish_non_exhaustive()
+    }
+}
+
+impl GpuRenderer {
+    /// A renderer on its own device, for headless rendering with [`render`](Self::render).
+    /// The adapter comes from `WGPU_BACKEND` (e.g. `vulkan`, `gl`) when set, else the best
+    /// of all backends, else a software fallback adapter.
+    ///
+    /// # Errors
+    /// [`GpuError::NoAdapter`] when no adapter exists, [`GpuError::RequestDevice`] when the
+    /// adapter cannot open a device.
+    pub fn new_headless() -> Result<GpuRenderer, GpuError> {
+        let gpu = Gpu::headless(HEADLESS_FORMAT)?;
+        Ok(GpuRenderer::from_gpu(gpu, HEADLESS_FORMAT, true))
+    }
+
+    /// A renderer on the host's device and queue (e.g. egui-wgpu's), drawing into views of
+    /// `format` with [`render_to_view`](Self::render_to_view). [`render`](Self::render) still
+    /// works and reads back through its own texture.
+    ///
+    /// Without the adapter the renderer assumes only the sample counts WebGPU guarantees
+    /// (1 and 4), so `Medium` and `Best` use 4. For `*Srgb` formats the shaders write linear
+    /// values, so opaque colours store the same bytes as the CPU backend; blending then
+    /// happens in linear light, so translucent edges differ slightly.
+    pub fn with_device(
+        device: wgpu::Device,
+        queue: wgpu::Queue,
+        format: wgpu::TextureFormat,
+    ) -> GpuRenderer {
+        GpuRenderer::from_gpu(Gpu::wrap(device, queue, None, vec![1, 4], false), format, false)
+    }
+
+    fn from_gpu(gpu: Gpu, format: wgpu::TextureFormat, owns_device: bool) -> GpuRenderer {
+        let pipelines = Pipelines::new(&gpu.device);
+        let globals = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("kinetica globals"),
+            size: 16,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        GpuRenderer {
+            gpu,
+            owns_device,
+            format,
+            pipelines,
+            globals,
+            records: None,
+            frames: FrameBuilder::default(),
+            frame: 0,
+            groups: HashMap::new(),
+            textures: HashMap::new(),
+            ramps: None,
+            msaa: None,
+            resolve: None,
+            draws_last_frame: 0,
+            overflow: None,
+        }
+    }
+
+    /// The adapter's name (e.g. "llvmpipe (LLVM 15.0.6, 256 bits)") and backend, when this
+    /// renderer chose the adapter.
+    pub fn adapter_name(&self) -> Option<String> {
+        self.gpu.adapter.as_ref().map(|a| format!("{} ({:?})", a.name, a.backend))
+    }
+
+    /// The adapter's full description, when this renderer chose the adapter.
+    pub fn adapter_info(&self) -> Option<&wgpu::AdapterInfo> {
+        self.gpu.adapter.as_ref()
+    }
+
+    /// The device drawn with.
+    pub fn device(&self) -> &wgpu::Device {
+        &self.gpu.device
+    }
+
+    /// The queue drawn with.
+    pub fn queue(&self) -> &wgpu::Queue {
+        &self.gpu.queue
+    }
+
+    /// MSAA samples per pixel used for `quality` on this device.
+    pub fn sample_count(&self, quality: StageQuality) -> u32 {
+        self.gpu.samples_for(quality)
+    }
+
+    /// How many path tessellations the last frame needed (0 when every mesh came from the
+    /// cache, as when only transforms and colour transforms change).
+    pub fn tessellations_last_frame(&self) -> usize {
+        self.frames.cache.last_frame()
+    }
+
+    /// How many draw calls the last frame issued (consecutive solid paths share one, and so
+    /// do consecutive gradient paths).
+    pub fn draw_calls_last_frame(&self) -> usize {
+        self.draws_last_frame
+    }
+
+    /// Turns the tessellation cache off (every frame tessellates everything) or back on; for
+    /// measuring what the cache saves.
+    pub fn set_tessellation_cache(&mut self, enabled: bool) {
+        self.frames.cache.disabled = !enabled;
+    }
+
+    /// Renders `list` at the stage's size on its background colour and reads it back.
+    ///
+    /// # Errors
+    /// [`GpuError::Render`] with [`RenderError::InvalidSize`] for an empty or oversized stage;
+    /// [`GpuError::DeviceLost`] when the device was lost (a headless renderer has already
+    /// made a new device, so the next call works); [`GpuError::Wgpu`] or
+    /// [`GpuError::Readback`] when the GPU reported an error.
+    pub fn render(&mut self, list: &RenderList<'_>) -> Result<RgbaImage, GpuError> {
+        self.render_scaled(list, 1.0)
+    }
+
+    /// Renders `list` with every length multiplied by `scale`, as
+    /// [`CpuRenderer::render_scaled`](crate::CpuRenderer::render_scaled).
+    ///
+    /// # Errors
+    /// As [`render`](Self::render), and [`RenderError::InvalidScale`] for a scale that is not
+    /// positive and finite.
+    pub fn render_scaled(
+        &mut self,
+        list: &RenderList<'_>,
+        scale: f64,
+    ) -> Result<RgbaImage, GpuError> {
+        if !(scale.is_finite() && scale > 0.0) {
+            return Err(RenderError::InvalidScale(scale).into());
+        }
+        let (w, h) = ((list.width * scale).ceil(), (list.height * scale).ceil());
+        let ok = |v: f64| v.is_finite() && v >= 1.0 && v <= f64::from(MAX_DIMENSION);
+        if !(ok(w) && ok(h)) {
+            return Err(RenderError::InvalidSize { width: w, height: h }.into());
+        }
+        self.check_device()?;
+        let (w, h) = (w as u32, h as u32);
+        let format = HEADLESS_FORMAT;
+        let resolve = attachment(&self.gpu.device, &mut self.resolve, (w, h, 1), format, true);
+        let view = resolve.view.clone();
+        let texture = resolve.texture.clone();
+        self.draw(list, &view, (w, h), format, &Matrix::scaling(scale, scale))?;
+        self.read_back(&texture, w, h)
+    }
+
+    /// Draws `list` into `target` (a view of a `width`×`height` texture in the format given
+    /// to [`with_device`](Self::with_device), or [`HEADLESS_FORMAT`]), the stage scaled to
+    /// fill it. A 0×0 target (a minimised window) draws nothing and is not an error.
+    ///
+    /// # Errors
+    /// [`GpuError::DeviceLost`] or [`GpuError::Wgpu`] as for [`render`](Self::render).
+    pub fn render_to_view(
+        &mut self,
+        list: &RenderList<'_>,
+        target: &wgpu::TextureView,
+        width: u32,
+        height: u32,
+    ) -> Result<(), GpuError> {
+        if width == 0 || height == 0 || !(list.width > 0.0 && list.height > 0.0) {
+            return Ok(());
+        }
+        self.check_device()?;
+        let view = Matrix::scaling(f64::from(width) / list.width, f64::from(height) / list.height);
+        self.draw(list, target, (width, height), self.format, &view)
+    }
+
+    /// The CPU half of a frame without drawing: tessellation (through the cache), records
+    /// and batches, and their uploads. [`render_to_view`](Self::render_to_view) does this
+    /// and then encodes and submits the draws; benchmarks time it alone.
+    ///
+    /// Returns the number of draw calls the frame would issue.
+    pub fn prepare(&mut self, list: &RenderList<'_>, view: &Matrix) -> usize {
+        let draws = self.prepare_draws(list, view).len();
+        self.draws_last_frame = draws;
+        draws
+    }
+
+    fn check_device(&mut self) -> Result<(), GpuError> {
+        if !self.gpu.is_lost() {
+            return Ok(());
+        }
+        if self.owns_device
+            && let Ok(gpu) = Gpu::headless(HEADLESS_FORMAT)
+        {
+            *self = GpuRenderer::from_gpu(gpu, HEADLESS_FORMAT, true);
+        }
+        Err(GpuError::DeviceLost)
+    }
+
+    fn prepare_draws(&mut self, list: &RenderList<'_>, view: &Matrix) -> Vec<Draw> {
+        self.frame += 1;
+        let frame = self.frame;
+        let mut elements: Vec<Element<'_>> = Vec::new();
+        self.frames.build(list, view, &mut elements);
+        let max = RECORDS_PER_ROW * self.gpu.device.limits().max_texture_dimension_2d as usize;
+        self.overflow = None;
+        if elements.len() > max {
+            self.overflow = Some((elements.len(), max));
+            elements.clear();
+        }
+        if let Err(max) =
+            RampAtlas::assign(&mut self.ramps, &self.gpu, &self.pipelines, &mut elements)
+        {
+            self.overflow = Some((elements.len(), max));
+            elements.clear();
+        }
+        Records::upload(&mut self.records, &self.gpu, &self.pipelines, &self.globals, &elements);
+        let device = &self.gpu.device;
+        let mut draws = Vec::new();
+        let mut start = 0;
+        while start < elements.len() {
+            let kind = elements[start].paint.kind();
+            let mut end = start + 1;
+            if kind != PaintKind::Bitmap {
+                while end < elements.len() && elements[end].paint.kind() == kind {
+                    end += 1;
+                }
+            }
+            let run = &elements[start..end];
+            let signature: Vec<u64> = run.iter().map(|e| e.mesh.id).collect();
+            let mut hasher = std::collections::hash_map::DefaultHasher::new();
+            signature.hash(&mut hasher);
+            let group = hasher.finish();
+            let entry = self.groups.entry(group);
+            let buffers = match entry {
+                std::collections::hash_map::Entry::Occupied(o)
+                    if o.get().signature == signature =>
+                {
+                    o.into_mut()
+                }
+                e => {
+                    let built = build_group(device, run, signature);
+                    match e {
+                        std::collections::hash_map::Entry::Occupied(mut o) => {
+                            o.insert(built);
+                            o.into_mut()
+                        }
+                        std::collections::hash_map::Entry::Vacant(v) => v.insert(built),
+                    }
+                }
+            };
+            buffers.frame = frame;
+            let paint = match run[0].paint {
+                PaintSource::Solid => None,
+                PaintSource::Gradient { .. } => Some(PaintKey::Ramps),
+                PaintSource::Bitmap(key) => {
+                    let k = PaintKey::Bitmap(key);
+                    let Some(data) = list.bitmaps.get(key) else {
+                        start = end;
+                        continue;
+                    };
+                    let fresh = self.textures.get(&k).is_some_and(|t| t.version == data.version());
+                    if !fresh {
+                        let texels: Vec<u8> = data
+                            .pixels()
+                            .iter()
+                            .flat_map(|&c| {
+                                let [a, r, g, b] = c.to_be_bytes();
+                                [r, g, b, a]
+                            })
+                            .collect();
+                        let t = paint_texture(
+                            &self.gpu,
+                            &self.pipelines,
+                            data.width(),
+                            data.height(),
+                            &texels,
+                            data.version(),
+                        );
+                        self.textures.insert(k, t);
+                    }
+                    if let Some(t) = self.textures.get_mut(&k) {
+                        t.frame = frame;
+                    }
+                    Some(k)
+                }
+            };
+            draws.push(Draw { kind, group, paint, first_record: start as u32 });
+            start = end;
+        }
+        self.groups.retain(|_, g| g.frame == frame);
+        self.textures.retain(|_, t| t.frame == frame);
+        draws
+    }
+
+    fn draw(
+        &mut self,
+        list: &RenderList<'_>,
+        target: &wgpu::TextureView,
+        size: (u32, u32),
+        format: wgpu::TextureFormat,
+        view: &Matrix,
+    ) -> Result<(), GpuError> {
+        let oom = self.gpu.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
+        let validation = self.gpu.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        self.encode(list, target, size, format, view);
+        if let Some((paths, max)) = self.overflow {
+            return Err(GpuError::TooManyPaths { paths, max });
+        }
+        let caught = pollster::block_on(validation.pop()).or(pollster::block_on(oom.pop()));
+        // A lost device fails validation too; report the loss, which is what to act on.
+        if self.gpu.is_lost() {
+            return self.check_device();
+        }
+        if let Some(e) = caught {
+            return Err(GpuError::Wgpu(e.to_string()));
+        }
+        self.check_errors()
+    }
+
+    fn encode(
+        &mut self,
+        list: &RenderList<'_>,
+        target: &wgpu::TextureView,
+        (w, h): (u32, u32),
+        format: wgpu::TextureFormat,
+        view: &Matrix,
+    ) {
+        let draws = self.prepare_draws(list, view);
+        let samples = self.gpu.samples_for(list.quality);
+        let srgb = u32::from(format.is_srgb());
+        let globals: [u32; 4] = [(w as f32).to_bits(), (h as f32).to_bits(), srgb, 0];
+        self.gpu.queue.write_buffer(&self.globals, 0, bytemuck::cast_slice(&globals));
+        for kind in [PaintKind::Solid, PaintKind::Gradient, PaintKind::Bitmap] {
+            self.pipelines.get(&self.gpu.device, format, samples, kind);
+        }
+        let msaa = (samples > 1).then(|| {
+            attachment(&self.gpu.device, &mut self.msaa, (w, h, samples), format, false)
+                .view
+                .clone()
+        });
+        let (r, g, b) = kinetica_core::geom::color::extract24(list.background);
+        let mut clear = [r, g, b].map(|c| f64::from(c) / 255.0);
+        if format.is_srgb() {
+            clear = clear
+                .map(|c| if c <= 0.04045 { c / 12.92 } else { ((c + 0.055) / 1.055).powf(2.4) });
+        }
+        let mut encoder = self
+            .gpu
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("kinetica") });
+        {
+            let (view, resolve_target) = match &msaa {
+                Some(m) => (m, Some(target)),
+                None => (target, None),
+            };
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("kinetica stage"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view,
+                    depth_slice: None,
+                    resolve_target,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color {
+                            r: clear[0],
+                            g: clear[1],
+                            b: clear[2],
+                            a: 1.0,
+                        }),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: None,
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            if let Some(records) = &self.records {
+                pass.set_bind_group(0, &records.bind_group, &[]);
+            }
+            let mut current = None;
+            for d in &draws {
+                let (Some(group), Some(pipeline)) =
+                    (self.groups.get(&d.group), self.pipelines.built(format, samples, d.kind))
+                else {
+                    continue;
+                };
+                if current != Some(d.kind) {
+                    pass.set_pipeline(pipeline);
+                    current = Some(d.kind);
+                }
+                match d.paint {
+                    None => {}
+                    Some(PaintKey::Ramps) => {
+                        let Some(atlas) = &self.ramps else { continue };
+                        pass.set_bind_group(1, &atlas.bind_group, &[]);
+                    }
+                    Some(k) => {
+                        let Some(t) = self.textures.get(&k) else { continue };
+                        pass.set_bind_group(1, &t.bind_group, &[]);
+                    }
+                }
+                pass.set_vertex_buffer(0, group.vertices.slice(..));
+                pass.set_index_buffer(group.indices.slice(..), wgpu::IndexFormat::Uint32);
+                pass.draw_indexed(0..group.index_count, 0, d.first_record..d.first_record + 1);
+            }
+        }
+        self.draws_last_frame = draws.len();
+        self.gpu.queue.submit([encoder.finish()]);
+    }
+
+    fn check_errors(&mut self) -> Result<(), GpuError> {
+        if self.gpu.is_lost() {
+            return self.check_device();
+        }
+        let errors = self.gpu.take_errors();
+        if errors.is_empty() { Ok(()) } else { Err(GpuError::Wgpu(errors.join("; "))) }
+    }
+
+    fn read_back(
+        &mut self,
+        texture: &wgpu::Texture,
+        w: u32,
+        h: u32,
+    ) -> Result<RgbaImage, GpuError> {
+        let (result, caught) = self.gpu.scoped(|| read_texture(&self.gpu, texture, w, h));
+        if self.gpu.is_lost() {
+            return self.check_device().and(Err(GpuError::DeviceLost));
+        }
+        if let Some(e) = caught {
+            return Err(GpuError::Wgpu(e));
+        }
+        self.check_errors()?;
+        result
+    }
+}
