@@ -57,7 +57,8 @@ pub struct RenderArgs {
     /// An input script replayed into the stage (one `FRAME EVENT ARGS…` per line).
     #[arg(long, value_name = "SCRIPT")]
     pub input: Option<PathBuf>,
-    /// The renderer.
+    /// The renderer: cpu (tiny-skia) or gpu (wgpu on this machine's adapter; an error when
+    /// there is none).
     #[arg(long, value_enum, default_value_t = Backend::Cpu)]
     pub backend: Backend,
     /// Output pixels per stage pixel.

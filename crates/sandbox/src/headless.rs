@@ -7,6 +7,8 @@ use image::{Delay, Frame, RgbaImage};
 use kinetica_core::stage::InputScript;
 use kinetica_demos::{DemoEntry, RunningDemo};
 use kinetica_render::CpuRenderer;
+#[cfg(feature = "gpu")]
+use kinetica_render::GpuRenderer;
 use std::fs::File;
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -25,7 +27,9 @@ pub enum Backend {
     /// tiny-skia on the CPU (always available, the reference).
     #[default]
     Cpu,
-    /// wgpu on the GPU; this build has no GPU backend yet and reports an error.
+    /// wgpu on the GPU (`GpuRenderer`, headless on the machine's adapter). Without an
+    /// adapter, or in a build without the `gpu` feature, `render` fails with a one-line error
+    /// instead of falling back, so a script asking for the GPU never silently gets the CPU.
     Gpu,
 }
 
@@ -89,9 +93,6 @@ pub fn apply_params(demo: &mut dyn RunningDemo, params: &[(String, f64)]) -> Res
 /// Runs the job: start the demo, set parameters, advance `frames` frames feeding the script,
 /// and write the requested files.
 pub fn render(job: &RenderJob) -> Result<RenderReport, CliError> {
-    if job.backend == Backend::Gpu {
-        return Err(CliError::failure("GPU backend not available in this build"));
-    }
     if job.out.is_none() && job.gif.is_none() {
         return Err(CliError::usage("render needs --out FILE.png, --gif FILE.gif or both"));
     }
@@ -114,7 +115,8 @@ pub fn render(job: &RenderJob) -> Result<RenderReport, CliError> {
     let mut demo = start_demo(entry, job.seed)?;
     apply_params(demo.as_mut(), &job.params)?;
 
-    let mut renderer = CpuRenderer::new();
+    // After every cheap check, so a usage error never waits for a device.
+    let mut renderer = Drawer::new(job.backend)?;
     let mut trace = demo.take_trace();
     // The GIF is encoded into memory and written at the end; its file is created first so a
     // bad path fails before a long run rather than after.
@@ -170,10 +172,41 @@ fn write_error(path: &Path, e: &dyn std::fmt::Display) -> CliError {
     CliError::failure(format!("cannot write {}: {e}", path.display()))
 }
 
+/// The backend a render job draws with.
+enum Drawer {
+    Cpu(CpuRenderer),
+    #[cfg(feature = "gpu")]
+    Gpu(Box<GpuRenderer>),
+}
+
+impl Drawer {
+    /// Opens the backend; the GPU one needs an adapter and reports its absence.
+    fn new(backend: Backend) -> Result<Drawer, CliError> {
+        match backend {
+            Backend::Cpu => Ok(Drawer::Cpu(CpuRenderer::new())),
+            #[cfg(feature = "gpu")]
+            Backend::Gpu => GpuRenderer::new_headless()
+                .map(|g| Drawer::Gpu(Box::new(g)))
+                .map_err(|e| CliError::failure(format!("--backend gpu: {e}"))),
+            #[cfg(not(feature = "gpu"))]
+            Backend::Gpu => Err(CliError::failure(
+                "--backend gpu: this build has no GPU backend (built without the `gpu` feature)",
+            )),
+        }
+    }
+}
+
 /// Draws the demo's current frame.
-fn draw(r: &mut CpuRenderer, demo: &dyn RunningDemo, scale: f64) -> Result<RgbaImage, CliError> {
-    r.render_scaled(&demo.render_list(), scale)
-        .map_err(|e| CliError::failure(format!("cannot render frame {}: {e}", demo.frame())))
+fn draw(r: &mut Drawer, demo: &dyn RunningDemo, scale: f64) -> Result<RgbaImage, CliError> {
+    let list = demo.render_list();
+    let fail = |e: &dyn std::fmt::Display| {
+        CliError::failure(format!("cannot render frame {}: {e}", demo.frame()))
+    };
+    match r {
+        Drawer::Cpu(c) => c.render_scaled(&list, scale).map_err(|e| fail(&e)),
+        #[cfg(feature = "gpu")]
+        Drawer::Gpu(g) => g.render_scaled(&list, scale).map_err(|e| fail(&e)),
+    }
 }
 
 /// An animated GIF encoded frame by frame, so long runs do not hold every image.
