@@ -1,10 +1,15 @@
 //! The desktop app: the catalog on the left, the stage in the centre, parameters, time
 //! controls, trace and overlays on the right, the frame-time graph at the bottom.
 //!
-//! The stage is drawn by the CPU backend and uploaded as an egui texture whenever the demo
-//! advances; the demo advances on a fixed step (its frame rate times the speed), not once
-//! per UI refresh.
+//! The stage is drawn by the GPU backend on eframe's wgpu device into its own offscreen
+//! texture (its own MSAA, the size of the stage on screen) that egui shows as a native
+//! texture ([`gpu_stage`]). Without a wgpu render state, in a build without the `gpu`
+//! feature, or once the GPU backend reports an error, the CPU backend draws it instead and
+//! the image is uploaded as an egui texture; the status bar says which. The demo advances
+//! on a fixed step (its frame rate times the speed), not once per UI refresh.
 
+#[cfg(feature = "gpu")]
+pub mod gpu_stage;
 mod graph;
 pub mod keys;
 pub mod overlay;
@@ -14,8 +19,9 @@ use crate::clock::{FixedStep, SPEED_RANGE};
 use crate::error::CliError;
 use eframe::egui::{
     self, Color32, ColorImage, Event, EventFilter, Id, Key, Modifiers, PointerButton, Rect, Sense,
-    Stroke, StrokeKind, TextureHandle, TextureOptions, ViewportCommand, pos2, vec2,
+    Stroke, StrokeKind, TextureHandle, TextureId, TextureOptions, ViewportCommand, pos2, vec2,
 };
+use eframe::egui_wgpu::RenderState;
 use graph::{FrameTimes, Sample};
 use kinetica_core::stage::RawInput;
 use kinetica_demos::{self as demos, DemoEntry, Overlay, RunningDemo};
@@ -103,6 +109,17 @@ struct SmokeState {
     demo: String,
 }
 
+/// Which backend draws the stage, and why the CPU one when it is.
+#[derive(Debug, Clone, PartialEq, Eq)]
+enum StageBackend {
+    /// Not decided yet: the first UI frame looks for eframe's wgpu render state.
+    Undecided,
+    /// The GPU backend into an offscreen texture, at this many MSAA samples.
+    Gpu { samples: u32 },
+    /// The CPU backend, uploaded as an egui texture, for this reason.
+    Cpu(String),
+}
+
 /// The running app.
 struct SandboxApp {
     entry: &'static DemoEntry,
@@ -110,7 +127,16 @@ struct SandboxApp {
     seed: u64,
     clock: FixedStep,
     renderer: CpuRenderer,
+    /// The CPU backend's image as an egui texture (the fallback path).
     texture: Option<TextureHandle>,
+    /// The GPU stage: renderer on eframe's device and its offscreen texture.
+    #[cfg(feature = "gpu")]
+    gpu: Option<gpu_stage::GpuStage>,
+    /// The egui id of the GPU stage's texture, once drawn.
+    gpu_texture: Option<TextureId>,
+    /// The physical size the GPU texture was last drawn at.
+    gpu_size: (u32, u32),
+    backend: StageBackend,
     /// The demo frame the texture shows, `None` when it must be redrawn.
     texture_frame: Option<u64>,
     search: String,
@@ -154,6 +180,11 @@ impl SandboxApp {
             clock,
             renderer: CpuRenderer::new(),
             texture: None,
+            #[cfg(feature = "gpu")]
+            gpu: None,
+            gpu_texture: None,
+            gpu_size: (0, 0),
+            backend: StageBackend::Undecided,
             texture_frame: None,
             search: String::new(),
             trace: VecDeque::new(),
@@ -243,11 +274,69 @@ impl SandboxApp {
         self.demo.queue_input(input);
     }
 
-    /// Renders the stage into the texture if the demo changed since the last upload.
-    fn refresh_texture(&mut self, ctx: &egui::Context) -> f64 {
+    /// Picks the stage's backend on the first frame: the GPU one on eframe's device when
+    /// there is a wgpu render state and the renderer builds on it, else the CPU one.
+    fn choose_backend(&mut self, render_state: Option<&RenderState>) {
+        if self.backend != StageBackend::Undecided {
+            return;
+        }
+        #[cfg(feature = "gpu")]
+        {
+            self.backend = match render_state.map(gpu_stage::GpuStage::new) {
+                Some(Ok(g)) => {
+                    let samples = g.samples(self.demo.render_list().quality);
+                    self.gpu = Some(g);
+                    StageBackend::Gpu { samples }
+                }
+                Some(Err(e)) => StageBackend::Cpu(format!("the GPU renderer failed: {e}")),
+                None => StageBackend::Cpu("eframe has no wgpu render state".to_string()),
+            };
+        }
+        #[cfg(not(feature = "gpu"))]
+        {
+            let _ = render_state;
+            self.backend = StageBackend::Cpu("built without the `gpu` feature".to_string());
+        }
+    }
+
+    /// Redraws the stage if the demo changed since the last draw (or, on the GPU, the size
+    /// on screen did), and returns the milliseconds spent and the texture to show. A GPU
+    /// error switches to the CPU backend for good and says why in the status bar.
+    fn refresh_texture(
+        &mut self,
+        ctx: &egui::Context,
+        size: (u32, u32),
+    ) -> (f64, Option<TextureId>) {
         let frame = self.demo.frame();
+        #[cfg(feature = "gpu")]
+        if let Some(g) = &mut self.gpu {
+            if self.gpu_texture.is_some()
+                && self.texture_frame == Some(frame)
+                && (self.gpu_size == size || size.0 == 0 || size.1 == 0)
+            {
+                return (0.0, self.gpu_texture);
+            }
+            let t0 = Instant::now();
+            match g.draw(&self.demo.render_list(), size) {
+                Ok(id) => {
+                    self.gpu_texture = id;
+                    self.gpu_size = size;
+                    self.texture_frame = Some(frame);
+                    return (t0.elapsed().as_secs_f64() * 1000.0, id);
+                }
+                Err(e) => {
+                    self.gpu = None;
+                    self.gpu_texture = None;
+                    self.texture_frame = None;
+                    self.backend = StageBackend::Cpu(format!("the GPU stage failed: {e}"));
+                    self.message = format!("GPU stage failed, switched to the CPU backend: {e}");
+                }
+            }
+        }
+        let _ = size;
+        let id = |t: &Option<TextureHandle>| t.as_ref().map(TextureHandle::id);
         if self.texture.is_some() && self.texture_frame == Some(frame) {
-            return 0.0;
+            return (0.0, id(&self.texture));
         }
         let t0 = Instant::now();
         match self.renderer.render(&self.demo.render_list()) {
@@ -265,13 +354,23 @@ impl SandboxApp {
             Err(e) => self.message = format!("render failed: {e}"),
         }
         self.texture_frame = Some(frame);
-        t0.elapsed().as_secs_f64() * 1000.0
+        (t0.elapsed().as_secs_f64() * 1000.0, id(&self.texture))
+    }
+
+    /// The stage at its own size, from the backend that draws it on screen.
+    fn render_stage_image(&mut self) -> Result<image::RgbaImage, String> {
+        let list = self.demo.render_list();
+        #[cfg(feature = "gpu")]
+        if let Some(g) = &mut self.gpu {
+            return g.renderer().render(&list).map_err(|e| e.to_string());
+        }
+        self.renderer.render(&list).map_err(|e| e.to_string())
     }
 
     fn screenshot(&mut self) {
         let name = format!("kinetica-{}-frame{}.png", self.entry.info.id, self.demo.frame());
         let path = self.screenshot_dir.join(name);
-        self.message = match self.renderer.render(&self.demo.render_list()) {
+        self.message = match self.render_stage_image() {
             Ok(img) => match img.save(&path) {
                 Ok(()) => format!("saved {}", path.display()),
                 Err(e) => format!("cannot save {}: {e}", path.display()),
@@ -427,15 +526,12 @@ impl SandboxApp {
 
     fn status_bar(&self, ui: &mut egui::Ui) {
         ui.horizontal(|ui| {
-            let backend = if self.software {
-                format!(
-                    "no GPU adapter: software fallback ({}); stage on the CPU backend",
-                    self.adapter
-                )
+            let ui_on = if self.software {
+                format!("UI on {} (software rasteriser, no hardware GPU)", self.adapter)
             } else {
-                format!("UI on {}; stage on the CPU backend", self.adapter)
+                format!("UI on {}", self.adapter)
             };
-            ui.label(backend);
+            ui.label(format!("{ui_on}; {}", self.backend_line()));
             ui.separator();
             ui.label(format!("{} · frame {}", self.entry.info.id, self.demo.frame()));
             if ui.memory(|m| m.has_focus(self.stage_id)) {
@@ -447,6 +543,17 @@ impl SandboxApp {
                 ui.label(&self.message);
             }
         });
+    }
+
+    /// What draws the stage, for the status bar.
+    fn backend_line(&self) -> String {
+        match &self.backend {
+            StageBackend::Undecided => "stage backend not chosen yet".to_string(),
+            StageBackend::Gpu { samples } => {
+                format!("stage on the GPU backend ({samples}× MSAA, offscreen texture)")
+            }
+            StageBackend::Cpu(why) => format!("stage on the CPU backend ({why})"),
+        }
     }
 
     /// While the stage has focus, Tab and the arrows are the demo's keys (Esc still hands
@@ -485,19 +592,23 @@ impl SandboxApp {
         let n = self.clock.tick(dt);
         self.step_frames(n);
         let step_ms = t0.elapsed().as_secs_f64() * 1000.0;
-        let render_ms = self.refresh_texture(ui.ctx());
+        let ppp = ui.ctx().pixels_per_point();
+        #[cfg(feature = "gpu")]
+        let size = gpu_stage::physical_size((view.rect.width(), view.rect.height()), ppp);
+        #[cfg(not(feature = "gpu"))]
+        let size = (0, 0);
+        let (render_ms, texture) = self.refresh_texture(ui.ctx(), size);
 
         let painter = ui.painter_at(view.rect.expand(2.0));
-        if let Some(t) = &self.texture {
+        if let Some(t) = texture {
             let uv = Rect::from_min_max(pos2(0.0, 0.0), pos2(1.0, 1.0));
-            painter.image(t.id(), view.rect, uv, Color32::WHITE);
+            painter.image(t, view.rect, uv, Color32::WHITE);
         }
         let outline =
             if focused { ui.visuals().selection.stroke } else { Stroke::new(1.0, Color32::GRAY) };
         painter.rect_stroke(view.rect, 0.0, outline, StrokeKind::Outside);
         self.paint_overlays(&ui.painter_at(view.rect), &view);
 
-        let ppp = ui.ctx().pixels_per_point();
         let r = view.rect;
         self.smoke.stage_px = [
             (r.min.x * ppp).round() as i64,
@@ -615,13 +726,15 @@ impl SandboxApp {
         let (px, py) = s.pointer_last;
         let text = format!(
             "demo {}\nstage {x} {y} {pw} {ph}\nstage_size {w} {h}\npointer_inputs {}\n\
-             pointer_last {px:.1} {py:.1}\nkey_inputs {}\nframes {}\nadapter {}{}\n",
+             pointer_last {px:.1} {py:.1}\nkey_inputs {}\nframes {}\nadapter {}{}\n\
+             stage_backend {}\n",
             s.demo,
             s.pointer_inputs,
             s.key_inputs,
             s.frames,
             self.adapter,
-            if self.software { " (software)" } else { "" }
+            if self.software { " (software)" } else { "" },
+            self.backend_line()
         );
         if self.smoke_written.as_deref() != Some(text.as_str()) {
             // Written whole to a temporary file and renamed, so a reader never sees half.
@@ -634,10 +747,11 @@ impl SandboxApp {
 }
 
 impl eframe::App for SandboxApp {
-    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         let now = Instant::now();
         let dt = self.last_tick.map_or(0.0, |t| (now - t).as_secs_f64());
         self.last_tick = Some(now);
+        self.choose_backend(frame.wgpu_render_state());
         self.show(ui, dt);
     }
 }
@@ -692,14 +806,17 @@ mod tests {
     struct Harness {
         ctx: egui::Context,
         app: SandboxApp,
+        /// The textures the last frame painted meshes with.
+        painted: Vec<egui::TextureId>,
     }
 
     impl Harness {
         fn new(id: &str) -> Harness {
             let entry = demos::find(id).unwrap();
             let demo = entry.create(1).unwrap();
-            let app = SandboxApp::new(entry, demo, AppOptions::default(), "test".into(), true);
-            Harness { ctx: egui::Context::default(), app }
+            let mut app = SandboxApp::new(entry, demo, AppOptions::default(), "test".into(), true);
+            app.choose_backend(None);
+            Harness { ctx: egui::Context::default(), app, painted: Vec::new() }
         }
 
         fn frame(&mut self, dt: f64, events: Vec<Event>) {
@@ -713,6 +830,14 @@ mod tests {
             let mut out = self.ctx.run_ui(input, |ui| app.show(ui, dt));
             // No painter here: the texture uploads are dropped on purpose.
             out.textures_delta.clear();
+            self.painted = out
+                .shapes
+                .iter()
+                .filter_map(|c| match &c.shape {
+                    egui::Shape::Mesh(m) => Some(m.texture_id),
+                    _ => None,
+                })
+                .collect();
         }
 
         /// The stage's rectangle on screen (points; the test context has 1 pixel per point).
@@ -819,6 +944,13 @@ mod tests {
         assert_eq!(h.app.demo.frame(), 0);
         h.frame(0.0, vec![]);
         assert!(h.app.texture.is_some(), "the stage was uploaded");
+        let id = h.app.texture.as_ref().map(TextureHandle::id).unwrap();
+        assert!(h.painted.contains(&id), "and painted");
+        assert_eq!(
+            h.app.backend,
+            StageBackend::Cpu("eframe has no wgpu render state".into()),
+            "without eframe's wgpu state the CPU backend draws the stage"
+        );
     }
 
     #[test]
@@ -846,5 +978,153 @@ mod tests {
         assert_eq!(super::decimals(0.001), 3);
         assert_eq!(super::decimals(0.29), 2);
         assert_eq!(super::decimals(1.0 / 3.0), 4);
+    }
+
+    /// A wgpu render state like eframe's, on a headless device with egui-wgpu's renderer;
+    /// `None` (skip) only when there is no adapter and `KINETICA_SKIP_GPU` is set.
+    #[cfg(feature = "gpu")]
+    fn render_state() -> Option<RenderState> {
+        use eframe::{egui_wgpu, wgpu};
+        let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle());
+        let adapter =
+            pollster::block_on(instance.request_adapter(&Default::default())).or_else(|_| {
+                pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
+                    force_fallback_adapter: true,
+                    ..Default::default()
+                }))
+            });
+        let adapter = match adapter {
+            Ok(a) => a,
+            Err(e) if std::env::var_os("KINETICA_SKIP_GPU").is_some() => {
+                eprintln!("SKIPPING the GPU stage test (KINETICA_SKIP_GPU set): {e}");
+                return None;
+            }
+            Err(e) => panic!(
+                "no wgpu adapter ({e}): install mesa-vulkan-drivers or set KINETICA_SKIP_GPU=1"
+            ),
+        };
+        let (device, queue) =
+            pollster::block_on(adapter.request_device(&Default::default())).expect("device");
+        let format = gpu_stage::FORMAT;
+        let renderer = egui_wgpu::Renderer::new(&device, format, Default::default());
+        Some(RenderState {
+            adapter,
+            available_adapters: Vec::new(),
+            instance,
+            device,
+            queue,
+            target_format: format,
+            renderer: std::sync::Arc::new(egui::mutex::RwLock::new(renderer)),
+        })
+    }
+
+    /// Copies a texture of [`gpu_stage::FORMAT`] back to an image.
+    #[cfg(feature = "gpu")]
+    fn read_back(rs: &RenderState, texture: &eframe::wgpu::Texture) -> image::RgbaImage {
+        use eframe::wgpu;
+        let (w, h) = (texture.width(), texture.height());
+        let row = (w * 4).div_ceil(256) * 256;
+        let buffer = rs.device.create_buffer(&wgpu::BufferDescriptor {
+            label: None,
+            size: u64::from(row * h),
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        let mut encoder = rs.device.create_command_encoder(&Default::default());
+        encoder.copy_texture_to_buffer(
+            texture.as_image_copy(),
+            wgpu::TexelCopyBufferInfo {
+                buffer: &buffer,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(row),
+                    rows_per_image: Some(h),
+                },
+            },
+            texture.size(),
+        );
+        rs.queue.submit([encoder.finish()]);
+        buffer.slice(..).map_async(wgpu::MapMode::Read, |r| r.expect("maps"));
+        rs.device.poll(wgpu::PollType::wait_indefinitely()).expect("poll");
+        let data = buffer.slice(..).get_mapped_range().expect("mapped");
+        let mut img = image::RgbaImage::new(w, h);
+        for y in 0..h {
+            let src = &data[(y * row) as usize..(y * row + w * 4) as usize];
+            img.as_mut()[(y * w * 4) as usize..((y + 1) * w * 4) as usize].copy_from_slice(src);
+        }
+        img
+    }
+
+    #[cfg(feature = "gpu")]
+    #[test]
+    fn the_gpu_stage_is_an_offscreen_native_texture_matching_the_cpu() {
+        use kinetica_render::{Tolerance, compare};
+        let Some(rs) = render_state() else { return };
+        let mut h = Harness::new("ch06-bouncing");
+        h.app.backend = StageBackend::Undecided;
+        h.app.choose_backend(Some(&rs));
+        assert_eq!(h.app.backend, StageBackend::Gpu { samples: 4 }, "High quality is 4× MSAA");
+        h.frame(0.0, vec![]);
+        h.frame(0.5, vec![]);
+        let id = h.app.gpu_texture.expect("the GPU stage drew");
+        assert!(matches!(id, egui::TextureId::User(_)), "a native texture: {id:?}");
+        assert!(rs.renderer.read().texture(&id).is_some(), "registered with egui-wgpu");
+        assert!(h.painted.contains(&id), "and painted as the stage image");
+        assert!(h.app.texture.is_none(), "nothing went through the CPU upload path");
+        // The offscreen texture has the stage's size on screen (1 pixel per point here).
+        let [_, _, w, hgt] = h.app.smoke.stage_px;
+        let g = h.app.gpu.as_ref().unwrap();
+        let t = g.texture().unwrap();
+        assert_eq!((i64::from(t.width()), i64::from(t.height())), (w, hgt));
+        assert!(h.app.backend_line().contains("GPU backend (4× MSAA"), "{}", h.app.backend_line());
+
+        // At the stage's own size it is the CPU image within the parity tolerances of
+        // tests/gpu_parity.rs: 3 levels but on anti-aliased edge pixels (the ball's outline;
+        // measured 207 on lavapipe, 2026-12-13; budget 260), 72 levels but on 14 (measured 11).
+        let list = h.app.demo.render_list();
+        let g = h.app.gpu.as_mut().unwrap();
+        g.draw(&list, (550, 400)).expect("draws");
+        let gpu = read_back(&rs, g.texture().unwrap());
+        let cpu = CpuRenderer::new().render(&list).unwrap();
+        let interior = compare(&cpu, &gpu, Tolerance::new(3, 260));
+        let shape = compare(&cpu, &gpu, Tolerance::new(72, 14));
+        eprintln!("GPU stage: interior {} shape {}", interior.outliers, shape.outliers);
+        assert!(interior.passed && shape.passed, "{interior}\n{shape}");
+
+        // Paused, an unchanged demo is not redrawn; a new size is.
+        h.app.clock.set_playing(false);
+        h.frame(0.0, vec![]);
+        let before = h.app.gpu_size;
+        assert_eq!(h.app.refresh_texture(&h.ctx, before).0, 0.0);
+        h.app.refresh_texture(&h.ctx, (300, 200));
+        assert_eq!(h.app.gpu_size, (300, 200));
+        assert_eq!(h.app.gpu.as_ref().unwrap().texture().unwrap().width(), 300);
+        assert_eq!(h.app.gpu_texture, Some(id), "the same egui id, updated in place");
+    }
+
+    #[cfg(feature = "gpu")]
+    #[test]
+    fn a_failing_gpu_stage_falls_back_to_the_cpu_and_says_so() {
+        let Some(rs) = render_state() else { return };
+        let mut h = Harness::new("ch06-bouncing");
+        h.app.backend = StageBackend::Undecided;
+        h.app.choose_backend(Some(&rs));
+        h.frame(0.1, vec![]);
+        assert!(h.app.gpu_texture.is_some());
+        // Device loss (a driver reset; here on purpose) must not freeze the stage: work on a
+        // lost device is silently dropped, so the stage notices the loss and moves to the CPU.
+        rs.device.destroy();
+        // wgpu reports the loss once the queue has drained; eframe's frames poll, as here.
+        let _ = rs.device.poll(eframe::wgpu::PollType::wait_indefinitely());
+        h.frame(0.5, vec![]);
+        assert!(
+            matches!(&h.app.backend, StageBackend::Cpu(why) if why.starts_with("the GPU stage failed")),
+            "{:?}",
+            h.app.backend
+        );
+        assert!(h.app.gpu.is_none() && h.app.gpu_texture.is_none());
+        let id = h.app.texture.as_ref().map(TextureHandle::id).expect("the CPU texture");
+        assert!(h.painted.contains(&id));
+        assert!(h.app.message.contains("switched to the CPU backend"), "{}", h.app.message);
     }
 }
