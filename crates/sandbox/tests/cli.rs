@@ -242,126 +242,144 @@ fn scripts_and_files_that_fail_are_runtime_errors() {
     assert!(m.contains("cannot write"), "{m}");
 }
 
-/// The GPU/CPU parity check of `tests/gpu_parity.rs` (root package): `interior` allows 3
-/// levels per channel except on `interior_budget` anti-aliased edge pixels; `shape` allows
-/// [`SHAPE_CHANNEL`] levels (4× MSAA's coverage steps against tiny-skia's analytic coverage)
-/// except on `shape_budget` pixels. A lost shape, cap or fill rule fails `shape`; a wrong
-/// colour, gradient or colour transform fails `interior`.
-fn assert_parity(
-    what: &str,
-    cpu: &image::RgbaImage,
-    gpu: &image::RgbaImage,
-    (interior_budget, shape_budget): (usize, usize),
-) {
-    use kinetica_render::{Tolerance, compare};
-    let interior = compare(cpu, gpu, Tolerance::new(3, interior_budget));
-    let shape = compare(cpu, gpu, Tolerance::new(SHAPE_CHANNEL, shape_budget));
-    eprintln!(
-        "{what}: interior outliers {} / {interior_budget}, shape outliers {} / {shape_budget}",
-        interior.outliers, shape.outliers
-    );
-    assert!(interior.passed, "{what}: GPU differs from CPU inside shapes: {interior}");
-    assert!(shape.passed, "{what}: GPU differs from CPU in shapes: {shape}");
-}
+/// `render --backend gpu`: parity with the CPU render, GIFs, and the no-adapter error.
+#[cfg(feature = "gpu")]
+mod gpu {
+    use super::*;
 
-/// Largest channel difference the shape check allows on an edge pixel (as the root
-/// package's parity test).
-const SHAPE_CHANNEL: u8 = 72;
-
-/// Runs `render --backend gpu` in-process; `None` (skipped) only when there is no adapter
-/// and `KINETICA_SKIP_GPU` is set, so a machine without a driver fails loudly otherwise.
-fn gpu_cli(args: &[&str]) -> Option<String> {
-    let mut argv = args.to_vec();
-    argv.extend(["--backend", "gpu"]);
-    match cli(&argv) {
-        Ok(out) => Some(out),
-        Err(e) if e.message.contains("no GPU adapter") => {
-            assert!(
-                std::env::var_os("KINETICA_SKIP_GPU").is_some(),
-                "{e}; install mesa-vulkan-drivers (lavapipe) or set KINETICA_SKIP_GPU=1 to skip"
-            );
-            eprintln!("SKIPPING the GPU render (KINETICA_SKIP_GPU set): {e}");
-            None
-        }
-        Err(e) => panic!("render --backend gpu failed: {e}"),
-    }
-}
-
-#[test]
-fn gpu_render_matches_the_cpu_render() {
-    let dir = scratch("gpu");
-    let path = |name: &str| dir.join(name).to_str().unwrap().to_string();
-    // (demo, seed, frames, scale, budgets): a radial gradient under a hairline border, and
-    // the bouncing ball (solid fill, hairline stroke) at 2× scale. Budgets are the counts
-    // measured on llvmpipe/lavapipe (2026-12-13, in the comments) plus about 25%. The
-    // gradient's 100 interior outliers are the column x = 0: the border's hairline lies on the
-    // stage's left edge, which the CPU backend darkens by half and the GPU leaves outside the
-    // stage (64 levels, inside the shape tolerance).
-    let cases = [
-        ("ch04-gradient-fill-radial", "1", "0", "1", (125, 5)), // 100, 0
-        ("ch06-bouncing", "7", "60", "2", (425, 5)),            // 340, 0
-    ];
-    for (id, seed, frames, scale, budgets) in cases {
-        let (cpu, gpu) = (path(&format!("{id}.cpu.png")), path(&format!("{id}.gpu.png")));
-        let common = ["render", id, "--seed", seed, "--frames", frames, "--scale", scale];
-        cli(&[&common[..], &["--out", &cpu]].concat()).unwrap();
-        let Some(out) = gpu_cli(&[&common[..], &["--out", &gpu]].concat()) else { return };
-        assert!(out.contains(&format!("wrote {gpu}")), "{out}");
-        let (cpu, gpu) = (png(cpu.as_ref()), png(gpu.as_ref()));
-        let k: u32 = scale.parse().unwrap();
-        assert_eq!(gpu.dimensions(), (550 * k, 400 * k), "{id}");
-        assert_parity(id, &cpu, &gpu, budgets);
-    }
-}
-
-#[test]
-fn gpu_gif_matches_the_cpu_gif() {
-    let dir = scratch("gpu-gif");
-    let (cpu, gpu) = (dir.join("c.gif"), dir.join("g.gif"));
-    let args = ["render", "ch06-bouncing", "--seed", "7", "--frames", "20", "--every", "10"];
-    cli(&[&args[..], &["--gif", cpu.to_str().unwrap()]].concat()).unwrap();
-    let Some(out) = gpu_cli(&[&args[..], &["--gif", gpu.to_str().unwrap()]].concat()) else {
-        return;
-    };
-    assert!(out.contains("(3 frames)"), "{out}");
-    let frames = |p: &std::path::Path| {
-        let d = GifDecoder::new(std::io::BufReader::new(std::fs::File::open(p).unwrap())).unwrap();
-        d.into_frames().collect_frames().unwrap()
-    };
-    let (cpu, gpu) = (frames(&cpu), frames(&gpu));
-    assert_eq!(gpu.len(), 3);
-    for (i, (c, g)) in cpu.iter().zip(&gpu).enumerate() {
-        assert_eq!(c.delay(), g.delay());
-        // The GIF's palette quantisation adds its own error, so only the shape check applies
-        // here: measured 2026-12-13 at (0, 0, 0) outliers.
-        let shape = kinetica_render::compare(
-            c.buffer(),
-            g.buffer(),
-            kinetica_render::Tolerance::new(SHAPE_CHANNEL, 20),
+    /// The GPU/CPU parity check of `tests/gpu_parity.rs` (root package): `interior` allows 3
+    /// levels per channel except on `interior_budget` anti-aliased edge pixels; `shape` allows
+    /// [`SHAPE_CHANNEL`] levels (4× MSAA's coverage steps against tiny-skia's analytic coverage)
+    /// except on `shape_budget` pixels. A lost shape, cap or fill rule fails `shape`; a wrong
+    /// colour, gradient or colour transform fails `interior`.
+    fn assert_parity(
+        what: &str,
+        cpu: &image::RgbaImage,
+        gpu: &image::RgbaImage,
+        (interior_budget, shape_budget): (usize, usize),
+    ) {
+        use kinetica_render::{Tolerance, compare};
+        let interior = compare(cpu, gpu, Tolerance::new(3, interior_budget));
+        let shape = compare(cpu, gpu, Tolerance::new(SHAPE_CHANNEL, shape_budget));
+        eprintln!(
+            "{what}: interior outliers {} / {interior_budget}, shape outliers {} / {shape_budget}",
+            interior.outliers, shape.outliers
         );
-        eprintln!("GIF frame {i}: shape outliers {}", shape.outliers);
-        assert!(shape.passed, "GIF frame {i}: {shape}");
+        assert!(interior.passed, "{what}: GPU differs from CPU inside shapes: {interior}");
+        assert!(shape.passed, "{what}: GPU differs from CPU in shapes: {shape}");
+    }
+
+    /// Largest channel difference the shape check allows on an edge pixel (as the root
+    /// package's parity test).
+    const SHAPE_CHANNEL: u8 = 72;
+
+    /// Runs `render --backend gpu` in-process; `None` (skipped) only when there is no adapter
+    /// and `KINETICA_SKIP_GPU` is set, so a machine without a driver fails loudly otherwise.
+    fn gpu_cli(args: &[&str]) -> Option<String> {
+        let mut argv = args.to_vec();
+        argv.extend(["--backend", "gpu"]);
+        match cli(&argv) {
+            Ok(out) => Some(out),
+            Err(e) if e.message.contains("no GPU adapter") => {
+                assert!(
+                    std::env::var_os("KINETICA_SKIP_GPU").is_some(),
+                    "{e}; install mesa-vulkan-drivers (lavapipe) or set KINETICA_SKIP_GPU=1 to skip"
+                );
+                eprintln!("SKIPPING the GPU render (KINETICA_SKIP_GPU set): {e}");
+                None
+            }
+            Err(e) => panic!("render --backend gpu failed: {e}"),
+        }
+    }
+
+    #[test]
+    fn gpu_render_matches_the_cpu_render() {
+        let dir = scratch("gpu");
+        let path = |name: &str| dir.join(name).to_str().unwrap().to_string();
+        // (demo, seed, frames, scale, budgets): a radial gradient under a hairline border, and
+        // the bouncing ball (solid fill, hairline stroke) at 2× scale. Budgets are the counts
+        // measured on llvmpipe/lavapipe (2026-12-13, in the comments) plus about 25%. The
+        // gradient's 100 interior outliers are the column x = 0: the border's hairline lies on the
+        // stage's left edge, which the CPU backend darkens by half and the GPU leaves outside the
+        // stage (64 levels, inside the shape tolerance).
+        let cases = [
+            ("ch04-gradient-fill-radial", "1", "0", "1", (125, 5)), // 100, 0
+            ("ch06-bouncing", "7", "60", "2", (425, 5)),            // 340, 0
+        ];
+        for (id, seed, frames, scale, budgets) in cases {
+            let (cpu, gpu) = (path(&format!("{id}.cpu.png")), path(&format!("{id}.gpu.png")));
+            let common = ["render", id, "--seed", seed, "--frames", frames, "--scale", scale];
+            cli(&[&common[..], &["--out", &cpu]].concat()).unwrap();
+            let Some(out) = gpu_cli(&[&common[..], &["--out", &gpu]].concat()) else { return };
+            assert!(out.contains(&format!("wrote {gpu}")), "{out}");
+            let (cpu, gpu) = (png(cpu.as_ref()), png(gpu.as_ref()));
+            let k: u32 = scale.parse().unwrap();
+            assert_eq!(gpu.dimensions(), (550 * k, 400 * k), "{id}");
+            assert_parity(id, &cpu, &gpu, budgets);
+        }
+    }
+
+    #[test]
+    fn gpu_gif_matches_the_cpu_gif() {
+        let dir = scratch("gpu-gif");
+        let (cpu, gpu) = (dir.join("c.gif"), dir.join("g.gif"));
+        let args = ["render", "ch06-bouncing", "--seed", "7", "--frames", "20", "--every", "10"];
+        cli(&[&args[..], &["--gif", cpu.to_str().unwrap()]].concat()).unwrap();
+        let Some(out) = gpu_cli(&[&args[..], &["--gif", gpu.to_str().unwrap()]].concat()) else {
+            return;
+        };
+        assert!(out.contains("(3 frames)"), "{out}");
+        let frames = |p: &std::path::Path| {
+            let d =
+                GifDecoder::new(std::io::BufReader::new(std::fs::File::open(p).unwrap())).unwrap();
+            d.into_frames().collect_frames().unwrap()
+        };
+        let (cpu, gpu) = (frames(&cpu), frames(&gpu));
+        assert_eq!(gpu.len(), 3);
+        for (i, (c, g)) in cpu.iter().zip(&gpu).enumerate() {
+            assert_eq!(c.delay(), g.delay());
+            // The GIF's palette quantisation adds its own error, so only the shape check applies
+            // here: measured 2026-12-13 at (0, 0, 0) outliers.
+            let shape = kinetica_render::compare(
+                c.buffer(),
+                g.buffer(),
+                kinetica_render::Tolerance::new(SHAPE_CHANNEL, 20),
+            );
+            eprintln!("GIF frame {i}: shape outliers {}", shape.outliers);
+            assert!(shape.passed, "GIF frame {i}: {shape}");
+        }
+    }
+
+    #[test]
+    fn binary_gpu_without_an_adapter_is_one_line_and_non_zero() {
+        if cfg!(target_os = "macos") {
+            return; // Metal exists there, so asking for it finds an adapter.
+        }
+        let dir = scratch("gpu-none");
+        let out = dir.join("g.png");
+        // The backend list comes from the environment: Metal does not exist on this OS.
+        let o = Command::new(env!("CARGO_BIN_EXE_kinetica-sandbox"))
+            .args(["render", "ch06-bouncing", "--backend", "gpu", "--out", out.to_str().unwrap()])
+            .env("WGPU_BACKEND", "metal")
+            .output()
+            .unwrap();
+        let err = String::from_utf8(o.stderr).unwrap();
+        assert_eq!(o.status.code(), Some(i32::from(EXIT_FAILURE)), "{err}");
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(err.starts_with("kinetica-sandbox: --backend gpu: no GPU adapter"), "{err}");
+        assert!(!out.exists(), "no PNG without a renderer");
     }
 }
 
+#[cfg(not(feature = "gpu"))]
 #[test]
-fn binary_gpu_without_an_adapter_is_one_line_and_non_zero() {
-    if cfg!(target_os = "macos") {
-        return; // Metal exists there, so asking for it finds an adapter.
-    }
-    let dir = scratch("gpu-none");
+fn gpu_backend_is_a_clear_error_without_the_feature() {
+    let dir = scratch("gpu-off");
     let out = dir.join("g.png");
-    // The backend list comes from the environment: Metal does not exist on this OS.
-    let o = Command::new(env!("CARGO_BIN_EXE_kinetica-sandbox"))
-        .args(["render", "ch06-bouncing", "--backend", "gpu", "--out", out.to_str().unwrap()])
-        .env("WGPU_BACKEND", "metal")
-        .output()
-        .unwrap();
-    let err = String::from_utf8(o.stderr).unwrap();
-    assert_eq!(o.status.code(), Some(i32::from(EXIT_FAILURE)), "{err}");
-    assert_eq!(err.lines().count(), 1, "{err}");
-    assert!(err.starts_with("kinetica-sandbox: --backend gpu: no GPU adapter"), "{err}");
-    assert!(!out.exists(), "no PNG without a renderer");
+    let e = cli(&["render", "ch06-bouncing", "--backend", "gpu", "--out", out.to_str().unwrap()]);
+    let e = e.expect_err("no gpu in this build");
+    assert!(e.message.contains("built without the `gpu` feature"), "{e}");
+    assert_eq!(e.code, EXIT_FAILURE);
 }
 
 #[test]

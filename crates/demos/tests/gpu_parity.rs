@@ -1,0 +1,135 @@
+//! CPU/GPU parity for the demos: every demo golden case (the table in `golden/table.rs`, the
+//! same id, seed, frames and input script as the CPU golden test) is drawn by the GPU backend
+//! on this machine's adapter and compared with the CPU backend's render of the same state.
+//!
+//! The two tolerances of the root package's `tests/gpu_parity.rs`, both must hold:
+//! - `interior`: at most 3 levels per channel except on a budget of anti-aliased edge
+//!   pixels. Both backends compute fills, gradients and colour transforms with the same
+//!   arithmetic, so a wrong colour, ramp or colour transform shows over whole areas.
+//! - `shape`: at most [`SHAPE_CHANNEL`] levels (how far 4× MSAA's coverage steps can differ
+//!   from tiny-skia's analytic coverage on a full-contrast edge) except a small budget; a
+//!   missing stroke, cap or wrong fill rule changes whole pixels by more and fails.
+//!
+//! Budgets are per demo: the counts measured on llvmpipe/lavapipe (in the comments) plus
+//! about 25%. `KINETICA_PARITY_SAVE=1` writes every pair of images to the target's tmp
+//! directory (always written for a failing demo).
+//!
+//! Without an adapter the test fails loudly; set `KINETICA_SKIP_GPU=1` to skip on purpose.
+
+// The table's tolerances are for CPU-versus-frozen-image checks; parity states its own.
+#[allow(dead_code)]
+#[path = "golden/table.rs"]
+mod table;
+
+use kinetica_core::stage::InputScript;
+use kinetica_demos::find;
+use kinetica_render::{CpuRenderer, GpuRenderer, Tolerance, compare};
+use std::path::PathBuf;
+use table::GOLDENS;
+
+/// Largest channel difference the shape check allows on an edge pixel.
+const SHAPE_CHANNEL: u8 = 72;
+
+/// (interior budget, shape budget) in pixels per demo: the counts measured on llvmpipe
+/// (LLVM 15.0.6, Vulkan, Mesa 22.3.6) on 2026-12-13, in the comments, plus about 25%
+/// (interior rounded up to tens; shape at least 4, as a driver update may move a few edge
+/// pixels). Every interior outlier seen is an anti-aliased edge; gradients (ch04, ch17) and
+/// colour transforms agree within 3 levels inside shapes. ch04-gradient-fill-radial's 100 are
+/// the column x = 0, where the border's hairline lies on the stage edge: the CPU darkens the
+/// column by half, the GPU draws that hairline outside the stage (64 levels).
+fn budgets(id: &str) -> (usize, usize) {
+    match id {
+        "ch02-reparenting" => (250, 8),          // 200, 6
+        "ch02-key-codes" => (250, 5),            // 194, 4
+        "ch03-rotate-to-mouse" => (710, 4),      // 565, 0
+        "ch04-drawing-curves" => (610, 28),      // 484, 22
+        "ch04-gradient-fill-radial" => (130, 4), // 100, 0
+        "ch05-velocity1" => (250, 5),            // 194, 4
+        "ch05-ship-sim" => (180, 4),             // 141, 0
+        "ch06-fountain" => (1130, 4),            // 900, 0
+        "ch06-bouncing" => (250, 18),            // 199, 14
+        "ch07-throwing" => (260, 23),            // 201, 18
+        "ch08-chain" => (470, 4),                // 371, 0
+        "ch09-point-hit-test-shape" => (250, 5), // 194, 4
+        "ch10-angle-bounce-final" => (660, 15),  // 522, 12
+        "ch11-multi-billiard2" => (4380, 67),    // 3500, 53
+        "ch12-node-garden-lines" => (4840, 4),   // 3865, 2
+        "ch13-real-walk" => (1060, 13),          // 844, 10
+        "ch14-play-ball" => (1880, 33),          // 1502, 26
+        "ch15-trees2" => (1630, 7),              // 1304, 5
+        "ch16-cube-move-center" => (1630, 4),    // 1299, 0
+        "ch17-extruded-a-lighting" => (3610, 4), // 2884, 0
+        "ch18-skew-xy" => (500, 4),              // 398, 1
+        "ch19-time-based" => (250, 5),           // 194, 4
+        // A demo added to the table without a measured budget must be measured first.
+        _ => (0, 0),
+    }
+}
+
+fn out_dir() -> PathBuf {
+    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("demo_gpu_parity");
+    std::fs::create_dir_all(&d).ok();
+    d
+}
+
+fn renderer() -> Option<GpuRenderer> {
+    match GpuRenderer::new_headless() {
+        Ok(r) => Some(r),
+        Err(e) if std::env::var_os("KINETICA_SKIP_GPU").is_some() => {
+            eprintln!("SKIPPING demo GPU parity (KINETICA_SKIP_GPU set): {e}");
+            None
+        }
+        Err(e) => panic!(
+            "demo GPU parity needs an adapter and found none: {e}\n\
+             install mesa-vulkan-drivers (lavapipe) or set KINETICA_SKIP_GPU=1 to skip"
+        ),
+    }
+}
+
+#[test]
+fn every_demo_golden_matches_on_the_gpu() {
+    let Some(mut gpu) = renderer() else { return };
+    eprintln!("demo GPU parity on {}", gpu.adapter_name().unwrap_or_default());
+    let mut cpu = CpuRenderer::new();
+    let save = std::env::var_os("KINETICA_PARITY_SAVE").is_some();
+    let mut failures = Vec::new();
+    for g in GOLDENS {
+        let mut demo = find(g.id).expect("golden id in the catalog").create(g.seed).unwrap();
+        let script = InputScript::parse(g.script).expect("golden script parses");
+        demo.run_script(&script, g.frames);
+        assert_eq!(demo.frame(), g.frames, "{}", g.id);
+        let list = demo.render_list();
+        let expected = cpu.render(&list).expect("CPU renders");
+        let actual = gpu.render(&list).unwrap_or_else(|e| panic!("{}: {e}", g.id));
+        let (interior_budget, shape_budget) = budgets(g.id);
+        let interior = compare(&expected, &actual, Tolerance::new(3, interior_budget));
+        let shape = compare(&expected, &actual, Tolerance::new(SHAPE_CHANNEL, shape_budget));
+        eprintln!(
+            "{:28} interior outliers {:5} / {:5}   shape outliers {:4} / {:4}   max {}",
+            g.id,
+            interior.outliers,
+            interior_budget,
+            shape.outliers,
+            shape_budget,
+            interior.max_difference
+        );
+        let failed = !(interior.passed && shape.passed);
+        if failed || save {
+            actual.save(out_dir().join(format!("{}.gpu.png", g.id))).ok();
+            expected.save(out_dir().join(format!("{}.cpu.png", g.id))).ok();
+            if let Some(d) = &interior.diff {
+                d.save(out_dir().join(format!("{}.diff.png", g.id))).ok();
+            }
+        }
+        if failed {
+            let which = if shape.passed { interior } else { shape };
+            failures.push(format!("{}: {which}", g.id));
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "GPU differs from CPU (images in {}):\n{}",
+        out_dir().display(),
+        failures.join("\n")
+    );
+}
