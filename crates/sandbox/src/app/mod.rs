@@ -115,6 +115,7 @@ enum StageBackend {
     /// Not decided yet: the first UI frame looks for eframe's wgpu render state.
     Undecided,
     /// The GPU backend into an offscreen texture, at this many MSAA samples.
+    #[cfg(feature = "gpu")]
     Gpu { samples: u32 },
     /// The CPU backend, uploaded as an egui texture, for this reason.
     Cpu(String),
@@ -133,8 +134,10 @@ struct SandboxApp {
     #[cfg(feature = "gpu")]
     gpu: Option<gpu_stage::GpuStage>,
     /// The egui id of the GPU stage's texture, once drawn.
+    #[cfg(feature = "gpu")]
     gpu_texture: Option<TextureId>,
     /// The physical size the GPU texture was last drawn at.
+    #[cfg(feature = "gpu")]
     gpu_size: (u32, u32),
     backend: StageBackend,
     /// The demo frame the texture shows, `None` when it must be redrawn.
@@ -182,7 +185,9 @@ impl SandboxApp {
             texture: None,
             #[cfg(feature = "gpu")]
             gpu: None,
+            #[cfg(feature = "gpu")]
             gpu_texture: None,
+            #[cfg(feature = "gpu")]
             gpu_size: (0, 0),
             backend: StageBackend::Undecided,
             texture_frame: None,
@@ -549,6 +554,7 @@ impl SandboxApp {
     fn backend_line(&self) -> String {
         match &self.backend {
             StageBackend::Undecided => "stage backend not chosen yet".to_string(),
+            #[cfg(feature = "gpu")]
             StageBackend::Gpu { samples } => {
                 format!("stage on the GPU backend ({samples}× MSAA, offscreen texture)")
             }
@@ -946,11 +952,12 @@ mod tests {
         assert!(h.app.texture.is_some(), "the stage was uploaded");
         let id = h.app.texture.as_ref().map(TextureHandle::id).unwrap();
         assert!(h.painted.contains(&id), "and painted");
-        assert_eq!(
-            h.app.backend,
-            StageBackend::Cpu("eframe has no wgpu render state".into()),
-            "without eframe's wgpu state the CPU backend draws the stage"
-        );
+        let why = if cfg!(feature = "gpu") {
+            "eframe has no wgpu render state"
+        } else {
+            "built without the `gpu` feature"
+        };
+        assert_eq!(h.app.backend, StageBackend::Cpu(why.into()), "the CPU backend draws the stage");
     }
 
     #[test]
