@@ -296,8 +296,9 @@ mod gpu {
     fn gpu_render_matches_the_cpu_render() {
         let dir = scratch("gpu");
         let path = |name: &str| dir.join(name).to_str().unwrap().to_string();
-        // (demo, seed, frames, scale, budgets): a radial gradient under a hairline border, and
-        // the bouncing ball (solid fill, hairline stroke) at 2× scale. Budgets are the counts
+        // (demo, seed, frames, scale, budgets): a radial gradient under a hairline border, the
+        // bouncing ball (a solid circle) at 2× scale, and the walking legs (hairline segments,
+        // 2-px strokes with caps at 2×). Budgets are the counts
         // measured on llvmpipe/lavapipe (2026-12-13, in the comments) plus about 25%. The
         // gradient's 100 interior outliers are the column x = 0: the border's hairline lies on the
         // stage's left edge, which the CPU backend darkens by half and the GPU leaves outside the
@@ -305,6 +306,7 @@ mod gpu {
         let cases = [
             ("ch04-gradient-fill-radial", "1", "0", "1", (125, 5)), // 100, 0
             ("ch06-bouncing", "7", "60", "2", (425, 5)),            // 340, 0
+            ("ch13-real-walk", "1", "60", "2", (2510, 13)),         // 2003, 10
         ];
         for (id, seed, frames, scale, budgets) in cases {
             let (cpu, gpu) = (path(&format!("{id}.cpu.png")), path(&format!("{id}.gpu.png")));
