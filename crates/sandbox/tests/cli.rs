@@ -341,11 +341,11 @@ mod gpu {
         for (i, (c, g)) in cpu.iter().zip(&gpu).enumerate() {
             assert_eq!(c.delay(), g.delay());
             // The GIF's palette quantisation adds its own error, so only the shape check applies
-            // here: measured 2026-12-13 at (0, 0, 0) outliers.
+            // here: measured 4, 6 and 12 outliers on llvmpipe (2026-12-13); budget 16.
             let shape = kinetica_render::compare(
                 c.buffer(),
                 g.buffer(),
-                kinetica_render::Tolerance::new(SHAPE_CHANNEL, 20),
+                kinetica_render::Tolerance::new(SHAPE_CHANNEL, 16),
             );
             eprintln!("GIF frame {i}: shape outliers {}", shape.outliers);
             assert!(shape.passed, "GIF frame {i}: {shape}");
