@@ -1,6 +1,12 @@
 //! Bitmap pixels: `BitmapData` (Flash's `flash.display.BitmapData`) and the library that
 //! owns them, which `Bitmap` display objects and bitmap fills refer to by key.
 
+mod noise;
+mod ops;
+
+pub use noise::PerlinOptions;
+pub use ops::{PixelRect, ThresholdOp, blend_over};
+
 use crate::geom::Rectangle;
 use std::collections::HashMap;
 use std::fmt;
@@ -47,6 +53,7 @@ impl std::error::Error for BitmapError {}
 
 /// A rectangle of pixels stored as straight (non-premultiplied) `0xAARRGGBB` values.
 ///
+/// `clone()` is Flash's `BitmapData.clone()`: an independent copy.
 /// An opaque BitmapData (`transparent == false`) keeps every alpha at 0xFF, as Flash does.
 /// Reads and writes outside the bitmap are ignored; fractional coordinates truncate.
 #[derive(Debug, Clone, PartialEq)]
@@ -125,6 +132,11 @@ impl BitmapData {
     /// The pixels, row by row, as straight `0xAARRGGBB`.
     pub fn pixels(&self) -> &[u32] {
         &self.pixels
+    }
+
+    /// Records a change: bumps the version renderers key their caches on.
+    pub(crate) fn touch(&mut self) {
+        self.version += 1;
     }
 
     fn index(&self, x: f64, y: f64) -> Option<usize> {
