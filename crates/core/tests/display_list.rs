@@ -536,7 +536,7 @@ fn bitmaps_are_boxes_and_not_containers() {
     use kinetica_core::display::BitmapRef;
     let mut l = list();
     let root = l.root();
-    let bm = l.create_bitmap(BitmapRef { key: 7, width: 40, height: 30 });
+    let bm = l.create_bitmap(BitmapRef::new(7, 40, 30));
     l.add_child(root, bm).unwrap();
     l.get_mut(bm).unwrap().set_position(10.0, 20.0);
     assert_eq!(l.get_bounds(bm, root).unwrap(), Rectangle::new(10.0, 20.0, 40.0, 30.0));

@@ -24,7 +24,9 @@ mod spatial;
 
 pub use crate::graphics::Graphics;
 pub use list::{DisplayError, DisplayList};
-pub use object::{BitmapRef, DisplayObject, ObjectKind, PixelSnap, normalize_degrees};
+pub use object::{
+    BitmapRef, DisplayObject, ObjectKind, PixelSnap, PixelSnapping, normalize_degrees,
+};
 
 slotmap::new_key_type! {
     /// A `Copy` handle to a display object. It stays valid until the object is disposed;

@@ -58,16 +58,40 @@ impl ObjectKind {
     }
 }
 
-/// A Bitmap's reference to pixel data. The pixel store arrives with the bitmap issue; until
-/// then the reference carries the size, which is all bounds and hit tests need.
+/// When a `Bitmap` is drawn on whole device pixels (Flash `PixelSnapping`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum PixelSnapping {
+    /// Never snapped.
+    Never,
+    /// Its position is always rounded to whole device pixels.
+    Always,
+    /// Snapped when drawn unrotated and unscaled (Flash's default).
+    #[default]
+    Auto,
+}
+
+/// A Bitmap's reference to pixel data in the stage's
+/// [`BitmapLibrary`](crate::bitmap::BitmapLibrary), with its size (all bounds and hit tests
+/// need) and Flash's drawing flags.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct BitmapRef {
-    /// Opaque key of the BitmapData in its future store.
+    /// Key of the BitmapData in the library.
     pub key: u64,
     /// Width in pixels.
     pub width: u32,
     /// Height in pixels.
     pub height: u32,
+    /// Bilinear filtering when scaled or rotated (Flash `smoothing`, default false).
+    pub smoothing: bool,
+    /// Pixel snapping (default [`PixelSnapping::Auto`]).
+    pub pixel_snapping: PixelSnapping,
+}
+
+impl BitmapRef {
+    /// A reference with Flash's defaults: no smoothing, automatic snapping.
+    pub fn new(key: u64, width: u32, height: u32) -> Self {
+        BitmapRef { key, width, height, smoothing: false, pixel_snapping: PixelSnapping::Auto }
+    }
 }
 
 /// A display object's data. Tree links are read-only here; change them through the
@@ -200,6 +224,20 @@ impl DisplayObject {
     pub fn set_bitmap(&mut self, bitmap: BitmapRef) {
         if self.kind == ObjectKind::Bitmap {
             self.bitmap = Some(bitmap);
+        }
+    }
+    /// Turns a `Bitmap`'s smoothing on or off (Flash `bitmap.smoothing`); ignored for other
+    /// kinds.
+    pub fn set_smoothing(&mut self, smoothing: bool) {
+        if let Some(b) = self.bitmap.as_mut() {
+            b.smoothing = smoothing;
+        }
+    }
+    /// Sets a `Bitmap`'s pixel snapping (Flash `bitmap.pixelSnapping`); ignored for other
+    /// kinds.
+    pub fn set_pixel_snapping(&mut self, snapping: PixelSnapping) {
+        if let Some(b) = self.bitmap.as_mut() {
+            b.pixel_snapping = snapping;
         }
     }
 

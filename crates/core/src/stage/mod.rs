@@ -291,9 +291,9 @@ impl<S> Stage<S> {
     /// Stores `data` and creates a `Bitmap` object showing it (Flash `new Bitmap(data)`);
     /// the object is not on the list until added.
     pub fn create_bitmap_from(&mut self, data: BitmapData) -> ObjectId {
-        let bitmap = BitmapRef { key: 0, width: data.width(), height: data.height() };
+        let (width, height) = (data.width(), data.height());
         let key = self.bitmaps.insert(data);
-        self.display.create_bitmap(BitmapRef { key, ..bitmap })
+        self.display.create_bitmap(BitmapRef::new(key, width, height))
     }
 
     /// The display list (also reachable through `Deref`).

@@ -1,5 +1,6 @@
 //! The CPU backend: draws a render list with tiny-skia, headlessly.
 
+pub mod filters;
 mod paint;
 mod path;
 mod stroke;
@@ -7,6 +8,8 @@ mod stroke;
 use crate::error::{MAX_DIMENSION, RenderError};
 use image::RgbaImage;
 use kinetica_core::bitmap::BitmapLibrary;
+use kinetica_core::display::PixelSnapping;
+use kinetica_core::filters::BitmapFilter;
 use kinetica_core::graphics::{Fill, FillRule, PathItem};
 use kinetica_core::render_list::{RenderContent, RenderItem, RenderList};
 use kinetica_core::stage::StageQuality;
@@ -92,6 +95,7 @@ impl CpuRenderer {
     }
 }
 
+#[derive(Clone, Copy)]
 struct Context<'a> {
     anti_alias: bool,
     bitmaps: &'a BitmapLibrary,
@@ -101,6 +105,74 @@ struct Context<'a> {
 
 impl Context<'_> {
     fn item(&self, target: &mut Pixmap, item: &RenderItem<'_>, device: &Matrix) {
+        if item.filters.is_empty() {
+            self.content(target, item, device);
+        } else {
+            self.filtered(target, item, device);
+        }
+    }
+
+    /// Draws the item off-screen into its device bounds grown by the filters' reach, runs
+    /// the filters there in list order, and composites the result.
+    ///
+    /// Filter lengths scale with the view (a 2× screenshot looks the same) but not with the
+    /// object's own scale, as in Flash. The off-screen region is clipped to what can reach
+    /// the target; when it would still exceed [`MAX_FILTER_PIXELS`], the item is drawn
+    /// without filters, as Flash drops filters past its bitmap limit.
+    fn filtered(&self, target: &mut Pixmap, item: &RenderItem<'_>, device: &Matrix) {
+        let Some(local) = content_bounds(item) else { return };
+        let corners = [
+            local.top_left(),
+            Point::new(local.right(), local.y),
+            Point::new(local.x, local.bottom()),
+            local.bottom_right(),
+        ];
+        let Some(mut dev) =
+            kinetica_core::Rectangle::from_points(corners.map(|p| device.transform_point(p)))
+        else {
+            return;
+        };
+        dev.inflate(2.0, 2.0);
+        let filters: Vec<_> =
+            item.filters.iter().map(|f| filters::scaled(f, self.view_scale)).collect();
+        let reach = BitmapFilter::list_reach(&filters);
+        let screen = kinetica_core::Rectangle::new(
+            0.0,
+            0.0,
+            f64::from(target.width()),
+            f64::from(target.height()),
+        );
+        let area = reach.grow(dev).intersection(&reach.grow(screen));
+        if area.is_empty() || !area.x.is_finite() || !area.y.is_finite() {
+            return;
+        }
+        let (x0, y0) = (area.x.floor(), area.y.floor());
+        let (w, h) = ((area.right().ceil() - x0) as u64, (area.bottom().ceil() - y0) as u64);
+        if w * h > MAX_FILTER_PIXELS {
+            self.content(target, item, device);
+            return;
+        }
+        let Some(mut pm) = Pixmap::new(w as u32, h as u32) else { return };
+        let sub = Context { clip: Rect::from_xywh(0.0, 0.0, w as f32, h as f32), ..*self };
+        let local_device = device.then(&Matrix::translation(-x0, -y0));
+        sub.content(&mut pm, item, &local_device);
+        let mut layer = filters::Layer::from_pixmap(&pm);
+        let origin = local_device.transform_point(Point::new(0.0, 0.0));
+        for f in &filters {
+            filters::apply(&mut layer, f, origin, self.view_scale);
+        }
+        layer.write_pixmap(&mut pm);
+        target.draw_pixmap(
+            x0 as i32,
+            y0 as i32,
+            pm.as_ref(),
+            &PixmapPaint::default(),
+            Transform::identity(),
+            None,
+        );
+    }
+
+    fn content(&self, target: &mut Pixmap, item: &RenderItem<'_>, device: &Matrix) {
         let ct = &item.color_transform;
         match item.content {
             RenderContent::Graphics { graphics, .. } => {
@@ -116,9 +188,11 @@ impl Context<'_> {
                 else {
                     return;
                 };
-                let paint =
-                    PixmapPaint { quality: FilterQuality::Nearest, ..PixmapPaint::default() };
-                target.draw_pixmap(0, 0, pm.as_ref(), &paint, paint::transform(device), None);
+                let quality =
+                    if b.smoothing { FilterQuality::Bilinear } else { FilterQuality::Nearest };
+                let paint = PixmapPaint { quality, ..PixmapPaint::default() };
+                let placed = snap(device, b.pixel_snapping);
+                target.draw_pixmap(0, 0, pm.as_ref(), &paint, paint::transform(&placed), None);
             }
         }
     }
@@ -209,6 +283,38 @@ impl Context<'_> {
         let Some(source) = self.source(&s.paint, device, ct, area) else { return };
         let Some(paint) = self.paint(&source, &path_transform) else { return };
         target.stroke_path(&path, &paint, &plan.stroke, paint::transform(&path_transform), None);
+    }
+}
+
+/// Largest off-screen region, in pixels, a filtered item is drawn into (Flash's BitmapData
+/// pixel limit).
+pub const MAX_FILTER_PIXELS: u64 = kinetica_core::bitmap::MAX_PIXELS;
+
+/// The local bounds of what an item draws.
+fn content_bounds(item: &RenderItem<'_>) -> Option<kinetica_core::Rectangle> {
+    match item.content {
+        RenderContent::Graphics { graphics, .. } => graphics.bounds(),
+        RenderContent::Bitmap(b) => {
+            Some(kinetica_core::Rectangle::new(0.0, 0.0, f64::from(b.width), f64::from(b.height)))
+        }
+    }
+}
+
+/// A bitmap's device matrix with its translation on whole pixels where its snapping asks.
+fn snap(device: &Matrix, mode: PixelSnapping) -> Matrix {
+    let axis_aligned_unit = (device.a - 1.0).abs() < 1e-9
+        && (device.d - 1.0).abs() < 1e-9
+        && device.b.abs() < 1e-9
+        && device.c.abs() < 1e-9;
+    let snapped = match mode {
+        PixelSnapping::Never => false,
+        PixelSnapping::Always => true,
+        PixelSnapping::Auto => axis_aligned_unit,
+    };
+    if snapped {
+        Matrix { tx: device.tx.round(), ty: device.ty.round(), ..*device }
+    } else {
+        *device
     }
 }
 
