@@ -1,7 +1,12 @@
 //! The golden scenes: each builds a stage that shows one drawing feature (or several
 //! combined); `tests/golden/README.md` says what each must show.
 
-use kinetica::bitmap::BitmapData;
+use kinetica::bitmap::{BitmapData, PerlinOptions};
+use kinetica::filters::{
+    BevelFilter, BitmapFilter, BitmapFilterType, BlurFilter, ConvolutionFilter,
+    DisplacementMapFilter, DisplacementMapMode, DropShadowFilter, FilterStop, GlowFilter,
+    GradientBevelFilter, GradientGlowFilter, IDENTITY_COLOR_MATRIX, channel, stops_from_arrays,
+};
 use kinetica::graphics::{
     BitmapId, CapsStyle, FillRule, GradientOptions, GradientType, GraphicsPathCommand,
     InterpolationMethod, JointStyle, LineScaleMode, LineStyle, SpreadMethod,
@@ -9,6 +14,7 @@ use kinetica::graphics::{
 use kinetica::render::Tolerance;
 use kinetica::stage::StageQuality;
 use kinetica::{ColorTransform, Graphics, Matrix, ObjectId, Point, Stage};
+use std::sync::Arc;
 
 /// One golden scene.
 pub struct Scene {
@@ -73,6 +79,40 @@ pub const SCENES: &[Scene] = &[
     Scene { name: "bitmaps", build: bitmaps, tolerance: Tolerance::new(1, 0) },
     Scene { name: "low_quality", build: low_quality, tolerance: Tolerance::new(0, 0) },
     Scene { name: "combined", build: combined, tolerance: Tolerance::new(1, 0) },
+    Scene { name: "filter_blur", build: filter_blur, tolerance: Tolerance::new(1, 0) },
+    Scene {
+        name: "filter_drop_shadow",
+        build: filter_drop_shadow,
+        tolerance: Tolerance::new(1, 0),
+    },
+    Scene { name: "filter_glow", build: filter_glow, tolerance: Tolerance::new(1, 0) },
+    Scene { name: "filter_bevel", build: filter_bevel, tolerance: Tolerance::new(1, 0) },
+    Scene {
+        name: "filter_gradient_glow",
+        build: filter_gradient_glow,
+        tolerance: Tolerance::new(1, 0),
+    },
+    Scene {
+        name: "filter_gradient_bevel",
+        build: filter_gradient_bevel,
+        tolerance: Tolerance::new(1, 0),
+    },
+    Scene {
+        name: "filter_color_matrix",
+        build: filter_color_matrix,
+        tolerance: Tolerance::new(1, 0),
+    },
+    Scene {
+        name: "filter_convolution",
+        build: filter_convolution,
+        tolerance: Tolerance::new(1, 0),
+    },
+    Scene {
+        name: "filter_displacement_map",
+        build: filter_displacement_map,
+        tolerance: Tolerance::new(1, 0),
+    },
+    Scene { name: "filter_unscaled", build: filter_unscaled, tolerance: Tolerance::new(1, 0) },
 ];
 
 /// A new sprite at (x, y) on the stage's root.
@@ -559,5 +599,338 @@ pub fn combined() -> Stage {
     g.begin_fill(0x000000, 1.0);
     g.draw_circle(0.0, 0.0, 20.0);
     g.end_fill();
+    st
+}
+
+/// A row of `n` sprites 100 px apart, each with a drawing from `draw` and the filters `fs[i]`.
+fn filter_row(w: f64, h: f64, fs: Vec<Vec<BitmapFilter>>, draw: fn(&mut Graphics)) -> Stage {
+    let mut st = stage(w, h);
+    for (i, list) in fs.into_iter().enumerate() {
+        let s = sprite(&mut st, 60.0 + 100.0 * i as f64, h / 2.0);
+        draw(gfx(&mut st, s));
+        st.get_mut(s).unwrap().set_filters(list);
+    }
+    st
+}
+
+fn orange_ball(g: &mut Graphics) {
+    g.begin_fill(0xFF9900, 1.0);
+    g.draw_circle(0.0, 0.0, 30.0);
+    g.end_fill();
+}
+
+fn blue_square(g: &mut Graphics) {
+    g.begin_fill(0x3366CC, 1.0);
+    g.draw_rect(-30.0, -30.0, 60.0, 60.0);
+    g.end_fill();
+}
+
+/// BlurFilter: default (4, 4, 1), the book's (5, 5, 3) and a horizontal streak (20, 0, 2).
+pub fn filter_blur() -> Stage {
+    filter_row(
+        320.0,
+        100.0,
+        vec![
+            vec![BitmapFilter::Blur(BlurFilter::default())],
+            vec![BitmapFilter::Blur(BlurFilter::new(5.0, 5.0, 3))],
+            vec![BitmapFilter::Blur(BlurFilter::new(20.0, 0.0, 2))],
+        ],
+        orange_ball,
+    )
+}
+
+/// DropShadowFilter: default; the book's (0, 0, black, 1, 20, 20, 0.3); inner; knockout;
+/// hide_object.
+pub fn filter_drop_shadow() -> Stage {
+    let d = DropShadowFilter::default;
+    filter_row(
+        520.0,
+        110.0,
+        vec![
+            vec![BitmapFilter::DropShadow(d())],
+            vec![BitmapFilter::DropShadow(DropShadowFilter {
+                distance: 0.0,
+                angle: 0.0,
+                blur_x: 20.0,
+                blur_y: 20.0,
+                strength: 0.3,
+                ..d()
+            })],
+            vec![BitmapFilter::DropShadow(DropShadowFilter { inner: true, distance: 6.0, ..d() })],
+            vec![BitmapFilter::DropShadow(DropShadowFilter {
+                knockout: true,
+                distance: 8.0,
+                ..d()
+            })],
+            vec![BitmapFilter::DropShadow(DropShadowFilter {
+                hide_object: true,
+                distance: 8.0,
+                color: 0x660066,
+                ..d()
+            })],
+        ],
+        blue_square,
+    )
+}
+
+/// GlowFilter: default red outer glow; inner green glow; knocked-out yellow glow.
+pub fn filter_glow() -> Stage {
+    let g = GlowFilter::default;
+    filter_row(
+        320.0,
+        110.0,
+        vec![
+            vec![BitmapFilter::Glow(g())],
+            vec![BitmapFilter::Glow(GlowFilter {
+                inner: true,
+                color: 0x00CC00,
+                blur_x: 12.0,
+                blur_y: 12.0,
+                ..g()
+            })],
+            vec![BitmapFilter::Glow(GlowFilter {
+                knockout: true,
+                color: 0xFFCC00,
+                blur_x: 10.0,
+                blur_y: 10.0,
+                ..g()
+            })],
+        ],
+        blue_square,
+    )
+}
+
+/// BevelFilter on grey: default inner bevel (blur 8); outer; full with knockout.
+pub fn filter_bevel() -> Stage {
+    let b = BevelFilter::default;
+    grey(filter_row(
+        320.0,
+        110.0,
+        vec![
+            vec![BitmapFilter::Bevel(BevelFilter { blur_x: 8.0, blur_y: 8.0, ..b() })],
+            vec![BitmapFilter::Bevel(BevelFilter {
+                kind: BitmapFilterType::Outer,
+                blur_x: 8.0,
+                blur_y: 8.0,
+                ..b()
+            })],
+            vec![BitmapFilter::Bevel(BevelFilter {
+                kind: BitmapFilterType::Full,
+                knockout: true,
+                distance: 5.0,
+                blur_x: 6.0,
+                blur_y: 6.0,
+                ..b()
+            })],
+        ],
+        orange_ball,
+    ))
+}
+
+/// On a mid-grey background, so white highlights show.
+fn grey(mut st: Stage) -> Stage {
+    st.set_background_color(0x999999);
+    st
+}
+
+fn fire_stops() -> Vec<FilterStop> {
+    stops_from_arrays(&[0xFF0000, 0xFF6600, 0xFFFF00], &[0.0, 0.8, 1.0], &[0.0, 128.0, 255.0])
+}
+
+/// GradientGlowFilter: an outer fire glow (transparent red edge to yellow core); the same,
+/// full; an inner one.
+pub fn filter_gradient_glow() -> Stage {
+    let g = || GradientGlowFilter {
+        stops: fire_stops(),
+        distance: 0.0,
+        blur_x: 16.0,
+        blur_y: 16.0,
+        strength: 1.5,
+        quality: 2,
+        ..GradientGlowFilter::default()
+    };
+    filter_row(
+        320.0,
+        120.0,
+        vec![
+            vec![BitmapFilter::GradientGlow(GradientGlowFilter {
+                kind: BitmapFilterType::Outer,
+                ..g()
+            })],
+            vec![BitmapFilter::GradientGlow(GradientGlowFilter {
+                kind: BitmapFilterType::Full,
+                ..g()
+            })],
+            vec![BitmapFilter::GradientGlow(g())],
+        ],
+        blue_square,
+    )
+}
+
+/// GradientBevelFilter on grey: black shadow side, clear face (ratio 128), white highlight; inner,
+/// outer and full.
+pub fn filter_gradient_bevel() -> Stage {
+    let stops = || {
+        stops_from_arrays(&[0x000000, 0x888888, 0xFFFFFF], &[1.0, 0.0, 1.0], &[0.0, 128.0, 255.0])
+    };
+    let g = |kind| GradientBevelFilter {
+        stops: stops(),
+        blur_x: 8.0,
+        blur_y: 8.0,
+        kind,
+        ..GradientBevelFilter::default()
+    };
+    grey(filter_row(
+        320.0,
+        110.0,
+        vec![
+            vec![BitmapFilter::GradientBevel(g(BitmapFilterType::Inner))],
+            vec![BitmapFilter::GradientBevel(g(BitmapFilterType::Outer))],
+            vec![BitmapFilter::GradientBevel(g(BitmapFilterType::Full))],
+        ],
+        orange_ball,
+    ))
+}
+
+fn bars(g: &mut Graphics) {
+    for (i, c) in [0xFF0000, 0x00FF00, 0x0000FF, 0x336699].iter().enumerate() {
+        g.begin_fill(*c, 1.0);
+        g.draw_rect(-40.0 + 20.0 * i as f64, -30.0, 20.0, 60.0);
+        g.end_fill();
+    }
+}
+
+/// ColorMatrixFilter: identity; luminance greyscale; the negative (T82's 0x336699 →
+/// 0xCC9966 as the last bar).
+pub fn filter_color_matrix() -> Stage {
+    let (r, g, b) = (0.299, 0.587, 0.114);
+    let grey = [r, g, b, 0.0, 0.0, r, g, b, 0.0, 0.0, r, g, b, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0];
+    let neg = [
+        -1.0, 0.0, 0.0, 0.0, 255.0, 0.0, -1.0, 0.0, 0.0, 255.0, 0.0, 0.0, -1.0, 0.0, 255.0, 0.0,
+        0.0, 0.0, 1.0, 0.0,
+    ];
+    filter_row(
+        320.0,
+        100.0,
+        vec![
+            vec![BitmapFilter::ColorMatrix(IDENTITY_COLOR_MATRIX)],
+            vec![BitmapFilter::ColorMatrix(grey)],
+            vec![BitmapFilter::ColorMatrix(neg)],
+        ],
+        bars,
+    )
+}
+
+fn rings(g: &mut Graphics) {
+    g.begin_fill(0x222222, 1.0);
+    g.draw_rect(-40.0, -40.0, 80.0, 80.0);
+    g.end_fill();
+    g.begin_fill(0xFFCC00, 1.0);
+    g.draw_circle(0.0, 0.0, 30.0);
+    g.draw_circle(0.0, 0.0, 15.0);
+    g.end_fill();
+}
+
+/// ConvolutionFilter: a 3×3 box blur (divisor 9); edge detection; emboss with bias 128.
+pub fn filter_convolution() -> Stage {
+    let k = |m: Vec<f64>, divisor: f64, bias: f64| {
+        BitmapFilter::Convolution(ConvolutionFilter {
+            divisor,
+            bias,
+            ..ConvolutionFilter::new(3, 3, m)
+        })
+    };
+    filter_row(
+        320.0,
+        110.0,
+        vec![
+            vec![k(vec![1.0; 9], 9.0, 0.0)],
+            vec![k(vec![-1.0, -1.0, -1.0, -1.0, 8.0, -1.0, -1.0, -1.0, -1.0], 1.0, 0.0)],
+            vec![k(vec![-2.0, -1.0, 0.0, -1.0, 1.0, 1.0, 0.0, 1.0, 2.0], 1.0, 128.0)],
+        ],
+        rings,
+    )
+}
+
+fn stripes(g: &mut Graphics) {
+    for i in 0..8 {
+        g.begin_fill(if i % 2 == 0 { 0x3366CC } else { 0xFFFFFF }, 1.0);
+        g.draw_rect(-40.0 + 10.0 * i as f64, -40.0, 10.0, 80.0);
+        g.end_fill();
+    }
+}
+
+/// DisplacementMapFilter: vertical stripes bent by a horizontal red-channel sine map
+/// (scale 20, wrap); by Perlin noise in red and green (scale 16, clamp); and with colour
+/// mode filling what moves in from outside with translucent red.
+pub fn filter_displacement_map() -> Stage {
+    let mut wave = BitmapData::new(80, 80, false, 0).expect("valid");
+    for y in 0..80 {
+        let v = (128.0 + 127.0 * (y as f64 / 80.0 * std::f64::consts::TAU).sin()) as u32;
+        wave.fill_rect(kinetica::Rectangle::new(0.0, y as f64, 80.0, 1.0), v << 16);
+    }
+    let mut noise = BitmapData::new(80, 80, false, 0).expect("valid");
+    noise.perlin_noise(&PerlinOptions {
+        base_x: 30.0,
+        base_y: 30.0,
+        num_octaves: 2,
+        random_seed: 5,
+        channel_options: channel::RED | channel::GREEN,
+        ..PerlinOptions::default()
+    });
+    let at = Point::new(-40.0, -40.0);
+    let m = |map: &BitmapData, sx, sy, mode| {
+        BitmapFilter::DisplacementMap(DisplacementMapFilter {
+            map_bitmap: Some(Arc::new(map.clone())),
+            map_point: at,
+            component_x: channel::RED,
+            component_y: channel::GREEN,
+            scale_x: sx,
+            scale_y: sy,
+            mode,
+            color: 0xFF0000,
+            alpha: 0.5,
+        })
+    };
+    filter_row(
+        320.0,
+        100.0,
+        vec![
+            vec![m(&wave, 20.0, 0.0, DisplacementMapMode::Wrap)],
+            vec![m(&noise, 16.0, 16.0, DisplacementMapMode::Clamp)],
+            vec![m(&wave, 30.0, 0.0, DisplacementMapMode::Color)],
+        ],
+        stripes,
+    )
+}
+
+/// Filters do not scale with the object: the same drop shadow (distance 8, blur 4) and glow
+/// on a square at scale 1 and the same square at scale 0.5 and 2 — offsets and blur widths
+/// are equal in stage pixels.
+pub fn filter_unscaled() -> Stage {
+    let mut st = stage(340.0, 140.0);
+    for (i, (x, s)) in [(40.0, 1.0), (130.0, 0.5), (230.0, 2.0)].into_iter().enumerate() {
+        let sp = sprite(&mut st, x, 70.0 - 20.0 * s);
+        let g = gfx(&mut st, sp);
+        g.begin_fill(0x3366CC, 1.0);
+        g.draw_rect(0.0, 0.0, 40.0, 40.0);
+        g.end_fill();
+        let o = st.get_mut(sp).unwrap();
+        o.set_scale_x(s);
+        o.set_scale_y(s);
+        let _ = i;
+        o.set_filters(vec![
+            BitmapFilter::DropShadow(DropShadowFilter {
+                distance: 8.0,
+                ..DropShadowFilter::default()
+            }),
+            BitmapFilter::Glow(GlowFilter {
+                color: 0x00CC00,
+                blur_x: 4.0,
+                blur_y: 4.0,
+                ..GlowFilter::default()
+            }),
+        ]);
+    }
     st
 }
