@@ -81,54 +81,97 @@ impl<'a> RenderList<'a> {
         width: f64,
         height: f64,
     ) -> Self {
-        let mut items = Vec::new();
-        let mut stack = vec![(display.root(), Matrix::IDENTITY, ColorTransform::IDENTITY)];
-        while let Some((id, parent_matrix, parent_ct)) = stack.pop() {
-            let Ok(obj) = display.get(id) else { continue };
-            if !obj.visible() {
-                continue;
-            }
-            let matrix = if obj.kind() == ObjectKind::Stage {
-                parent_matrix
-            } else {
-                obj.matrix().then(&parent_matrix)
-            };
-            // The object's `alpha` is its colour transform's alpha multiplier, as in Flash.
-            let mut ct = parent_ct;
-            ct.concat(&obj.color_transform());
-            let invisible = ct.alpha_multiplier <= 0.0 && ct.alpha_offset <= 0.0;
-            if invisible || !matrix.is_finite() {
-                continue;
-            }
-            let content = match obj.bitmap() {
-                Some(b) => Some(RenderContent::Bitmap(b)),
-                None if !obj.graphics().is_empty() => Some(RenderContent::Graphics {
-                    graphics: obj.graphics(),
-                    key: GraphicsKey { object: id, version: obj.graphics().version() },
-                }),
-                None => None,
-            };
-            if let Some(content) = content {
-                items.push(RenderItem {
-                    object: id,
-                    matrix,
-                    color_transform: ct,
-                    filters: obj.filters(),
-                    content,
-                });
-            }
-            // Children are pushed in reverse so the first child is drawn first, above the
-            // container's own graphics.
-            for &child in obj.children().iter().rev() {
-                stack.push((child, matrix, ct));
-            }
-        }
+        let items =
+            walk(display, display.root(), Matrix::IDENTITY, ColorTransform::IDENTITY, false);
         RenderList {
             width,
             height,
             background: 0xFFFFFF,
             quality: StageQuality::default(),
             items,
+            bitmaps,
+        }
+    }
+}
+
+/// Flattens the tree under `start`, with `matrix` and `color_transform` as the parent's.
+/// With `ignore_start`, `start`'s own transform, colour transform and visibility are skipped.
+fn walk<'a>(
+    display: &'a DisplayList,
+    start: ObjectId,
+    matrix: Matrix,
+    color_transform: ColorTransform,
+    ignore_start: bool,
+) -> Vec<RenderItem<'a>> {
+    let mut items = Vec::new();
+    let mut stack = vec![(start, matrix, color_transform)];
+    while let Some((id, parent_matrix, parent_ct)) = stack.pop() {
+        let Ok(obj) = display.get(id) else { continue };
+        // `BitmapData.draw` ignores the source's own transform and visibility.
+        let own = !(ignore_start && id == start);
+        if own && !obj.visible() {
+            continue;
+        }
+        let matrix = if obj.kind() == ObjectKind::Stage || !own {
+            parent_matrix
+        } else {
+            obj.matrix().then(&parent_matrix)
+        };
+        // The object's `alpha` is its colour transform's alpha multiplier, as in Flash.
+        let mut ct = parent_ct;
+        if own {
+            ct.concat(&obj.color_transform());
+        }
+        let invisible = ct.alpha_multiplier <= 0.0 && ct.alpha_offset <= 0.0;
+        if invisible || !matrix.is_finite() {
+            continue;
+        }
+        let content = match obj.bitmap() {
+            Some(b) => Some(RenderContent::Bitmap(b)),
+            None if !obj.graphics().is_empty() => Some(RenderContent::Graphics {
+                graphics: obj.graphics(),
+                key: GraphicsKey { object: id, version: obj.graphics().version() },
+            }),
+            None => None,
+        };
+        if let Some(content) = content {
+            items.push(RenderItem {
+                object: id,
+                matrix,
+                color_transform: ct,
+                filters: obj.filters(),
+                content,
+            });
+        }
+        // Children are pushed in reverse so the first child is drawn first, above the
+        // container's own graphics.
+        for &child in obj.children().iter().rev() {
+            stack.push((child, matrix, ct));
+        }
+    }
+    items
+}
+
+impl<'a> RenderList<'a> {
+    /// The list `BitmapData.draw(source, matrix, color_transform)` draws: `source` and its
+    /// children in `source`'s own coordinates mapped by `matrix`, ignoring `source`'s own
+    /// transform, colour transform and visibility (as Flash), with `color_transform` applied
+    /// to everything. The size is the target bitmap's; the background is unused.
+    pub fn of_object(
+        display: &'a DisplayList,
+        bitmaps: &'a BitmapLibrary,
+        source: ObjectId,
+        matrix: Matrix,
+        color_transform: ColorTransform,
+        width: f64,
+        height: f64,
+    ) -> Self {
+        RenderList {
+            width,
+            height,
+            background: 0xFFFFFF,
+            quality: StageQuality::default(),
+            items: walk(display, source, matrix, color_transform, true),
             bitmaps,
         }
     }

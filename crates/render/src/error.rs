@@ -20,6 +20,10 @@ pub enum RenderError {
     InvalidScale(f64),
     /// Writing an image file failed.
     Image(image::ImageError),
+    /// The object to draw is not in the display list (disposed, or from another stage).
+    StaleObject,
+    /// No bitmap has this key in the library.
+    MissingBitmap(u64),
 }
 
 impl fmt::Display for RenderError {
@@ -33,6 +37,8 @@ impl fmt::Display for RenderError {
                 write!(f, "render scale {s} is not a positive finite number")
             }
             RenderError::Image(e) => write!(f, "image output failed: {e}"),
+            RenderError::StaleObject => write!(f, "the object to draw is not in the display list"),
+            RenderError::MissingBitmap(k) => write!(f, "no BitmapData with key {k}"),
         }
     }
 }

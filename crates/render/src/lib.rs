@@ -1,13 +1,17 @@
 //! Kinetica's renderers: they draw a [`RenderList`](kinetica_core::RenderList) into pixels.
 //!
 //! - [`cpu`]: the CPU backend on tiny-skia, headless, to an `image::RgbaImage` or PNG.
+//! - [`draw`]: `BitmapData.draw`, any display object rendered into a BitmapData.
 //! - [`compare`]: per-channel image comparison for golden-image and parity tests.
 
 pub mod compare;
 pub mod cpu;
+pub mod draw;
 mod error;
 
 pub use compare::{Comparison, Tolerance, compare};
 pub use cpu::CpuRenderer;
+pub use cpu::filters::apply_filter;
+pub use draw::{draw_into, draw_object};
 pub use error::{MAX_DIMENSION, RenderError};
 pub use kinetica_core as core;

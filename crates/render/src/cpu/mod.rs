@@ -79,6 +79,12 @@ impl CpuRenderer {
     pub fn draw(&mut self, list: &RenderList<'_>, target: &mut Pixmap, view: &Matrix) {
         let (r, g, b) = kinetica_core::geom::color::extract24(list.background);
         target.fill(Color::from_rgba8(r as u8, g as u8, b as u8, 255));
+        self.draw_over(list, target, view);
+    }
+
+    /// Draws every item over what `target` already holds (no background), mapping stage
+    /// coordinates through `view`.
+    pub fn draw_over(&mut self, list: &RenderList<'_>, target: &mut Pixmap, view: &Matrix) {
         let view_scale = (view.a.hypot(view.b) * view.c.hypot(view.d)).sqrt();
         let ctx = Context {
             anti_alias: list.quality != StageQuality::Low,
