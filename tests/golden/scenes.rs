@@ -13,6 +13,7 @@ use kinetica::graphics::{
 };
 use kinetica::render::Tolerance;
 use kinetica::stage::StageQuality;
+use kinetica::text::{AutoSize, TextAlign, TextField, TextFormat};
 use kinetica::{ColorTransform, Graphics, Matrix, ObjectId, Point, Stage};
 use std::sync::Arc;
 
@@ -113,6 +114,8 @@ pub const SCENES: &[Scene] = &[
         tolerance: Tolerance::new(1, 0),
     },
     Scene { name: "filter_unscaled", build: filter_unscaled, tolerance: Tolerance::new(1, 0) },
+    Scene { name: "text_fields", build: text_fields, tolerance: Tolerance::new(1, 0) },
+    Scene { name: "text_transformed", build: text_transformed, tolerance: Tolerance::new(1, 0) },
 ];
 
 /// A new sprite at (x, y) on the stage's root.
@@ -932,5 +935,150 @@ pub fn filter_unscaled() -> Stage {
             }),
         ]);
     }
+    st
+}
+
+/// A TextField at (x, y) on the root with `text` and `format`; `boxed` draws its box in grey
+/// beneath (a sprite under the field), to show auto-size and alignment.
+fn label(
+    st: &mut Stage,
+    x: f64,
+    y: f64,
+    text: &str,
+    format: TextFormat,
+    setup: fn(&mut TextField),
+) -> ObjectId {
+    let tf = st.create_text_field();
+    let root = st.root();
+    st.add_child(root, tf).unwrap();
+    let o = st.get_mut(tf).unwrap();
+    o.set_position(x, y);
+    let t = o.text_field_mut().expect("a text field");
+    t.set_format(format);
+    setup(t);
+    t.set_text(text);
+    tf
+}
+
+fn outline_box(st: &mut Stage, tf: ObjectId) {
+    let t = st.get(tf).unwrap().text_field().unwrap().clone();
+    let (x, y) = (st.get(tf).unwrap().x(), st.get(tf).unwrap().y());
+    let s = sprite(st, x, y);
+    let root = st.root();
+    st.add_child_at(root, s, 0).unwrap();
+    let g = gfx(st, s);
+    g.line_style(1.0, 0xBBBBBB, 1.0);
+    g.draw_rect(t.x_shift(), 0.0, t.width(), t.height());
+}
+
+/// TextFields: the default 12-px black label; 24-px bold red; a 200-px box with centred and
+/// right-aligned lines; a word-wrapped paragraph in a 150-px box; an auto-sized score line
+/// (grey outlines show each field's box).
+pub fn text_fields() -> Stage {
+    let mut st = stage(420.0, 220.0);
+    let f = TextFormat::default();
+    let a = label(&mut st, 10.0, 10.0, "distance: 123.45", f, |_| {});
+    outline_box(&mut st, a);
+    let b = label(
+        &mut st,
+        10.0,
+        40.0,
+        "Bold 24",
+        TextFormat { size: 24.0, color: 0xCC0000, bold: true, ..f },
+        |t| t.set_auto_size(AutoSize::Left),
+    );
+    outline_box(&mut st, b);
+    let c = label(
+        &mut st,
+        200.0,
+        10.0,
+        "centred",
+        TextFormat { size: 16.0, align: TextAlign::Center, ..f },
+        |t| {
+            t.set_width(200.0);
+            t.set_height(24.0);
+        },
+    );
+    outline_box(&mut st, c);
+    let d = label(
+        &mut st,
+        200.0,
+        40.0,
+        "right aligned",
+        TextFormat { size: 16.0, align: TextAlign::Right, color: 0x0033AA, ..f },
+        |t| {
+            t.set_width(200.0);
+            t.set_height(24.0);
+        },
+    );
+    outline_box(&mut st, d);
+    let e = label(
+        &mut st,
+        10.0,
+        90.0,
+        "Word wrap breaks this sentence at spaces to fit the box.\nA new paragraph.",
+        TextFormat { size: 14.0, ..f },
+        |t| {
+            t.set_width(150.0);
+            t.set_multiline(true);
+            t.set_word_wrap(true);
+            t.set_auto_size(AutoSize::Left);
+        },
+    );
+    outline_box(&mut st, e);
+    let s = label(
+        &mut st,
+        300.0,
+        120.0,
+        "SCORE 004200",
+        TextFormat { size: 20.0, color: 0x008800, ..f },
+        |t| t.set_auto_size(AutoSize::Center),
+    );
+    outline_box(&mut st, s);
+    st
+}
+
+/// Text in a sprite scaled ×2 and rotated 20° stays crisp (glyphs are rasterised at the
+/// device scale); a label with a black drop shadow and one with a yellow glow.
+pub fn text_transformed() -> Stage {
+    let mut st = stage(320.0, 160.0);
+    let f = TextFormat::default();
+    let tf = label(
+        &mut st,
+        20.0,
+        20.0,
+        "Scaled",
+        TextFormat { size: 14.0, color: 0x663399, ..f },
+        |t| t.set_auto_size(AutoSize::Left),
+    );
+    let o = st.get_mut(tf).unwrap();
+    o.set_scale_x(2.0);
+    o.set_scale_y(2.0);
+    o.set_rotation(20.0);
+    let sh = label(
+        &mut st,
+        170.0,
+        30.0,
+        "Shadow",
+        TextFormat { size: 22.0, color: 0xFFFFFF, bold: true, ..f },
+        |t| t.set_auto_size(AutoSize::Left),
+    );
+    st.get_mut(sh).unwrap().set_filters(vec![BitmapFilter::DropShadow(DropShadowFilter {
+        distance: 2.0,
+        blur_x: 3.0,
+        blur_y: 3.0,
+        ..DropShadowFilter::default()
+    })]);
+    let gl =
+        label(&mut st, 170.0, 90.0, "Glow", TextFormat { size: 22.0, color: 0x000000, ..f }, |t| {
+            t.set_auto_size(AutoSize::Left)
+        });
+    st.get_mut(gl).unwrap().set_filters(vec![BitmapFilter::Glow(GlowFilter {
+        color: 0xFFCC00,
+        blur_x: 6.0,
+        blur_y: 6.0,
+        strength: 3.0,
+        ..GlowFilter::default()
+    })]);
     st
 }

@@ -9,6 +9,7 @@
 //! - [`stage`]: dispatch, input, drag, the frame loop, virtual clock, timers and the seeded RNG.
 //! - [`filters`]: filter parameters as data.
 //! - [`bitmap`]: BitmapData pixels and the library that owns them.
+//! - [`text`]: TextField layout and glyph rasterisation from an embedded font.
 //! - [`render_list`]: the visible tree flattened in paint order, what renderers read.
 //! - [`motion`]: the book's motion math: trigonometry, velocity, edges, friction, easing,
 //!   springs, attraction, randomness and time-based motion.
@@ -33,6 +34,7 @@ pub mod matrices;
 pub mod motion;
 pub mod render_list;
 pub mod stage;
+pub mod text;
 pub mod three;
 
 pub use display::{DisplayError, DisplayList, DisplayObject, ObjectId};

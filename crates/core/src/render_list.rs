@@ -12,6 +12,7 @@ use crate::filters::BitmapFilter;
 use crate::geom::{ColorTransform, Matrix};
 use crate::graphics::Graphics;
 use crate::stage::{Stage, StageQuality};
+use crate::text::TextField;
 
 /// Identifies one version of one object's drawing, so backends can cache tessellations and
 /// uploads: equal keys mean equal commands.
@@ -35,6 +36,9 @@ pub enum RenderContent<'a> {
     },
     /// A `Bitmap` object's pixels, looked up in [`RenderList::bitmaps`].
     Bitmap(BitmapRef),
+    /// A `TextField`'s text, drawn from its glyph mask ([`TextField::rasterize`]) offset by
+    /// its [`x_shift`](TextField::x_shift).
+    Text(&'a TextField),
 }
 
 /// One thing to draw, in stage coordinates.
@@ -128,6 +132,9 @@ fn walk<'a>(
         }
         let content = match obj.bitmap() {
             Some(b) => Some(RenderContent::Bitmap(b)),
+            None if obj.text_field().is_some_and(|t| !t.text().is_empty()) => {
+                obj.text_field().map(RenderContent::Text)
+            }
             None if !obj.graphics().is_empty() => Some(RenderContent::Graphics {
                 graphics: obj.graphics(),
                 key: GraphicsKey { object: id, version: obj.graphics().version() },
@@ -229,7 +236,7 @@ mod tests {
         assert_eq!((list.width, list.height, list.background), (100.0, 100.0, 0xFFFFFF));
         match ib.content {
             RenderContent::Graphics { key, .. } => assert_eq!(key.object, b),
-            RenderContent::Bitmap(_) => panic!("expected graphics"),
+            _ => panic!("expected graphics"),
         }
     }
 

@@ -91,7 +91,7 @@ impl BitmapData {
         let y0 = rect.y.trunc().max(0.0);
         let x1 = (rect.x + rect.width).trunc().min(f64::from(self.width));
         let y1 = (rect.y + rect.height).trunc().min(f64::from(self.height));
-        (x1 > x0 && y1 > y0).then(|| PixelRect {
+        (x1 > x0 && y1 > y0).then_some(PixelRect {
             x: x0 as u32,
             y: y0 as u32,
             width: (x1 - x0) as u32,

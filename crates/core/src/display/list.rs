@@ -169,6 +169,11 @@ impl DisplayList {
         self.objects.insert(DisplayObject::new(ObjectKind::Shape, self.snap))
     }
 
+    /// A new, detached `TextField`: empty, 100×100, black 12-px text.
+    pub fn create_text_field(&mut self) -> ObjectId {
+        self.objects.insert(DisplayObject::new(ObjectKind::TextField, self.snap))
+    }
+
     /// A new, detached `Bitmap` showing `bitmap`.
     pub fn create_bitmap(&mut self, bitmap: BitmapRef) -> ObjectId {
         let mut o = DisplayObject::new(ObjectKind::Bitmap, self.snap);

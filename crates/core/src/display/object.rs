@@ -3,6 +3,7 @@
 use super::{Graphics, ObjectId};
 use crate::filters::BitmapFilter;
 use crate::geom::{ColorTransform, Matrix, Point};
+use crate::text::TextField;
 
 /// How `x` and `y` are stored: Flash keeps positions in twips (1/20 px).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -42,6 +43,9 @@ pub enum ObjectKind {
     Sprite,
     /// A reference to bitmap pixels (Flash `Bitmap`); not interactive.
     Bitmap,
+    /// Text (Flash `TextField`); drawn and hit as its box, not a container, and not a
+    /// mouse target here (Kinetica's fields take no typed input).
+    TextField,
     /// The root of the display list.
     Stage,
 }
@@ -107,6 +111,7 @@ pub struct DisplayObject {
     pub(crate) children: Vec<ObjectId>,
     pub(crate) graphics: Graphics,
     pub(crate) bitmap: Option<BitmapRef>,
+    pub(crate) text: Option<Box<TextField>>,
     pub(crate) x: f64,
     pub(crate) y: f64,
     /// Degrees, normalised to (−180, 180].
@@ -162,6 +167,7 @@ impl DisplayObject {
             children: Vec::new(),
             graphics: Graphics::new(),
             bitmap: None,
+            text: (kind == ObjectKind::TextField).then(Box::default),
             x: 0.0,
             y: 0.0,
             rotation: 0.0,
@@ -225,6 +231,15 @@ impl DisplayObject {
         if self.kind == ObjectKind::Bitmap {
             self.bitmap = Some(bitmap);
         }
+    }
+    /// The text of a `TextField`; `None` for other kinds.
+    pub fn text_field(&self) -> Option<&TextField> {
+        self.text.as_deref()
+    }
+    /// The text of a `TextField` for changing (Flash `tf.text = …`, `tf.autoSize` …);
+    /// `None` for other kinds.
+    pub fn text_field_mut(&mut self) -> Option<&mut TextField> {
+        self.text.as_deref_mut()
     }
     /// Turns a `Bitmap`'s smoothing on or off (Flash `bitmap.smoothing`); ignored for other
     /// kinds.

@@ -23,6 +23,11 @@ pub(crate) fn transform_rect(m: &Matrix, r: Rectangle) -> Rectangle {
 }
 
 /// Union by edges, so zero-height boxes (an unstroked horizontal line) still count.
+/// A TextField's box in its local space (an auto-sized box may have grown leftwards).
+pub(crate) fn text_box(t: &crate::text::TextField) -> Rectangle {
+    Rectangle::new(t.x_shift(), 0.0, t.width(), t.height())
+}
+
 fn union(a: Option<Rectangle>, b: Option<Rectangle>) -> Option<Rectangle> {
     match (a, b) {
         (None, x) | (x, None) => x,
@@ -110,6 +115,7 @@ impl DisplayList {
             ObjectKind::Bitmap => {
                 o.bitmap.map(|b| Rectangle::new(0.0, 0.0, f64::from(b.width), f64::from(b.height)))
             }
+            ObjectKind::TextField => o.text.as_deref().map(text_box),
             ObjectKind::Stage => None,
             _ if strokes => o.graphics.bounds(),
             _ => o.graphics.rect(),
@@ -123,6 +129,9 @@ impl DisplayList {
                 Rectangle::new(0.0, 0.0, f64::from(b.width), f64::from(b.height))
                     .contains_point(local)
             }),
+            ObjectKind::TextField => {
+                o.text.as_deref().is_some_and(|t| text_box(t).contains_point(local))
+            }
             ObjectKind::Stage => false,
             _ => !o.graphics.is_empty() && o.graphics.hit_test(local),
         }

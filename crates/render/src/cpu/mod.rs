@@ -200,7 +200,30 @@ impl Context<'_> {
                 let placed = snap(device, b.pixel_snapping);
                 target.draw_pixmap(0, 0, pm.as_ref(), &paint, paint::transform(&placed), None);
             }
+            RenderContent::Text(t) => self.text(target, t, device, ct),
         }
+    }
+
+    /// Rasterises the field's glyphs at the device scale, so text stays crisp when scaled,
+    /// and draws the tinted mask through the rest of the device transform.
+    fn text(
+        &self,
+        target: &mut Pixmap,
+        t: &kinetica_core::text::TextField,
+        device: &Matrix,
+        ct: &ColorTransform,
+    ) {
+        let det = (device.a * device.d - device.b * device.c).abs();
+        let scale = det.sqrt().clamp(0.05, 16.0);
+        let Some(mask) = t.rasterize(scale) else { return };
+        let Some(pm) = paint::mask_pixmap(&mask, ct.apply(0xFF00_0000 | t.text_color())) else {
+            return;
+        };
+        let placed = Matrix::scaling(1.0 / scale, 1.0 / scale)
+            .then(&Matrix::translation(t.x_shift(), 0.0))
+            .then(device);
+        let paint = PixmapPaint { quality: FilterQuality::Bilinear, ..PixmapPaint::default() };
+        target.draw_pixmap(0, 0, pm.as_ref(), &paint, paint::transform(&placed), None);
     }
 
     fn paint<'s>(&self, source: &'s Source, path_transform: &Matrix) -> Option<Paint<'s>> {
@@ -302,6 +325,9 @@ fn content_bounds(item: &RenderItem<'_>) -> Option<kinetica_core::Rectangle> {
         RenderContent::Graphics { graphics, .. } => graphics.bounds(),
         RenderContent::Bitmap(b) => {
             Some(kinetica_core::Rectangle::new(0.0, 0.0, f64::from(b.width), f64::from(b.height)))
+        }
+        RenderContent::Text(t) => {
+            Some(kinetica_core::Rectangle::new(t.x_shift(), 0.0, t.width(), t.height()))
         }
     }
 }

@@ -35,6 +35,22 @@ pub(crate) fn bitmap_pixmap(data: &BitmapData, ct: &ColorTransform) -> Option<Pi
     Some(pm)
 }
 
+/// A glyph coverage mask tinted with straight `argb`, as a premultiplied pixmap.
+pub(crate) fn mask_pixmap(mask: &kinetica_core::text::TextMask, argb: u32) -> Option<Pixmap> {
+    let (a, r, g, b) = color::extract32(argb);
+    if a == 0 {
+        return None;
+    }
+    let mut pm = Pixmap::new(mask.width, mask.height)?;
+    for (dst, &c) in pm.pixels_mut().iter_mut().zip(&mask.coverage) {
+        let alpha = (u32::from(c) * a + 127) / 255;
+        let pm8 = |v: u32| ((v * alpha + 127) / 255) as u8;
+        *dst = PremultipliedColorU8::from_rgba(pm8(r), pm8(g), pm8(b), alpha as u8)
+            .unwrap_or(PremultipliedColorU8::TRANSPARENT);
+    }
+    Some(pm)
+}
+
 /// A fill's paint source.
 ///
 /// Gradients blended in sRGB go to tiny-skia's own gradient shaders, which interpolate
