@@ -1,9 +1,11 @@
 //! Kinetica's renderers: they draw a [`RenderList`](kinetica_core::RenderList) into pixels.
 //!
 //! - [`cpu`]: the CPU backend on tiny-skia, headless, to an `image::RgbaImage` or PNG.
+//! - [`assets`]: PNG/JPEG decoding into BitmapData under limits, and Flash's `Loader`.
 //! - [`draw`]: `BitmapData.draw`, any display object rendered into a BitmapData.
 //! - [`compare`]: per-channel image comparison for golden-image and parity tests.
 
+pub mod assets;
 pub mod compare;
 pub mod cpu;
 pub mod draw;
