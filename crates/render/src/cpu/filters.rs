@@ -47,8 +47,9 @@ impl Layer {
     /// Writes the layer back into a pixmap of the same size.
     pub fn write_pixmap(&self, pm: &mut Pixmap) {
         for (dst, p) in pm.pixels_mut().iter_mut().zip(&self.pixels) {
-            let a = (p[3].clamp(0.0, 1.0) * 255.0).round() as u8;
-            let c = |v: f32| ((v.clamp(0.0, 1.0) * 255.0).round() as u8).min(a);
+            // `+ 0.5` then truncation rounds (the values are non-negative), without a libm call.
+            let a = (p[3].clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
+            let c = |v: f32| ((v.clamp(0.0, 1.0) * 255.0 + 0.5) as u8).min(a);
             *dst = PremultipliedColorU8::from_rgba(c(p[0]), c(p[1]), c(p[2]), a)
                 .unwrap_or(PremultipliedColorU8::TRANSPARENT);
         }
@@ -85,49 +86,79 @@ fn straight(p: [f32; 4]) -> u32 {
     color::combine32((a * 255.0).round() as u32, c(p[0]), c(p[1]), c(p[2]))
 }
 
-/// One pass of a `blur`-wide box along lines of `n` values `stride` apart, from running sums
-/// (f64, so long lines keep their precision). Outside the layer is transparent.
-fn box_pass<const N: usize>(
-    data: &mut [[f32; N]],
-    start: usize,
-    n: usize,
-    stride: usize,
-    blur: f64,
-    sums: &mut Vec<[f64; N]>,
-    line: &mut Vec<[f32; N]>,
-) {
-    let half = (blur - 1.0) / 2.0;
-    let r = half.floor() as usize;
-    let frac = (half - r as f64) as f32;
-    let inv = (1.0 / blur) as f32;
-    line.clear();
-    line.extend((0..n).map(|i| data[start + i * stride]));
-    sums.clear();
-    sums.push([0.0; N]);
-    let mut acc = [0.0f64; N];
-    for v in line.iter() {
-        for c in 0..N {
-            acc[c] += f64::from(v[c]);
-        }
-        sums.push(acc);
+/// The box of one pass: `r` whole pixels each side, the next pixel each side weighted `frac`,
+/// and `1 / blur` to normalise (so the weights add up to exactly one).
+#[derive(Clone, Copy)]
+struct BoxKernel {
+    r: usize,
+    frac: f32,
+    inv: f32,
+}
+
+impl BoxKernel {
+    fn new(blur: f64) -> BoxKernel {
+        let half = (blur - 1.0) / 2.0;
+        let r = half.floor() as usize;
+        BoxKernel { r, frac: (half - r as f64) as f32, inv: (1.0 / blur) as f32 }
     }
-    for i in 0..n {
-        let lo = i.saturating_sub(r);
-        let hi = (i + r + 1).min(n);
-        let mut out = [0.0f32; N];
+}
+
+/// One horizontal pass over a row, from a sliding sum. `padded` is scratch: the row with
+/// `r + 1` transparent pixels on each side, so the loop has no edge tests.
+fn box_row<const N: usize>(row: &mut [[f32; N]], k: BoxKernel, padded: &mut Vec<[f32; N]>) {
+    let (n, r) = (row.len(), k.r);
+    padded.clear();
+    padded.resize(r + 1, [0.0; N]);
+    padded.extend_from_slice(row);
+    padded.resize(n + 2 * (r + 1), [0.0; N]);
+    let mut acc = [0.0f32; N];
+    for v in &padded[1..=2 * r + 1] {
         for c in 0..N {
-            let mut s = (sums[hi][c] - sums[lo][c]) as f32;
-            if frac > 0.0 {
-                if i > r {
-                    s += frac * line[i - r - 1][c];
-                }
-                if i + r + 1 < n {
-                    s += frac * line[i + r + 1][c];
-                }
-            }
-            out[c] = s * inv;
+            acc[c] += v[c];
         }
-        data[start + i * stride] = out;
+    }
+    for (i, out) in row.iter_mut().enumerate() {
+        let p = i + r + 1;
+        let (before, after) = (padded[p - r - 1], padded[p + r + 1]);
+        let leaving = padded[p - r];
+        for c in 0..N {
+            out[c] = (acc[c] + k.frac * (before[c] + after[c])) * k.inv;
+            acc[c] += after[c] - leaving[c];
+        }
+    }
+}
+
+/// One vertical pass, sliding a whole row of sums down the image so memory is read in
+/// order.
+fn box_columns<const N: usize>(data: &mut [[f32; N]], w: usize, h: usize, k: BoxKernel) {
+    let src = data.to_vec();
+    let zero = vec![[0.0f32; N]; w];
+    let row = |y: isize| {
+        if y >= 0 && (y as usize) < h {
+            &src[y as usize * w..(y as usize + 1) * w]
+        } else {
+            &zero[..]
+        }
+    };
+    let r = k.r as isize;
+    let mut acc = vec![[0.0f32; N]; w];
+    for y in -r..=r {
+        for (a, v) in acc.iter_mut().zip(row(y)) {
+            for c in 0..N {
+                a[c] += v[c];
+            }
+        }
+    }
+    for y in 0..h as isize {
+        let (before, after, leaving) = (row(y - r - 1), row(y + r + 1), row(y - r));
+        let out = &mut data[y as usize * w..(y as usize + 1) * w];
+        let lanes = out.iter_mut().zip(acc.iter_mut()).zip(before.iter().zip(after).zip(leaving));
+        for ((o, a), ((b, f), l)) in lanes {
+            for c in 0..N {
+                o[c] = (a[c] + k.frac * (b[c] + f[c])) * k.inv;
+                a[c] += f[c] - l[c];
+            }
+        }
     }
 }
 
@@ -140,17 +171,28 @@ pub(crate) fn blur<const N: usize>(
     by: f64,
     quality: u32,
 ) {
+    if w == 0 || h == 0 || data.len() != w * h {
+        return;
+    }
     let (bx, by, q) = (sanitize_blur(bx), sanitize_blur(by), sanitize_quality(quality));
-    let (mut sums, mut line) = (Vec::new(), Vec::new());
+    let mut scratch = Vec::with_capacity(w);
     for _ in 0..q {
         if bx > 1.0 {
-            for y in 0..h {
-                box_pass(data, y * w, w, 1, bx, &mut sums, &mut line);
+            let k = BoxKernel::new(bx);
+            for row in data.chunks_mut(w) {
+                box_row(row, k, &mut scratch);
             }
         }
         if by > 1.0 {
-            for x in 0..w {
-                box_pass(data, x, h, w, by, &mut sums, &mut line);
+            box_columns(data, w, h, BoxKernel::new(by));
+        }
+    }
+    // Sliding sums leave float dust where the image is empty; clear it so transparent stays
+    // exactly transparent.
+    for v in data.iter_mut() {
+        for c in v.iter_mut() {
+            if *c < 1e-6 {
+                *c = 0.0;
             }
         }
     }

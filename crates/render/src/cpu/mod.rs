@@ -364,3 +364,23 @@ fn to_image(pixmap: Pixmap) -> RgbaImage {
     let data = pixmap.take_demultiplied();
     RgbaImage::from_raw(w, h, data).unwrap_or_else(|| RgbaImage::new(w, h))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn snapping_rounds_only_where_asked() {
+        let m = Matrix::translation(5.4, 7.6);
+        assert_eq!(
+            (snap(&m, PixelSnapping::Auto).tx, snap(&m, PixelSnapping::Auto).ty),
+            (5.0, 8.0)
+        );
+        assert_eq!(snap(&m, PixelSnapping::Never), m);
+        let scaled = Matrix::scaling(2.0, 2.0).then(&m);
+        assert_eq!(snap(&scaled, PixelSnapping::Auto), scaled, "auto leaves scaled bitmaps alone");
+        assert_eq!(snap(&scaled, PixelSnapping::Always).tx, 5.0);
+        let rotated = Matrix::rotation(0.3).then(&m);
+        assert_eq!(snap(&rotated, PixelSnapping::Auto), rotated);
+    }
+}
