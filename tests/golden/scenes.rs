@@ -114,6 +114,7 @@ pub const SCENES: &[Scene] = &[
         tolerance: Tolerance::new(1, 0),
     },
     Scene { name: "filter_unscaled", build: filter_unscaled, tolerance: Tolerance::new(1, 0) },
+    Scene { name: "filter_containers", build: filter_containers, tolerance: Tolerance::new(1, 0) },
     Scene { name: "text_fields", build: text_fields, tolerance: Tolerance::new(1, 0) },
     Scene { name: "text_transformed", build: text_transformed, tolerance: Tolerance::new(1, 0) },
 ];
@@ -1079,6 +1080,61 @@ pub fn text_transformed() -> Stage {
         blur_y: 6.0,
         strength: 3.0,
         ..GlowFilter::default()
+    })]);
+    st
+}
+
+/// Filters on containers act on the whole branch, as Flash: a drop shadow on a sprite
+/// holding two overlapping children (one shadow of the union, no shadow of one child on the
+/// other); a glow around a sprite with a text child; a shadowed sprite whose child is
+/// itself blurred (the shadow is of the blurred child).
+pub fn filter_containers() -> Stage {
+    let mut st = stage(360.0, 130.0);
+    let a = sprite(&mut st, 70.0, 65.0);
+    for (dx, c) in [(-15.0, 0x3366CC), (15.0, 0xFF9900)] {
+        let ch = sprite_in(&mut st, a, dx, 0.0);
+        let g = gfx(&mut st, ch);
+        g.begin_fill(c, 1.0);
+        g.draw_circle(0.0, 0.0, 28.0);
+        g.end_fill();
+    }
+    st.get_mut(a).unwrap().set_filters(vec![BitmapFilter::DropShadow(DropShadowFilter {
+        distance: 8.0,
+        blur_x: 6.0,
+        blur_y: 6.0,
+        ..DropShadowFilter::default()
+    })]);
+    let b = sprite(&mut st, 150.0, 45.0);
+    let g = gfx(&mut st, b);
+    g.begin_fill(0xEEEEEE, 1.0);
+    g.draw_rect(0.0, 0.0, 90.0, 40.0);
+    g.end_fill();
+    let tf = st.create_text_field();
+    st.add_child(b, tf).unwrap();
+    let t = st.get_mut(tf).unwrap().text_field_mut().unwrap();
+    t.set_format(TextFormat { size: 18.0, color: 0x333333, ..TextFormat::default() });
+    t.set_auto_size(AutoSize::Left);
+    t.set_text("Button");
+    st.get_mut(tf).unwrap().set_position(14.0, 8.0);
+    st.get_mut(b).unwrap().set_filters(vec![BitmapFilter::Glow(GlowFilter {
+        color: 0x00AAFF,
+        blur_x: 10.0,
+        blur_y: 10.0,
+        ..GlowFilter::default()
+    })]);
+    let c = sprite(&mut st, 300.0, 65.0);
+    let inner = sprite_in(&mut st, c, 0.0, 0.0);
+    let g = gfx(&mut st, inner);
+    g.begin_fill(0xCC0000, 1.0);
+    g.draw_rect(-25.0, -25.0, 50.0, 50.0);
+    g.end_fill();
+    st.get_mut(inner)
+        .unwrap()
+        .set_filters(vec![BitmapFilter::Blur(BlurFilter::new(10.0, 10.0, 2))]);
+    st.get_mut(c).unwrap().set_filters(vec![BitmapFilter::DropShadow(DropShadowFilter {
+        distance: 12.0,
+        color: 0x000066,
+        ..DropShadowFilter::default()
     })]);
     st
 }

@@ -56,6 +56,25 @@ pub struct RenderItem<'a> {
     pub content: RenderContent<'a>,
 }
 
+/// A container whose filters apply to its whole branch, as Flash filters a container's
+/// composite: `items[start..end]` (its own graphics and every descendant) are drawn together
+/// off-screen and then filtered. Groups are listed in paint order of their first item; an
+/// inner group's range lies inside its outer group's and comes after it. A filtered object
+/// without children is not a group: its item carries the filters.
+#[derive(Debug, Clone, Copy)]
+pub struct FilterGroup<'a> {
+    /// The filtered container.
+    pub object: ObjectId,
+    /// First item of the branch.
+    pub start: usize,
+    /// One past the branch's last item.
+    pub end: usize,
+    /// The container's local-to-stage matrix (filters use its origin, not its scale).
+    pub matrix: Matrix,
+    /// The filters, in order.
+    pub filters: &'a [BitmapFilter],
+}
+
 /// A frame's drawing, bottom to top, with the stage settings a backend needs.
 #[derive(Debug, Clone)]
 pub struct RenderList<'a> {
@@ -71,6 +90,8 @@ pub struct RenderList<'a> {
     pub items: Vec<RenderItem<'a>>,
     /// Pixels for bitmap items and bitmap fills.
     pub bitmaps: &'a BitmapLibrary,
+    /// Filtered containers, whose item ranges are drawn and filtered as one.
+    pub groups: Vec<FilterGroup<'a>>,
 }
 
 impl<'a> RenderList<'a> {
@@ -85,7 +106,7 @@ impl<'a> RenderList<'a> {
         width: f64,
         height: f64,
     ) -> Self {
-        let items =
+        let (items, groups) =
             walk(display, display.root(), Matrix::IDENTITY, ColorTransform::IDENTITY, false);
         RenderList {
             width,
@@ -94,22 +115,36 @@ impl<'a> RenderList<'a> {
             quality: StageQuality::default(),
             items,
             bitmaps,
+            groups,
         }
     }
 }
 
 /// Flattens the tree under `start`, with `matrix` and `color_transform` as the parent's.
-/// With `ignore_start`, `start`'s own transform, colour transform and visibility are skipped.
+/// With `ignore_start`, `start`'s own transform, colour transform, visibility and filters
+/// are skipped.
 fn walk<'a>(
     display: &'a DisplayList,
     start: ObjectId,
     matrix: Matrix,
     color_transform: ColorTransform,
     ignore_start: bool,
-) -> Vec<RenderItem<'a>> {
+) -> (Vec<RenderItem<'a>>, Vec<FilterGroup<'a>>) {
+    enum Step {
+        Visit(ObjectId, Matrix, ColorTransform),
+        Close(usize),
+    }
     let mut items = Vec::new();
-    let mut stack = vec![(start, matrix, color_transform)];
-    while let Some((id, parent_matrix, parent_ct)) = stack.pop() {
+    let mut groups: Vec<FilterGroup<'a>> = Vec::new();
+    let mut stack = vec![Step::Visit(start, matrix, color_transform)];
+    while let Some(step) = stack.pop() {
+        let (id, parent_matrix, parent_ct) = match step {
+            Step::Visit(id, m, ct) => (id, m, ct),
+            Step::Close(g) => {
+                groups[g].end = items.len();
+                continue;
+            }
+        };
         let Ok(obj) = display.get(id) else { continue };
         // `BitmapData.draw` ignores the source's own transform and visibility.
         let own = !(ignore_start && id == start);
@@ -141,22 +176,34 @@ fn walk<'a>(
             }),
             None => None,
         };
+        let filters: &'a [BitmapFilter] = if own { obj.filters() } else { &[] };
+        let group = !filters.is_empty() && !obj.children().is_empty();
+        if group {
+            groups.push(FilterGroup {
+                object: id,
+                start: items.len(),
+                end: items.len(),
+                matrix,
+                filters,
+            });
+            stack.push(Step::Close(groups.len() - 1));
+        }
         if let Some(content) = content {
             items.push(RenderItem {
                 object: id,
                 matrix,
                 color_transform: ct,
-                filters: obj.filters(),
+                filters: if group { &[] } else { filters },
                 content,
             });
         }
         // Children are pushed in reverse so the first child is drawn first, above the
         // container's own graphics.
         for &child in obj.children().iter().rev() {
-            stack.push((child, matrix, ct));
+            stack.push(Step::Visit(child, matrix, ct));
         }
     }
-    items
+    (items, groups)
 }
 
 impl<'a> RenderList<'a> {
@@ -173,13 +220,15 @@ impl<'a> RenderList<'a> {
         width: f64,
         height: f64,
     ) -> Self {
+        let (items, groups) = walk(display, source, matrix, color_transform, true);
         RenderList {
             width,
             height,
             background: 0xFFFFFF,
             quality: StageQuality::default(),
-            items: walk(display, source, matrix, color_transform, true),
+            items,
             bitmaps,
+            groups,
         }
     }
 }
@@ -257,6 +306,37 @@ mod tests {
         assert!(stage.render_list().items.is_empty());
         stage.get_mut(hidden).unwrap().set_visible(true);
         assert_eq!(stage.render_list().items.len(), 1);
+    }
+
+    #[test]
+    fn filtered_containers_group_their_branch() {
+        use crate::filters::{BitmapFilter, BlurFilter};
+        let mut stage: Stage = Stage::new(100.0, 100.0);
+        let root = stage.root();
+        let outer = stage.create_sprite();
+        let inner = stage.create_sprite();
+        let a = stage.create_shape();
+        let b = stage.create_shape();
+        let after = stage.create_shape();
+        for id in [outer, a, b, after] {
+            draw_square(&mut stage, id);
+        }
+        stage.add_child(root, outer).unwrap();
+        stage.add_child(outer, inner).unwrap();
+        stage.add_child(inner, a).unwrap();
+        stage.add_child(outer, b).unwrap();
+        stage.add_child(root, after).unwrap();
+        let blur = vec![BitmapFilter::Blur(BlurFilter::default())];
+        for id in [outer, inner, b] {
+            stage.get_mut(id).unwrap().set_filters(blur.clone());
+        }
+        let list = stage.render_list();
+        let order: Vec<_> = list.items.iter().map(|i| i.object).collect();
+        assert_eq!(order, vec![outer, a, b, after]);
+        let spans: Vec<_> = list.groups.iter().map(|g| (g.object, g.start, g.end)).collect();
+        assert_eq!(spans, vec![(outer, 0, 3), (inner, 1, 2)]);
+        assert!(list.items[0].filters.is_empty(), "the group carries the container's filters");
+        assert_eq!(list.items[2].filters.len(), 1, "a leaf keeps its own");
     }
 
     #[test]

@@ -92,12 +92,8 @@ impl CpuRenderer {
             view_scale,
             clip: Rect::from_xywh(0.0, 0.0, target.width() as f32, target.height() as f32),
         };
-        for item in &list.items {
-            let device = item.matrix.then(view);
-            if device.is_finite() {
-                ctx.item(target, item, &device);
-            }
-        }
+        let mut next_group = 0;
+        ctx.range(target, list, 0..list.items.len(), &mut next_group, view);
     }
 }
 
@@ -118,30 +114,107 @@ impl Context<'_> {
         }
     }
 
-    /// Draws the item off-screen into its device bounds grown by the filters' reach, runs
-    /// the filters there in list order, and composites the result.
-    ///
-    /// Filter lengths scale with the view (a 2× screenshot looks the same) but not with the
-    /// object's own scale, as in Flash. The off-screen region is clipped to what can reach
-    /// the target; when it would still exceed [`MAX_FILTER_PIXELS`], the item is drawn
-    /// without filters, as Flash drops filters past its bitmap limit.
-    fn filtered(&self, target: &mut Pixmap, item: &RenderItem<'_>, device: &Matrix) {
-        let Some(local) = content_bounds(item) else { return };
-        let corners = [
-            local.top_left(),
-            Point::new(local.right(), local.y),
-            Point::new(local.x, local.bottom()),
-            local.bottom_right(),
-        ];
-        let Some(mut dev) =
-            kinetica_core::Rectangle::from_points(corners.map(|p| device.transform_point(p)))
-        else {
+    /// Draws `items[range]`, each filtered container's branch in it as one off-screen group.
+    /// `next_group` is the first group not yet drawn.
+    fn range(
+        &self,
+        target: &mut Pixmap,
+        list: &RenderList<'_>,
+        range: std::ops::Range<usize>,
+        next_group: &mut usize,
+        view: &Matrix,
+    ) {
+        let mut i = range.start;
+        while i < range.end {
+            if let Some(g) = list.groups.get(*next_group).filter(|g| g.start == i) {
+                *next_group += 1;
+                if g.end > g.start {
+                    self.group(target, list, g, next_group, view);
+                    i = g.end;
+                }
+                continue;
+            }
+            let item = &list.items[i];
+            let device = item.matrix.then(view);
+            if device.is_finite() {
+                self.item(target, item, &device);
+            }
+            i += 1;
+        }
+    }
+
+    /// Draws a filtered container's branch off-screen and runs its filters on the result.
+    fn group(
+        &self,
+        target: &mut Pixmap,
+        list: &RenderList<'_>,
+        g: &kinetica_core::render_list::FilterGroup<'_>,
+        next_group: &mut usize,
+        view: &Matrix,
+    ) {
+        let filters: Vec<_> =
+            g.filters.iter().map(|f| filters::scaled(f, self.view_scale)).collect();
+        // What the branch draws, grown by the filters inside it (items' and inner groups').
+        let mut inner = kinetica_core::filters::Reach::default();
+        let mut bounds: Option<kinetica_core::Rectangle> = None;
+        for item in &list.items[g.start..g.end] {
+            let device = item.matrix.then(view);
+            let Some(b) = content_bounds(item).and_then(|r| device_rect(&r, &device)) else {
+                continue;
+            };
+            let scaled: Vec<_> =
+                item.filters.iter().map(|f| filters::scaled(f, self.view_scale)).collect();
+            let grown = BitmapFilter::list_reach(&scaled).grow(b);
+            bounds = Some(bounds.map_or(grown, |u| u.union(&grown)));
+        }
+        for inner_group in list.groups[*next_group..].iter().take_while(|x| x.start < g.end) {
+            let scaled: Vec<_> =
+                inner_group.filters.iter().map(|f| filters::scaled(f, self.view_scale)).collect();
+            inner = inner.then(BitmapFilter::list_reach(&scaled));
+        }
+        let reach = BitmapFilter::list_reach(&filters);
+        let off = bounds.and_then(|mut dev| {
+            dev = inner.grow(dev);
+            dev.inflate(2.0, 2.0);
+            self.offscreen(target, dev, reach)
+        });
+        let Some((x0, y0, mut pm)) = off else {
+            // Nothing to filter, or past the size limit: the branch is drawn unfiltered
+            // (still consuming its inner groups), as Flash drops filters it cannot hold.
+            self.range(target, list, g.start..g.end, next_group, view);
             return;
         };
-        dev.inflate(2.0, 2.0);
-        let filters: Vec<_> =
-            item.filters.iter().map(|f| filters::scaled(f, self.view_scale)).collect();
-        let reach = BitmapFilter::list_reach(&filters);
+        let sub = Context {
+            clip: Rect::from_xywh(0.0, 0.0, pm.width() as f32, pm.height() as f32),
+            ..*self
+        };
+        let local_view = view.then(&Matrix::translation(-x0, -y0));
+        sub.range(&mut pm, list, g.start..g.end, next_group, &local_view);
+        let origin = g.matrix.then(&local_view).transform_point(Point::new(0.0, 0.0));
+        let mut layer = filters::Layer::from_pixmap(&pm);
+        for f in &filters {
+            filters::apply(&mut layer, f, origin, self.view_scale);
+        }
+        layer.write_pixmap(&mut pm);
+        target.draw_pixmap(
+            x0 as i32,
+            y0 as i32,
+            pm.as_ref(),
+            &PixmapPaint::default(),
+            Transform::identity(),
+            None,
+        );
+    }
+
+    /// A transparent off-screen pixmap for device rectangle `dev` grown by `reach`, clipped
+    /// to what can reach `target`, with its top-left corner; `None` when empty or past
+    /// [`MAX_FILTER_PIXELS`].
+    fn offscreen(
+        &self,
+        target: &Pixmap,
+        dev: kinetica_core::Rectangle,
+        reach: kinetica_core::filters::Reach,
+    ) -> Option<(f64, f64, Pixmap)> {
         let screen = kinetica_core::Rectangle::new(
             0.0,
             0.0,
@@ -150,16 +223,39 @@ impl Context<'_> {
         );
         let area = reach.grow(dev).intersection(&reach.grow(screen));
         if area.is_empty() || !area.x.is_finite() || !area.y.is_finite() {
-            return;
+            return None;
         }
         let (x0, y0) = (area.x.floor(), area.y.floor());
         let (w, h) = ((area.right().ceil() - x0) as u64, (area.bottom().ceil() - y0) as u64);
         if w * h > MAX_FILTER_PIXELS {
+            return None;
+        }
+        Some((x0, y0, Pixmap::new(w as u32, h as u32)?))
+    }
+
+    /// Draws the item off-screen into its device bounds grown by the filters' reach, runs
+    /// the filters there in list order, and composites the result.
+    ///
+    /// Filter lengths scale with the view (a 2× screenshot looks the same) but not with the
+    /// object's own scale, as in Flash. The off-screen region is clipped to what can reach
+    /// the target; when it would still exceed [`MAX_FILTER_PIXELS`], the item is drawn
+    /// without filters, as Flash drops filters past its bitmap limit.
+    fn filtered(&self, target: &mut Pixmap, item: &RenderItem<'_>, device: &Matrix) {
+        let Some(mut dev) = content_bounds(item).and_then(|r| device_rect(&r, device)) else {
+            return;
+        };
+        dev.inflate(2.0, 2.0);
+        let filters: Vec<_> =
+            item.filters.iter().map(|f| filters::scaled(f, self.view_scale)).collect();
+        let reach = BitmapFilter::list_reach(&filters);
+        let Some((x0, y0, mut pm)) = self.offscreen(target, dev, reach) else {
             self.content(target, item, device);
             return;
-        }
-        let Some(mut pm) = Pixmap::new(w as u32, h as u32) else { return };
-        let sub = Context { clip: Rect::from_xywh(0.0, 0.0, w as f32, h as f32), ..*self };
+        };
+        let sub = Context {
+            clip: Rect::from_xywh(0.0, 0.0, pm.width() as f32, pm.height() as f32),
+            ..*self
+        };
         let local_device = device.then(&Matrix::translation(-x0, -y0));
         sub.content(&mut pm, item, &local_device);
         let mut layer = filters::Layer::from_pixmap(&pm);
@@ -318,6 +414,13 @@ impl Context<'_> {
 /// Largest off-screen region, in pixels, a filtered item is drawn into (Flash's BitmapData
 /// pixel limit).
 pub const MAX_FILTER_PIXELS: u64 = kinetica_core::bitmap::MAX_PIXELS;
+
+/// The device-space box of a local rectangle.
+fn device_rect(r: &kinetica_core::Rectangle, device: &Matrix) -> Option<kinetica_core::Rectangle> {
+    let corners =
+        [r.top_left(), Point::new(r.right(), r.y), Point::new(r.x, r.bottom()), r.bottom_right()];
+    kinetica_core::Rectangle::from_points(corners.map(|p| device.transform_point(p)))
+}
 
 /// The local bounds of what an item draws.
 fn content_bounds(item: &RenderItem<'_>) -> Option<kinetica_core::Rectangle> {
