@@ -63,6 +63,20 @@ pub struct BitmapData {
     transparent: bool,
     pixels: Vec<u32>,
     version: u64,
+    /// Change tracking in two epochs, current first: where each epoch started (a version)
+    /// and the box of what changed in it. See [`BitmapData::changed_since`].
+    epochs: [(u64, Option<PixelRect>); 2],
+}
+
+/// What changed in a bitmap since a version a renderer last uploaded.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Changes {
+    /// Nothing.
+    None,
+    /// At most the pixels in this rectangle.
+    Region(PixelRect),
+    /// Anything: upload the whole bitmap.
+    All,
 }
 
 impl BitmapData {
@@ -84,6 +98,7 @@ impl BitmapData {
             transparent,
             pixels: vec![fill; (width * height) as usize],
             version: 0,
+            epochs: [(0, None), (0, None)],
         })
     }
 
@@ -106,7 +121,7 @@ impl BitmapData {
         if !transparent {
             pixels.iter_mut().for_each(|p| *p |= 0xFF00_0000);
         }
-        Ok(BitmapData { width, height, transparent, pixels, version: 0 })
+        Ok(BitmapData { width, height, transparent, pixels, version: 0, epochs: [(0, None); 2] })
     }
 
     /// Width in pixels.
@@ -134,9 +149,48 @@ impl BitmapData {
         &self.pixels
     }
 
-    /// Records a change: bumps the version renderers key their caches on.
+    /// Records a change of the whole bitmap: bumps the version renderers key their caches on.
     pub(crate) fn touch(&mut self) {
+        let all = PixelRect { x: 0, y: 0, width: self.width, height: self.height };
+        self.touch_rect(all);
+    }
+
+    /// Records a change inside `r`.
+    pub(crate) fn touch_rect(&mut self, r: PixelRect) {
         self.version += 1;
+        let cur = &mut self.epochs[0].1;
+        *cur = Some(cur.map_or(r, |c| c.union(r)));
+    }
+
+    /// Where the pixels may differ from those at `version` (an earlier
+    /// [`version`](Self::version)), so a GPU backend re-uploads only that: [`Changes::None`]
+    /// when nothing changed, a region covering every change when `version` lies in the
+    /// current or previous epoch, and [`Changes::All`] for anything older.
+    ///
+    /// Epochs turn over with [`start_epoch`](Self::start_epoch), which the stage calls for
+    /// every bitmap once a frame, so a renderer that uploads every frame always gets a
+    /// region: the union of this frame's and last frame's changes.
+    pub fn changed_since(&self, version: u64) -> Changes {
+        if version >= self.version {
+            return Changes::None;
+        }
+        let [(cur_start, cur), (prev_start, prev)] = self.epochs;
+        let region = if version >= cur_start {
+            cur
+        } else if version >= prev_start {
+            match (cur, prev) {
+                (Some(a), Some(b)) => Some(a.union(b)),
+                (a, b) => a.or(b),
+            }
+        } else {
+            return Changes::All;
+        };
+        region.map_or(Changes::All, Changes::Region)
+    }
+
+    /// Starts a new change-tracking epoch (the current one becomes the previous one).
+    pub fn start_epoch(&mut self) {
+        self.epochs = [(self.version, None), self.epochs[0]];
     }
 
     fn index(&self, x: f64, y: f64) -> Option<usize> {
@@ -159,15 +213,20 @@ impl BitmapData {
     pub fn set_pixel32(&mut self, x: f64, y: f64, argb: u32) {
         if let Some(i) = self.index(x, y) {
             self.pixels[i] = if self.transparent { argb } else { argb | 0xFF00_0000 };
-            self.version += 1;
+            self.touch_pixel(i);
         }
+    }
+
+    fn touch_pixel(&mut self, i: usize) {
+        let w = self.width as usize;
+        self.touch_rect(PixelRect { x: (i % w) as u32, y: (i / w) as u32, width: 1, height: 1 });
     }
 
     /// Sets the colour at (x, y), keeping its alpha; ignored outside the bitmap.
     pub fn set_pixel(&mut self, x: f64, y: f64, rgb: u32) {
         if let Some(i) = self.index(x, y) {
             self.pixels[i] = (self.pixels[i] & 0xFF00_0000) | (rgb & 0xFF_FFFF);
-            self.version += 1;
+            self.touch_pixel(i);
         }
     }
 
@@ -186,7 +245,13 @@ impl BitmapData {
             let row = y * self.width as usize;
             self.pixels[row + x0..row + x1.min(self.width as usize)].fill(color);
         }
-        self.version += 1;
+        let (x1, y1) = (x1.min(self.width as usize), y1.min(self.height as usize));
+        self.touch_rect(PixelRect {
+            x: x0 as u32,
+            y: y0 as u32,
+            width: (x1 - x0) as u32,
+            height: (y1 - y0) as u32,
+        });
     }
 }
 
@@ -230,6 +295,17 @@ impl BitmapLibrary {
     /// The bitmap under `key` for changing, if any.
     pub fn get_mut(&mut self, key: u64) -> Option<&mut BitmapData> {
         self.bitmaps.get_mut(&key)
+    }
+
+    /// Starts a new change-tracking epoch in every bitmap
+    /// ([`BitmapData::start_epoch`]); the stage calls it once a frame.
+    pub fn start_epoch(&mut self) {
+        self.bitmaps.values_mut().for_each(BitmapData::start_epoch);
+    }
+
+    /// Every key and bitmap, in no particular order.
+    pub fn iter(&self) -> impl Iterator<Item = (u64, &BitmapData)> {
+        self.bitmaps.iter().map(|(&k, v)| (k, v))
     }
 
     /// Removes and returns the bitmap under `key` (Flash `dispose`).
@@ -303,6 +379,33 @@ mod tests {
         b.fill_rect(Rectangle::new(f64::NAN, 0.0, 1.0, 1.0), 0xFFFFFF);
         b.fill_rect(Rectangle::new(0.0, 0.0, -1.0, 1.0), 0xFFFFFF);
         assert_eq!(b.get_pixel32(0.0, 0.0), 0xFF000000);
+    }
+
+    #[test]
+    fn changes_are_tracked_per_epoch() {
+        let mut b = BitmapData::new(100, 100, true, 0).unwrap();
+        assert_eq!(b.changed_since(0), Changes::None);
+        b.set_pixel32(10.0, 20.0, 1);
+        b.set_pixel32(12.0, 25.0, 1);
+        let r = PixelRect { x: 10, y: 20, width: 3, height: 6 };
+        assert_eq!(b.changed_since(0), Changes::Region(r));
+        let seen = b.version();
+        assert_eq!(b.changed_since(seen), Changes::None);
+        b.start_epoch();
+        b.fill_rect(Rectangle::new(50.0, 50.0, 10.0, 5.0), 2);
+        let fill = PixelRect { x: 50, y: 50, width: 10, height: 5 };
+        assert_eq!(b.changed_since(seen), Changes::Region(fill));
+        assert_eq!(b.changed_since(0), Changes::Region(r.union(fill)), "previous epoch too");
+        b.start_epoch();
+        b.start_epoch();
+        b.set_pixel32(0.0, 0.0, 3);
+        assert_eq!(b.changed_since(0), Changes::All, "older than both epochs");
+        b.set_pixel32(500.0, 0.0, 3);
+        b.noise(1, 0, 255, 7, false);
+        assert_eq!(
+            b.changed_since(b.version() - 1),
+            Changes::Region(PixelRect { x: 0, y: 0, width: 100, height: 100 })
+        );
     }
 
     #[test]

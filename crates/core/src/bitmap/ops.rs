@@ -36,6 +36,17 @@ pub enum ThresholdOp {
     NotEqual,
 }
 
+impl PixelRect {
+    /// The smallest rectangle holding both.
+    pub fn union(self, o: PixelRect) -> PixelRect {
+        let x0 = self.x.min(o.x);
+        let y0 = self.y.min(o.y);
+        let x1 = (self.x + self.width).max(o.x + o.width);
+        let y1 = (self.y + self.height).max(o.y + o.height);
+        PixelRect { x: x0, y: y0, width: x1 - x0, height: y1 - y0 }
+    }
+}
+
 impl ThresholdOp {
     /// Parses Flash's operation string; `None` for anything else (Flash throws there).
     pub fn parse(s: &str) -> Option<ThresholdOp> {
@@ -116,7 +127,7 @@ impl BitmapData {
     ) {
         let mapping = self.map_region(source, source_rect, dest_point);
         let Some((s, dx, dy)) = mapping else { return };
-        let mut changed = false;
+        let mut changed: Option<PixelRect> = None;
         for row in 0..s.height {
             for col in 0..s.width {
                 let (sx, sy) = (s.x + col, s.y + row);
@@ -128,11 +139,12 @@ impl BitmapData {
                 let i = ty as usize * self.width as usize + tx as usize;
                 let px = if merge_alpha { blend_over(src, self.pixels[i]) } else { src };
                 self.pixels[i] = self.stored(px);
-                changed = true;
+                let here = PixelRect { x: tx as u32, y: ty as u32, width: 1, height: 1 };
+                changed = Some(changed.map_or(here, |c| c.union(here)));
             }
         }
-        if changed {
-            self.touch();
+        if let Some(r) = changed {
+            self.touch_rect(r);
         }
     }
 
@@ -232,7 +244,7 @@ impl BitmapData {
                 self.pixels[i] = self.stored(ct.apply(self.pixels[i]));
             }
         }
-        self.touch();
+        self.touch_rect(r);
     }
 
     /// The pixels of `rect`, row by row (Flash `getVector`); empty when nothing is inside.
@@ -273,7 +285,7 @@ impl BitmapData {
                 *dst = if self.transparent { src } else { src | 0xFF00_0000 };
             }
         }
-        self.touch();
+        self.touch_rect(r);
         Ok(())
     }
 }

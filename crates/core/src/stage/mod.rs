@@ -829,7 +829,8 @@ impl<S> Stage<S> {
 
     // ---- the frame loop ---------------------------------------------------------------------
 
-    /// One fixed step, in Flash's order: the clock moves to this frame's time; queued input is
+    /// One fixed step, in Flash's order: bitmaps start a change-tracking epoch
+    /// ([`BitmapData::changed_since`]); the clock moves to this frame's time; queued input is
     /// dispatched (each pointer move applying the drag); the active drag is applied once more;
     /// if something moved under a still pointer, MOUSE_OVER/OUT and ROLL_OVER/OUT follow (only
     /// when someone listens for them); ENTER_FRAME is broadcast to every listening object, on the list or not, in the order
@@ -837,6 +838,8 @@ impl<S> Stage<S> {
     pub fn advance_frame(&mut self, state: &mut S) {
         self.frame += 1;
         self.frames_at_rate += 1;
+        // A new change-tracking epoch per frame keeps bitmap uploads to what changed.
+        self.bitmaps.start_epoch();
         self.flush(state);
         self.process_input(state);
         self.apply_drag();
