@@ -2,7 +2,7 @@
 //!
 //! - `blur_400x400_8_8_3`: a frame with one 400×400 sprite, unfiltered and with
 //!   `BlurFilter(8, 8, 3)`; and the blur alone on the filter's layer, by Kinetica's
-//!   running-sum box passes and by a naive per-pixel window average.
+//!   running-sum box passes and by a naive per-pixel window average (also at blur 32).
 //! - `set_pixel32_10000`: 10,000 `set_pixel32` calls per frame (the SprayPaint pattern) on a
 //!   550×400 BitmapData, against the same writes into a plain `Vec<u32>`, and followed by
 //!   drawing the bitmap (the CPU backend's "upload": conversion to premultiplied pixels).
@@ -97,6 +97,22 @@ fn blur(c: &mut Criterion) {
         b.iter(|| {
             let mut l = layer.clone();
             naive_blur(&mut l.pixels, 432, 432, 8, 3);
+            black_box(l)
+        })
+    });
+    // At blur 32 the naive window costs four times as much; the sliding sums do not.
+    let f32_ = BitmapFilter::Blur(BlurFilter::new(32.0, 32.0, 3));
+    g.bench_function("layer_running_sum_blur_32", |b| {
+        b.iter(|| {
+            let mut l = layer.clone();
+            apply(&mut l, &f32_, Point::default(), 1.0);
+            black_box(l)
+        })
+    });
+    g.bench_function("layer_naive_window_blur_32", |b| {
+        b.iter(|| {
+            let mut l = layer.clone();
+            naive_blur(&mut l.pixels, 432, 432, 32, 3);
             black_box(l)
         })
     });
