@@ -3,7 +3,7 @@
 pub mod filters;
 mod paint;
 mod path;
-mod stroke;
+pub(crate) mod stroke;
 
 use crate::error::{MAX_DIMENSION, RenderError};
 use image::RgbaImage;
@@ -85,16 +85,46 @@ impl CpuRenderer {
     /// Draws every item over what `target` already holds (no background), mapping stage
     /// coordinates through `view`.
     pub fn draw_over(&mut self, list: &RenderList<'_>, target: &mut Pixmap, view: &Matrix) {
-        let view_scale = (view.a.hypot(view.b) * view.c.hypot(view.d)).sqrt();
-        let ctx = Context {
-            anti_alias: list.quality != StageQuality::Low,
-            bitmaps: list.bitmaps,
-            view_scale,
-            clip: Rect::from_xywh(0.0, 0.0, target.width() as f32, target.height() as f32),
-        };
+        let ctx = Context::new(list, view, (target.width(), target.height()));
         let mut next_group = 0;
         ctx.range(target, list, 0..list.items.len(), &mut next_group, view);
     }
+}
+
+/// What [`filtered_layer`] draws.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum LayerOf {
+    /// The filtered item at this index.
+    Item(usize),
+    /// The filter group at this index of `list.groups`.
+    Group(usize),
+}
+
+/// The CPU-filtered pixels of one filtered item or group, as a premultiplied pixmap and the
+/// target pixel of its top-left corner, for a `(width, height)` target seen through `view`.
+/// `None` when nothing would be drawn, or the region passes [`MAX_FILTER_PIXELS`]. The GPU
+/// backend draws filters with it, so both backends' filters are the same pixels.
+#[cfg_attr(not(feature = "gpu"), allow(dead_code))]
+pub(crate) fn filtered_layer(
+    list: &RenderList<'_>,
+    view: &Matrix,
+    target: (u32, u32),
+    of: LayerOf,
+) -> Option<(i32, i32, Pixmap)> {
+    let ctx = Context::new(list, view, target);
+    let (x0, y0, pm) = match of {
+        LayerOf::Item(i) => {
+            let item = list.items.get(i)?;
+            let device = item.matrix.then(view);
+            ctx.filtered_layer(target, item, &device)?
+        }
+        LayerOf::Group(g) => {
+            let group = list.groups.get(g)?;
+            let mut next = g + 1;
+            ctx.group_layer(target, list, group, &mut next, view).ok()?
+        }
+    };
+    Some((x0 as i32, y0 as i32, pm))
 }
 
 #[derive(Clone, Copy)]
@@ -105,7 +135,16 @@ struct Context<'a> {
     clip: Option<Rect>,
 }
 
-impl Context<'_> {
+impl<'a> Context<'a> {
+    fn new(list: &RenderList<'a>, view: &Matrix, (w, h): (u32, u32)) -> Context<'a> {
+        Context {
+            anti_alias: list.quality != StageQuality::Low,
+            bitmaps: list.bitmaps,
+            view_scale: (view.a.hypot(view.b) * view.c.hypot(view.d)).sqrt(),
+            clip: Rect::from_xywh(0.0, 0.0, w as f32, h as f32),
+        }
+    }
+
     fn item(&self, target: &mut Pixmap, item: &RenderItem<'_>, device: &Matrix) {
         if item.filters.is_empty() {
             self.content(target, item, device);
@@ -152,6 +191,27 @@ impl Context<'_> {
         next_group: &mut usize,
         view: &Matrix,
     ) {
+        match self.group_layer((target.width(), target.height()), list, g, next_group, view) {
+            Ok((x0, y0, pm)) => composite(target, x0, y0, &pm),
+            // Nothing to filter, or past the size limit: the branch is drawn unfiltered
+            // (still consuming its inner groups), as Flash drops filters it cannot hold.
+            Err(next) => {
+                *next_group = next;
+                self.range(target, list, g.start..g.end, next_group, view);
+            }
+        }
+    }
+
+    /// The filtered pixels of a group and their top-left target pixel; `Err` (with the
+    /// inner-group counter to restart from) when there is no region to filter.
+    fn group_layer(
+        &self,
+        target: (u32, u32),
+        list: &RenderList<'_>,
+        g: &kinetica_core::render_list::FilterGroup<'_>,
+        next_group: &mut usize,
+        view: &Matrix,
+    ) -> Result<(f64, f64, Pixmap), usize> {
         let filters: Vec<_> =
             g.filters.iter().map(|f| filters::scaled(f, self.view_scale)).collect();
         // What the branch draws, grown by the filters inside it (items' and inner groups').
@@ -176,14 +236,9 @@ impl Context<'_> {
         let off = bounds.and_then(|mut dev| {
             dev = inner.grow(dev);
             dev.inflate(2.0, 2.0);
-            self.offscreen(target, dev, reach)
+            offscreen(target, dev, reach)
         });
-        let Some((x0, y0, mut pm)) = off else {
-            // Nothing to filter, or past the size limit: the branch is drawn unfiltered
-            // (still consuming its inner groups), as Flash drops filters it cannot hold.
-            self.range(target, list, g.start..g.end, next_group, view);
-            return;
-        };
+        let Some((x0, y0, mut pm)) = off else { return Err(*next_group) };
         let sub = Context {
             clip: Rect::from_xywh(0.0, 0.0, pm.width() as f32, pm.height() as f32),
             ..*self
@@ -196,41 +251,7 @@ impl Context<'_> {
             filters::apply(&mut layer, f, origin, self.view_scale);
         }
         layer.write_pixmap(&mut pm);
-        target.draw_pixmap(
-            x0 as i32,
-            y0 as i32,
-            pm.as_ref(),
-            &PixmapPaint::default(),
-            Transform::identity(),
-            None,
-        );
-    }
-
-    /// A transparent off-screen pixmap for device rectangle `dev` grown by `reach`, clipped
-    /// to what can reach `target`, with its top-left corner; `None` when empty or past
-    /// [`MAX_FILTER_PIXELS`].
-    fn offscreen(
-        &self,
-        target: &Pixmap,
-        dev: kinetica_core::Rectangle,
-        reach: kinetica_core::filters::Reach,
-    ) -> Option<(f64, f64, Pixmap)> {
-        let screen = kinetica_core::Rectangle::new(
-            0.0,
-            0.0,
-            f64::from(target.width()),
-            f64::from(target.height()),
-        );
-        let area = reach.grow(dev).intersection(&reach.grow(screen));
-        if area.is_empty() || !area.x.is_finite() || !area.y.is_finite() {
-            return None;
-        }
-        let (x0, y0) = (area.x.floor(), area.y.floor());
-        let (w, h) = ((area.right().ceil() - x0) as u64, (area.bottom().ceil() - y0) as u64);
-        if w * h > MAX_FILTER_PIXELS {
-            return None;
-        }
-        Some((x0, y0, Pixmap::new(w as u32, h as u32)?))
+        Ok((x0, y0, pm))
     }
 
     /// Draws the item off-screen into its device bounds grown by the filters' reach, runs
@@ -241,17 +262,25 @@ impl Context<'_> {
     /// the target; when it would still exceed [`MAX_FILTER_PIXELS`], the item is drawn
     /// without filters, as Flash drops filters past its bitmap limit.
     fn filtered(&self, target: &mut Pixmap, item: &RenderItem<'_>, device: &Matrix) {
-        let Some(mut dev) = content_bounds(item).and_then(|r| device_rect(&r, device)) else {
-            return;
-        };
+        match self.filtered_layer((target.width(), target.height()), item, device) {
+            Some((x0, y0, pm)) => composite(target, x0, y0, &pm),
+            None => self.content(target, item, device),
+        }
+    }
+
+    /// The item drawn off-screen and filtered, with its top-left target pixel.
+    fn filtered_layer(
+        &self,
+        target: (u32, u32),
+        item: &RenderItem<'_>,
+        device: &Matrix,
+    ) -> Option<(f64, f64, Pixmap)> {
+        let mut dev = content_bounds(item).and_then(|r| device_rect(&r, device))?;
         dev.inflate(2.0, 2.0);
         let filters: Vec<_> =
             item.filters.iter().map(|f| filters::scaled(f, self.view_scale)).collect();
         let reach = BitmapFilter::list_reach(&filters);
-        let Some((x0, y0, mut pm)) = self.offscreen(target, dev, reach) else {
-            self.content(target, item, device);
-            return;
-        };
+        let (x0, y0, mut pm) = offscreen(target, dev, reach)?;
         let sub = Context {
             clip: Rect::from_xywh(0.0, 0.0, pm.width() as f32, pm.height() as f32),
             ..*self
@@ -264,14 +293,7 @@ impl Context<'_> {
             filters::apply(&mut layer, f, origin, self.view_scale);
         }
         layer.write_pixmap(&mut pm);
-        target.draw_pixmap(
-            x0 as i32,
-            y0 as i32,
-            pm.as_ref(),
-            &PixmapPaint::default(),
-            Transform::identity(),
-            None,
-        );
+        Some((x0, y0, pm))
     }
 
     fn content(&self, target: &mut Pixmap, item: &RenderItem<'_>, device: &Matrix) {
@@ -415,6 +437,39 @@ impl Context<'_> {
 /// pixel limit).
 pub const MAX_FILTER_PIXELS: u64 = kinetica_core::bitmap::MAX_PIXELS;
 
+/// A transparent off-screen pixmap for device rectangle `dev` grown by `reach`, clipped
+/// to what can reach `target`, with its top-left corner; `None` when empty or past
+/// [`MAX_FILTER_PIXELS`].
+fn offscreen(
+    (tw, th): (u32, u32),
+    dev: kinetica_core::Rectangle,
+    reach: kinetica_core::filters::Reach,
+) -> Option<(f64, f64, Pixmap)> {
+    let screen = kinetica_core::Rectangle::new(0.0, 0.0, f64::from(tw), f64::from(th));
+    let area = reach.grow(dev).intersection(&reach.grow(screen));
+    if area.is_empty() || !area.x.is_finite() || !area.y.is_finite() {
+        return None;
+    }
+    let (x0, y0) = (area.x.floor(), area.y.floor());
+    let (w, h) = ((area.right().ceil() - x0) as u64, (area.bottom().ceil() - y0) as u64);
+    if w * h > MAX_FILTER_PIXELS {
+        return None;
+    }
+    Some((x0, y0, Pixmap::new(w as u32, h as u32)?))
+}
+
+/// Draws a premultiplied layer at a whole target pixel.
+fn composite(target: &mut Pixmap, x0: f64, y0: f64, pm: &Pixmap) {
+    target.draw_pixmap(
+        x0 as i32,
+        y0 as i32,
+        pm.as_ref(),
+        &PixmapPaint::default(),
+        Transform::identity(),
+        None,
+    );
+}
+
 /// The device-space box of a local rectangle.
 fn device_rect(r: &kinetica_core::Rectangle, device: &Matrix) -> Option<kinetica_core::Rectangle> {
     let corners =
@@ -436,7 +491,7 @@ fn content_bounds(item: &RenderItem<'_>) -> Option<kinetica_core::Rectangle> {
 }
 
 /// A bitmap's device matrix with its translation on whole pixels where its snapping asks.
-fn snap(device: &Matrix, mode: PixelSnapping) -> Matrix {
+pub(crate) fn snap(device: &Matrix, mode: PixelSnapping) -> Matrix {
     let axis_aligned_unit = (device.a - 1.0).abs() < 1e-9
         && (device.d - 1.0).abs() < 1e-9
         && device.b.abs() < 1e-9

@@ -1,0 +1,430 @@
+//! One frame's draws: every path of every render item as a mesh (from the tessellation
+//! cache) plus a record of its matrix, colour transform and paint, grouped into batches.
+
+use super::cache::{MeshSpace, TessellationCache};
+use super::pipelines::PaintKind;
+use super::tessellate::{self, DEVICE_TOLERANCE, Mesh, Pen};
+use crate::cpu::{LayerOf, stroke};
+use kinetica_core::geom::color;
+use kinetica_core::graphics::{Fill, Gradient, GradientType, PathItem, SpreadMethod};
+use kinetica_core::render_list::{GraphicsKey, RenderContent, RenderList};
+use kinetica_core::{ColorTransform, Matrix, Point};
+use std::collections::HashMap;
+use std::hash::{Hash, Hasher};
+use std::sync::Arc;
+
+/// Floats per record: six RGBA32F texels (see `shaders/common.wgsl`).
+pub(crate) const RECORD_FLOATS: usize = 24;
+
+/// What a draw's paint texture is.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum PaintSource<'a> {
+    /// No texture.
+    Solid,
+    /// Path `index` of drawing `key` is painted by `gradient`.
+    Gradient { key: GraphicsKey, index: usize, gradient: &'a Gradient },
+    /// The bitmap with this library key.
+    Bitmap(u64),
+    /// A texture the frame made on the CPU (text, a filtered layer), by key.
+    Layer(u64),
+}
+
+/// Straight RGBA pixels of a texture the frame made on the CPU, for the renderer to upload.
+pub(crate) struct LayerTexels {
+    pub key: u64,
+    pub width: u32,
+    pub height: u32,
+    pub rgba: Vec<u8>,
+}
+
+impl PaintSource<'_> {
+    pub(crate) fn kind(&self) -> PaintKind {
+        match self {
+            PaintSource::Solid => PaintKind::Solid,
+            PaintSource::Gradient { .. } => PaintKind::Gradient,
+            PaintSource::Bitmap(_) | PaintSource::Layer(_) => PaintKind::Bitmap,
+        }
+    }
+}
+
+/// One mesh drawn with one record.
+pub(crate) struct Element<'a> {
+    pub mesh: Arc<Mesh>,
+    pub record: [f32; RECORD_FLOATS],
+    pub paint: PaintSource<'a>,
+}
+
+/// Builds frames; owns what persists between them on the CPU side.
+#[derive(Default)]
+pub(crate) struct FrameBuilder {
+    pub cache: TessellationCache,
+    quads: HashMap<(u32, u32), Arc<Mesh>>,
+}
+
+/// tiny-skia's rule for strokes drawn as hairlines: width 0 always (full coverage); with
+/// anti-aliasing, any stroke whose pen, through the path's linear transform, is at most
+/// 1 px on both axes (by its fast length estimate), with coverage the pen's average size.
+fn hairline_coverage(width: f64, linear: &Matrix, anti_alias: bool) -> Option<f64> {
+    if width == 0.0 {
+        return Some(1.0);
+    }
+    if !anti_alias {
+        return None;
+    }
+    let fast_len = |p: Point| {
+        let (x, y) = (p.x.abs() as f32, p.y.abs() as f32);
+        let (big, small) = if x < y { (y, x) } else { (x, y) };
+        big + small * 0.5
+    };
+    let len0 = fast_len(linear.transform_point(Point::new(width, 0.0)));
+    let len1 = fast_len(linear.transform_point(Point::new(0.0, width)));
+    (len0 <= 1.0 && len1 <= 1.0).then(|| f64::from((len0 + len1) * 0.5))
+}
+
+/// The larger axis scale of a matrix: what decides how finely curves must be flattened.
+fn scale_of(m: &Matrix) -> f64 {
+    m.a.hypot(m.b).max(m.c.hypot(m.d))
+}
+
+fn record(
+    mesh_to_device: &Matrix,
+    ct: &ColorTransform,
+    t4: [f64; 4],
+    paint_t: [f64; 2],
+    params: [f64; 4],
+) -> [f32; RECORD_FLOATS] {
+    let m = mesh_to_device;
+    let values = [
+        m.a,
+        m.b,
+        m.c,
+        m.d,
+        m.tx,
+        m.ty,
+        params[0],
+        params[1],
+        ct.red_multiplier,
+        ct.green_multiplier,
+        ct.blue_multiplier,
+        ct.alpha_multiplier,
+        ct.red_offset,
+        ct.green_offset,
+        ct.blue_offset,
+        ct.alpha_offset,
+        t4[0],
+        t4[1],
+        t4[2],
+        t4[3],
+        paint_t[0],
+        paint_t[1],
+        params[2],
+        params[3],
+    ];
+    values.map(|v| if v.is_finite() { v as f32 } else { 0.0 })
+}
+
+impl FrameBuilder {
+    /// Appends the draws of `list`, seen through `view` (stage to target pixels) onto a
+    /// `target`-sized image, to `out`. Filtered items and groups are drawn and filtered by
+    /// the CPU backend into layers, and text by the shared glyph rasteriser; their pixels go
+    /// to `layers` unless `has_layer` says the renderer already holds that key's texture.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn build<'a>(
+        &mut self,
+        list: &RenderList<'a>,
+        view: &Matrix,
+        target: (u32, u32),
+        frame: u64,
+        out: &mut Vec<Element<'a>>,
+        layers: &mut Vec<LayerTexels>,
+        has_layer: &dyn Fn(u64) -> bool,
+    ) {
+        let view_scale = (view.a.hypot(view.b) * view.c.hypot(view.d)).sqrt();
+        let anti_alias = list.quality != kinetica_core::stage::StageQuality::Low;
+        self.cache.begin_frame();
+        let (mut i, mut next_group) = (0, 0);
+        while i < list.items.len() {
+            if let Some(g) = list.groups.get(next_group).filter(|g| g.start == i) {
+                let this = next_group;
+                next_group += 1;
+                if g.end > g.start {
+                    while list.groups.get(next_group).is_some_and(|n| n.start < g.end) {
+                        next_group += 1;
+                    }
+                    self.layer(list, view, target, frame, LayerOf::Group(this), out, layers);
+                    i = g.end;
+                }
+                continue;
+            }
+            let item = &list.items[i];
+            let index = i;
+            i += 1;
+            let device = item.matrix.then(view);
+            if !device.is_finite() {
+                continue;
+            }
+            if !item.filters.is_empty() {
+                self.layer(list, view, target, frame, LayerOf::Item(index), out, layers);
+                continue;
+            }
+            let ct = &item.color_transform;
+            match item.content {
+                RenderContent::Graphics { graphics, key } => {
+                    for (index, path) in graphics.paths().iter().enumerate() {
+                        let view = (view_scale, anti_alias);
+                        self.path(list, key, index, path, &device, view, ct, out);
+                    }
+                }
+                RenderContent::Bitmap(b) => {
+                    let Some(data) = list.bitmaps.get(b.key) else { continue };
+                    let (w, h) = (data.width(), data.height());
+                    let params =
+                        [f64::from(w), f64::from(h), 0.0, if b.smoothing { 1.0 } else { 0.0 }];
+                    let placed = crate::cpu::snap(&device, b.pixel_snapping);
+                    out.push(Element {
+                        mesh: self.quad(w, h),
+                        record: record(&placed, ct, [1.0, 0.0, 0.0, 1.0], [0.0, 0.0], params),
+                        paint: PaintSource::Bitmap(b.key),
+                    });
+                }
+                RenderContent::Text(t) => {
+                    self.text(item.object, t, &device, ct, out, layers, has_layer);
+                }
+            }
+        }
+        self.cache.end_frame();
+    }
+
+    fn quad(&mut self, w: u32, h: u32) -> Arc<Mesh> {
+        self.quads.entry((w, h)).or_insert_with(|| Arc::new(Mesh::rect(w as f32, h as f32))).clone()
+    }
+
+    /// A filtered item or group: its CPU-filtered pixels as a layer at a whole pixel.
+    #[allow(clippy::too_many_arguments)]
+    fn layer<'a>(
+        &mut self,
+        list: &RenderList<'a>,
+        view: &Matrix,
+        target: (u32, u32),
+        frame: u64,
+        of: LayerOf,
+        out: &mut Vec<Element<'a>>,
+        layers: &mut Vec<LayerTexels>,
+    ) {
+        let Some((x0, y0, pm)) = crate::cpu::filtered_layer(list, view, target, of) else {
+            return;
+        };
+        let (w, h) = (pm.width(), pm.height());
+        let mut hasher = std::collections::hash_map::DefaultHasher::new();
+        ("filter layer", frame, layers.len()).hash(&mut hasher);
+        let key = hasher.finish();
+        let rgba = pm
+            .pixels()
+            .iter()
+            .flat_map(|p| {
+                let c = p.demultiply();
+                [c.red(), c.green(), c.blue(), c.alpha()]
+            })
+            .collect();
+        layers.push(LayerTexels { key, width: w, height: h, rgba });
+        let at = Matrix::translation(f64::from(x0), f64::from(y0));
+        let params = [f64::from(w), f64::from(h), 0.0, 0.0];
+        out.push(Element {
+            mesh: self.quad(w, h),
+            record: record(
+                &at,
+                &ColorTransform::IDENTITY,
+                [1.0, 0.0, 0.0, 1.0],
+                [0.0, 0.0],
+                params,
+            ),
+            paint: PaintSource::Layer(key),
+        });
+    }
+
+    /// A TextField: its glyph mask (the CPU backend's, at the device scale), tinted with the
+    /// colour transform applied, drawn smoothed through the rest of the device matrix. The
+    /// texture is kept while the text, scale and colour stay the same.
+    #[allow(clippy::too_many_arguments)]
+    fn text(
+        &mut self,
+        object: kinetica_core::ObjectId,
+        t: &kinetica_core::text::TextField,
+        device: &Matrix,
+        ct: &ColorTransform,
+        out: &mut Vec<Element<'_>>,
+        layers: &mut Vec<LayerTexels>,
+        has_layer: &dyn Fn(u64) -> bool,
+    ) {
+        let det = (device.a * device.d - device.b * device.c).abs();
+        let scale = det.sqrt().clamp(0.05, 16.0);
+        let tint = ct.apply(0xFF00_0000 | t.text_color());
+        let mut hasher = std::collections::hash_map::DefaultHasher::new();
+        ("text", object, t.version(), scale.to_bits(), tint).hash(&mut hasher);
+        let key = hasher.finish();
+        let (w, h) = ((t.width() * scale).ceil() as u32, (t.height() * scale).ceil() as u32);
+        if !has_layer(key) {
+            let Some(mask) = t.rasterize(scale) else { return };
+            let (a, r, g, b) = color::extract32(tint);
+            let rgba = mask
+                .coverage
+                .iter()
+                .flat_map(|&c| [r as u8, g as u8, b as u8, ((u32::from(c) * a + 127) / 255) as u8])
+                .collect();
+            layers.push(LayerTexels { key, width: mask.width, height: mask.height, rgba });
+        }
+        let placed = Matrix::scaling(1.0 / scale, 1.0 / scale)
+            .then(&Matrix::translation(t.x_shift(), 0.0))
+            .then(device);
+        let params = [f64::from(w), f64::from(h), 0.0, 1.0];
+        out.push(Element {
+            mesh: self.quad(w, h),
+            record: record(
+                &placed,
+                &ColorTransform::IDENTITY,
+                [1.0, 0.0, 0.0, 1.0],
+                [0.0, 0.0],
+                params,
+            ),
+            paint: PaintSource::Layer(key),
+        });
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn path<'a>(
+        &mut self,
+        list: &RenderList<'a>,
+        key: GraphicsKey,
+        index: usize,
+        path: &'a PathItem,
+        device: &Matrix,
+        (view_scale, anti_alias): (f64, bool),
+        ct: &ColorTransform,
+        out: &mut Vec<Element<'a>>,
+    ) {
+        let scale = scale_of(device);
+        // Thin strokes are drawn as hairlines with their alpha scaled by this, as tiny-skia
+        // does: the colour transform's alpha terms carry it into every paint's shader.
+        let mut coverage = 1.0;
+        let (mesh, mesh_to_device, paint) = match path {
+            PathItem::Fill(f) => {
+                if !(scale > 0.0 && scale.is_finite()) {
+                    return;
+                }
+                let mesh = self.cache.mesh(key, index, MeshSpace::Local { scale }, || {
+                    tessellate::fill(&f.contours, f.rule, DEVICE_TOLERANCE / scale, &|p| p)
+                });
+                (mesh, *device, &f.fill)
+            }
+            PathItem::Stroke(s) => {
+                let plan = stroke::plan(&s.style, device, view_scale);
+                let width = f64::from(plan.stroke.width);
+                let contours = &s.contours;
+                let hinted = plan.device_space && s.style.pixel_hinting;
+                // Where the mesh is built in device pixels: the linear part only (so moving
+                // the object reuses it) or, when hinted, the whole matrix.
+                let space = MeshSpace::Device {
+                    linear: [device.a, device.b, device.c, device.d],
+                    translation: hinted.then_some([device.tx, device.ty]),
+                };
+                let linear = Matrix::new(device.a, device.b, device.c, device.d, 0.0, 0.0);
+                let to_device = if hinted {
+                    Matrix::IDENTITY
+                } else {
+                    Matrix::translation(device.tx, device.ty)
+                };
+                let map = |p: Point| {
+                    if hinted {
+                        stroke::hint(device.transform_point(p), width)
+                    } else {
+                        linear.transform_point(p)
+                    }
+                };
+                let pen = Pen {
+                    width,
+                    caps: s.style.caps,
+                    joints: s.style.joints,
+                    miter_limit: s.style.miter_limit,
+                };
+                let path_linear = if plan.device_space { Matrix::IDENTITY } else { linear };
+                if let Some(cov) = hairline_coverage(width, &path_linear, anti_alias) {
+                    coverage = cov;
+                    let mesh = self.cache.mesh(key, index, space, || {
+                        tessellate::hairline(contours, s.style.caps, &map)
+                    });
+                    (mesh, to_device, &s.paint)
+                } else if !plan.device_space {
+                    if !(scale > 0.0 && scale.is_finite()) {
+                        return;
+                    }
+                    let mesh = self.cache.mesh(key, index, MeshSpace::Local { scale }, || {
+                        tessellate::stroke(contours, &pen, DEVICE_TOLERANCE / scale, &|p| p)
+                    });
+                    (mesh, *device, &s.paint)
+                } else {
+                    let mesh = self.cache.mesh(key, index, space, || {
+                        tessellate::stroke(contours, &pen, DEVICE_TOLERANCE, &map)
+                    });
+                    (mesh, to_device, &s.paint)
+                }
+            }
+        };
+        let Some(mesh) = mesh else { return };
+        let faded;
+        let ct = if coverage < 1.0 {
+            faded = ColorTransform {
+                alpha_multiplier: ct.alpha_multiplier * coverage,
+                alpha_offset: ct.alpha_offset * coverage,
+                ..*ct
+            };
+            &faded
+        } else {
+            ct
+        };
+        let element = match paint {
+            Fill::Solid { color, alpha } => {
+                let (a, r, g, b) = color::extract32(color::argb(*color, *alpha));
+                let straight = [r, g, b, a].map(f64::from);
+                Element {
+                    mesh,
+                    record: record(&mesh_to_device, ct, straight, [0.0; 2], [0.0; 4]),
+                    paint: PaintSource::Solid,
+                }
+            }
+            Fill::Gradient(gradient) => {
+                let Some(to_square) = gradient.matrix.then(device).inverse() else { return };
+                let m = mesh_to_device.then(&to_square);
+                let kind = if gradient.kind == GradientType::Radial { 1.0 } else { 0.0 };
+                let spread = match gradient.spread {
+                    SpreadMethod::Pad => 0.0,
+                    SpreadMethod::Reflect => 1.0,
+                    SpreadMethod::Repeat => 2.0,
+                };
+                // p1, the ramp's atlas row, is filled in once rows are assigned.
+                let params = [gradient.focal_point_ratio, 0.0, kind, spread];
+                Element {
+                    mesh,
+                    record: record(&mesh_to_device, ct, [m.a, m.b, m.c, m.d], [m.tx, m.ty], params),
+                    paint: PaintSource::Gradient { key, index, gradient },
+                }
+            }
+            Fill::Bitmap(b) => {
+                let Some(data) = list.bitmaps.get(b.bitmap.0) else { return };
+                let Some(to_bitmap) = b.matrix.then(device).inverse() else { return };
+                let m = mesh_to_device.then(&to_bitmap);
+                let params = [
+                    f64::from(data.width()),
+                    f64::from(data.height()),
+                    if b.repeat { 1.0 } else { 0.0 },
+                    if b.smooth { 1.0 } else { 0.0 },
+                ];
+                Element {
+                    mesh,
+                    record: record(&mesh_to_device, ct, [m.a, m.b, m.c, m.d], [m.tx, m.ty], params),
+                    paint: PaintSource::Bitmap(b.bitmap.0),
+                }
+            }
+        };
+        out.push(element);
+    }
+}

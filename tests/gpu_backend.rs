@@ -1,0 +1,382 @@
+//! The GPU backend's own behaviour: the tessellation cache and its counter, batching,
+//! MSAA by quality, host devices and views, 0×0 targets, device loss, bad input, and the
+//! CPU fallback. Like the parity test, these fail loudly without an adapter unless
+//! `KINETICA_SKIP_GPU` is set.
+#![cfg(feature = "gpu")]
+
+use kinetica::graphics::{GradientOptions, GradientType};
+use kinetica::render::gpu::GpuError;
+use kinetica::render::{CpuRenderer, GpuRenderer, RenderError, Renderer, Tolerance, compare};
+use kinetica::stage::StageQuality;
+use kinetica::{Matrix, ObjectId, Stage};
+
+fn gpu() -> Option<GpuRenderer> {
+    match GpuRenderer::new_headless() {
+        Ok(r) => Some(r),
+        Err(e) if std::env::var_os("KINETICA_SKIP_GPU").is_some() => {
+            eprintln!("SKIPPING GPU test (KINETICA_SKIP_GPU set): {e}");
+            None
+        }
+        Err(e) => panic!("no GPU adapter ({e}); install mesa-vulkan-drivers"),
+    }
+}
+
+fn circle(stage: &mut Stage, x: f64, y: f64, color: u32) -> ObjectId {
+    let root = stage.root();
+    let s = stage.create_shape();
+    stage.add_child(root, s).unwrap();
+    let o = stage.get_mut(s).unwrap();
+    o.set_position(x, y);
+    let g = o.graphics_mut();
+    g.begin_fill(color, 1.0);
+    g.draw_circle(0.0, 0.0, 10.0);
+    g.end_fill();
+    s
+}
+
+#[test]
+fn renderers_move_between_threads() {
+    fn send<T: Send>() {}
+    send::<GpuRenderer>();
+    send::<Renderer>();
+}
+
+#[test]
+fn only_changed_drawings_or_big_scale_changes_tessellate() {
+    let Some(mut r) = gpu() else { return };
+    let mut stage: Stage = Stage::new(100.0, 100.0);
+    let a = circle(&mut stage, 20.0, 20.0, 0xFF0000);
+    let b = circle(&mut stage, 60.0, 60.0, 0x0000FF);
+    r.render(&stage.render_list()).unwrap();
+    assert_eq!(r.tessellations_last_frame(), 2, "first frame tessellates both");
+    let o = stage.get_mut(a).unwrap();
+    o.set_position(30.0, 40.0);
+    o.set_rotation(45.0);
+    o.set_alpha(0.5);
+    o.set_scale_x(1.5);
+    r.render(&stage.render_list()).unwrap();
+    assert_eq!(r.tessellations_last_frame(), 0, "move, turn, fade and 1.5× reuse meshes");
+    stage.get_mut(a).unwrap().set_scale_x(3.0);
+    r.render(&stage.render_list()).unwrap();
+    assert_eq!(r.tessellations_last_frame(), 1, "3× leaves the ×2 band");
+    stage.get_mut(b).unwrap().graphics_mut().draw_rect(0.0, 0.0, 5.0, 5.0);
+    r.render(&stage.render_list()).unwrap();
+    assert_eq!(r.tessellations_last_frame(), 1, "new commands re-tessellate that object only");
+    r.set_tessellation_cache(false);
+    r.render(&stage.render_list()).unwrap();
+    assert_eq!(r.tessellations_last_frame(), 2);
+}
+
+#[test]
+fn consecutive_solid_items_share_one_draw() {
+    let Some(mut r) = gpu() else { return };
+    let mut stage: Stage = Stage::new(200.0, 260.0);
+    for i in 0..100 {
+        circle(&mut stage, (i % 10) as f64 * 20.0, (i / 10) as f64 * 20.0, i * 0x020301);
+    }
+    r.render(&stage.render_list()).unwrap();
+    assert_eq!(r.draw_calls_last_frame(), 1, "100 solid circles, one draw");
+    // Gradients in the middle split the run: solid, gradients (one atlas, one draw), solid.
+    let root = stage.root();
+    let cpu = CpuRenderer::new().render(&stage.render_list()).unwrap();
+    for (i, colour) in [0xFF0000u32, 0x00FF00, 0x0000FF].into_iter().enumerate() {
+        let s = stage.create_shape();
+        stage.add_child_at(root, s, 50 + i).unwrap();
+        let o = stage.get_mut(s).unwrap();
+        o.set_position(i as f64 * 60.0, 205.0);
+        let g = o.graphics_mut();
+        g.begin_gradient_fill(
+            GradientType::Linear,
+            &[0, colour],
+            &[1.0, 1.0],
+            &[0.0, 255.0],
+            &GradientOptions::with_matrix(Matrix::gradient_box(50.0, 50.0, 0.0, 0.0, 0.0)),
+        );
+        g.draw_rect(0.0, 0.0, 50.0, 50.0);
+    }
+    let img = r.render(&stage.render_list()).unwrap();
+    assert_eq!(r.draw_calls_last_frame(), 3);
+    // Each gradient reads its own ramp row: the right ends are red, green, blue.
+    assert_eq!(img.get_pixel(49, 230).0, [252, 0, 0, 255]);
+    assert_eq!(img.get_pixel(109, 230).0, [0, 252, 0, 255]);
+    assert_eq!(img.get_pixel(169, 230).0, [0, 0, 252, 255]);
+    assert_ne!(cpu, img);
+}
+
+#[test]
+fn quality_picks_msaa_samples() {
+    let Some(r) = gpu() else { return };
+    assert_eq!(r.sample_count(StageQuality::Low), 1);
+    assert_eq!(r.sample_count(StageQuality::High), 4, "4× is Flash's default and guaranteed");
+    assert!(r.sample_count(StageQuality::Medium) >= 2);
+    assert!(r.sample_count(StageQuality::Best) >= 4);
+    // Every quality renders without a wgpu error.
+    let mut r = r;
+    let mut stage: Stage = Stage::new(40.0, 40.0);
+    circle(&mut stage, 20.0, 20.0, 0x336699);
+    for q in [StageQuality::Low, StageQuality::Medium, StageQuality::High, StageQuality::Best] {
+        stage.set_quality(q);
+        let img = r.render(&stage.render_list()).unwrap();
+        assert_eq!(img.get_pixel(20, 20).0, [0x33, 0x66, 0x99, 255], "{q:?}");
+    }
+}
+
+fn target(device: &wgpu::Device, w: u32, h: u32, format: wgpu::TextureFormat) -> wgpu::TextureView {
+    device
+        .create_texture(&wgpu::TextureDescriptor {
+            label: Some("host texture"),
+            size: wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
+            view_formats: &[],
+        })
+        .create_view(&Default::default())
+}
+
+#[test]
+fn host_device_views_and_zero_sized_targets() {
+    let Some(mut headless) = gpu() else { return };
+    let mut stage: Stage = Stage::new(64.0, 48.0);
+    circle(&mut stage, 30.0, 20.0, 0xCC3300);
+    let list = stage.render_list();
+    let (device, queue) = (headless.device().clone(), headless.queue().clone());
+    for format in [wgpu::TextureFormat::Rgba8Unorm, wgpu::TextureFormat::Bgra8UnormSrgb] {
+        let mut host = GpuRenderer::with_device(device.clone(), queue.clone(), format);
+        assert_eq!(host.adapter_name(), None);
+        // A minimised window: nothing to draw, not an error, and the next frame works.
+        host.render_to_view(&list, &target(&device, 1, 1, format), 0, 0).unwrap();
+        host.render_to_view(&list, &target(&device, 128, 96, format), 128, 96).unwrap();
+        host.render_to_view(&list, &target(&device, 64, 48, format), 64, 48).unwrap();
+        // Headless readback on the host's device matches the renderer's own device.
+        let a = host.render(&list).unwrap();
+        let b = headless.render(&list).unwrap();
+        assert!(compare(&b, &a, Tolerance::EXACT).passed, "{format:?}");
+    }
+}
+
+/// The raw texels of a `w`×`h` RGBA8 texture (either byte order, as stored).
+fn read_texels(device: &wgpu::Device, queue: &wgpu::Queue, t: &wgpu::Texture) -> Vec<[u8; 4]> {
+    let (w, h) = (t.width(), t.height());
+    let row = (w * 4).div_ceil(256) * 256;
+    let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+        label: None,
+        size: u64::from(row * h),
+        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    let mut enc = device.create_command_encoder(&Default::default());
+    enc.copy_texture_to_buffer(
+        t.as_image_copy(),
+        wgpu::TexelCopyBufferInfo {
+            buffer: &buffer,
+            layout: wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(row),
+                rows_per_image: None,
+            },
+        },
+        t.size(),
+    );
+    queue.submit([enc.finish()]);
+    buffer.map_async(wgpu::MapMode::Read, .., |r| r.expect("maps"));
+    device.poll(wgpu::PollType::wait_indefinitely()).unwrap();
+    let bytes = buffer.get_mapped_range(..).unwrap();
+    (0..h as usize)
+        .flat_map(|y| {
+            let start = y * row as usize;
+            bytes[start..start + w as usize * 4]
+                .chunks_exact(4)
+                .map(|c| [c[0], c[1], c[2], c[3]])
+                .collect::<Vec<_>>()
+        })
+        .collect()
+}
+
+#[test]
+fn srgb_host_views_store_the_cpu_backend_bytes() {
+    let Some(headless) = gpu() else { return };
+    let mut stage: Stage = Stage::new(40.0, 30.0);
+    stage.set_background_color(0x336699);
+    circle(&mut stage, 20.0, 15.0, 0xCC8844);
+    let list = stage.render_list();
+    let expected = CpuRenderer::new().render(&list).unwrap();
+    let (device, queue) = (headless.device().clone(), headless.queue().clone());
+    for format in [wgpu::TextureFormat::Rgba8UnormSrgb, wgpu::TextureFormat::Bgra8Unorm] {
+        let texture = device.create_texture(&wgpu::TextureDescriptor {
+            label: None,
+            size: wgpu::Extent3d { width: 40, height: 30, depth_or_array_layers: 1 },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+            view_formats: &[],
+        });
+        let mut host = GpuRenderer::with_device(device.clone(), queue.clone(), format);
+        host.render_to_view(&list, &texture.create_view(&Default::default()), 40, 30).unwrap();
+        let texels = read_texels(&device, &queue, &texture);
+        let rgba = |x: u32, y: u32| {
+            let t = texels[(y * 40 + x) as usize];
+            if format == wgpu::TextureFormat::Bgra8Unorm { [t[2], t[1], t[0], t[3]] } else { t }
+        };
+        for (x, y) in [(20, 15), (2, 2)] {
+            let want = expected.get_pixel(x, y).0;
+            let got = rgba(x, y);
+            let close = want.iter().zip(&got).all(|(a, b)| a.abs_diff(*b) <= 1);
+            assert!(close, "{format:?} at ({x}, {y}): CPU {want:?}, GPU {got:?}");
+        }
+    }
+}
+
+#[test]
+fn a_lost_device_is_reported_then_replaced() {
+    let Some(mut r) = gpu() else { return };
+    let mut stage: Stage = Stage::new(32.0, 32.0);
+    circle(&mut stage, 16.0, 16.0, 0x00FF00);
+    let list = stage.render_list();
+    let before = r.render(&list).unwrap();
+    r.device().destroy();
+    // The loss surfaces as an error, never a panic or a garbage image...
+    assert!(matches!(r.render(&list), Err(GpuError::DeviceLost)));
+    // ...and the headless renderer draws again on a fresh device.
+    let after = r.render(&list).expect("renders on a new device");
+    assert!(compare(&before, &after, Tolerance::EXACT).passed);
+}
+
+#[test]
+fn bad_sizes_and_degenerate_items_are_errors_or_skipped() {
+    let Some(mut r) = gpu() else { return };
+    let stage: Stage = Stage::new(10.0, 10.0);
+    let mut empty = stage.render_list();
+    empty.width = 0.0;
+    assert!(matches!(r.render(&empty), Err(GpuError::Render(RenderError::InvalidSize { .. }))));
+    let mut stage: Stage = Stage::new(20.0, 20.0);
+    assert!(matches!(
+        r.render_scaled(&stage.render_list(), f64::NAN),
+        Err(GpuError::Render(RenderError::InvalidScale(_)))
+    ));
+    let flat = circle(&mut stage, 10.0, 10.0, 0xFF0000);
+    stage.get_mut(flat).unwrap().set_scale_x(0.0);
+    let img = r.render(&stage.render_list()).unwrap();
+    assert_eq!(img.get_pixel(10, 10).0, [255, 255, 255, 255], "a collapsed shape draws nothing");
+    let big = r.render_scaled(&stage.render_list(), 2.0).unwrap();
+    assert_eq!(big.dimensions(), (40, 40));
+}
+
+#[test]
+fn hairlines_stay_one_pixel_at_any_scale() {
+    let Some(mut r) = gpu() else { return };
+    for scale in [1.0, 10.0, 0.1] {
+        let mut stage: Stage = Stage::new(100.0, 40.0);
+        let root = stage.root();
+        let s = stage.create_sprite();
+        stage.add_child(root, s).unwrap();
+        let o = stage.get_mut(s).unwrap();
+        o.set_position(0.0, 20.5);
+        o.set_scale_x(scale);
+        o.set_scale_y(scale);
+        let g = o.graphics_mut();
+        g.line_style(0.0, 0x000000, 1.0);
+        g.move_to(10.0 / scale, 0.0);
+        g.line_to(90.0 / scale, 0.0);
+        let img = r.render(&stage.render_list()).unwrap();
+        let dark: Vec<u32> = (0..40).filter(|&y| img.get_pixel(50, y).0[0] < 128).collect();
+        assert_eq!(dark, vec![20], "scale {scale}");
+    }
+}
+
+#[test]
+fn the_fallback_renderer_draws_like_the_cpu_backend() {
+    let mut stage: Stage = Stage::new(50.0, 50.0);
+    circle(&mut stage, 25.0, 25.0, 0x3366CC);
+    let list = stage.render_list();
+    let mut auto = Renderer::gpu_or_cpu();
+    if std::env::var_os("KINETICA_SKIP_GPU").is_none() {
+        assert!(auto.is_gpu(), "this machine has an adapter");
+    }
+    let expected = CpuRenderer::new().render(&list).unwrap();
+    let actual = auto.render(&list).unwrap();
+    // Same interior; edges within MSAA's coverage steps.
+    assert!(compare(&expected, &actual, Tolerance::new(72, 0)).passed);
+    assert_eq!(actual.get_pixel(25, 25).0, [0x33, 0x66, 0xCC, 255]);
+}
+
+#[test]
+fn no_adapter_is_a_clear_error_and_the_fallback_is_the_cpu() {
+    const NAME: &str = "no_adapter_is_a_clear_error_and_the_fallback_is_the_cpu";
+    if std::env::var_os("KINETICA_NO_ADAPTER_CHILD").is_some() {
+        let e = GpuRenderer::new_headless().expect_err("no adapter for the Metal backend here");
+        assert!(matches!(e, GpuError::NoAdapter(_)), "{e}");
+        assert!(e.to_string().starts_with("no GPU adapter: backends"), "{e}");
+        assert!(!Renderer::gpu_or_cpu().is_gpu());
+        return;
+    }
+    if cfg!(target_os = "macos") {
+        return; // Metal exists there; the child below would find an adapter.
+    }
+    // Backend choice is read from the environment, so ask for one this OS lacks in a child.
+    let out = std::process::Command::new(std::env::current_exe().expect("test binary"))
+        .args(["--exact", NAME, "--nocapture", "--test-threads=1"])
+        .env("KINETICA_NO_ADAPTER_CHILD", "1")
+        .env("WGPU_BACKEND", "metal")
+        .output()
+        .expect("runs the child");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success() && stdout.contains("1 passed"),
+        "child failed:\n{stdout}\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+#[test]
+fn the_ramp_atlas_grows_and_reuses_rows() {
+    let Some(mut r) = gpu() else { return };
+    let mut stage: Stage = Stage::new(200.0, 200.0);
+    let root = stage.root();
+    let colour = |i: u32| (i * 2) << 16 | (255 - i * 2);
+    let mut ids = Vec::new();
+    for i in 0..100u32 {
+        let s = stage.create_shape();
+        stage.add_child(root, s).unwrap();
+        let o = stage.get_mut(s).unwrap();
+        o.set_position(f64::from(i % 10) * 20.0, f64::from(i / 10) * 20.0);
+        o.graphics_mut().begin_gradient_fill(
+            GradientType::Linear,
+            &[colour(i), colour(i)],
+            &[1.0, 1.0],
+            &[0.0, 255.0],
+            &GradientOptions::with_matrix(Matrix::gradient_box(20.0, 20.0, 0.0, 0.0, 0.0)),
+        );
+        o.graphics_mut().draw_rect(0.0, 0.0, 20.0, 20.0);
+        ids.push(s);
+    }
+    let check = |img: &image::RgbaImage, colour: &dyn Fn(u32) -> u32| {
+        for i in 0..100u32 {
+            let (x, y) = ((i % 10) * 20 + 10, (i / 10) * 20 + 10);
+            let c = colour(i);
+            let want = [(c >> 16) as u8, (c >> 8) as u8, c as u8, 255];
+            assert_eq!(img.get_pixel(x, y).0, want, "square {i}");
+        }
+    };
+    check(&r.render(&stage.render_list()).unwrap(), &colour);
+    assert_eq!(r.draw_calls_last_frame(), 1, "100 gradients, one draw");
+    // Redraw every other square with new colours: their rows are freed and reused.
+    let recolour = |i: u32| if i.is_multiple_of(2) { 0x00FF00 | i } else { colour(i) };
+    for (i, &id) in ids.iter().enumerate().step_by(2) {
+        let g = stage.get_mut(id).unwrap().graphics_mut();
+        g.clear();
+        g.begin_gradient_fill(
+            GradientType::Linear,
+            &[recolour(i as u32); 2],
+            &[1.0, 1.0],
+            &[0.0, 255.0],
+            &GradientOptions::with_matrix(Matrix::gradient_box(20.0, 20.0, 0.0, 0.0, 0.0)),
+        );
+        g.draw_rect(0.0, 0.0, 20.0, 20.0);
+    }
+    check(&r.render(&stage.render_list()).unwrap(), &recolour);
+}
