@@ -1,0 +1,100 @@
+//! The GPU backend's bitmap, text and filter uploads: only what changed is re-uploaded, and
+//! each frame still matches the CPU backend. Fails loudly without an adapter unless
+//! `KINETICA_SKIP_GPU` is set, like the other GPU tests.
+#![cfg(feature = "gpu")]
+
+use kinetica::Stage;
+use kinetica::bitmap::BitmapData;
+use kinetica::filters::{BitmapFilter, BlurFilter};
+use kinetica::render::{CpuRenderer, GpuRenderer, Tolerance, compare};
+use kinetica::text::AutoSize;
+
+fn gpu() -> Option<GpuRenderer> {
+    match GpuRenderer::new_headless() {
+        Ok(r) => Some(r),
+        Err(e) if std::env::var_os("KINETICA_SKIP_GPU").is_some() => {
+            eprintln!("SKIPPING GPU test (KINETICA_SKIP_GPU set): {e}");
+            None
+        }
+        Err(e) => panic!("no GPU adapter ({e}); install mesa-vulkan-drivers"),
+    }
+}
+
+fn same_as_cpu(stage: &Stage, gpu_image: &image::RgbaImage) {
+    let cpu = CpuRenderer::new().render(&stage.render_list()).unwrap();
+    let c = compare(&cpu, gpu_image, Tolerance::new(1, 0));
+    assert!(c.passed, "GPU frame differs from the CPU one: {c}");
+}
+
+#[test]
+fn spray_paint_uploads_only_the_sprayed_region() {
+    let Some(mut r) = gpu() else { return };
+    let mut stage: Stage = Stage::new(550.0, 400.0);
+    stage.set_seed(4);
+    let bmp = stage.create_bitmap_from(BitmapData::new(550, 400, true, 0).unwrap());
+    let root = stage.root();
+    stage.add_child(root, bmp).unwrap();
+    let key = stage.get(bmp).unwrap().bitmap().unwrap().key;
+    let first = r.render(&stage.render_list()).unwrap();
+    assert_eq!(r.texels_uploaded_last_frame(), 550 * 400, "first frame uploads it whole");
+    same_as_cpu(&stage, &first);
+    // One SprayPaint frame: 50 drops within 50 px of (275, 200).
+    for frame in 0..3 {
+        stage.advance_frame(&mut ());
+        for _ in 0..50 {
+            let angle = stage.random() * std::f64::consts::TAU;
+            let radius = stage.random() * 50.0;
+            let color = (stage.random() * 16_777_215.0) as u32 | 0xFF00_0000;
+            let (x, y) = (275.0 + angle.cos() * radius, 200.0 + angle.sin() * radius);
+            stage.bitmaps_mut().get_mut(key).unwrap().set_pixel32(x, y, color);
+        }
+        let img = r.render(&stage.render_list()).unwrap();
+        let uploaded = r.texels_uploaded_last_frame();
+        assert!(uploaded <= 101 * 101, "frame {frame}: {uploaded} texels, at most the 101² box");
+        assert!(uploaded > 0);
+        same_as_cpu(&stage, &img);
+    }
+    stage.advance_frame(&mut ());
+    r.render(&stage.render_list()).unwrap();
+    assert_eq!(r.texels_uploaded_last_frame(), 0, "an unchanged bitmap uploads nothing");
+}
+
+#[test]
+fn text_is_uploaded_once_and_again_when_it_changes() {
+    let Some(mut r) = gpu() else { return };
+    let mut stage: Stage = Stage::new(200.0, 40.0);
+    let tf = stage.create_text_field();
+    let root = stage.root();
+    stage.add_child(root, tf).unwrap();
+    let t = stage.get_mut(tf).unwrap().text_field_mut().unwrap();
+    t.set_auto_size(AutoSize::Left);
+    t.set_text("score 10");
+    let img = r.render(&stage.render_list()).unwrap();
+    assert!(r.texels_uploaded_last_frame() > 0);
+    same_as_cpu(&stage, &img);
+    // Moving it keeps the mask.
+    stage.get_mut(tf).unwrap().set_position(30.0, 5.0);
+    let img = r.render(&stage.render_list()).unwrap();
+    assert_eq!(r.texels_uploaded_last_frame(), 0);
+    same_as_cpu(&stage, &img);
+    stage.get_mut(tf).unwrap().text_field_mut().unwrap().set_text("score 20");
+    let img = r.render(&stage.render_list()).unwrap();
+    assert!(r.texels_uploaded_last_frame() > 0, "new text, new mask");
+    same_as_cpu(&stage, &img);
+}
+
+#[test]
+fn filtered_sprites_match_the_cpu_backend() {
+    let Some(mut r) = gpu() else { return };
+    let mut stage: Stage = Stage::new(200.0, 120.0);
+    let s = stage.create_sprite();
+    let root = stage.root();
+    stage.add_child(root, s).unwrap();
+    let o = stage.get_mut(s).unwrap();
+    o.set_position(40.0, 20.0);
+    o.graphics_mut().begin_fill(0x3366CC, 1.0);
+    o.graphics_mut().draw_rect(0.0, 0.0, 80.0, 80.0);
+    o.set_filters(vec![BitmapFilter::Blur(BlurFilter::new(8.0, 8.0, 3))]);
+    let img = r.render(&stage.render_list()).unwrap();
+    same_as_cpu(&stage, &img);
+}
