@@ -96,5 +96,18 @@ fn filtered_sprites_match_the_cpu_backend() {
     o.graphics_mut().draw_rect(0.0, 0.0, 80.0, 80.0);
     o.set_filters(vec![BitmapFilter::Blur(BlurFilter::new(8.0, 8.0, 3))]);
     let img = r.render(&stage.render_list()).unwrap();
+    assert_eq!(r.blur_passes_last_frame(), 6, "BlurFilter(8, 8, 3): 3 passes on each axis");
     same_as_cpu(&stage, &img);
+    // A drop shadow runs on the CPU backend and arrives as a finished layer.
+    let shadow = kinetica::filters::DropShadowFilter::default();
+    stage.get_mut(s).unwrap().set_filters(vec![BitmapFilter::DropShadow(shadow)]);
+    let img = r.render(&stage.render_list()).unwrap();
+    assert_eq!(r.blur_passes_last_frame(), 0);
+    same_as_cpu(&stage, &img);
+    // Blur at a 2× view: the passes double their width, as on the CPU.
+    stage.get_mut(s).unwrap().set_filters(vec![BitmapFilter::Blur(BlurFilter::new(6.0, 2.0, 2))]);
+    let gpu2 = r.render_scaled(&stage.render_list(), 2.0).unwrap();
+    let cpu2 = CpuRenderer::new().render_scaled(&stage.render_list(), 2.0).unwrap();
+    let c = compare(&cpu2, &gpu2, Tolerance::new(1, 0));
+    assert!(c.passed, "2× blur differs: {c}");
 }

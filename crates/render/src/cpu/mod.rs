@@ -105,23 +105,28 @@ pub(crate) enum LayerOf {
 /// `None` when nothing would be drawn, or the region passes [`MAX_FILTER_PIXELS`]. The GPU
 /// backend draws filters with it, so both backends' filters are the same pixels.
 #[cfg_attr(not(feature = "gpu"), allow(dead_code))]
+///
+/// With `run_filters` false the layer is the same region unfiltered (filters of items and
+/// groups nested inside a group still run), for a backend that runs the outer filters
+/// itself.
 pub(crate) fn filtered_layer(
     list: &RenderList<'_>,
     view: &Matrix,
     target: (u32, u32),
     of: LayerOf,
+    run_filters: bool,
 ) -> Option<(i32, i32, Pixmap)> {
     let ctx = Context::new(list, view, target);
     let (x0, y0, pm) = match of {
         LayerOf::Item(i) => {
             let item = list.items.get(i)?;
             let device = item.matrix.then(view);
-            ctx.filtered_layer(target, item, &device)?
+            ctx.filtered_layer(target, item, &device, run_filters)?
         }
         LayerOf::Group(g) => {
             let group = list.groups.get(g)?;
             let mut next = g + 1;
-            ctx.group_layer(target, list, group, &mut next, view).ok()?
+            ctx.group_layer(target, list, group, &mut next, view, run_filters).ok()?
         }
     };
     Some((x0 as i32, y0 as i32, pm))
@@ -191,7 +196,8 @@ impl<'a> Context<'a> {
         next_group: &mut usize,
         view: &Matrix,
     ) {
-        match self.group_layer((target.width(), target.height()), list, g, next_group, view) {
+        let size = (target.width(), target.height());
+        match self.group_layer(size, list, g, next_group, view, true) {
             Ok((x0, y0, pm)) => composite(target, x0, y0, &pm),
             // Nothing to filter, or past the size limit: the branch is drawn unfiltered
             // (still consuming its inner groups), as Flash drops filters it cannot hold.
@@ -211,6 +217,7 @@ impl<'a> Context<'a> {
         g: &kinetica_core::render_list::FilterGroup<'_>,
         next_group: &mut usize,
         view: &Matrix,
+        run_filters: bool,
     ) -> Result<(f64, f64, Pixmap), usize> {
         let filters: Vec<_> =
             g.filters.iter().map(|f| filters::scaled(f, self.view_scale)).collect();
@@ -245,12 +252,14 @@ impl<'a> Context<'a> {
         };
         let local_view = view.then(&Matrix::translation(-x0, -y0));
         sub.range(&mut pm, list, g.start..g.end, next_group, &local_view);
-        let origin = g.matrix.then(&local_view).transform_point(Point::new(0.0, 0.0));
-        let mut layer = filters::Layer::from_pixmap(&pm);
-        for f in &filters {
-            filters::apply(&mut layer, f, origin, self.view_scale);
+        if run_filters {
+            let origin = g.matrix.then(&local_view).transform_point(Point::new(0.0, 0.0));
+            let mut layer = filters::Layer::from_pixmap(&pm);
+            for f in &filters {
+                filters::apply(&mut layer, f, origin, self.view_scale);
+            }
+            layer.write_pixmap(&mut pm);
         }
-        layer.write_pixmap(&mut pm);
         Ok((x0, y0, pm))
     }
 
@@ -262,7 +271,7 @@ impl<'a> Context<'a> {
     /// the target; when it would still exceed [`MAX_FILTER_PIXELS`], the item is drawn
     /// without filters, as Flash drops filters past its bitmap limit.
     fn filtered(&self, target: &mut Pixmap, item: &RenderItem<'_>, device: &Matrix) {
-        match self.filtered_layer((target.width(), target.height()), item, device) {
+        match self.filtered_layer((target.width(), target.height()), item, device, true) {
             Some((x0, y0, pm)) => composite(target, x0, y0, &pm),
             None => self.content(target, item, device),
         }
@@ -274,6 +283,7 @@ impl<'a> Context<'a> {
         target: (u32, u32),
         item: &RenderItem<'_>,
         device: &Matrix,
+        run_filters: bool,
     ) -> Option<(f64, f64, Pixmap)> {
         let mut dev = content_bounds(item).and_then(|r| device_rect(&r, device))?;
         dev.inflate(2.0, 2.0);
@@ -287,12 +297,14 @@ impl<'a> Context<'a> {
         };
         let local_device = device.then(&Matrix::translation(-x0, -y0));
         sub.content(&mut pm, item, &local_device);
-        let mut layer = filters::Layer::from_pixmap(&pm);
-        let origin = local_device.transform_point(Point::new(0.0, 0.0));
-        for f in &filters {
-            filters::apply(&mut layer, f, origin, self.view_scale);
+        if run_filters {
+            let mut layer = filters::Layer::from_pixmap(&pm);
+            let origin = local_device.transform_point(Point::new(0.0, 0.0));
+            for f in &filters {
+                filters::apply(&mut layer, f, origin, self.view_scale);
+            }
+            layer.write_pixmap(&mut pm);
         }
-        layer.write_pixmap(&mut pm);
         Some((x0, y0, pm))
     }
 

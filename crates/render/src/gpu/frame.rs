@@ -5,6 +5,7 @@ use super::cache::{MeshSpace, TessellationCache};
 use super::pipelines::PaintKind;
 use super::tessellate::{self, DEVICE_TOLERANCE, Mesh, Pen};
 use crate::cpu::{LayerOf, stroke};
+use kinetica_core::filters::BitmapFilter;
 use kinetica_core::geom::color;
 use kinetica_core::graphics::{Fill, Gradient, GradientType, PathItem, SpreadMethod};
 use kinetica_core::render_list::{GraphicsKey, RenderContent, RenderList};
@@ -34,7 +35,10 @@ pub(crate) struct LayerTexels {
     pub key: u64,
     pub width: u32,
     pub height: u32,
+    /// Straight RGBA, or premultiplied when `blur` has passes to run on the GPU.
     pub rgba: Vec<u8>,
+    /// GPU box-blur passes still to run (a layer whose filters are all `BlurFilter`s).
+    pub blur: Vec<super::blur::BoxPass>,
 }
 
 impl PaintSource<'_> {
@@ -211,22 +215,40 @@ impl FrameBuilder {
         out: &mut Vec<Element<'a>>,
         layers: &mut Vec<LayerTexels>,
     ) {
-        let Some((x0, y0, pm)) = crate::cpu::filtered_layer(list, view, target, of) else {
+        // Blur filters run as GPU passes; every other filter on the CPU backend.
+        let filters = match of {
+            LayerOf::Item(i) => list.items[i].filters,
+            LayerOf::Group(g) => list.groups[g].filters,
+        };
+        let view_scale = (view.a.hypot(view.b) * view.c.hypot(view.d)).sqrt();
+        let blur: Option<Vec<_>> = filters
+            .iter()
+            .map(|f| match crate::cpu::filters::scaled(f, view_scale) {
+                BitmapFilter::Blur(b) => Some(super::blur::passes(b.blur_x, b.blur_y, b.quality)),
+                _ => None,
+            })
+            .collect::<Option<Vec<_>>>()
+            .map(|v| v.concat());
+        let on_gpu = blur.is_some();
+        let Some((x0, y0, pm)) = crate::cpu::filtered_layer(list, view, target, of, !on_gpu) else {
             return;
         };
         let (w, h) = (pm.width(), pm.height());
         let mut hasher = std::collections::hash_map::DefaultHasher::new();
         ("filter layer", frame, layers.len()).hash(&mut hasher);
         let key = hasher.finish();
-        let rgba = pm
-            .pixels()
-            .iter()
-            .flat_map(|p| {
-                let c = p.demultiply();
-                [c.red(), c.green(), c.blue(), c.alpha()]
-            })
-            .collect();
-        layers.push(LayerTexels { key, width: w, height: h, rgba });
+        let rgba = if on_gpu {
+            pm.data().to_vec()
+        } else {
+            pm.pixels()
+                .iter()
+                .flat_map(|p| {
+                    let c = p.demultiply();
+                    [c.red(), c.green(), c.blue(), c.alpha()]
+                })
+                .collect()
+        };
+        layers.push(LayerTexels { key, width: w, height: h, rgba, blur: blur.unwrap_or_default() });
         let at = Matrix::translation(f64::from(x0), f64::from(y0));
         let params = [f64::from(w), f64::from(h), 0.0, 0.0];
         out.push(Element {
@@ -271,7 +293,13 @@ impl FrameBuilder {
                 .iter()
                 .flat_map(|&c| [r as u8, g as u8, b as u8, ((u32::from(c) * a + 127) / 255) as u8])
                 .collect();
-            layers.push(LayerTexels { key, width: mask.width, height: mask.height, rgba });
+            layers.push(LayerTexels {
+                key,
+                width: mask.width,
+                height: mask.height,
+                rgba,
+                blur: Vec::new(),
+            });
         }
         let placed = Matrix::scaling(1.0 / scale, 1.0 / scale)
             .then(&Matrix::translation(t.x_shift(), 0.0))

@@ -13,6 +13,7 @@
 //! Without any adapter [`GpuRenderer::new_headless`] returns [`GpuError::NoAdapter`];
 //! [`Renderer::gpu_or_cpu`] falls back to the [`CpuRenderer`] then.
 
+mod blur;
 mod cache;
 mod context;
 mod error;
@@ -101,6 +102,7 @@ pub struct GpuRenderer {
     owns_device: bool,
     format: wgpu::TextureFormat,
     pipelines: Pipelines,
+    blur: blur::BlurPipelines,
     globals: wgpu::Buffer,
     records: Option<Records>,
     frames: FrameBuilder,
@@ -112,6 +114,7 @@ pub struct GpuRenderer {
     resolve: Option<Attachment>,
     draws_last_frame: usize,
     texels_last_frame: usize,
+    blur_passes_last_frame: usize,
     /// Paths dropped from the last frame because the record texture could not hold them.
     overflow: Option<(usize, usize)>,
 }
@@ -162,11 +165,13 @@ impl GpuRenderer {
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
+        let blur = blur::BlurPipelines::new(&gpu.device);
         GpuRenderer {
             gpu,
             owns_device,
             format,
             pipelines,
+            blur,
             globals,
             records: None,
             frames: FrameBuilder::default(),
@@ -178,6 +183,7 @@ impl GpuRenderer {
             resolve: None,
             draws_last_frame: 0,
             texels_last_frame: 0,
+            blur_passes_last_frame: 0,
             overflow: None,
         }
     }
@@ -213,6 +219,13 @@ impl GpuRenderer {
     /// bitmaps and text nothing.
     pub fn texels_uploaded_last_frame(&self) -> usize {
         self.texels_last_frame
+    }
+
+    /// Box-blur shader passes the last frame ran: layers whose filters are all `BlurFilter`s
+    /// are blurred on the GPU (one pass per axis per quality step); other filters run on the
+    /// CPU backend and arrive as finished layers.
+    pub fn blur_passes_last_frame(&self) -> usize {
+        self.blur_passes_last_frame
     }
 
     /// How many path tessellations the last frame needed (0 when every mesh came from the
@@ -327,6 +340,7 @@ impl GpuRenderer {
         self.frame += 1;
         let frame = self.frame;
         self.texels_last_frame = 0;
+        self.blur_passes_last_frame = 0;
         let mut elements: Vec<Element<'_>> = Vec::new();
         let mut made = Vec::new();
         let textures = &self.textures;
@@ -399,14 +413,20 @@ impl GpuRenderer {
                 PaintSource::Layer(key) => {
                     let k = PaintKey::Layer(key);
                     if let Some(l) = made.remove(&key) {
-                        let t = paint_texture(
-                            &self.gpu,
-                            &self.pipelines,
-                            l.width,
-                            l.height,
-                            &l.rgba,
-                            0,
-                        );
+                        let t = if l.blur.is_empty() {
+                            paint_texture(&self.gpu, &self.pipelines, l.width, l.height, &l.rgba, 0)
+                        } else {
+                            let blurred =
+                                self.blur.run(&self.gpu, (l.width, l.height), &l.rgba, &l.blur);
+                            self.blur_passes_last_frame += l.blur.len();
+                            bind_texture(
+                                &self.gpu,
+                                &self.pipelines,
+                                blurred,
+                                (l.width, l.height),
+                                0,
+                            )
+                        };
                         self.texels_last_frame += (l.width * l.height) as usize;
                         self.textures.insert(k, t);
                     }
@@ -825,6 +845,17 @@ fn paint_texture(
         wgpu::util::TextureDataOrder::LayerMajor,
         rgba,
     );
+    bind_texture(gpu, pipelines, texture, (width, height), version)
+}
+
+/// A paint texture over an existing texture (the GPU blur's output).
+fn bind_texture(
+    gpu: &Gpu,
+    pipelines: &Pipelines,
+    texture: wgpu::Texture,
+    size: (u32, u32),
+    version: u64,
+) -> PaintTexture {
     let view = texture.create_view(&Default::default());
     let bind_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
         label: Some("kinetica paint"),
@@ -834,7 +865,7 @@ fn paint_texture(
             resource: wgpu::BindingResource::TextureView(&view),
         }],
     });
-    PaintTexture { version, texture, size: (width, height), bind_group, frame: 0 }
+    PaintTexture { version, texture, size, bind_group, frame: 0 }
 }
 
 /// Either backend: the GPU one when an adapter exists, else the CPU one — the fallback the
