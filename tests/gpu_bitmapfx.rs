@@ -98,9 +98,33 @@ fn filtered_sprites_match_the_cpu_backend() {
     let img = r.render(&stage.render_list()).unwrap();
     assert_eq!(r.blur_passes_last_frame(), 6, "BlurFilter(8, 8, 3): 3 passes on each axis");
     same_as_cpu(&stage, &img);
-    // A drop shadow runs on the CPU backend and arrives as a finished layer.
+    // A drop shadow: imprint, two box passes (blur 4×4, quality 1), compose.
     let shadow = kinetica::filters::DropShadowFilter::default();
     stage.get_mut(s).unwrap().set_filters(vec![BitmapFilter::DropShadow(shadow)]);
+    let img = r.render(&stage.render_list()).unwrap();
+    assert_eq!(r.blur_passes_last_frame(), 4);
+    same_as_cpu(&stage, &img);
+    // Inner, knocked out and hidden variants, on the GPU too.
+    for (inner, knockout, hide_object) in
+        [(true, false, false), (false, true, false), (false, false, true), (true, true, false)]
+    {
+        let f = kinetica::filters::DropShadowFilter {
+            inner,
+            knockout,
+            hide_object,
+            distance: 6.0,
+            ..shadow
+        };
+        stage.get_mut(s).unwrap().set_filters(vec![BitmapFilter::DropShadow(f)]);
+        let img = r.render(&stage.render_list()).unwrap();
+        assert_eq!(r.blur_passes_last_frame(), 4);
+        same_as_cpu(&stage, &img);
+    }
+    // A list mixing kinds runs on the CPU backend and arrives as a finished layer.
+    stage.get_mut(s).unwrap().set_filters(vec![
+        BitmapFilter::DropShadow(shadow),
+        BitmapFilter::Blur(BlurFilter::default()),
+    ]);
     let img = r.render(&stage.render_list()).unwrap();
     assert_eq!(r.blur_passes_last_frame(), 0);
     same_as_cpu(&stage, &img);

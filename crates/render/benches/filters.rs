@@ -6,6 +6,8 @@
 //! - `set_pixel32_10000`: 10,000 `set_pixel32` calls per frame (the SprayPaint pattern) on a
 //!   550×400 BitmapData, against the same writes into a plain `Vec<u32>`, and followed by
 //!   drawing the bitmap (the CPU backend's "upload": conversion to premultiplied pixels).
+//! - with `--features gpu`, `gpu_blur_400x400_8_8_3` and `gpu_set_pixel32_10000`: the same on
+//!   the GPU backend (blur as shader passes; only the changed region of the bitmap uploaded).
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use kinetica_core::bitmap::BitmapData;
@@ -167,5 +169,68 @@ fn spray(c: &mut Criterion) {
     g.finish();
 }
 
+/// With `--features gpu`: the same scenes on the GPU backend (headless, each frame read back
+/// to an image, so the figures include the readback).
+#[cfg(feature = "gpu")]
+fn gpu(c: &mut Criterion) {
+    use kinetica_render::GpuRenderer;
+    let Ok(mut r) = GpuRenderer::new_headless() else {
+        eprintln!("no GPU adapter: GPU benches skipped");
+        return;
+    };
+    let mut g = c.benchmark_group("gpu_blur_400x400_8_8_3");
+    let plain = sprite_stage(false);
+    let blurred = sprite_stage(true);
+    g.bench_function("frame_unfiltered", |b| b.iter(|| r.render(&plain.render_list()).unwrap()));
+    g.bench_function("frame_blur_8_8_3", |b| b.iter(|| r.render(&blurred.render_list()).unwrap()));
+    g.finish();
+
+    let mut g = c.benchmark_group("gpu_set_pixel32_10000");
+    let mut rng = Pcg32::new(3);
+    let points: Vec<(f64, f64, u32)> = (0..10_000)
+        .map(|_| {
+            (rng.next_f64() * 550.0, rng.next_f64() * 400.0, 0xFF00_0000 | rng.next_u32() >> 8)
+        })
+        .collect();
+    let mut stage: Stage = Stage::new(550.0, 400.0);
+    let shown = stage.create_bitmap_from(BitmapData::new(550, 400, true, 0).unwrap());
+    let root = stage.root();
+    stage.add_child(root, shown).unwrap();
+    let key = stage.get(shown).unwrap().bitmap().unwrap().key;
+    g.bench_function("frame_unchanged_bitmap", |b| {
+        b.iter(|| {
+            stage.advance_frame(&mut ());
+            r.render(&stage.render_list()).unwrap()
+        })
+    });
+    g.bench_function("set_pixel32_then_frame", |b| {
+        b.iter(|| {
+            stage.advance_frame(&mut ());
+            let data = stage.bitmaps_mut().get_mut(key).unwrap();
+            for &(x, y, c) in &points {
+                data.set_pixel32(x, y, c);
+            }
+            r.render(&stage.render_list()).unwrap()
+        })
+    });
+    // 50 drops near one point (the book's SprayPaint frame): only their box is uploaded.
+    let near: Vec<(f64, f64, u32)> =
+        points.iter().take(50).map(|&(x, y, c)| (250.0 + x / 11.0, 180.0 + y / 8.0, c)).collect();
+    g.bench_function("spray_50_then_frame", |b| {
+        b.iter(|| {
+            stage.advance_frame(&mut ());
+            let data = stage.bitmaps_mut().get_mut(key).unwrap();
+            for &(x, y, c) in &near {
+                data.set_pixel32(x, y, c);
+            }
+            r.render(&stage.render_list()).unwrap()
+        })
+    });
+    g.finish();
+}
+
+#[cfg(feature = "gpu")]
+criterion_group!(benches, blur, spray, gpu);
+#[cfg(not(feature = "gpu"))]
 criterion_group!(benches, blur, spray);
 criterion_main!(benches);

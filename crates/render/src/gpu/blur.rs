@@ -1,7 +1,10 @@
-//! `BlurFilter` as separable GPU passes: a layer's premultiplied pixels are uploaded once,
-//! blurred by one box pass per axis per quality step in float textures (ping-pong), and
-//! written out as straight RGBA8 for the bitmap pipeline to draw. The arithmetic is the CPU
-//! backend's box blur (same kernel, same edge weights), so both draw the same blur.
+//! Filters as GPU passes: a layer's premultiplied pixels are uploaded once, then
+//! `BlurFilter`s run as one box pass per axis per quality step in float textures
+//! (ping-pong), and a `DropShadowFilter` or `GlowFilter` as an imprint pass (the alpha moved,
+//! inverted when inner), the same box passes, and a compose pass (strength, tint, inner,
+//! knockout, hide object). The result is written as straight RGBA8 for the bitmap pipeline.
+//! The arithmetic is the CPU backend's (same kernel and edge weights, same composition), so
+//! both backends draw the same filters.
 
 use super::context::Gpu;
 use kinetica_core::filters::{sanitize_blur, sanitize_quality};
@@ -12,11 +15,112 @@ const WORK: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Float;
 /// The format of the finished layer (what the bitmap pipeline reads).
 pub(crate) const OUT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
-/// The blur and output pipelines.
+/// The filter pipelines.
 pub(crate) struct BlurPipelines {
     layout: wgpu::BindGroupLayout,
     blur: wgpu::RenderPipeline,
+    imprint: wgpu::RenderPipeline,
+    shadow: wgpu::RenderPipeline,
     out: wgpu::RenderPipeline,
+}
+
+/// What the GPU runs on a layer.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) enum GpuFilter {
+    /// Box passes (one or more `BlurFilter`s).
+    Blur(Vec<BoxPass>),
+    /// A drop shadow or glow.
+    Shadow(ShadowPlan),
+}
+
+/// A drop shadow or glow, its lengths already in target pixels.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct ShadowPlan {
+    pub passes: Vec<BoxPass>,
+    /// The shift, rounded as the CPU backend rounds it.
+    pub offset: [i32; 2],
+    pub inner: bool,
+    pub knockout: bool,
+    pub hide_object: bool,
+    pub strength: f32,
+    pub alpha: f32,
+    /// Straight RGB in 0..1.
+    pub color: [f32; 3],
+}
+
+impl ShadowPlan {
+    /// The plan of a drop shadow (lengths already scaled to the view).
+    pub(crate) fn drop_shadow(d: &kinetica_core::filters::DropShadowFilter) -> ShadowPlan {
+        let off = kinetica_core::filters::offset(d.distance, d.angle);
+        let clean = |v: f64, hi: f64| if v.is_nan() { 0.0 } else { v.clamp(0.0, hi) as f32 };
+        let (r, g, b) = kinetica_core::geom::color::extract24(d.color);
+        ShadowPlan {
+            passes: passes(d.blur_x, d.blur_y, d.quality),
+            offset: [off.x.round() as i32, off.y.round() as i32],
+            inner: d.inner,
+            knockout: d.knockout,
+            hide_object: d.hide_object,
+            strength: clean(d.strength, 255.0),
+            alpha: clean(d.alpha, 1.0),
+            color: [r as f32 / 255.0, g as f32 / 255.0, b as f32 / 255.0],
+        }
+    }
+
+    /// The plan of a glow: a shadow at distance 0 that never hides the object.
+    pub(crate) fn glow(g: &kinetica_core::filters::GlowFilter) -> ShadowPlan {
+        ShadowPlan::drop_shadow(&kinetica_core::filters::DropShadowFilter {
+            distance: 0.0,
+            angle: 0.0,
+            color: g.color,
+            alpha: g.alpha,
+            blur_x: g.blur_x,
+            blur_y: g.blur_y,
+            strength: g.strength,
+            quality: g.quality,
+            inner: g.inner,
+            knockout: g.knockout,
+            hide_object: false,
+        })
+    }
+}
+
+impl GpuFilter {
+    /// Shader passes this runs.
+    pub(crate) fn pass_count(&self) -> usize {
+        match self {
+            GpuFilter::Blur(p) => p.len(),
+            GpuFilter::Shadow(s) => s.passes.len() + 2,
+        }
+    }
+}
+
+/// One step's uniform: see `Pass` in `blur.wgsl` (64 bytes).
+#[allow(clippy::too_many_arguments)]
+fn uniform(
+    dir: [i32; 2],
+    r: i32,
+    flags: i32,
+    frac: f32,
+    inv: f32,
+    strength: f32,
+    alpha: f32,
+    offset: [i32; 2],
+    color: [f32; 3],
+) -> Vec<u8> {
+    let mut b = Vec::with_capacity(64);
+    for v in [dir[0], dir[1], r, flags] {
+        b.extend_from_slice(&v.to_le_bytes());
+    }
+    for v in [frac, inv, strength, alpha] {
+        b.extend_from_slice(&v.to_le_bytes());
+    }
+    for v in [offset[0], offset[1], 0, 0] {
+        b.extend_from_slice(&v.to_le_bytes());
+    }
+    for v in [color[0], color[1], color[2], 1.0] {
+        b.extend_from_slice(&v.to_le_bytes());
+    }
+    b
 }
 
 /// One box pass: along x or y, with the CPU backend's kernel for a `blur`-wide box.
@@ -77,6 +181,16 @@ impl BlurPipelines {
                     },
                     count: None,
                 },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 2,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    },
+                    count: None,
+                },
             ],
         });
         let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
@@ -111,10 +225,16 @@ impl BlurPipelines {
                 cache: None,
             })
         };
-        BlurPipelines { blur: make("fs_blur", WORK), out: make("fs_out", OUT), layout }
+        BlurPipelines {
+            blur: make("fs_blur", WORK),
+            imprint: make("fs_imprint", WORK),
+            shadow: make("fs_shadow", OUT),
+            out: make("fs_out", OUT),
+            layout,
+        }
     }
 
-    /// Blurs `premultiplied` RGBA8 pixels (`w × h`) by `passes` and returns the finished
+    /// Runs `filter` on `premultiplied` RGBA8 pixels (`w × h`) and returns the finished
     /// straight-colour texture. The work is submitted before the caller's frame, so the
     /// frame can sample the result.
     pub(crate) fn run(
@@ -122,7 +242,7 @@ impl BlurPipelines {
         gpu: &Gpu,
         (w, h): (u32, u32),
         premultiplied: &[u8],
-        passes: &[BoxPass],
+        filter: &GpuFilter,
     ) -> wgpu::Texture {
         let device = &gpu.device;
         let size = wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 };
@@ -159,23 +279,46 @@ impl BlurPipelines {
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("kinetica blur"),
         });
-        let mut source = input.create_view(&Default::default());
-        let steps: Vec<Option<BoxPass>> =
-            passes.iter().copied().map(Some).chain(std::iter::once(None)).collect();
-        for (i, step) in steps.iter().enumerate() {
-            let (target, pipeline, uniform) = match step {
-                Some(p) => {
-                    let dir = if p.horizontal { [1i32, 0] } else { [0, 1] };
-                    let mut bytes = Vec::with_capacity(32);
-                    for v in [dir[0], dir[1], p.r, 0] {
-                        bytes.extend_from_slice(&v.to_le_bytes());
-                    }
-                    for v in [p.frac, p.inv, 0.0, 0.0] {
-                        bytes.extend_from_slice(&v.to_le_bytes());
-                    }
-                    (ping[i % 2].create_view(&Default::default()), &self.blur, bytes)
-                }
-                None => (out.create_view(&Default::default()), &self.out, vec![0u8; 32]),
+        let original = input.create_view(&Default::default());
+        let mut source = original.clone();
+        let box_step = |p: &BoxPass| {
+            let dir = if p.horizontal { [1i32, 0] } else { [0, 1] };
+            (&self.blur, uniform(dir, p.r, 0, p.frac, p.inv, 0.0, 0.0, [0, 0], [0.0; 3]))
+        };
+        let mut steps: Vec<(&wgpu::RenderPipeline, Vec<u8>)> = Vec::new();
+        match filter {
+            GpuFilter::Blur(passes) => {
+                steps.extend(passes.iter().map(box_step));
+                steps.push((&self.out, vec![0u8; 64]));
+            }
+            GpuFilter::Shadow(s) => {
+                let flags =
+                    i32::from(s.inner) | i32::from(s.knockout) << 1 | i32::from(s.hide_object) << 2;
+                let u = |p: &BoxPass| {
+                    uniform(
+                        [0, 0],
+                        p.r,
+                        flags,
+                        p.frac,
+                        p.inv,
+                        s.strength,
+                        s.alpha,
+                        s.offset,
+                        s.color,
+                    )
+                };
+                let none = BoxPass { horizontal: true, r: 0, frac: 0.0, inv: 1.0 };
+                steps.push((&self.imprint, u(&none)));
+                steps.extend(s.passes.iter().map(box_step));
+                steps.push((&self.shadow, u(&none)));
+            }
+        }
+        let last = steps.len() - 1;
+        for (i, (pipeline, uniform)) in steps.into_iter().enumerate() {
+            let target = if i == last {
+                out.create_view(&Default::default())
+            } else {
+                ping[i % 2].create_view(&Default::default())
             };
             let buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
                 label: Some("kinetica blur pass"),
@@ -191,6 +334,10 @@ impl BlurPipelines {
                         resource: wgpu::BindingResource::TextureView(&source),
                     },
                     wgpu::BindGroupEntry { binding: 1, resource: buffer.as_entire_binding() },
+                    wgpu::BindGroupEntry {
+                        binding: 2,
+                        resource: wgpu::BindingResource::TextureView(&original),
+                    },
                 ],
             });
             {

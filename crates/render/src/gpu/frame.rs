@@ -1,6 +1,7 @@
 //! One frame's draws: every path of every render item as a mesh (from the tessellation
 //! cache) plus a record of its matrix, colour transform and paint, grouped into batches.
 
+use super::blur::GpuFilter;
 use super::cache::{MeshSpace, TessellationCache};
 use super::pipelines::PaintKind;
 use super::tessellate::{self, DEVICE_TOLERANCE, Mesh, Pen};
@@ -35,10 +36,10 @@ pub(crate) struct LayerTexels {
     pub key: u64,
     pub width: u32,
     pub height: u32,
-    /// Straight RGBA, or premultiplied when `blur` has passes to run on the GPU.
+    /// Straight RGBA, or premultiplied when `gpu` has filter passes to run.
     pub rgba: Vec<u8>,
-    /// GPU box-blur passes still to run (a layer whose filters are all `BlurFilter`s).
-    pub blur: Vec<super::blur::BoxPass>,
+    /// Filter passes still to run on the GPU.
+    pub gpu: Option<super::blur::GpuFilter>,
 }
 
 impl PaintSource<'_> {
@@ -215,21 +216,32 @@ impl FrameBuilder {
         out: &mut Vec<Element<'a>>,
         layers: &mut Vec<LayerTexels>,
     ) {
-        // Blur filters run as GPU passes; every other filter on the CPU backend.
+        // Blur lists and a lone drop shadow or glow run as GPU passes; every other filter
+        // list on the CPU backend.
         let filters = match of {
             LayerOf::Item(i) => list.items[i].filters,
             LayerOf::Group(g) => list.groups[g].filters,
         };
         let view_scale = (view.a.hypot(view.b) * view.c.hypot(view.d)).sqrt();
-        let blur: Option<Vec<_>> = filters
-            .iter()
-            .map(|f| match crate::cpu::filters::scaled(f, view_scale) {
-                BitmapFilter::Blur(b) => Some(super::blur::passes(b.blur_x, b.blur_y, b.quality)),
-                _ => None,
-            })
-            .collect::<Option<Vec<_>>>()
-            .map(|v| v.concat());
-        let on_gpu = blur.is_some();
+        let scaled: Vec<_> =
+            filters.iter().map(|f| crate::cpu::filters::scaled(f, view_scale)).collect();
+        let gpu = match scaled.as_slice() {
+            [BitmapFilter::DropShadow(d)] => {
+                Some(GpuFilter::Shadow(super::blur::ShadowPlan::drop_shadow(d)))
+            }
+            [BitmapFilter::Glow(g)] => Some(GpuFilter::Shadow(super::blur::ShadowPlan::glow(g))),
+            list => list
+                .iter()
+                .map(|f| match f {
+                    BitmapFilter::Blur(b) => {
+                        Some(super::blur::passes(b.blur_x, b.blur_y, b.quality))
+                    }
+                    _ => None,
+                })
+                .collect::<Option<Vec<_>>>()
+                .map(|v| GpuFilter::Blur(v.concat())),
+        };
+        let on_gpu = gpu.is_some();
         let Some((x0, y0, pm)) = crate::cpu::filtered_layer(list, view, target, of, !on_gpu) else {
             return;
         };
@@ -248,7 +260,7 @@ impl FrameBuilder {
                 })
                 .collect()
         };
-        layers.push(LayerTexels { key, width: w, height: h, rgba, blur: blur.unwrap_or_default() });
+        layers.push(LayerTexels { key, width: w, height: h, rgba, gpu });
         let at = Matrix::translation(f64::from(x0), f64::from(y0));
         let params = [f64::from(w), f64::from(h), 0.0, 0.0];
         out.push(Element {
@@ -298,7 +310,7 @@ impl FrameBuilder {
                 width: mask.width,
                 height: mask.height,
                 rgba,
-                blur: Vec::new(),
+                gpu: None,
             });
         }
         let placed = Matrix::scaling(1.0 / scale, 1.0 / scale)

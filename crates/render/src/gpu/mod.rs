@@ -191,9 +191,10 @@ impl GpuRenderer {
         self.texels_last_frame
     }
 
-    /// Box-blur shader passes the last frame ran: layers whose filters are all `BlurFilter`s
-    /// are blurred on the GPU (one pass per axis per quality step); other filters run on the
-    /// CPU backend and arrive as finished layers.
+    /// Filter shader passes the last frame ran. Layers whose filters are all `BlurFilter`s
+    /// are blurred on the GPU (one pass per axis per quality step), and a lone
+    /// `DropShadowFilter` or `GlowFilter` runs as an imprint pass, those box passes and a
+    /// compose pass; other filter lists run on the CPU backend and arrive as finished layers.
     pub fn blur_passes_last_frame(&self) -> usize {
         self.blur_passes_last_frame
     }
@@ -383,19 +384,21 @@ impl GpuRenderer {
                 PaintSource::Layer(key) => {
                     let k = PaintKey::Layer(key);
                     if let Some(l) = made.remove(&key) {
-                        let t = if l.blur.is_empty() {
-                            paint_texture(&self.gpu, &self.pipelines, l.width, l.height, &l.rgba, 0)
-                        } else {
-                            let blurred =
-                                self.blur.run(&self.gpu, (l.width, l.height), &l.rgba, &l.blur);
-                            self.blur_passes_last_frame += l.blur.len();
-                            bind_texture(
+                        let t = match &l.gpu {
+                            None => paint_texture(
                                 &self.gpu,
                                 &self.pipelines,
-                                blurred,
-                                (l.width, l.height),
+                                l.width,
+                                l.height,
+                                &l.rgba,
                                 0,
-                            )
+                            ),
+                            Some(f) => {
+                                let size = (l.width, l.height);
+                                let done = self.blur.run(&self.gpu, size, &l.rgba, f);
+                                self.blur_passes_last_frame += f.pass_count();
+                                bind_texture(&self.gpu, &self.pipelines, done, size, 0)
+                            }
                         };
                         self.texels_last_frame += (l.width * l.height) as usize;
                         self.textures.insert(k, t);
