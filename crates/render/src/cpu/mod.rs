@@ -93,6 +93,7 @@ impl CpuRenderer {
 
 /// What [`filtered_layer`] draws.
 #[derive(Debug, Clone, Copy)]
+#[cfg_attr(not(feature = "gpu"), allow(dead_code))]
 pub(crate) enum LayerOf {
     /// The filtered item at this index.
     Item(usize),
