@@ -1,0 +1,243 @@
+//! The book's helper classes (Ball, Arrow, Ship …) as small structs that own a sprite on a
+//! stage, so the demos read like the listings.
+
+use kinetica_core::geom::Point;
+use kinetica_core::kinematics::Segment;
+use kinetica_core::motion::Body;
+use kinetica_core::{DisplayError, Graphics, ObjectId, Stage};
+
+/// The book's `Ball`: a filled circle sprite centred on its registration point, with the
+/// velocity and mass the later chapters add. `Default` is a placeholder whose id is stale
+/// (every stage call on it is an `Err`) until a demo's `init` replaces it.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Ball {
+    /// The sprite.
+    pub id: ObjectId,
+    /// Radius in pixels.
+    pub radius: f64,
+    /// Fill colour.
+    pub color: u32,
+    /// Velocity, pixels per frame.
+    pub vel: Point,
+    /// Mass (chapter 11).
+    pub mass: f64,
+}
+
+impl Ball {
+    /// `new Ball(radius, color)` added to the stage root at (0, 0).
+    ///
+    /// # Errors
+    /// None in practice; the display calls are fallible in general.
+    pub fn new<S>(stage: &mut Stage<S>, radius: f64, color: u32) -> Result<Ball, DisplayError> {
+        let id = stage.create_sprite();
+        let g = stage.graphics(id)?;
+        g.begin_fill(color, 1.0);
+        g.draw_circle(0.0, 0.0, radius);
+        g.end_fill();
+        let root = stage.root();
+        stage.add_child(root, id)?;
+        Ok(Ball { id, radius, color, vel: Point::ZERO, mass: 1.0 })
+    }
+
+    /// The same ball placed at (x, y).
+    ///
+    /// # Errors
+    /// `StaleId`.
+    pub fn at<S>(self, stage: &mut Stage<S>, x: f64, y: f64) -> Result<Ball, DisplayError> {
+        stage.get_mut(self.id)?.set_position(x, y);
+        Ok(self)
+    }
+
+    /// The sprite's (x, y).
+    ///
+    /// # Errors
+    /// `StaleId`.
+    pub fn pos<S>(&self, stage: &Stage<S>) -> Result<Point, DisplayError> {
+        let o = stage.get(self.id)?;
+        Ok(Point::new(o.x(), o.y()))
+    }
+
+    /// Moves the sprite to `p`.
+    ///
+    /// # Errors
+    /// `StaleId`.
+    pub fn set_pos<S>(&self, stage: &mut Stage<S>, p: Point) -> Result<(), DisplayError> {
+        stage.get_mut(self.id)?.set_position(p.x, p.y);
+        Ok(())
+    }
+
+    /// `x += vx; y += vy`, returning the new position.
+    ///
+    /// # Errors
+    /// `StaleId`.
+    pub fn advance<S>(&self, stage: &mut Stage<S>) -> Result<Point, DisplayError> {
+        let p = self.pos(stage)? + self.vel;
+        self.set_pos(stage, p)?;
+        Ok(p)
+    }
+
+    /// The half-size for edge tests: (radius, radius).
+    pub fn half(&self) -> Point {
+        Point::new(self.radius, self.radius)
+    }
+}
+
+/// Creates a sprite on the stage root, drawn by `draw`, and returns its id (the book's
+/// `var s:Sprite = new Sprite(); addChild(s); s.graphics…`).
+///
+/// # Errors
+/// None in practice; the display calls are fallible in general.
+pub fn sprite<S>(
+    stage: &mut Stage<S>,
+    draw: impl FnOnce(&mut Graphics),
+) -> Result<ObjectId, DisplayError> {
+    let id = stage.create_sprite();
+    draw(stage.graphics(id)?);
+    let root = stage.root();
+    stage.add_child(root, id)?;
+    Ok(id)
+}
+
+/// The book's `Arrow` (chapter 3): a yellow arrow with a 1 px black outline pointing along
+/// +x, bounds [−50, 50]², area 5000 px² (T71). Returns the sprite, on the stage root.
+///
+/// # Errors
+/// None in practice.
+pub fn arrow<S>(stage: &mut Stage<S>) -> Result<ObjectId, DisplayError> {
+    sprite(stage, |g| {
+        g.line_style(1.0, 0, 1.0);
+        g.begin_fill(0xFFFF00, 1.0);
+        g.move_to(-50.0, -25.0);
+        for (x, y) in [(0.0, -25.0), (0.0, -50.0), (50.0, 0.0), (0.0, 50.0), (0.0, 25.0)] {
+            g.line_to(x, y);
+        }
+        g.line_to(-50.0, 25.0);
+        g.line_to(-50.0, -25.0);
+        g.end_fill();
+    })
+}
+
+/// The book's `Ship` (chapter 5): white strokes only, pointing along +x; `draw_ship(g, true)`
+/// adds the flame.
+pub fn draw_ship(g: &mut Graphics, show_flame: bool) {
+    g.clear();
+    g.line_style(1.0, 0xFFFFFF, 1.0);
+    g.move_to(10.0, 0.0);
+    g.line_to(-10.0, 10.0);
+    g.line_to(-5.0, 0.0);
+    g.line_to(-10.0, -10.0);
+    g.line_to(10.0, 0.0);
+    if show_flame {
+        g.move_to(-7.5, -5.0);
+        g.line_to(-15.0, 0.0);
+        g.line_to(-7.5, 5.0);
+    }
+}
+
+/// A `Ball` sprite (filled circle of `body.radius`) for each body, added to the stage root in
+/// order and placed at the body's position; returns their ids. For demos that keep their
+/// physics in [`Body`] records and copy positions to the sprites each frame with [`sync`].
+///
+/// # Errors
+/// None in practice.
+pub fn ball_sprites<S>(
+    stage: &mut Stage<S>,
+    bodies: &[Body],
+    mut color: impl FnMut(usize) -> u32,
+) -> Result<Vec<ObjectId>, DisplayError> {
+    let mut ids = Vec::with_capacity(bodies.len());
+    for (i, b) in bodies.iter().enumerate() {
+        let ball = Ball::new(stage, b.radius, color(i))?;
+        ball.set_pos(stage, b.pos)?;
+        ids.push(ball.id);
+    }
+    Ok(ids)
+}
+
+/// Copies each body's position to its sprite.
+///
+/// # Errors
+/// `StaleId` if a sprite was disposed.
+pub fn sync<S>(
+    stage: &mut Stage<S>,
+    ids: &[ObjectId],
+    bodies: &[Body],
+) -> Result<(), DisplayError> {
+    for (&id, b) in ids.iter().zip(bodies) {
+        stage.get_mut(id)?.set_position(b.pos.x, b.pos.y);
+    }
+    Ok(())
+}
+
+/// Velocity overlays for a set of bodies.
+pub fn body_overlays(bodies: &[Body]) -> Vec<crate::Overlay> {
+    bodies.iter().map(|b| crate::Overlay::Velocity { at: b.pos, velocity: b.vel }).collect()
+}
+
+/// The book's `Segment` sprite: replays [`Segment::drawing`] (a white capsule with a hairline
+/// outline and two unfilled pin circles) into a new sprite on the stage root, placed like
+/// `seg`. Keep it in step with [`place_segment`].
+///
+/// # Errors
+/// None in practice.
+pub fn segment_sprite<S>(stage: &mut Stage<S>, seg: &Segment) -> Result<ObjectId, DisplayError> {
+    let d = seg.drawing();
+    let id = sprite(stage, |g| {
+        g.line_style(d.line_thickness, d.line_color, 1.0);
+        g.begin_fill(d.fill, 1.0);
+        let b = d.body;
+        g.draw_round_rect(b.x, b.y, b.width, b.height, b.ellipse_width, Some(b.ellipse_height));
+        g.end_fill();
+        for pin in d.pins {
+            g.draw_circle(pin.x, pin.y, pin.radius);
+        }
+    })?;
+    place_segment(stage, id, seg)?;
+    Ok(id)
+}
+
+/// Copies a segment's position and rotation to its sprite.
+///
+/// # Errors
+/// `StaleId`.
+pub fn place_segment<S>(
+    stage: &mut Stage<S>,
+    id: ObjectId,
+    seg: &Segment,
+) -> Result<(), DisplayError> {
+    let o = stage.get_mut(id)?;
+    o.set_position(seg.x, seg.y);
+    o.set_rotation(seg.rotation());
+    Ok(())
+}
+
+/// The chapter 16–17 `Triangle.draw`: fills each face (screen corners, its colour, `alpha`),
+/// closing the path back to the first corner, in the given order. Clear `g` first.
+pub fn draw_faces(g: &mut Graphics, faces: &[kinetica_core::three::Face], alpha: f64) {
+    for f in faces {
+        let [a, b, c] = f.points;
+        g.begin_fill(f.color, alpha);
+        g.move_to(a.x, a.y);
+        g.line_to(b.x, b.y);
+        g.line_to(c.x, c.y);
+        g.line_to(a.x, a.y);
+        g.end_fill();
+    }
+}
+
+/// Flash `sortZ`: restacks `ids` (all children of `parent`) farthest first, so the largest
+/// depth is at the bottom (stable for equal depths).
+///
+/// # Errors
+/// `StaleId` or `NotAChild`.
+pub fn z_sort<S>(
+    stage: &mut Stage<S>,
+    parent: ObjectId,
+    ids: &[ObjectId],
+    depths: &[f64],
+) -> Result<(), DisplayError> {
+    for (i, k) in kinetica_core::three::depth_order(depths).into_iter().enumerate() {
+        stage.set_child_index(parent, ids[k], i)?;
+    }
+    Ok(())
+}
