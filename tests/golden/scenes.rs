@@ -115,6 +115,7 @@ pub const SCENES: &[Scene] = &[
     },
     Scene { name: "filter_unscaled", build: filter_unscaled, tolerance: Tolerance::new(1, 0) },
     Scene { name: "filter_containers", build: filter_containers, tolerance: Tolerance::new(1, 0) },
+    Scene { name: "bitmap_data_ops", build: bitmap_data_ops, tolerance: Tolerance::new(1, 0) },
     Scene { name: "text_fields", build: text_fields, tolerance: Tolerance::new(1, 0) },
     Scene { name: "text_transformed", build: text_transformed, tolerance: Tolerance::new(1, 0) },
 ];
@@ -1136,5 +1137,90 @@ pub fn filter_containers() -> Stage {
         color: 0x000066,
         ..DropShadowFilter::default()
     })]);
+    st
+}
+
+/// BitmapData operations, each shown by a Bitmap 100 px wide: Perlin noise (fractal,
+/// colour, seed 7); grey noise; a threshold of the Perlin image (red ≥ 0x80 painted
+/// yellow, the rest copied); copy_pixels of the Perlin image's centre merged over a
+/// half-transparent blue square; a sprite drawn into a bitmap at half size and rotated
+/// (`BitmapData.draw`), then blurred by `apply_filter`; a PNG decoded by a Loader.
+pub fn bitmap_data_ops() -> Stage {
+    use kinetica::bitmap::ThresholdOp;
+    use kinetica::render::assets::Loader;
+    use kinetica::render::{apply_filter, draw_into};
+    let mut st = stage(640.0, 120.0);
+    let mut perlin = BitmapData::new(100, 100, false, 0).expect("valid");
+    perlin.perlin_noise(&PerlinOptions {
+        base_x: 40.0,
+        base_y: 40.0,
+        num_octaves: 3,
+        random_seed: 7,
+        ..PerlinOptions::default()
+    });
+    let mut grey = BitmapData::new(100, 100, false, 0).expect("valid");
+    grey.noise(3, 0, 255, channel::RED | channel::GREEN | channel::BLUE, true);
+    let mut thr = BitmapData::new(100, 100, false, 0).expect("valid");
+    thr.threshold(
+        &perlin,
+        perlin.rect(),
+        Point::new(0.0, 0.0),
+        ThresholdOp::GreaterOrEqual,
+        0x0080_0000,
+        0xFFFF_CC00,
+        0x00FF_0000,
+        true,
+    );
+    let mut merged = BitmapData::new(100, 100, true, 0x800000FF).expect("valid");
+    merged.copy_pixels(
+        &perlin,
+        kinetica::Rectangle::new(25.0, 25.0, 50.0, 50.0),
+        Point::new(25.0, 25.0),
+        true,
+    );
+    for (i, data) in [perlin, grey, thr, merged].into_iter().enumerate() {
+        let b = st.create_bitmap_from(data);
+        let root = st.root();
+        st.add_child(root, b).unwrap();
+        st.get_mut(b).unwrap().set_position(10.0 + 105.0 * i as f64, 10.0);
+    }
+    // BitmapData.draw of a (detached) sprite, then applyFilter.
+    let src = st.create_sprite();
+    let g = gfx(&mut st, src);
+    g.begin_fill(0x009900, 1.0);
+    g.draw_rect(0.0, 0.0, 120.0, 120.0);
+    g.begin_fill(0xFFFFFF, 1.0);
+    g.draw_circle(60.0, 60.0, 40.0);
+    g.end_fill();
+    let key = st.bitmaps_mut().insert(BitmapData::new(100, 100, true, 0).expect("valid"));
+    let m = Matrix::scaling(0.5, 0.5)
+        .then(&Matrix::rotation(0.3))
+        .then(&Matrix::translation(40.0, 10.0));
+    draw_into(&mut st, key, src, Some(m), None).expect("draws");
+    let drawn = st.bitmaps().get(key).expect("stored").clone();
+    let mut blurred = drawn.clone();
+    apply_filter(
+        &mut blurred,
+        &drawn,
+        drawn.rect(),
+        Point::new(0.0, 0.0),
+        &BitmapFilter::Blur(BlurFilter::new(4.0, 4.0, 2)),
+    );
+    let b = st.create_bitmap_from(blurred);
+    let root = st.root();
+    st.add_child(root, b).unwrap();
+    st.get_mut(b).unwrap().set_position(430.0, 10.0);
+    // A PNG (an orange-to-purple ramp made here) loaded by a Loader on the next frame.
+    let img = image::RgbaImage::from_fn(90, 90, |x, y| {
+        image::Rgba([255 - (x * 2) as u8, 120, (y * 2) as u8, 255])
+    });
+    let mut png = std::io::Cursor::new(Vec::new());
+    img.write_to(&mut png, image::ImageFormat::Png).expect("encodes");
+    let loader = Loader::new(&mut st);
+    let root = st.root();
+    st.add_child(root, loader.object()).unwrap();
+    st.get_mut(loader.object()).unwrap().set_position(540.0, 15.0);
+    loader.load_bytes(&mut st, "ramp.png", png.get_ref());
+    st.advance_frame(&mut ());
     st
 }
