@@ -98,6 +98,15 @@ fn filtered_sprites_match_the_cpu_backend() {
     let img = r.render(&stage.render_list()).unwrap();
     assert_eq!(r.blur_passes_last_frame(), 6, "BlurFilter(8, 8, 3): 3 passes on each axis");
     same_as_cpu(&stage, &img);
+    // Unchanged, the filtered layer is drawn again without filtering or uploading.
+    let again = r.render(&stage.render_list()).unwrap();
+    assert_eq!((r.blur_passes_last_frame(), r.texels_uploaded_last_frame()), (0, 0));
+    assert_eq!(again, img);
+    // Moved, it is filtered anew.
+    stage.get_mut(s).unwrap().set_x(50.0);
+    let moved = r.render(&stage.render_list()).unwrap();
+    assert_eq!(r.blur_passes_last_frame(), 6);
+    same_as_cpu(&stage, &moved);
     // A drop shadow: imprint, two box passes (blur 4×4, quality 1), compose.
     let shadow = kinetica::filters::DropShadowFilter::default();
     stage.get_mut(s).unwrap().set_filters(vec![BitmapFilter::DropShadow(shadow)]);
@@ -134,4 +143,26 @@ fn filtered_sprites_match_the_cpu_backend() {
     let cpu2 = CpuRenderer::new().render_scaled(&stage.render_list(), 2.0).unwrap();
     let c = compare(&cpu2, &gpu2, Tolerance::new(1, 0));
     assert!(c.passed, "2× blur differs: {c}");
+}
+
+#[test]
+fn one_renderer_keeps_stages_apart() {
+    // Two stages whose bitmap keys, versions and object ids coincide.
+    let Some(mut r) = gpu() else { return };
+    let make = |color: u32, text: &str| {
+        let mut stage: Stage = Stage::new(60.0, 40.0);
+        let bmp = stage.create_bitmap_from(BitmapData::new(20, 20, false, color).unwrap());
+        let root = stage.root();
+        stage.add_child(root, bmp).unwrap();
+        let tf = stage.create_text_field();
+        stage.add_child(root, tf).unwrap();
+        stage.get_mut(tf).unwrap().set_x(20.0);
+        stage.get_mut(tf).unwrap().text_field_mut().unwrap().set_text(text);
+        stage
+    };
+    let (a, b) = (make(0xFF0000, "A"), make(0x0000FF, "W"));
+    for stage in [&a, &b, &a] {
+        let img = r.render(&stage.render_list()).unwrap();
+        same_as_cpu(stage, &img);
+    }
 }

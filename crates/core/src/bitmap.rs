@@ -56,8 +56,11 @@ impl std::error::Error for BitmapError {}
 /// `clone()` is Flash's `BitmapData.clone()`: an independent copy.
 /// An opaque BitmapData (`transparent == false`) keeps every alpha at 0xFF, as Flash does.
 /// Reads and writes outside the bitmap are ignored; fractional coordinates truncate.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug)]
 pub struct BitmapData {
+    /// Unique to this BitmapData in the process (a clone gets its own), so renderers can
+    /// tell bitmaps of different stages apart when their library keys coincide.
+    id: u64,
     width: u32,
     height: u32,
     transparent: bool,
@@ -66,6 +69,33 @@ pub struct BitmapData {
     /// Change tracking in two epochs, current first: where each epoch started (a version)
     /// and the box of what changed in it. See [`BitmapData::changed_since`].
     epochs: [(u64, Option<PixelRect>); 2],
+}
+
+fn next_id() -> u64 {
+    static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
+    NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
+}
+
+impl Clone for BitmapData {
+    fn clone(&self) -> Self {
+        BitmapData {
+            id: next_id(),
+            width: self.width,
+            height: self.height,
+            transparent: self.transparent,
+            pixels: self.pixels.clone(),
+            version: self.version,
+            epochs: self.epochs,
+        }
+    }
+}
+
+/// Equal when the size, transparency and pixels are (identity and history do not count).
+impl PartialEq for BitmapData {
+    fn eq(&self, o: &Self) -> bool {
+        (self.width, self.height, self.transparent) == (o.width, o.height, o.transparent)
+            && self.pixels == o.pixels
+    }
 }
 
 /// What changed in a bitmap since a version a renderer last uploaded.
@@ -93,6 +123,7 @@ impl BitmapData {
         check_size(width, height)?;
         let fill = if transparent { fill_color } else { fill_color | 0xFF00_0000 };
         Ok(BitmapData {
+            id: next_id(),
             width,
             height,
             transparent,
@@ -121,7 +152,15 @@ impl BitmapData {
         if !transparent {
             pixels.iter_mut().for_each(|p| *p |= 0xFF00_0000);
         }
-        Ok(BitmapData { width, height, transparent, pixels, version: 0, epochs: [(0, None); 2] })
+        Ok(BitmapData {
+            id: next_id(),
+            width,
+            height,
+            transparent,
+            pixels,
+            version: 0,
+            epochs: [(0, None); 2],
+        })
     }
 
     /// Width in pixels.
@@ -139,6 +178,11 @@ impl BitmapData {
     /// The whole bitmap as a rectangle at the origin.
     pub fn rect(&self) -> Rectangle {
         Rectangle::new(0.0, 0.0, self.width as f64, self.height as f64)
+    }
+    /// This BitmapData's process-unique identity (new for every bitmap and every clone):
+    /// a renderer's cached texture is this bitmap's only if the ids match.
+    pub fn id(&self) -> u64 {
+        self.id
     }
     /// Bumped by every change, so renderers can cache uploads.
     pub fn version(&self) -> u64 {
@@ -406,6 +450,18 @@ mod tests {
             b.changed_since(b.version() - 1),
             Changes::Region(PixelRect { x: 0, y: 0, width: 100, height: 100 })
         );
+    }
+
+    #[test]
+    fn ids_are_unique_and_clones_equal() {
+        let a = BitmapData::new(2, 2, true, 5).unwrap();
+        let b = BitmapData::new(2, 2, true, 5).unwrap();
+        let c = a.clone();
+        assert_ne!(a.id(), b.id());
+        assert_ne!(a.id(), c.id(), "a clone is a new bitmap");
+        assert_eq!(a, b, "equality is by pixels");
+        assert_eq!(a, c);
+        assert_eq!(c.version(), a.version());
     }
 
     #[test]

@@ -202,7 +202,7 @@ impl TextField {
     /// Sets the text colour.
     pub fn set_text_color(&mut self, rgb: u32) {
         self.format.color = rgb & 0xFF_FFFF;
-        self.version += 1;
+        self.bump();
     }
     /// Whether the field is multiline (kept for input; see the type's docs).
     pub fn multiline(&self) -> bool {
@@ -251,7 +251,7 @@ impl TextField {
     pub fn set_height(&mut self, h: f64) {
         if h.is_finite() && h >= 0.0 {
             self.height = h;
-            self.version += 1;
+            self.bump();
         }
     }
     /// Width of the widest line, in pixels (Flash `textWidth`).
@@ -271,7 +271,8 @@ impl TextField {
     pub fn lines(&self) -> &[Line] {
         &self.lines
     }
-    /// Bumped by every change that alters what is drawn, so backends can cache masks.
+    /// Changed by every change that alters what is drawn, so backends can cache masks; new
+    /// values come from one process-wide counter, so no two fields share one.
     pub fn version(&self) -> u64 {
         self.version
     }
@@ -296,8 +297,15 @@ impl TextField {
         if self.format.bold { (self.format.size / 24.0).max(1.0).round() } else { 0.0 }
     }
 
+    /// Moves to a version no text field in the process has had, so (object, version) is a
+    /// unique cache key even across stages whose object ids coincide.
+    fn bump(&mut self) {
+        static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
+        self.version = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    }
+
     fn relayout(&mut self) {
-        self.version += 1;
+        self.bump();
         let f = font();
         let sf = f.as_scaled(self.scale());
         let extra = self.bold_extra();

@@ -64,6 +64,64 @@ pub(crate) struct Element<'a> {
 pub(crate) struct FrameBuilder {
     pub cache: TessellationCache,
     quads: HashMap<(u32, u32), Arc<Mesh>>,
+    /// Where each kept filtered layer lies (left, top, width, height), by key, and the frame
+    /// it was last drawn in.
+    layer_places: HashMap<u64, ((i32, i32, u32, u32), u64)>,
+}
+
+/// A key that changes whenever a filtered item's or group's pixels may: every item's
+/// object, content version, device matrix and colour transform, and the filters. `None`
+/// (never kept) when a filter holds a displacement map, whose pixels are not hashed.
+fn layer_key(list: &RenderList<'_>, view: &Matrix, target: (u32, u32), of: LayerOf) -> Option<u64> {
+    let (range, filters) = match of {
+        LayerOf::Item(i) => (i..i + 1, list.items[i].filters),
+        LayerOf::Group(g) => (list.groups[g].start..list.groups[g].end, list.groups[g].filters),
+    };
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    ("filter layer", target).hash(&mut h);
+    let hash_filters = |fs: &[BitmapFilter], h: &mut std::collections::hash_map::DefaultHasher| {
+        if fs.iter().any(|f| matches!(f, BitmapFilter::DisplacementMap(_))) {
+            return false;
+        }
+        format!("{fs:?}").hash(h);
+        true
+    };
+    if !hash_filters(filters, &mut h) {
+        return None;
+    }
+    for item in &list.items[range] {
+        let m = item.matrix.then(view);
+        let ct = &item.color_transform;
+        let version = match item.content {
+            RenderContent::Graphics { key, .. } => key.version,
+            RenderContent::Bitmap(b) => {
+                let d = list.bitmaps.get(b.key);
+                d.map_or(0, |d| d.id()).hash(&mut h);
+                d.map_or(0, |d| d.version())
+            }
+            RenderContent::Text(t) => t.version(),
+        };
+        (item.object, version).hash(&mut h);
+        for v in [m.a, m.b, m.c, m.d, m.tx, m.ty] {
+            v.to_bits().hash(&mut h);
+        }
+        for v in [
+            ct.red_multiplier,
+            ct.green_multiplier,
+            ct.blue_multiplier,
+            ct.alpha_multiplier,
+            ct.red_offset,
+            ct.green_offset,
+            ct.blue_offset,
+            ct.alpha_offset,
+        ] {
+            v.to_bits().hash(&mut h);
+        }
+        if !hash_filters(item.filters, &mut h) {
+            return None;
+        }
+    }
+    Some(h.finish())
 }
 
 /// tiny-skia's rule for strokes drawn as hairlines: width 0 always (full coverage); with
@@ -156,7 +214,8 @@ impl FrameBuilder {
                     while list.groups.get(next_group).is_some_and(|n| n.start < g.end) {
                         next_group += 1;
                     }
-                    self.layer(list, view, target, frame, LayerOf::Group(this), out, layers);
+                    let of = LayerOf::Group(this);
+                    self.layer(list, view, target, frame, of, out, layers, has_layer);
                     i = g.end;
                 }
                 continue;
@@ -169,7 +228,8 @@ impl FrameBuilder {
                 continue;
             }
             if !item.filters.is_empty() {
-                self.layer(list, view, target, frame, LayerOf::Item(index), out, layers);
+                let of = LayerOf::Item(index);
+                self.layer(list, view, target, frame, of, out, layers, has_layer);
                 continue;
             }
             let ct = &item.color_transform;
@@ -198,6 +258,8 @@ impl FrameBuilder {
             }
         }
         self.cache.end_frame();
+        // Forget places of layers not drawn this frame (the renderer drops their textures).
+        self.layer_places.retain(|_, (_, f)| *f == frame);
     }
 
     fn quad(&mut self, w: u32, h: u32) -> Arc<Mesh> {
@@ -215,7 +277,19 @@ impl FrameBuilder {
         of: LayerOf,
         out: &mut Vec<Element<'a>>,
         layers: &mut Vec<LayerTexels>,
+        has_layer: &dyn Fn(u64) -> bool,
     ) {
+        // An unchanged filtered layer the renderer still holds is drawn again as it is.
+        let kept = layer_key(list, view, target, of);
+        if let Some(key) = kept
+            && has_layer(key)
+            && let Some(entry) = self.layer_places.get_mut(&key)
+        {
+            entry.1 = frame;
+            let (x0, y0, w, h) = entry.0;
+            self.push_layer(out, key, x0, y0, w, h);
+            return;
+        }
         // Blur lists and a lone drop shadow or glow run as GPU passes; every other filter
         // list on the CPU backend.
         let filters = match of {
@@ -246,9 +320,14 @@ impl FrameBuilder {
             return;
         };
         let (w, h) = (pm.width(), pm.height());
-        let mut hasher = std::collections::hash_map::DefaultHasher::new();
-        ("filter layer", frame, layers.len()).hash(&mut hasher);
-        let key = hasher.finish();
+        let key = kept.unwrap_or_else(|| {
+            let mut hasher = std::collections::hash_map::DefaultHasher::new();
+            ("one-frame filter layer", frame, layers.len()).hash(&mut hasher);
+            hasher.finish()
+        });
+        if kept.is_some() {
+            self.layer_places.insert(key, ((x0, y0, w, h), frame));
+        }
         let rgba = if on_gpu {
             pm.data().to_vec()
         } else {
@@ -261,6 +340,18 @@ impl FrameBuilder {
                 .collect()
         };
         layers.push(LayerTexels { key, width: w, height: h, rgba, gpu });
+        self.push_layer(out, key, x0, y0, w, h);
+    }
+
+    fn push_layer(
+        &mut self,
+        out: &mut Vec<Element<'_>>,
+        key: u64,
+        x0: i32,
+        y0: i32,
+        w: u32,
+        h: u32,
+    ) {
         let at = Matrix::translation(f64::from(x0), f64::from(y0));
         let params = [f64::from(w), f64::from(h), 0.0, 0.0];
         out.push(Element {

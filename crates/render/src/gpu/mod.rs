@@ -438,7 +438,10 @@ impl GpuRenderer {
             }
             out
         };
-        if let Some(t) = self.textures.get_mut(&k).filter(|t| t.size == (w, h)) {
+        // Only a texture made from this very bitmap can be patched (library keys of two
+        // stages can coincide).
+        let same = |t: &&mut PaintTexture| t.size == (w, h) && t.source == data.id();
+        if let Some(t) = self.textures.get_mut(&k).filter(same) {
             let region = match data.changed_since(t.version) {
                 Changes::None => return 0,
                 Changes::Region(r) => (r.x, r.y, r.width, r.height),
@@ -463,8 +466,9 @@ impl GpuRenderer {
             t.version = data.version();
             return (rw * rh) as usize;
         }
-        let t =
+        let mut t =
             paint_texture(&self.gpu, &self.pipelines, w, h, &texels(0, 0, w, h), data.version());
+        t.source = data.id();
         self.textures.insert(k, t);
         (w * h) as usize
     }

@@ -18,6 +18,9 @@ pub(crate) struct GroupBuffers {
 
 pub(crate) struct PaintTexture {
     pub version: u64,
+    /// The [`BitmapData::id`](kinetica_core::bitmap::BitmapData::id) it holds (0 for
+    /// textures that are not a library bitmap's).
+    pub source: u64,
     /// Kept so a changed region can be written into it.
     pub texture: wgpu::Texture,
     pub size: (u32, u32),
@@ -207,7 +210,7 @@ pub(crate) fn bind_texture(
             resource: wgpu::BindingResource::TextureView(&view),
         }],
     });
-    PaintTexture { version, texture, size, bind_group, frame: 0 }
+    PaintTexture { version, source: 0, texture, size, bind_group, frame: 0 }
 }
 
 /// Records per row of the record texture (must match `shaders/common.wgsl`).
