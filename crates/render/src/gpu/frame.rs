@@ -66,8 +66,11 @@ pub(crate) struct FrameBuilder {
     quads: HashMap<(u32, u32), Arc<Mesh>>,
     /// Where each kept filtered layer lies (left, top, width, height), by key, and the frame
     /// it was last drawn in.
-    layer_places: HashMap<u64, ((i32, i32, u32, u32), u64)>,
+    layer_places: HashMap<u64, (LayerPlace, u64)>,
 }
+
+/// A layer's left, top, width and height in target pixels.
+type LayerPlace = (i32, i32, u32, u32);
 
 /// A key that changes whenever a filtered item's or group's pixels may: every item's
 /// object, content version, device matrix and colour transform, and the filters. `None`
