@@ -182,7 +182,20 @@ fn gpu(c: &mut Criterion) {
     let plain = sprite_stage(false);
     let blurred = sprite_stage(true);
     g.bench_function("frame_unfiltered", |b| b.iter(|| r.render(&plain.render_list()).unwrap()));
-    g.bench_function("frame_blur_8_8_3", |b| b.iter(|| r.render(&blurred.render_list()).unwrap()));
+    g.bench_function("frame_blur_8_8_3_static", |b| {
+        b.iter(|| r.render(&blurred.render_list()).unwrap())
+    });
+    // Moving the sprite each frame changes its layer, so every frame filters anew.
+    let mut moving = sprite_stage(true);
+    let sprite = moving.get(moving.root()).unwrap().children()[0];
+    let mut x = 20.0;
+    g.bench_function("frame_blur_8_8_3_moving", |b| {
+        b.iter(|| {
+            x = if x == 20.0 { 21.0 } else { 20.0 };
+            moving.get_mut(sprite).unwrap().set_x(x);
+            r.render(&moving.render_list()).unwrap()
+        })
+    });
     g.finish();
 
     let mut g = c.benchmark_group("gpu_set_pixel32_10000");
