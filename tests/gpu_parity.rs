@@ -56,6 +56,9 @@ fn budgets(name: &str) -> (usize, usize) {
         "bitmaps" => (320, 20),              // 229, 7
         "low_quality" => (30, 10),           // 0, 0
         "combined" => (2000, 20),            // 1603, 5
+        // Filters and text are exact: the GPU draws the CPU backend's filtered layers and
+        // the shared glyph rasteriser's masks. text_fields' outliers are its 1-px outlines.
+        "text_fields" => (2000, 10), // 1622, 0
         _ => (0, 0),
     }
 }

@@ -3,6 +3,7 @@
 use super::{Graphics, ObjectId};
 use crate::filters::BitmapFilter;
 use crate::geom::{ColorTransform, Matrix, Point};
+use crate::text::TextField;
 
 /// How `x` and `y` are stored: Flash keeps positions in twips (1/20 px).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -42,6 +43,9 @@ pub enum ObjectKind {
     Sprite,
     /// A reference to bitmap pixels (Flash `Bitmap`); not interactive.
     Bitmap,
+    /// Text (Flash `TextField`); drawn and hit as its box, not a container, and not a
+    /// mouse target here (Kinetica's fields take no typed input).
+    TextField,
     /// The root of the display list.
     Stage,
 }
@@ -58,16 +62,40 @@ impl ObjectKind {
     }
 }
 
-/// A Bitmap's reference to pixel data. The pixel store arrives with the bitmap issue; until
-/// then the reference carries the size, which is all bounds and hit tests need.
+/// When a `Bitmap` is drawn on whole device pixels (Flash `PixelSnapping`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum PixelSnapping {
+    /// Never snapped.
+    Never,
+    /// Its position is always rounded to whole device pixels.
+    Always,
+    /// Snapped when drawn unrotated and unscaled (Flash's default).
+    #[default]
+    Auto,
+}
+
+/// A Bitmap's reference to pixel data in the stage's
+/// [`BitmapLibrary`](crate::bitmap::BitmapLibrary), with its size (all bounds and hit tests
+/// need) and Flash's drawing flags.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct BitmapRef {
-    /// Opaque key of the BitmapData in its future store.
+    /// Key of the BitmapData in the library.
     pub key: u64,
     /// Width in pixels.
     pub width: u32,
     /// Height in pixels.
     pub height: u32,
+    /// Bilinear filtering when scaled or rotated (Flash `smoothing`, default false).
+    pub smoothing: bool,
+    /// Pixel snapping (default [`PixelSnapping::Auto`]).
+    pub pixel_snapping: PixelSnapping,
+}
+
+impl BitmapRef {
+    /// A reference with Flash's defaults: no smoothing, automatic snapping.
+    pub fn new(key: u64, width: u32, height: u32) -> Self {
+        BitmapRef { key, width, height, smoothing: false, pixel_snapping: PixelSnapping::Auto }
+    }
 }
 
 /// A display object's data. Tree links are read-only here; change them through the
@@ -83,6 +111,7 @@ pub struct DisplayObject {
     pub(crate) children: Vec<ObjectId>,
     pub(crate) graphics: Graphics,
     pub(crate) bitmap: Option<BitmapRef>,
+    pub(crate) text: Option<Box<TextField>>,
     pub(crate) x: f64,
     pub(crate) y: f64,
     /// Degrees, normalised to (−180, 180].
@@ -129,6 +158,7 @@ impl DisplayObject {
             children: Vec::new(),
             graphics: Graphics::new(),
             bitmap: None,
+            text: (kind == ObjectKind::TextField).then(Box::default),
             x: 0.0,
             y: 0.0,
             rotation: 0.0,
@@ -191,6 +221,29 @@ impl DisplayObject {
     pub fn set_bitmap(&mut self, bitmap: BitmapRef) {
         if self.kind == ObjectKind::Bitmap {
             self.bitmap = Some(bitmap);
+        }
+    }
+    /// The text of a `TextField`; `None` for other kinds.
+    pub fn text_field(&self) -> Option<&TextField> {
+        self.text.as_deref()
+    }
+    /// The text of a `TextField` for changing (Flash `tf.text = …`, `tf.autoSize` …);
+    /// `None` for other kinds.
+    pub fn text_field_mut(&mut self) -> Option<&mut TextField> {
+        self.text.as_deref_mut()
+    }
+    /// Turns a `Bitmap`'s smoothing on or off (Flash `bitmap.smoothing`); ignored for other
+    /// kinds.
+    pub fn set_smoothing(&mut self, smoothing: bool) {
+        if let Some(b) = self.bitmap.as_mut() {
+            b.smoothing = smoothing;
+        }
+    }
+    /// Sets a `Bitmap`'s pixel snapping (Flash `bitmap.pixelSnapping`); ignored for other
+    /// kinds.
+    pub fn set_pixel_snapping(&mut self, snapping: PixelSnapping) {
+        if let Some(b) = self.bitmap.as_mut() {
+            b.pixel_snapping = snapping;
         }
     }
 

@@ -1,5 +1,6 @@
 //! The CPU backend: draws a render list with tiny-skia, headlessly.
 
+pub mod filters;
 mod paint;
 mod path;
 pub(crate) mod stroke;
@@ -7,6 +8,8 @@ pub(crate) mod stroke;
 use crate::error::{MAX_DIMENSION, RenderError};
 use image::RgbaImage;
 use kinetica_core::bitmap::BitmapLibrary;
+use kinetica_core::display::PixelSnapping;
+use kinetica_core::filters::BitmapFilter;
 use kinetica_core::graphics::{Fill, FillRule, PathItem};
 use kinetica_core::render_list::{RenderContent, RenderItem, RenderList};
 use kinetica_core::stage::StageQuality;
@@ -76,22 +79,61 @@ impl CpuRenderer {
     pub fn draw(&mut self, list: &RenderList<'_>, target: &mut Pixmap, view: &Matrix) {
         let (r, g, b) = kinetica_core::geom::color::extract24(list.background);
         target.fill(Color::from_rgba8(r as u8, g as u8, b as u8, 255));
-        let view_scale = (view.a.hypot(view.b) * view.c.hypot(view.d)).sqrt();
-        let ctx = Context {
-            anti_alias: list.quality != StageQuality::Low,
-            bitmaps: list.bitmaps,
-            view_scale,
-            clip: Rect::from_xywh(0.0, 0.0, target.width() as f32, target.height() as f32),
-        };
-        for item in &list.items {
-            let device = item.matrix.then(view);
-            if device.is_finite() {
-                ctx.item(target, item, &device);
-            }
-        }
+        self.draw_over(list, target, view);
+    }
+
+    /// Draws every item over what `target` already holds (no background), mapping stage
+    /// coordinates through `view`.
+    pub fn draw_over(&mut self, list: &RenderList<'_>, target: &mut Pixmap, view: &Matrix) {
+        let ctx = Context::new(list, view, (target.width(), target.height()));
+        let mut next_group = 0;
+        ctx.range(target, list, 0..list.items.len(), &mut next_group, view);
     }
 }
 
+/// What [`filtered_layer`] draws.
+#[derive(Debug, Clone, Copy)]
+#[cfg_attr(not(feature = "gpu"), allow(dead_code))]
+pub(crate) enum LayerOf {
+    /// The filtered item at this index.
+    Item(usize),
+    /// The filter group at this index of `list.groups`.
+    Group(usize),
+}
+
+/// The CPU-filtered pixels of one filtered item or group, as a premultiplied pixmap and the
+/// target pixel of its top-left corner, for a `(width, height)` target seen through `view`.
+/// `None` when nothing would be drawn, or the region passes [`MAX_FILTER_PIXELS`]. The GPU
+/// backend draws filters with it, so both backends' filters are the same pixels.
+#[cfg_attr(not(feature = "gpu"), allow(dead_code))]
+///
+/// With `run_filters` false the layer is the same region unfiltered (filters of items and
+/// groups nested inside a group still run), for a backend that runs the outer filters
+/// itself.
+pub(crate) fn filtered_layer(
+    list: &RenderList<'_>,
+    view: &Matrix,
+    target: (u32, u32),
+    of: LayerOf,
+    run_filters: bool,
+) -> Option<(i32, i32, Pixmap)> {
+    let ctx = Context::new(list, view, target);
+    let (x0, y0, pm) = match of {
+        LayerOf::Item(i) => {
+            let item = list.items.get(i)?;
+            let device = item.matrix.then(view);
+            ctx.filtered_layer(target, item, &device, run_filters)?
+        }
+        LayerOf::Group(g) => {
+            let group = list.groups.get(g)?;
+            let mut next = g + 1;
+            ctx.group_layer(target, list, group, &mut next, view, run_filters).ok()?
+        }
+    };
+    Some((x0 as i32, y0 as i32, pm))
+}
+
+#[derive(Clone, Copy)]
 struct Context<'a> {
     anti_alias: bool,
     bitmaps: &'a BitmapLibrary,
@@ -99,8 +141,175 @@ struct Context<'a> {
     clip: Option<Rect>,
 }
 
-impl Context<'_> {
+impl<'a> Context<'a> {
+    fn new(list: &RenderList<'a>, view: &Matrix, (w, h): (u32, u32)) -> Context<'a> {
+        Context {
+            anti_alias: list.quality != StageQuality::Low,
+            bitmaps: list.bitmaps,
+            view_scale: (view.a.hypot(view.b) * view.c.hypot(view.d)).sqrt(),
+            clip: Rect::from_xywh(0.0, 0.0, w as f32, h as f32),
+        }
+    }
+
     fn item(&self, target: &mut Pixmap, item: &RenderItem<'_>, device: &Matrix) {
+        if item.filters.is_empty() {
+            self.content(target, item, device);
+        } else {
+            self.filtered(target, item, device);
+        }
+    }
+
+    /// Draws `items[range]`, each filtered container's branch in it as one off-screen group.
+    /// `next_group` is the first group not yet drawn.
+    fn range(
+        &self,
+        target: &mut Pixmap,
+        list: &RenderList<'_>,
+        range: std::ops::Range<usize>,
+        next_group: &mut usize,
+        view: &Matrix,
+    ) {
+        let mut i = range.start;
+        while i < range.end {
+            if let Some(g) = list.groups.get(*next_group).filter(|g| g.start == i) {
+                *next_group += 1;
+                if g.end > g.start {
+                    self.group(target, list, g, next_group, view);
+                    i = g.end;
+                }
+                continue;
+            }
+            let item = &list.items[i];
+            let device = item.matrix.then(view);
+            if device.is_finite() {
+                self.item(target, item, &device);
+            }
+            i += 1;
+        }
+    }
+
+    /// Draws a filtered container's branch off-screen and runs its filters on the result.
+    fn group(
+        &self,
+        target: &mut Pixmap,
+        list: &RenderList<'_>,
+        g: &kinetica_core::render_list::FilterGroup<'_>,
+        next_group: &mut usize,
+        view: &Matrix,
+    ) {
+        let size = (target.width(), target.height());
+        match self.group_layer(size, list, g, next_group, view, true) {
+            Ok((x0, y0, pm)) => composite(target, x0, y0, &pm),
+            // Nothing to filter, or past the size limit: the branch is drawn unfiltered
+            // (still consuming its inner groups), as Flash drops filters it cannot hold.
+            Err(next) => {
+                *next_group = next;
+                self.range(target, list, g.start..g.end, next_group, view);
+            }
+        }
+    }
+
+    /// The filtered pixels of a group and their top-left target pixel; `Err` (with the
+    /// inner-group counter to restart from) when there is no region to filter.
+    fn group_layer(
+        &self,
+        target: (u32, u32),
+        list: &RenderList<'_>,
+        g: &kinetica_core::render_list::FilterGroup<'_>,
+        next_group: &mut usize,
+        view: &Matrix,
+        run_filters: bool,
+    ) -> Result<(f64, f64, Pixmap), usize> {
+        let filters: Vec<_> =
+            g.filters.iter().map(|f| filters::scaled(f, self.view_scale)).collect();
+        // What the branch draws, grown by the filters inside it (items' and inner groups').
+        let mut inner = kinetica_core::filters::Reach::default();
+        let mut bounds: Option<kinetica_core::Rectangle> = None;
+        for item in &list.items[g.start..g.end] {
+            let device = item.matrix.then(view);
+            let Some(b) = content_bounds(item).and_then(|r| device_rect(&r, &device)) else {
+                continue;
+            };
+            let scaled: Vec<_> =
+                item.filters.iter().map(|f| filters::scaled(f, self.view_scale)).collect();
+            let grown = BitmapFilter::list_reach(&scaled).grow(b);
+            bounds = Some(bounds.map_or(grown, |u| u.union(&grown)));
+        }
+        for inner_group in list.groups[*next_group..].iter().take_while(|x| x.start < g.end) {
+            let scaled: Vec<_> =
+                inner_group.filters.iter().map(|f| filters::scaled(f, self.view_scale)).collect();
+            inner = inner.then(BitmapFilter::list_reach(&scaled));
+        }
+        let reach = BitmapFilter::list_reach(&filters);
+        let off = bounds.and_then(|mut dev| {
+            dev = inner.grow(dev);
+            dev.inflate(2.0, 2.0);
+            offscreen(target, dev, reach)
+        });
+        let Some((x0, y0, mut pm)) = off else { return Err(*next_group) };
+        let sub = Context {
+            clip: Rect::from_xywh(0.0, 0.0, pm.width() as f32, pm.height() as f32),
+            ..*self
+        };
+        let local_view = view.then(&Matrix::translation(-x0, -y0));
+        sub.range(&mut pm, list, g.start..g.end, next_group, &local_view);
+        if run_filters {
+            let origin = g.matrix.then(&local_view).transform_point(Point::new(0.0, 0.0));
+            let mut layer = filters::Layer::from_pixmap(&pm);
+            for f in &filters {
+                filters::apply(&mut layer, f, origin, self.view_scale);
+            }
+            layer.write_pixmap(&mut pm);
+        }
+        Ok((x0, y0, pm))
+    }
+
+    /// Draws the item off-screen into its device bounds grown by the filters' reach, runs
+    /// the filters there in list order, and composites the result.
+    ///
+    /// Filter lengths scale with the view (a 2× screenshot looks the same) but not with the
+    /// object's own scale, as in Flash. The off-screen region is clipped to what can reach
+    /// the target; when it would still exceed [`MAX_FILTER_PIXELS`], the item is drawn
+    /// without filters, as Flash drops filters past its bitmap limit.
+    fn filtered(&self, target: &mut Pixmap, item: &RenderItem<'_>, device: &Matrix) {
+        match self.filtered_layer((target.width(), target.height()), item, device, true) {
+            Some((x0, y0, pm)) => composite(target, x0, y0, &pm),
+            None => self.content(target, item, device),
+        }
+    }
+
+    /// The item drawn off-screen and filtered, with its top-left target pixel.
+    fn filtered_layer(
+        &self,
+        target: (u32, u32),
+        item: &RenderItem<'_>,
+        device: &Matrix,
+        run_filters: bool,
+    ) -> Option<(f64, f64, Pixmap)> {
+        let mut dev = content_bounds(item).and_then(|r| device_rect(&r, device))?;
+        dev.inflate(2.0, 2.0);
+        let filters: Vec<_> =
+            item.filters.iter().map(|f| filters::scaled(f, self.view_scale)).collect();
+        let reach = BitmapFilter::list_reach(&filters);
+        let (x0, y0, mut pm) = offscreen(target, dev, reach)?;
+        let sub = Context {
+            clip: Rect::from_xywh(0.0, 0.0, pm.width() as f32, pm.height() as f32),
+            ..*self
+        };
+        let local_device = device.then(&Matrix::translation(-x0, -y0));
+        sub.content(&mut pm, item, &local_device);
+        if run_filters {
+            let mut layer = filters::Layer::from_pixmap(&pm);
+            let origin = local_device.transform_point(Point::new(0.0, 0.0));
+            for f in &filters {
+                filters::apply(&mut layer, f, origin, self.view_scale);
+            }
+            layer.write_pixmap(&mut pm);
+        }
+        Some((x0, y0, pm))
+    }
+
+    fn content(&self, target: &mut Pixmap, item: &RenderItem<'_>, device: &Matrix) {
         let ct = &item.color_transform;
         match item.content {
             RenderContent::Graphics { graphics, .. } => {
@@ -116,11 +325,36 @@ impl Context<'_> {
                 else {
                     return;
                 };
-                let paint =
-                    PixmapPaint { quality: FilterQuality::Nearest, ..PixmapPaint::default() };
-                target.draw_pixmap(0, 0, pm.as_ref(), &paint, paint::transform(device), None);
+                let quality =
+                    if b.smoothing { FilterQuality::Bilinear } else { FilterQuality::Nearest };
+                let paint = PixmapPaint { quality, ..PixmapPaint::default() };
+                let placed = snap(device, b.pixel_snapping);
+                target.draw_pixmap(0, 0, pm.as_ref(), &paint, paint::transform(&placed), None);
             }
+            RenderContent::Text(t) => self.text(target, t, device, ct),
         }
+    }
+
+    /// Rasterises the field's glyphs at the device scale, so text stays crisp when scaled,
+    /// and draws the tinted mask through the rest of the device transform.
+    fn text(
+        &self,
+        target: &mut Pixmap,
+        t: &kinetica_core::text::TextField,
+        device: &Matrix,
+        ct: &ColorTransform,
+    ) {
+        let det = (device.a * device.d - device.b * device.c).abs();
+        let scale = det.sqrt().clamp(0.05, 16.0);
+        let Some(mask) = t.rasterize(scale) else { return };
+        let Some(pm) = paint::mask_pixmap(&mask, ct.apply(0xFF00_0000 | t.text_color())) else {
+            return;
+        };
+        let placed = Matrix::scaling(1.0 / scale, 1.0 / scale)
+            .then(&Matrix::translation(t.x_shift(), 0.0))
+            .then(device);
+        let paint = PixmapPaint { quality: FilterQuality::Bilinear, ..PixmapPaint::default() };
+        target.draw_pixmap(0, 0, pm.as_ref(), &paint, paint::transform(&placed), None);
     }
 
     fn paint<'s>(&self, source: &'s Source, path_transform: &Matrix) -> Option<Paint<'s>> {
@@ -212,6 +446,81 @@ impl Context<'_> {
     }
 }
 
+/// Largest off-screen region, in pixels, a filtered item is drawn into (Flash's BitmapData
+/// pixel limit).
+pub const MAX_FILTER_PIXELS: u64 = kinetica_core::bitmap::MAX_PIXELS;
+
+/// A transparent off-screen pixmap for device rectangle `dev` grown by `reach`, clipped
+/// to what can reach `target`, with its top-left corner; `None` when empty or past
+/// [`MAX_FILTER_PIXELS`].
+fn offscreen(
+    (tw, th): (u32, u32),
+    dev: kinetica_core::Rectangle,
+    reach: kinetica_core::filters::Reach,
+) -> Option<(f64, f64, Pixmap)> {
+    let screen = kinetica_core::Rectangle::new(0.0, 0.0, f64::from(tw), f64::from(th));
+    let area = reach.grow(dev).intersection(&reach.grow(screen));
+    if area.is_empty() || !area.x.is_finite() || !area.y.is_finite() {
+        return None;
+    }
+    let (x0, y0) = (area.x.floor(), area.y.floor());
+    let (w, h) = ((area.right().ceil() - x0) as u64, (area.bottom().ceil() - y0) as u64);
+    if w * h > MAX_FILTER_PIXELS {
+        return None;
+    }
+    Some((x0, y0, Pixmap::new(w as u32, h as u32)?))
+}
+
+/// Draws a premultiplied layer at a whole target pixel.
+fn composite(target: &mut Pixmap, x0: f64, y0: f64, pm: &Pixmap) {
+    target.draw_pixmap(
+        x0 as i32,
+        y0 as i32,
+        pm.as_ref(),
+        &PixmapPaint::default(),
+        Transform::identity(),
+        None,
+    );
+}
+
+/// The device-space box of a local rectangle.
+fn device_rect(r: &kinetica_core::Rectangle, device: &Matrix) -> Option<kinetica_core::Rectangle> {
+    let corners =
+        [r.top_left(), Point::new(r.right(), r.y), Point::new(r.x, r.bottom()), r.bottom_right()];
+    kinetica_core::Rectangle::from_points(corners.map(|p| device.transform_point(p)))
+}
+
+/// The local bounds of what an item draws.
+fn content_bounds(item: &RenderItem<'_>) -> Option<kinetica_core::Rectangle> {
+    match item.content {
+        RenderContent::Graphics { graphics, .. } => graphics.bounds(),
+        RenderContent::Bitmap(b) => {
+            Some(kinetica_core::Rectangle::new(0.0, 0.0, f64::from(b.width), f64::from(b.height)))
+        }
+        RenderContent::Text(t) => {
+            Some(kinetica_core::Rectangle::new(t.x_shift(), 0.0, t.width(), t.height()))
+        }
+    }
+}
+
+/// A bitmap's device matrix with its translation on whole pixels where its snapping asks.
+pub(crate) fn snap(device: &Matrix, mode: PixelSnapping) -> Matrix {
+    let axis_aligned_unit = (device.a - 1.0).abs() < 1e-9
+        && (device.d - 1.0).abs() < 1e-9
+        && device.b.abs() < 1e-9
+        && device.c.abs() < 1e-9;
+    let snapped = match mode {
+        PixelSnapping::Never => false,
+        PixelSnapping::Always => true,
+        PixelSnapping::Auto => axis_aligned_unit,
+    };
+    if snapped {
+        Matrix { tx: device.tx.round(), ty: device.ty.round(), ..*device }
+    } else {
+        *device
+    }
+}
+
 fn new_pixmap(w: f64, h: f64) -> Result<Pixmap, RenderError> {
     let ok = |v: f64| v.is_finite() && v >= 1.0 && v <= f64::from(MAX_DIMENSION);
     if !(ok(w) && ok(h)) {
@@ -225,4 +534,24 @@ fn to_image(pixmap: Pixmap) -> RgbaImage {
     let (w, h) = (pixmap.width(), pixmap.height());
     let data = pixmap.take_demultiplied();
     RgbaImage::from_raw(w, h, data).unwrap_or_else(|| RgbaImage::new(w, h))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn snapping_rounds_only_where_asked() {
+        let m = Matrix::translation(5.4, 7.6);
+        assert_eq!(
+            (snap(&m, PixelSnapping::Auto).tx, snap(&m, PixelSnapping::Auto).ty),
+            (5.0, 8.0)
+        );
+        assert_eq!(snap(&m, PixelSnapping::Never), m);
+        let scaled = Matrix::scaling(2.0, 2.0).then(&m);
+        assert_eq!(snap(&scaled, PixelSnapping::Auto), scaled, "auto leaves scaled bitmaps alone");
+        assert_eq!(snap(&scaled, PixelSnapping::Always).tx, 5.0);
+        let rotated = Matrix::rotation(0.3).then(&m);
+        assert_eq!(snap(&rotated, PixelSnapping::Auto), rotated);
+    }
 }

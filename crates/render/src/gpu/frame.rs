@@ -1,15 +1,18 @@
 //! One frame's draws: every path of every render item as a mesh (from the tessellation
 //! cache) plus a record of its matrix, colour transform and paint, grouped into batches.
 
+use super::blur::GpuFilter;
 use super::cache::{MeshSpace, TessellationCache};
 use super::pipelines::PaintKind;
 use super::tessellate::{self, DEVICE_TOLERANCE, Mesh, Pen};
-use crate::cpu::stroke;
+use crate::cpu::{LayerOf, stroke};
+use kinetica_core::filters::BitmapFilter;
 use kinetica_core::geom::color;
 use kinetica_core::graphics::{Fill, Gradient, GradientType, PathItem, SpreadMethod};
 use kinetica_core::render_list::{GraphicsKey, RenderContent, RenderList};
 use kinetica_core::{ColorTransform, Matrix, Point};
 use std::collections::HashMap;
+use std::hash::{Hash, Hasher};
 use std::sync::Arc;
 
 /// Floats per record: six RGBA32F texels (see `shaders/common.wgsl`).
@@ -24,6 +27,19 @@ pub(crate) enum PaintSource<'a> {
     Gradient { key: GraphicsKey, index: usize, gradient: &'a Gradient },
     /// The bitmap with this library key.
     Bitmap(u64),
+    /// A texture the frame made on the CPU (text, a filtered layer), by key.
+    Layer(u64),
+}
+
+/// Straight RGBA pixels of a texture the frame made on the CPU, for the renderer to upload.
+pub(crate) struct LayerTexels {
+    pub key: u64,
+    pub width: u32,
+    pub height: u32,
+    /// Straight RGBA, or premultiplied when `gpu` has filter passes to run.
+    pub rgba: Vec<u8>,
+    /// Filter passes still to run on the GPU.
+    pub gpu: Option<super::blur::GpuFilter>,
 }
 
 impl PaintSource<'_> {
@@ -31,7 +47,7 @@ impl PaintSource<'_> {
         match self {
             PaintSource::Solid => PaintKind::Solid,
             PaintSource::Gradient { .. } => PaintKind::Gradient,
-            PaintSource::Bitmap(_) => PaintKind::Bitmap,
+            PaintSource::Bitmap(_) | PaintSource::Layer(_) => PaintKind::Bitmap,
         }
     }
 }
@@ -48,6 +64,67 @@ pub(crate) struct Element<'a> {
 pub(crate) struct FrameBuilder {
     pub cache: TessellationCache,
     quads: HashMap<(u32, u32), Arc<Mesh>>,
+    /// Where each kept filtered layer lies (left, top, width, height), by key, and the frame
+    /// it was last drawn in.
+    layer_places: HashMap<u64, (LayerPlace, u64)>,
+}
+
+/// A layer's left, top, width and height in target pixels.
+type LayerPlace = (i32, i32, u32, u32);
+
+/// A key that changes whenever a filtered item's or group's pixels may: every item's
+/// object, content version, device matrix and colour transform, and the filters. `None`
+/// (never kept) when a filter holds a displacement map, whose pixels are not hashed.
+fn layer_key(list: &RenderList<'_>, view: &Matrix, target: (u32, u32), of: LayerOf) -> Option<u64> {
+    let (range, filters) = match of {
+        LayerOf::Item(i) => (i..i + 1, list.items[i].filters),
+        LayerOf::Group(g) => (list.groups[g].start..list.groups[g].end, list.groups[g].filters),
+    };
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    ("filter layer", target).hash(&mut h);
+    let hash_filters = |fs: &[BitmapFilter], h: &mut std::collections::hash_map::DefaultHasher| {
+        if fs.iter().any(|f| matches!(f, BitmapFilter::DisplacementMap(_))) {
+            return false;
+        }
+        format!("{fs:?}").hash(h);
+        true
+    };
+    if !hash_filters(filters, &mut h) {
+        return None;
+    }
+    for item in &list.items[range] {
+        let m = item.matrix.then(view);
+        let ct = &item.color_transform;
+        let version = match item.content {
+            RenderContent::Graphics { key, .. } => key.version,
+            RenderContent::Bitmap(b) => {
+                let d = list.bitmaps.get(b.key);
+                d.map_or(0, |d| d.id()).hash(&mut h);
+                d.map_or(0, |d| d.version())
+            }
+            RenderContent::Text(t) => t.version(),
+        };
+        (item.object, version).hash(&mut h);
+        for v in [m.a, m.b, m.c, m.d, m.tx, m.ty] {
+            v.to_bits().hash(&mut h);
+        }
+        for v in [
+            ct.red_multiplier,
+            ct.green_multiplier,
+            ct.blue_multiplier,
+            ct.alpha_multiplier,
+            ct.red_offset,
+            ct.green_offset,
+            ct.blue_offset,
+            ct.alpha_offset,
+        ] {
+            v.to_bits().hash(&mut h);
+        }
+        if !hash_filters(item.filters, &mut h) {
+            return None;
+        }
+    }
+    Some(h.finish())
 }
 
 /// tiny-skia's rule for strokes drawn as hairlines: width 0 always (full coverage); with
@@ -113,19 +190,49 @@ fn record(
 }
 
 impl FrameBuilder {
-    /// Appends the draws of `list`, seen through `view` (stage to target pixels), to `out`.
+    /// Appends the draws of `list`, seen through `view` (stage to target pixels) onto a
+    /// `target`-sized image, to `out`. Filtered items and groups are drawn and filtered by
+    /// the CPU backend into layers, and text by the shared glyph rasteriser; their pixels go
+    /// to `layers` unless `has_layer` says the renderer already holds that key's texture.
+    #[allow(clippy::too_many_arguments)]
     pub(crate) fn build<'a>(
         &mut self,
         list: &RenderList<'a>,
         view: &Matrix,
+        target: (u32, u32),
+        frame: u64,
         out: &mut Vec<Element<'a>>,
+        layers: &mut Vec<LayerTexels>,
+        has_layer: &dyn Fn(u64) -> bool,
     ) {
         let view_scale = (view.a.hypot(view.b) * view.c.hypot(view.d)).sqrt();
         let anti_alias = list.quality != kinetica_core::stage::StageQuality::Low;
         self.cache.begin_frame();
-        for item in &list.items {
+        let (mut i, mut next_group) = (0, 0);
+        while i < list.items.len() {
+            if let Some(g) = list.groups.get(next_group).filter(|g| g.start == i) {
+                let this = next_group;
+                next_group += 1;
+                if g.end > g.start {
+                    while list.groups.get(next_group).is_some_and(|n| n.start < g.end) {
+                        next_group += 1;
+                    }
+                    let of = LayerOf::Group(this);
+                    self.layer(list, view, target, frame, of, out, layers, has_layer);
+                    i = g.end;
+                }
+                continue;
+            }
+            let item = &list.items[i];
+            let index = i;
+            i += 1;
             let device = item.matrix.then(view);
             if !device.is_finite() {
+                continue;
+            }
+            if !item.filters.is_empty() {
+                let of = LayerOf::Item(index);
+                self.layer(list, view, target, frame, of, out, layers, has_layer);
                 continue;
             }
             let ct = &item.color_transform;
@@ -139,21 +246,182 @@ impl FrameBuilder {
                 RenderContent::Bitmap(b) => {
                     let Some(data) = list.bitmaps.get(b.key) else { continue };
                     let (w, h) = (data.width(), data.height());
-                    let mesh = self
-                        .quads
-                        .entry((w, h))
-                        .or_insert_with(|| Arc::new(Mesh::rect(w as f32, h as f32)))
-                        .clone();
-                    let params = [f64::from(w), f64::from(h), 0.0, 0.0];
+                    let params =
+                        [f64::from(w), f64::from(h), 0.0, if b.smoothing { 1.0 } else { 0.0 }];
+                    let placed = crate::cpu::snap(&device, b.pixel_snapping);
                     out.push(Element {
-                        mesh,
-                        record: record(&device, ct, [1.0, 0.0, 0.0, 1.0], [0.0, 0.0], params),
+                        mesh: self.quad(w, h),
+                        record: record(&placed, ct, [1.0, 0.0, 0.0, 1.0], [0.0, 0.0], params),
                         paint: PaintSource::Bitmap(b.key),
                     });
+                }
+                RenderContent::Text(t) => {
+                    self.text(item.object, t, &device, ct, out, layers, has_layer);
                 }
             }
         }
         self.cache.end_frame();
+        // Forget places of layers not drawn this frame (the renderer drops their textures).
+        self.layer_places.retain(|_, (_, f)| *f == frame);
+    }
+
+    fn quad(&mut self, w: u32, h: u32) -> Arc<Mesh> {
+        self.quads.entry((w, h)).or_insert_with(|| Arc::new(Mesh::rect(w as f32, h as f32))).clone()
+    }
+
+    /// A filtered item or group: its CPU-filtered pixels as a layer at a whole pixel.
+    #[allow(clippy::too_many_arguments)]
+    fn layer<'a>(
+        &mut self,
+        list: &RenderList<'a>,
+        view: &Matrix,
+        target: (u32, u32),
+        frame: u64,
+        of: LayerOf,
+        out: &mut Vec<Element<'a>>,
+        layers: &mut Vec<LayerTexels>,
+        has_layer: &dyn Fn(u64) -> bool,
+    ) {
+        // An unchanged filtered layer the renderer still holds is drawn again as it is.
+        let kept = layer_key(list, view, target, of);
+        if let Some(key) = kept
+            && has_layer(key)
+            && let Some(entry) = self.layer_places.get_mut(&key)
+        {
+            entry.1 = frame;
+            let (x0, y0, w, h) = entry.0;
+            self.push_layer(out, key, x0, y0, w, h);
+            return;
+        }
+        // Blur lists and a lone drop shadow or glow run as GPU passes; every other filter
+        // list on the CPU backend.
+        let filters = match of {
+            LayerOf::Item(i) => list.items[i].filters,
+            LayerOf::Group(g) => list.groups[g].filters,
+        };
+        let view_scale = (view.a.hypot(view.b) * view.c.hypot(view.d)).sqrt();
+        let scaled: Vec<_> =
+            filters.iter().map(|f| crate::cpu::filters::scaled(f, view_scale)).collect();
+        let gpu = match scaled.as_slice() {
+            [BitmapFilter::DropShadow(d)] => {
+                Some(GpuFilter::Shadow(super::blur::ShadowPlan::drop_shadow(d)))
+            }
+            [BitmapFilter::Glow(g)] => Some(GpuFilter::Shadow(super::blur::ShadowPlan::glow(g))),
+            list => list
+                .iter()
+                .map(|f| match f {
+                    BitmapFilter::Blur(b) => {
+                        Some(super::blur::passes(b.blur_x, b.blur_y, b.quality))
+                    }
+                    _ => None,
+                })
+                .collect::<Option<Vec<_>>>()
+                .map(|v| GpuFilter::Blur(v.concat())),
+        };
+        let on_gpu = gpu.is_some();
+        let Some((x0, y0, pm)) = crate::cpu::filtered_layer(list, view, target, of, !on_gpu) else {
+            return;
+        };
+        let (w, h) = (pm.width(), pm.height());
+        let key = kept.unwrap_or_else(|| {
+            let mut hasher = std::collections::hash_map::DefaultHasher::new();
+            ("one-frame filter layer", frame, layers.len()).hash(&mut hasher);
+            hasher.finish()
+        });
+        if kept.is_some() {
+            self.layer_places.insert(key, ((x0, y0, w, h), frame));
+        }
+        let rgba = if on_gpu {
+            pm.data().to_vec()
+        } else {
+            pm.pixels()
+                .iter()
+                .flat_map(|p| {
+                    let c = p.demultiply();
+                    [c.red(), c.green(), c.blue(), c.alpha()]
+                })
+                .collect()
+        };
+        layers.push(LayerTexels { key, width: w, height: h, rgba, gpu });
+        self.push_layer(out, key, x0, y0, w, h);
+    }
+
+    fn push_layer(
+        &mut self,
+        out: &mut Vec<Element<'_>>,
+        key: u64,
+        x0: i32,
+        y0: i32,
+        w: u32,
+        h: u32,
+    ) {
+        let at = Matrix::translation(f64::from(x0), f64::from(y0));
+        let params = [f64::from(w), f64::from(h), 0.0, 0.0];
+        out.push(Element {
+            mesh: self.quad(w, h),
+            record: record(
+                &at,
+                &ColorTransform::IDENTITY,
+                [1.0, 0.0, 0.0, 1.0],
+                [0.0, 0.0],
+                params,
+            ),
+            paint: PaintSource::Layer(key),
+        });
+    }
+
+    /// A TextField: its glyph mask (the CPU backend's, at the device scale), tinted with the
+    /// colour transform applied, drawn smoothed through the rest of the device matrix. The
+    /// texture is kept while the text, scale and colour stay the same.
+    #[allow(clippy::too_many_arguments)]
+    fn text(
+        &mut self,
+        object: kinetica_core::ObjectId,
+        t: &kinetica_core::text::TextField,
+        device: &Matrix,
+        ct: &ColorTransform,
+        out: &mut Vec<Element<'_>>,
+        layers: &mut Vec<LayerTexels>,
+        has_layer: &dyn Fn(u64) -> bool,
+    ) {
+        let det = (device.a * device.d - device.b * device.c).abs();
+        let scale = det.sqrt().clamp(0.05, 16.0);
+        let tint = ct.apply(0xFF00_0000 | t.text_color());
+        let mut hasher = std::collections::hash_map::DefaultHasher::new();
+        ("text", object, t.version(), scale.to_bits(), tint).hash(&mut hasher);
+        let key = hasher.finish();
+        let (w, h) = ((t.width() * scale).ceil() as u32, (t.height() * scale).ceil() as u32);
+        if !has_layer(key) {
+            let Some(mask) = t.rasterize(scale) else { return };
+            let (a, r, g, b) = color::extract32(tint);
+            let rgba = mask
+                .coverage
+                .iter()
+                .flat_map(|&c| [r as u8, g as u8, b as u8, ((u32::from(c) * a + 127) / 255) as u8])
+                .collect();
+            layers.push(LayerTexels {
+                key,
+                width: mask.width,
+                height: mask.height,
+                rgba,
+                gpu: None,
+            });
+        }
+        let placed = Matrix::scaling(1.0 / scale, 1.0 / scale)
+            .then(&Matrix::translation(t.x_shift(), 0.0))
+            .then(device);
+        let params = [f64::from(w), f64::from(h), 0.0, 1.0];
+        out.push(Element {
+            mesh: self.quad(w, h),
+            record: record(
+                &placed,
+                &ColorTransform::IDENTITY,
+                [1.0, 0.0, 0.0, 1.0],
+                [0.0, 0.0],
+                params,
+            ),
+            paint: PaintSource::Layer(key),
+        });
     }
 
     #[allow(clippy::too_many_arguments)]

@@ -13,6 +13,7 @@
 //! Without any adapter [`GpuRenderer::new_headless`] returns [`GpuError::NoAdapter`];
 //! [`Renderer::gpu_or_cpu`] falls back to the [`CpuRenderer`](crate::CpuRenderer) then.
 
+mod blur;
 mod cache;
 mod context;
 mod error;
@@ -37,8 +38,8 @@ use kinetica_core::stage::StageQuality;
 use pipelines::{PaintKind, Pipelines};
 use ramps::RampAtlas;
 use resources::{
-    Attachment, GroupBuffers, PaintTexture, RECORDS_PER_ROW, Records, attachment, build_group,
-    paint_texture, read_texture,
+    Attachment, GroupBuffers, PaintTexture, RECORDS_PER_ROW, Records, attachment, bind_texture,
+    build_group, paint_texture, read_texture,
 };
 use std::collections::HashMap;
 use std::hash::{Hash, Hasher};
@@ -60,6 +61,8 @@ enum PaintKey {
     /// The gradient ramp atlas.
     Ramps,
     Bitmap(u64),
+    /// A texture the frame builder made (text, filtered layers).
+    Layer(u64),
 }
 
 /// Draws render lists with wgpu, headlessly (readback to an image) or into a texture view
@@ -69,6 +72,7 @@ pub struct GpuRenderer {
     owns_device: bool,
     format: wgpu::TextureFormat,
     pipelines: Pipelines,
+    blur: blur::BlurPipelines,
     globals: wgpu::Buffer,
     records: Option<Records>,
     frames: FrameBuilder,
@@ -79,6 +83,8 @@ pub struct GpuRenderer {
     msaa: Option<Attachment>,
     resolve: Option<Attachment>,
     draws_last_frame: usize,
+    texels_last_frame: usize,
+    blur_passes_last_frame: usize,
     /// Paths dropped from the last frame because the record texture could not hold them.
     overflow: Option<(usize, usize)>,
 }
@@ -129,11 +135,13 @@ impl GpuRenderer {
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
+        let blur = blur::BlurPipelines::new(&gpu.device);
         GpuRenderer {
             gpu,
             owns_device,
             format,
             pipelines,
+            blur,
             globals,
             records: None,
             frames: FrameBuilder::default(),
@@ -144,6 +152,8 @@ impl GpuRenderer {
             msaa: None,
             resolve: None,
             draws_last_frame: 0,
+            texels_last_frame: 0,
+            blur_passes_last_frame: 0,
             overflow: None,
         }
     }
@@ -172,6 +182,21 @@ impl GpuRenderer {
     /// MSAA samples per pixel used for `quality` on this device.
     pub fn sample_count(&self, quality: StageQuality) -> u32 {
         self.gpu.samples_for(quality)
+    }
+
+    /// Texels the last frame uploaded for bitmaps, text and filtered layers: a bitmap that
+    /// changed in a few pixels re-uploads only the rectangle around them, and unchanged
+    /// bitmaps and text nothing.
+    pub fn texels_uploaded_last_frame(&self) -> usize {
+        self.texels_last_frame
+    }
+
+    /// Filter shader passes the last frame ran. Layers whose filters are all `BlurFilter`s
+    /// are blurred on the GPU (one pass per axis per quality step), and a lone
+    /// `DropShadowFilter` or `GlowFilter` runs as an imprint pass, those box passes and a
+    /// compose pass; other filter lists run on the CPU backend and arrive as finished layers.
+    pub fn blur_passes_last_frame(&self) -> usize {
+        self.blur_passes_last_frame
     }
 
     /// How many path tessellations the last frame needed (0 when every mesh came from the
@@ -259,7 +284,8 @@ impl GpuRenderer {
     ///
     /// Returns the number of draw calls the frame would issue.
     pub fn prepare(&mut self, list: &RenderList<'_>, view: &Matrix) -> usize {
-        let draws = self.prepare_draws(list, view).len();
+        let target = ((list.width * view.a).ceil() as u32, (list.height * view.d).ceil() as u32);
+        let draws = self.prepare_draws(list, view, target).len();
         self.draws_last_frame = draws;
         draws
     }
@@ -276,11 +302,23 @@ impl GpuRenderer {
         Err(GpuError::DeviceLost)
     }
 
-    fn prepare_draws(&mut self, list: &RenderList<'_>, view: &Matrix) -> Vec<Draw> {
+    fn prepare_draws(
+        &mut self,
+        list: &RenderList<'_>,
+        view: &Matrix,
+        target: (u32, u32),
+    ) -> Vec<Draw> {
         self.frame += 1;
         let frame = self.frame;
+        self.texels_last_frame = 0;
+        self.blur_passes_last_frame = 0;
         let mut elements: Vec<Element<'_>> = Vec::new();
-        self.frames.build(list, view, &mut elements);
+        let mut made = Vec::new();
+        let textures = &self.textures;
+        let has_layer = |k: u64| textures.contains_key(&PaintKey::Layer(k));
+        self.frames.build(list, view, target, frame, &mut elements, &mut made, &has_layer);
+        let mut made: HashMap<u64, frame::LayerTexels> =
+            made.into_iter().map(|l| (l.key, l)).collect();
         let max = RECORDS_PER_ROW * self.gpu.device.limits().max_texture_dimension_2d as usize;
         self.overflow = None;
         if elements.len() > max {
@@ -294,7 +332,6 @@ impl GpuRenderer {
             elements.clear();
         }
         Records::upload(&mut self.records, &self.gpu, &self.pipelines, &self.globals, &elements);
-        let device = &self.gpu.device;
         let mut draws = Vec::new();
         let mut start = 0;
         while start < elements.len() {
@@ -318,7 +355,7 @@ impl GpuRenderer {
                     o.into_mut()
                 }
                 e => {
-                    let built = build_group(device, run, signature);
+                    let built = build_group(&self.gpu.device, run, signature);
                     match e {
                         std::collections::hash_map::Entry::Occupied(mut o) => {
                             o.insert(built);
@@ -338,29 +375,39 @@ impl GpuRenderer {
                         start = end;
                         continue;
                     };
-                    let fresh = self.textures.get(&k).is_some_and(|t| t.version == data.version());
-                    if !fresh {
-                        let texels: Vec<u8> = data
-                            .pixels()
-                            .iter()
-                            .flat_map(|&c| {
-                                let [a, r, g, b] = c.to_be_bytes();
-                                [r, g, b, a]
-                            })
-                            .collect();
-                        let t = paint_texture(
-                            &self.gpu,
-                            &self.pipelines,
-                            data.width(),
-                            data.height(),
-                            &texels,
-                            data.version(),
-                        );
-                        self.textures.insert(k, t);
-                    }
+                    self.texels_last_frame += self.upload_bitmap(k, data);
                     if let Some(t) = self.textures.get_mut(&k) {
                         t.frame = frame;
                     }
+                    Some(k)
+                }
+                PaintSource::Layer(key) => {
+                    let k = PaintKey::Layer(key);
+                    if let Some(l) = made.remove(&key) {
+                        let t = match &l.gpu {
+                            None => paint_texture(
+                                &self.gpu,
+                                &self.pipelines,
+                                l.width,
+                                l.height,
+                                &l.rgba,
+                                0,
+                            ),
+                            Some(f) => {
+                                let size = (l.width, l.height);
+                                let done = self.blur.run(&self.gpu, size, &l.rgba, f);
+                                self.blur_passes_last_frame += f.pass_count();
+                                bind_texture(&self.gpu, &self.pipelines, done, size, 0)
+                            }
+                        };
+                        self.texels_last_frame += (l.width * l.height) as usize;
+                        self.textures.insert(k, t);
+                    }
+                    let Some(t) = self.textures.get_mut(&k) else {
+                        start = end;
+                        continue;
+                    };
+                    t.frame = frame;
                     Some(k)
                 }
             };
@@ -370,6 +417,60 @@ impl GpuRenderer {
         self.groups.retain(|_, g| g.frame == frame);
         self.textures.retain(|_, t| t.frame == frame);
         draws
+    }
+
+    /// Brings the texture of bitmap `k` up to `data`'s version, writing only the region that
+    /// changed since the version it holds ([`BitmapData::changed_since`]); returns the texels
+    /// written.
+    ///
+    /// [`BitmapData::changed_since`]: kinetica_core::bitmap::BitmapData::changed_since
+    fn upload_bitmap(&mut self, k: PaintKey, data: &kinetica_core::bitmap::BitmapData) -> usize {
+        use kinetica_core::bitmap::Changes;
+        let (w, h) = (data.width(), data.height());
+        let texels = |x: u32, y: u32, rw: u32, rh: u32| -> Vec<u8> {
+            let mut out = Vec::with_capacity((rw * rh * 4) as usize);
+            for row in y..y + rh {
+                let start = (row * w + x) as usize;
+                for &c in &data.pixels()[start..start + rw as usize] {
+                    let [a, r, g, b] = c.to_be_bytes();
+                    out.extend_from_slice(&[r, g, b, a]);
+                }
+            }
+            out
+        };
+        // Only a texture made from this very bitmap can be patched (library keys of two
+        // stages can coincide).
+        let same = |t: &&mut PaintTexture| t.size == (w, h) && t.source == data.id();
+        if let Some(t) = self.textures.get_mut(&k).filter(same) {
+            let region = match data.changed_since(t.version) {
+                Changes::None => return 0,
+                Changes::Region(r) => (r.x, r.y, r.width, r.height),
+                Changes::All => (0, 0, w, h),
+            };
+            let (x, y, rw, rh) = region;
+            self.gpu.queue.write_texture(
+                wgpu::TexelCopyTextureInfo {
+                    texture: &t.texture,
+                    mip_level: 0,
+                    origin: wgpu::Origin3d { x, y, z: 0 },
+                    aspect: wgpu::TextureAspect::All,
+                },
+                &texels(x, y, rw, rh),
+                wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(rw * 4),
+                    rows_per_image: None,
+                },
+                wgpu::Extent3d { width: rw, height: rh, depth_or_array_layers: 1 },
+            );
+            t.version = data.version();
+            return (rw * rh) as usize;
+        }
+        let mut t =
+            paint_texture(&self.gpu, &self.pipelines, w, h, &texels(0, 0, w, h), data.version());
+        t.source = data.id();
+        self.textures.insert(k, t);
+        (w * h) as usize
     }
 
     fn draw(
@@ -405,7 +506,7 @@ impl GpuRenderer {
         format: wgpu::TextureFormat,
         view: &Matrix,
     ) {
-        let draws = self.prepare_draws(list, view);
+        let draws = self.prepare_draws(list, view, (w, h));
         let samples = self.gpu.samples_for(list.quality);
         let srgb = u32::from(format.is_srgb());
         let globals: [u32; 4] = [(w as f32).to_bits(), (h as f32).to_bits(), srgb, 0];

@@ -18,6 +18,12 @@ pub(crate) struct GroupBuffers {
 
 pub(crate) struct PaintTexture {
     pub version: u64,
+    /// The [`BitmapData::id`](kinetica_core::bitmap::BitmapData::id) it holds (0 for
+    /// textures that are not a library bitmap's).
+    pub source: u64,
+    /// Kept so a changed region can be written into it.
+    pub texture: wgpu::Texture,
+    pub size: (u32, u32),
     pub bind_group: wgpu::BindGroup,
     pub frame: u64,
 }
@@ -184,6 +190,17 @@ pub(crate) fn paint_texture(
         wgpu::util::TextureDataOrder::LayerMajor,
         rgba,
     );
+    bind_texture(gpu, pipelines, texture, (width, height), version)
+}
+
+/// A paint texture over an existing texture (the GPU blur's output).
+pub(crate) fn bind_texture(
+    gpu: &Gpu,
+    pipelines: &Pipelines,
+    texture: wgpu::Texture,
+    size: (u32, u32),
+    version: u64,
+) -> PaintTexture {
     let view = texture.create_view(&Default::default());
     let bind_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
         label: Some("kinetica paint"),
@@ -193,7 +210,7 @@ pub(crate) fn paint_texture(
             resource: wgpu::BindingResource::TextureView(&view),
         }],
     });
-    PaintTexture { version, bind_group, frame: 0 }
+    PaintTexture { version, source: 0, texture, size, bind_group, frame: 0 }
 }
 
 /// Records per row of the record texture (must match `shaders/common.wgsl`).
