@@ -1,5 +1,7 @@
 //! Collision and gravity steps: the book's all-pairs loop against the grid broad phase.
 //!
+//! Sizes run from 100 to 20,000 balls (a growth curve); gravity from 500 to 5,000 particles.
+//!
 //! `broad_phase/*` only finds the overlapping pairs (all-pairs is the baseline).
 //! `collision_step/all_pairs` is the baseline of a whole step: move, bounce off the walls,
 //! find the overlapping pairs with the book's `j = i + 1` loop, resolve them with momentum
@@ -40,6 +42,10 @@ fn scene(n: usize) -> Vec<Body> {
         .collect()
 }
 
+/// The growth curve's ball counts. The 800×600 stage stays the same, so the larger counts
+/// are crowded (at 20,000 the balls cover the stage several times over).
+const SIZES: [usize; 5] = [100, 1000, 5000, 10_000, 20_000];
+
 const STAGE: Bounds = Bounds::stage(800.0, 600.0);
 
 fn step<B: BroadPhase>(bodies: &mut [Body], broad: &mut B, response: Response) -> usize {
@@ -55,7 +61,7 @@ fn step<B: BroadPhase>(bodies: &mut [Body], broad: &mut B, response: Response) -
 
 fn broad_phase(c: &mut Criterion) {
     let mut group = c.benchmark_group("broad_phase");
-    for n in [100usize, 1000, 5000] {
+    for n in SIZES {
         let circles: Vec<(Point, f64)> = scene(n).iter().map(|b| (b.pos, b.radius)).collect();
         let mut all = AllPairs::default();
         let mut grid = Grid::default();
@@ -75,7 +81,7 @@ fn broad_phase(c: &mut Criterion) {
 
 fn collision(c: &mut Criterion) {
     let mut group = c.benchmark_group("collision_step");
-    for n in [100usize, 1000, 5000] {
+    for n in SIZES {
         let start = scene(n);
         for response in [Response::FAST, Response::default()] {
             let (mut a, mut g) = (start.clone(), start.clone());
@@ -123,7 +129,7 @@ fn collision(c: &mut Criterion) {
 
 fn gravity(c: &mut Criterion) {
     let mut group = c.benchmark_group("gravity");
-    for n in [500usize, 2000] {
+    for n in [500usize, 1000, 2000, 5000] {
         let start = scene(n);
         group.bench_with_input(BenchmarkId::new("pair_distances", n), &start, |bch, s| {
             bch.iter(|| {

@@ -1,10 +1,11 @@
-//! Display-list speed: a pointer move over 10,000 circle sprites (hit test + dispatch), one
+//! Display-list speed: a pointer move over 10,000 and 100,000 circle sprites (hit test +
+//! dispatch), one
 //! frame with 10,000 ENTER_FRAME listeners, and chapter 15's z-sort of 1,000 children by
 //! `set_child_index`. Each group carries a plain-Vec baseline doing the same work.
 // criterion's macros generate undocumented public items.
 #![allow(missing_docs)]
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use kinetica_core::display::{ObjectId, PixelSnap};
 use kinetica_core::events::EventType;
 use kinetica_core::stage::{Pcg32, Stage};
@@ -13,24 +14,40 @@ use std::hint::black_box;
 const N: usize = 10_000;
 const R: f64 = 4.0;
 
-/// Centre of circle `i` on a 100 × 100 grid, 10 px apart.
-fn centre(i: usize) -> (f64, f64) {
-    (10.0 + (i % 100) as f64 * 10.0, 10.0 + (i / 100) as f64 * 10.0)
+/// Centre of circle `i` of `n` on a square grid (`side` columns), 10 px apart.
+fn centre(i: usize, side: usize) -> (f64, f64) {
+    (10.0 + (i % side) as f64 * 10.0, 10.0 + (i / side) as f64 * 10.0)
+}
+
+fn grid_side(n: usize) -> usize {
+    (n as f64).sqrt().ceil() as usize
 }
 
 fn pointer_move(c: &mut Criterion) {
-    let mut g = c.benchmark_group("pointer_move_10k_circles");
-    let mut stage: Stage<u64> = Stage::new(1020.0, 1020.0);
+    let mut g = c.benchmark_group("pointer_move");
+    for n in [N, 100_000] {
+        pointer_move_at(&mut g, n);
+    }
+    g.finish();
+}
+
+fn pointer_move_at(
+    g: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    n: usize,
+) {
+    let side = grid_side(n);
+    let extent = 20.0 + side as f64 * 10.0;
+    let mut stage: Stage<u64> = Stage::new(extent, extent);
     let root = stage.root();
     let container = stage.create_sprite();
     stage.add_child(root, container).unwrap();
-    for i in 0..N {
+    for i in 0..n {
         let s = stage.create_sprite();
         let o = stage.get_mut(s).unwrap();
         o.graphics_mut().begin_fill(0x3366FF, 1.0);
         o.graphics_mut().draw_circle(0.0, 0.0, R);
         o.graphics_mut().end_fill();
-        let (x, y) = centre(i);
+        let (x, y) = centre(i, side);
         o.set_position(x, y);
         stage.add_child(container, s).unwrap();
     }
@@ -39,10 +56,11 @@ fn pointer_move(c: &mut Criterion) {
         Ok(())
     });
     let mut count = 0u64;
-    // Between circles (a miss), so every one of the 10,000 is tested: the worst case.
-    let points = [(505.0, 505.0), (515.0, 495.0)];
+    // Between circles (a miss), so every sprite is tested: the worst case.
+    let mid = 5.0 + (side / 2) as f64 * 10.0;
+    let points = [(mid, mid), (mid + 10.0, mid - 10.0)];
     let mut k = 0;
-    g.bench_function("stage", |b| {
+    g.bench_function(BenchmarkId::new("stage", n), |b| {
         b.iter(|| {
             let (x, y) = points[k & 1];
             k += 1;
@@ -51,10 +69,10 @@ fn pointer_move(c: &mut Criterion) {
         })
     });
     // Baseline: the same circles in a Vec, hit-tested top-down, then one callback call.
-    let circles: Vec<(f64, f64)> = (0..N).map(centre).collect();
+    let circles: Vec<(f64, f64)> = (0..n).map(|i| centre(i, side)).collect();
     type Callback = Box<dyn FnMut(&mut u64, Option<usize>)>;
     let mut cb: Callback = Box::new(|n, _hit| *n += 1);
-    g.bench_function("baseline_vec", |b| {
+    g.bench_function(BenchmarkId::new("baseline_vec", n), |b| {
         b.iter(|| {
             let (x, y) = points[k & 1];
             k += 1;
@@ -65,7 +83,6 @@ fn pointer_move(c: &mut Criterion) {
             cb(&mut count, black_box(hit));
         })
     });
-    g.finish();
 }
 
 fn enter_frame(c: &mut Criterion) {

@@ -1,7 +1,9 @@
 //! CPU backend against direct tiny-skia: the same 800×600 frame of 1,000 gradient-filled
 //! circles and 1,000 stroked curves, drawn (a) through the display list, the render list and
 //! `CpuRenderer::draw`, and (b) by calling tiny-skia directly. Both reuse one pixmap and
-//! rebuild their paths every frame, as a frame of an animation would.
+//! rebuild their paths every frame, as a frame of an animation would. (c) draws the same
+//! paths with `vello_cpu`, another CPU 2D renderer (single-threaded, u8 pipeline), into its
+//! own reused pixmap.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use kinetica_core::graphics::{GradientOptions, GradientType};
@@ -123,6 +125,56 @@ fn direct(pixmap: &mut Pixmap, circles: &[Circle], curves: &[Curve]) {
     }
 }
 
+fn vello_rgb(c: u32) -> vello_cpu::color::AlphaColor<vello_cpu::color::Srgb> {
+    vello_cpu::color::AlphaColor::from_rgba8((c >> 16) as u8, (c >> 8) as u8, c as u8, 255)
+}
+
+fn vello(
+    ctx: &mut vello_cpu::RenderContext,
+    resources: &mut vello_cpu::Resources,
+    target: &mut vello_cpu::Pixmap,
+    circles: &[Circle],
+    curves: &[Curve],
+) {
+    use vello_cpu::kurbo::{self, Shape};
+    use vello_cpu::peniko::{ColorStop, ColorStops, Extend, Gradient, RadialGradientPosition};
+    ctx.reset();
+    ctx.set_paint(vello_rgb(0xFFFFFF));
+    ctx.fill_rect(&kurbo::Rect::new(0.0, 0.0, W, H));
+    for c in circles {
+        let centre = kurbo::Point::new(c.x, c.y);
+        let stops = [
+            ColorStop::from((0.0, vello_rgb(c.inner))),
+            ColorStop::from((1.0, vello_rgb(c.outer))),
+        ];
+        ctx.set_paint(Gradient {
+            kind: RadialGradientPosition {
+                start_center: centre,
+                start_radius: 0.0,
+                end_center: centre,
+                end_radius: c.r as f32,
+            }
+            .into(),
+            stops: ColorStops::from(stops.as_slice()),
+            extend: Extend::Pad,
+            ..Default::default()
+        });
+        ctx.fill_path(&kurbo::Circle::new(centre, c.r).to_path(0.1));
+    }
+    ctx.set_stroke(
+        kurbo::Stroke::new(2.0).with_caps(kurbo::Cap::Round).with_join(kurbo::Join::Round),
+    );
+    for c in curves {
+        let mut path = kurbo::BezPath::new();
+        path.move_to((c.pts[0], c.pts[1]));
+        path.quad_to((c.pts[2], c.pts[3]), (c.pts[4], c.pts[5]));
+        ctx.set_paint(vello_rgb(c.color));
+        ctx.stroke_path(&path);
+    }
+    ctx.flush();
+    ctx.render(target, resources);
+}
+
 fn bench(c: &mut Criterion) {
     let (circles, curves) = scene();
     let stage = kinetica_stage(&circles, &curves);
@@ -134,6 +186,12 @@ fn bench(c: &mut Criterion) {
     });
     group.bench_function("kinetica_display_list_cpu", |b| {
         b.iter(|| renderer.draw(&black_box(&stage).render_list(), &mut pixmap, &Matrix::IDENTITY))
+    });
+    let mut ctx = vello_cpu::RenderContext::new(W as u16, H as u16);
+    let mut resources = vello_cpu::Resources::new();
+    let mut target = vello_cpu::Pixmap::new(W as u16, H as u16);
+    group.bench_function("vello_cpu (peer)", |b| {
+        b.iter(|| vello(&mut ctx, &mut resources, black_box(&mut target), &circles, &curves))
     });
     group.finish();
 }

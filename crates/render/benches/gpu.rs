@@ -4,6 +4,9 @@
 //!     every frame; the cached frames must tessellate nothing.
 //! (b) 1,000 gradient circles and 1,000 stroked curves at 800×600: a full GPU frame with
 //!     readback on this machine's adapter against the CPU backend.
+//! (c) one large path (a closed wavy ring of 10,000 cubic curves), filled and stroked: the
+//!     CPU side of a frame with the cache off, which tessellates it every time, against
+//!     building the same lyon path and calling lyon's tessellators directly.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use kinetica_core::graphics::{GradientOptions, GradientType};
@@ -137,12 +140,126 @@ fn gpu_vs_cpu_frame(c: &mut Criterion) {
     group.finish();
 }
 
+/// Centre, mean radius, wave depth and count, and number of cubic curves of the large path.
+const RING: (f64, f64, f64, f64, usize) = (400.0, 250.0, 40.0, 37.0, 10_000);
+
+/// The `i`-th point of the ring at parameter `t` (in curves).
+fn ring_point(t: f64) -> (f64, f64) {
+    let (c, r0, depth, waves, n) = RING;
+    let a = t / n as f64 * std::f64::consts::TAU;
+    let r = r0 + depth * (waves * a).sin();
+    (c + r * a.cos(), 300.0 + r * a.sin())
+}
+
+/// The ring as (start, [(ctrl1, ctrl2, to)]).
+fn ring() -> ((f64, f64), Vec<[(f64, f64); 3]>) {
+    let n = RING.4;
+    let curves = (0..n)
+        .map(|i| {
+            let t = i as f64;
+            [ring_point(t + 1.0 / 3.0), ring_point(t + 2.0 / 3.0), ring_point(t + 1.0)]
+        })
+        .collect();
+    (ring_point(0.0), curves)
+}
+
+fn large_path_stage(stroke: bool) -> Stage {
+    let mut stage: Stage = Stage::new(800.0, 600.0);
+    let root = stage.root();
+    let s = stage.create_shape();
+    stage.add_child(root, s).expect("root is a container");
+    let g = stage.get_mut(s).expect("just made").graphics_mut();
+    let (start, curves) = ring();
+    if stroke {
+        g.line_style(2.0, 0x223344, 1.0);
+    } else {
+        g.begin_fill(0x3366FF, 1.0);
+    }
+    g.move_to(start.0, start.1);
+    for [c1, c2, to] in curves {
+        g.cubic_curve_to(c1.0, c1.1, c2.0, c2.1, to.0, to.1);
+    }
+    if !stroke {
+        g.end_fill();
+    }
+    stage
+}
+
+fn lyon_path() -> lyon::path::Path {
+    use lyon::math::point;
+    let (start, curves) = ring();
+    let p = |q: (f64, f64)| point(q.0 as f32, q.1 as f32);
+    let mut b = lyon::path::Path::builder();
+    b.begin(p(start));
+    for [c1, c2, to] in curves {
+        b.cubic_bezier_to(p(c1), p(c2), p(to));
+    }
+    b.end(true);
+    b.build()
+}
+
+fn large_path(c: &mut Criterion) {
+    use lyon::tessellation::{
+        BuffersBuilder, FillOptions, FillRule, FillTessellator, FillVertex, LineCap, LineJoin,
+        StrokeOptions, StrokeTessellator, StrokeVertex, VertexBuffers,
+    };
+    let Ok(mut gpu) = GpuRenderer::new_headless() else { return };
+    gpu.set_tessellation_cache(false);
+    let mut group = c.benchmark_group("tessellate_large_path_10k_cubics");
+    let fill = large_path_stage(false);
+    let fill_list = fill.render_list();
+    group.bench_function("kinetica_fill", |b| {
+        b.iter(|| black_box(gpu.prepare(&fill_list, &Matrix::IDENTITY)))
+    });
+    assert_eq!(gpu.tessellations_last_frame(), 1, "the cache is off: one tessellation a frame");
+    // Baseline: what the backend asks of lyon, called directly (same tolerance, 0.1 px).
+    group.bench_function("lyon_fill (baseline)", |b| {
+        let mut tess = FillTessellator::new();
+        b.iter(|| {
+            let path = lyon_path();
+            let mut out: VertexBuffers<[f32; 2], u32> = VertexBuffers::new();
+            let options = FillOptions::tolerance(0.1).with_fill_rule(FillRule::EvenOdd);
+            tess.tessellate_path(
+                &path,
+                &options,
+                &mut BuffersBuilder::new(&mut out, |v: FillVertex| v.position().to_array()),
+            )
+            .expect("lyon fills the ring");
+            black_box(out)
+        })
+    });
+    let stroke = large_path_stage(true);
+    let stroke_list = stroke.render_list();
+    group.bench_function("kinetica_stroke", |b| {
+        b.iter(|| black_box(gpu.prepare(&stroke_list, &Matrix::IDENTITY)))
+    });
+    group.bench_function("lyon_stroke (baseline)", |b| {
+        let mut tess = StrokeTessellator::new();
+        b.iter(|| {
+            let path = lyon_path();
+            let mut out: VertexBuffers<[f32; 2], u32> = VertexBuffers::new();
+            let options = StrokeOptions::tolerance(0.1)
+                .with_line_width(2.0)
+                .with_line_cap(LineCap::Round)
+                .with_line_join(LineJoin::Round);
+            tess.tessellate_path(
+                &path,
+                &options,
+                &mut BuffersBuilder::new(&mut out, |v: StrokeVertex| v.position().to_array()),
+            )
+            .expect("lyon strokes the ring");
+            black_box(out)
+        })
+    });
+    group.finish();
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default()
         .sample_size(10)
         .warm_up_time(Duration::from_millis(500))
         .measurement_time(Duration::from_secs(3));
-    targets = cache_vs_retessellation, gpu_vs_cpu_frame
+    targets = cache_vs_retessellation, gpu_vs_cpu_frame, large_path
 }
 criterion_main!(benches);

@@ -1,0 +1,100 @@
+//! Bunnymark at 800×600, three sprite modes, on the CPU and GPU backends, against a plain
+//! `Vec` + direct tiny-skia loop in the same group. One iteration is one whole frame: update
+//! every sprite, then render (the GPU frame includes the readback a headless frame needs).
+//!
+//! Counts default to 1,000 / 10,000 / 100,000; `BUNNYMARK_COUNTS=1000,5000` overrides them.
+//! A variant whose single frame takes longer than `BUNNYMARK_MAX_FRAME_MS` (default 1500)
+//! is not sampled at that count, so the suite stays bounded: its one timed frame is printed
+//! and, when `BUNNYMARK_SINGLE_FRAMES` names a file, appended there as `id<TAB>nanoseconds`
+//! for `bench-report`.
+// criterion's macros generate undocumented public items.
+#![allow(missing_docs)]
+
+use criterion::{BenchmarkId, Criterion, SamplingMode, criterion_group, criterion_main};
+use kinetica_bench::bunnymark::{Backend, DirectBunnies, KineticaBunnies, Mode, kinetica_frame};
+use std::time::{Duration, Instant};
+
+fn counts() -> Vec<usize> {
+    std::env::var("BUNNYMARK_COUNTS")
+        .ok()
+        .map(|s| s.split(',').filter_map(|n| n.trim().parse().ok()).collect())
+        .unwrap_or_else(|| vec![1_000, 10_000, 100_000])
+}
+
+fn max_frame() -> Duration {
+    let ms = std::env::var("BUNNYMARK_MAX_FRAME_MS").ok().and_then(|s| s.parse().ok());
+    Duration::from_millis(ms.unwrap_or(1500))
+}
+
+/// Times one frame (after one warm-up frame, which fills the GPU caches).
+fn too_slow(mut frame: impl FnMut()) -> Option<Duration> {
+    frame();
+    let t = Instant::now();
+    frame();
+    let d = t.elapsed();
+    (d > max_frame()).then_some(d)
+}
+
+/// Records the one timed frame of a variant too slow to sample.
+fn note_single_frame(id: &str, d: Duration) {
+    eprintln!("not sampled: {id}: one frame took {d:?}");
+    if let Ok(path) = std::env::var("BUNNYMARK_SINGLE_FRAMES") {
+        use std::io::Write;
+        let file = std::fs::OpenOptions::new().create(true).append(true).open(&path);
+        if let Ok(mut f) = file {
+            let _ = writeln!(f, "{id}\t{}", d.as_nanos());
+        }
+    }
+}
+
+fn bunnymark(c: &mut Criterion) {
+    let mut backends = vec![Backend::cpu()];
+    match Backend::gpu() {
+        Some(g) => {
+            eprintln!("GPU adapter: {}", g.adapter());
+            backends.push(g);
+        }
+        None => eprintln!("no GPU adapter: Bunnymark runs on the CPU backend only"),
+    }
+    for mode in Mode::ALL {
+        let mut group = c.benchmark_group(format!("bunnymark_{}", mode.name()));
+        group.sampling_mode(SamplingMode::Flat);
+        for n in counts() {
+            let mut direct = DirectBunnies::new(mode, n);
+            if let Some(d) = too_slow(|| direct.frame()) {
+                note_single_frame(
+                    &format!("bunnymark_{}/tiny_skia_direct (baseline)/{n}", mode.name()),
+                    d,
+                );
+            } else {
+                group.bench_function(BenchmarkId::new("tiny_skia_direct (baseline)", n), |b| {
+                    b.iter(|| direct.frame())
+                });
+            }
+            for backend in &mut backends {
+                let id = format!("kinetica_{}", backend.name());
+                let mut bunnies = KineticaBunnies::new(mode, n);
+                if let Some(d) = too_slow(|| {
+                    kinetica_frame(&mut bunnies, backend).expect("frame renders");
+                }) {
+                    note_single_frame(&format!("bunnymark_{}/{id}/{n}", mode.name()), d);
+                    continue;
+                }
+                group.bench_function(BenchmarkId::new(&id, n), |b| {
+                    b.iter(|| kinetica_frame(&mut bunnies, backend).expect("frame renders"))
+                });
+            }
+        }
+        group.finish();
+    }
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default()
+        .sample_size(10)
+        .warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(2));
+    targets = bunnymark
+}
+criterion_main!(benches);

@@ -1,0 +1,432 @@
+//! The classic Bunnymark at 800×600: sprites with a velocity and gravity bouncing off the
+//! walls and the floor, updated and drawn every frame, through Kinetica (display list, render
+//! list, CPU or GPU backend) and through a hand-written tiny-skia loop as the baseline.
+
+use kinetica_core::bitmap::BitmapData;
+use kinetica_core::display::BitmapRef;
+use kinetica_core::graphics::{GradientOptions, GradientType};
+use kinetica_core::stage::Pcg32;
+use kinetica_core::{Matrix, ObjectId, Rectangle, Stage};
+use kinetica_render::{CpuRenderer, GpuRenderer};
+use tiny_skia::{
+    Color, FillRule, GradientStop, Paint, Path, PathBuilder, Pixmap, PixmapPaint, Point,
+    RadialGradient, SpreadMode, Transform,
+};
+
+/// Stage width in pixels.
+pub const WIDTH: f64 = 800.0;
+/// Stage height in pixels.
+pub const HEIGHT: f64 = 600.0;
+/// Downward acceleration in pixels per frame², as in the classic benchmark.
+pub const GRAVITY: f64 = 0.75;
+/// Sprite box width: the classic bunny image is 26 × 37 pixels.
+pub const SPRITE_W: f64 = 26.0;
+/// Sprite box height.
+pub const SPRITE_H: f64 = 37.0;
+
+/// What each sprite shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Mode {
+    /// A `Bitmap` sharing one 26 × 37 BitmapData.
+    Bitmap,
+    /// A `Shape` whose Graphics holds one solid circle.
+    Circle,
+    /// A `Shape` whose Graphics holds a five-pointed star with a radial gradient fill.
+    Star,
+}
+
+impl Mode {
+    /// The three modes, in report order.
+    pub const ALL: [Mode; 3] = [Mode::Bitmap, Mode::Circle, Mode::Star];
+
+    /// Short name used in bench ids and in the report.
+    pub fn name(self) -> &'static str {
+        match self {
+            Mode::Bitmap => "bitmap",
+            Mode::Circle => "circle",
+            Mode::Star => "gradient_star",
+        }
+    }
+}
+
+/// One sprite's position and velocity.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Motion {
+    /// Left edge.
+    pub x: f64,
+    /// Top edge.
+    pub y: f64,
+    /// Horizontal speed, pixels per frame.
+    pub vx: f64,
+    /// Vertical speed, pixels per frame.
+    pub vy: f64,
+}
+
+impl Motion {
+    /// A sprite at the top-left corner with the classic random start speed.
+    pub fn spawn(rng: &mut Pcg32) -> Motion {
+        Motion { x: 0.0, y: 0.0, vx: rng.next_f64() * 10.0, vy: rng.next_f64() * 10.0 - 5.0 }
+    }
+
+    /// One frame: move, fall, bounce off the side walls, bounce (losing 15 %) off the floor
+    /// with a random extra jump half of the time, stop at the ceiling.
+    pub fn step(&mut self, rng: &mut Pcg32) {
+        let (max_x, max_y) = (WIDTH - SPRITE_W, HEIGHT - SPRITE_H);
+        self.x += self.vx;
+        self.y += self.vy;
+        self.vy += GRAVITY;
+        if self.x > max_x {
+            self.vx = -self.vx;
+            self.x = max_x;
+        } else if self.x < 0.0 {
+            self.vx = -self.vx;
+            self.x = 0.0;
+        }
+        if self.y > max_y {
+            self.vy *= -0.85;
+            self.y = max_y;
+            if rng.next_f64() > 0.5 {
+                self.vy -= rng.next_f64() * 6.0;
+            }
+        } else if self.y < 0.0 {
+            self.vy = 0.0;
+            self.y = 0.0;
+        }
+    }
+}
+
+fn spawn_all(n: usize, rng: &mut Pcg32) -> Vec<Motion> {
+    (0..n).map(|_| Motion::spawn(rng)).collect()
+}
+
+/// The bunny picture: a light body with darker ears, transparent around them.
+pub fn bunny_bitmap() -> BitmapData {
+    let mut b = BitmapData::new(SPRITE_W as u32, SPRITE_H as u32, true, 0)
+        .expect("26 × 37 is a valid bitmap size");
+    b.fill_rect(Rectangle::new(3.0, 13.0, 20.0, 24.0), 0xFFF0F0F0);
+    b.fill_rect(Rectangle::new(5.0, 0.0, 5.0, 14.0), 0xFFE0A0B0);
+    b.fill_rect(Rectangle::new(16.0, 0.0, 5.0, 14.0), 0xFFE0A0B0);
+    b.fill_rect(Rectangle::new(8.0, 18.0, 3.0, 3.0), 0xFF202020);
+    b.fill_rect(Rectangle::new(15.0, 18.0, 3.0, 3.0), 0xFF202020);
+    b
+}
+
+/// Star outline centred in the sprite box: 5 points, outer radius 16, inner radius 7.
+pub fn star_points() -> Vec<(f64, f64)> {
+    let (cx, cy) = (SPRITE_W / 2.0, SPRITE_H / 2.0);
+    (0..10)
+        .map(|i| {
+            let r = if i % 2 == 0 { 16.0 } else { 7.0 };
+            let a = -std::f64::consts::FRAC_PI_2 + i as f64 * std::f64::consts::PI / 5.0;
+            (cx + r * a.cos(), cy + r * a.sin())
+        })
+        .collect()
+}
+
+const CIRCLE_COLOR: u32 = 0x3366FF;
+const STAR_INNER: u32 = 0xFFFF66;
+const STAR_OUTER: u32 = 0xFF3300;
+
+/// Bunnymark through Kinetica: the sprites live on a [`Stage`]; the program keeps their
+/// velocities in a `Vec` beside their ids, as a Rust program would keep them in its state.
+pub struct KineticaBunnies {
+    stage: Stage,
+    ids: Vec<ObjectId>,
+    motion: Vec<Motion>,
+    rng: Pcg32,
+}
+
+impl KineticaBunnies {
+    /// `n` sprites of `mode` at the top-left corner of an 800×600 stage.
+    pub fn new(mode: Mode, n: usize) -> KineticaBunnies {
+        let mut stage: Stage = Stage::new(WIDTH, HEIGHT);
+        let root = stage.root();
+        let mut rng = Pcg32::new(0xB0AA);
+        let motion = spawn_all(n, &mut rng);
+        let bitmap = bunny_bitmap();
+        let (bw, bh) = (bitmap.width(), bitmap.height());
+        let key = stage.bitmaps_mut().insert(bitmap);
+        let star = star_points();
+        let mut ids = Vec::with_capacity(n);
+        for _ in 0..n {
+            let id = match mode {
+                Mode::Bitmap => {
+                    stage.display_mut().create_bitmap(BitmapRef { key, width: bw, height: bh })
+                }
+                Mode::Circle => {
+                    let s = stage.create_sprite();
+                    let g = stage.get_mut(s).expect("just made").graphics_mut();
+                    g.begin_fill(CIRCLE_COLOR, 1.0);
+                    g.draw_circle(SPRITE_W / 2.0, SPRITE_H / 2.0, 12.0);
+                    g.end_fill();
+                    s
+                }
+                Mode::Star => {
+                    let s = stage.create_sprite();
+                    let g = stage.get_mut(s).expect("just made").graphics_mut();
+                    let (cx, cy) = (SPRITE_W / 2.0, SPRITE_H / 2.0);
+                    g.begin_gradient_fill(
+                        GradientType::Radial,
+                        &[STAR_INNER, STAR_OUTER],
+                        &[1.0, 1.0],
+                        &[0.0, 255.0],
+                        &GradientOptions::with_matrix(Matrix::gradient_box(
+                            32.0,
+                            32.0,
+                            0.0,
+                            cx - 16.0,
+                            cy - 16.0,
+                        )),
+                    );
+                    g.move_to(star[0].0, star[0].1);
+                    for &(x, y) in &star[1..] {
+                        g.line_to(x, y);
+                    }
+                    g.line_to(star[0].0, star[0].1);
+                    g.end_fill();
+                    s
+                }
+            };
+            stage.add_child(root, id).expect("root is a container");
+            ids.push(id);
+        }
+        KineticaBunnies { stage, ids, motion, rng }
+    }
+
+    /// Number of sprites.
+    pub fn len(&self) -> usize {
+        self.ids.len()
+    }
+
+    /// Whether there are no sprites.
+    pub fn is_empty(&self) -> bool {
+        self.ids.is_empty()
+    }
+
+    /// The update half of a frame: step every sprite and move its display object.
+    pub fn update(&mut self) {
+        for (&id, m) in self.ids.iter().zip(self.motion.iter_mut()) {
+            m.step(&mut self.rng);
+            if let Ok(o) = self.stage.get_mut(id) {
+                o.set_position(m.x, m.y);
+            }
+        }
+    }
+
+    /// The stage, to build a render list from.
+    pub fn stage(&self) -> &Stage {
+        &self.stage
+    }
+}
+
+/// A Kinetica backend drawing the stage's render list each frame.
+pub enum Backend {
+    /// tiny-skia into a reused 800×600 pixmap.
+    Cpu(CpuRenderer, Box<Pixmap>),
+    /// wgpu, with the frame read back into an image (as a headless frame must be).
+    Gpu(Box<GpuRenderer>),
+}
+
+impl Backend {
+    /// The CPU backend.
+    pub fn cpu() -> Backend {
+        let pixmap = Pixmap::new(WIDTH as u32, HEIGHT as u32).expect("800×600 is valid");
+        Backend::Cpu(CpuRenderer::new(), Box::new(pixmap))
+    }
+
+    /// The GPU backend on the default headless adapter, or `None` without one.
+    pub fn gpu() -> Option<Backend> {
+        GpuRenderer::new_headless().ok().map(|g| Backend::Gpu(Box::new(g)))
+    }
+
+    /// `"cpu"` or `"gpu"`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Backend::Cpu(..) => "cpu",
+            Backend::Gpu(_) => "gpu",
+        }
+    }
+
+    /// The adapter drawing the frames (`"tiny-skia"` for the CPU backend).
+    pub fn adapter(&self) -> String {
+        match self {
+            Backend::Cpu(..) => "tiny-skia (CPU)".into(),
+            Backend::Gpu(g) => g.adapter_name().unwrap_or_else(|| "unknown adapter".into()),
+        }
+    }
+
+    /// The render half of a frame.
+    ///
+    /// # Errors
+    /// The GPU backend's error, as text.
+    pub fn draw(&mut self, stage: &Stage) -> Result<(), String> {
+        let list = stage.render_list();
+        match self {
+            Backend::Cpu(r, pixmap) => {
+                r.draw(&list, pixmap, &Matrix::IDENTITY);
+                Ok(())
+            }
+            Backend::Gpu(g) => g
+                .render(&list)
+                .map(|img| drop(std::hint::black_box(img)))
+                .map_err(|e| e.to_string()),
+        }
+    }
+}
+
+/// One whole Kinetica frame: update then render.
+///
+/// # Errors
+/// The backend's error.
+pub fn kinetica_frame(b: &mut KineticaBunnies, backend: &mut Backend) -> Result<(), String> {
+    b.update();
+    backend.draw(b.stage())
+}
+
+enum Sprite {
+    Bitmap(Pixmap),
+    Shape(Path, Paint<'static>),
+}
+
+/// The baseline: the same motion in a plain `Vec`, drawn by calling tiny-skia directly with
+/// one prebuilt sprite (a pixmap blitted at whole pixels, or one path and paint translated
+/// per sprite) — what a hand-written renderer that knows every sprite is alike would do.
+pub struct DirectBunnies {
+    motion: Vec<Motion>,
+    rng: Pcg32,
+    sprite: Sprite,
+    pixmap: Pixmap,
+}
+
+fn rgb(c: u32) -> Color {
+    Color::from_rgba8((c >> 16) as u8, (c >> 8) as u8, c as u8, 255)
+}
+
+impl DirectBunnies {
+    /// `n` sprites of `mode`, with the same start as [`KineticaBunnies::new`].
+    pub fn new(mode: Mode, n: usize) -> DirectBunnies {
+        let mut rng = Pcg32::new(0xB0AA);
+        let motion = spawn_all(n, &mut rng);
+        let (cx, cy) = (SPRITE_W as f32 / 2.0, SPRITE_H as f32 / 2.0);
+        let sprite = match mode {
+            Mode::Bitmap => {
+                let b = bunny_bitmap();
+                let mut p = Pixmap::new(b.width(), b.height()).expect("valid size");
+                for (dst, &argb) in p.pixels_mut().iter_mut().zip(b.pixels()) {
+                    let c = tiny_skia::ColorU8::from_rgba(
+                        (argb >> 16) as u8,
+                        (argb >> 8) as u8,
+                        argb as u8,
+                        (argb >> 24) as u8,
+                    );
+                    *dst = c.premultiply();
+                }
+                Sprite::Bitmap(p)
+            }
+            Mode::Circle => {
+                let path = PathBuilder::from_circle(cx, cy, 12.0).expect("valid circle");
+                let mut paint = Paint::default();
+                paint.set_color(rgb(CIRCLE_COLOR));
+                Sprite::Shape(path, paint)
+            }
+            Mode::Star => {
+                let pts = star_points();
+                let mut pb = PathBuilder::new();
+                pb.move_to(pts[0].0 as f32, pts[0].1 as f32);
+                for &(x, y) in &pts[1..] {
+                    pb.line_to(x as f32, y as f32);
+                }
+                pb.close();
+                let path = pb.finish().expect("valid star");
+                let c = Point::from_xy(cx, cy);
+                let shader = RadialGradient::new(
+                    c,
+                    0.0,
+                    c,
+                    16.0,
+                    vec![
+                        GradientStop::new(0.0, rgb(STAR_INNER)),
+                        GradientStop::new(1.0, rgb(STAR_OUTER)),
+                    ],
+                    SpreadMode::Pad,
+                    Transform::identity(),
+                )
+                .expect("valid gradient");
+                Sprite::Shape(path, Paint { shader, ..Paint::default() })
+            }
+        };
+        let pixmap = Pixmap::new(WIDTH as u32, HEIGHT as u32).expect("800×600 is valid");
+        DirectBunnies { motion, rng, sprite, pixmap }
+    }
+
+    /// One whole frame: update then draw.
+    pub fn frame(&mut self) {
+        for m in &mut self.motion {
+            m.step(&mut self.rng);
+        }
+        self.pixmap.fill(Color::WHITE);
+        for m in &self.motion {
+            match &self.sprite {
+                Sprite::Bitmap(p) => self.pixmap.draw_pixmap(
+                    m.x as i32,
+                    m.y as i32,
+                    p.as_ref(),
+                    &PixmapPaint::default(),
+                    Transform::identity(),
+                    None,
+                ),
+                Sprite::Shape(path, paint) => self.pixmap.fill_path(
+                    path,
+                    paint,
+                    FillRule::Winding,
+                    Transform::from_translate(m.x as f32, m.y as f32),
+                    None,
+                ),
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sprites_stay_inside_the_stage_and_fall() {
+        let mut rng = Pcg32::new(1);
+        let mut m = Motion { x: 10.0, y: 0.0, vx: 3.0, vy: 0.0 };
+        m.step(&mut rng);
+        assert_eq!((m.x, m.y, m.vy), (13.0, 0.0, GRAVITY));
+        for _ in 0..10_000 {
+            m.step(&mut rng);
+            assert!((0.0..=WIDTH - SPRITE_W).contains(&m.x));
+            assert!((0.0..=HEIGHT - SPRITE_H).contains(&m.y));
+        }
+    }
+
+    #[test]
+    fn floor_bounce_loses_energy() {
+        let mut rng = Pcg32::new(2);
+        let mut m = Motion { x: 0.0, y: HEIGHT - SPRITE_H - 1.0, vx: 0.0, vy: 10.0 };
+        m.step(&mut rng);
+        assert_eq!(m.y, HEIGHT - SPRITE_H);
+        assert!(m.vy <= -(10.0 + GRAVITY) * 0.85 + 1e-9, "bounced up, maybe with a jump");
+        assert!(m.vy >= -(10.0 + GRAVITY) * 0.85 - 6.0);
+    }
+
+    #[test]
+    fn kinetica_and_direct_scenes_move_alike() {
+        for mode in Mode::ALL {
+            let mut k = KineticaBunnies::new(mode, 50);
+            let mut d = DirectBunnies::new(mode, 50);
+            k.update();
+            for m in &mut d.motion {
+                m.step(&mut d.rng);
+            }
+            assert_eq!(k.motion, d.motion);
+            assert_eq!(k.len(), 50);
+            let mut cpu = Backend::cpu();
+            assert!(kinetica_frame(&mut k, &mut cpu).is_ok());
+        }
+    }
+}
