@@ -2,7 +2,8 @@
 //! `Vec` + direct tiny-skia loop in the same group. One iteration is one whole frame: update
 //! every sprite, then render (the GPU frame includes the readback a headless frame needs).
 //!
-//! Counts default to 1,000 / 10,000 / 100,000; `BUNNYMARK_COUNTS=1000,5000` overrides them.
+//! Counts default to 1,000 / 10,000 / 100,000; `BUNNYMARK_COUNTS=1000,5000` overrides them,
+//! `BUNNYMARK_MODES=circle,bitmap` picks modes. A frame the backend refuses is not sampled.
 //! A variant whose single frame takes longer than `BUNNYMARK_MAX_FRAME_MS` (default 1500)
 //! is not sampled at that count, so the suite stays bounded: its one timed frame is printed
 //! and, when `BUNNYMARK_SINGLE_FRAMES` names a file, appended there as `id<TAB>nanoseconds`
@@ -26,23 +27,52 @@ fn max_frame() -> Duration {
     Duration::from_millis(ms.unwrap_or(1500))
 }
 
-/// Times one frame (after one warm-up frame, which fills the GPU caches).
-fn too_slow(mut frame: impl FnMut()) -> Option<Duration> {
-    frame();
-    let t = Instant::now();
-    frame();
-    let d = t.elapsed();
-    (d > max_frame()).then_some(d)
+/// Why a variant is not sampled at a count.
+enum Skip {
+    /// One frame (after a warm-up frame, which fills the GPU caches) took this long.
+    Slow(Duration),
+    /// The backend refused the frame.
+    Failed(String),
 }
 
-/// Records the one timed frame of a variant too slow to sample.
-fn note_single_frame(id: &str, d: Duration) {
-    eprintln!("not sampled: {id}: one frame took {d:?}");
+/// Times one frame after a warm-up frame; `None` when it is fast enough to sample.
+fn check(mut frame: impl FnMut() -> Result<(), String>) -> Option<Skip> {
+    if let Err(e) = frame() {
+        return Some(Skip::Failed(e));
+    }
+    let t = Instant::now();
+    if let Err(e) = frame() {
+        return Some(Skip::Failed(e));
+    }
+    let d = t.elapsed();
+    (d > max_frame()).then_some(Skip::Slow(d))
+}
+
+fn modes() -> Vec<Mode> {
+    let wanted = std::env::var("BUNNYMARK_MODES").unwrap_or_default();
+    Mode::ALL
+        .into_iter()
+        .filter(|m| wanted.is_empty() || wanted.split(',').any(|w| w.trim() == m.name()))
+        .collect()
+}
+
+/// Records a variant that is not sampled: its one timed frame, or the backend's error.
+fn note(id: &str, skip: &Skip) {
+    let value = match skip {
+        Skip::Slow(d) => {
+            eprintln!("not sampled: {id}: one frame took {d:?}");
+            d.as_nanos().to_string()
+        }
+        Skip::Failed(e) => {
+            eprintln!("not run: {id}: the backend refused the frame: {e}");
+            format!("error: {}", e.replace(['\t', '\n'], " "))
+        }
+    };
     if let Ok(path) = std::env::var("BUNNYMARK_SINGLE_FRAMES") {
         use std::io::Write;
         let file = std::fs::OpenOptions::new().create(true).append(true).open(&path);
         if let Ok(mut f) = file {
-            let _ = writeln!(f, "{id}\t{}", d.as_nanos());
+            let _ = writeln!(f, "{id}\t{value}");
         }
     }
 }
@@ -56,16 +86,17 @@ fn bunnymark(c: &mut Criterion) {
         }
         None => eprintln!("no GPU adapter: Bunnymark runs on the CPU backend only"),
     }
-    for mode in Mode::ALL {
+    for mode in modes() {
         let mut group = c.benchmark_group(format!("bunnymark_{}", mode.name()));
         group.sampling_mode(SamplingMode::Flat);
         for n in counts() {
             let mut direct = DirectBunnies::new(mode, n);
-            if let Some(d) = too_slow(|| direct.frame()) {
-                note_single_frame(
-                    &format!("bunnymark_{}/tiny_skia_direct (baseline)/{n}", mode.name()),
-                    d,
-                );
+            let skip = check(|| {
+                direct.frame();
+                Ok(())
+            });
+            if let Some(skip) = skip {
+                note(&format!("bunnymark_{}/tiny_skia_direct (baseline)/{n}", mode.name()), &skip);
             } else {
                 group.bench_function(BenchmarkId::new("tiny_skia_direct (baseline)", n), |b| {
                     b.iter(|| direct.frame())
@@ -74,10 +105,8 @@ fn bunnymark(c: &mut Criterion) {
             for backend in &mut backends {
                 let id = format!("kinetica_{}", backend.name());
                 let mut bunnies = KineticaBunnies::new(mode, n);
-                if let Some(d) = too_slow(|| {
-                    kinetica_frame(&mut bunnies, backend).expect("frame renders");
-                }) {
-                    note_single_frame(&format!("bunnymark_{}/{id}/{n}", mode.name()), d);
+                if let Some(skip) = check(|| kinetica_frame(&mut bunnies, backend)) {
+                    note(&format!("bunnymark_{}/{id}/{n}", mode.name()), &skip);
                     continue;
                 }
                 group.bench_function(BenchmarkId::new(&id, n), |b| {

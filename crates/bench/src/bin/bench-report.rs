@@ -100,11 +100,15 @@ struct Ctx {
     medians: Medians,
     /// Frames too slow to sample, timed once by the bench (id → ns).
     single: Medians,
+    /// Frames the backend refused (id → error), from the same file.
+    errors: std::collections::BTreeMap<String, String>,
     adapter: String,
     date: String,
     cpu: String,
     profile: &'static str,
     slower: Vec<String>,
+    /// (reason, rows) for table rows where Kinetica is slower.
+    slower_rows: Vec<(String, Vec<String>)>,
     missing: Vec<String>,
 }
 
@@ -133,7 +137,12 @@ impl Ctx {
             (Some(k), Some(b)) => {
                 let (v, slower) = verdict(k, b);
                 if slower {
-                    self.slower.push(format!("- **{what}** ({v} than {b_name}): {why}"));
+                    // Rows sharing a reason share one entry.
+                    let entry = format!("**{what}** ({v} than {b_name})");
+                    match self.slower_rows.iter_mut().find(|(w, _)| w == why) {
+                        Some((_, rows)) => rows.push(entry),
+                        None => self.slower_rows.push((why.to_string(), vec![entry])),
+                    }
                 }
                 v
             }
@@ -159,7 +168,11 @@ struct Series {
 fn series(ctx: &Ctx, name: &str, prefix: &str, counts: &[usize]) -> Series {
     let points = counts
         .iter()
-        .filter_map(|&n| ctx.medians.get(&format!("{prefix}/{n}")).map(|&t| (n as f64, t)))
+        .filter_map(|&n| {
+            let id = format!("{prefix}/{n}");
+            // A Bunnymark frame too slow to sample is plotted from its single timed frame.
+            ctx.medians.get(&id).or(ctx.single.get(&id)).map(|&t| (n as f64, t))
+        })
         .collect();
     Series { name: name.into(), points }
 }
@@ -249,16 +262,19 @@ fn plot(
     Ok(())
 }
 
-/// Median of 7 frames after 3 warm-up frames, in milliseconds.
-fn frame_ms(mut frame: impl FnMut()) -> f64 {
+/// Median of 7 frames after 3 warm-up frames, in milliseconds; infinite when a frame fails
+/// (`frame` returns `false`), so a count the backend refuses never counts as fitting.
+fn frame_ms(mut frame: impl FnMut() -> bool) -> f64 {
     for _ in 0..3 {
-        frame();
+        if !frame() {
+            return f64::INFINITY;
+        }
     }
     let mut t: Vec<f64> = (0..7)
         .map(|_| {
             let s = Instant::now();
-            frame();
-            s.elapsed().as_secs_f64() * 1e3
+            let ok = frame();
+            if ok { s.elapsed().as_secs_f64() * 1e3 } else { f64::INFINITY }
         })
         .collect();
     t.sort_by(f64::total_cmp);
@@ -325,6 +341,15 @@ fn read_single(path: &Path) -> Medians {
         .collect()
 }
 
+/// The bench's `id<TAB>error: message` lines.
+fn read_errors(path: &Path) -> std::collections::BTreeMap<String, String> {
+    let text = std::fs::read_to_string(path).unwrap_or_default();
+    text.lines()
+        .filter_map(|l| l.split_once('\t'))
+        .filter_map(|(id, v)| v.strip_prefix("error: ").map(|m| (id.to_string(), m.to_string())))
+        .collect()
+}
+
 fn cpu_model() -> String {
     let info = std::fs::read_to_string("/proc/cpuinfo").unwrap_or_default();
     let model = info
@@ -368,11 +393,13 @@ fn run() -> Result<(), String> {
     let mut ctx = Ctx {
         medians: read_all(&args.criterion),
         single: read_single(&args.criterion.join("bunnymark_single_frames.tsv")),
+        errors: read_errors(&args.criterion.join("bunnymark_single_frames.tsv")),
         adapter,
         date: args.date.clone(),
         cpu: cpu_model(),
         profile: "cargo bench profile (release, opt-level 3)",
         slower: Vec::new(),
+        slower_rows: Vec::new(),
         missing: Vec::new(),
     };
     if ctx.medians.is_empty() {
@@ -411,19 +438,23 @@ fn run() -> Result<(), String> {
     for mode in Mode::ALL {
         let g = format!("bunnymark_{}", mode.name());
         for n in BUNNY_COUNTS {
-            let b = ctx.medians.get(&format!("{g}/tiny_skia_direct (baseline)/{n}")).copied();
-            let c = ctx.medians.get(&format!("{g}/kinetica_cpu/{n}")).copied();
-            let gg = ctx.medians.get(&format!("{g}/kinetica_gpu/{n}")).copied();
+            let any = |k: &str| {
+                let id = format!("{g}/{k}/{n}");
+                ctx.medians.get(&id).or(ctx.single.get(&id)).copied()
+            };
+            let b = any("tiny_skia_direct (baseline)");
+            let c = any("kinetica_cpu");
+            let gg = any("kinetica_gpu");
             let single = |id: String| ctx.single.get(&id).copied();
             let cells = |k: &str| {
                 let id = format!("{g}/{k}/{n}");
-                match (ctx.medians.get(&id), single(id)) {
+                match (ctx.medians.get(&id), single(id.clone())) {
                     (Some(&t), _) => fmt_time(t),
                     (None, Some(t)) => format!("≈ {} (one frame, too slow to sample)", fmt_time(t)),
+                    _ if ctx.errors.contains_key(&id) => format!("fails: {}", ctx.errors[&id]),
                     _ => "not run".into(),
                 }
             };
-            let cell = |_: Option<f64>, k: &str| cells(k);
             let vs = |k: Option<f64>| match (k, b) {
                 (Some(k), Some(b)) => verdict(k, b).0,
                 _ => "–".into(),
@@ -433,10 +464,10 @@ fn run() -> Result<(), String> {
                 "| {} | {} | {} | {} | {} | {} | {} |",
                 mode.name(),
                 fmt_count(n),
-                cell(b, "tiny_skia_direct (baseline)"),
-                cell(c, "kinetica_cpu"),
+                cells("tiny_skia_direct (baseline)"),
+                cells("kinetica_cpu"),
                 vs(c),
-                cell(gg, "kinetica_gpu"),
+                cells("kinetica_gpu"),
                 vs(gg)
             );
         }
@@ -492,21 +523,20 @@ fn run() -> Result<(), String> {
             };
             let d = largest_at_60fps(|n| {
                 let mut s = DirectBunnies::new(mode, n);
-                frame_ms(|| s.frame())
+                frame_ms(|| {
+                    s.frame();
+                    true
+                })
             });
             let mut cpu = Backend::cpu();
             let c = largest_at_60fps(|n| {
                 let mut s = KineticaBunnies::new(mode, n);
-                frame_ms(|| {
-                    let _ = kinetica_frame(&mut s, &mut cpu);
-                })
+                frame_ms(|| kinetica_frame(&mut s, &mut cpu).is_ok())
             });
             let g = gpu.as_mut().map(|gpu| {
                 largest_at_60fps(|n| {
                     let mut s = KineticaBunnies::new(mode, n);
-                    frame_ms(|| {
-                        let _ = kinetica_frame(&mut s, gpu);
-                    })
+                    frame_ms(|| kinetica_frame(&mut s, gpu).is_ok())
                 })
             });
             best.push((mode, d.0, c.0, g.map(|g| g.0)));
@@ -522,15 +552,17 @@ fn run() -> Result<(), String> {
     } else {
         md.push_str("| (search skipped: `--no-search`) | | | |\n");
     }
-    let slow_bunny = "Kinetica keeps a full display object per sprite (an arena slot, a Graphics or \
-        bitmap reference, matrix and colour transform), rebuilds the render list every frame \
-        (composing matrices, colour transforms and filters per item), and draws each sprite \
-        through its generic path: a Graphics is re-built as a tiny-skia path and filled with Flash's \
-        rules (gradients through the 256-entry ramp), a bitmap as a transformed pattern at sub-pixel \
-        positions. The baseline knows every sprite is the same and blits one prebuilt sprite \
-        (bitmaps at whole pixels). On the GPU side llvmpipe rasterises on these 2 CPU cores and \
-        every frame pays an 800×600 readback; on real hardware the GPU column is expected to \
-        be the fast one, which this machine cannot show.";
+    let slow_bunny = "Kinetica keeps a full display object per sprite (an arena slot, its own \
+        Graphics or a bitmap reference, matrix, colour transform), rebuilds the render list every \
+        frame (composing matrices, colour transforms and filters per item) and draws each sprite \
+        through the generic path: the CPU backend converts each Graphics to a tiny-skia path and \
+        fills it with Flash's rules (gradients through the 256-entry ramp), and converts the shared \
+        BitmapData from ARGB to a premultiplied pixmap for every bitmap sprite every frame (the \
+        backend keeps no caches), then draws it through a transform at sub-pixel positions. The \
+        baseline knows all sprites are alike: one prebuilt path or pixmap, bitmaps blitted at whole \
+        pixels. The GPU backend runs on llvmpipe, which rasterises on these same 2 CPU cores, with \
+        MSAA and an 800×600 readback every frame; on real graphics hardware the GPU column is \
+        expected to be the fast one, which this machine cannot show.";
     for mode in Mode::ALL {
         let g = format!("bunnymark_{}", mode.name());
         for be in ["cpu", "gpu"] {
@@ -573,6 +605,12 @@ fn run() -> Result<(), String> {
     let l = "tessellate_large_path_10k_cubics";
     ctx.row(&mut md, "fill a 10,000-cubic path (cache off)", &format!("{l}/kinetica_fill"), &format!("{l}/lyon_fill (baseline)"), "lyon directly", "the backend also converts the Graphics contours to a lyon path with finiteness checks, then builds the frame's batch, record and vertex buffers around the mesh; the baseline stops at lyon's output.");
     ctx.row(&mut md, "stroke a 10,000-cubic path, 2 px (cache off)", &format!("{l}/kinetica_stroke"), &format!("{l}/lyon_stroke (baseline)"), "lyon directly", "as for the fill: path conversion and the frame's batch/record building around lyon's stroke tessellation.");
+    md.push_str(
+        "\nBoth sides use lyon with tolerance 0.1 px and the even-odd rule and build the lyon path \
+         every iteration. A Kinetica row on par with or faster than its direct-lyon baseline means \
+         the wrapping costs nothing measurable; a gap of 10–30 % either way is within this shared \
+         machine's noise.\n",
+    );
 
     // 4. Interaction.
     let _ = writeln!(
@@ -660,6 +698,18 @@ fn run() -> Result<(), String> {
         md.push_str(s);
         md.push('\n');
     }
+    for (why, rows) in &ctx.slower_rows {
+        let _ = writeln!(md, "- {}: {why}", rows.join("; "));
+    }
+    if !ctx.errors.is_empty() {
+        let _ = writeln!(
+            md,
+            "- **Frames the GPU backend refused**: {}. The backend keeps one record per path in \
+             a float texture whose size the device limits; past that count it returns an error \
+             instead of drawing part of the frame.",
+            ctx.errors.iter().map(|(id, e)| format!("`{id}` ({e})")).collect::<Vec<_>>().join(", ")
+        );
+    }
     if !ctx.missing.is_empty() {
         let _ = writeln!(
             md,
@@ -667,12 +717,15 @@ fn run() -> Result<(), String> {
             ctx.missing.iter().map(|m| format!("`{m}`")).collect::<Vec<_>>().join(", ")
         );
     }
-    let _ = writeln!(md, "\nReproduce: `scripts/bench-report` (about 15 minutes here).\n");
+    let _ = writeln!(
+        md,
+        "\nReproduce: `scripts/bench-report` (about 10–15 minutes here; the Bunnymark bench is most of it).\n"
+    );
 
     // README headline.
     let _ = writeln!(
         headline,
-        "Measured on {} ({}, {}), GPU adapter {}; full tables, plots and the reasons behind every slower figure in [docs/performance.md](docs/performance.md).\n",
+        "Measured on {} ({}, {}), GPU adapter {} (software: GPU figures here are Mesa emulating a GPU on the same 2 cores); full tables, plots and the reasons behind every slower figure in [docs/performance.md](docs/performance.md).\n",
         ctx.date, ctx.cpu, ctx.profile, ctx.adapter
     );
     for (mode, d, c, g) in &best {
@@ -703,6 +756,6 @@ fn run() -> Result<(), String> {
 
     merge(&docs.join("performance.md"), &md)?;
     merge(&args.root.join("README.md"), &headline)?;
-    eprintln!("bench-report: wrote docs/performance.md, README.md and {} plots", 6);
+    eprintln!("bench-report: wrote docs/performance.md, docs/performance/*.svg and README.md");
     Ok(())
 }
