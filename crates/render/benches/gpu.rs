@@ -151,8 +151,11 @@ fn ring_point(t: f64) -> (f64, f64) {
     (c + r * a.cos(), 300.0 + r * a.sin())
 }
 
+/// A point as (x, y).
+type Xy = (f64, f64);
+
 /// The ring as (start, [(ctrl1, ctrl2, to)]).
-fn ring() -> ((f64, f64), Vec<[(f64, f64); 3]>) {
+fn ring() -> (Xy, Vec<[Xy; 3]>) {
     let n = RING.4;
     let curves = (0..n)
         .map(|i| {
