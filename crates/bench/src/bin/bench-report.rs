@@ -503,7 +503,12 @@ fn run() -> Result<(), String> {
         let _ = writeln!(md, "{i}\n");
     }
     md.push_str("\n**Largest count with update + render under 16.7 ms** (60 fps), found by a doubling + bisection search in `bench-report` (median of 7 frames per probe, after 3 warm-up frames; search capped at ");
-    let _ = writeln!(md, "{}):\n", fmt_count(SEARCH_CAP));
+    let _ = writeln!(
+        md,
+        "{}). Probes are short and the machine is shared, so counts within about 15 % of each \
+         other are a tie.\n",
+        fmt_count(SEARCH_CAP)
+    );
     let _ = writeln!(
         md,
         "| mode | direct tiny-skia (baseline) | Kinetica CPU | Kinetica GPU ({}) |\n|---|---|---|---|",
@@ -758,4 +763,53 @@ fn run() -> Result<(), String> {
     merge(&args.root.join("README.md"), &headline)?;
     eprintln!("bench-report: wrote docs/performance.md, docs/performance/*.svg and README.md");
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn search_finds_the_boundary_of_a_linear_cost() {
+        // 10 µs per sprite: 1,670 fit in 16.7 ms.
+        let (n, t, capped) = largest_at_60fps(|n| n as f64 * 0.01);
+        assert!(!capped);
+        assert!(t <= BUDGET_MS);
+        assert!((1636..=1666).contains(&n), "within 2 % below the boundary, got {n}");
+    }
+
+    #[test]
+    fn search_goes_below_1000_and_stops_at_the_cap() {
+        let (n, _, _) = largest_at_60fps(|n| n as f64 * 0.1);
+        assert!((163..=166).contains(&n), "got {n}");
+        assert_eq!(largest_at_60fps(|_| f64::INFINITY).0, 0, "a refused frame never fits");
+        let (n, _, capped) = largest_at_60fps(|_| 1.0);
+        assert!(capped);
+        assert!(n <= SEARCH_CAP && n * 2 > SEARCH_CAP);
+    }
+
+    #[test]
+    fn formats_and_verdicts() {
+        assert_eq!(fmt_time(1234.0), "1.23 µs");
+        assert_eq!(fmt_time(2.5e9), "2.50 s");
+        assert_eq!(fmt_count(1_234_567), "1,234,567");
+        assert_eq!(verdict(3.0, 1.0), ("**3.00× slower**".to_string(), true));
+        assert_eq!(verdict(1.0, 2.0), ("2.00× faster".to_string(), false));
+        assert!(!verdict(1.02, 1.0).1);
+    }
+
+    #[test]
+    fn merge_replaces_only_the_marked_block() {
+        let dir = std::env::temp_dir().join(format!("bench-report-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let f = dir.join("doc.md");
+        std::fs::write(&f, "# Title\n\nkept\n").unwrap();
+        merge(&f, "one\n").unwrap();
+        merge(&f, "two\n").unwrap();
+        let text = std::fs::read_to_string(&f).unwrap();
+        assert!(text.starts_with("# Title\n\nkept\n"));
+        assert!(text.contains("two\n") && !text.contains("one\n"));
+        assert_eq!(text.matches(BEGIN).count(), 1);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 }
