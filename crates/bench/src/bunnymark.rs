@@ -150,9 +150,7 @@ impl KineticaBunnies {
         let mut ids = Vec::with_capacity(n);
         for _ in 0..n {
             let id = match mode {
-                Mode::Bitmap => {
-                    stage.display_mut().create_bitmap(BitmapRef { key, width: bw, height: bh })
-                }
+                Mode::Bitmap => stage.display_mut().create_bitmap(BitmapRef::new(key, bw, bh)),
                 Mode::Circle => {
                     let s = stage.create_sprite();
                     let g = stage.get_mut(s).expect("just made").graphics_mut();
