@@ -6,7 +6,7 @@
 //!   edge pixels. Interiors are computed with the same arithmetic on both backends (colour
 //!   transform, premultiplication, gradient ramp index per pixel centre), so a wrong ramp
 //!   entry, interpolation or spread shows up over whole areas and exceeds the budget.
-//! - `shape`: at most [`SHAPE_CHANNEL`] levels — what 4× MSAA's quarter steps of coverage
+//! - `shape`: at most [`PARITY_SHAPE_CHANNEL`] levels — what 4× MSAA's quarter steps of coverage
 //!   can differ from tiny-skia's analytic coverage on a full-contrast edge — except a small
 //!   budget. A missing cap, a wrong fill rule or a lost stroke changes whole pixels by far
 //!   more than that and fails.
@@ -28,11 +28,9 @@
 #[path = "golden/scenes.rs"]
 mod scenes;
 
-use kinetica::render::{CpuRenderer, GpuRenderer, Tolerance, compare};
+use kinetica::render::compare::PARITY_SHAPE_CHANNEL;
+use kinetica::render::{CpuRenderer, GpuRenderer, Tolerance, compare, parity};
 use std::path::PathBuf;
-
-/// Largest channel difference the shape check allows on an edge pixel.
-const SHAPE_CHANNEL: u8 = 72;
 
 /// (interior budget, shape budget) in pixels per scene: the edge pixels counted on this
 /// machine's adapter, with headroom.
@@ -95,28 +93,17 @@ fn every_golden_scene_matches_the_cpu_backend() {
         let expected = cpu.render(&list).expect("CPU renders");
         let actual = gpu.render(&list).unwrap_or_else(|e| panic!("{}: {e}", scene.name));
         let (interior_budget, shape_budget) = budgets(scene.name);
-        let interior = compare(&expected, &actual, Tolerance::new(3, interior_budget));
-        let shape = compare(&expected, &actual, Tolerance::new(SHAPE_CHANNEL, shape_budget));
-        eprintln!(
-            "{:32} interior outliers {:5} / {:5}   shape outliers {:4} / {:4}   max {}",
-            scene.name,
-            interior.outliers,
-            interior_budget,
-            shape.outliers,
-            shape_budget,
-            interior.max_difference
-        );
-        let failed = !(interior.passed && shape.passed);
-        if failed || std::env::var_os("KINETICA_PARITY_SAVE").is_some() {
+        let check = parity(&expected, &actual, interior_budget, shape_budget);
+        eprintln!("{:32} {check}", scene.name);
+        if !check.passed() || std::env::var_os("KINETICA_PARITY_SAVE").is_some() {
             actual.save(out_dir().join(format!("{}.gpu.png", scene.name))).ok();
             expected.save(out_dir().join(format!("{}.cpu.png", scene.name))).ok();
-            if let Some(d) = &interior.diff {
+            if let Some(d) = &check.interior.diff {
                 d.save(out_dir().join(format!("{}.diff.png", scene.name))).ok();
             }
         }
-        if failed {
-            let which = if shape.passed { interior } else { shape };
-            failures.push(format!("{}: {which}", scene.name));
+        if !check.passed() {
+            failures.push(format!("{}: {check}", scene.name));
         }
     }
     // Beyond the goldens: a smoothed (bilinear), clamped bitmap fill, scaled and rotated, under
@@ -141,16 +128,12 @@ fn every_golden_scene_matches_the_cpu_backend() {
         let list = stage.render_list();
         let expected = cpu.render(&list).expect("CPU renders");
         let actual = gpu.render(&list).expect("GPU renders");
-        let interior = compare(&expected, &actual, Tolerance::new(3, 450));
-        let shape = compare(&expected, &actual, Tolerance::new(SHAPE_CHANNEL, 0));
-        eprintln!(
-            "smooth bitmap fill: interior outliers {} / 450, shape {} / 0, max {}",
-            interior.outliers, shape.outliers, interior.max_difference
-        );
-        if !(interior.passed && shape.passed) {
+        let check = parity(&expected, &actual, 450, 0);
+        eprintln!("smooth bitmap fill: {check}");
+        if !check.passed() {
             actual.save(out_dir().join("smooth_bitmap.gpu.png")).ok();
             expected.save(out_dir().join("smooth_bitmap.cpu.png")).ok();
-            failures.push(format!("smooth bitmap fill: {interior}"));
+            failures.push(format!("smooth bitmap fill: {check}"));
         }
     }
     // A 2× screenshot: hairlines become 2-px device strokes on both backends.
@@ -160,7 +143,7 @@ fn every_golden_scene_matches_the_cpu_backend() {
         let list = stage.render_list();
         let expected = cpu.render_scaled(&list, 2.0).expect("CPU renders");
         let actual = gpu.render_scaled(&list, 2.0).expect("GPU renders");
-        let shape = compare(&expected, &actual, Tolerance::new(SHAPE_CHANNEL, shape_budget));
+        let shape = compare(&expected, &actual, Tolerance::new(PARITY_SHAPE_CHANNEL, shape_budget));
         eprintln!("{name} at 2×: shape outliers {} / {shape_budget}", shape.outliers);
         if !shape.passed {
             failures.push(format!("{name} at 2×: {shape}"));

@@ -6,7 +6,7 @@
 //! - `interior`: at most 3 levels per channel except on a budget of anti-aliased edge
 //!   pixels. Both backends compute fills, gradients and colour transforms with the same
 //!   arithmetic, so a wrong colour, ramp or colour transform shows over whole areas.
-//! - `shape`: at most [`SHAPE_CHANNEL`] levels (how far 4× MSAA's coverage steps can differ
+//! - `shape`: at most [`PARITY_SHAPE_CHANNEL`](kinetica_render::compare::PARITY_SHAPE_CHANNEL) levels (how far 4× MSAA's coverage steps can differ
 //!   from tiny-skia's analytic coverage on a full-contrast edge) except a small budget; a
 //!   missing stroke, cap or wrong fill rule changes whole pixels by more and fails.
 //!
@@ -23,12 +23,9 @@ mod table;
 
 use kinetica_core::stage::InputScript;
 use kinetica_demos::find;
-use kinetica_render::{CpuRenderer, GpuRenderer, Tolerance, compare};
+use kinetica_render::{CpuRenderer, GpuRenderer, parity};
 use std::path::PathBuf;
 use table::GOLDENS;
-
-/// Largest channel difference the shape check allows on an edge pixel.
-const SHAPE_CHANNEL: u8 = 72;
 
 /// (interior budget, shape budget) in pixels per demo: the counts measured on llvmpipe
 /// (LLVM 15.0.6, Vulkan, Mesa 22.3.6) on 2026-12-13, in the comments, plus about 25%
@@ -102,28 +99,17 @@ fn every_demo_golden_matches_on_the_gpu() {
         let expected = cpu.render(&list).expect("CPU renders");
         let actual = gpu.render(&list).unwrap_or_else(|e| panic!("{}: {e}", g.id));
         let (interior_budget, shape_budget) = budgets(g.id);
-        let interior = compare(&expected, &actual, Tolerance::new(3, interior_budget));
-        let shape = compare(&expected, &actual, Tolerance::new(SHAPE_CHANNEL, shape_budget));
-        eprintln!(
-            "{:28} interior outliers {:5} / {:5}   shape outliers {:4} / {:4}   max {}",
-            g.id,
-            interior.outliers,
-            interior_budget,
-            shape.outliers,
-            shape_budget,
-            interior.max_difference
-        );
-        let failed = !(interior.passed && shape.passed);
-        if failed || save {
+        let check = parity(&expected, &actual, interior_budget, shape_budget);
+        eprintln!("{:28} {check}", g.id);
+        if !check.passed() || save {
             actual.save(out_dir().join(format!("{}.gpu.png", g.id))).ok();
             expected.save(out_dir().join(format!("{}.cpu.png", g.id))).ok();
-            if let Some(d) = &interior.diff {
+            if let Some(d) = &check.interior.diff {
                 d.save(out_dir().join(format!("{}.diff.png", g.id))).ok();
             }
         }
-        if failed {
-            let which = if shape.passed { interior } else { shape };
-            failures.push(format!("{}: {which}", g.id));
+        if !check.passed() {
+            failures.push(format!("{}: {check}", g.id));
         }
     }
     assert!(

@@ -99,6 +99,66 @@ pub fn compare(expected: &RgbaImage, actual: &RgbaImage, tolerance: Tolerance) -
     }
 }
 
+/// Largest channel difference the interior check of [`parity`] allows: both backends compute
+/// colours with the same arithmetic, so only rounding may differ away from edges.
+pub const PARITY_INTERIOR_CHANNEL: u8 = 3;
+
+/// Largest channel difference the shape check of [`parity`] allows on an edge pixel: what 4×
+/// MSAA's quarter steps of coverage can differ from analytic coverage on a full-contrast edge.
+pub const PARITY_SHAPE_CHANNEL: u8 = 72;
+
+/// The two checks a GPU image must pass against the CPU image of the same render list.
+#[derive(Debug, Clone)]
+pub struct Parity {
+    /// At most [`PARITY_INTERIOR_CHANNEL`] levels, except a budget of anti-aliased edge pixels.
+    pub interior: Comparison,
+    /// At most [`PARITY_SHAPE_CHANNEL`] levels, except a small budget: a missing cap, a wrong
+    /// fill rule or a lost stroke changes whole pixels by far more and fails.
+    pub shape: Comparison,
+    budgets: (usize, usize),
+}
+
+impl Parity {
+    /// Whether both checks passed.
+    pub fn passed(&self) -> bool {
+        self.interior.passed && self.shape.passed
+    }
+}
+
+impl fmt::Display for Parity {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "interior outliers {} / {}, shape outliers {} / {}, max difference {}",
+            self.interior.outliers,
+            self.budgets.0,
+            self.shape.outliers,
+            self.budgets.1,
+            self.interior.max_difference
+        )?;
+        match (self.interior.passed, self.shape.passed) {
+            (_, false) => write!(f, "\n  shape: {}", self.shape),
+            (false, true) => write!(f, "\n  interior: {}", self.interior),
+            _ => Ok(()),
+        }
+    }
+}
+
+/// Compares a GPU render with the CPU render of the same list under the two parity checks,
+/// with `interior_budget` and `shape_budget` outlier pixels allowed.
+pub fn parity(
+    cpu: &RgbaImage,
+    gpu: &RgbaImage,
+    interior_budget: usize,
+    shape_budget: usize,
+) -> Parity {
+    Parity {
+        interior: compare(cpu, gpu, Tolerance::new(PARITY_INTERIOR_CHANNEL, interior_budget)),
+        shape: compare(cpu, gpu, Tolerance::new(PARITY_SHAPE_CHANNEL, shape_budget)),
+        budgets: (interior_budget, shape_budget),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -118,6 +178,19 @@ mod tests {
         assert!(compare(&a, &b, Tolerance::new(2, 1)).passed);
         assert!(compare(&a, &a, Tolerance::EXACT).passed);
         assert!(c.to_string().contains("at (2, 3)"));
+    }
+
+    #[test]
+    fn parity_needs_both_checks() {
+        let a = RgbaImage::from_pixel(4, 4, Rgba([100, 100, 100, 255]));
+        let mut b = a.clone();
+        b.put_pixel(0, 0, Rgba([110, 100, 100, 255]));
+        assert!(parity(&a, &b, 1, 0).passed());
+        assert!(!parity(&a, &b, 0, 0).passed());
+        b.put_pixel(1, 1, Rgba([255, 100, 100, 255]));
+        let p = parity(&a, &b, 2, 0);
+        assert!(p.interior.passed && !p.shape.passed && !p.passed());
+        assert!(p.to_string().contains("shape outliers 1 / 0"), "{p}");
     }
 
     #[test]

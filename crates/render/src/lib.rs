@@ -14,7 +14,7 @@ mod error;
 #[cfg(feature = "gpu")]
 pub mod gpu;
 
-pub use compare::{Comparison, Tolerance, compare};
+pub use compare::{Comparison, Parity, Tolerance, compare, parity};
 pub use cpu::CpuRenderer;
 pub use cpu::filters::apply_filter;
 pub use draw::{draw_into, draw_object};
