@@ -106,8 +106,18 @@ impl<'a> RenderList<'a> {
         width: f64,
         height: f64,
     ) -> Self {
-        let (items, groups) =
+        let walked =
             walk(display, display.root(), Matrix::IDENTITY, ColorTransform::IDENTITY, false);
+        RenderList::assemble(walked, bitmaps, width, height)
+    }
+
+    /// A list of walked items and groups on a white background at the default quality.
+    fn assemble(
+        (items, groups): (Vec<RenderItem<'a>>, Vec<FilterGroup<'a>>),
+        bitmaps: &'a BitmapLibrary,
+        width: f64,
+        height: f64,
+    ) -> Self {
         RenderList {
             width,
             height,
@@ -220,16 +230,12 @@ impl<'a> RenderList<'a> {
         width: f64,
         height: f64,
     ) -> Self {
-        let (items, groups) = walk(display, source, matrix, color_transform, true);
-        RenderList {
+        RenderList::assemble(
+            walk(display, source, matrix, color_transform, true),
+            bitmaps,
             width,
             height,
-            background: 0xFFFFFF,
-            quality: StageQuality::default(),
-            items,
-            bitmaps,
-            groups,
-        }
+        )
     }
 }
 
