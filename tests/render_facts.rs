@@ -236,3 +236,29 @@ fn colour_transform_clamps_gradients_per_pixel() {
     let left = img.get_pixel(0, 10).0;
     assert!((left[0] as i32 - 201).abs() <= 2, "{left:?}");
 }
+
+#[test]
+fn one_bitmap_shown_by_many_objects_keeps_each_colour_transform() {
+    // The CPU backend converts a bitmap once per draw for untinted objects; tinted ones get
+    // their own copy. Three objects share one BitmapData here.
+    let mut st: Stage = Stage::new(30.0, 10.0);
+    let key = st
+        .bitmaps_mut()
+        .insert(kinetica::bitmap::BitmapData::new(10, 10, false, 0x336699).unwrap());
+    let root = st.root();
+    for i in 0..3 {
+        let b = st.create_bitmap(kinetica::display::BitmapRef::new(key, 10, 10));
+        st.add_child(root, b).unwrap();
+        let o = st.get_mut(b).unwrap();
+        o.set_x(10.0 * i as f64);
+        if i == 1 {
+            o.set_color_transform(kinetica::ColorTransform::new(
+                -1.0, -1.0, -1.0, 1.0, 255.0, 255.0, 255.0, 0.0,
+            ));
+        }
+    }
+    let img = render(&st);
+    assert_eq!(img.get_pixel(5, 5).0, [0x33, 0x66, 0x99, 255]);
+    assert_eq!(img.get_pixel(15, 5).0, [0xCC, 0x99, 0x66, 255]);
+    assert_eq!(img.get_pixel(25, 5).0, [0x33, 0x66, 0x99, 255]);
+}

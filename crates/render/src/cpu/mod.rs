@@ -15,7 +15,10 @@ use kinetica_core::render_list::{RenderContent, RenderItem, RenderList};
 use kinetica_core::stage::StageQuality;
 use kinetica_core::{ColorTransform, Matrix, Point};
 use paint::Source;
+use std::cell::RefCell;
+use std::collections::HashMap;
 use std::path::Path as FsPath;
+use std::rc::Rc;
 use tiny_skia::{Color, FilterQuality, Paint, Pixmap, PixmapPaint, Rect, Transform};
 
 /// Draws render lists into pixels on the CPU.
@@ -85,7 +88,8 @@ impl CpuRenderer {
     /// Draws every item over what `target` already holds (no background), mapping stage
     /// coordinates through `view`.
     pub fn draw_over(&mut self, list: &RenderList<'_>, target: &mut Pixmap, view: &Matrix) {
-        let ctx = Context::new(list, view, (target.width(), target.height()));
+        let memo = BitmapMemo::default();
+        let ctx = Context::new(list, view, (target.width(), target.height()), &memo);
         let mut next_group = 0;
         ctx.range(target, list, 0..list.items.len(), &mut next_group, view);
     }
@@ -117,7 +121,8 @@ pub(crate) fn filtered_layer(
     of: LayerOf,
     run_filters: bool,
 ) -> Option<(i32, i32, Pixmap)> {
-    let ctx = Context::new(list, view, target);
+    let memo = BitmapMemo::default();
+    let ctx = Context::new(list, view, target, &memo);
     let (x0, y0, pm) = match of {
         LayerOf::Item(i) => {
             let item = list.items.get(i)?;
@@ -133,22 +138,50 @@ pub(crate) fn filtered_layer(
     Some((x0 as i32, y0 as i32, pm))
 }
 
+/// Premultiplied copies of the BitmapData one draw call shows without a colour transform,
+/// converted once per bitmap however many objects and fills show it. It lives for one draw,
+/// so a changed bitmap can never be drawn stale.
+#[derive(Default)]
+struct BitmapMemo(RefCell<HashMap<u64, Rc<Pixmap>>>);
+
 #[derive(Clone, Copy)]
 struct Context<'a> {
     anti_alias: bool,
     bitmaps: &'a BitmapLibrary,
+    memo: &'a BitmapMemo,
     view_scale: f64,
     clip: Option<Rect>,
 }
 
 impl<'a> Context<'a> {
-    fn new(list: &RenderList<'a>, view: &Matrix, (w, h): (u32, u32)) -> Context<'a> {
+    fn new<'l: 'a>(
+        list: &RenderList<'l>,
+        view: &Matrix,
+        (w, h): (u32, u32),
+        memo: &'a BitmapMemo,
+    ) -> Context<'a> {
         Context {
             anti_alias: list.quality != StageQuality::Low,
             bitmaps: list.bitmaps,
+            memo,
             view_scale: (view.a.hypot(view.b) * view.c.hypot(view.d)).sqrt(),
             clip: Rect::from_xywh(0.0, 0.0, w as f32, h as f32),
         }
+    }
+
+    /// The bitmap under `key` as premultiplied pixels through `ct`; shared within this draw
+    /// when `ct` is the identity.
+    fn bitmap(&self, key: u64, ct: &ColorTransform) -> Option<Rc<Pixmap>> {
+        let data = self.bitmaps.get(key)?;
+        if !ct.is_identity() {
+            return paint::bitmap_pixmap(data, ct).map(Rc::new);
+        }
+        if let Some(pm) = self.memo.0.borrow().get(&key) {
+            return Some(Rc::clone(pm));
+        }
+        let pm = Rc::new(paint::bitmap_pixmap(data, ct)?);
+        self.memo.0.borrow_mut().insert(key, Rc::clone(&pm));
+        Some(pm)
     }
 
     fn item(&self, target: &mut Pixmap, item: &RenderItem<'_>, device: &Matrix) {
@@ -321,15 +354,19 @@ impl<'a> Context<'a> {
                 }
             }
             RenderContent::Bitmap(b) => {
-                let Some(pm) = self.bitmaps.get(b.key).and_then(|d| paint::bitmap_pixmap(d, ct))
-                else {
-                    return;
-                };
+                let Some(pm) = self.bitmap(b.key, ct) else { return };
                 let quality =
                     if b.smoothing { FilterQuality::Bilinear } else { FilterQuality::Nearest };
                 let paint = PixmapPaint { quality, ..PixmapPaint::default() };
                 let placed = snap(device, b.pixel_snapping);
-                target.draw_pixmap(0, 0, pm.as_ref(), &paint, paint::transform(&placed), None);
+                target.draw_pixmap(
+                    0,
+                    0,
+                    Pixmap::as_ref(&pm),
+                    &paint,
+                    paint::transform(&placed),
+                    None,
+                );
             }
             RenderContent::Text(t) => self.text(target, t, device, ct),
         }
@@ -373,10 +410,7 @@ impl<'a> Context<'a> {
         area: Rect,
     ) -> Option<Source> {
         let area = self.clip.and_then(|c| c.intersect(&area))?;
-        Source::new(fill, device, ct, area, |b| {
-            let data = self.bitmaps.get(b.bitmap.0)?;
-            paint::bitmap_pixmap(data, ct)
-        })
+        Source::new(fill, device, ct, area, |b| self.bitmap(b.bitmap.0, ct))
     }
 
     fn fill(

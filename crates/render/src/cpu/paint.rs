@@ -7,6 +7,7 @@ use kinetica_core::graphics::{
     BitmapFill, Fill, Gradient, GradientType, InterpolationMethod, SpreadMethod,
 };
 use kinetica_core::{ColorTransform, Matrix, Point};
+use std::rc::Rc;
 use tiny_skia::{
     Color, FilterQuality, GradientStop, LinearGradient, Pattern, Pixmap, PremultipliedColorU8,
     RadialGradient, Rect, Shader, SpreadMode, Transform,
@@ -67,7 +68,7 @@ pub(crate) enum Source {
     /// Device-space pixels and where their top-left lands.
     Pixels(Pixmap, Point),
     /// A bitmap fill: pixels, bitmap-to-device matrix, tiling and smoothing.
-    Bitmap(Pixmap, Matrix, bool, bool),
+    Bitmap(Rc<Pixmap>, Matrix, bool, bool),
 }
 
 impl Source {
@@ -79,7 +80,7 @@ impl Source {
         device: &Matrix,
         ct: &ColorTransform,
         area: Rect,
-        bitmap: impl Fn(&BitmapFill) -> Option<Pixmap>,
+        bitmap: impl Fn(&BitmapFill) -> Option<Rc<Pixmap>>,
     ) -> Option<Source> {
         match fill {
             Fill::Solid { color, alpha } => {
@@ -113,7 +114,7 @@ impl Source {
                 transform(&Matrix::translation(at.x, at.y).then(&undo)),
             ),
             Source::Bitmap(pm, m, repeat, smooth) => Pattern::new(
-                pm.as_ref(),
+                Pixmap::as_ref(pm),
                 if *repeat { SpreadMode::Repeat } else { SpreadMode::Pad },
                 if *smooth { FilterQuality::Bilinear } else { FilterQuality::Nearest },
                 1.0,
