@@ -11,14 +11,7 @@ use kinetica::stage::StageQuality;
 use kinetica::{Matrix, ObjectId, Stage};
 
 fn gpu() -> Option<GpuRenderer> {
-    match GpuRenderer::new_headless() {
-        Ok(r) => Some(r),
-        Err(e) if std::env::var_os("KINETICA_SKIP_GPU").is_some() => {
-            eprintln!("SKIPPING GPU test (KINETICA_SKIP_GPU set): {e}");
-            None
-        }
-        Err(e) => panic!("no GPU adapter ({e}); install mesa-vulkan-drivers"),
-    }
+    GpuRenderer::new_headless_or_skip("GPU backend test")
 }
 
 fn circle(stage: &mut Stage, x: f64, y: f64, color: u32) -> ObjectId {

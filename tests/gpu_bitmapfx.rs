@@ -10,14 +10,7 @@ use kinetica::render::{CpuRenderer, GpuRenderer, Tolerance, compare};
 use kinetica::text::AutoSize;
 
 fn gpu() -> Option<GpuRenderer> {
-    match GpuRenderer::new_headless() {
-        Ok(r) => Some(r),
-        Err(e) if std::env::var_os("KINETICA_SKIP_GPU").is_some() => {
-            eprintln!("SKIPPING GPU test (KINETICA_SKIP_GPU set): {e}");
-            None
-        }
-        Err(e) => panic!("no GPU adapter ({e}); install mesa-vulkan-drivers"),
-    }
+    GpuRenderer::new_headless_or_skip("GPU upload test")
 }
 
 fn same_as_cpu(stage: &Stage, gpu_image: &image::RgbaImage) {

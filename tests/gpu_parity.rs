@@ -68,17 +68,7 @@ fn out_dir() -> PathBuf {
 }
 
 fn renderer() -> Option<GpuRenderer> {
-    match GpuRenderer::new_headless() {
-        Ok(r) => Some(r),
-        Err(e) if std::env::var_os("KINETICA_SKIP_GPU").is_some() => {
-            eprintln!("SKIPPING GPU parity (KINETICA_SKIP_GPU set): {e}");
-            None
-        }
-        Err(e) => panic!(
-            "GPU parity needs an adapter and found none: {e}\n\
-             install mesa-vulkan-drivers (lavapipe) or set KINETICA_SKIP_GPU=1 to skip"
-        ),
-    }
+    GpuRenderer::new_headless_or_skip("GPU parity")
 }
 
 #[test]

@@ -247,31 +247,19 @@ fn scripts_and_files_that_fail_are_runtime_errors() {
 mod gpu {
     use super::*;
 
-    /// The GPU/CPU parity check of `tests/gpu_parity.rs` (root package): `interior` allows 3
-    /// levels per channel except on `interior_budget` anti-aliased edge pixels; `shape` allows
-    /// [`SHAPE_CHANNEL`] levels (4× MSAA's coverage steps against tiny-skia's analytic coverage)
-    /// except on `shape_budget` pixels. A lost shape, cap or fill rule fails `shape`; a wrong
-    /// colour, gradient or colour transform fails `interior`.
+    /// The GPU/CPU parity check of the root package's parity test
+    /// ([`kinetica_render::parity`]): a lost shape, cap or fill rule fails its shape check; a
+    /// wrong colour, gradient or colour transform fails its interior check.
     fn assert_parity(
         what: &str,
         cpu: &image::RgbaImage,
         gpu: &image::RgbaImage,
         (interior_budget, shape_budget): (usize, usize),
     ) {
-        use kinetica_render::{Tolerance, compare};
-        let interior = compare(cpu, gpu, Tolerance::new(3, interior_budget));
-        let shape = compare(cpu, gpu, Tolerance::new(SHAPE_CHANNEL, shape_budget));
-        eprintln!(
-            "{what}: interior outliers {} / {interior_budget}, shape outliers {} / {shape_budget}",
-            interior.outliers, shape.outliers
-        );
-        assert!(interior.passed, "{what}: GPU differs from CPU inside shapes: {interior}");
-        assert!(shape.passed, "{what}: GPU differs from CPU in shapes: {shape}");
+        let check = kinetica_render::parity(cpu, gpu, interior_budget, shape_budget);
+        eprintln!("{what}: {check}");
+        assert!(check.passed(), "{what}: GPU differs from CPU: {check}");
     }
-
-    /// Largest channel difference the shape check allows on an edge pixel (as the root
-    /// package's parity test).
-    const SHAPE_CHANNEL: u8 = 72;
 
     /// Runs `render --backend gpu` in-process; `None` (skipped) only when there is no adapter
     /// and `KINETICA_SKIP_GPU` is set, so a machine without a driver fails loudly otherwise.
@@ -345,7 +333,7 @@ mod gpu {
             let shape = kinetica_render::compare(
                 c.buffer(),
                 g.buffer(),
-                kinetica_render::Tolerance::new(SHAPE_CHANNEL, 16),
+                kinetica_render::Tolerance::new(kinetica_render::compare::PARITY_SHAPE_CHANNEL, 16),
             );
             eprintln!("GIF frame {i}: shape outliers {}", shape.outliers);
             assert!(shape.passed, "GIF frame {i}: {shape}");

@@ -111,6 +111,26 @@ impl GpuRenderer {
         Ok(GpuRenderer::from_gpu(gpu, HEADLESS_FORMAT, true))
     }
 
+    /// A headless renderer for a test suite that needs an adapter: `None` (with a line on
+    /// stderr naming `what` is skipped) only when there is none and `KINETICA_SKIP_GPU` is
+    /// set, so a machine without drivers fails loudly instead of passing silently.
+    ///
+    /// # Panics
+    /// When no renderer can be made and `KINETICA_SKIP_GPU` is not set.
+    pub fn new_headless_or_skip(what: &str) -> Option<GpuRenderer> {
+        match GpuRenderer::new_headless() {
+            Ok(r) => Some(r),
+            Err(e) if std::env::var_os("KINETICA_SKIP_GPU").is_some() => {
+                eprintln!("SKIPPING {what} (KINETICA_SKIP_GPU set): {e}");
+                None
+            }
+            Err(e) => panic!(
+                "{what} needs a GPU adapter and found none: {e}\n\
+                 install mesa-vulkan-drivers (lavapipe) or set KINETICA_SKIP_GPU=1 to skip"
+            ),
+        }
+    }
+
     /// A renderer on the host's device and queue (e.g. egui-wgpu's), drawing into views of
     /// `format` with [`render_to_view`](Self::render_to_view). [`render`](Self::render) still
     /// works and reads back through its own texture.
