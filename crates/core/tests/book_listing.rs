@@ -8,7 +8,7 @@ use kinetica_core::{Demo, ObjectId, Player};
 
 /// A ball that falls and bounces; drag it with the mouse, throw it, SPACE stops it.
 struct Bouncer {
-    ball: Option<ObjectId>,
+    ball: ObjectId,
     vx: f64,
     vy: f64,
     old: (f64, f64),
@@ -21,13 +21,8 @@ const BOUNCE: f64 = -0.7;
 const RADIUS: f64 = 40.0;
 
 impl Bouncer {
-    fn new() -> Self {
-        Bouncer { ball: None, vx: 0.0, vy: 0.0, old: (0.0, 0.0), dragging: false, log: Vec::new() }
-    }
-}
-
-impl Demo for Bouncer {
-    fn init(&mut self, stage: &mut Stage<Self>) -> ListenerResult {
+    /// The document class's constructor: builds the scene, then the state, in one step.
+    fn new(stage: &mut Stage<Self>) -> Result<Self, Box<dyn std::error::Error>> {
         stage.set_pixel_snap(kinetica_core::display::PixelSnap::Exact);
         let ball = stage.create_sprite();
         let g = stage.get_mut(ball)?.graphics_mut();
@@ -37,23 +32,23 @@ impl Demo for Bouncer {
         stage.get_mut(ball)?.set_position(275.0, 100.0);
         let root = stage.root();
         stage.add_child(root, ball)?;
-        self.ball = Some(ball);
 
         // An ordinary listener: `me` is this Bouncer, `stage` the stage, at the same time.
         stage.add_event_listener(ball, EventType::MouseDown, |me: &mut Bouncer, stage, _e| {
-            let ball = me.ball.ok_or("no ball")?;
-            stage.start_drag(ball, false, None)?;
+            stage.start_drag(me.ball, false, None)?;
             me.dragging = true;
-            let o = stage.get(ball)?;
+            let o = stage.get(me.ball)?;
             me.old = (o.x(), o.y());
             me.log.push("press".into());
             Ok(())
         });
-        Ok(())
+        Ok(Bouncer { ball, vx: 0.0, vy: 0.0, old: (0.0, 0.0), dragging: false, log: Vec::new() })
     }
+}
 
+impl Demo for Bouncer {
     fn enter_frame(&mut self, stage: &mut Stage<Self>) -> ListenerResult {
-        let ball = self.ball.ok_or("no ball")?;
+        let ball = self.ball;
         let bottom = stage.stage_height();
         let o = stage.get_mut(ball)?;
         if self.dragging {
@@ -94,8 +89,8 @@ impl Demo for Bouncer {
 
 #[test]
 fn a_demo_reads_like_the_book() {
-    let mut player = Player::new(Bouncer::new(), Stage::new(550.0, 400.0)).unwrap();
-    let ball = player.demo.ball.unwrap();
+    let mut player = Player::new(Stage::new(550.0, 400.0), Bouncer::new).unwrap();
+    let ball = player.demo.ball;
 
     // Falls: y_n = 100 + 0.5·n(n+1)/2 for the first frames.
     player.run_frames(4);

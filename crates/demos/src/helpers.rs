@@ -7,9 +7,8 @@ use kinetica_core::motion::Body;
 use kinetica_core::{DisplayError, Graphics, ObjectId, Stage};
 
 /// The book's `Ball`: a filled circle sprite centred on its registration point, with the
-/// velocity and mass the later chapters add. `Default` is a placeholder whose id is stale
-/// (every stage call on it is an `Err`) until a demo's `init` replaces it.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+/// velocity and mass the later chapters add.
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Ball {
     /// The sprite.
     pub id: ObjectId,
@@ -79,6 +78,13 @@ impl Ball {
     /// The half-size for edge tests: (radius, radius).
     pub fn half(&self) -> Point {
         Point::new(self.radius, self.radius)
+    }
+
+    /// Its velocity as an overlay at the sprite's position (none if the sprite is gone).
+    pub fn overlays<S>(&self, stage: &Stage<S>) -> Vec<crate::Overlay> {
+        self.pos(stage)
+            .map(|at| vec![crate::Overlay::Velocity { at, velocity: self.vel }])
+            .unwrap_or_default()
     }
 }
 

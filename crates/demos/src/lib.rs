@@ -1,10 +1,12 @@
 //! The demos of *Foundation ActionScript 3.0 Animation: Making Things Move!*, ported to
 //! Kinetica, and the registry the sandbox and the CLI run them through.
 //!
-//! - [`registry`]: the catalog ([`catalog`], [`find`], [`closest_ids`]), what a demo
-//!   declares ([`DemoInfo`], [`ParamSpec`], [`InputKind`]) and a running demo behind the
+//! - [`registry`]: how a demo is written ([`BookDemo`], [`Variant`], [`DemoInfo`]), the
+//!   catalog ([`catalog`], [`find`], [`closest_ids`]) and a running demo behind the
 //!   object-safe [`RunningDemo`] trait.
-//! - [`helpers`]: the book's helper classes (Ball, Arrow, …).
+//! - [`params`]: typed parameters bound to a demo's fields ([`params!`], [`ParamSpec`]).
+//! - [`helpers`]: the book's helper classes (Ball, Arrow, …); [`slider`]: its on-stage
+//!   `SimpleSlider`.
 //! - [`chapters`]: the demos, one module per chapter, one type per demo.
 //!
 //! Every demo runs on a stage with [`PixelSnap::Exact`](kinetica_core::display::PixelSnap)
@@ -12,12 +14,15 @@
 
 pub mod chapters;
 pub mod helpers;
+pub mod params;
 pub mod registry;
+pub mod slider;
 
 pub use kinetica_core as core;
+pub use params::{Param, ParamSpec, ParamValue, Params};
 pub use registry::{
-    BookDemo, DemoEntry, DemoError, DemoInfo, InputKind, Overlay, ParamSpec, RunningDemo, catalog,
-    closest_ids, find, lookup, start,
+    BookDemo, DemoEntry, DemoError, DemoInfo, DemoResult, InputKind, Overlay, Run, RunningDemo,
+    Variant, catalog, closest_ids, find, lookup, start, start_variant,
 };
 
 use chapters::*;

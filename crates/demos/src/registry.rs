@@ -1,26 +1,81 @@
-//! The demo registry: static descriptions of every demo ([`DemoInfo`]) and a running demo
-//! behind one object-safe trait ([`RunningDemo`]), so the sandbox and the CLI drive any demo
-//! the same way whatever its state type.
+//! The demo registry: what a demo declares ([`BookDemo`], [`Variant`], [`DemoInfo`]), the
+//! catalog ([`catalog`], [`find`], [`closest_ids`]) and a running demo behind one object-safe
+//! trait ([`RunningDemo`]), so the sandbox and the CLI drive any demo the same way whatever
+//! its state type.
+//!
+//! # Writing a demo
+//!
+//! A demo is one type and one impl: its catalog entry, its parameter struct (declared with
+//! [`params!`](crate::params!), `()` for none), a constructor that builds the scene on the
+//! stage and returns the finished state, and the per-frame and input hooks of the book's
+//! document class:
+//!
+//! ```
+//! use kinetica_demos::{BookDemo, DemoInfo, DemoResult, helpers::Ball};
+//! use kinetica_demos::core::{Stage, stage::ListenerResult};
+//!
+//! kinetica_demos::params! {
+//!     /// The listing's constants.
+//!     pub struct SlideParams {
+//!         /// Pixels per frame.
+//!         pub vx: f64 = 5.0 => live("Velocity x", -20.0, 20.0, 0.5);
+//!     }
+//! }
+//!
+//! /// A ball sliding right.
+//! pub struct Slide { ball: Ball, p: SlideParams }
+//!
+//! impl BookDemo for Slide {
+//!     const INFO: &'static DemoInfo = &DemoInfo::new("ch05-slide", "Slide", 5, "A ball slides");
+//!     type Params = SlideParams;
+//!     fn new(stage: &mut Stage<Self>, p: SlideParams) -> DemoResult<Self> {
+//!         Ok(Slide { ball: Ball::new(stage, 40.0, 0xFF0000)?.at(stage, 50.0, 100.0)?, p })
+//!     }
+//!     fn params_mut(&mut self) -> Option<&mut SlideParams> {
+//!         Some(&mut self.p)
+//!     }
+//!     fn enter_frame(&mut self, stage: &mut Stage<Self>) -> ListenerResult {
+//!         let b = stage.get_mut(self.ball.id)?;
+//!         b.set_x(b.x() + self.p.vx);
+//!         Ok(())
+//!     }
+//! }
+//!
+//! let mut run = kinetica_demos::start::<Slide>(1).unwrap();
+//! run.run_frames(2);
+//! assert_eq!(run.stage.get(run.demo.ball.id).unwrap().x(), 60.0);
+//! ```
+//!
+//! A [`Variant`] is the same code with other parameter values under its own id.
 //!
 //! # The contract
 //!
 //! - [`catalog`] lists every demo in book order; [`find`] looks one up by its id (exactly the
 //!   id in `spec/demos.md`); [`closest_ids`] suggests ids for a typo.
 //! - [`DemoEntry::create`] starts a demo with a seed: the stage is built with the demo's size,
-//!   background and frame rate, its RNG seeded, parameters at their defaults, and the demo's
-//!   `init` run. Positions are exact (`PixelSnap::Exact`), not twips, so the spec's
-//!   numbers hold exactly. Nothing has advanced yet: `frame() == 0` is the initial state.
+//!   background and frame rate, its RNG seeded, the virtual mouse at the stage centre (see
+//!   below), and the demo constructed with its parameter values. Positions are exact
+//!   (`PixelSnap::Exact`), not twips, so the spec's numbers hold exactly. Nothing has
+//!   advanced yet: `frame() == 0` is the initial state.
+//! - **The starting mouse.** Every demo starts with the virtual mouse at the stage centre,
+//!   as if the reader's pointer rested over the middle of the stage. Flash reports (0, 0)
+//!   until the pointer first moves, which makes mouse-driven demos lurch at start (a 3D
+//!   model spinning at full speed, a line tilted 27°); from the centre they start at rest.
+//!   Input scripts that move the mouse on frame 1 see no difference.
 //! - Input is queued in stage pixels and dispatched at the start of the next
 //!   [`advance_frame`](RunningDemo::advance_frame), exactly like the stage's own raw input
 //!   API and the input-script format ([`InputScript`]).
-//! - Parameters are validated against their [`ParamSpec`]: unknown names, NaN/infinite values
-//!   and values outside `[min, max]` are an `Err` and change nothing. A parameter marked
-//!   [`restarts`](ParamSpec::restarts) (a count, a start position) restarts the demo with the
-//!   same seed; the others apply live from the next frame.
+//! - Parameters are validated against their [`ParamSpec`]: unknown names, NaN/infinite
+//!   values, values outside `[min, max]` and fractions for whole-number fields are an `Err`
+//!   and change nothing. A parameter marked [`restarts`](ParamSpec::restarts) (a count, a
+//!   start position) restarts the demo with the same seed; the others apply live from the
+//!   next frame. An on-stage [`SimpleSlider`](crate::slider::SimpleSlider) writes the same
+//!   field, so [`param`](RunningDemo::param) reads what the reader dragged.
 //! - [`reset`](RunningDemo::reset) rebuilds the demo from scratch with a seed, keeping the
 //!   current parameter values. Same seed, same parameters, same input: same pixels.
 //! - [`take_trace`](RunningDemo::take_trace) drains the lines the demo `trace`d (Flash's
-//!   number formatting, see [`kinetica_core::trace`](mod@kinetica_core::trace)).
+//!   number formatting, see [`kinetica_core::trace`](mod@kinetica_core::trace)), and
+//!   [`take_errors`](RunningDemo::take_errors) the errors its listeners returned.
 //! - [`overlays`](RunningDemo::overlays) gives optional debug shapes the demo knows about
 //!   (velocity vectors, the line a ball bounces on); bounds boxes the sandbox computes itself
 //!   from the render list.
@@ -35,10 +90,12 @@
 //! assert!(!list.items.is_empty());
 //! ```
 
+use crate::params::{ParamSpec, Params};
 use kinetica_core::display::PixelSnap;
+use kinetica_core::events::Event;
 use kinetica_core::geom::Point;
-use kinetica_core::stage::{InputScript, RawInput};
-use kinetica_core::{Demo, Player, RenderList, Stage};
+use kinetica_core::stage::{InputScript, ListenerResult, RawInput, attach};
+use kinetica_core::{RenderList, Stage};
 use std::fmt;
 
 /// Which input devices a demo reads, for the sandbox's hints and focus handling.
@@ -72,67 +129,9 @@ impl fmt::Display for InputKind {
     }
 }
 
-/// One tweakable number of a demo (a spring constant, a count …), shown as a slider.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ParamSpec {
-    /// Identifier used by `set_param` and the CLI's `--set NAME=VALUE`.
-    pub name: &'static str,
-    /// Human label for the slider.
-    pub label: &'static str,
-    /// Smallest allowed value.
-    pub min: f64,
-    /// Largest allowed value.
-    pub max: f64,
-    /// The book's value.
-    pub default: f64,
-    /// Slider step (1 for counts).
-    pub step: f64,
-    /// Whether changing it restarts the demo (counts, start positions) instead of applying
-    /// live.
-    pub restarts: bool,
-}
-
-impl ParamSpec {
-    /// A live parameter.
-    pub const fn new(
-        name: &'static str,
-        label: &'static str,
-        min: f64,
-        max: f64,
-        default: f64,
-        step: f64,
-    ) -> Self {
-        ParamSpec { name, label, min, max, default, step, restarts: false }
-    }
-
-    /// The same parameter, marked as needing a restart to take effect.
-    pub const fn restarting(mut self) -> Self {
-        self.restarts = true;
-        self
-    }
-
-    /// Checks `value` against this spec.
-    ///
-    /// # Errors
-    /// [`DemoError::NotFinite`] or [`DemoError::OutOfRange`].
-    pub fn check(&self, value: f64) -> Result<(), DemoError> {
-        if !value.is_finite() {
-            return Err(DemoError::NotFinite { name: self.name, value });
-        }
-        if value < self.min || value > self.max {
-            return Err(DemoError::OutOfRange {
-                name: self.name,
-                value,
-                min: self.min,
-                max: self.max,
-            });
-        }
-        Ok(())
-    }
-}
-
 /// What the catalog says about a demo: everything the sandbox shows before running it.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct DemoInfo {
     /// The id from `spec/demos.md`, e.g. `ch05-ship-sim`.
     pub id: &'static str,
@@ -154,12 +153,10 @@ pub struct DemoInfo {
     pub background: u32,
     /// Frames per second.
     pub frame_rate: f64,
-    /// Tweakable parameters.
-    pub params: &'static [ParamSpec],
 }
 
 impl DemoInfo {
-    /// A demo on the default stage (550×400, white, 30 fps), no input, no parameters.
+    /// A demo on the default stage (550×400, white, 30 fps) that reads no input.
     pub const fn new(
         id: &'static str,
         name: &'static str,
@@ -177,44 +174,49 @@ impl DemoInfo {
             height: 400.0,
             background: 0xFFFFFF,
             frame_rate: 30.0,
-            params: &[],
         }
     }
     /// With the input it reads and a hint.
+    #[must_use]
     pub const fn input(mut self, input: InputKind, hint: &'static str) -> Self {
         self.input = input;
         self.input_hint = hint;
         self
     }
+    /// Reads the pointer: [`input`](Self::input) with [`InputKind::Mouse`].
+    #[must_use]
+    pub const fn mouse(self, hint: &'static str) -> Self {
+        self.input(InputKind::Mouse, hint)
+    }
+    /// Reads keys: [`input`](Self::input) with [`InputKind::Keyboard`].
+    #[must_use]
+    pub const fn keys(self, hint: &'static str) -> Self {
+        self.input(InputKind::Keyboard, hint)
+    }
     /// With a background colour.
+    #[must_use]
     pub const fn background(mut self, rgb: u32) -> Self {
         self.background = rgb;
         self
     }
     /// With a stage size.
+    #[must_use]
     pub const fn size(mut self, width: f64, height: f64) -> Self {
         self.width = width;
         self.height = height;
         self
     }
     /// With a frame rate.
+    #[must_use]
     pub const fn frame_rate(mut self, fps: f64) -> Self {
         self.frame_rate = fps;
         self
-    }
-    /// With parameters.
-    pub const fn params(mut self, params: &'static [ParamSpec]) -> Self {
-        self.params = params;
-        self
-    }
-    /// The spec of parameter `name`.
-    pub fn param(&self, name: &str) -> Option<&'static ParamSpec> {
-        self.params.iter().find(|p| p.name == name)
     }
 }
 
 /// Why a registry call failed.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub enum DemoError {
     /// No demo has this id.
     UnknownDemo {
@@ -250,7 +252,14 @@ pub enum DemoError {
         /// Its maximum.
         max: f64,
     },
-    /// The demo's `init` failed (a bug in the demo).
+    /// A fraction for a count or a flag.
+    NotWhole {
+        /// The parameter.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// The demo's constructor failed (a bug in the demo).
     Init {
         /// The demo.
         demo: &'static str,
@@ -281,6 +290,9 @@ impl fmt::Display for DemoError {
             }
             DemoError::OutOfRange { name, value, min, max } => {
                 write!(f, "parameter {name} = {value} is outside its range [{min}, {max}]")
+            }
+            DemoError::NotWhole { name, value } => {
+                write!(f, "parameter {name} takes whole numbers, got {value}")
             }
             DemoError::Init { demo, message } => {
                 write!(f, "demo {demo} failed to start: {message}")
@@ -322,6 +334,11 @@ pub trait RunningDemo {
     fn info(&self) -> &'static DemoInfo;
     /// One frame: queued input, then the demo's ENTER_FRAME work, then timers.
     fn advance_frame(&mut self);
+    /// [`advance_frame`](Self::advance_frame), calling `on_update` with the stage's render
+    /// list each time a listener asked for an early redraw
+    /// ([`Stage::update_after_event`], Flash's `updateAfterEvent()`), in the state of that
+    /// moment. A host draws those lists too: an extra GIF frame, a screen refresh.
+    fn advance_frame_with(&mut self, on_update: &mut dyn FnMut(RenderList<'_>));
     /// Frames advanced since the start or the last reset (0 = the initial state).
     fn frame(&self) -> u64;
     /// The visible tree in paint order, for a renderer.
@@ -338,18 +355,24 @@ pub trait RunningDemo {
     /// Replays `script` up to and including frame `last_frame` (see
     /// [`Stage::run_script`]); frames count from the start of the demo.
     fn run_script(&mut self, script: &InputScript, last_frame: u64);
+    /// The demo's parameters, in slider order.
+    fn params(&self) -> Vec<ParamSpec>;
     /// Sets a parameter; see the module docs for validation and restarts.
     ///
     /// # Errors
-    /// [`DemoError::UnknownParam`], [`DemoError::NotFinite`], [`DemoError::OutOfRange`]; for
-    /// a restarting parameter also [`DemoError::Init`].
+    /// [`DemoError::UnknownParam`], [`DemoError::NotFinite`], [`DemoError::OutOfRange`],
+    /// [`DemoError::NotWhole`]; for a restarting parameter also [`DemoError::Init`].
     fn set_param(&mut self, name: &str, value: f64) -> Result<(), DemoError>;
-    /// The current value of a parameter, `None` for an unknown name.
+    /// The current value of a parameter (as the demo sees it, after an on-stage slider's
+    /// drag too), `None` for an unknown name.
     fn param(&self, name: &str) -> Option<f64>;
+    /// The value a parameter starts with in this demo (a variant's own, or the book's),
+    /// `None` for an unknown name.
+    fn param_default(&self, name: &str) -> Option<f64>;
     /// Rebuilds the demo from scratch with `seed`, keeping parameter values.
     ///
     /// # Errors
-    /// [`DemoError::Init`] if the demo's init fails (a bug).
+    /// [`DemoError::Init`] if the demo's constructor fails (a bug).
     fn reset(&mut self, seed: u64) -> Result<(), DemoError>;
     /// The seed of the current run.
     fn seed(&self) -> u64;
@@ -395,15 +418,43 @@ impl fmt::Debug for dyn RunningDemo {
     }
 }
 
-/// What a demo type implements to join the catalog: a [`Demo`] plus its description, its
-/// parameters and optional overlays.
-pub trait BookDemo: Demo + Default {
+/// What a demo's constructor returns: the finished state, or why the scene could not be built
+/// (any error; `?` works on every display and stage call).
+pub type DemoResult<T> = Result<T, Box<dyn std::error::Error>>;
+
+/// A book demo: the port of one document class. See the [module docs](self) for an example.
+pub trait BookDemo: Sized + 'static {
     /// The catalog entry.
     const INFO: &'static DemoInfo;
+    /// The tweakable constants, declared with [`params!`](crate::params!); `()` for none.
+    type Params: Params;
 
-    /// Applies parameter `name` (already validated against its spec). Called for every
-    /// parameter before `init`, and again for live changes. The default ignores it.
-    fn set_param(&mut self, _name: &str, _value: f64) {}
+    /// The document class's constructor: builds the scene on `stage` (listeners may be
+    /// registered here; they get `&mut Self` once it exists) and returns the state, with
+    /// the parameter values it runs with.
+    ///
+    /// # Errors
+    /// Any error of the stage calls; the registry reports it as [`DemoError::Init`].
+    fn new(stage: &mut Stage<Self>, params: Self::Params) -> DemoResult<Self>;
+
+    /// The demo's own copy of its parameters, so live changes (the sandbox's panel, the
+    /// CLI's `--set`) reach it. Demos with parameters return `Some(&mut self.p)`; the
+    /// catalog test fails for a parameter that changes nothing.
+    fn params_mut(&mut self) -> Option<&mut Self::Params> {
+        None
+    }
+
+    /// The ENTER_FRAME handler, run every frame after the listeners registered in
+    /// [`new`](Self::new).
+    fn enter_frame(&mut self, _stage: &mut Stage<Self>) -> ListenerResult {
+        Ok(())
+    }
+
+    /// Every mouse event that reaches the stage (they bubble there), key events and RESIZE,
+    /// in the bubble phase of the stage root.
+    fn on_event(&mut self, _stage: &mut Stage<Self>, _event: &mut Event) -> ListenerResult {
+        Ok(())
+    }
 
     /// Debug shapes for the current frame.
     fn overlays(&self, _stage: &Stage<Self>) -> Vec<Overlay> {
@@ -411,110 +462,193 @@ pub trait BookDemo: Demo + Default {
     }
 }
 
-/// Runs a [`BookDemo`] behind [`RunningDemo`].
-struct Runner<D: BookDemo> {
-    player: Player<D>,
-    values: Vec<f64>,
+/// A variant: a base demo's code with other parameter values (or flags) under its own id,
+/// name and description — the book's "change this constant and see" suggestions.
+///
+/// ```
+/// use kinetica_demos::{DemoInfo, Variant, chapters::ch06::{Bouncing, BouncingParams}};
+/// /// Bouncing with a lossy wall.
+/// pub struct Bouncing07;
+/// impl Variant for Bouncing07 {
+///     type Base = Bouncing;
+///     const INFO: &'static DemoInfo = &DemoInfo::new("ch06-bouncing07", "Bouncing07", 6, "Lossy");
+///     const PARAMS: BouncingParams = BouncingParams { bounce: -0.7, ..BouncingParams::BOOK };
+/// }
+/// let run = kinetica_demos::start_variant::<Bouncing07>(1).unwrap();
+/// assert_eq!(run.demo.p.bounce, -0.7);
+/// ```
+pub trait Variant: 'static {
+    /// The demo whose code it runs.
+    type Base: BookDemo;
+    /// Its own catalog entry.
+    const INFO: &'static DemoInfo;
+    /// The parameter values it starts with.
+    const PARAMS: <Self::Base as BookDemo>::Params;
+}
+
+/// A demo running on its stage with its concrete type, so tests and games can read the
+/// demo's own state. [`start`] and [`start_variant`] make one; it is also what
+/// [`DemoEntry::create`] boxes behind [`RunningDemo`].
+#[derive(Debug)]
+pub struct Run<D: BookDemo> {
+    /// The demo's state.
+    pub demo: D,
+    /// Its stage.
+    pub stage: Stage<D>,
+    info: &'static DemoInfo,
+    defaults: D::Params,
+    values: D::Params,
     seed: u64,
 }
 
 /// Starts demo type `D` as the registry does (stage size, background, frame rate, exact
-/// positions, `seed`, every parameter at its default, `init` run) but keeps its concrete
-/// type, so tests and games can read the demo's own state.
+/// positions, the mouse at the centre, `seed`, the book's parameter values).
 ///
 /// # Errors
-/// [`DemoError::Init`] if the demo's init fails (a bug).
-pub fn start<D: BookDemo>(seed: u64) -> Result<Player<D>, DemoError> {
-    start_with(seed, &D::INFO.params.iter().map(|p| p.default).collect::<Vec<_>>())
+/// [`DemoError::Init`] if the demo's constructor fails (a bug).
+pub fn start<D: BookDemo>(seed: u64) -> Result<Run<D>, DemoError> {
+    Run::build(D::INFO, <D::Params as Params>::BOOK, <D::Params as Params>::BOOK, seed)
 }
 
-fn start_with<D: BookDemo>(seed: u64, values: &[f64]) -> Result<Player<D>, DemoError> {
-    let info = D::INFO;
-    let mut stage = Stage::new(info.width, info.height);
-    stage.set_pixel_snap(PixelSnap::Exact);
-    stage.set_background_color(info.background);
-    // Frame rates come from static catalog entries; a bad one keeps 30 fps.
-    let _ = stage.set_frame_rate(info.frame_rate);
-    stage.set_seed(seed);
-    let mut demo = D::default();
-    for (spec, &v) in info.params.iter().zip(values) {
-        demo.set_param(spec.name, v);
+/// Starts variant `V` as the registry does, with its own entry and parameter values.
+///
+/// # Errors
+/// [`DemoError::Init`] if the demo's constructor fails (a bug).
+pub fn start_variant<V: Variant>(seed: u64) -> Result<Run<V::Base>, DemoError> {
+    Run::build(V::INFO, V::PARAMS, V::PARAMS, seed)
+}
+
+impl<D: BookDemo> Run<D> {
+    fn build(
+        info: &'static DemoInfo,
+        defaults: D::Params,
+        values: D::Params,
+        seed: u64,
+    ) -> Result<Self, DemoError> {
+        let mut stage = Stage::new(info.width, info.height);
+        stage.set_pixel_snap(PixelSnap::Exact);
+        stage.set_background_color(info.background);
+        // Frame rates come from static catalog entries; a bad one keeps 30 fps.
+        let _ = stage.set_frame_rate(info.frame_rate);
+        stage.set_seed(seed);
+        stage.set_mouse_position(Point::new(info.width / 2.0, info.height / 2.0));
+        let demo = D::new(&mut stage, values)
+            .map_err(|e| DemoError::Init { demo: info.id, message: e.to_string() })?;
+        attach(&mut stage, D::enter_frame, D::on_event);
+        Ok(Run { demo, stage, info, defaults, values, seed })
     }
-    Player::new(demo, stage).map_err(|e| DemoError::Init { demo: info.id, message: e.to_string() })
-}
 
-impl<D: BookDemo> Runner<D> {
-    fn start(seed: u64, values: Vec<f64>) -> Result<Self, DemoError> {
-        Ok(Runner { player: start_with(seed, &values)?, values, seed })
+    /// One frame.
+    pub fn advance_frame(&mut self) {
+        self.stage.advance_frame(&mut self.demo);
+        self.sync_values();
+    }
+
+    /// `n` frames.
+    pub fn run_frames(&mut self, n: u64) {
+        for _ in 0..n {
+            self.advance_frame();
+        }
+    }
+
+    /// Replays `script` up to `last_frame`; see [`Stage::run_script`].
+    pub fn run_script(&mut self, script: &InputScript, last_frame: u64) {
+        while self.stage.frame() < last_frame {
+            for input in script.inputs_for(self.stage.frame() + 1) {
+                self.stage.queue_input(input);
+            }
+            self.advance_frame();
+        }
+    }
+
+    /// An on-stage slider may have moved a parameter during the frame.
+    fn sync_values(&mut self) {
+        if let Some(p) = self.demo.params_mut() {
+            self.values = *p;
+        }
+    }
+
+    fn index(&self, name: &str) -> Result<usize, DemoError> {
+        <D::Params as Params>::index(name).ok_or_else(|| DemoError::UnknownParam {
+            demo: self.info.id,
+            name: name.to_string(),
+            known: <D::Params as Params>::LIST.iter().map(|p| p.spec.name).collect(),
+        })
     }
 }
 
-impl<D: BookDemo> RunningDemo for Runner<D> {
+impl<D: BookDemo> RunningDemo for Run<D> {
     fn info(&self) -> &'static DemoInfo {
-        D::INFO
+        self.info
     }
     fn advance_frame(&mut self) {
-        self.player.advance_frame();
+        Run::advance_frame(self);
+    }
+    fn advance_frame_with(&mut self, on_update: &mut dyn FnMut(RenderList<'_>)) {
+        self.stage.advance_frame_with(&mut self.demo, &mut |stage| on_update(stage.render_list()));
+        self.sync_values();
     }
     fn frame(&self) -> u64 {
-        self.player.stage.frame()
+        self.stage.frame()
     }
     fn render_list(&self) -> RenderList<'_> {
-        self.player.stage.render_list()
+        self.stage.render_list()
     }
     fn stage_size(&self) -> (f64, f64) {
-        (self.player.stage.stage_width(), self.player.stage.stage_height())
+        (self.stage.stage_width(), self.stage.stage_height())
     }
     fn background(&self) -> u32 {
-        self.player.stage.background_color()
+        self.stage.background_color()
     }
     fn frame_rate(&self) -> f64 {
-        self.player.stage.frame_rate()
+        self.stage.frame_rate()
     }
     fn queue_input(&mut self, input: RawInput) {
-        self.player.stage.queue_input(input);
+        self.stage.queue_input(input);
     }
     fn run_script(&mut self, script: &InputScript, last_frame: u64) {
-        self.player.run_script(script, last_frame);
+        Run::run_script(self, script, last_frame);
+    }
+    fn params(&self) -> Vec<ParamSpec> {
+        <D::Params as Params>::LIST.iter().map(|p| p.spec).collect()
     }
     fn set_param(&mut self, name: &str, value: f64) -> Result<(), DemoError> {
-        let info = D::INFO;
-        let Some(i) = info.params.iter().position(|p| p.name == name) else {
-            return Err(DemoError::UnknownParam {
-                demo: info.id,
-                name: name.to_string(),
-                known: info.params.iter().map(|p| p.name).collect(),
-            });
-        };
-        let spec = &info.params[i];
-        spec.check(value)?;
-        self.values[i] = value;
-        if spec.restarts {
+        let param = <D::Params as Params>::LIST[self.index(name)?];
+        param.spec.check(value)?;
+        (param.set)(&mut self.values, value);
+        if param.spec.restarts {
             let seed = self.seed;
             self.reset(seed)
         } else {
-            self.player.demo.set_param(spec.name, value);
+            if let Some(p) = self.demo.params_mut() {
+                (param.set)(p, value);
+            }
             Ok(())
         }
     }
     fn param(&self, name: &str) -> Option<f64> {
-        D::INFO.params.iter().position(|p| p.name == name).map(|i| self.values[i])
+        let i = <D::Params as Params>::index(name)?;
+        Some((<D::Params as Params>::LIST[i].get)(&self.values))
+    }
+    fn param_default(&self, name: &str) -> Option<f64> {
+        let i = <D::Params as Params>::index(name)?;
+        Some((<D::Params as Params>::LIST[i].get)(&self.defaults))
     }
     fn reset(&mut self, seed: u64) -> Result<(), DemoError> {
-        *self = Runner::start(seed, self.values.clone())?;
+        *self = Run::build(self.info, self.defaults, self.values, seed)?;
         Ok(())
     }
     fn seed(&self) -> u64 {
         self.seed
     }
     fn take_trace(&mut self) -> Vec<String> {
-        self.player.stage.take_trace()
+        self.stage.take_trace()
     }
     fn take_errors(&mut self) -> Vec<String> {
-        self.player.stage.take_listener_errors().into_iter().map(|e| e.message).collect()
+        self.stage.take_listener_errors().into_iter().map(|e| e.message).collect()
     }
     fn overlays(&self) -> Vec<Overlay> {
-        self.player.demo.overlays(&self.player.stage)
+        self.demo.overlays(&self.stage)
     }
 }
 
@@ -523,6 +657,8 @@ impl<D: BookDemo> RunningDemo for Runner<D> {
 pub struct DemoEntry {
     /// The description.
     pub info: &'static DemoInfo,
+    /// For a variant, the entry of the demo whose code it runs.
+    pub variant_of: Option<&'static DemoInfo>,
     start: fn(u64) -> Result<Box<dyn RunningDemo>, DemoError>,
 }
 
@@ -533,20 +669,32 @@ impl fmt::Debug for DemoEntry {
 }
 
 fn start_boxed<D: BookDemo>(seed: u64) -> Result<Box<dyn RunningDemo>, DemoError> {
-    let values = D::INFO.params.iter().map(|p| p.default).collect();
-    Ok(Box::new(Runner::<D>::start(seed, values)?))
+    Ok(Box::new(start::<D>(seed)?))
+}
+
+fn start_variant_boxed<V: Variant>(seed: u64) -> Result<Box<dyn RunningDemo>, DemoError> {
+    Ok(Box::new(start_variant::<V>(seed)?))
 }
 
 impl DemoEntry {
     /// The entry for demo type `D`.
     pub const fn of<D: BookDemo>() -> DemoEntry {
-        DemoEntry { info: D::INFO, start: start_boxed::<D> }
+        DemoEntry { info: D::INFO, variant_of: None, start: start_boxed::<D> }
     }
 
-    /// Starts the demo with `seed`, parameters at their defaults, at frame 0.
+    /// The entry for variant `V`.
+    pub const fn variant<V: Variant>() -> DemoEntry {
+        DemoEntry {
+            info: V::INFO,
+            variant_of: Some(<V::Base as BookDemo>::INFO),
+            start: start_variant_boxed::<V>,
+        }
+    }
+
+    /// Starts the demo with `seed`, parameters at their starting values, at frame 0.
     ///
     /// # Errors
-    /// [`DemoError::Init`] if the demo's init fails (a bug).
+    /// [`DemoError::Init`] if the demo's constructor fails (a bug).
     pub fn create(&self, seed: u64) -> Result<Box<dyn RunningDemo>, DemoError> {
         (self.start)(seed)
     }
@@ -621,10 +769,13 @@ mod tests {
 
     #[test]
     fn param_spec_checks() {
-        let p = ParamSpec::new("g", "Gravity", 0.0, 2.0, 0.5, 0.1);
+        let p = ParamSpec::live("g", "Gravity", 0.0, 2.0, 0.1);
         assert!(p.check(0.0).is_ok() && p.check(2.0).is_ok());
         assert!(matches!(p.check(2.5), Err(DemoError::OutOfRange { .. })));
         assert!(matches!(p.check(f64::NAN), Err(DemoError::NotFinite { .. })));
         assert!(matches!(p.check(f64::NEG_INFINITY), Err(DemoError::NotFinite { .. })));
+        assert!(p.check(0.5).is_ok());
+        let n = ParamSpec::restart("n", "Count", 1.0, 10.0, 1.0).whole(true);
+        assert!(matches!(n.check(2.5), Err(DemoError::NotWhole { .. })) && n.check(2.0).is_ok());
     }
 }

@@ -1,8 +1,16 @@
 //! The registry's contract: ids, parameters, errors, reproducibility.
 
-use kinetica_demos::{DemoError, InputKind, catalog, closest_ids, find, lookup};
+use kinetica_core::stage::InputScript;
+use kinetica_demos::{DemoError, InputKind, RunningDemo, catalog, closest_ids, find, lookup};
 use kinetica_render::CpuRenderer;
 use std::collections::HashSet;
+
+// The golden cases' seeds and input scripts drive the parameter check; their tolerances are
+// for the golden test.
+#[allow(dead_code)]
+#[path = "golden/table.rs"]
+mod table;
+use table::GOLDENS;
 
 #[test]
 fn every_id_is_in_the_spec_index_and_unique() {
@@ -32,18 +40,18 @@ fn catalog_is_in_book_order() {
 #[test]
 fn parameter_defaults_lie_inside_their_ranges() {
     for e in catalog() {
-        let mut names = HashSet::new();
-        for p in e.info.params {
-            assert!(names.insert(p.name), "{}: duplicate parameter {}", e.info.id, p.name);
-            assert!(p.min <= p.default && p.default <= p.max, "{}: {}", e.info.id, p.name);
-            assert!(p.step > 0.0 && p.step <= p.max - p.min, "{}: {}", e.info.id, p.name);
-            assert!(p.check(p.default).is_ok());
-        }
         let demo = e.create(1).unwrap();
-        for p in e.info.params {
-            assert_eq!(demo.param(p.name), Some(p.default), "{}: {}", e.info.id, p.name);
+        let mut names = HashSet::new();
+        for p in demo.params() {
+            assert!(names.insert(p.name), "{}: duplicate parameter {}", e.info.id, p.name);
+            let default = demo.param_default(p.name).unwrap();
+            assert!(p.min <= default && default <= p.max, "{}: {}", e.info.id, p.name);
+            assert!(p.step > 0.0 && p.step <= p.max - p.min, "{}: {}", e.info.id, p.name);
+            assert!(p.check(default).is_ok());
+            assert_eq!(demo.param(p.name), Some(default), "{}: {}", e.info.id, p.name);
         }
         assert_eq!(demo.param("no-such-parameter"), None);
+        assert_eq!(demo.param_default("no-such-parameter"), None);
     }
 }
 
@@ -54,10 +62,17 @@ fn set_param_rejects_bad_input_and_changes_nothing() {
         let err = demo.set_param("no-such-parameter", 1.0).unwrap_err();
         assert!(matches!(err, DemoError::UnknownParam { .. }));
         assert!(err.to_string().contains("no-such-parameter"), "{err}");
-        for p in e.info.params {
+        for p in demo.params() {
+            let default = demo.param_default(p.name);
             for bad in [f64::NAN, f64::INFINITY, p.max + 1.0, p.min - 1.0] {
                 assert!(demo.set_param(p.name, bad).is_err(), "{}: {} = {bad}", e.info.id, p.name);
-                assert_eq!(demo.param(p.name), Some(p.default));
+                assert_eq!(demo.param(p.name), default);
+            }
+            if p.whole {
+                assert!(matches!(
+                    demo.set_param(p.name, p.min + 0.5),
+                    Err(DemoError::NotWhole { .. })
+                ));
             }
             demo.set_param(p.name, p.max).unwrap();
             assert_eq!(demo.param(p.name), Some(p.max));
@@ -68,6 +83,69 @@ fn set_param_rejects_bad_input_and_changes_nothing() {
     assert_eq!(msg, "parameter vx = 99 is outside its range [-20, 20]");
     let msg = demo.set_param("vx", f64::NAN).unwrap_err().to_string();
     assert_eq!(msg, "parameter vx must be a finite number, got NaN");
+    let mut demo = find("ch06-fountain").unwrap().create(0).unwrap();
+    let msg = demo.set_param("count", 2.5).unwrap_err().to_string();
+    assert_eq!(msg, "parameter count takes whole numbers, got 2.5");
+}
+
+/// What a reader sees of a demo, or would once it is back on stage: every object's world
+/// matrix, colour transform, filters and drawing (off-stage ones too), the pixels and the
+/// trace. Graphics and bitmap versions are left out: they are unique per process.
+fn seen(demo: &mut dyn RunningDemo) -> (String, Vec<u8>, Vec<String>) {
+    use kinetica_core::render_list::RenderContent;
+    use std::fmt::Write;
+    let mut items = String::new();
+    for item in &demo.render_list().items {
+        let _ = write!(items, "{:?} {:?} {:?} ", item.matrix, item.color_transform, item.filters);
+        let _ = match item.content {
+            RenderContent::Graphics { graphics, .. } => writeln!(items, "{:?}", graphics.paths()),
+            RenderContent::Bitmap(_) => writeln!(items, "bitmap"),
+            RenderContent::Text(text) => writeln!(items, "{:?}", text.text()),
+        };
+    }
+    (items, pixels(demo), demo.take_trace())
+}
+
+/// Runs `id`'s golden case (seed and input script, at least 150 frames) with parameter
+/// `set` changed before the first frame.
+fn run_golden_case(id: &str, set: Option<(&str, f64)>) -> (String, Vec<u8>, Vec<String>) {
+    let g = GOLDENS.iter().find(|g| g.id == id).expect("every demo has a golden case");
+    let mut demo = find(id).unwrap().create(g.seed).unwrap();
+    if let Some((name, value)) = set {
+        demo.set_param(name, value).unwrap();
+    }
+    let script = InputScript::parse(g.script).unwrap();
+    demo.run_script(&script, g.frames.max(150));
+    assert!(demo.take_errors().is_empty(), "{id}: listener errors");
+    seen(demo.as_mut())
+}
+
+/// The typed-parameter contract: every parameter of every demo, set to its minimum or its
+/// maximum, changes what the demo shows over its golden case; a restarting one restarts.
+/// A parameter whose binding is wired to nothing (or whose field the demo never reads)
+/// fails here.
+#[test]
+fn every_parameter_changes_what_the_demo_does() {
+    for e in catalog() {
+        let id = e.info.id;
+        let probe = e.create(1).unwrap();
+        let base = run_golden_case(id, None);
+        assert!(run_golden_case(id, None) == base, "{id}: the same run must look the same");
+        for p in probe.params() {
+            let default = probe.param_default(p.name).unwrap();
+            let changed = [p.min, p.max]
+                .into_iter()
+                .filter(|&v| v != default)
+                .any(|v| run_golden_case(id, Some((p.name, v))) != base);
+            assert!(changed, "{id}: parameter {} at its min or max changes nothing", p.name);
+            if p.restarts {
+                let mut demo = e.create(1).unwrap();
+                demo.advance_frame();
+                demo.set_param(p.name, if p.max != default { p.max } else { p.min }).unwrap();
+                assert_eq!(demo.frame(), 0, "{id}: {} restarts the demo", p.name);
+            }
+        }
+    }
 }
 
 #[test]
@@ -79,7 +157,7 @@ fn unknown_ids_get_suggestions() {
     assert!(find("").is_none());
 }
 
-fn pixels(demo: &dyn kinetica_demos::RunningDemo) -> Vec<u8> {
+fn pixels(demo: &dyn RunningDemo) -> Vec<u8> {
     CpuRenderer::new().render(&demo.render_list()).unwrap().into_raw()
 }
 
@@ -164,7 +242,7 @@ fn input_kinds_match_the_spec_index() {
         ("ch02-reparenting", Mouse),
         ("ch05-ship-sim", Keyboard),
         ("ch06-fountain", None),
-        ("ch13-real-walk", None),
+        ("ch13-real-walk", Mouse),
         ("ch16-cube-move-center", Both),
     ];
     for (id, kind) in expect {

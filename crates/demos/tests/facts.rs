@@ -1,11 +1,11 @@
 //! Each demo against the spec's testable facts (ids cited), through its concrete state.
 //! Input is queued the way a window or a script delivers it, then frames advance.
 
-use kinetica_core::events::Keyboard;
+use kinetica_core::events::{EventType, Keyboard};
 use kinetica_core::geom::Point;
 use kinetica_core::motion::Body;
 use kinetica_core::stage::RawInput;
-use kinetica_core::{Demo, Player};
+use kinetica_demos::Run as Player;
 use kinetica_demos::chapters::*;
 use kinetica_demos::{BookDemo, start};
 use kinetica_render::CpuRenderer;
@@ -14,19 +14,19 @@ fn player<D: BookDemo>(seed: u64) -> Player<D> {
     start::<D>(seed).expect("demo starts")
 }
 
-fn key_down<D: Demo>(p: &mut Player<D>, key_code: u32) {
+fn key_down<D: BookDemo>(p: &mut Player<D>, key_code: u32) {
     p.stage.queue_input(RawInput::KeyDown { key_code, char_code: 0 });
 }
 
-fn key_up<D: Demo>(p: &mut Player<D>, key_code: u32) {
+fn key_up<D: BookDemo>(p: &mut Player<D>, key_code: u32) {
     p.stage.queue_input(RawInput::KeyUp { key_code, char_code: 0 });
 }
 
-fn pointer<D: Demo>(p: &mut Player<D>, x: f64, y: f64) {
+fn pointer<D: BookDemo>(p: &mut Player<D>, x: f64, y: f64) {
     p.stage.queue_input(RawInput::PointerMove { x, y });
 }
 
-fn pos<D: Demo>(p: &Player<D>, id: kinetica_core::ObjectId) -> Point {
+fn pos<D: BookDemo>(p: &Player<D>, id: kinetica_core::ObjectId) -> Point {
     let o = p.stage.get(id).unwrap();
     Point::new(o.x(), o.y())
 }
@@ -35,7 +35,7 @@ fn near(a: f64, b: f64, tol: f64) -> bool {
     (a - b).abs() <= tol
 }
 
-fn pixel<D: Demo>(p: &Player<D>, x: u32, y: u32) -> [u8; 4] {
+fn pixel<D: BookDemo>(p: &Player<D>, x: u32, y: u32) -> [u8; 4] {
     CpuRenderer::new().render(&p.stage.render_list()).unwrap().get_pixel(x, y).0
 }
 
@@ -171,7 +171,7 @@ fn bouncing_off_the_right_wall() {
     // ch05-08 §5.3: x = 520, vx = 5 → x = 510, vx = −5 (bounce −1) or −3.5 (−0.7).
     for (bounce, vx) in [(-1.0, -5.0), (-0.7, -3.5)] {
         let mut p = player::<ch06::Bouncing>(1);
-        p.demo.set_param("bounce", bounce);
+        p.demo.p.bounce = bounce;
         p.stage.get_mut(p.demo.ball.id).unwrap().set_position(520.0, 200.0);
         p.demo.ball.vel = Point::new(5.0, 0.0);
         p.advance_frame();
@@ -277,26 +277,26 @@ fn node_garden_pair_springs_and_fades() {
 fn real_walk_falls_then_lands_on_frame_45() {
     // ch13-14-18-19 §5.6
     let mut p = player::<ch13::RealWalk>(0);
-    let thigh = |p: &Player<ch13::RealWalk>| p.demo.walker.as_ref().unwrap().legs[0].thigh;
+    let thigh = |p: &Player<ch13::RealWalk>| p.demo.walker.legs[0].thigh;
     p.advance_frame();
-    assert!(near(p.demo.walker.as_ref().unwrap().vy, 0.2, 1e-12));
+    assert!(near(p.demo.walker.vy, 0.2, 1e-12));
     assert!(near(thigh(&p).y, 100.2, 1e-12) && thigh(&p).x == 200.0);
     p.advance_frame();
     assert!(near(thigh(&p).y, 100.6, 1e-12));
     assert_eq!(pos(&p, p.demo.ids[0]), Point::new(thigh(&p).x, thigh(&p).y), "sprite follows");
     p.run_frames(42);
-    assert_eq!(p.demo.walker.as_ref().unwrap().vx, 0.0, "no contact before frame 45");
+    assert_eq!(p.demo.walker.vx, 0.0, "no contact before frame 45");
     p.advance_frame();
-    assert_ne!(p.demo.walker.as_ref().unwrap().vx, 0.0, "first contact on frame 45");
+    assert_ne!(p.demo.walker.vx, 0.0, "first contact on frame 45");
     p.run_frames(5);
-    let w = p.demo.walker.as_ref().unwrap();
+    let w = p.demo.walker;
     assert!(near(w.vx, 5.9940, 1e-3) && near(w.vy, -2.0018, 1e-3), "frame 50: {} {}", w.vx, w.vy);
 }
 
 #[test]
 fn real_walk_sliders_are_parameters() {
     let mut demo = kinetica_demos::find("ch13-real-walk").unwrap().create(0).unwrap();
-    let names: Vec<&str> = demo.info().params.iter().map(|p| p.name).collect();
+    let names: Vec<&str> = demo.params().iter().map(|p| p.name).collect();
     assert_eq!(
         names,
         ["speed", "thigh_range", "thigh_base", "calf_range", "calf_offset", "gravity"]
@@ -309,10 +309,64 @@ fn real_walk_sliders_are_parameters() {
 }
 
 #[test]
+fn simple_slider_drags_its_parameter_and_follows_the_panel() {
+    use kinetica_demos::slider::HANDLE_RANGE;
+    let mut p = player::<ch13::RealWalk>(0);
+    let speed = p.demo.sliders[0];
+    let handle_y = |p: &Player<ch13::RealWalk>| p.stage.get(speed.handle).unwrap().y();
+    // ch13 §5.2: (0, 0.3, 0.12) puts the handle at 56.4; the slider sits at (10, 10).
+    assert!(near(handle_y(&p), 56.4, 1e-9));
+    let changes = std::rc::Rc::new(std::cell::Cell::new(0));
+    let seen = changes.clone();
+    p.stage.add_event_listener(speed.id, EventType::Change, move |_: &mut ch13::RealWalk, _, _| {
+        seen.set(seen.get() + 1);
+        Ok(())
+    });
+    // Press the handle and drag it 29 px up: one CHANGE per mouse move while dragging.
+    pointer(&mut p, 18.0, 69.0);
+    p.stage.queue_input(RawInput::PointerDown { x: 18.0, y: 69.0 });
+    p.advance_frame();
+    pointer(&mut p, 18.0, 40.0);
+    pointer(&mut p, 18.0, 40.0);
+    p.advance_frame();
+    assert_eq!(changes.get(), 2, "a CHANGE per move, even unchanged");
+    assert!(near(handle_y(&p), 27.4, 1e-9));
+    let dragged = (HANDLE_RANGE - 27.4) / HANDLE_RANGE * 0.3;
+    assert!(near(p.demo.p.speed, dragged, 1e-12), "the field follows the drag");
+    assert!(near(p.demo.walker.params.speed, dragged, 1e-12), "the walk uses it");
+    // Dragging past the top clamps to the track: max.
+    pointer(&mut p, 18.0, -500.0);
+    p.stage.queue_input(RawInput::PointerUp { x: 18.0, y: -500.0 });
+    p.advance_frame();
+    assert_eq!(handle_y(&p), 0.0);
+    assert!(near(p.demo.p.speed, 0.3, 1e-12));
+    assert_eq!(changes.get(), 3);
+    // Once released, moves change nothing.
+    pointer(&mut p, 18.0, 90.0);
+    p.advance_frame();
+    assert_eq!((changes.get(), handle_y(&p)), (3, 0.0));
+    // The panel's value moves the handle at the next frame, without a CHANGE.
+    let mut demo = kinetica_demos::find("ch13-real-walk").unwrap().create(0).unwrap();
+    demo.set_param("speed", 0.0).unwrap();
+    demo.advance_frame();
+    let list = demo.render_list();
+    let handle = list.items.iter().find(|i| i.matrix.tx == 10.0 && i.matrix.ty == 10.0 + 94.0);
+    assert!(handle.is_some(), "speed 0 puts the handle at the bottom of the track");
+    // And a drag reaches the registry's view of the parameter.
+    let script = kinetica_core::stage::InputScript::parse(
+        "1 move 18 69\n1 down 18 69\n2 move 18 40\n3 up 18 40\n",
+    )
+    .unwrap();
+    let mut demo = kinetica_demos::find("ch13-real-walk").unwrap().create(0).unwrap();
+    demo.run_script(&script, 3);
+    assert!(near(demo.param("speed").unwrap(), dragged, 1e-12));
+}
+
+#[test]
 fn play_ball_ball_escapes_the_corner() {
     // ch13-14-18-19 §5.5 PlayBall ball: f1 (40,40) v(−9,−0.45) … f4 (56.2, 41.65).
     let mut p = player::<ch14::PlayBall>(0);
-    let ball = |p: &Player<ch14::PlayBall>| p.demo.ball.unwrap();
+    let ball = |p: &Player<ch14::PlayBall>| p.demo.ball;
     p.advance_frame();
     let b = ball(&p);
     assert_eq!((b.x, b.y, b.vx), (40.0, 40.0, -9.0));
@@ -353,7 +407,7 @@ fn cube_move_center_translates_the_cube() {
     let mut p = player::<ch16::CubeMoveCenter>(0);
     p.advance_frame();
     let corner = |p: &Player<ch16::CubeMoveCenter>| {
-        p.demo.cube.as_ref().unwrap().points[0].screen().unwrap()
+        p.demo.cube.points[0].screen().unwrap()
     };
     let c = corner(&p);
     assert!(near(c.x, 203.5714, 1e-4) && near(c.y, 128.5714, 1e-4), "no spin at the centre: {c:?}");
@@ -378,11 +432,11 @@ fn extruded_a_lighting_draws_the_front_faces_shaded() {
     p.advance_frame();
     let root = p.stage.root();
     assert_eq!(p.stage.get(root).unwrap().graphics().paths().len(), 21);
-    let model = p.demo.model.as_ref().unwrap();
+    let model = &p.demo.model;
     assert!(model.triangles.iter().all(|t| t.color == 0xcccccc));
     let faces = model.render(Some(&p.demo.light), Default::default());
     assert!(faces.iter().all(|f| f.color != 0xcccccc && f.light_factor.is_some()));
-    p.demo.set_param("brightness", 0.0);
+    p.demo.p.brightness = 0.0;
     p.advance_frame();
     // Brightness 0: every face black (ch15-17 fact 41, factor 0).
     assert_eq!(pixel(&p, 275, 200), [0, 0, 0, 255]);

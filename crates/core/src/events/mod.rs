@@ -28,6 +28,9 @@ pub enum EventType {
     Resize,
     /// `Event.COMPLETE`, "complete".
     Complete,
+    /// `Event.CHANGE`, "change": a control's value changed (the book's `SimpleSlider`
+    /// sends it while dragged); bubbles, as Flash's does.
+    Change,
     /// `MouseEvent.CLICK`, "click": down and up on the same object.
     Click,
     /// `MouseEvent.DOUBLE_CLICK`, "doubleClick": only with `double_click_enabled`.
@@ -71,6 +74,7 @@ impl EventType {
             EventType::RemovedFromStage => "removedFromStage",
             EventType::Resize => "resize",
             EventType::Complete => "complete",
+            EventType::Change => "change",
             EventType::Click => "click",
             EventType::DoubleClick => "doubleClick",
             EventType::MouseDown => "mouseDown",
@@ -95,6 +99,7 @@ impl EventType {
             self,
             EventType::Added
                 | EventType::Removed
+                | EventType::Change
                 | EventType::Click
                 | EventType::DoubleClick
                 | EventType::MouseDown
@@ -114,7 +119,7 @@ impl EventType {
     }
 }
 
-const ALL_BUILT_IN: [EventType; 21] = [
+const ALL_BUILT_IN: [EventType; 22] = [
     EventType::EnterFrame,
     EventType::Added,
     EventType::AddedToStage,
@@ -122,6 +127,7 @@ const ALL_BUILT_IN: [EventType; 21] = [
     EventType::RemovedFromStage,
     EventType::Resize,
     EventType::Complete,
+    EventType::Change,
     EventType::Click,
     EventType::DoubleClick,
     EventType::MouseDown,

@@ -3,15 +3,13 @@
 use super::{ListenerResult, Stage};
 use crate::events::{Event, EventType, MouseEvent};
 
-/// A program in the style of the book's document classes: `init` once, then `enter_frame`
-/// every frame and `on_event` for input. The hooks get `&mut self` and the stage together, and
-/// `init` may also register ordinary listeners on `Stage<Self>`, which get the same two.
+/// A program in the style of the book's document classes: built once on its stage (the
+/// constructor the book's `public function Main()` is), then `enter_frame` every frame and
+/// `on_event` for input. The hooks get `&mut self` and the stage together; the constructor
+/// may also register ordinary listeners on `Stage<Self>`, which get the same two.
 pub trait Demo: Sized + 'static {
-    /// Builds the scene; called exactly once, before the first frame.
-    fn init(&mut self, stage: &mut Stage<Self>) -> ListenerResult;
-
     /// Called once per frame from an ENTER_FRAME listener on the stage root, registered
-    /// after `init` returns (so listeners added in `init` run first).
+    /// after the program is built (so listeners added while building run first).
     fn enter_frame(&mut self, _stage: &mut Stage<Self>) -> ListenerResult {
         Ok(())
     }
@@ -33,24 +31,31 @@ pub struct Player<D: Demo> {
 }
 
 impl<D: Demo> Player<D> {
-    /// Runs `demo.init` on `stage` and hooks up `enter_frame` and `on_event`.
+    /// Builds the program with `build` on `stage` (in one step: there is no half-made
+    /// state to guard), then hooks up `enter_frame` and `on_event`.
+    ///
+    /// ```
+    /// use kinetica_core::{Demo, Player, Stage};
+    /// struct Counter { frames: u32 }
+    /// impl Demo for Counter {
+    ///     fn enter_frame(&mut self, _: &mut Stage<Self>) -> kinetica_core::stage::ListenerResult {
+    ///         self.frames += 1;
+    ///         Ok(())
+    ///     }
+    /// }
+    /// let mut p = Player::new(Stage::new(100.0, 100.0), |_| Ok(Counter { frames: 0 })).unwrap();
+    /// p.run_frames(3);
+    /// assert_eq!(p.demo.frames, 3);
+    /// ```
     ///
     /// # Errors
-    /// Whatever `init` returns.
-    pub fn new(mut demo: D, mut stage: Stage<D>) -> Result<Self, Box<dyn std::error::Error>> {
-        demo.init(&mut stage)?;
-        let root = stage.root();
-        let ef = stage.listener(|d: &mut D, s, _e| d.enter_frame(s));
-        stage.add_listener(root, EventType::EnterFrame, ef)?;
-        let on = stage.listener(|d: &mut D, s, e| d.on_event(s, e));
-        let kinds = MouseEvent::TYPES.into_iter().chain([
-            EventType::KeyDown,
-            EventType::KeyUp,
-            EventType::Resize,
-        ]);
-        for k in kinds {
-            stage.add_listener(root, k, on)?;
-        }
+    /// Whatever `build` returns.
+    pub fn new<E>(
+        mut stage: Stage<D>,
+        build: impl FnOnce(&mut Stage<D>) -> Result<D, E>,
+    ) -> Result<Self, E> {
+        let demo = build(&mut stage)?;
+        attach(&mut stage, D::enter_frame, D::on_event);
         Ok(Player { demo, stage })
     }
 
@@ -69,5 +74,30 @@ impl<D: Demo> Player<D> {
     /// Replays `script` up to `last_frame`; see [`Stage::run_script`].
     pub fn run_script(&mut self, script: &super::InputScript, last_frame: u64) {
         self.stage.run_script(&mut self.demo, script, last_frame);
+    }
+}
+
+/// A per-frame hook of a program whose state is `S`.
+pub type FrameHook<S> = fn(&mut S, &mut Stage<S>) -> ListenerResult;
+/// An input hook of a program whose state is `S`.
+pub type EventHook<S> = fn(&mut S, &mut Stage<S>, &mut Event) -> ListenerResult;
+
+/// Registers a document-class program's hooks on the stage root, as [`Player`] does: an
+/// ENTER_FRAME listener calling `enter_frame`, and one listener calling `on_event` for every
+/// mouse event, KEY_DOWN, KEY_UP and RESIZE. For hosts that drive their own program trait
+/// (the demo registry) with the same wiring.
+pub fn attach<S: 'static>(stage: &mut Stage<S>, enter_frame: FrameHook<S>, on_event: EventHook<S>) {
+    let root = stage.root();
+    let ef = stage.listener(move |d: &mut S, s, _e| enter_frame(d, s));
+    // The root always exists, so registering on it cannot fail.
+    let _ = stage.add_listener(root, EventType::EnterFrame, ef);
+    let on = stage.listener(move |d: &mut S, s, e| on_event(d, s, e));
+    let kinds = MouseEvent::TYPES.into_iter().chain([
+        EventType::KeyDown,
+        EventType::KeyUp,
+        EventType::Resize,
+    ]);
+    for k in kinds {
+        let _ = stage.add_listener(root, k, on);
     }
 }

@@ -132,7 +132,7 @@ impl<S> Stage<S> {
         }
     }
 
-    fn handle_input(&mut self, state: &mut S, input: RawInput) {
+    pub(super) fn handle_input(&mut self, state: &mut S, input: RawInput) {
         match input {
             RawInput::PointerMove { x, y } => {
                 if let Some(t) = self.move_pointer(state, x, y) {

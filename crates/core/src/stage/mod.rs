@@ -69,7 +69,7 @@ mod rng;
 mod script;
 mod timer;
 
-pub use demo::{Demo, Player};
+pub use demo::{Demo, EventHook, FrameHook, Player, attach};
 pub use input::RawInput;
 pub use rng::Pcg32;
 pub use script::{InputScript, ScriptError, ScriptLine};
@@ -205,6 +205,7 @@ pub struct Stage<S = ()> {
     timers: SlotMap<TimerId, Timer>,
     timer_order: Vec<TimerId>,
     timer_cap: u32,
+    update_requested: bool,
     rng: Pcg32,
     bitmaps: BitmapLibrary,
     trace: Vec<String>,
@@ -274,6 +275,7 @@ impl<S> Stage<S> {
             timers: SlotMap::with_key(),
             timer_order: Vec::new(),
             timer_cap: 10,
+            update_requested: false,
             rng: Pcg32::new(0),
             bitmaps: BitmapLibrary::new(),
             trace: Vec::new(),
@@ -864,17 +866,45 @@ impl<S> Stage<S> {
     /// when someone listens for them); ENTER_FRAME is broadcast to every listening object, on the list or not, in the order
     /// they first registered for it; timers due by now fire.
     pub fn advance_frame(&mut self, state: &mut S) {
+        self.advance_frame_with(state, &mut |_| {});
+    }
+
+    /// [`advance_frame`](Self::advance_frame), calling `on_update` with the stage right after
+    /// each input or timer event whose listener called
+    /// [`update_after_event`](Self::update_after_event): the moments Flash redraws between
+    /// frames. A host renders the stage there (an extra GIF frame, a screen refresh).
+    pub fn advance_frame_with(&mut self, state: &mut S, on_update: &mut dyn FnMut(&Stage<S>)) {
         self.frame += 1;
         self.frames_at_rate += 1;
         // A new change-tracking epoch per frame keeps bitmap uploads to what changed.
         self.bitmaps.start_epoch();
         self.flush(state);
-        self.process_input(state);
+        self.update_requested = false;
+        while let Some(input) = self.queue.pop_front() {
+            self.handle_input(state, input);
+            self.deliver_update(on_update);
+        }
         self.apply_drag();
         self.refresh_hover(state);
         self.broadcast_enter_frame(state);
-        self.fire_timers(state);
+        // The frame's own render follows ENTER_FRAME; a request made there needs no extra one.
+        self.update_requested = false;
+        self.fire_timers(state, on_update);
         self.flush(state);
+        self.update_requested = false;
+    }
+
+    /// Flash `updateAfterEvent()` (of `MouseEvent`, `KeyboardEvent` and `TimerEvent`): asks the
+    /// host to draw the stage as soon as the current input or timer listener returns, instead
+    /// of at the next frame. Outside such a listener it does nothing, as in Flash.
+    pub fn update_after_event(&mut self) {
+        self.update_requested = true;
+    }
+
+    fn deliver_update(&mut self, on_update: &mut dyn FnMut(&Stage<S>)) {
+        if std::mem::take(&mut self.update_requested) {
+            on_update(self);
+        }
     }
 
     fn broadcast_enter_frame(&mut self, state: &mut S) {

@@ -174,7 +174,7 @@ impl<S> Stage<S> {
         Ok(())
     }
 
-    pub(super) fn fire_timers(&mut self, state: &mut S) {
+    pub(super) fn fire_timers(&mut self, state: &mut S, on_update: &mut dyn FnMut(&Stage<S>)) {
         let now = self.clock_ms() + 1e-9;
         let cap = self.timer_cap;
         for id in self.timer_order.clone() {
@@ -196,8 +196,10 @@ impl<S> Stage<S> {
                     t.running = false;
                 }
                 self.timer_event(state, id, EventType::Timer);
+                self.deliver_update(on_update);
                 if done {
                     self.timer_event(state, id, EventType::TimerComplete);
+                    self.deliver_update(on_update);
                     break;
                 }
             }

@@ -1,38 +1,20 @@
 //! Chapter 2, the basics of ActionScript 3 animation: events, the display list, keys.
 
 use crate::helpers::{Ball, sprite};
-use crate::registry::{BookDemo, DemoInfo, InputKind};
+use crate::registry::{BookDemo, DemoInfo, DemoResult};
 use kinetica_core::events::{Event, EventType, Keyboard};
 use kinetica_core::stage::ListenerResult;
-use kinetica_core::{Demo, ObjectId, Stage};
+use kinetica_core::{ObjectId, Stage};
 
 /// Reparenting: two outline boxes at (60, 60) and (170, 60); the red ball (r = 40) starts as
 /// a child of the first. Clicking the ball adds it to the second box: its local (0, 0) is
 /// kept, so it jumps 110 px right with its graphics intact (T36).
-#[derive(Debug, Default)]
+#[derive(Debug)]
 pub struct Reparenting {
     /// The two boxes.
     pub parents: [ObjectId; 2],
     /// The ball.
     pub ball: Ball,
-}
-
-impl Demo for Reparenting {
-    fn init(&mut self, stage: &mut Stage<Self>) -> ListenerResult {
-        for (i, x) in [60.0, 170.0].into_iter().enumerate() {
-            self.parents[i] = sprite(stage, |g| {
-                g.line_style(1.0, 0, 1.0);
-                g.draw_rect(-50.0, -50.0, 100.0, 100.0);
-            })?;
-            stage.get_mut(self.parents[i])?.set_position(x, 60.0);
-        }
-        self.ball = Ball::new(stage, 40.0, 0xFF0000)?;
-        stage.add_child(self.parents[0], self.ball.id)?;
-        stage.add_event_listener(self.ball.id, EventType::Click, |me: &mut Self, stage, _| {
-            Ok(stage.add_child(me.parents[1], me.ball.id)?)
-        });
-        Ok(())
-    }
 }
 
 impl BookDemo for Reparenting {
@@ -42,22 +24,44 @@ impl BookDemo for Reparenting {
         2,
         "Clicking the ball moves it from one box to the other",
     )
-    .input(InputKind::Mouse, "click the ball");
+    .mouse("click the ball");
+    type Params = ();
+
+    fn new(stage: &mut Stage<Self>, _: ()) -> DemoResult<Self> {
+        let mut parents = [ObjectId::default(); 2];
+        for (parent, x) in parents.iter_mut().zip([60.0, 170.0]) {
+            *parent = sprite(stage, |g| {
+                g.line_style(1.0, 0, 1.0);
+                g.draw_rect(-50.0, -50.0, 100.0, 100.0);
+            })?;
+            stage.get_mut(*parent)?.set_position(x, 60.0);
+        }
+        let ball = Ball::new(stage, 40.0, 0xFF0000)?;
+        stage.add_child(parents[0], ball.id)?;
+        stage.add_event_listener(ball.id, EventType::Click, |me: &mut Self, stage, _| {
+            Ok(stage.add_child(me.parents[1], me.ball.id)?)
+        });
+        Ok(Reparenting { parents, ball })
+    }
 }
 
 /// KeyCodes: a red ball (r = 40) at the centre; each arrow KEY_DOWN (auto-repeat included)
 /// moves it 10 px; other keys do nothing.
-#[derive(Debug, Default)]
+#[derive(Debug)]
 pub struct KeyCodes {
     /// The ball.
     pub ball: Ball,
 }
 
-impl Demo for KeyCodes {
-    fn init(&mut self, stage: &mut Stage<Self>) -> ListenerResult {
+impl BookDemo for KeyCodes {
+    const INFO: &'static DemoInfo =
+        &DemoInfo::new("ch02-key-codes", "KeyCodes", 2, "Arrow keys move the ball 10 px per press")
+            .keys("arrow keys move the ball");
+    type Params = ();
+
+    fn new(stage: &mut Stage<Self>, _: ()) -> DemoResult<Self> {
         let (w, h) = (stage.stage_width(), stage.stage_height());
-        self.ball = Ball::new(stage, 40.0, 0xFF0000)?.at(stage, w / 2.0, h / 2.0)?;
-        Ok(())
+        Ok(KeyCodes { ball: Ball::new(stage, 40.0, 0xFF0000)?.at(stage, w / 2.0, h / 2.0)? })
     }
 
     fn on_event(&mut self, stage: &mut Stage<Self>, event: &mut Event) -> ListenerResult {
@@ -74,10 +78,4 @@ impl Demo for KeyCodes {
         }
         Ok(())
     }
-}
-
-impl BookDemo for KeyCodes {
-    const INFO: &'static DemoInfo =
-        &DemoInfo::new("ch02-key-codes", "KeyCodes", 2, "Arrow keys move the ball 10 px per press")
-            .input(InputKind::Keyboard, "arrow keys move the ball");
 }

@@ -1,28 +1,36 @@
 //! Chapter 4, rendering techniques: the drawing API and gradients.
 
 use crate::helpers::sprite;
-use crate::registry::{BookDemo, DemoInfo, InputKind};
+use crate::registry::{BookDemo, DemoInfo, DemoResult};
 use kinetica_core::events::{Event, EventType};
 use kinetica_core::geom::Matrix;
 use kinetica_core::graphics::{GradientOptions, GradientType};
 use kinetica_core::stage::ListenerResult;
-use kinetica_core::{Demo, ObjectId, Stage};
+use kinetica_core::{ObjectId, Stage};
 
 /// DrawingCurves: on every mouse move the curve from (100, 200) to (300, 200) is redrawn
 /// with the mouse as its control point; it gets about halfway there (T64).
 ///
 /// Book bug: the listing registers `MouseEvent.CLICK` for its `onMouseMove` handler; the
 /// text says to move the mouse, so this port listens for MOUSE_MOVE (spec ch01-04 #20).
-#[derive(Debug, Default)]
+#[derive(Debug)]
 pub struct DrawingCurves {
     /// The document's own graphics (a full-stage sprite here).
     pub canvas: ObjectId,
 }
 
-impl Demo for DrawingCurves {
-    fn init(&mut self, stage: &mut Stage<Self>) -> ListenerResult {
-        self.canvas = sprite(stage, |_| {})?;
-        Ok(())
+impl BookDemo for DrawingCurves {
+    const INFO: &'static DemoInfo = &DemoInfo::new(
+        "ch04-drawing-curves",
+        "DrawingCurves",
+        4,
+        "curveTo with the mouse as the control point",
+    )
+    .mouse("move the mouse: it is the curve's control point");
+    type Params = ();
+
+    fn new(stage: &mut Stage<Self>, _: ()) -> DemoResult<Self> {
+        Ok(DrawingCurves { canvas: sprite(stage, |_| {})? })
     }
 
     fn on_event(&mut self, stage: &mut Stage<Self>, event: &mut Event) -> ListenerResult {
@@ -38,28 +46,26 @@ impl Demo for DrawingCurves {
     }
 }
 
-impl BookDemo for DrawingCurves {
-    const INFO: &'static DemoInfo = &DemoInfo::new(
-        "ch04-drawing-curves",
-        "DrawingCurves",
-        4,
-        "curveTo with the mouse as the control point",
-    )
-    .input(InputKind::Mouse, "move the mouse: it is the curve's control point");
-}
-
 /// GradientFillRadial: GradientFill's 100×100 square at (0, 0) with a 1 px black outline,
 /// filled with a radial white-to-red gradient in `createGradientBox(100, 100, 0, 0, 0)`:
 /// white at the box centre, red from 50 px out (T81).
-#[derive(Debug, Default)]
+#[derive(Debug)]
 pub struct GradientFillRadial {
     /// The square.
     pub square: ObjectId,
 }
 
-impl Demo for GradientFillRadial {
-    fn init(&mut self, stage: &mut Stage<Self>) -> ListenerResult {
-        self.square = sprite(stage, |g| {
+impl BookDemo for GradientFillRadial {
+    const INFO: &'static DemoInfo = &DemoInfo::new(
+        "ch04-gradient-fill-radial",
+        "GradientFillRadial",
+        4,
+        "GradientType.RADIAL: white centre to red edge in a 100x100 square",
+    );
+    type Params = ();
+
+    fn new(stage: &mut Stage<Self>, _: ()) -> DemoResult<Self> {
+        let square = sprite(stage, |g| {
             g.line_style(1.0, 0, 1.0);
             let options =
                 GradientOptions::with_matrix(Matrix::gradient_box(100.0, 100.0, 0.0, 0.0, 0.0));
@@ -73,15 +79,6 @@ impl Demo for GradientFillRadial {
             g.draw_rect(0.0, 0.0, 100.0, 100.0);
             g.end_fill();
         })?;
-        Ok(())
+        Ok(GradientFillRadial { square })
     }
-}
-
-impl BookDemo for GradientFillRadial {
-    const INFO: &'static DemoInfo = &DemoInfo::new(
-        "ch04-gradient-fill-radial",
-        "GradientFillRadial",
-        4,
-        "GradientType.RADIAL: white centre to red edge in a 100x100 square",
-    );
 }

@@ -1,10 +1,22 @@
 //! Chapter 8, easing and springing.
 
 use crate::helpers::Ball;
-use crate::registry::{BookDemo, DemoInfo, InputKind, Overlay, ParamSpec};
+use crate::registry::{BookDemo, DemoInfo, DemoResult, Overlay};
 use kinetica_core::motion::spring::Spring;
 use kinetica_core::stage::ListenerResult;
-use kinetica_core::{Demo, Stage};
+use kinetica_core::Stage;
+
+crate::params! {
+    /// Chain's constants.
+    pub struct ChainParams {
+        /// Spring constant.
+        pub spring: f64 = 0.1 => live("Spring", 0.01, 0.5, 0.01);
+        /// Velocity kept per frame.
+        pub friction: f64 = 0.8 => live("Friction", 0.0, 1.0, 0.01);
+        /// Added to vy each frame.
+        pub gravity: f64 = 5.0 => live("Gravity", 0.0, 20.0, 0.5);
+    }
+}
 
 /// Chain: three red balls (r = 20, from (0, 0)) hang from the mouse on springs, each
 /// springing to the one before's *already updated* position (`spring` 0.1, `friction` 0.8,
@@ -14,30 +26,32 @@ use kinetica_core::{Demo, Stage};
 pub struct Chain {
     /// The balls, ball0 first.
     pub balls: [Ball; 3],
-    /// Spring constant, friction and gravity.
-    pub spring: Spring,
+    /// The constants.
+    pub p: ChainParams,
 }
 
-impl Default for Chain {
-    fn default() -> Self {
-        Chain { balls: Default::default(), spring: Spring::new(0.1, 0.8).with_gravity(5.0) }
+impl BookDemo for Chain {
+    const INFO: &'static DemoInfo =
+        &DemoInfo::new("ch08-chain", "Chain", 8, "Three balls on springs hang from the mouse")
+            .mouse("move the mouse: the chain hangs from it");
+    type Params = ChainParams;
+
+    fn new(stage: &mut Stage<Self>, p: ChainParams) -> DemoResult<Self> {
+        let ball = |stage: &mut Stage<Self>| Ball::new(stage, 20.0, 0xFF0000);
+        Ok(Chain { balls: [ball(stage)?, ball(stage)?, ball(stage)?], p })
     }
-}
 
-impl Demo for Chain {
-    fn init(&mut self, stage: &mut Stage<Self>) -> ListenerResult {
-        for ball in &mut self.balls {
-            *ball = Ball::new(stage, 20.0, 0xFF0000)?;
-        }
-        Ok(())
+    fn params_mut(&mut self) -> Option<&mut ChainParams> {
+        Some(&mut self.p)
     }
 
     fn enter_frame(&mut self, stage: &mut Stage<Self>) -> ListenerResult {
+        let spring = Spring::new(self.p.spring, self.p.friction).with_gravity(self.p.gravity);
         let mouse = stage.mouse_position();
         let mut line = vec![mouse];
         for ball in &mut self.balls {
             let mut pos = ball.pos(stage)?;
-            self.spring.step(&mut pos, &mut ball.vel, line[line.len() - 1]);
+            spring.step(&mut pos, &mut ball.vel, line[line.len() - 1]);
             ball.set_pos(stage, pos)?;
             line.push(pos);
         }
@@ -51,35 +65,10 @@ impl Demo for Chain {
         }
         Ok(())
     }
-}
-
-impl BookDemo for Chain {
-    const INFO: &'static DemoInfo =
-        &DemoInfo::new("ch08-chain", "Chain", 8, "Three balls on springs hang from the mouse")
-            .input(InputKind::Mouse, "move the mouse: the chain hangs from it")
-            .params(&[
-                ParamSpec::new("spring", "Spring", 0.01, 0.5, 0.1, 0.01),
-                ParamSpec::new("friction", "Friction", 0.0, 1.0, 0.8, 0.01),
-                ParamSpec::new("gravity", "Gravity", 0.0, 20.0, 5.0, 0.5),
-            ]);
-
-    fn set_param(&mut self, name: &str, value: f64) {
-        let s = &mut self.spring;
-        match name {
-            "spring" => s.stiffness = value,
-            "friction" => s.friction = value,
-            "gravity" => s.gravity = value,
-            _ => {}
-        }
-    }
 
     fn overlays(&self, stage: &Stage<Self>) -> Vec<Overlay> {
         let mut v = vec![Overlay::Marker { at: stage.mouse_position() }];
-        for b in &self.balls {
-            if let Ok(at) = b.pos(stage) {
-                v.push(Overlay::Velocity { at, velocity: b.vel });
-            }
-        }
+        v.extend(self.balls.iter().flat_map(|b| b.overlays(stage)));
         v
     }
 }

@@ -1,11 +1,40 @@
 //! Chapter 13, forward kinematics: making things walk.
 
 use crate::helpers::{place_segment, segment_sprite};
-use crate::registry::{BookDemo, DemoInfo, Overlay, ParamSpec};
+use crate::registry::{BookDemo, DemoInfo, DemoResult, Overlay};
+use crate::slider::SimpleSlider;
 use kinetica_core::geom::Point;
 use kinetica_core::kinematics::{GRAVITY, ParamRange, WalkParams, Walker};
 use kinetica_core::stage::ListenerResult;
-use kinetica_core::{Demo, ObjectId, Stage};
+use kinetica_core::{ObjectId, Stage};
+
+const SPEED: ParamRange = WalkParams::SPEED;
+const THIGH_RANGE: ParamRange = WalkParams::THIGH_RANGE;
+const THIGH_BASE: ParamRange = WalkParams::THIGH_BASE;
+const CALF_RANGE: ParamRange = WalkParams::CALF_RANGE;
+const CALF_OFFSET: ParamRange = WalkParams::CALF_OFFSET;
+
+crate::params! {
+    /// The six sliders of RealWalk (Table 13-1 plus gravity), with the book's ranges.
+    pub struct RealWalkParams {
+        /// Cycle advance per frame.
+        pub speed: f64 = SPEED.default => live("Speed", SPEED.min, SPEED.max, 0.01);
+        /// Thigh swing, degrees.
+        pub thigh_range: f64 = THIGH_RANGE.default
+            => live("Thigh range", THIGH_RANGE.min, THIGH_RANGE.max, 1.0);
+        /// Thigh centre angle, degrees.
+        pub thigh_base: f64 = THIGH_BASE.default
+            => live("Thigh base", THIGH_BASE.min, THIGH_BASE.max, 1.0);
+        /// Calf swing, degrees.
+        pub calf_range: f64 = CALF_RANGE.default
+            => live("Calf range", CALF_RANGE.min, CALF_RANGE.max, 1.0);
+        /// Calf phase lag, radians.
+        pub calf_offset: f64 = CALF_OFFSET.default
+            => live("Calf offset", CALF_OFFSET.min, CALF_OFFSET.max, 0.01);
+        /// Added to vy each frame.
+        pub gravity: f64 = GRAVITY.default => live("Gravity", GRAVITY.min, GRAVITY.max, 0.01);
+    }
+}
 
 /// RealWalk: two half-size legs (thighs `Segment(50, 15)`, calves `Segment(50, 10)`, hips at
 /// (200, 100)) that fall under gravity, push off the floor (the stage bottom) with their
@@ -13,47 +42,19 @@ use kinetica_core::{Demo, ObjectId, Stage};
 /// body motion, both legs posed (the second half a cycle behind), `cycle += speed`, each
 /// calf's `getBounds` bottom checked against the floor, then the wrap.
 ///
-/// The book's six on-stage `SimpleSlider`s are the parameters here, with the same ranges and
-/// defaults (speed, thigh range, thigh base, calf range, calf offset, gravity).
-#[derive(Debug, Default)]
+/// The book's six on-stage `SimpleSlider`s sit across the top at x = 10, 30 … 110, y = 10
+/// (speed, thigh range, thigh base, calf range, calf offset, gravity), bound to the
+/// parameters.
+#[derive(Debug)]
 pub struct RealWalk {
     /// The physics and gait.
-    pub walker: Option<Walker>,
+    pub walker: Walker,
     /// Sprites: thigh 0, calf 0, thigh 1, calf 1.
     pub ids: [ObjectId; 4],
-    /// The five gait sliders.
-    pub params: WalkParams,
-    /// The gravity slider.
-    pub gravity: f64,
-}
-
-impl Demo for RealWalk {
-    fn init(&mut self, stage: &mut Stage<Self>) -> ListenerResult {
-        let walker = Walker::new(stage.stage_width(), stage.stage_height());
-        let segs = walker.legs.iter().flat_map(|l| [l.thigh, l.calf]);
-        for (id, seg) in self.ids.iter_mut().zip(segs) {
-            *id = segment_sprite(stage, &seg)?;
-        }
-        self.walker = Some(walker);
-        Ok(())
-    }
-
-    fn enter_frame(&mut self, stage: &mut Stage<Self>) -> ListenerResult {
-        let walker = self.walker.as_mut().ok_or("not started")?;
-        (walker.params, walker.gravity) = (self.params, self.gravity);
-        (walker.floor, walker.stage_width) = (stage.stage_height(), stage.stage_width());
-        walker.step();
-        let segs = walker.legs.iter().flat_map(|l| [l.thigh, l.calf]);
-        for (&id, seg) in self.ids.iter().zip(segs) {
-            place_segment(stage, id, &seg)?;
-        }
-        Ok(())
-    }
-}
-
-/// A book slider as a parameter, with the core's range and default.
-const fn slider(name: &'static str, label: &'static str, r: ParamRange, step: f64) -> ParamSpec {
-    ParamSpec::new(name, label, r.min, r.max, r.default, step)
+    /// The sliders, in parameter order.
+    pub sliders: Vec<SimpleSlider>,
+    /// The slider values.
+    pub p: RealWalkParams,
 }
 
 impl BookDemo for RealWalk {
@@ -63,32 +64,48 @@ impl BookDemo for RealWalk {
         13,
         "Gravity, floor, foot thrust and wrap: the legs really walk",
     )
-    .params(&[
-        slider("speed", "Speed", WalkParams::SPEED, 0.01),
-        slider("thigh_range", "Thigh range", WalkParams::THIGH_RANGE, 1.0),
-        slider("thigh_base", "Thigh base", WalkParams::THIGH_BASE, 1.0),
-        slider("calf_range", "Calf range", WalkParams::CALF_RANGE, 1.0),
-        slider("calf_offset", "Calf offset", WalkParams::CALF_OFFSET, 0.01),
-        slider("gravity", "Gravity", GRAVITY, 0.01),
-    ]);
+    .mouse("drag the sliders: speed, thigh range/base, calf range/offset, gravity");
+    type Params = RealWalkParams;
 
-    fn set_param(&mut self, name: &str, value: f64) {
-        let p = &mut self.params;
-        match name {
-            "speed" => p.speed = value,
-            "thigh_range" => p.thigh_range = value,
-            "thigh_base" => p.thigh_base = value,
-            "calf_range" => p.calf_range = value,
-            "calf_offset" => p.calf_offset = value,
-            "gravity" => self.gravity = value,
-            _ => {}
+    fn new(stage: &mut Stage<Self>, p: RealWalkParams) -> DemoResult<Self> {
+        let walker = Walker::new(stage.stage_width(), stage.stage_height());
+        let mut ids = [ObjectId::default(); 4];
+        let segs = walker.legs.iter().flat_map(|l| [l.thigh, l.calf]);
+        for (id, seg) in ids.iter_mut().zip(segs) {
+            *id = segment_sprite(stage, &seg)?;
         }
+        let mut sliders = Vec::new();
+        for (i, &param) in <RealWalkParams as crate::Params>::LIST.iter().enumerate() {
+            sliders.push(SimpleSlider::new(stage, param, &p, 10.0 + 20.0 * i as f64, 10.0)?);
+        }
+        Ok(RealWalk { walker, ids, sliders, p })
+    }
+
+    fn params_mut(&mut self) -> Option<&mut RealWalkParams> {
+        Some(&mut self.p)
+    }
+
+    fn enter_frame(&mut self, stage: &mut Stage<Self>) -> ListenerResult {
+        let (w, p) = (&mut self.walker, self.p);
+        w.params = WalkParams {
+            speed: p.speed,
+            thigh_range: p.thigh_range,
+            thigh_base: p.thigh_base,
+            calf_range: p.calf_range,
+            calf_offset: p.calf_offset,
+        };
+        w.gravity = p.gravity;
+        (w.floor, w.stage_width) = (stage.stage_height(), stage.stage_width());
+        w.step();
+        let segs = w.legs.iter().flat_map(|l| [l.thigh, l.calf]);
+        for (&id, seg) in self.ids.iter().zip(segs) {
+            place_segment(stage, id, &seg)?;
+        }
+        Ok(())
     }
 
     fn overlays(&self, _stage: &Stage<Self>) -> Vec<Overlay> {
-        self.walker.as_ref().map_or_else(Vec::new, |w| {
-            let at = w.legs[0].thigh.position();
-            vec![Overlay::Velocity { at, velocity: Point::new(w.vx, w.vy) }]
-        })
+        let (w, at) = (&self.walker, self.walker.legs[0].thigh.position());
+        vec![Overlay::Velocity { at, velocity: Point::new(w.vx, w.vy) }]
     }
 }

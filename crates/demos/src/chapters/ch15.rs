@@ -1,12 +1,12 @@
 //! Chapter 15, 3D basics.
 
 use crate::helpers::{sprite, z_sort};
-use crate::registry::{BookDemo, DemoInfo, InputKind};
+use crate::registry::{BookDemo, DemoInfo, DemoResult};
 use kinetica_core::events::{Event, EventType, Keyboard};
 use kinetica_core::geom::Point;
 use kinetica_core::stage::ListenerResult;
 use kinetica_core::three::{BOOK_FOCAL_LENGTH, Vec3, perspective_scale, wrap_depth};
-use kinetica_core::{Demo, Graphics, ObjectId, Stage};
+use kinetica_core::{Graphics, ObjectId, Stage};
 
 const FLOOR: f64 = 50.0;
 const GRAVITY: f64 = 0.3;
@@ -30,7 +30,7 @@ fn draw_tree(g: &mut Graphics, r: &[f64; 7]) {
 /// after moving. Each frame: accelerate, then per tree move, clamp to the floor, wrap z
 /// (`< −fl` → `+10000`, `> 10000 − fl` → `−10000`) and project (`alpha = scale`); then
 /// friction and a z-sort. vy is not reset on landing, as in the book (spec P32).
-#[derive(Debug, Default)]
+#[derive(Debug)]
 pub struct Trees2 {
     /// The trees' 3D positions.
     pub trees: Vec<Vec3>,
@@ -42,15 +42,26 @@ pub struct Trees2 {
     pub acc: Vec3,
 }
 
-impl Demo for Trees2 {
-    fn init(&mut self, stage: &mut Stage<Self>) -> ListenerResult {
+impl BookDemo for Trees2 {
+    const INFO: &'static DemoInfo = &DemoInfo::new(
+        "ch15-trees2",
+        "Trees2",
+        15,
+        "Trees plus sideways motion and flying up, then falling; black background",
+    )
+    .keys("UP/DOWN fly forward/back, LEFT/RIGHT sideways, SPACE up")
+    .background(0x000000);
+    type Params = ();
+
+    fn new(stage: &mut Stage<Self>, _: ()) -> DemoResult<Self> {
+        let (mut trees, mut ids) = (Vec::new(), Vec::new());
         for _ in 0..100 {
             let r: [f64; 7] = std::array::from_fn(|_| stage.random());
-            self.ids.push(sprite(stage, |g| draw_tree(g, &r))?);
+            ids.push(sprite(stage, |g| draw_tree(g, &r))?);
             let x = stage.random() * 2000.0 - 1000.0;
-            self.trees.push(Vec3::new(x, FLOOR, stage.random() * DEPTH));
+            trees.push(Vec3::new(x, FLOOR, stage.random() * DEPTH));
         }
-        Ok(())
+        Ok(Trees2 { trees, ids, vel: Vec3::default(), acc: Vec3::default() })
     }
 
     fn enter_frame(&mut self, stage: &mut Stage<Self>) -> ListenerResult {
@@ -88,15 +99,4 @@ impl Demo for Trees2 {
         }
         Ok(())
     }
-}
-
-impl BookDemo for Trees2 {
-    const INFO: &'static DemoInfo = &DemoInfo::new(
-        "ch15-trees2",
-        "Trees2",
-        15,
-        "Trees plus sideways motion and flying up, then falling; black background",
-    )
-    .input(InputKind::Keyboard, "UP/DOWN fly forward/back, LEFT/RIGHT sideways, SPACE up")
-    .background(0x000000);
 }

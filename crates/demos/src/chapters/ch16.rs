@@ -1,13 +1,13 @@
 //! Chapter 16, 3D lines and fills.
 
 use crate::helpers::draw_faces;
-use crate::registry::{BookDemo, DemoInfo, InputKind};
+use crate::registry::{BookDemo, DemoInfo, DemoResult, InputKind};
 use kinetica_core::events::{Event, EventType, Keyboard};
 use kinetica_core::geom::Point;
 use kinetica_core::stage::ListenerResult;
 use kinetica_core::three::models::{self, MODEL_CENTER_Z};
 use kinetica_core::three::{Mesh, RenderOptions, spin_from_mouse};
-use kinetica_core::{Demo, Stage};
+use kinetica_core::Stage;
 
 /// CubeMoveCenter (the book's second keyboard version of Cube): the six-colour cube of
 /// half-transparent triangles (Triangle v2, no culling) spins with the mouse,
@@ -15,28 +15,34 @@ use kinetica_core::{Demo, Stage};
 /// keys move its centre 5 px per press (`setCenter(offsetX, offsetY, 200)`), so it
 /// translates while spinning about its own centre.
 ///
-/// Flash's mouse sits at (0, 0) until it first moves, which would spin the cube at once; as
-/// the spec recommends (P29) the port starts the mouse at the vanishing point: no spin.
-#[derive(Debug, Default)]
+/// Flash's mouse sits at (0, 0) until it first moves, which would spin the cube at once; the
+/// registry starts every demo's mouse at the stage centre, the vanishing point: no spin.
+#[derive(Debug)]
 pub struct CubeMoveCenter {
     /// The cube.
-    pub cube: Option<Mesh>,
+    pub cube: Mesh,
     /// The centre's offset from the vanishing point.
     pub offset: Point,
 }
 
-impl Demo for CubeMoveCenter {
-    fn init(&mut self, stage: &mut Stage<Self>) -> ListenerResult {
-        let vp = Point::new(stage.stage_width() / 2.0, stage.stage_height() / 2.0);
-        stage.set_mouse_position(vp);
+impl BookDemo for CubeMoveCenter {
+    const INFO: &'static DemoInfo = &DemoInfo::new(
+        "ch16-cube-move-center",
+        "CubeMoveCenter",
+        16,
+        "Arrow keys move setCenter: the cube translates and spins in place",
+    )
+    .input(InputKind::Both, "mouse spins the cube, arrow keys move it");
+    type Params = ();
+
+    fn new(stage: &mut Stage<Self>, _: ()) -> DemoResult<Self> {
         let mut cube = models::cube();
-        cube.set_vanishing_point(vp.x, vp.y);
-        self.cube = Some(cube);
-        Ok(())
+        cube.set_vanishing_point(stage.stage_width() / 2.0, stage.stage_height() / 2.0);
+        Ok(CubeMoveCenter { cube, offset: Point::ZERO })
     }
 
     fn enter_frame(&mut self, stage: &mut Stage<Self>) -> ListenerResult {
-        let cube = self.cube.as_mut().ok_or("not started")?;
+        let cube = &mut self.cube;
         let vp = Point::new(stage.stage_width() / 2.0, stage.stage_height() / 2.0);
         let (angle_x, angle_y) = spin_from_mouse(stage.mouse_position(), vp);
         cube.rotate_x(angle_x);
@@ -60,18 +66,7 @@ impl Demo for CubeMoveCenter {
             Keyboard::DOWN => self.offset.y += 5.0,
             _ => return Ok(()),
         }
-        let cube = self.cube.as_mut().ok_or("not started")?;
-        cube.set_center(self.offset.x, self.offset.y, MODEL_CENTER_Z);
+        self.cube.set_center(self.offset.x, self.offset.y, MODEL_CENTER_Z);
         Ok(())
     }
-}
-
-impl BookDemo for CubeMoveCenter {
-    const INFO: &'static DemoInfo = &DemoInfo::new(
-        "ch16-cube-move-center",
-        "CubeMoveCenter",
-        16,
-        "Arrow keys move setCenter: the cube translates and spins in place",
-    )
-    .input(InputKind::Both, "mouse spins the cube, arrow keys move it");
 }

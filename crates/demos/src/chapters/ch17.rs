@@ -1,12 +1,20 @@
 //! Chapter 17, backface culling and 3D lighting.
 
 use crate::helpers::draw_faces;
-use crate::registry::{BookDemo, DemoInfo, InputKind, ParamSpec};
+use crate::registry::{BookDemo, DemoInfo, DemoResult};
 use kinetica_core::geom::Point;
 use kinetica_core::stage::ListenerResult;
 use kinetica_core::three::models::{self, ExtrudedAPalette};
 use kinetica_core::three::{Light, Mesh, RenderOptions, spin_from_mouse};
-use kinetica_core::{Demo, Stage};
+use kinetica_core::Stage;
+
+crate::params! {
+    /// ExtrudedALighting's constant.
+    pub struct LightingParams {
+        /// The light's brightness, 0 to 1.
+        pub brightness: f64 = 1.0 => live("Light brightness", 0.0, 1.0, 0.05);
+    }
+}
 
 /// ExtrudedA, the chapter's final version (Triangle v5): the extruded letter A spins with
 /// the mouse; back faces are culled, the rest sorted farthest first by their minimum z and
@@ -15,38 +23,15 @@ use kinetica_core::{Demo, Stage};
 ///
 /// Book bug: the printed listing colours triangles 31–43 0xc00000 while the prose says every
 /// triangle has the same colour; as the spec recommends (P18) all are 0xcccccc. The mouse
-/// starts at the vanishing point (spec P29), so nothing spins until it moves.
-#[derive(Debug, Default)]
+/// starts at the stage centre, the vanishing point, so nothing spins until it moves.
+#[derive(Debug)]
 pub struct ExtrudedALighting {
     /// The model.
-    pub model: Option<Mesh>,
+    pub model: Mesh,
     /// The light.
     pub light: Light,
-}
-
-impl Demo for ExtrudedALighting {
-    fn init(&mut self, stage: &mut Stage<Self>) -> ListenerResult {
-        let vp = Point::new(stage.stage_width() / 2.0, stage.stage_height() / 2.0);
-        stage.set_mouse_position(vp);
-        let mut model = models::extruded_a(ExtrudedAPalette::Uniform);
-        model.set_vanishing_point(vp.x, vp.y);
-        self.model = Some(model);
-        Ok(())
-    }
-
-    fn enter_frame(&mut self, stage: &mut Stage<Self>) -> ListenerResult {
-        let model = self.model.as_mut().ok_or("not started")?;
-        let vp = Point::new(stage.stage_width() / 2.0, stage.stage_height() / 2.0);
-        let (angle_x, angle_y) = spin_from_mouse(stage.mouse_position(), vp);
-        model.rotate_x(angle_x);
-        model.rotate_y(angle_y);
-        let faces = model.render(Some(&self.light), RenderOptions::default());
-        let root = stage.root();
-        let g = stage.graphics(root)?;
-        g.clear();
-        draw_faces(g, &faces, 1.0);
-        Ok(())
-    }
+    /// The constants.
+    pub p: LightingParams,
 }
 
 impl BookDemo for ExtrudedALighting {
@@ -56,12 +41,30 @@ impl BookDemo for ExtrudedALighting {
         17,
         "Culling, depth sort and flat shading from a Light",
     )
-    .input(InputKind::Mouse, "move the mouse away from the centre to spin the A")
-    .params(&[ParamSpec::new("brightness", "Light brightness", 0.0, 1.0, 1.0, 0.05)]);
+    .mouse("move the mouse away from the centre to spin the A");
+    type Params = LightingParams;
 
-    fn set_param(&mut self, name: &str, value: f64) {
-        if name == "brightness" {
-            self.light.set_brightness(value);
-        }
+    fn new(stage: &mut Stage<Self>, p: LightingParams) -> DemoResult<Self> {
+        let mut model = models::extruded_a(ExtrudedAPalette::Uniform);
+        model.set_vanishing_point(stage.stage_width() / 2.0, stage.stage_height() / 2.0);
+        Ok(ExtrudedALighting { model, light: Light::default(), p })
+    }
+
+    fn params_mut(&mut self) -> Option<&mut LightingParams> {
+        Some(&mut self.p)
+    }
+
+    fn enter_frame(&mut self, stage: &mut Stage<Self>) -> ListenerResult {
+        let vp = Point::new(stage.stage_width() / 2.0, stage.stage_height() / 2.0);
+        let (angle_x, angle_y) = spin_from_mouse(stage.mouse_position(), vp);
+        self.model.rotate_x(angle_x);
+        self.model.rotate_y(angle_y);
+        self.light.set_brightness(self.p.brightness);
+        let faces = self.model.render(Some(&self.light), RenderOptions::default());
+        let root = stage.root();
+        let g = stage.graphics(root)?;
+        g.clear();
+        draw_faces(g, &faces, 1.0);
+        Ok(())
     }
 }

@@ -87,7 +87,14 @@ pub const GOLDENS: &[Golden] = &[
     },
     Golden { id: "ch11-multi-billiard2", seed: 4, frames: 40, script: "", tolerance: AA },
     Golden { id: "ch12-node-garden-lines", seed: 5, frames: 30, script: "", tolerance: AA },
-    Golden { id: "ch13-real-walk", seed: 1, frames: 60, script: "", tolerance: AA },
+    Golden {
+        id: "ch13-real-walk",
+        seed: 1,
+        frames: 60,
+        // Drags the speed slider's handle up 29 px: speed 0.12 -> 0.2126.
+        script: "1 move 18 69\n1 down 18 69\n2 move 18 55\n3 move 18 40\n4 up 18 40\n",
+        tolerance: AA,
+    },
     Golden { id: "ch14-play-ball", seed: 1, frames: 45, script: "", tolerance: AA },
     Golden {
         id: "ch15-trees2",

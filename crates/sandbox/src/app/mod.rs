@@ -449,11 +449,12 @@ impl SandboxApp {
         ui.separator();
 
         ui.strong("Parameters");
-        if info.params.is_empty() {
+        let params = self.demo.params();
+        if params.is_empty() {
             ui.label("none");
         }
-        for spec in info.params {
-            let mut v = self.demo.param(spec.name).unwrap_or(spec.default);
+        for spec in params {
+            let Some(mut v) = self.demo.param(spec.name) else { continue };
             // The label goes above the slider so long labels wrap instead of widening the panel.
             ui.add(egui::Label::new(spec.label).wrap());
             let mut slider = egui::Slider::new(&mut v, spec.min..=spec.max);
