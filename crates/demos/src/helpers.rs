@@ -1,10 +1,13 @@
 //! The book's helper classes (Ball, Arrow, Ship …) as small structs that own a sprite on a
 //! stage, so the demos read like the listings.
 
+use kinetica_core::events::{Event, EventType};
 use kinetica_core::geom::Point;
 use kinetica_core::kinematics::Segment;
 use kinetica_core::motion::Body;
+use kinetica_core::three::{Vec3, perspective_scale};
 use kinetica_core::{DisplayError, Graphics, ObjectId, Stage};
+use std::collections::BTreeSet;
 
 /// The book's `Ball`: a filled circle sprite centred on its registration point, with the
 /// velocity and mass the later chapters add.
@@ -246,4 +249,194 @@ pub fn z_sort<S>(
         stage.set_child_index(parent, ids[k], i)?;
     }
     Ok(())
+}
+
+/// The book's `ParentBox` (chapter 2): an unfilled 100 × 100 square outline (1 px black)
+/// centred on its registration point, at (x, y) on the stage root.
+///
+/// # Errors
+/// None in practice.
+pub fn parent_box<S>(stage: &mut Stage<S>, x: f64, y: f64) -> Result<ObjectId, DisplayError> {
+    let id = sprite(stage, |g| {
+        g.line_style(1.0, 0, 1.0);
+        g.draw_rect(-50.0, -50.0, 100.0, 100.0);
+    })?;
+    stage.get_mut(id)?.set_position(x, y);
+    Ok(id)
+}
+
+/// The book's `Box` (chapter 9): a filled `width × height` rectangle centred on its
+/// registration point (`drawRect(−w/2, −h/2, w, h)`), with a velocity.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BoxShape {
+    /// The sprite.
+    pub id: ObjectId,
+    /// Width in pixels.
+    pub width: f64,
+    /// Height in pixels.
+    pub height: f64,
+    /// Velocity, pixels per frame.
+    pub vel: Point,
+}
+
+impl BoxShape {
+    /// `new Box(width, height, color)` on the stage root at (0, 0); the book's defaults are
+    /// 50, 50 and 0xff0000.
+    ///
+    /// # Errors
+    /// None in practice.
+    pub fn new<S>(
+        stage: &mut Stage<S>,
+        width: f64,
+        height: f64,
+        color: u32,
+    ) -> Result<BoxShape, DisplayError> {
+        let id = sprite(stage, |g| {
+            g.begin_fill(color, 1.0);
+            g.draw_rect(-width / 2.0, -height / 2.0, width, height);
+            g.end_fill();
+        })?;
+        Ok(BoxShape { id, width, height, vel: Point::ZERO })
+    }
+}
+
+/// The book's `Ball3D` (chapter 15): a ball sprite with a 3D position and velocity, drawn
+/// at its perspective projection. `outlined` adds the black hairline of the book's z-order
+/// variant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Ball3D {
+    /// The sprite.
+    pub id: ObjectId,
+    /// Radius in pixels at scale 1.
+    pub radius: f64,
+    /// `xpos`, `ypos`, `zpos`.
+    pub pos: Vec3,
+    /// `vx`, `vy`, `vz`.
+    pub vel: Vec3,
+    /// Mass (chapter 15's collisions).
+    pub mass: f64,
+}
+
+impl Ball3D {
+    /// `new Ball3D(radius, color)` on the stage root at the origin, with no velocity.
+    ///
+    /// # Errors
+    /// None in practice.
+    pub fn new<S>(
+        stage: &mut Stage<S>,
+        radius: f64,
+        color: u32,
+        outlined: bool,
+    ) -> Result<Ball3D, DisplayError> {
+        let id = sprite(stage, |g| {
+            if outlined {
+                g.line_style(0.0, 0, 1.0);
+            }
+            g.begin_fill(color, 1.0);
+            g.draw_circle(0.0, 0.0, radius);
+            g.end_fill();
+        })?;
+        Ok(Ball3D { id, radius, pos: Vec3::default(), vel: Vec3::default(), mass: 1.0 })
+    }
+
+    /// The book's projection: hidden when `zpos <= −fl` (behind the viewer), otherwise
+    /// `scale = fl / (fl + zpos)`, `x = vpX + xpos·scale`, `y = vpY + ypos·scale`,
+    /// `scaleX = scaleY = scale`. Returns the scale (0 when hidden).
+    ///
+    /// # Errors
+    /// `StaleId`.
+    pub fn project<S>(
+        &self,
+        stage: &mut Stage<S>,
+        fl: f64,
+        vp: Point,
+    ) -> Result<f64, DisplayError> {
+        let o = stage.get_mut(self.id)?;
+        if self.pos.z <= -fl {
+            o.set_visible(false);
+            return Ok(0.0);
+        }
+        let scale = perspective_scale(fl, self.pos.z);
+        o.set_visible(true);
+        o.set_position(vp.x + self.pos.x * scale, vp.y + self.pos.y * scale);
+        o.set_scale_x(scale);
+        o.set_scale_y(scale);
+        Ok(scale)
+    }
+}
+
+/// The book's `Tree` (chapter 15) from its seven random numbers, in the book's draw order:
+/// a white hairline trunk 140–160 px tall and two branches, its origin at the base of the
+/// trunk. Returns the sprite, on the stage root.
+///
+/// # Errors
+/// None in practice.
+pub fn tree<S>(stage: &mut Stage<S>) -> Result<ObjectId, DisplayError> {
+    let r: [f64; 7] = std::array::from_fn(|_| stage.random());
+    sprite(stage, |g| {
+        g.line_style(0.0, 0xFFFFFF, 1.0);
+        g.line_to(0.0, -140.0 - r[0] * 20.0);
+        g.move_to(0.0, -30.0 - r[1] * 30.0);
+        g.line_to(r[2] * 80.0 - 40.0, -100.0 - r[3] * 40.0);
+        g.move_to(0.0, -60.0 - r[4] * 40.0);
+        g.line_to(r[5] * 60.0 - 30.0, -110.0 - r[6] * 20.0);
+    })
+}
+
+/// The keys held down, tracked from KEY_DOWN and KEY_UP as the book's keyboard demos do
+/// (ch05's ship, ch06's friction ship, ch15's 3D flying): feed it every event, then read it
+/// in the frame.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct HeldKeys {
+    down: BTreeSet<u32>,
+}
+
+impl HeldKeys {
+    /// Records a KEY_DOWN or KEY_UP; other events are ignored. Returns the key code of a
+    /// key event.
+    pub fn update(&mut self, event: &Event) -> Option<u32> {
+        let key = event.key_data()?.key_code;
+        match event.kind() {
+            EventType::KeyDown => self.down.insert(key),
+            EventType::KeyUp => self.down.remove(&key),
+            _ => return None,
+        };
+        Some(key)
+    }
+
+    /// Whether `key_code` is held.
+    pub fn is_down(&self, key_code: u32) -> bool {
+        self.down.contains(&key_code)
+    }
+
+    /// `pos` when `positive` is held, `−pos` when `negative` is, 0 for both or neither: an
+    /// axis from a pair of keys (LEFT/RIGHT, UP/DOWN).
+    pub fn axis(&self, negative: u32, positive: u32, pos: f64) -> f64 {
+        match (self.is_down(negative), self.is_down(positive)) {
+            (true, false) => -pos,
+            (false, true) => pos,
+            _ => 0.0,
+        }
+    }
+}
+
+/// The picture the chapter 4 bitmap demos load (a 320 × 240 landscape drawn by
+/// `scripts/make-picture`), embedded as the book's `[Embed]` does.
+pub const PICTURE: &[u8] = include_bytes!("../assets/picture.png");
+
+/// Where the same picture lies on disk, for demos that load it with the asynchronous
+/// `Loader` as the book's `LoadAsset` does.
+pub const PICTURE_PATH: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/picture.png");
+
+/// The embedded [`PICTURE`] as a Bitmap on the stage root at (0, 0) (the book's
+/// `new Image()` of an `[Embed]` class).
+///
+/// # Errors
+/// The decoder's error if the bundled file were corrupt, or a display error.
+pub fn picture<S>(stage: &mut Stage<S>) -> Result<ObjectId, Box<dyn std::error::Error>> {
+    let data = kinetica_render::assets::decode_image("picture.png", PICTURE)?;
+    let id = stage.create_bitmap_from(data);
+    let root = stage.root();
+    stage.add_child(root, id)?;
+    Ok(id)
 }

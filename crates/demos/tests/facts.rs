@@ -89,6 +89,18 @@ fn rotate_to_mouse_points_at_the_mouse() {
     p.advance_frame();
     // T17: mouse straight below → +90.
     assert_eq!(p.stage.get(arrow).unwrap().rotation(), 90.0);
+    // The atan(dy/dx) variant points away from a mouse on the left: 0, not 180; and the
+    // same as atan2 on the right.
+    let mut p = kinetica_demos::start_variant::<ch03::RotateToMouseAtan>(0).unwrap();
+    pointer(&mut p, 175.0, 200.0);
+    p.advance_frame();
+    assert_eq!(p.stage.get(arrow).unwrap().rotation(), 0.0);
+    pointer(&mut p, 175.0, 100.0);
+    p.advance_frame();
+    assert!(near(p.stage.get(arrow).unwrap().rotation(), 45.0, 1e-9), "away from (−100, −100)");
+    pointer(&mut p, 375.0, 300.0);
+    p.advance_frame();
+    assert!(near(p.stage.get(arrow).unwrap().rotation(), 45.0, 1e-9));
 }
 
 #[test]
@@ -218,13 +230,21 @@ fn chain_hangs_fifty_pixels_per_link() {
 fn point_hit_test_uses_the_shape() {
     // ch09-12 §5.6: (305,230) is inside the box but 42.43 from the centre → no hit;
     // (280,205) → hit.
-    let mut p = player::<ch09::PointHitTestShape>(0);
+    let mut p = kinetica_demos::start_variant::<ch09::PointHitTestShape>(0).unwrap();
     pointer(&mut p, 305.0, 230.0);
     p.run_frames(3);
     assert!(p.stage.take_trace().is_empty());
     pointer(&mut p, 280.0, 205.0);
     p.run_frames(2);
     assert_eq!(p.stage.take_trace(), ["hit", "hit"]);
+    // The base demo tests the bounding box: the corner (305, 230) is a hit there.
+    let mut p = player::<ch09::PointHitTest>(0);
+    pointer(&mut p, 305.0, 230.0);
+    p.run_frames(2);
+    assert_eq!(p.stage.take_trace(), ["hit", "hit"]);
+    pointer(&mut p, 316.0, 200.0);
+    p.advance_frame();
+    assert!(p.stage.take_trace().is_empty(), "outside the box");
 }
 
 #[test]

@@ -39,6 +39,7 @@ fn budgets(id: &str) -> (usize, usize) {
         "ch02-reparenting" => (250, 8),          // 200, 6
         "ch02-key-codes" => (250, 5),            // 194, 4
         "ch03-rotate-to-mouse" => (710, 4),      // 565, 0
+        "ch03-rotate-to-mouse-atan" => (690, 7), // 552, 5 (2026-12-17, lavapipe)
         "ch04-drawing-curves" => (610, 28),      // 484, 22
         "ch04-gradient-fill-radial" => (130, 4), // 100, 0
         "ch05-velocity1" => (250, 5),            // 194, 4
@@ -47,11 +48,13 @@ fn budgets(id: &str) -> (usize, usize) {
         "ch06-bouncing" => (250, 18),            // 199, 14
         "ch07-throwing" => (260, 23),            // 201, 18
         "ch08-chain" => (470, 4),                // 371, 0
+        "ch09-point-hit-test" => (250, 5),       // 194, 4 (2026-12-17, lavapipe)
         "ch09-point-hit-test-shape" => (250, 5), // 194, 4
         "ch10-angle-bounce-final" => (660, 15),  // 522, 12
         "ch11-multi-billiard2" => (4380, 67),    // 3500, 53
         "ch12-node-garden-lines" => (4840, 4),   // 3865, 2
-        "ch13-real-walk" => (1060, 13),          // 844, 10
+        // 1017, 7 with the six on-stage sliders (2026-12-17, lavapipe); 844, 10 before.
+        "ch13-real-walk" => (1280, 13),
         "ch14-play-ball" => (1880, 33),          // 1502, 26
         "ch15-trees2" => (1630, 7),              // 1304, 5
         "ch16-cube-move-center" => (1630, 4),    // 1299, 0

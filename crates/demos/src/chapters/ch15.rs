@@ -1,28 +1,17 @@
 //! Chapter 15, 3D basics.
 
-use crate::helpers::{sprite, z_sort};
+use crate::helpers::{tree, z_sort};
 use crate::registry::{BookDemo, DemoInfo, DemoResult};
 use kinetica_core::events::{Event, EventType, Keyboard};
 use kinetica_core::geom::Point;
 use kinetica_core::stage::ListenerResult;
 use kinetica_core::three::{BOOK_FOCAL_LENGTH, Vec3, perspective_scale, wrap_depth};
-use kinetica_core::{Graphics, ObjectId, Stage};
+use kinetica_core::{ObjectId, Stage};
 
 const FLOOR: f64 = 50.0;
 const GRAVITY: f64 = 0.3;
 const FRICTION: f64 = 0.98;
 const DEPTH: f64 = 10000.0;
-
-/// The book's `Tree` from its seven random numbers (in the book's draw order): a white
-/// hairline trunk 140–160 px tall and two branches, its origin at the base of the trunk.
-fn draw_tree(g: &mut Graphics, r: &[f64; 7]) {
-    g.line_style(0.0, 0xFFFFFF, 1.0);
-    g.line_to(0.0, -140.0 - r[0] * 20.0);
-    g.move_to(0.0, -30.0 - r[1] * 30.0);
-    g.line_to(r[2] * 80.0 - 40.0, -100.0 - r[3] * 40.0);
-    g.move_to(0.0, -60.0 - r[4] * 40.0);
-    g.line_to(r[5] * 60.0 - 30.0, -110.0 - r[6] * 20.0);
-}
 
 /// Trees2: 100 trees on a ground plane (y = 50) over a black stage, x ∈ [−1000, 1000),
 /// z ∈ [0, 10000). You fly through them: UP/DOWN accelerate in z, LEFT/RIGHT sideways, SPACE
@@ -56,8 +45,7 @@ impl BookDemo for Trees2 {
     fn new(stage: &mut Stage<Self>, _: ()) -> DemoResult<Self> {
         let (mut trees, mut ids) = (Vec::new(), Vec::new());
         for _ in 0..100 {
-            let r: [f64; 7] = std::array::from_fn(|_| stage.random());
-            ids.push(sprite(stage, |g| draw_tree(g, &r))?);
+            ids.push(tree(stage)?);
             let x = stage.random() * 2000.0 - 1000.0;
             trees.push(Vec3::new(x, FLOOR, stage.random() * DEPTH));
         }

@@ -46,6 +46,14 @@ pub const GOLDENS: &[Golden] = &[
         tolerance: AA,
     },
     Golden {
+        id: "ch03-rotate-to-mouse-atan",
+        seed: 1,
+        frames: 2,
+        // The mouse left of and above the arrow: atan points down-right, away from it.
+        script: "1 move 150 100\n",
+        tolerance: AA,
+    },
+    Golden {
         id: "ch04-drawing-curves",
         seed: 1,
         frames: 1,
@@ -71,6 +79,13 @@ pub const GOLDENS: &[Golden] = &[
         tolerance: AA,
     },
     Golden { id: "ch08-chain", seed: 1, frames: 60, script: "1 move 300 60\n", tolerance: AA },
+    Golden {
+        id: "ch09-point-hit-test",
+        seed: 1,
+        frames: 2,
+        script: "1 move 305 230\n",
+        tolerance: AA,
+    },
     Golden {
         id: "ch09-point-hit-test-shape",
         seed: 1,
