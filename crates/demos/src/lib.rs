@@ -52,5 +52,7 @@ static CATALOG: &[DemoEntry] = &[
     DemoEntry::of::<ch16::CubeMoveCenter>(),
     DemoEntry::of::<ch17::ExtrudedALighting>(),
     DemoEntry::of::<ch18::SkewXY>(),
+    DemoEntry::of::<ch19::Timer2>(),
+    DemoEntry::variant::<ch19::Timer2UpdateAfterEvent>(),
     DemoEntry::of::<ch19::TimeBased>(),
 ];

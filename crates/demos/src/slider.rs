@@ -148,6 +148,8 @@ mod tests {
     }
 
     #[test]
+    // The book's calf-offset slider really is ±3.14, not ±π.
+    #[allow(clippy::approx_constant)]
     fn handle_positions_match_the_book_slider() {
         let cases = [
             (-90.0, 90.0, 0.0, 47.0),

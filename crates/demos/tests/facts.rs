@@ -426,9 +426,7 @@ fn cube_move_center_translates_the_cube() {
     // ch15-17 fact 7: at rest corner 0 projects to (203.5714, 128.5714).
     let mut p = player::<ch16::CubeMoveCenter>(0);
     p.advance_frame();
-    let corner = |p: &Player<ch16::CubeMoveCenter>| {
-        p.demo.cube.points[0].screen().unwrap()
-    };
+    let corner = |p: &Player<ch16::CubeMoveCenter>| p.demo.cube.points[0].screen().unwrap();
     let c = corner(&p);
     assert!(near(c.x, 203.5714, 1e-4) && near(c.y, 128.5714, 1e-4), "no spin at the centre: {c:?}");
     key_down(&mut p, Keyboard::RIGHT);
@@ -495,4 +493,25 @@ fn time_based_speed_is_the_same_at_any_frame_rate() {
         panic!("TimeBased shows its velocity")
     };
     assert!(near(at.x, 305.0, 1e-9) && near(at.y, 170.0, 1e-9), "{at:?}");
+}
+
+#[test]
+fn timer2_moves_in_jumps_and_its_variant_redraws_every_tick() {
+    // ch19 §5.10: at 1 fps a Timer(20) delivers at most 10 ticks per frame, 5 px each.
+    let mut p = player::<ch19::Timer2>(0);
+    let ball = p.demo.ball.id;
+    p.advance_frame();
+    assert_eq!(pos(&p, ball).x, 50.0);
+    let mut demo = kinetica_demos::find("ch19-timer2").unwrap().create(0).unwrap();
+    let mut redraws = 0;
+    demo.advance_frame_with(&mut |_| redraws += 1);
+    assert_eq!(redraws, 0, "no updateAfterEvent: the frame's own render only");
+    let mut demo =
+        kinetica_demos::find("ch19-timer2-update-after-event").unwrap().create(0).unwrap();
+    let mut xs = Vec::new();
+    for _ in 0..2 {
+        demo.advance_frame_with(&mut |list| xs.push(list.items[0].matrix.tx));
+    }
+    let expect: Vec<f64> = (1..=20).map(|k| f64::from(k) * 5.0).collect();
+    assert_eq!(xs, expect, "a redraw after every tick, 5 px apart");
 }

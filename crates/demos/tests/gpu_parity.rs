@@ -60,6 +60,7 @@ fn budgets(id: &str) -> (usize, usize) {
         "ch16-cube-move-center" => (1630, 4),    // 1299, 0
         "ch17-extruded-a-lighting" => (3610, 4), // 2884, 0
         "ch18-skew-xy" => (500, 4),              // 398, 1
+        "ch19-timer2" | "ch19-timer2-update-after-event" => (250, 5), // 194, 4 (2026-12-17)
         "ch19-time-based" => (250, 5),           // 194, 4
         // A demo added to the table without a measured budget must be measured first.
         _ => (0, 0),

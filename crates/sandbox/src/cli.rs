@@ -35,7 +35,13 @@ pub struct Cli {
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// Print the demos, one per line: id, chapter, name, input kind.
-    List,
+    List {
+        /// One tab-separated line per demo: id, chapter, name, input, description, input
+        /// hint and, for a variant, the id of its base demo (for scripts such as the
+        /// gallery).
+        #[arg(long)]
+        long: bool,
+    },
     /// Run a demo for N frames without a window and write PNG and/or GIF files.
     Render(RenderArgs),
 }
@@ -129,8 +135,8 @@ where
                 smoke_log: cli.smoke_log,
             }))
         }
-        Some(Command::List) => {
-            list(out)?;
+        Some(Command::List { long }) => {
+            list(out, long)?;
             Ok(Action::Done)
         }
         Some(Command::Render(args)) => {
@@ -140,6 +146,8 @@ where
             if print_trace {
                 lines.extend(report.trace.iter().cloned());
             }
+            // A listener's error is a demo bug: always shown, whatever --trace says.
+            lines.extend(report.errors.iter().map(|e| format!("listener error at {e}")));
             if let Some((path, w, h)) = &report.png {
                 lines.push(format!("wrote {} ({w}x{h}, frame {})", path.display(), report.frame));
             }
@@ -210,11 +218,17 @@ fn job(args: RenderArgs) -> Result<RenderJob, CliError> {
 }
 
 /// Prints the catalog: `id  chapter  name  input`.
-fn list(out: &mut dyn Write) -> Result<(), CliError> {
+fn list(out: &mut dyn Write, long: bool) -> Result<(), CliError> {
     for entry in kinetica_demos::catalog() {
         let i = entry.info;
-        writeln!(out, "{:<28} {:>2}  {:<24} {}", i.id, i.chapter, i.name, i.input)
-            .map_err(|e| CliError::failure(format!("stdout: {e}")))?;
+        let line = if long {
+            let base = entry.variant_of.map_or("", |b| b.id);
+            let fields = [i.id, &i.chapter.to_string(), i.name, i.input.as_str(), i.description];
+            format!("{}\t{}\t{base}", fields.join("\t"), i.input_hint)
+        } else {
+            format!("{:<28} {:>2}  {:<24} {}", i.id, i.chapter, i.name, i.input)
+        };
+        writeln!(out, "{line}").map_err(|e| CliError::failure(format!("stdout: {e}")))?;
     }
     Ok(())
 }

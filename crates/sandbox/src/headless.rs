@@ -67,8 +67,11 @@ pub struct RenderReport {
     pub png: Option<(PathBuf, u32, u32)>,
     /// The GIF and its frame count, if one was written.
     pub gif: Option<(PathBuf, u64)>,
-    /// The lines the demo traced during the run, listener errors included.
+    /// The lines the demo traced during the run.
     pub trace: Vec<String>,
+    /// The errors its listeners returned, as `frame N: message` (demo bugs; the CLI always
+    /// prints them).
+    pub errors: Vec<String>,
 }
 
 /// Looks a demo up by id; an unknown id gives a usage error naming the closest ids.
@@ -130,21 +133,36 @@ pub fn render(job: &RenderJob) -> Result<RenderReport, CliError> {
         None => None,
     };
     if let Some(sink) = &mut gif {
-        sink.push(draw(&mut renderer, demo.as_ref(), job.scale)?)?;
+        sink.push(draw(&mut renderer, demo.as_ref(), job.scale)?, 1)?;
     }
+    let mut errors = Vec::new();
     for f in 1..=job.frames {
         if let Some(script) = &job.input {
             for input in script.inputs_for(f) {
                 demo.queue_input(input);
             }
         }
-        demo.advance_frame();
+        // With a GIF frame per demo frame, the redraws a listener asked for
+        // (`update_after_event`) become frames of their own, sharing the frame's time.
+        let mut updates = Vec::new();
+        if gif.is_some() && job.every == 1 {
+            let frame = demo.frame() + 1;
+            demo.advance_frame_with(&mut |list| {
+                updates.push(draw_list(&mut renderer, &list, job.scale, frame));
+            });
+        } else {
+            demo.advance_frame();
+        }
         trace.extend(demo.take_trace());
-        trace.extend(demo.take_errors().into_iter().map(|e| format!("error: {e}")));
+        errors.extend(demo.take_errors().into_iter().map(|e| format!("frame {f}: {e}")));
         if let Some(sink) = &mut gif
             && f % job.every == 0
         {
-            sink.push(draw(&mut renderer, demo.as_ref(), job.scale)?)?;
+            let shown = updates.len() as u32 + 1;
+            for img in updates {
+                sink.push(img?, shown)?;
+            }
+            sink.push(draw(&mut renderer, demo.as_ref(), job.scale)?, shown)?;
         }
     }
     let gif_frames = gif.map(|sink| sink.frames);
@@ -165,7 +183,7 @@ pub fn render(job: &RenderJob) -> Result<RenderReport, CliError> {
         }
         None => None,
     };
-    Ok(RenderReport { frame: demo.frame(), png, gif, trace })
+    Ok(RenderReport { frame: demo.frame(), png, gif, trace, errors })
 }
 
 fn write_error(path: &Path, e: &dyn std::fmt::Display) -> CliError {
@@ -198,14 +216,22 @@ impl Drawer {
 
 /// Draws the demo's current frame.
 fn draw(r: &mut Drawer, demo: &dyn RunningDemo, scale: f64) -> Result<RgbaImage, CliError> {
-    let list = demo.render_list();
-    let fail = |e: &dyn std::fmt::Display| {
-        CliError::failure(format!("cannot render frame {}: {e}", demo.frame()))
-    };
+    draw_list(r, &demo.render_list(), scale, demo.frame())
+}
+
+/// Draws one render list of frame `frame`.
+fn draw_list(
+    r: &mut Drawer,
+    list: &kinetica_core::RenderList<'_>,
+    scale: f64,
+    frame: u64,
+) -> Result<RgbaImage, CliError> {
+    let fail =
+        |e: &dyn std::fmt::Display| CliError::failure(format!("cannot render frame {frame}: {e}"));
     match r {
-        Drawer::Cpu(c) => c.render_scaled(&list, scale).map_err(|e| fail(&e)),
+        Drawer::Cpu(c) => c.render_scaled(list, scale).map_err(|e| fail(&e)),
         #[cfg(feature = "gpu")]
-        Drawer::Gpu(g) => g.render_scaled(&list, scale).map_err(|e| fail(&e)),
+        Drawer::Gpu(g) => g.render_scaled(list, scale).map_err(|e| fail(&e)),
     }
 }
 
@@ -227,8 +253,11 @@ impl<'a> GifSink<'a> {
         Ok(GifSink { path, encoder, delay, frames: 0 })
     }
 
-    fn push(&mut self, img: RgbaImage) -> Result<(), CliError> {
-        let frame = Frame::from_parts(img, 0, 0, self.delay);
+    /// Adds an image shown for `1/share` of a frame's delay.
+    fn push(&mut self, img: RgbaImage, share: u32) -> Result<(), CliError> {
+        let (num, den) = self.delay.numer_denom_ms();
+        let delay = Delay::from_numer_denom_ms(num, den.saturating_mul(share.max(1)));
+        let frame = Frame::from_parts(img, 0, 0, delay);
         self.encoder.encode_frame(frame).map_err(|e| write_error(self.path, &e))?;
         self.frames += 1;
         Ok(())

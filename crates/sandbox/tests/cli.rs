@@ -57,6 +57,12 @@ fn list_prints_every_demo_with_chapter_name_and_input() {
         assert_eq!(fields, [i.id, &i.chapter.to_string(), i.name, i.input.as_str()]);
     }
     assert!(out.contains("ch05-ship-sim") && out.contains("keyboard"));
+    let long = cli(&["list", "--long"]).unwrap();
+    let row = long.lines().find(|l| l.starts_with("ch09-point-hit-test-shape\t")).unwrap();
+    let fields: Vec<&str> = row.split('\t').collect();
+    assert_eq!(fields.len(), 7);
+    assert_eq!(fields[4], "hitTestPoint with shapeFlag=true: an exact shape test");
+    assert_eq!(fields[6], "ch09-point-hit-test", "a variant names its base");
 }
 
 #[test]
@@ -86,6 +92,27 @@ fn scale_multiplies_the_output_size() {
     let double = dir.join("double.png");
     cli(&["render", "ch06-bouncing", "--scale", "2", "--out", double.to_str().unwrap()]).unwrap();
     assert_eq!(png(&double).dimensions(), (1100, 800));
+}
+
+#[test]
+fn gif_at_every_frame_holds_the_redraws_update_after_event_asks_for() {
+    let dir = scratch("gif-update");
+    let frames_of = |id: &str| {
+        let gif = dir.join(format!("{id}.gif"));
+        let args = ["render", id, "--frames", "2", "--gif", gif.to_str().unwrap()];
+        cli(&[&args[..], &["--every", "1", "--scale", "0.25"]].concat()).unwrap();
+        let file = std::io::BufReader::new(std::fs::File::open(&gif).unwrap());
+        GifDecoder::new(file).unwrap().into_frames().collect_frames().unwrap()
+    };
+    // Timer2 at 1 fps: 10 ticks a frame (Flash's cap), redrawn only at the frames.
+    assert_eq!(frames_of("ch19-timer2").len(), 3);
+    // With updateAfterEvent every tick is a frame of its own: 1 + 2 × (10 + 1), each
+    // sharing its demo frame's second (1000 / 11 ms), and each one a step further.
+    let frames = frames_of("ch19-timer2-update-after-event");
+    assert_eq!(frames.len(), 23);
+    assert_eq!(frames[1].delay().numer_denom_ms(), (1000, 11));
+    assert_ne!(frames[1].buffer(), frames[2].buffer(), "one tick apart");
+    assert_eq!(frames[10].buffer(), frames[11].buffer(), "the 10th tick, then its frame");
 }
 
 #[test]

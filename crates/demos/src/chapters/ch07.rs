@@ -2,12 +2,12 @@
 
 use crate::helpers::Ball;
 use crate::registry::{BookDemo, DemoInfo, DemoResult, Overlay};
+use kinetica_core::Stage;
 use kinetica_core::events::{Event, EventType};
 use kinetica_core::geom::Point;
 use kinetica_core::motion::bounds::Bounds;
 use kinetica_core::motion::throw::VelocityTracker;
 use kinetica_core::stage::ListenerResult;
-use kinetica_core::Stage;
 
 crate::params! {
     /// Throwing's constants.

@@ -2,9 +2,9 @@
 
 use crate::helpers::Ball;
 use crate::registry::{BookDemo, DemoInfo, DemoResult, Overlay};
+use kinetica_core::Stage;
 use kinetica_core::motion::spring::Spring;
 use kinetica_core::stage::ListenerResult;
-use kinetica_core::Stage;
 
 crate::params! {
     /// Chain's constants.

@@ -2,8 +2,8 @@
 
 use crate::helpers::Ball;
 use crate::registry::{BookDemo, DemoInfo, DemoResult, Variant};
-use kinetica_core::stage::ListenerResult;
 use kinetica_core::Stage;
+use kinetica_core::stage::ListenerResult;
 
 crate::params! {
     /// PointHitTest's flag for its variant.

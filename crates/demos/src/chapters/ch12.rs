@@ -65,7 +65,11 @@ impl BookDemo for NodeGardenLines {
 
     fn enter_frame(&mut self, stage: &mut Stage<Self>) -> ListenerResult {
         let bounds = Bounds::stage(stage.stage_width(), stage.stage_height());
-        let spring = NodeSpring { min_dist: self.p.min_dist, spring: self.p.spring, ..NodeSpring::default() };
+        let spring = NodeSpring {
+            min_dist: self.p.min_dist,
+            spring: self.p.spring,
+            ..NodeSpring::default()
+        };
         spring.step_garden(&mut self.nodes, &bounds, &mut self.lines);
         sync(stage, &self.ids, &self.nodes)?;
         let root = stage.root();

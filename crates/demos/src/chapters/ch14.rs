@@ -52,7 +52,8 @@ impl BookDemo for PlayBall {
         if let Some(base) = segments.last_mut() {
             *base = base.at(stage.stage_width() / 2.0, stage.stage_height());
         }
-        let ids = segments.iter().map(|seg| segment_sprite(stage, seg)).collect::<Result<_, _>>()?;
+        let ids =
+            segments.iter().map(|seg| segment_sprite(stage, seg)).collect::<Result<_, _>>()?;
         Ok(PlayBall { segments, ids, ball, sprite, p })
     }
 

@@ -2,12 +2,12 @@
 
 use crate::helpers::draw_faces;
 use crate::registry::{BookDemo, DemoInfo, DemoResult, InputKind};
+use kinetica_core::Stage;
 use kinetica_core::events::{Event, EventType, Keyboard};
 use kinetica_core::geom::Point;
 use kinetica_core::stage::ListenerResult;
 use kinetica_core::three::models::{self, MODEL_CENTER_Z};
 use kinetica_core::three::{Mesh, RenderOptions, spin_from_mouse};
-use kinetica_core::Stage;
 
 /// CubeMoveCenter (the book's second keyboard version of Cube): the six-colour cube of
 /// half-transparent triangles (Triangle v2, no culling) spins with the mouse,

@@ -2,11 +2,11 @@
 
 use crate::helpers::draw_faces;
 use crate::registry::{BookDemo, DemoInfo, DemoResult};
+use kinetica_core::Stage;
 use kinetica_core::geom::Point;
 use kinetica_core::stage::ListenerResult;
 use kinetica_core::three::models::{self, ExtrudedAPalette};
 use kinetica_core::three::{Light, Mesh, RenderOptions, spin_from_mouse};
-use kinetica_core::Stage;
 
 crate::params! {
     /// ExtrudedALighting's constant.

@@ -133,5 +133,7 @@ pub const GOLDENS: &[Golden] = &[
         tolerance: AA,
     },
     Golden { id: "ch18-skew-xy", seed: 1, frames: 1, script: "1 move 375 250\n", tolerance: AA },
+    Golden { id: "ch19-timer2", seed: 1, frames: 3, script: "", tolerance: AA },
+    Golden { id: "ch19-timer2-update-after-event", seed: 1, frames: 3, script: "", tolerance: AA },
     Golden { id: "ch19-time-based", seed: 1, frames: 7, script: "", tolerance: AA },
 ];

@@ -142,6 +142,9 @@ struct SandboxApp {
     backend: StageBackend,
     /// The demo frame the texture shows, `None` when it must be redrawn.
     texture_frame: Option<u64>,
+    /// Redraws a listener asked for during the last frame (`update_after_event`), each
+    /// with the moment it goes on screen: they are spread over the frame's interval.
+    redraws: VecDeque<(Instant, image::RgbaImage)>,
     search: String,
     trace: VecDeque<String>,
     show_bounds: bool,
@@ -200,6 +203,7 @@ impl SandboxApp {
             adapter,
             software,
             message: String::new(),
+            redraws: VecDeque::new(),
             stage_id: Id::unique("kinetica-stage"),
             pointer_pressed: false,
             modifiers: Modifiers::NONE,
@@ -245,17 +249,56 @@ impl SandboxApp {
     }
 
     fn step_frames(&mut self, n: u32) {
-        for _ in 0..n {
-            self.demo.advance_frame();
+        for i in 0..n {
+            if i + 1 < n {
+                self.demo.advance_frame();
+            } else {
+                // Only the frame that goes on screen shows its redraws.
+                let (renderer, mut images) = (&mut self.renderer, Vec::new());
+                self.demo.advance_frame_with(&mut |list| images.extend(renderer.render(&list)));
+                let step = Duration::from_secs_f64(1.0 / self.demo.frame_rate().max(1e-3))
+                    / (images.len() as u32 + 1);
+                let now = Instant::now();
+                self.redraws =
+                    (1u32..).zip(images).map(|(k, img)| (now + step * (k - 1), img)).collect();
+                if !self.redraws.is_empty() {
+                    self.texture_frame = None;
+                }
+            }
             self.frames_run += 1;
         }
-        let errors = self.demo.take_errors().into_iter().map(|e| format!("error: {e}"));
+        let errors: Vec<String> = self.demo.take_errors();
+        if let Some(last) = errors.last() {
+            self.message = format!("listener error at frame {}: {last}", self.demo.frame());
+        }
+        let errors = errors.into_iter().map(|e| format!("error: {e}"));
         for line in self.demo.take_trace().into_iter().chain(errors) {
             if self.trace.len() == TRACE_LINES {
                 self.trace.pop_front();
             }
             self.trace.push_back(line);
         }
+    }
+
+    /// The next redraw of the frame in progress, once its moment has come: shown on the CPU
+    /// texture, then the frame's own picture follows. `Some(None)` keeps the current one.
+    fn next_redraw(&mut self, ctx: &egui::Context) -> Option<Option<TextureId>> {
+        let (due, _) = self.redraws.front()?;
+        let now = Instant::now();
+        if *due > now {
+            ctx.request_repaint_after(*due - now);
+            return Some(self.texture.as_ref().map(TextureHandle::id));
+        }
+        let (_, img) = self.redraws.pop_front()?;
+        let size = [img.width() as usize, img.height() as usize];
+        let color = ColorImage::from_rgba_unmultiplied(size, img.as_raw());
+        match &mut self.texture {
+            Some(t) => t.set(color, TextureOptions::LINEAR),
+            None => self.texture = Some(ctx.load_texture("stage", color, TextureOptions::LINEAR)),
+        }
+        self.texture_frame = None;
+        ctx.request_repaint();
+        Some(self.texture.as_ref().map(TextureHandle::id))
     }
 
     fn queue(&mut self, input: RawInput) {
@@ -312,6 +355,9 @@ impl SandboxApp {
         ctx: &egui::Context,
         size: (u32, u32),
     ) -> (f64, Option<TextureId>) {
+        if let Some(shown) = self.next_redraw(ctx) {
+            return (0.0, shown);
+        }
         let frame = self.demo.frame();
         #[cfg(feature = "gpu")]
         if let Some(g) = &mut self.gpu {
