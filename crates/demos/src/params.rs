@@ -112,7 +112,7 @@ impl ParamSpec {
         max: f64,
         step: f64,
     ) -> Self {
-        ParamSpec { name, label, min, max, step, restarts: true, whole: false }
+        ParamSpec { restarts: true, ..Self::live(name, label, min, max, step) }
     }
 
     /// The same spec, whole numbers only when `whole`.

@@ -107,10 +107,11 @@ fn gif_at_every_frame_holds_the_redraws_update_after_event_asks_for() {
     // Timer2 at 1 fps: 10 ticks a frame (Flash's cap), redrawn only at the frames.
     assert_eq!(frames_of("ch19-timer2").len(), 3);
     // With updateAfterEvent every tick is a frame of its own: 1 + 2 × (10 + 1), each
-    // sharing its demo frame's second (1000 / 11 ms), and each one a step further.
+    // sharing its demo frame's second (1000 / 11 ms, 9 centiseconds as a GIF stores it),
+    // and each one a step further.
     let frames = frames_of("ch19-timer2-update-after-event");
     assert_eq!(frames.len(), 23);
-    assert_eq!(frames[1].delay().numer_denom_ms(), (1000, 11));
+    assert_eq!(frames[1].delay().numer_denom_ms(), (90, 1));
     assert_ne!(frames[1].buffer(), frames[2].buffer(), "one tick apart");
     assert_eq!(frames[10].buffer(), frames[11].buffer(), "the 10th tick, then its frame");
 }
