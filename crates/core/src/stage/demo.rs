@@ -44,7 +44,7 @@ impl<D: Demo> Player<D> {
     ///     }
     /// }
     /// let build = |_: &mut Stage<Counter>| Ok::<_, std::convert::Infallible>(Counter { frames: 0 });
-/// let mut p = Player::new(Stage::new(100.0, 100.0), build).unwrap();
+    /// let mut p = Player::new(Stage::new(100.0, 100.0), build).unwrap();
     /// p.run_frames(3);
     /// assert_eq!(p.demo.frames, 3);
     /// ```
