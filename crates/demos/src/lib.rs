@@ -4,7 +4,7 @@
 //! - [`registry`]: how a demo is written ([`BookDemo`], [`Variant`], [`DemoInfo`]), the
 //!   catalog ([`catalog`], [`find`], [`closest_ids`]) and a running demo behind the
 //!   object-safe [`RunningDemo`] trait.
-//! - [`params`]: typed parameters bound to a demo's fields ([`params!`], [`ParamSpec`]).
+//! - [`params`](mod@params): typed parameters bound to a demo's fields ([`params!`], [`ParamSpec`]).
 //! - [`helpers`]: the book's helper classes (Ball, Arrow, …); [`slider`]: its on-stage
 //!   `SimpleSlider`.
 //! - [`chapters`]: the demos, one module per chapter, one type per demo.
