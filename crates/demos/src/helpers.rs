@@ -1,13 +1,11 @@
 //! The book's helper classes (Ball, Arrow, Ship …) as small structs that own a sprite on a
 //! stage, so the demos read like the listings.
 
-use kinetica_core::events::{Event, EventType};
 use kinetica_core::geom::Point;
 use kinetica_core::kinematics::Segment;
 use kinetica_core::motion::Body;
 use kinetica_core::three::{Vec3, perspective_scale};
 use kinetica_core::{DisplayError, Graphics, ObjectId, Stage};
-use std::collections::BTreeSet;
 
 /// The book's `Ball`: a filled circle sprite centred on its registration point, with the
 /// velocity and mass the later chapters add.
@@ -383,40 +381,15 @@ pub fn tree<S>(stage: &mut Stage<S>) -> Result<ObjectId, DisplayError> {
     })
 }
 
-/// The keys held down, tracked from KEY_DOWN and KEY_UP as the book's keyboard demos do
-/// (ch05's ship, ch06's friction ship, ch15's 3D flying): feed it every event, then read it
-/// in the frame.
-#[derive(Debug, Clone, Default, PartialEq, Eq)]
-pub struct HeldKeys {
-    down: BTreeSet<u32>,
-}
-
-impl HeldKeys {
-    /// Records a KEY_DOWN or KEY_UP; other events are ignored. Returns the key code of a
-    /// key event.
-    pub fn update(&mut self, event: &Event) -> Option<u32> {
-        let key = event.key_data()?.key_code;
-        match event.kind() {
-            EventType::KeyDown => self.down.insert(key),
-            EventType::KeyUp => self.down.remove(&key),
-            _ => return None,
-        };
-        Some(key)
-    }
-
-    /// Whether `key_code` is held.
-    pub fn is_down(&self, key_code: u32) -> bool {
-        self.down.contains(&key_code)
-    }
-
-    /// `pos` when `positive` is held, `−pos` when `negative` is, 0 for both or neither: an
-    /// axis from a pair of keys (LEFT/RIGHT, UP/DOWN).
-    pub fn axis(&self, negative: u32, positive: u32, pos: f64) -> f64 {
-        match (self.is_down(negative), self.is_down(positive)) {
-            (true, false) => -pos,
-            (false, true) => pos,
-            _ => 0.0,
-        }
+/// An axis from a pair of held keys, as the book's keyboard demos read their KEY_DOWN/KEY_UP
+/// flags (ch05's ship, ch06's friction ship, ch15's flying): `amount` while `positive` is
+/// held, `−amount` while `negative` is, 0 for both or neither. The stage tracks which keys
+/// are down ([`Stage::is_key_down`]), so no demo keeps flags of its own.
+pub fn key_axis<S>(stage: &Stage<S>, negative: u32, positive: u32, amount: f64) -> f64 {
+    match (stage.is_key_down(negative), stage.is_key_down(positive)) {
+        (true, false) => -amount,
+        (false, true) => amount,
+        _ => 0.0,
     }
 }
 

@@ -553,12 +553,8 @@ impl<D: BookDemo> Run<D> {
 
     /// Replays `script` up to `last_frame`; see [`Stage::run_script`].
     pub fn run_script(&mut self, script: &InputScript, last_frame: u64) {
-        while self.stage.frame() < last_frame {
-            for input in script.inputs_for(self.stage.frame() + 1) {
-                self.stage.queue_input(input);
-            }
-            self.advance_frame();
-        }
+        self.stage.run_script(&mut self.demo, script, last_frame);
+        self.sync_values();
     }
 
     /// An on-stage slider may have moved a parameter during the frame.

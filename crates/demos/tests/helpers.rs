@@ -1,11 +1,12 @@
 //! The book's helper classes shared by the demos: what each draws and how it behaves.
 
 use kinetica_core::Stage;
-use kinetica_core::events::{Event, EventType, Keyboard, KeyboardData};
+use kinetica_core::events::Keyboard;
 use kinetica_core::geom::Point;
+use kinetica_core::stage::RawInput;
 use kinetica_core::three::Vec3;
 use kinetica_demos::helpers::{
-    Ball3D, BoxShape, HeldKeys, PICTURE_PATH, parent_box, picture, tree,
+    Ball3D, BoxShape, PICTURE_PATH, key_axis, parent_box, picture, tree,
 };
 
 fn stage() -> Stage<()> {
@@ -56,19 +57,19 @@ fn trees_are_140_to_160_px_tall_with_two_branches() {
 }
 
 #[test]
-fn held_keys_follow_key_down_and_up() {
-    let key = |kind, key_code| {
-        Event::keyboard(kind, KeyboardData { key_code, ..KeyboardData::default() })
-    };
-    let mut keys = HeldKeys::default();
-    assert_eq!(keys.update(&key(EventType::KeyDown, Keyboard::LEFT)), Some(Keyboard::LEFT));
-    assert!(keys.is_down(Keyboard::LEFT));
-    assert_eq!(keys.axis(Keyboard::LEFT, Keyboard::RIGHT, 2.0), -2.0);
-    keys.update(&key(EventType::KeyDown, Keyboard::RIGHT));
-    assert_eq!(keys.axis(Keyboard::LEFT, Keyboard::RIGHT, 2.0), 0.0, "both held cancel");
-    keys.update(&key(EventType::KeyUp, Keyboard::LEFT));
-    assert_eq!(keys.axis(Keyboard::LEFT, Keyboard::RIGHT, 2.0), 2.0);
-    assert_eq!(keys.update(&Event::of(EventType::EnterFrame)), None);
+fn key_axis_reads_the_keys_the_stage_holds() {
+    let mut s = stage();
+    let axis = |s: &Stage<()>| key_axis(s, Keyboard::LEFT, Keyboard::RIGHT, 2.0);
+    assert_eq!(axis(&s), 0.0);
+    s.queue_input(RawInput::KeyDown { key_code: Keyboard::LEFT, char_code: 0 });
+    s.advance_frame(&mut ());
+    assert_eq!(axis(&s), -2.0);
+    s.queue_input(RawInput::KeyDown { key_code: Keyboard::RIGHT, char_code: 0 });
+    s.advance_frame(&mut ());
+    assert_eq!(axis(&s), 0.0, "both held cancel");
+    s.queue_input(RawInput::KeyUp { key_code: Keyboard::LEFT, char_code: 0 });
+    s.advance_frame(&mut ());
+    assert_eq!(axis(&s), 2.0);
 }
 
 #[test]

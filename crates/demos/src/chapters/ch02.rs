@@ -1,6 +1,6 @@
 //! Chapter 2, the basics of ActionScript 3 animation: events, the display list, keys.
 
-use crate::helpers::{Ball, sprite};
+use crate::helpers::{Ball, parent_box};
 use crate::registry::{BookDemo, DemoInfo, DemoResult};
 use kinetica_core::events::{Event, EventType, Keyboard};
 use kinetica_core::stage::ListenerResult;
@@ -30,11 +30,7 @@ impl BookDemo for Reparenting {
     fn new(stage: &mut Stage<Self>, _: ()) -> DemoResult<Self> {
         let mut parents = [ObjectId::default(); 2];
         for (parent, x) in parents.iter_mut().zip([60.0, 170.0]) {
-            *parent = sprite(stage, |g| {
-                g.line_style(1.0, 0, 1.0);
-                g.draw_rect(-50.0, -50.0, 100.0, 100.0);
-            })?;
-            stage.get_mut(*parent)?.set_position(x, 60.0);
+            *parent = parent_box(stage, x, 60.0)?;
         }
         let ball = Ball::new(stage, 40.0, 0xFF0000)?;
         stage.add_child(parents[0], ball.id)?;

@@ -253,7 +253,8 @@ impl SandboxApp {
             if i + 1 < n {
                 self.demo.advance_frame();
             } else {
-                // Only the frame that goes on screen shows its redraws.
+                // Only the frame that goes on screen shows its redraws. A redraw that fails
+                // to render is skipped: the frame's own render reports the error.
                 let (renderer, mut images) = (&mut self.renderer, Vec::new());
                 self.demo.advance_frame_with(&mut |list| images.extend(renderer.render(&list)));
                 let step = Duration::from_secs_f64(1.0 / self.demo.frame_rate().max(1e-3))
