@@ -515,3 +515,111 @@ fn timer2_moves_in_jumps_and_its_variant_redraws_every_tick() {
     let expect: Vec<f64> = (1..=20).map(|k| f64::from(k) * 5.0).collect();
     assert_eq!(xs, expect, "a redraw after every tick, 5 px apart");
 }
+
+#[test]
+fn transform_color_makes_a_negative() {
+    // ch01-04 §5.7 T82: ColorTransform(−1, −1, −1, 1, 255, 255, 255, 0): each channel 255 − old.
+    let original =
+        kinetica_render::assets::decode_image("p", kinetica_demos::helpers::PICTURE).unwrap();
+    let p = player::<ch04::TransformColor>(0);
+    for (x, y) in [(10, 10), (240, 60), (100, 220), (300, 150)] {
+        let argb = original.get_pixel32(f64::from(x), f64::from(y));
+        let [_, r, g, b] = argb.to_be_bytes();
+        assert_eq!(pixel(&p, x, y), [255 - r, 255 - g, 255 - b, 255], "({x}, {y})");
+    }
+}
+
+#[test]
+fn filters_assign_one_blur() {
+    use kinetica_core::filters::{BitmapFilter, BlurFilter};
+    // T88: BlurFilter(5, 5, 3) stores blurX 5, blurY 5, quality 3; the array is assigned.
+    let p = player::<ch04::Filters>(0);
+    let filters = p.stage.get(p.demo.sprite).unwrap().filters().to_vec();
+    assert_eq!(filters, [BitmapFilter::Blur(BlurFilter::new(5.0, 5.0, 3))]);
+}
+
+#[test]
+fn animated_filters_shadow_falls_away_from_the_mouse() {
+    use kinetica_core::filters::BitmapFilter;
+    // T89: sprite (200, 200); mouse (300, 200) → distance −10, angle 0; (200, 300) → −10, 90.
+    let mut p = player::<ch04::AnimatedFilters>(0);
+    for (mouse, angle) in [((300.0, 200.0), 0.0), ((200.0, 300.0), 90.0)] {
+        pointer(&mut p, mouse.0, mouse.1);
+        p.advance_frame();
+        let f = p.stage.get(p.demo.sprite).unwrap().filters().to_vec();
+        let [BitmapFilter::DropShadow(d)] = &f[..] else { panic!("one drop shadow: {f:?}") };
+        assert!(near(d.distance, -10.0, 1e-12) && near(d.angle, angle, 1e-12), "{d:?}");
+        assert_eq!((d.blur_x, d.blur_y, d.strength, d.alpha, d.color), (20.0, 20.0, 0.3, 1.0, 0));
+    }
+}
+
+#[test]
+fn bitmap_red_square_is_100_px_of_red() {
+    // T90: BitmapData(100, 100, false, 0xff0000).
+    let p = player::<ch04::BitmapRedSquare>(0);
+    assert_eq!(pixel(&p, 0, 0), [255, 0, 0, 255]);
+    assert_eq!(pixel(&p, 99, 99), [255, 0, 0, 255]);
+    assert_eq!(pixel(&p, 100, 100), [255, 255, 255, 255]);
+}
+
+#[test]
+fn spray_paint_sets_at_most_density_opaque_pixels_near_the_mouse() {
+    // T92: one frame at (275, 200): ≤ 50 pixels, each within 50 (+1) of the mouse, alpha 0xFF.
+    let mut p = player::<ch04::SprayPaint>(3);
+    pointer(&mut p, 275.0, 200.0);
+    p.stage.queue_input(RawInput::PointerDown { x: 275.0, y: 200.0 });
+    p.advance_frame();
+    let canvas = p.stage.bitmaps().get(p.demo.canvas).unwrap();
+    let mut set = 0;
+    for y in 0..400 {
+        for x in 0..550 {
+            let argb = canvas.get_pixel32(f64::from(x), f64::from(y));
+            if argb != 0 {
+                set += 1;
+                assert_eq!(argb >> 24, 0xFF, "opaque");
+                assert_eq!(argb, p.demo.color);
+                let d = (f64::from(x) - 275.0).hypot(f64::from(y) - 200.0);
+                assert!(d <= 51.5, "({x}, {y}) is {d} away");
+            }
+        }
+    }
+    assert!(set > 0 && set <= 50, "{set} pixels");
+    // T93: at the corner most of the spray falls off the canvas; nothing panics.
+    pointer(&mut p, 0.0, 0.0);
+    p.run_frames(3);
+    p.stage.queue_input(RawInput::PointerUp { x: 0.0, y: 0.0 });
+    p.advance_frame();
+    assert!(!p.demo.spraying);
+    assert!(p.stage.take_listener_errors().is_empty());
+}
+
+#[test]
+fn load_asset_completes_next_frame_or_reports_io_error() {
+    let mut demo = kinetica_demos::find("ch04-load-asset").unwrap().create(0).unwrap();
+    assert_eq!(demo.render_list().items.len(), 0, "nothing before the load completes");
+    demo.advance_frame();
+    let bytes = kinetica_demos::helpers::PICTURE.len();
+    assert_eq!(demo.take_trace(), [format!("complete: {bytes} bytes")]);
+    assert_eq!(demo.render_list().items.len(), 1);
+    demo.set_param("missing", 1.0).unwrap();
+    demo.advance_frame();
+    let trace = demo.take_trace();
+    assert_eq!(trace.len(), 1);
+    assert!(
+        trace[0].starts_with("ioError: ") && trace[0].contains("no-such-picture.png"),
+        "{trace:?}"
+    );
+    assert_eq!(demo.render_list().items.len(), 0);
+    assert!(demo.take_errors().is_empty());
+}
+
+#[test]
+fn embed_asset_shows_the_picture_at_the_origin() {
+    let p = player::<ch04::EmbedAsset>(0);
+    assert_eq!(
+        (p.stage.width(p.demo.img).unwrap(), p.stage.height(p.demo.img).unwrap()),
+        (320.0, 240.0)
+    );
+    let o = p.stage.get(p.demo.img).unwrap();
+    assert_eq!((o.x(), o.y()), (0.0, 0.0));
+}

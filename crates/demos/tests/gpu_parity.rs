@@ -42,6 +42,10 @@ fn budgets(id: &str) -> (usize, usize) {
         "ch03-rotate-to-mouse-atan" => (690, 7), // 552, 5 (2026-12-17, lavapipe)
         "ch04-drawing-curves" => (610, 28),      // 484, 22
         "ch04-gradient-fill-radial" => (130, 4), // 100, 0
+        // Bitmaps, pictures and filtered layers: 0, 0 each (2026-12-17, lavapipe).
+        "ch04-transform-color" | "ch04-filters" | "ch04-animated-filters" => (0, 4),
+        "ch04-bitmap-red-square" | "ch04-load-asset" | "ch04-embed-asset" => (0, 4),
+        "ch04-spray-paint" | "ch04-spray-paint-blur" => (0, 4),
         "ch05-velocity1" => (250, 5),            // 194, 4
         "ch05-ship-sim" => (180, 4),             // 141, 0
         "ch06-fountain" => (1130, 4),            // 900, 0

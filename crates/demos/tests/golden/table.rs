@@ -22,6 +22,10 @@ pub struct Golden {
 /// Anti-aliased edges may move by a level or two between tiny-skia builds; nothing else may.
 pub const AA: Tolerance = Tolerance::new(2, 0);
 
+/// A press, a stroke to the right and down, and a release (SprayPaint and its variant).
+const SPRAY: &str = "1 move 150 150\n1 down 150 150\n4 move 220 180\n7 move 290 210\n\
+    10 move 360 240\n13 move 400 300\n15 up 400 300\n";
+
 /// One case per catalog demo.
 pub const GOLDENS: &[Golden] = &[
     Golden {
@@ -61,6 +65,20 @@ pub const GOLDENS: &[Golden] = &[
         tolerance: AA,
     },
     Golden { id: "ch04-gradient-fill-radial", seed: 1, frames: 0, script: "", tolerance: AA },
+    Golden { id: "ch04-transform-color", seed: 1, frames: 1, script: "", tolerance: AA },
+    Golden { id: "ch04-filters", seed: 1, frames: 1, script: "", tolerance: AA },
+    Golden {
+        id: "ch04-animated-filters",
+        seed: 1,
+        frames: 2,
+        script: "1 move 330 260\n",
+        tolerance: AA,
+    },
+    Golden { id: "ch04-bitmap-red-square", seed: 1, frames: 0, script: "", tolerance: AA },
+    Golden { id: "ch04-spray-paint", seed: 1, frames: 16, script: SPRAY, tolerance: AA },
+    Golden { id: "ch04-spray-paint-blur", seed: 1, frames: 16, script: SPRAY, tolerance: AA },
+    Golden { id: "ch04-load-asset", seed: 1, frames: 2, script: "", tolerance: AA },
+    Golden { id: "ch04-embed-asset", seed: 1, frames: 0, script: "", tolerance: AA },
     Golden { id: "ch05-velocity1", seed: 1, frames: 20, script: "", tolerance: AA },
     Golden {
         id: "ch05-ship-sim",
