@@ -243,7 +243,7 @@ impl BookDemo for AnimatedFilters {
         let (dx, dy) = (m.x - s.x(), m.y - s.y());
         self.filter.distance = -(dx * dx + dy * dy).sqrt() / 10.0;
         self.filter.angle = dy.atan2(dx).to_degrees();
-        s.set_filters(vec![BitmapFilter::DropShadow(self.filter.clone())]);
+        s.set_filters(vec![BitmapFilter::DropShadow(self.filter)]);
         Ok(())
     }
 
