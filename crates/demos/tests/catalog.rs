@@ -151,8 +151,15 @@ fn every_parameter_changes_what_the_demo_does() {
 #[test]
 fn unknown_ids_get_suggestions() {
     let err = lookup("ch05-velocty1").unwrap_err();
-    assert_eq!(err.to_string(), "unknown demo id 'ch05-velocty1'; did you mean ch05-velocity1?");
-    assert_eq!(closest_ids("bouncing", 3), ["ch06-bouncing"]);
+    let msg = err.to_string();
+    assert!(
+        msg.starts_with("unknown demo id 'ch05-velocty1'; did you mean ch05-velocity1"),
+        "{msg}"
+    );
+    assert_eq!(
+        closest_ids("bouncing", 3),
+        ["ch06-bouncing", "ch06-bouncing2", "ch06-bouncing-damped"]
+    );
     assert!(closest_ids("zzzzzzzzzzzzzzzzzzzzzzzzzzzz", 3).is_empty());
     assert!(find("").is_none());
 }

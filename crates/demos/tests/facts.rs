@@ -623,3 +623,171 @@ fn embed_asset_shows_the_picture_at_the_origin() {
     let o = p.stage.get(p.demo.img).unwrap();
     assert_eq!((o.x(), o.y()), (0.0, 0.0));
 }
+
+// ---- chapters 5 and 6 (ch05-08 §5.1–5.4) --------------------------------------------------
+
+#[test]
+fn velocity2_and_velocity_angle() {
+    let mut p = kinetica_demos::start_variant::<ch05::Velocity2>(0).unwrap();
+    p.run_frames(10);
+    assert_eq!(pos(&p, p.demo.ball.id), Point::new(100.0, 150.0));
+    // Intended conversion: vx = vy = 3·cos 45° = 2.1213203.
+    let mut p = player::<ch05::VelocityAngle>(0);
+    p.advance_frame();
+    let at = pos(&p, p.demo.ball.id);
+    assert!(near(at.x, 52.1213203, 1e-6) && near(at.y, 102.1213203, 1e-6), "{at:?}");
+}
+
+#[test]
+fn follow_mouse_moves_at_speed_and_follow_mouse2_accelerates() {
+    let mut p = player::<ch05::FollowMouse>(0);
+    let arrow = p.demo.arrow;
+    pointer(&mut p, 300.0, 400.0);
+    p.advance_frame();
+    assert!(near(p.stage.get(arrow).unwrap().rotation(), 53.1301024, 1e-6));
+    let at = pos(&p, arrow);
+    assert!(near(at.x, 3.0, 1e-9) && near(at.y, 4.0, 1e-9));
+    p.advance_frame();
+    let at = pos(&p, arrow);
+    assert!(near(at.x, 6.0, 1e-9) && near(at.y, 8.0, 1e-9));
+    let mut p = kinetica_demos::start_variant::<ch05::FollowMouse2>(0).unwrap();
+    pointer(&mut p, 300.0, 400.0);
+    p.advance_frame();
+    assert!(near(p.demo.vel.x, 0.3, 1e-12) && near(p.demo.vel.y, 0.4, 1e-12));
+    p.advance_frame();
+    let at = pos(&p, arrow);
+    assert!(near(p.demo.vel.x, 0.6, 1e-12) && near(at.x, 0.9, 1e-12) && near(at.y, 1.2, 1e-12));
+}
+
+#[test]
+fn rotational_velocity_normalises_and_its_friction_variant_slows() {
+    let mut p = player::<ch05::RotationalVelocity>(0);
+    let arrow = p.demo.arrow;
+    p.run_frames(36);
+    assert!(near(p.stage.get(arrow).unwrap().rotation(), 180.0, 1e-9));
+    p.advance_frame();
+    assert!(near(p.stage.get(arrow).unwrap().rotation(), -175.0, 1e-9));
+    let mut p = kinetica_demos::start_variant::<ch06::RotationalVelocityFriction>(0).unwrap();
+    p.run_frames(2);
+    assert!(near(p.demo.vr, 5.0 * 0.97 * 0.97, 1e-12));
+}
+
+#[test]
+fn acceleration_family() {
+    let mut p = player::<ch05::Acceleration1>(0);
+    p.run_frames(10);
+    assert!(near(p.demo.ball.vel.x, 2.0, 1e-12));
+    assert!(near(pos(&p, p.demo.ball.id).x, 61.0, 1e-9));
+    // Acceleration2: RIGHT held 10 frames → vx 2, x 286; released, x keeps gaining 2.
+    let mut p = player::<ch05::Acceleration2>(0);
+    key_down(&mut p, Keyboard::RIGHT);
+    p.run_frames(10);
+    assert!(near(p.demo.ball.vel.x, 2.0, 1e-12));
+    assert!(near(pos(&p, p.demo.ball.id).x, 286.0, 1e-9));
+    key_up(&mut p, Keyboard::RIGHT);
+    p.advance_frame();
+    assert!(near(pos(&p, p.demo.ball.id).x, 288.0, 1e-9));
+    // LEFT then RIGHT → +0.2; RIGHT up with LEFT still held → 0 (any KEY_UP clears).
+    key_down(&mut p, Keyboard::LEFT);
+    key_down(&mut p, Keyboard::RIGHT);
+    p.advance_frame();
+    assert_eq!(p.demo.acc.x, 0.2);
+    key_up(&mut p, Keyboard::RIGHT);
+    p.advance_frame();
+    assert_eq!(p.demo.acc.x, 0.0);
+    // UP does nothing in Acceleration2, accelerates up in Acceleration3.
+    key_down(&mut p, Keyboard::UP);
+    p.advance_frame();
+    assert_eq!(p.demo.acc.y, 0.0);
+    let mut p = kinetica_demos::start_variant::<ch05::Acceleration3>(0).unwrap();
+    key_down(&mut p, Keyboard::UP);
+    p.advance_frame();
+    assert_eq!(p.demo.acc.y, -0.2);
+    // Gravity with no keys: y_n = 200 + 0.05·n(n+1); frame 10 → 205.5.
+    let mut p = kinetica_demos::start_variant::<ch05::Gravity>(0).unwrap();
+    p.run_frames(10);
+    assert!(near(pos(&p, p.demo.ball.id).y, 205.5, 1e-9));
+    // GravityLiftWind: lift beats gravity, so it rises; wind pushes right.
+    let mut p = kinetica_demos::start_variant::<ch05::GravityLiftWind>(0).unwrap();
+    p.run_frames(10);
+    let at = pos(&p, p.demo.ball.id);
+    assert!(at.y < 200.0 && at.x > 275.0, "{at:?}");
+}
+
+#[test]
+fn ship_sim2_wraps_by_its_half_size_and_friction_caps_the_speed() {
+    let mut p = kinetica_demos::start_variant::<ch06::ShipSim2>(0).unwrap();
+    // At rest, heading right, no flame: 20 px of geometry plus the 1 px stroke → half 10.5.
+    p.demo.ship.pos.x = 561.0;
+    p.advance_frame();
+    assert!(near(p.demo.ship.pos.x, -10.5, 1e-9), "{}", p.demo.ship.pos.x);
+    assert_eq!(p.stage.get(p.demo.sprite).unwrap().x(), p.demo.ship.pos.x);
+    p.demo.ship.pos.x = -11.0;
+    p.advance_frame();
+    assert!(near(p.demo.ship.pos.x, 560.5, 1e-9));
+    // ShipSimFriction: thrust held at a fixed heading → speed 0.194 / 0.03 = 6.466667.
+    let mut p = kinetica_demos::start_variant::<ch06::ShipSimFriction>(0).unwrap();
+    key_down(&mut p, Keyboard::UP);
+    p.run_frames(600);
+    assert!(near(p.demo.ship.vel.x, 0.194 / 0.03, 1e-6), "{}", p.demo.ship.vel.x);
+}
+
+#[test]
+fn removal_removes_every_ball_and_then_its_listener() {
+    let mut p = player::<ch06::Removal>(0);
+    let root = p.stage.root();
+    // §5.3: a ball at x = 540 with vx = 1 is kept at frame 20 (560) and removed at 21 (561).
+    let ball = p.demo.balls[0];
+    p.stage.get_mut(ball.id).unwrap().set_position(540.0, 200.0);
+    p.demo.balls[0].vel = Point::new(1.0, 0.0);
+    p.run_frames(20);
+    assert!(p.demo.balls.iter().any(|b| b.id == ball.id));
+    p.advance_frame();
+    assert!(!p.demo.balls.iter().any(|b| b.id == ball.id), "removed at frame 21");
+    assert!(p.stage.get(ball.id).is_err(), "disposed, not kept alive");
+    assert_eq!(p.stage.num_children(root).unwrap(), p.demo.balls.len());
+    // Push the rest off-stage: the array, the display list and the listener all empty.
+    for b in &mut p.demo.balls {
+        b.vel = Point::new(50.0, 0.0);
+    }
+    p.run_frames(30);
+    assert!(p.demo.balls.is_empty());
+    assert_eq!(p.stage.num_children(root).unwrap(), 0);
+    let (kind, listener) = (kinetica_core::events::EventType::EnterFrame, p.demo.listener);
+    assert!(!p.stage.remove_event_listener(root, kind, listener, false), "it removed itself");
+}
+
+#[test]
+fn bouncing2_comes_to_rest_on_the_floor() {
+    // §5.3: at rest on the floor y ends every frame at H − r = 360.
+    let mut p = kinetica_demos::start_variant::<ch06::Bouncing2>(7).unwrap();
+    p.run_frames(600);
+    for _ in 0..3 {
+        p.advance_frame();
+        assert_eq!(pos(&p, p.demo.ball.id).y, 360.0);
+        assert!(near(p.demo.ball.vel.y, -0.2058824, 1e-6), "{}", p.demo.ball.vel.y);
+    }
+}
+
+#[test]
+fn friction1_subtracts_and_friction2_multiplies() {
+    // §5.4: v0 = (3, 4): frame 1 → (2.94, 3.92); stopped from frame 51; moved (73.5, 98).
+    let mut p = player::<ch06::Friction1>(0);
+    let start = pos(&p, p.demo.ball.id);
+    p.demo.ball.vel = Point::new(3.0, 4.0);
+    p.advance_frame();
+    assert!(near(p.demo.ball.vel.x, 2.94, 1e-12) && near(p.demo.ball.vel.y, 3.92, 1e-12));
+    p.run_frames(50);
+    assert_eq!(p.demo.ball.vel, Point::ZERO);
+    let moved = pos(&p, p.demo.ball.id) - start;
+    assert!(near(moved.x, 73.5, 1e-9) && near(moved.y, 98.0, 1e-9), "{moved:?}");
+    // Friction2 (0.9), vx0 = 5: frame 1 → 4.5; after n frames 45·(1 − 0.9ⁿ).
+    let mut p = kinetica_demos::start_variant::<ch06::Friction2>(0).unwrap();
+    let start = pos(&p, p.demo.ball.id);
+    p.demo.ball.vel = Point::new(5.0, 0.0);
+    p.advance_frame();
+    assert!(near(p.demo.ball.vel.x, 4.5, 1e-12));
+    p.run_frames(19);
+    let moved = pos(&p, p.demo.ball.id).x - start.x;
+    assert!(near(moved, 45.0 * (1.0 - 0.9f64.powi(20)), 1e-9));
+}

@@ -66,6 +66,25 @@ fn budgets(id: &str) -> (usize, usize) {
         "ch18-skew-xy" => (500, 4),              // 398, 1
         "ch19-timer2" | "ch19-timer2-update-after-event" => (250, 5), // 194, 4 (2026-12-17)
         "ch19-time-based" => (250, 5),           // 194, 4
+        "ch05-velocity2" => (250, 5),            // 194, 4 (2026-12-17, lavapipe)
+        "ch05-velocity-angle" => (270, 18),      // 212, 14 (2026-12-17, lavapipe)
+        "ch05-follow-mouse" => (700, 50),        // 560, 40 (2026-12-17, lavapipe)
+        "ch05-rotational-velocity" => (660, 4),  // 521, 0 (2026-12-17, lavapipe)
+        "ch05-acceleration1" => (250, 5),        // 194, 4 (2026-12-17, lavapipe)
+        "ch05-acceleration2" => (250, 5),        // 194, 4 (2026-12-17, lavapipe)
+        "ch05-acceleration3" => (250, 5),        // 194, 4 (2026-12-17, lavapipe)
+        "ch05-gravity" => (260, 19),             // 206, 15 (2026-12-17, lavapipe)
+        "ch05-gravity-lift-wind" => (260, 14),   // 205, 11 (2026-12-17, lavapipe)
+        "ch05-follow-mouse2" => (760, 17),       // 605, 13 (2026-12-17, lavapipe)
+        "ch06-removal" => (1080, 42),            // 860, 33 (2026-12-17, lavapipe)
+        "ch06-fountain-wind" => (1120, 4),       // 892, 1 (2026-12-17, lavapipe)
+        "ch06-ship-sim2" => (110, 8),            // 86, 6 (2026-12-17, lavapipe)
+        "ch06-bouncing-damped" => (250, 18),     // 199, 14 (2026-12-17, lavapipe)
+        "ch06-bouncing2" => (260, 17),           // 202, 13 (2026-12-17, lavapipe)
+        "ch06-friction1" => (250, 12),           // 200, 9 (2026-12-17, lavapipe)
+        "ch06-friction2" => (260, 14),           // 204, 11 (2026-12-17, lavapipe)
+        "ch06-ship-sim-friction" => (150, 4),    // 118, 2 (2026-12-17, lavapipe)
+        "ch06-rotational-velocity-friction" => (620, 4), // 494, 0 (2026-12-17, lavapipe)
         // A demo added to the table without a measured budget must be measured first.
         _ => (0, 0),
     }
