@@ -164,7 +164,7 @@ impl BookDemo for FollowMouse {
         let angle = angle_to(Point::new(a.x(), a.y()), mouse);
         a.set_rotation(rad_to_deg(angle));
         if self.p.accelerate {
-            self.vel = self.vel + vector(angle, self.p.speed);
+            self.vel += vector(angle, self.p.speed);
         } else {
             self.vel = vector(angle, self.p.speed);
         }
