@@ -40,6 +40,21 @@ fn budgets(id: &str) -> (usize, usize) {
         "ch02-key-codes" => (250, 5),            // 194, 4
         "ch03-rotate-to-mouse" => (710, 4),      // 565, 0
         "ch03-rotate-to-mouse-atan" => (690, 7), // 552, 5 (2026-12-17, lavapipe)
+        // Chapter 3's waves, circles and distances, measured 2026-12-17 on llvmpipe.
+        "ch03-bobbing" => (260, 9),              // 204, 7
+        "ch03-bobbing-params" => (250, 5),       // 195, 4
+        "ch03-wave1" => (260, 14),               // 206, 11
+        "ch03-pulse" => (350, 5),                // 278, 4
+        "ch03-pulse-other-props" => (250, 4),    // 194, 0
+        "ch03-random" => (260, 14),              // 203, 11
+        "ch03-random-other-props" => (340, 7),   // 268, 5
+        "ch03-wave2" => (2140, 29),              // 1709, 23 (540 px of 1-px line)
+        "ch03-circle" => (250, 13),              // 199, 10
+        "ch03-circle-summary" => (250, 19),      // 199, 15
+        "ch03-oval" => (250, 9),                 // 199, 7
+        "ch03-oval-summary" => (270, 12),        // 212, 9
+        "ch03-distance" => (10, 4),              // 4, 0
+        "ch03-mouse-distance" => (280, 4),       // 223, 0
         "ch04-drawing-curves" => (610, 28),      // 484, 22
         "ch04-gradient-fill-radial" => (130, 4), // 100, 0
         "ch05-velocity1" => (250, 5),            // 194, 4

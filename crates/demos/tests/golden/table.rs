@@ -53,6 +53,32 @@ pub const GOLDENS: &[Golden] = &[
         script: "1 move 150 100\n",
         tolerance: AA,
     },
+    // Frame 16: angle 1.5, the ball near the bottom of its swing (y = 249.87).
+    Golden { id: "ch03-bobbing", seed: 1, frames: 16, script: "", tolerance: AA },
+    // Frame 48: angle 4.7, near the top (y = 150.01).
+    Golden { id: "ch03-bobbing-params", seed: 1, frames: 48, script: "", tolerance: AA },
+    Golden { id: "ch03-wave1", seed: 1, frames: 100, script: "", tolerance: AA },
+    // Frame 16: scale 1 + 0.5 sin 1.5 = 1.4987.
+    Golden { id: "ch03-pulse", seed: 1, frames: 16, script: "", tolerance: AA },
+    // Frame 34: alpha 0.5 + 0.5 sin 3.3 = 0.42.
+    Golden { id: "ch03-pulse-other-props", seed: 1, frames: 34, script: "", tolerance: AA },
+    Golden { id: "ch03-random", seed: 1, frames: 60, script: "", tolerance: AA },
+    // Frame 15: the scale angle at 1.54, the ball at its largest (1.4998).
+    Golden { id: "ch03-random-other-props", seed: 1, frames: 15, script: "", tolerance: AA },
+    Golden { id: "ch03-wave2", seed: 1, frames: 540, script: "", tolerance: AA },
+    // Frame 17: angle 1.6, just past a quarter turn.
+    Golden { id: "ch03-circle", seed: 1, frames: 17, script: "", tolerance: AA },
+    Golden { id: "ch03-circle-summary", seed: 1, frames: 17, script: "", tolerance: AA },
+    Golden { id: "ch03-oval", seed: 1, frames: 17, script: "", tolerance: AA },
+    Golden { id: "ch03-oval-summary", seed: 1, frames: 17, script: "", tolerance: AA },
+    Golden { id: "ch03-distance", seed: 1, frames: 0, script: "", tolerance: AA },
+    Golden {
+        id: "ch03-mouse-distance",
+        seed: 1,
+        frames: 1,
+        script: "1 move 400 100\n",
+        tolerance: AA,
+    },
     Golden {
         id: "ch04-drawing-curves",
         seed: 1,
