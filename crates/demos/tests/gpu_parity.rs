@@ -31,16 +31,38 @@ use table::GOLDENS;
 /// (LLVM 15.0.6, Vulkan, Mesa 22.3.6) on 2026-12-13, in the comments, plus about 25%
 /// (interior rounded up to tens; shape at least 4, as a driver update may move a few edge
 /// pixels). Every interior outlier seen is an anti-aliased edge; gradients (ch04, ch17) and
-/// colour transforms agree within 3 levels inside shapes. ch04-gradient-fill-radial's 100 are
-/// the column x = 0, where the border's hairline lies on the stage edge: the CPU darkens the
-/// column by half, the GPU draws that hairline outside the stage (64 levels).
+/// colour transforms agree within 3 levels inside shapes. The 100 of ch04-gradient-fill and
+/// ch04-gradient-fill-radial are the column x = 0, where the border's hairline lies on the
+/// stage edge: the CPU darkens the column by half, the GPU draws that hairline outside the
+/// stage (64 levels).
 fn budgets(id: &str) -> (usize, usize) {
     match id {
+        "ch02-test" => (300, 4),                 // 240, 0 (2026-12-17, llvmpipe)
+        "ch02-rules-preview" => (290, 12),       // 232, 9 (2026-12-17, llvmpipe)
+        "ch02-broken-for-loop" => (250, 5),      // 194, 4 (2026-12-17, llvmpipe)
+        "ch02-clip-event-motion" => (250, 5),    // 194, 4 (2026-12-17, llvmpipe)
+        "ch02-event-demo" => (620, 9),           // 495, 7 (2026-12-17, llvmpipe)
+        "ch02-first-animation" => (250, 5),      // 194, 4 (2026-12-17, llvmpipe)
         "ch02-reparenting" => (250, 8),          // 200, 6
+        "ch02-reparenting2" => (250, 8),         // 200, 6 (2026-12-17, llvmpipe)
+        "ch02-mouse-events" => (300, 4),         // 240, 0 (2026-12-17, llvmpipe)
+        "ch02-keyboard-events" => (0, 4),        // 0, 0 (2026-12-17, llvmpipe)
         "ch02-key-codes" => (250, 5),            // 194, 4
         "ch03-rotate-to-mouse" => (710, 4),      // 565, 0
         "ch03-rotate-to-mouse-atan" => (690, 7), // 552, 5 (2026-12-17, lavapipe)
+        "ch04-drawing-app" => (760, 4),          // 601, 0 (2026-12-17, llvmpipe)
         "ch04-drawing-curves" => (610, 28),      // 484, 22
+        "ch04-curve-through-point" => (610, 28), // 484, 22 (2026-12-17, llvmpipe)
+        "ch04-multi-curves1" => (2360, 17),      // 1882, 13 (2026-12-17, llvmpipe)
+        "ch04-multi-curves2" => (2690, 17),      // 2148, 13 (2026-12-17, llvmpipe)
+        "ch04-multi-curves3" => (2690, 20),      // 2147, 16 (2026-12-17, llvmpipe)
+        "ch04-multi-curves3-fill" => (2800, 44), // 2237, 35 (2026-12-17, llvmpipe)
+        "ch04-gradient-fill" => (130, 4),        // 100, 0 (2026-12-17, llvmpipe)
+        "ch04-gradient-fill2" => (10, 4),        // 3, 1 (2026-12-17, llvmpipe)
+        "ch04-gradient-fill-three-colors" => (10, 4), // 3, 1 (2026-12-17, llvmpipe)
+        "ch04-gradient-fill-alpha" => (10, 4),   // 3, 1 (2026-12-17, llvmpipe)
+        "ch04-gradient-fill-rotate45" => (10, 4), // 3, 1 (2026-12-17, llvmpipe)
+        "ch04-gradient-fill-rotate-axes" => (10, 4), // 3, 1 (2026-12-17, llvmpipe)
         "ch04-gradient-fill-radial" => (130, 4), // 100, 0
         "ch05-velocity1" => (250, 5),            // 194, 4
         "ch05-ship-sim" => (180, 4),             // 141, 0

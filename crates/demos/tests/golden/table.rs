@@ -24,11 +24,50 @@ pub const AA: Tolerance = Tolerance::new(2, 0);
 
 /// One case per catalog demo.
 pub const GOLDENS: &[Golden] = &[
+    Golden { id: "ch02-test", seed: 1, frames: 0, script: "", tolerance: AA },
+    Golden {
+        id: "ch02-rules-preview",
+        seed: 1,
+        frames: 150,
+        script: "1 move 300 100\n",
+        tolerance: AA,
+    },
+    Golden { id: "ch02-broken-for-loop", seed: 1, frames: 1, script: "", tolerance: AA },
+    Golden { id: "ch02-clip-event-motion", seed: 1, frames: 20, script: "", tolerance: AA },
+    Golden {
+        id: "ch02-event-demo",
+        seed: 1,
+        frames: 2,
+        script: "1 move 275 200\n1 down 275 200\n2 up 275 200\n",
+        tolerance: AA,
+    },
+    Golden { id: "ch02-first-animation", seed: 1, frames: 30, script: "", tolerance: AA },
     Golden {
         id: "ch02-reparenting",
         seed: 1,
         frames: 3,
         script: "2 move 60 60\n2 down 60 60\n2 up 60 60\n",
+        tolerance: AA,
+    },
+    Golden {
+        id: "ch02-reparenting2",
+        seed: 1,
+        frames: 3,
+        script: "2 move 60 60\n2 down 60 60\n2 up 60 60\n",
+        tolerance: AA,
+    },
+    Golden {
+        id: "ch02-mouse-events",
+        seed: 1,
+        frames: 5,
+        script: "1 move 275 200\n2 down 275 200\n3 up 275 200\n4 wheel 275 200 3\n5 move 400 300\n",
+        tolerance: AA,
+    },
+    Golden {
+        id: "ch02-keyboard-events",
+        seed: 1,
+        frames: 2,
+        script: "1 keydown 65 97\n2 keyup 65 97\n",
         tolerance: AA,
     },
     Golden {
@@ -54,12 +93,38 @@ pub const GOLDENS: &[Golden] = &[
         tolerance: AA,
     },
     Golden {
+        id: "ch04-drawing-app",
+        seed: 1,
+        frames: 7,
+        // Press at (100, 100), drag through three points, release, then move on undrawn.
+        script: "1 move 100 100\n1 down 100 100\n2 move 200 150\n3 move 300 120\n\
+                 4 move 350 250\n5 up 350 250\n6 move 450 300\n",
+        tolerance: AA,
+    },
+    Golden {
         id: "ch04-drawing-curves",
         seed: 1,
         frames: 1,
         script: "1 move 200 0\n",
         tolerance: AA,
     },
+    Golden {
+        id: "ch04-curve-through-point",
+        seed: 1,
+        frames: 1,
+        script: "1 move 200 100\n",
+        tolerance: AA,
+    },
+    Golden { id: "ch04-multi-curves1", seed: 1, frames: 0, script: "", tolerance: AA },
+    Golden { id: "ch04-multi-curves2", seed: 1, frames: 0, script: "", tolerance: AA },
+    Golden { id: "ch04-multi-curves3", seed: 1, frames: 0, script: "", tolerance: AA },
+    Golden { id: "ch04-multi-curves3-fill", seed: 1, frames: 0, script: "", tolerance: AA },
+    Golden { id: "ch04-gradient-fill", seed: 1, frames: 0, script: "", tolerance: AA },
+    Golden { id: "ch04-gradient-fill2", seed: 1, frames: 0, script: "", tolerance: AA },
+    Golden { id: "ch04-gradient-fill-three-colors", seed: 1, frames: 0, script: "", tolerance: AA },
+    Golden { id: "ch04-gradient-fill-alpha", seed: 1, frames: 0, script: "", tolerance: AA },
+    Golden { id: "ch04-gradient-fill-rotate45", seed: 1, frames: 0, script: "", tolerance: AA },
+    Golden { id: "ch04-gradient-fill-rotate-axes", seed: 1, frames: 0, script: "", tolerance: AA },
     Golden { id: "ch04-gradient-fill-radial", seed: 1, frames: 0, script: "", tolerance: AA },
     Golden { id: "ch05-velocity1", seed: 1, frames: 20, script: "", tolerance: AA },
     Golden {
