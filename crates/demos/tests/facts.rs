@@ -118,7 +118,7 @@ fn drawing_curves_gets_halfway_to_the_control_point() {
 #[test]
 fn radial_gradient_is_white_in_the_middle_red_at_the_edge() {
     // T81
-    let p = player::<ch04::GradientFillRadial>(0);
+    let p = kinetica_demos::start_variant::<ch04::GradientFillRadial>(0).unwrap();
     let c = pixel(&p, 50, 50);
     assert!(c[0] >= 252 && c[1] >= 250 && c[2] >= 250, "{c:?}");
     let corner = pixel(&p, 5, 5);
