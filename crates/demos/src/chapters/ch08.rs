@@ -390,7 +390,9 @@ impl Variant for EaseRotation {
 /// Easing1 easing a colour (the book's snippet): the ball at the centre starts red, and
 /// each frame red, green and blue are eased separately toward blue (0, 0, 255), recombined
 /// as `red << 16 | green << 8 | blue` (whole numbers) and used as the ball's fill:
-/// 0xCC0033, 0xA3005B, 0x82007C … to 0x0000FF.
+/// 0xCC0033, 0xA3005B, 0x82007C … Red reaches 0 through the truncation; blue stalls a hair
+/// below 255 (254.99999999999994, where a fifth of the gap rounds away), so the ball ends
+/// 0x0000FE.
 pub struct EaseColor;
 
 impl Variant for EaseColor {
