@@ -26,6 +26,10 @@ pub const AA: Tolerance = Tolerance::new(2, 0);
 const SPRAY: &str = "1 move 150 150\n1 down 150 150\n4 move 220 180\n7 move 290 210\n\
     10 move 360 240\n13 move 400 300\n15 up 400 300\n";
 
+/// A press on the ball at the centre, a drag up and right, and a release (DragAndMove1/2).
+const DRAG_AND_MOVE: &str = "1 move 275 200\n1 down 275 200\n2 move 300 180\n4 move 330 160\n\
+    6 move 350 150\n8 up 350 150\n";
+
 /// One case per catalog demo.
 pub const GOLDENS: &[Golden] = &[
     Golden {
@@ -90,13 +94,147 @@ pub const GOLDENS: &[Golden] = &[
     Golden { id: "ch06-fountain", seed: 3, frames: 30, script: "", tolerance: AA },
     Golden { id: "ch06-bouncing", seed: 7, frames: 60, script: "", tolerance: AA },
     Golden {
+        id: "ch07-mouse-events",
+        seed: 1,
+        frames: 3,
+        script: "1 move 130 100\n1 down 130 100\n2 up 130 100\n3 move 400 300\n",
+        tolerance: AA,
+    },
+    Golden {
+        id: "ch07-mouse-move-drag",
+        seed: 1,
+        frames: 6,
+        script: "1 move 120 100\n1 down 120 100\n2 move 200 180\n3 move 300 250\n4 up 300 250\n\
+            5 move 400 300\n",
+        tolerance: AA,
+    },
+    Golden {
+        id: "ch07-drag",
+        seed: 1,
+        frames: 5,
+        script: "1 move 120 100\n1 down 120 100\n2 move 220 150\n3 move 320 200\n4 up 320 200\n",
+        tolerance: AA,
+    },
+    Golden {
+        id: "ch07-drag-lock-center",
+        seed: 1,
+        frames: 5,
+        script: "1 move 130 100\n1 down 130 100\n2 move 230 150\n3 move 330 200\n4 up 330 200\n",
+        tolerance: AA,
+    },
+    Golden {
+        id: "ch07-drag-bounds",
+        seed: 1,
+        frames: 4,
+        script: "1 move 100 100\n1 down 100 100\n2 move 300 300\n3 move 500 380\n",
+        tolerance: AA,
+    },
+    Golden {
+        id: "ch07-drag-and-move1",
+        seed: 1,
+        frames: 12,
+        script: DRAG_AND_MOVE,
+        tolerance: AA,
+    },
+    Golden {
+        id: "ch07-drag-and-move2",
+        seed: 1,
+        frames: 12,
+        script: DRAG_AND_MOVE,
+        tolerance: AA,
+    },
+    Golden {
         id: "ch07-throwing",
         seed: 2,
         frames: 12,
         script: "1 move 275 200\n1 down 275 200\n2 move 295 190\n3 move 315 180\n4 up 315 180\n",
         tolerance: AA,
     },
+    Golden { id: "ch08-easing1", seed: 1, frames: 5, script: "", tolerance: AA },
+    Golden {
+        id: "ch08-easing2",
+        seed: 1,
+        frames: 11,
+        script: "3 move 100 72\n3 down 100 72\n4 move 250 200\n5 move 400 300\n6 move 470 330\n\
+            7 up 470 330\n",
+        tolerance: AA,
+    },
+    Golden { id: "ch08-easing-off", seed: 1, frames: 8, script: "", tolerance: AA },
+    Golden {
+        id: "ch08-ease-to-mouse",
+        seed: 1,
+        frames: 6,
+        script: "1 move 450 320\n",
+        tolerance: AA,
+    },
+    Golden {
+        id: "ch08-mouse-trailer",
+        seed: 1,
+        frames: 14,
+        script: "1 move 450 100\n8 move 300 320\n",
+        tolerance: AA,
+    },
+    Golden { id: "ch08-ease-alpha", seed: 1, frames: 3, script: "", tolerance: AA },
+    Golden { id: "ch08-ease-rotation", seed: 1, frames: 4, script: "", tolerance: AA },
+    Golden { id: "ch08-ease-color", seed: 1, frames: 3, script: "", tolerance: AA },
+    Golden { id: "ch08-spring1", seed: 1, frames: 5, script: "", tolerance: AA },
+    Golden { id: "ch08-spring2", seed: 1, frames: 8, script: "", tolerance: AA },
+    Golden { id: "ch08-spring3", seed: 1, frames: 10, script: "", tolerance: AA },
+    Golden { id: "ch08-spring3-initial-vx", seed: 1, frames: 14, script: "", tolerance: AA },
+    Golden {
+        id: "ch08-spring4",
+        seed: 1,
+        frames: 15,
+        script: "1 move 420 120\n",
+        tolerance: AA,
+    },
+    Golden {
+        id: "ch08-spring5",
+        seed: 1,
+        frames: 90,
+        script: "1 move 300 60\n",
+        tolerance: AA,
+    },
     Golden { id: "ch08-chain", seed: 1, frames: 60, script: "1 move 300 60\n", tolerance: AA },
+    Golden {
+        id: "ch08-chain-array",
+        seed: 1,
+        frames: 60,
+        script: "1 move 300 40\n",
+        tolerance: AA,
+    },
+    Golden {
+        id: "ch08-multi-spring",
+        seed: 2,
+        frames: 30,
+        // Drags the handle at (172, 372) to (100, 150).
+        script: "1 move 172 372\n1 down 172 372\n2 move 150 300\n3 move 120 220\n\
+            4 move 100 150\n5 up 100 150\n",
+        tolerance: AA,
+    },
+    Golden {
+        id: "ch08-offset-spring",
+        seed: 1,
+        frames: 30,
+        script: "1 move 300 200\n",
+        tolerance: AA,
+    },
+    Golden {
+        id: "ch08-double-spring",
+        seed: 21,
+        frames: 20,
+        // Drags ball0 from (315, 275) to (200, 300).
+        script: "1 move 315 275\n1 down 315 275\n3 move 260 290\n6 move 200 300\n8 up 200 300\n",
+        tolerance: AA,
+    },
+    Golden {
+        id: "ch08-double-spring-triangle",
+        seed: 1,
+        frames: 40,
+        // Drags ball0 from (516, 388) to (350, 250).
+        script: "1 move 516 388\n1 down 516 388\n4 move 420 320\n8 move 350 250\n10 up 350 250\n",
+        tolerance: AA,
+    },
     Golden {
         id: "ch09-point-hit-test",
         seed: 1,
