@@ -506,6 +506,10 @@ fn chain_array_hangs_five_balls() {
     let mut p = player::<ch08::ChainArray>(0);
     assert_eq!(p.demo.balls.len(), 5);
     assert!(p.demo.balls.iter().all(|b| b.radius == 20.0));
+    // §5.9: the balls in addChild order, the line on the document's graphics beneath them.
+    let root = p.stage.root();
+    let ids: Vec<ObjectId> = p.demo.balls.iter().map(|b| b.id).collect();
+    assert_eq!(p.stage.get(root).unwrap().children(), &ids[..]);
     mouse_move(&mut p, 100.0, 100.0);
     p.run_frames(3000);
     for (i, b) in p.demo.balls.iter().enumerate() {
