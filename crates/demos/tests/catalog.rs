@@ -103,7 +103,10 @@ fn seen(demo: &mut dyn RunningDemo) -> (String, Vec<u8>, Vec<String>) {
             RenderContent::Text(text) => writeln!(items, "{:?}", text.text()),
         };
     }
-    (items, pixels(demo), demo.take_trace())
+    // A quarter-size render: bitmap contents (spray paint, trails) show, at a sixteenth of
+    // the cost of a full one.
+    let small = CpuRenderer::new().render_scaled(&demo.render_list(), 0.25).unwrap().into_raw();
+    (items, small, demo.take_trace())
 }
 
 /// Runs `id`'s golden case (seed and input script, at least 150 frames) with parameter

@@ -791,3 +791,153 @@ fn friction1_subtracts_and_friction2_multiplies() {
     let moved = pos(&p, p.demo.ball.id).x - start.x;
     assert!(near(moved, 45.0 * (1.0 - 0.9f64.powi(20)), 1e-9));
 }
+
+// ---- chapters 18 and 19 -------------------------------------------------------------------
+
+#[test]
+fn matrix_demos_set_the_book_matrices() {
+    use kinetica_core::geom::Matrix;
+    let mut p = player::<ch18::MatrixRotate>(0);
+    p.run_frames(10);
+    let (s, c) = 0.5f64.sin_cos();
+    let m = p.stage.get(p.demo.boxed).unwrap().matrix();
+    assert!(near(m.a, c, 1e-12) && near(m.b, s, 1e-12) && near(m.c, -s, 1e-12));
+    assert_eq!((m.tx, m.ty), (275.0, 200.0));
+    let mut p = kinetica_demos::start_variant::<ch18::SkewX>(0).unwrap();
+    pointer(&mut p, 375.0, 300.0);
+    p.advance_frame();
+    let m = p.stage.get(p.demo.boxed).unwrap().matrix();
+    let same = |m: Matrix, e: Matrix| {
+        [(m.a, e.a), (m.b, e.b), (m.c, e.c), (m.d, e.d), (m.tx, e.tx), (m.ty, e.ty)]
+            .iter()
+            .all(|&(x, y)| near(x, y, 1e-12))
+    };
+    assert!(same(m, Matrix::new(1.0, 0.0, 1.0, 1.0, 275.0, 200.0)), "skewX only: {m:?}");
+    let mut p = player::<ch18::SkewXY>(0);
+    pointer(&mut p, 375.0, 300.0);
+    p.advance_frame();
+    let m = p.stage.get(p.demo.boxed).unwrap().matrix();
+    assert!(same(m, Matrix::new(1.0, 1.0, 1.0, 1.0, 275.0, 200.0)), "{m:?}");
+}
+
+#[test]
+fn rotate_xy_matrix_version_keeps_each_ball_on_its_sphere() {
+    let mut p = player::<ch18::RotateXY>(5);
+    assert_eq!(p.demo.balls.len(), 50);
+    let radii: Vec<f64> = p.demo.balls.iter().map(|b| b.pos.length()).collect();
+    assert!(
+        p.demo.balls.iter().all(|b| [b.pos.x, b.pos.y, b.pos.z].iter().all(|c| c.abs() <= 100.0))
+    );
+    // With the mouse at the vanishing point nothing turns.
+    p.advance_frame();
+    let still: Vec<f64> = p.demo.balls.iter().map(|b| b.pos.x).collect();
+    pointer(&mut p, 500.0, 50.0);
+    p.run_frames(10);
+    for (b, r) in p.demo.balls.iter().zip(&radii) {
+        assert!(near(b.pos.length(), *r, 1e-9), "a rotation keeps the distance");
+    }
+    assert!(p.demo.balls.iter().zip(&still).any(|(b, x)| b.pos.x != *x));
+    // Each angle matches the spin rule: (mouse − vp) · 0.001 per frame, x first.
+    let before = p.demo.balls[0].pos;
+    p.advance_frame();
+    let expect = kinetica_core::matrices::rotate_y(
+        kinetica_core::matrices::rotate_x(before, (50.0 - 200.0) * 0.001),
+        (500.0 - 275.0) * 0.001,
+    );
+    assert!((p.demo.balls[0].pos - expect).length() < 1e-12);
+}
+
+#[test]
+fn brownian_dots_wander_within_the_stage_and_brownian2_keeps_its_trails() {
+    let mut p = player::<ch19::Brownian>(2);
+    assert_eq!(p.demo.dots.len(), 50);
+    for _ in 0..300 {
+        let before: Vec<Point> = p.demo.dots.iter().map(|d| d.vel).collect();
+        p.advance_frame();
+        for (d, v) in p.demo.dots.iter().zip(before) {
+            // v' = (v + kick) · 0.95 with the kick in [−0.1, 0.1).
+            let kick = d.vel * (1.0 / 0.95) - v;
+            assert!(kick.x >= -0.1 - 1e-12 && kick.x < 0.1 + 1e-12, "{kick:?}");
+            let at = pos(&p, d.id);
+            assert!((0.0..=550.0).contains(&at.x) && (0.0..=400.0).contains(&at.y), "{at:?}");
+        }
+    }
+    let mut p = kinetica_demos::start_variant::<ch19::Brownian2>(2).unwrap();
+    assert_eq!(p.demo.dots.len(), 20);
+    p.run_frames(60);
+    let canvas = p.stage.bitmaps().get(p.demo.canvas.unwrap()).unwrap();
+    let inked = (0..400)
+        .flat_map(|y| (0..550).map(move |x| (x, y)))
+        .filter(|&(x, y)| canvas.get_pixel32(f64::from(x), f64::from(y)) >> 24 > 0)
+        .count();
+    assert!(inked > 200, "trails accumulate: {inked} pixels");
+}
+
+#[test]
+fn random_distributions_stay_in_their_shapes() {
+    let centre = Point::new(275.0, 200.0);
+    let p = player::<ch19::Random1>(3);
+    assert_eq!(p.demo.dots.len(), 50);
+    for d in &p.demo.dots {
+        let o = pos(&p, d.id) - centre;
+        assert!(o.x >= -100.0 && o.x < 100.0 && o.y >= -100.0 && o.y < 100.0);
+    }
+    let p = kinetica_demos::start_variant::<ch19::Random3>(3).unwrap();
+    assert_eq!(p.demo.dots.len(), 300);
+    let within = |limit: f64| {
+        p.demo.dots.iter().filter(|d| (pos(&p, d.id) - centre).length() < limit).count()
+    };
+    assert_eq!(within(50.0 + 1e-9), 300);
+    // A uniform radius puts about half the dots inside r = 25 (a quarter of the area).
+    assert!(within(25.0) > 120, "{}", within(25.0));
+    let p = kinetica_demos::start_variant::<ch19::Random4>(3).unwrap();
+    let within = |limit: f64| {
+        p.demo.dots.iter().filter(|d| (pos(&p, d.id) - centre).length() < limit).count()
+    };
+    assert!(within(25.0) < 110, "area-uniform: about a quarter, got {}", within(25.0));
+    let p = kinetica_demos::start_variant::<ch19::Random6>(3).unwrap();
+    for d in &p.demo.dots {
+        let at = pos(&p, d.id);
+        assert!((175.0..225.0).contains(&at.y) && (0.0..550.0).contains(&at.x));
+    }
+    let middle = p.demo.dots.iter().filter(|d| (pos(&p, d.id).x - 275.0).abs() < 137.5).count();
+    assert!(middle > 250, "six randoms crowd the middle half: {middle}");
+}
+
+#[test]
+fn timer1_traces_every_tick_and_the_repeat_count_stops_at_five() {
+    let mut p = player::<ch19::Timer1>(0);
+    p.run_frames(3);
+    // Timer(30) by 100 ms: ticks at 30, 60 and 90.
+    assert_eq!(p.stage.take_trace(), ["timer!"; 3]);
+    let mut p = kinetica_demos::start_variant::<ch19::Timer1RepeatCount>(0).unwrap();
+    p.run_frames(29);
+    assert!(p.stage.take_trace().is_empty(), "nothing before 1000 ms");
+    p.advance_frame();
+    assert_eq!(p.stage.take_trace(), ["timer!"]);
+    p.run_frames(200);
+    assert_eq!(p.stage.take_trace().len(), 4, "five in all");
+    assert!(!p.stage.timer(p.demo.timer).unwrap().running());
+}
+
+#[test]
+fn time_based_gravity_adds_450_px_per_second_squared() {
+    let mut p = kinetica_demos::start_variant::<ch19::TimeBasedGravity>(0).unwrap();
+    p.run_frames(2);
+    let vy = p.demo.ball.vel.y;
+    p.advance_frame();
+    // 10 fps: each frame is 0.1 s of getTimer time, so vy grows by 45 (no wall hit yet).
+    assert!(near(p.demo.ball.vel.y - vy, 45.0, 1e-9), "{}", p.demo.ball.vel.y - vy);
+}
+
+#[test]
+fn same_mass_swaps_velocities_and_keeps_the_energy() {
+    let mut p = player::<ch19::SameMass>(4);
+    let energy = |p: &Player<ch19::SameMass>| -> f64 {
+        p.demo.balls.iter().map(|b| b.vel.x * b.vel.x + b.vel.y * b.vel.y).sum()
+    };
+    let e0 = energy(&p);
+    p.run_frames(40);
+    assert!(p.demo.balls.iter().all(|b| b.radius == 30.0 && b.mass == 30.0));
+    assert!(near(energy(&p), e0, 1e-9 * e0), "{} vs {e0}", energy(&p));
+}

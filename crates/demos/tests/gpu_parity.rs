@@ -148,6 +148,22 @@ fn budgets(id: &str) -> (usize, usize) {
         "ch06-friction2" => (260, 14),           // 204, 11 (2026-12-17, lavapipe)
         "ch06-ship-sim-friction" => (150, 4),    // 118, 2 (2026-12-17, lavapipe)
         "ch06-rotational-velocity-friction" => (620, 4), // 494, 0 (2026-12-17, lavapipe)
+        "ch18-rotate-xy" => (2120, 18),          // 1696, 14 (2026-12-17, lavapipe)
+        "ch18-matrix-rotate" => (480, 4),        // 379, 0 (2026-12-17, lavapipe)
+        "ch18-skew-x" => (250, 4),               // 200, 0 (2026-12-17, lavapipe)
+        "ch19-brownian1" => (330, 4),            // 261, 2 (2026-12-17, lavapipe)
+        "ch19-brownian2" => (120, 4),            // 91, 0 (2026-12-17, lavapipe)
+        "ch19-random1" => (330, 4),              // 261, 3 (2026-12-17, lavapipe)
+        "ch19-random2" => (1700, 34),            // 1360, 27 (2026-12-17, lavapipe)
+        "ch19-random3" => (1460, 25),            // 1163, 20 (2026-12-17, lavapipe)
+        "ch19-random4" => (1650, 19),            // 1315, 15 (2026-12-17, lavapipe)
+        "ch19-random5" => (1760, 28),            // 1401, 22 (2026-12-17, lavapipe)
+        "ch19-random6" => (1750, 42),            // 1399, 33 (2026-12-17, lavapipe)
+        "ch19-random7" => (1850, 34),            // 1474, 27 (2026-12-17, lavapipe)
+        "ch19-timer1" => (0, 4),                 // 0, 0 (2026-12-17, lavapipe)
+        "ch19-timer1-repeat-count" => (0, 4),    // 0, 0 (2026-12-17, lavapipe)
+        "ch19-time-based-gravity" => (260, 14),  // 205, 11 (2026-12-17, lavapipe)
+        "ch19-same-mass" => (3630, 87),          // 2902, 69 (2026-12-17, lavapipe)
         // A demo added to the table without a measured budget must be measured first.
         _ => (0, 0),
     }
