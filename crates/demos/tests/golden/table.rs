@@ -26,6 +26,13 @@ pub const AA: Tolerance = Tolerance::new(2, 0);
 const SPRAY: &str = "1 move 150 150\n1 down 150 150\n4 move 220 180\n7 move 290 210\n\
     10 move 360 240\n13 move 400 300\n15 up 400 300\n";
 
+/// Drags TwoSegments' slider0 up 15.67 px (0 -> 30) and then slider1 down 31.33 px (0 -> -60).
+/// The chapter 13 drags start on frame 2, once a parameter set before the run has moved its
+/// handle away, so a changed parameter is not overwritten by the drag.
+const TWO_SLIDERS: &str = "2 move 328 70\n2 down 328 70\n3 move 328 62\n4 move 328 54.3333333\n\
+    5 up 328 54.3333333\n6 move 348 70\n6 down 348 70\n7 move 348 85\n\
+    8 move 348 101.3333333\n9 up 348 101.3333333\n";
+
 /// One case per catalog demo.
 pub const GOLDENS: &[Golden] = &[
     Golden {
@@ -213,6 +220,85 @@ pub const GOLDENS: &[Golden] = &[
     },
     Golden { id: "ch11-multi-billiard2", seed: 4, frames: 40, script: "", tolerance: AA },
     Golden { id: "ch12-node-garden-lines", seed: 5, frames: 30, script: "", tolerance: AA },
+    Golden { id: "ch13-segment-sizes", seed: 1, frames: 1, script: "", tolerance: AA },
+    Golden {
+        id: "ch13-single-segment",
+        seed: 1,
+        frames: 5,
+        // Drags the slider's handle down 23.5 px: rotation 0 -> -45.
+        script: "2 move 308 70\n2 down 308 70\n3 move 308 82\n4 move 308 93.5\n5 up 308 93.5\n",
+        tolerance: AA,
+    },
+    Golden {
+        id: "ch13-two-segments",
+        seed: 1,
+        frames: 10,
+        script: TWO_SLIDERS,
+        tolerance: AA,
+    },
+    Golden {
+        id: "ch13-two-segments2",
+        seed: 1,
+        frames: 10,
+        script: TWO_SLIDERS,
+        tolerance: AA,
+    },
+    Golden {
+        id: "ch13-two-segments2-elbow-limit",
+        seed: 1,
+        frames: 10,
+        // slider0 to 30 as in TWO_SLIDERS; slider1 (-160..0) from the top down 35.25 px: -60.
+        script: "2 move 328 70\n2 down 328 70\n3 move 328 62\n4 move 328 54.3333333\n\
+            5 up 328 54.3333333\n6 move 348 23\n6 down 348 23\n7 move 348 40\n\
+            8 move 348 58.25\n9 up 348 58.25\n",
+        tolerance: AA,
+    },
+    // Frame 30: cycle 1.5, both joints near +90.
+    Golden { id: "ch13-walking1", seed: 1, frames: 30, script: "", tolerance: AA },
+    Golden { id: "ch13-walking2", seed: 1, frames: 30, script: "", tolerance: AA },
+    Golden { id: "ch13-walking3", seed: 1, frames: 30, script: "", tolerance: AA },
+    Golden { id: "ch13-walking4", seed: 1, frames: 40, script: "", tolerance: AA },
+    Golden { id: "ch13-walking4-gallop", seed: 1, frames: 40, script: "", tolerance: AA },
+    Golden {
+        id: "ch13-walking5",
+        seed: 1,
+        frames: 30,
+        // Drags the thigh-base handle up 20 px: 90 -> 128.3.
+        script: "2 move 58 60\n2 down 58 60\n3 move 58 50\n4 move 58 40\n5 up 58 40\n",
+        tolerance: AA,
+    },
+    Golden {
+        id: "ch13-real-walk-stage-a",
+        seed: 1,
+        frames: 30,
+        // Drags the thigh-range handle to the top: 45 -> 90.
+        script: "2 move 38 60\n2 down 38 60\n3 move 38 30\n4 move 38 13\n5 up 38 13\n",
+        tolerance: AA,
+    },
+    Golden {
+        id: "ch13-real-walk-stage-b",
+        seed: 1,
+        frames: 30,
+        // Drags the gravity handle down 9.4 px: 0.2 -> 0.1.
+        script: "2 move 118 88\n2 down 118 88\n3 move 118 92\n4 move 118 97.4\n5 up 118 97.4\n",
+        tolerance: AA,
+    },
+    Golden {
+        id: "ch13-real-walk-stage-c",
+        seed: 1,
+        frames: 60,
+        // Drags the calf-range handle to the bottom: 45 -> 0, straight legs.
+        script: "2 move 78 60\n2 down 78 60\n3 move 78 90\n4 move 78 110\n5 up 78 110\n",
+        tolerance: AA,
+    },
+    Golden {
+        id: "ch13-real-walk-stage-d",
+        seed: 1,
+        frames: 90,
+        // Drags the calf-offset handle up 10 px: -1.57 -> -0.902.
+        script: "2 move 98 83\n2 down 98 83\n3 move 98 78\n4 move 98 73\n5 up 98 73\n",
+        tolerance: AA,
+    },
     Golden {
         id: "ch13-real-walk",
         seed: 1,
