@@ -59,7 +59,10 @@ fn segment_sizes_line_up_their_left_pins() {
     assert!(p.demo.sliders.is_empty(), "the snippet has no slider");
     let expect = [(100.0, 20.0, 50.0), (200.0, 10.0, 80.0), (80.0, 40.0, 120.0)];
     for ((seg, &id), (w, h, y)) in segs.iter().zip(&p.demo.ids).zip(expect) {
-        assert_eq!((seg.length, seg.thickness, seg.x, seg.y, seg.rotation()), (w, h, 100.0, y, 0.0));
+        assert_eq!(
+            (seg.length, seg.thickness, seg.x, seg.y, seg.rotation()),
+            (w, h, 100.0, y, 0.0)
+        );
         assert!(shows(&p.stage, id, seg));
         // The left pin is at x = 100 for all; the left edge half the height further left.
         let b = seg.local_bounds();
@@ -97,12 +100,20 @@ fn single_segment_slider_drives_the_rotation() {
     assert_eq!((slider.min, slider.max), (-90.0, 90.0));
     let changes = std::rc::Rc::new(std::cell::Cell::new(0));
     let seen = changes.clone();
-    p.stage.add_event_listener(slider.id, EventType::Change, move |_: &mut ch13::SingleSegment, _, _| {
-        seen.set(seen.get() + 1);
-        Ok(())
-    });
+    p.stage.add_event_listener(
+        slider.id,
+        EventType::Change,
+        move |_: &mut ch13::SingleSegment, _, _| {
+            seen.set(seen.get() + 1);
+            Ok(())
+        },
+    );
     // The golden drag: handle down 23.5 px → 23.5/94 · 180 − 90 = −45, in the same frame.
-    drag(&mut p, "2 move 308 70\n2 down 308 70\n3 move 308 82\n4 move 308 93.5\n5 up 308 93.5\n", 4);
+    drag(
+        &mut p,
+        "2 move 308 70\n2 down 308 70\n3 move 308 82\n4 move 308 93.5\n5 up 308 93.5\n",
+        4,
+    );
     assert_eq!(changes.get(), 2, "one CHANGE per move while dragging");
     assert!(near(p.demo.p.rotation, -45.0, 1e-9));
     assert!(near(p.demo.segs[0].rotation(), -45.0, 1e-9));
@@ -278,7 +289,8 @@ fn walking5_first_frame_and_sliders() {
     assert_eq!(sliders.len(), 5);
     #[allow(clippy::approx_constant)] // the book's slider really is ±3.14
     let last = (-3.14, 3.14, 70.5);
-    for (i, (s, (min, max, y))) in sliders.iter().zip(expect.into_iter().chain([last])).enumerate() {
+    for (i, (s, (min, max, y))) in sliders.iter().zip(expect.into_iter().chain([last])).enumerate()
+    {
         assert_eq!((s.min, s.max), (min, max));
         let (sx, sy, hy) = slider_at(&p.stage, s);
         assert_eq!((sx, sy), (10.0 + 20.0 * i as f64, 10.0));
@@ -292,7 +304,10 @@ fn real_walk_stage_a_is_walking5_at_half_size() {
     let mut p = variant::<ch13::RealWalkStageA>();
     p.advance_frame();
     let [a, b] = p.demo.legs.legs;
-    assert_eq!((a.thigh.length, a.thigh.thickness, a.calf.length, a.calf.thickness), (50.0, 15.0, 50.0, 10.0));
+    assert_eq!(
+        (a.thigh.length, a.thigh.thickness, a.calf.length, a.calf.thickness),
+        (50.0, 15.0, 50.0, 10.0)
+    );
     assert!(near_pt(a.calf.position(), 200.0, 150.0, 1e-9));
     assert!(near_pt(a.foot(), 199.99998755, 200.0, 1e-7));
     assert!(near_pt(b.foot(), 150.0, 150.0000125, 1e-7));

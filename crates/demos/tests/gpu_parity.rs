@@ -72,6 +72,22 @@ fn budgets(id: &str) -> (usize, usize) {
         "ch10-angle-bounce-final" => (660, 15),  // 522, 12
         "ch11-multi-billiard2" => (4380, 67),    // 3500, 53
         "ch12-node-garden-lines" => (4840, 4),   // 3865, 2
+        // Chapter 13's segments, sliders and walk cycles, measured 2026-12-17 on lavapipe.
+        "ch13-segment-sizes" => (590, 19),              // 471, 15
+        "ch13-single-segment" => (560, 4),              // 441, 1
+        "ch13-two-segments" => (1170, 43),              // 932, 34
+        "ch13-two-segments2" => (1150, 25),             // 919, 20
+        "ch13-two-segments2-elbow-limit" => (1130, 25), // 902, 20
+        "ch13-walking1" => (1120, 9),                   // 891, 7
+        "ch13-walking2" => (950, 10),                   // 759, 8
+        "ch13-walking3" => (1050, 4),                   // 838, 3
+        "ch13-walking4" => (2080, 14),                  // 1660, 11
+        "ch13-walking4-gallop" => (2160, 17),           // 1724, 13
+        "ch13-walking5" => (2060, 17),                  // 1643, 13
+        "ch13-real-walk-stage-a" => (1270, 33),         // 1010, 26
+        "ch13-real-walk-stage-b" => (1300, 23),         // 1039, 18
+        "ch13-real-walk-stage-c" => (1280, 23),         // 1022, 18
+        "ch13-real-walk-stage-d" => (1290, 10),         // 1030, 8
         // 1017, 7 with the six on-stage sliders (2026-12-17, lavapipe); 844, 10 before.
         "ch13-real-walk" => (1280, 13),
         "ch14-play-ball" => (1880, 33),          // 1502, 26

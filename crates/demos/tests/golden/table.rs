@@ -229,20 +229,8 @@ pub const GOLDENS: &[Golden] = &[
         script: "2 move 308 70\n2 down 308 70\n3 move 308 82\n4 move 308 93.5\n5 up 308 93.5\n",
         tolerance: AA,
     },
-    Golden {
-        id: "ch13-two-segments",
-        seed: 1,
-        frames: 10,
-        script: TWO_SLIDERS,
-        tolerance: AA,
-    },
-    Golden {
-        id: "ch13-two-segments2",
-        seed: 1,
-        frames: 10,
-        script: TWO_SLIDERS,
-        tolerance: AA,
-    },
+    Golden { id: "ch13-two-segments", seed: 1, frames: 10, script: TWO_SLIDERS, tolerance: AA },
+    Golden { id: "ch13-two-segments2", seed: 1, frames: 10, script: TWO_SLIDERS, tolerance: AA },
     Golden {
         id: "ch13-two-segments2-elbow-limit",
         seed: 1,
