@@ -69,6 +69,10 @@ crate::params! {
 /// SingleSegment: a `Segment(100, 20)` with its left pin at (100, 100) and a
 /// `SimpleSlider(−90, 90, 0)` at (300, 20); dragging the slider sets the segment's rotation,
 /// which pivots on that pin.
+///
+/// Here and in the other slider demos of this chapter the pose is set from the slider values
+/// every frame rather than only in the slider's CHANGE handler, so the sandbox's panel moves
+/// it too; until a slider moves, both give the pose the listing's `init()` builds.
 #[derive(Debug)]
 pub struct SingleSegment {
     /// The segments (one; three for SegmentSizes).
