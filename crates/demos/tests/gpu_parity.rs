@@ -74,7 +74,25 @@ fn budgets(id: &str) -> (usize, usize) {
         "ch12-node-garden-lines" => (4840, 4),   // 3865, 2
         // 1017, 7 with the six on-stage sliders (2026-12-17, lavapipe); 844, 10 before.
         "ch13-real-walk" => (1280, 13),
+        // Chapter 14's arms, measured 2026-12-17 on llvmpipe. The inline reach's base pivots on
+        // the stage corner: its hairlines along the top edge give the 147 shape pixels.
+        "ch14-one-segment" => (500, 7),      // 396, 5
+        "ch14-one-segment-drag" => (610, 4), // 486, 3
+        // 806, 13
+        "ch14-two-segment-drag-inline" => (1010, 17),
+        "ch14-two-segment-drag" => (1060, 12),   // 844, 9
+        "ch14-multi-segment-drag" => (1530, 32), // 1223, 25
+        // 2878, 61
+        "ch14-multi-segment-drag50" => (3600, 77),
+        // 776, 147
+        "ch14-two-segment-reach-inline" => (970, 184),
+        "ch14-two-segment-reach" => (1120, 4),    // 889, 3
+        "ch14-multi-segment-reach" => (1570, 24), // 1249, 19
+        // 1427, 27
+        "ch14-multi-segment-reach-ball" => (1790, 34),
         "ch14-play-ball" => (1880, 33),          // 1502, 26
+        "ch14-cosines" => (1080, 5),             // 859, 4
+        "ch14-cosines-other-bend" => (1070, 7),  // 855, 5
         "ch15-trees2" => (1630, 7),              // 1304, 5
         "ch16-cube-move-center" => (1630, 4),    // 1299, 0
         "ch17-extruded-a-lighting" => (3610, 4), // 2884, 0

@@ -221,7 +221,92 @@ pub const GOLDENS: &[Golden] = &[
         script: "1 move 18 69\n1 down 18 69\n2 move 18 55\n3 move 18 40\n4 up 18 40\n",
         tolerance: AA,
     },
+    // The segment at the centre turned 45° toward the mouse.
+    Golden {
+        id: "ch14-one-segment",
+        seed: 1,
+        frames: 2,
+        script: "1 move 400 300\n",
+        tolerance: AA,
+    },
+    // Dragged right: the segment hangs back-left from its pin on the mouse.
+    Golden {
+        id: "ch14-one-segment-drag",
+        seed: 1,
+        frames: 8,
+        script: "1 move 330 230\n3 move 380 250\n5 move 430 240\n7 move 470 200\n",
+        tolerance: AA,
+    },
+    // The mouse sweeps an arc around the centre (frames 1–23); the pair trails it.
+    Golden {
+        id: "ch14-two-segment-drag-inline",
+        seed: 1,
+        frames: 24,
+        script: "1 move 145 200\n3 move 157 145\n5 move 191 100\n7 move 241 74\n9 move 297 71\n11 move 349 93\n\
+            13 move 387 134\n15 move 404 188\n17 move 397 244\n19 move 366 291\n21 move 319 322\n\
+            23 move 263 329\n",
+        tolerance: AA,
+    },
+    Golden {
+        id: "ch14-two-segment-drag",
+        seed: 1,
+        frames: 24,
+        script: "1 move 145 200\n3 move 157 145\n5 move 191 100\n7 move 241 74\n9 move 297 71\n11 move 349 93\n\
+            13 move 387 134\n15 move 404 188\n17 move 397 244\n19 move 366 291\n21 move 319 322\n\
+            23 move 263 329\n",
+        tolerance: AA,
+    },
+    Golden {
+        id: "ch14-multi-segment-drag",
+        seed: 1,
+        frames: 24,
+        script: "1 move 145 200\n3 move 157 145\n5 move 191 100\n7 move 241 74\n9 move 297 71\n11 move 349 93\n\
+            13 move 387 134\n15 move 404 188\n17 move 397 244\n19 move 366 291\n21 move 319 322\n\
+            23 move 263 329\n",
+        tolerance: AA,
+    },
+    Golden {
+        id: "ch14-multi-segment-drag50",
+        seed: 1,
+        frames: 24,
+        script: "1 move 145 200\n3 move 157 145\n5 move 191 100\n7 move 241 74\n9 move 297 71\n11 move 349 93\n\
+            13 move 387 134\n15 move 404 188\n17 move 397 244\n19 move 366 291\n21 move 319 322\n\
+            23 move 263 329\n",
+        tolerance: AA,
+    },
+    // The base in the top-left corner; the tip on (150, 120).
+    Golden {
+        id: "ch14-two-segment-reach-inline",
+        seed: 1,
+        frames: 20,
+        script: "1 move 150 120\n",
+        tolerance: AA,
+    },
+    Golden {
+        id: "ch14-two-segment-reach",
+        seed: 1,
+        frames: 20,
+        script: "1 move 400 120\n",
+        tolerance: AA,
+    },
+    Golden {
+        id: "ch14-multi-segment-reach",
+        seed: 1,
+        frames: 30,
+        script: "1 move 420 100\n",
+        tolerance: AA,
+    },
+    Golden { id: "ch14-multi-segment-reach-ball", seed: 1, frames: 45, script: "", tolerance: AA },
     Golden { id: "ch14-play-ball", seed: 1, frames: 45, script: "", tolerance: AA },
+    // Target (85, 60) from the base: the elbow bends clockwise; the other bend mirrors it.
+    Golden { id: "ch14-cosines", seed: 1, frames: 2, script: "1 move 360 260\n", tolerance: AA },
+    Golden {
+        id: "ch14-cosines-other-bend",
+        seed: 1,
+        frames: 2,
+        script: "1 move 360 260\n",
+        tolerance: AA,
+    },
     Golden {
         id: "ch15-trees2",
         seed: 6,
