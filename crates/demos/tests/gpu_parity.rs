@@ -70,8 +70,23 @@ fn budgets(id: &str) -> (usize, usize) {
         "ch09-point-hit-test" => (250, 5),       // 194, 4 (2026-12-17, lavapipe)
         "ch09-point-hit-test-shape" => (250, 5), // 194, 4
         "ch10-angle-bounce-final" => (660, 15),  // 522, 12
+        "ch11-billiard1" => (410, 15),           // 326, 12 (2026-12-17, llvmpipe)
+        "ch11-billiard2" => (410, 15),           // 326, 12
+        "ch11-billiard3" => (1500, 50),          // 1193, 40
+        "ch11-billiard4" => (1420, 48),          // 1135, 38
+        "ch11-multi-billiard" => (1390, 44),     // 1111, 35
         "ch11-multi-billiard2" => (4380, 67),    // 3500, 53
+        "ch12-particle-template" => (870, 4),    // 694, 2
+        "ch12-gravity" => (810, 4),              // 645, 3
+        "ch12-gravity-bounce" => (890, 4),       // 706, 0
+        "ch12-gravity-random" => (2830, 35),     // 2257, 28
+        "ch12-orbit" => (690, 13),               // 550, 10
+        "ch12-orbit-draw" => (2900, 33),         // 2314, 26
+        "ch12-node-garden" => (820, 4),          // 651, 2
         "ch12-node-garden-lines" => (4840, 4),   // 3865, 2
+        "ch12-nodes-mass" => (4440, 32),         // 3547, 25
+        // 5840, 90 (2026-12-17, llvmpipe); book order: after ch12-node-garden.
+        "ch12-node-garden-connections" => (7300, 113),
         // 1017, 7 with the six on-stage sliders (2026-12-17, lavapipe); 844, 10 before.
         "ch13-real-walk" => (1280, 13),
         "ch14-play-ball" => (1880, 33),          // 1502, 26
