@@ -118,7 +118,7 @@ crate::params! {
 /// old position first); then each ball bounces off the walls (`bounce` −1).
 ///
 /// The balls are big (300 and 180 px across): on a 550 × 400 stage they wedge against the
-/// walls and each other, and the velocity separation cannot free them, so in most runs they
+/// walls and each other, and the velocity separation cannot free them, so in many runs they
 /// end up stuck together for good. This demo (and Billiard4) runs on 800 × 600, the size of
 /// the book's own setup example, where they bounce freely. The listing declares
 /// `bounce = −1` and then writes the literal −1 in its walls; here the walls read `bounce`
@@ -250,6 +250,9 @@ impl Variant for MultiBilliard {
 /// positions (they may start overlapping) with v ∈ [−5, 5)². Each frame every ball moves and
 /// bounces off the walls (`bounce` −1), then every pair (j > i) collides with the book's
 /// momentum exchange and the overlap-separation fix.
+///
+/// MultiBilliard is the same code with the book's first layout and Billiard4's separation
+/// (`count`, `radius_range`, `grid`, `separation`).
 ///
 /// The book's `checkCollision` resolves any overlapping pair, approaching or not, so crowded
 /// balls can "freak out" for a few frames; `approach_only` turns on the usual fix (only

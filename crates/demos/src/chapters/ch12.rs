@@ -172,9 +172,9 @@ crate::params! {
 
 /// Orbit: a yellow sun (r = 100, mass `sun_mass` = 10000) at the stage centre and a green
 /// planet (r = 10, mass 1) 200 px to its right with vy = `planet_vy` = 7, at right angles to
-/// the line between them. Each frame both move, then the pair collides (as in the
-/// GravityRandom file the book starts from; with the book's values they never come within
-/// 110 px) and gravitates.
+/// the line between them. Each frame both move, then the pair collides and gravitates (the
+/// book changes only the setup of the chapter's previous file, which collides; with the
+/// book's values the two never come within 110 px, so the collision never fires).
 /// The planet circles the sun once every 173 frames on a slightly elliptical orbit
 /// (191 to 201.4 px); the sun drifts down at 7/10001 px per frame, carrying the system's
 /// momentum (0, 7).
