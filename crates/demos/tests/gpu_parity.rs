@@ -147,6 +147,32 @@ fn budgets(id: &str) -> (usize, usize) {
         "ch13-real-walk-stage-b" => (1300, 23),         // 1039, 18
         "ch13-real-walk-stage-c" => (1280, 23),         // 1022, 18
         "ch13-real-walk-stage-d" => (1290, 10),         // 1030, 8
+        "ch05-velocity1" => (250, 5),            // 194, 4
+        "ch05-ship-sim" => (180, 4),             // 141, 0
+        "ch06-fountain" => (1130, 4),            // 900, 0
+        "ch06-bouncing" => (250, 18),            // 199, 14
+        "ch07-throwing" => (260, 23),            // 201, 18
+        "ch08-chain" => (470, 4),                // 371, 0
+        "ch09-point-hit-test" => (250, 5),       // 194, 4 (2026-12-17, lavapipe)
+        "ch09-point-hit-test-shape" => (250, 5), // 194, 4
+        "ch10-angle-bounce-final" => (660, 15),  // 522, 12
+        "ch11-billiard1" => (410, 15),           // 326, 12 (2026-12-17, llvmpipe)
+        "ch11-billiard2" => (410, 15),           // 326, 12
+        "ch11-billiard3" => (1500, 50),          // 1193, 40
+        "ch11-billiard4" => (1420, 48),          // 1135, 38
+        "ch11-multi-billiard" => (1390, 44),     // 1111, 35
+        "ch11-multi-billiard2" => (4380, 67),    // 3500, 53
+        "ch12-particle-template" => (870, 4),    // 694, 2
+        "ch12-gravity" => (810, 4),              // 645, 3
+        "ch12-gravity-bounce" => (890, 4),       // 706, 0
+        "ch12-gravity-random" => (2830, 35),     // 2257, 28
+        "ch12-orbit" => (690, 13),               // 550, 10
+        "ch12-orbit-draw" => (2900, 33),         // 2314, 26
+        "ch12-node-garden" => (820, 4),          // 651, 2
+        "ch12-node-garden-lines" => (4840, 4),   // 3865, 2
+        "ch12-nodes-mass" => (4440, 32),         // 3547, 25
+        // 5840, 90 (2026-12-17, llvmpipe); book order: after ch12-node-garden.
+        "ch12-node-garden-connections" => (7300, 113),
         // 1017, 7 with the six on-stage sliders (2026-12-17, lavapipe); 844, 10 before.
         "ch13-real-walk" => (1280, 13),
         // Chapter 14's arms, measured 2026-12-17 on llvmpipe. The inline reach's base pivots on

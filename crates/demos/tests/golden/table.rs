@@ -396,7 +396,22 @@ pub const GOLDENS: &[Golden] = &[
         script: "1 move 175 200\n",
         tolerance: AA,
     },
+    // Frame 120: 27 frames after the collision, the big ball drifting back left, the small
+    // one away to the right.
+    Golden { id: "ch11-billiard1", seed: 1, frames: 120, script: "", tolerance: AA },
+    Golden { id: "ch11-billiard2", seed: 1, frames: 120, script: "", tolerance: AA },
+    Golden { id: "ch11-billiard3", seed: 1, frames: 90, script: "", tolerance: AA },
+    Golden { id: "ch11-billiard4", seed: 2, frames: 90, script: "", tolerance: AA },
+    Golden { id: "ch11-multi-billiard", seed: 1, frames: 60, script: "", tolerance: AA },
     Golden { id: "ch11-multi-billiard2", seed: 4, frames: 40, script: "", tolerance: AA },
+    Golden { id: "ch12-particle-template", seed: 1, frames: 5, script: "", tolerance: AA },
+    Golden { id: "ch12-gravity", seed: 1, frames: 120, script: "", tolerance: AA },
+    Golden { id: "ch12-gravity-bounce", seed: 1, frames: 300, script: "", tolerance: AA },
+    Golden { id: "ch12-gravity-random", seed: 1, frames: 300, script: "", tolerance: AA },
+    Golden { id: "ch12-orbit", seed: 1, frames: 22, script: "", tolerance: AA },
+    Golden { id: "ch12-orbit-draw", seed: 1, frames: 160, script: "", tolerance: AA },
+    Golden { id: "ch12-node-garden", seed: 5, frames: 30, script: "", tolerance: AA },
+    Golden { id: "ch12-node-garden-connections", seed: 5, frames: 30, script: "", tolerance: AA },
     Golden { id: "ch12-node-garden-lines", seed: 5, frames: 30, script: "", tolerance: AA },
     Golden { id: "ch13-segment-sizes", seed: 1, frames: 1, script: "", tolerance: AA },
     Golden {
@@ -465,6 +480,7 @@ pub const GOLDENS: &[Golden] = &[
         script: "2 move 98 83\n2 down 98 83\n3 move 98 78\n4 move 98 73\n5 up 98 73\n",
         tolerance: AA,
     },
+    Golden { id: "ch12-nodes-mass", seed: 5, frames: 60, script: "", tolerance: AA },
     Golden {
         id: "ch13-real-walk",
         seed: 1,
