@@ -223,12 +223,97 @@ pub const GOLDENS: &[Golden] = &[
     },
     Golden { id: "ch14-play-ball", seed: 1, frames: 45, script: "", tolerance: AA },
     Golden {
+        id: "ch15-perspective1",
+        seed: 1,
+        frames: 100,
+        // The mouse to (375, 250), DOWN held for 100 frames (one auto-repeated KEY_DOWN a
+        // frame): z = −500, scale −1, the ball mirrored through the centre, opposite the mouse.
+        script: "1 move 375 250\n\
+            1 keydown 40\n2 keydown 40\n3 keydown 40\n4 keydown 40\n5 keydown 40\n\
+            6 keydown 40\n7 keydown 40\n8 keydown 40\n9 keydown 40\n10 keydown 40\n\
+            11 keydown 40\n12 keydown 40\n13 keydown 40\n14 keydown 40\n15 keydown 40\n\
+            16 keydown 40\n17 keydown 40\n18 keydown 40\n19 keydown 40\n20 keydown 40\n\
+            21 keydown 40\n22 keydown 40\n23 keydown 40\n24 keydown 40\n25 keydown 40\n\
+            26 keydown 40\n27 keydown 40\n28 keydown 40\n29 keydown 40\n30 keydown 40\n\
+            31 keydown 40\n32 keydown 40\n33 keydown 40\n34 keydown 40\n35 keydown 40\n\
+            36 keydown 40\n37 keydown 40\n38 keydown 40\n39 keydown 40\n40 keydown 40\n\
+            41 keydown 40\n42 keydown 40\n43 keydown 40\n44 keydown 40\n45 keydown 40\n\
+            46 keydown 40\n47 keydown 40\n48 keydown 40\n49 keydown 40\n50 keydown 40\n\
+            51 keydown 40\n52 keydown 40\n53 keydown 40\n54 keydown 40\n55 keydown 40\n\
+            56 keydown 40\n57 keydown 40\n58 keydown 40\n59 keydown 40\n60 keydown 40\n\
+            61 keydown 40\n62 keydown 40\n63 keydown 40\n64 keydown 40\n65 keydown 40\n\
+            66 keydown 40\n67 keydown 40\n68 keydown 40\n69 keydown 40\n70 keydown 40\n\
+            71 keydown 40\n72 keydown 40\n73 keydown 40\n74 keydown 40\n75 keydown 40\n\
+            76 keydown 40\n77 keydown 40\n78 keydown 40\n79 keydown 40\n80 keydown 40\n\
+            81 keydown 40\n82 keydown 40\n83 keydown 40\n84 keydown 40\n85 keydown 40\n\
+            86 keydown 40\n87 keydown 40\n88 keydown 40\n89 keydown 40\n90 keydown 40\n\
+            91 keydown 40\n92 keydown 40\n93 keydown 40\n94 keydown 40\n95 keydown 40\n\
+            96 keydown 40\n97 keydown 40\n98 keydown 40\n99 keydown 40\n100 keydown 40\n",
+        tolerance: AA,
+    },
+    Golden {
+        id: "ch15-perspective2",
+        seed: 1,
+        frames: 20,
+        // The mouse to (375, 250), UP held for 20 frames: z = 100, scale 0.714.
+        script: "1 move 375 250\n\
+            1 keydown 38\n2 keydown 38\n3 keydown 38\n4 keydown 38\n5 keydown 38\n\
+            6 keydown 38\n7 keydown 38\n8 keydown 38\n9 keydown 38\n10 keydown 38\n\
+            11 keydown 38\n12 keydown 38\n13 keydown 38\n14 keydown 38\n15 keydown 38\n\
+            16 keydown 38\n17 keydown 38\n18 keydown 38\n19 keydown 38\n20 keydown 38\n",
+        tolerance: AA,
+    },
+    Golden {
+        id: "ch15-velocity-3d",
+        seed: 1,
+        frames: 30,
+        // RIGHT frames 1–5, SHIFT (away) frames 1–10, UP frames 3–5.
+        script: "1 keydown 39\n1 keydown 16\n2 keydown 39\n2 keydown 16\n3 keydown 39\n\
+            3 keydown 16\n3 keydown 38\n4 keydown 39\n4 keydown 16\n4 keydown 38\n\
+            5 keydown 39\n5 keydown 16\n5 keydown 38\n6 keydown 16\n7 keydown 16\n\
+            8 keydown 16\n9 keydown 16\n10 keydown 16\n10 keyup 16\n",
+        tolerance: AA,
+    },
+    Golden { id: "ch15-bounce-3d", seed: 1, frames: 40, script: "", tolerance: AA },
+    Golden { id: "ch15-multi-bounce-3d", seed: 1, frames: 60, script: "", tolerance: AA },
+    Golden { id: "ch15-multi-bounce-3d-outlined", seed: 1, frames: 60, script: "", tolerance: AA },
+    Golden { id: "ch15-zsort", seed: 1, frames: 60, script: "", tolerance: AA },
+    Golden { id: "ch15-fireworks", seed: 1, frames: 80, script: "", tolerance: AA },
+    Golden {
+        id: "ch15-trees",
+        seed: 6,
+        frames: 40,
+        // UP held for 30 frames, one auto-repeated KEY_DOWN a frame.
+        script: "1 keydown 38\n2 keydown 38\n3 keydown 38\n4 keydown 38\n5 keydown 38\n\
+            6 keydown 38\n7 keydown 38\n8 keydown 38\n9 keydown 38\n10 keydown 38\n\
+            11 keydown 38\n12 keydown 38\n13 keydown 38\n14 keydown 38\n15 keydown 38\n\
+            16 keydown 38\n17 keydown 38\n18 keydown 38\n19 keydown 38\n20 keydown 38\n\
+            21 keydown 38\n22 keydown 38\n23 keydown 38\n24 keydown 38\n25 keydown 38\n\
+            26 keydown 38\n27 keydown 38\n28 keydown 38\n29 keydown 38\n30 keydown 38\n\
+            30 keyup 38\n",
+        tolerance: AA,
+    },
+    Golden {
         id: "ch15-trees2",
         seed: 6,
         frames: 20,
         script: "1 keydown 38\n1 keydown 32\n10 keyup 32\n",
         tolerance: AA,
     },
+    Golden { id: "ch15-easing-3d", seed: 1, frames: 20, script: "", tolerance: AA },
+    Golden {
+        id: "ch15-spring-3d",
+        seed: 1,
+        frames: 40,
+        // A click on frame 20 picks a second target.
+        script: "20 move 100 100\n20 down 100 100\n20 up 100 100\n",
+        tolerance: AA,
+    },
+    // Mouse 100 px right of centre: 0.1 rad per frame about y, 1.5 rad by frame 15.
+    Golden { id: "ch15-rotate-y", seed: 1, frames: 15, script: "1 move 375 200\n", tolerance: AA },
+    Golden { id: "ch15-rotate-x", seed: 1, frames: 15, script: "1 move 275 300\n", tolerance: AA },
+    Golden { id: "ch15-rotate-xy", seed: 1, frames: 15, script: "1 move 375 300\n", tolerance: AA },
+    Golden { id: "ch15-collision-3d", seed: 1, frames: 60, script: "", tolerance: AA },
     Golden {
         id: "ch16-cube-move-center",
         seed: 1,
