@@ -74,8 +74,24 @@ fn budgets(id: &str) -> (usize, usize) {
         "ch12-node-garden-lines" => (4840, 4),   // 3865, 2
         // 1017, 7 with the six on-stage sliders (2026-12-17, lavapipe); 844, 10 before.
         "ch13-real-walk" => (1280, 13),
-        "ch14-play-ball" => (1880, 33),          // 1502, 26
+        "ch14-play-ball" => (1880, 33),       // 1502, 26
+        "ch15-perspective1" => (250, 5),      // 194, 4
+        "ch15-perspective2" => (170, 4),      // 135, 2
+        "ch15-velocity-3d" => (140, 4),       // 106, 3
+        "ch15-bounce-3d" => (140, 4),         // 111, 0
+        "ch15-multi-bounce-3d" => (2170, 15), // 1734, 12
+        // 5609, 137 (chapter 15 all measured 2026-12-17, llvmpipe); the hairlines give most.
+        "ch15-multi-bounce-3d-outlined" => (7020, 172),
+        "ch15-zsort" => (6470, 169),             // 5174, 135
+        "ch15-fireworks" => (1040, 4),           // 826, 1
+        "ch15-trees" => (2600, 4),               // 2077, 3
         "ch15-trees2" => (1630, 7),              // 1304, 5
+        "ch15-easing-3d" => (160, 4),            // 126, 2
+        "ch15-spring-3d" => (170, 4),            // 135, 2
+        "ch15-rotate-y" => (2520, 28),           // 2013, 22
+        "ch15-rotate-x" => (2290, 23),           // 1828, 18
+        "ch15-rotate-xy" => (2100, 12),          // 1673, 9
+        "ch15-collision-3d" => (1550, 45),       // 1239, 36
         "ch16-cube-move-center" => (1630, 4),    // 1299, 0
         "ch17-extruded-a-lighting" => (3610, 4), // 2884, 0
         "ch18-skew-xy" => (500, 4),              // 398, 1
