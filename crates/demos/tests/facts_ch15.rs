@@ -8,7 +8,7 @@ use kinetica_core::stage::RawInput;
 use kinetica_core::three::{Vec3, rotate_x, rotate_y};
 use kinetica_core::{ObjectId, Stage};
 use kinetica_demos::chapters::ch15;
-use kinetica_demos::{BookDemo, Run, RunningDemo, Variant, start, start_variant};
+use kinetica_demos::{BookDemo, Overlay, Run, RunningDemo, Variant, start, start_variant};
 use kinetica_render::CpuRenderer;
 
 const TOL: f64 = 1e-9;
@@ -178,6 +178,20 @@ fn bounce3d_puts_the_ball_back_against_the_wall() {
     assert_eq!((b.pos, b.vel), (Vec3::new(-85.0, -85.0, 0.0), Vec3::new(5.0, 5.0, 0.0)));
     // Projected: z = 0, so scale 1 about the centre.
     assert_eq!(sprite(&p.stage, b.id), (190.0, 115.0, 1.0, 1.0, true));
+    // Overlays: the invisible box's twelve edges and the ball's velocity. The near top-left
+    // corner (−100, −100, −100) projects at scale 250/150.
+    let overlays = p.overlays();
+    let edges: Vec<(Point, Point)> = overlays
+        .iter()
+        .filter_map(|o| match *o {
+            Overlay::Segment { from, to } => Some((from, to)),
+            _ => None,
+        })
+        .collect();
+    assert_eq!((edges.len(), overlays.len()), (12, 13));
+    let k = 250.0 / 150.0;
+    let corner = Point::new(275.0 - 100.0 * k, 200.0 - 100.0 * k);
+    assert_eq!(edges.iter().filter(|(from, _)| Point::distance(*from, corner) < TOL).count(), 3);
 }
 
 #[test]
@@ -246,6 +260,10 @@ fn fireworks_fall_and_bounce_on_the_floor() {
         p.advance_frame();
         assert!(p.demo.balls.iter().all(|b| b.pos.y <= 200.0));
     }
+    // No walls: some have passed the eye, and those are hidden.
+    let behind: Vec<_> = p.demo.balls.iter().filter(|b| b.pos.z <= -250.0).collect();
+    assert!(!behind.is_empty());
+    assert!(behind.iter().all(|b| !sprite(&p.stage, b.id).4));
     let z = |id: ObjectId| p.demo.balls.iter().find(|b| b.id == id).unwrap().pos.z;
     assert!(children(&p.stage).windows(2).all(|w| z(w[0]) >= z(w[1])));
 }
