@@ -76,7 +76,22 @@ fn budgets(id: &str) -> (usize, usize) {
         "ch13-real-walk" => (1280, 13),
         "ch14-play-ball" => (1880, 33),          // 1502, 26
         "ch15-trees2" => (1630, 7),              // 1304, 5
+        "ch16-lines-3d1" => (9350, 125),         // 7480, 100 (2026-12-17, llvmpipe)
+        "ch16-lines-3d1-no-dots" => (9740, 137), // 7788, 109 (2026-12-17, llvmpipe)
+        "ch16-lines-3d2" => (9740, 137),         // 7788, 109 (2026-12-17, llvmpipe)
+        "ch16-square-3d" => (1420, 4),           // 1129, 0 (2026-12-17, llvmpipe)
+        "ch16-spinning-e" => (2130, 240),        // 1697, 192 (2026-12-17, llvmpipe)
+        "ch16-filled-e" => (2150, 240),          // 1715, 192 (2026-12-17, llvmpipe)
+        "ch16-triangles" => (1580, 4),           // 1262, 0 (2026-12-17, llvmpipe)
+        "ch16-cube" => (1620, 4),                // 1290, 0 (2026-12-17, llvmpipe)
+        "ch16-cube-move-points" => (1450, 4),    // 1155, 0 (2026-12-17, llvmpipe)
         "ch16-cube-move-center" => (1630, 4),    // 1299, 0
+        "ch16-pyramid" => (2010, 4),             // 1604, 0 (2026-12-17, llvmpipe)
+        "ch16-extruded-a" => (4060, 4),          // 3243, 0 (2026-12-17, llvmpipe)
+        "ch16-cylinder" => (4350, 4),            // 3479, 0 (2026-12-17, llvmpipe)
+        "ch17-extruded-a-culling" => (3430, 4),  // 2738, 0 (2026-12-17, llvmpipe)
+        // 2895, 0 (2026-12-17, llvmpipe)
+        "ch17-extruded-a-depth-sort" => (3620, 4),
         "ch17-extruded-a-lighting" => (3610, 4), // 2884, 0
         "ch18-skew-xy" => (500, 4),              // 398, 1
         "ch19-timer2" | "ch19-timer2-update-after-event" => (250, 5), // 194, 4 (2026-12-17)

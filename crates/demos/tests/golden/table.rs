@@ -229,11 +229,66 @@ pub const GOLDENS: &[Golden] = &[
         script: "1 keydown 38\n1 keydown 32\n10 keyup 32\n",
         tolerance: AA,
     },
+    // Chapter 16: the mouse 100 px right of and 50 px below the centre spins every model
+    // 0.1 rad per frame about y and 0.05 about x.
+    Golden { id: "ch16-lines-3d1", seed: 1, frames: 10, script: "1 move 375 250\n", tolerance: AA },
+    Golden {
+        id: "ch16-lines-3d1-no-dots",
+        seed: 1,
+        frames: 10,
+        script: "1 move 375 250\n",
+        tolerance: AA,
+    },
+    Golden { id: "ch16-lines-3d2", seed: 1, frames: 10, script: "1 move 375 250\n", tolerance: AA },
+    Golden { id: "ch16-square-3d", seed: 1, frames: 10, script: "1 move 375 250\n", tolerance: AA },
+    Golden {
+        id: "ch16-spinning-e",
+        seed: 1,
+        frames: 10,
+        script: "1 move 375 250\n",
+        tolerance: AA,
+    },
+    Golden { id: "ch16-filled-e", seed: 1, frames: 10, script: "1 move 375 250\n", tolerance: AA },
+    Golden { id: "ch16-triangles", seed: 1, frames: 10, script: "1 move 375 250\n", tolerance: AA },
+    Golden { id: "ch16-cube", seed: 1, frames: 10, script: "1 move 375 250\n", tolerance: AA },
+    // RIGHT on frames 1-6, DOWN on 7-9: every point moves (+5, 0), then (+5, +5).
+    Golden {
+        id: "ch16-cube-move-points",
+        seed: 1,
+        frames: 12,
+        script: "1 move 375 250\n1 keydown 39\n2 keydown 39\n3 keydown 39\n4 keydown 39\n\
+            5 keydown 39\n6 keydown 39\n7 keydown 40\n8 keydown 40\n9 keydown 40\n",
+        tolerance: AA,
+    },
     Golden {
         id: "ch16-cube-move-center",
         seed: 1,
         frames: 10,
         script: "1 move 375 250\n1 keydown 39\n2 keydown 39\n3 keydown 40\n",
+        tolerance: AA,
+    },
+    Golden { id: "ch16-pyramid", seed: 1, frames: 10, script: "1 move 375 250\n", tolerance: AA },
+    Golden {
+        id: "ch16-extruded-a",
+        seed: 1,
+        frames: 10,
+        script: "1 move 375 250\n",
+        tolerance: AA,
+    },
+    Golden { id: "ch16-cylinder", seed: 1, frames: 10, script: "1 move 375 250\n", tolerance: AA },
+    // Chapter 17: ExtrudedALighting's case, culled only, then sorted too.
+    Golden {
+        id: "ch17-extruded-a-culling",
+        seed: 1,
+        frames: 8,
+        script: "1 move 375 300\n",
+        tolerance: AA,
+    },
+    Golden {
+        id: "ch17-extruded-a-depth-sort",
+        seed: 1,
+        frames: 8,
+        script: "1 move 375 300\n",
         tolerance: AA,
     },
     Golden {
