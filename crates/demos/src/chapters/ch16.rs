@@ -435,10 +435,11 @@ crate::params! {
         pub alpha: f64 = 0.5 => live("Fill alpha", 0.0, 1.0, 0.05);
         /// Stroke every triangle with a black hairline (the book's `lineStyle` suggestion).
         pub outline: bool = false => live("Outline triangles", 0.0, 1.0, 1.0);
-        /// Skip triangles facing away (chapter 17's backface culling).
-        pub cull: bool = false;
+        /// Skip triangles facing away (chapter 17's backface culling, which the book says
+        /// applies to any model).
+        pub cull: bool = false => live("Backface culling", 0.0, 1.0, 1.0);
         /// Draw farthest first by minimum z (chapter 17's depth sort).
-        pub depth_sort: bool = false;
+        pub depth_sort: bool = false => live("Depth sort", 0.0, 1.0, 1.0);
         /// The arrow keys add ±5 to every point's x or y (CubeMovePoints; the cube only).
         pub move_points: bool = false;
     }
