@@ -67,8 +67,14 @@ fn budgets(id: &str) -> (usize, usize) {
         "ch06-bouncing" => (250, 18),            // 199, 14
         "ch07-throwing" => (260, 23),            // 201, 18
         "ch08-chain" => (470, 4),                // 371, 0
+        "ch09-object-hit-test" => (490, 10),     // 388, 8 (2026-12-17, lavapipe)
+        "ch09-boxes" => (260, 4),                // 208, 1 (2026-12-17, lavapipe)
         "ch09-point-hit-test" => (250, 5),       // 194, 4 (2026-12-17, lavapipe)
         "ch09-point-hit-test-shape" => (250, 5), // 194, 4
+        "ch09-distance" => (400, 10),            // 317, 8 (2026-12-17, lavapipe)
+        "ch09-distance2" => (560, 4),            // 448, 0 (2026-12-17, lavapipe)
+        "ch09-bubbles" => (1770, 8),             // 1415, 6 (2026-12-17, lavapipe)
+        "ch09-bubbles2" => (5300, 40),           // 4239, 32 (2026-12-17, lavapipe)
         "ch10-angle-bounce-final" => (660, 15),  // 522, 12
         "ch11-multi-billiard2" => (4380, 67),    // 3500, 53
         "ch12-node-garden-lines" => (4840, 4),   // 3865, 2

@@ -191,6 +191,16 @@ pub const GOLDENS: &[Golden] = &[
     },
     Golden { id: "ch08-chain", seed: 1, frames: 60, script: "1 move 300 60\n", tolerance: AA },
     Golden {
+        id: "ch09-object-hit-test",
+        seed: 1,
+        frames: 2,
+        // Diagonally 84.85 px apart: the boxes overlap, the circles do not.
+        script: "1 move 335 260\n",
+        tolerance: AA,
+    },
+    // 27 boxes: 25 stacked on the floor and each other, one falling.
+    Golden { id: "ch09-boxes", seed: 1, frames: 1500, script: "", tolerance: AA },
+    Golden {
         id: "ch09-point-hit-test",
         seed: 1,
         frames: 2,
@@ -204,6 +214,17 @@ pub const GOLDENS: &[Golden] = &[
         script: "1 move 280 205\n",
         tolerance: AA,
     },
+    Golden { id: "ch09-distance", seed: 1, frames: 2, script: "1 move 325 250\n", tolerance: AA },
+    Golden {
+        id: "ch09-distance2",
+        seed: 3,
+        frames: 2,
+        // Radii 64.04 and 39.48: 99.25 px apart, just overlapping.
+        script: "1 move 350 265\n",
+        tolerance: AA,
+    },
+    Golden { id: "ch09-bubbles", seed: 1, frames: 100, script: "", tolerance: AA },
+    Golden { id: "ch09-bubbles2", seed: 1, frames: 200, script: "", tolerance: AA },
     Golden {
         id: "ch10-angle-bounce-final",
         seed: 1,
