@@ -6,11 +6,15 @@
 use kinetica_core::geom::Point;
 use kinetica_core::stage::RawInput;
 use kinetica_core::{ObjectId, Stage};
-use kinetica_demos::chapters::ch09;
-use kinetica_demos::{BookDemo, Run, RunningDemo, start};
+use kinetica_demos::chapters::{ch09, ch10};
+use kinetica_demos::{BookDemo, Run, RunningDemo, Variant, start, start_variant};
 
 fn demo<D: BookDemo>(seed: u64) -> Run<D> {
     start::<D>(seed).expect("demo starts")
+}
+
+fn variant<V: Variant>(seed: u64) -> Run<V::Base> {
+    start_variant::<V>(seed).expect("variant starts")
 }
 
 fn pointer<D: BookDemo>(p: &mut Run<D>, x: f64, y: f64) {
@@ -222,4 +226,238 @@ fn bubbles2_pairs_spring_apart_equally_then_fall() {
     assert!(near(v1.x, 0.3, 1e-12) && near(v1.y, 0.4 + 0.1, 1e-12), "{v1:?}");
     assert_eq!(p.demo.balls[0].pos, Point::new(100.0, 100.0) + v0);
     assert_eq!(pos(&p.stage, p.demo.ids[1]), Point::new(130.0, 140.0) + v1);
+}
+
+// ---- chapter 10 -------------------------------------------------------------------------
+
+#[test]
+fn rotate1_places_the_ball_from_the_angle_then_advances_it() {
+    // §5.2: after n frames the ball is at (W/2 + 150 cos((n−1)·0.05), H/2 + 150 sin(…)).
+    let mut p = demo::<ch10::Rotate1>(1);
+    assert_eq!(pos(&p.stage, p.demo.ball.id), Point::ZERO, "not placed before frame 1");
+    for n in 1..=300 {
+        p.advance_frame();
+        let a = (n - 1) as f64 * 0.05;
+        let at = pos(&p.stage, p.demo.ball.id);
+        assert!(near(at.x, 275.0 + 150.0 * a.cos(), 1e-9), "frame {n}: {at:?}");
+        assert!(near(at.y, 200.0 + 150.0 * a.sin(), 1e-9), "frame {n}: {at:?}");
+    }
+}
+
+#[test]
+fn rotate2_turns_the_offset_and_keeps_the_radius() {
+    let mut p = demo::<ch10::Rotate2>(1);
+    let start = pos(&p.stage, p.demo.ball.id);
+    assert!((0.0..550.0).contains(&start.x) && (0.0..400.0).contains(&start.y));
+    // §5.2: one step of (100, 0) about the centre → (99.87502603949663, 4.997916927067833).
+    p.stage.get_mut(p.demo.ball.id).unwrap().set_position(375.0, 200.0);
+    p.advance_frame();
+    let at = pos(&p.stage, p.demo.ball.id) - Point::new(275.0, 200.0);
+    assert!(near(at.x, 99.87502603949663, 1e-12) && near(at.y, 4.997916927067833, 1e-12));
+    // After 10,000 steps: radius 100 (±1e-10), angle remainder(500, 2π) = −2.6548245744.
+    p.run_frames(9_999);
+    let at = pos(&p.stage, p.demo.ball.id) - Point::new(275.0, 200.0);
+    assert!(near((at.x * at.x + at.y * at.y).sqrt(), 100.0, 1e-10), "{at:?}");
+    assert!(near(at.y.atan2(at.x), -2.6548245744, 1e-9), "{at:?}");
+}
+
+#[test]
+fn rotate3_spins_by_the_mouse_offset() {
+    // §5.2: angle per frame = (mouseX − W/2)·0.001; the starting mouse (the centre) is a
+    // fixed point, mouseX = 0 turns every ball by −0.275 rad a frame.
+    let mut p = demo::<ch10::Rotate3>(1);
+    assert_eq!(p.demo.balls.len(), 10);
+    let c = Point::new(275.0, 200.0);
+    let start: Vec<Point> = p.demo.balls.iter().map(|b| pos(&p.stage, b.id)).collect();
+    assert!(start.iter().all(|q| (0.0..550.0).contains(&q.x) && (0.0..400.0).contains(&q.y)));
+    p.run_frames(50);
+    for (b, q) in p.demo.balls.iter().zip(&start) {
+        // `W/2 + (x − W/2)` may round in the last bit, as in the listing.
+        let at = pos(&p.stage, b.id);
+        assert!((at - *q).length() < 1e-9, "no rotation with the mouse at the centre");
+    }
+    pointer(&mut p, 0.0, 200.0);
+    p.advance_frame();
+    for (b, q) in p.demo.balls.iter().zip(&start) {
+        let (before, after) = (*q - c, pos(&p.stage, b.id) - c);
+        let turn = after.y.atan2(after.x) - before.y.atan2(before.x);
+        let turn =
+            (turn + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI;
+        assert!(near(turn, -0.275, 1e-9), "{turn}");
+        assert!(near(after.length(), before.length(), 1e-9));
+    }
+}
+
+/// Runs `frames` frames and returns the frames on which the ball bounced (its velocity
+/// changed by more than gravity), with the mouse at `mouse_x`.
+fn contacts(p: &mut Run<ch10::AngleBounceFinal>, mouse_x: f64, frames: u64) -> Vec<u64> {
+    pointer(p, mouse_x, 200.0);
+    let mut hits = Vec::new();
+    for n in 1..=frames {
+        let free = p.demo.ball.vel + Point::new(0.0, 0.3);
+        p.advance_frame();
+        if (p.demo.ball.vel - free).length() > 1e-9 {
+            hits.push(n);
+        }
+    }
+    hits
+}
+
+#[test]
+fn angle_bounce_and_opt_bounce_on_the_infinite_line() {
+    // §5.3: ball r40 at (100,100), line at (50,200) rotated 30°, gravity 0.3, bounce −0.6.
+    let mut full = variant::<ch10::AngleBounce>(1);
+    let mut opt = variant::<ch10::AngleBounceOpt>(1);
+    for p in [&mut full, &mut opt] {
+        assert_eq!(p.stage.get(p.demo.line).unwrap().rotation(), 30.0);
+        p.run_frames(22);
+        assert!(near(pos(&p.stage, p.demo.ball.id).y, 175.9, 1e-9), "frame 22: free fall");
+        assert!(near(pos(&p.stage, p.demo.ball.id).x, 100.0, 1e-9));
+        p.advance_frame();
+        let (at, v) = (pos(&p.stage, p.demo.ball.id), p.demo.ball.vel);
+        assert!(near(at.x, 100.0521815275, 1e-9) && near(at.y, 182.7096189432, 1e-9), "{at:?}");
+        assert!(near(v.x, 4.7804602289, 1e-9) && near(v.y, -1.38, 1e-9), "{v:?}");
+        let (s, c) = (30f64.to_radians().sin(), 30f64.to_radians().cos());
+        assert!(
+            near(v.x, 6.9 * 1.6 * s * c, 1e-12) && near(v.y, 6.9 * (s * s - 0.6 * c * c), 1e-12)
+        );
+    }
+    for p in [&mut full, &mut opt] {
+        let rest = contacts(p, 275.0, 177);
+        assert_eq!(rest[..9], [50, 65, 73, 77, 79, 80, 81, 82, 83].map(|f| f - 23));
+    }
+    let (mut full, mut opt) = (variant::<ch10::AngleBounce>(1), variant::<ch10::AngleBounceOpt>(1));
+    let hits = contacts(&mut full, 275.0, 200);
+    assert_eq!(hits[..10], [23, 50, 65, 73, 77, 79, 80, 81, 82, 83]);
+    assert!(hits.ends_with(&[198, 199, 200]), "rolling: it touches every frame");
+    assert_eq!(contacts(&mut opt, 275.0, 200), hits);
+    // Frame 50 and 65, then far past the drawn end (x ≈ 310.49) at frame 200.
+    let mut p = variant::<ch10::AngleBounceOpt>(1);
+    p.run_frames(50);
+    let (at, v) = (pos(&p.stage, p.demo.ball.id), p.demo.ball.vel);
+    assert!(near(at.x, 229.8260882846, 1e-8) && near(at.y, 257.6346189432, 1e-8), "{at:?}");
+    assert!(near(v.x, 7.5240287081, 1e-8) && near(v.y, 1.968, 1e-8), "{v:?}");
+    p.run_frames(15);
+    let at = pos(&p.stage, p.demo.ball.id);
+    assert!(near(at.x, 342.8424034784, 1e-8) && near(at.y, 322.8846189432, 1e-8), "{at:?}");
+    // AngleBounce rotates back every frame, AngleBounceOpt only on a hit: equal within
+    // 1e-9 after 200 frames, but not bit for bit.
+    let a = pos(&full.stage, full.demo.ball.id);
+    let b = pos(&opt.stage, opt.demo.ball.id);
+    assert!(near(a.x, 2675.27, 0.01) && near(b.x, 2675.27, 0.01), "{a:?} {b:?}");
+    assert!((a - b).length() < 1e-9 && (full.demo.ball.vel - opt.demo.ball.vel).length() < 1e-9);
+    assert_ne!((a, full.demo.ball.vel), (b, opt.demo.ball.vel));
+}
+
+#[test]
+fn angle_bounce_rotate_tilts_the_line_by_the_mouse() {
+    // §1.1 / §2 row 14: rotation = (W/2 − mouseX)·0.1: flat at the starting mouse,
+    // ±27.5° at the stage's edges; at 30° it is AngleBounceOpt.
+    let mut p = variant::<ch10::AngleBounceRotate>(1);
+    p.advance_frame();
+    assert_eq!(p.stage.get(p.demo.line).unwrap().rotation(), 0.0);
+    for (x, r) in [(0.0, 27.5), (550.0, -27.5), (175.0, 10.0)] {
+        pointer(&mut p, x, 200.0);
+        p.advance_frame();
+        assert!(near(p.stage.get(p.demo.line).unwrap().rotation(), r, 1e-12));
+    }
+    let mut rot = variant::<ch10::AngleBounceRotate>(1);
+    let mut opt = variant::<ch10::AngleBounceOpt>(1);
+    assert_eq!(contacts(&mut rot, -25.0, 200), contacts(&mut opt, -25.0, 200));
+    assert_eq!(pos(&rot.stage, rot.demo.ball.id), pos(&opt.stage, opt.demo.ball.id));
+}
+
+#[test]
+fn angle_bounce_bounds_and_hit_test_let_the_ball_fall_off() {
+    // §5.3: the line's stroke-inclusive getBounds at 30°: left 49.316987, right 310.490634,
+    // top 199.316987, bottom 350.683013; with the rotation held at 30° (mouse x = −25) the
+    // bounds version bounces at frames 23 and 50 only, then falls off the right end.
+    let mut p = variant::<ch10::AngleBounceBounds>(1);
+    let hits = contacts(&mut p, -25.0, 300);
+    let b = p.stage.get_bounds(p.demo.line, p.stage.root()).unwrap();
+    assert!(near(b.left(), 49.316987, 1e-6) && near(b.right(), 310.490634, 1e-6), "{b:?}");
+    assert!(near(b.top(), 199.316987, 1e-6) && near(b.bottom(), 350.683013, 1e-6), "{b:?}");
+    assert_eq!(hits, [23, 50]);
+    assert!(pos(&p.stage, p.demo.ball.id).y > 1000.0, "fell off the stage: no walls yet");
+    // hitTestObject is rougher: at frame 65 the centre (342.8) is past the right bound,
+    // but the ball's box (from 302.8) still overlaps the line's, so it bounces once more.
+    let mut p = variant::<ch10::AngleBounceHitTest>(1);
+    let hits = contacts(&mut p, -25.0, 300);
+    assert_eq!(hits, [23, 50, 65]);
+    assert!(pos(&p.stage, p.demo.ball.id).y > 1000.0);
+}
+
+#[test]
+fn angle_bounce_final_does_not_lift_a_ball_from_under_the_line() {
+    // §5.4 with the book's ball (r 40, so −h/2 = −40) under the flat line (the mouse at
+    // the centre) at (50, 200): (y2, vy1) after the move. Without the fix (the bounds
+    // version) any y2 > −40 is put on top; the final version also needs y2 < vy1, i.e.
+    // the ball was above the line last frame.
+    let cases =
+        [((50.0, 2.0), false), ((-39.0, 2.0), true), ((-39.0, 0.5), true), ((5.0, 2.0), false)];
+    for ((y2, vy1), bounces) in cases {
+        let mut fixed = demo::<ch10::AngleBounceFinal>(1);
+        let mut early = variant::<ch10::AngleBounceBounds>(1);
+        for (p, expect) in [(&mut fixed, bounces), (&mut early, true)] {
+            p.demo.ball.vel = Point::new(0.0, vy1 - 0.3);
+            let start = Point::new(150.0, 200.0 + y2 - vy1);
+            p.demo.ball.set_pos(&mut p.stage, start).unwrap();
+            p.advance_frame();
+            let (at, v) = (pos(&p.stage, p.demo.ball.id), p.demo.ball.vel);
+            if expect {
+                assert!(near(at.y, 160.0, 1e-9) && near(v.y, vy1 * -0.6, 1e-9), "{y2}, {vy1}");
+            } else {
+                assert!(near(at.y, 200.0 + y2, 1e-9) && near(v.y, vy1, 1e-9), "{y2}, {vy1}");
+            }
+        }
+    }
+}
+
+#[test]
+fn multi_angle_bounce_rolls_from_line_to_line() {
+    // §5.7 (550×400): the ball r20 starts at (100,100), the centre of line 0.
+    let mut p = demo::<ch10::MultiAngleBounce>(1);
+    let root = p.stage.root();
+    let ranges = [
+        (56.0157, 143.9843),
+        (63.9376, 136.0624),
+        (206.0157, 293.9843),
+        (100.1804, 199.8196),
+        (186.0157, 273.9843),
+    ];
+    for (&line, (l, r)) in p.demo.lines.iter().zip(ranges) {
+        let b = p.stage.get_bounds(line, root).unwrap();
+        assert!(near(b.left(), l, 1e-4) && near(b.right(), r, 1e-4), "{b:?}");
+    }
+    // Frame 1 lifts it onto line 0: y1 = (100 + 0.3) − 100 = 0.29999999999999716 < vy = 0.3.
+    p.advance_frame();
+    let (at, v) = (pos(&p.stage, p.demo.ball.id), p.demo.ball.vel);
+    assert!(near(at.x, 110.129904, 1e-6) && near(at.y, 82.754492, 1e-6), "{at:?}");
+    assert!(near(v.x, 0.207846, 1e-6) && near(v.y, -0.06, 1e-9), "{v:?}");
+    // Just bounced on line i: exactly 20 px above it in its own frame (the bounce may move
+    // the centre back out of the line's x-range).
+    let on = |p: &Run<ch10::MultiAngleBounce>, i: usize| {
+        let l = p.stage.get(p.demo.lines[i]).unwrap();
+        let (s, c) = l.rotation().to_radians().sin_cos();
+        let d = pos(&p.stage, p.demo.ball.id) - Point::new(l.x(), l.y());
+        near(c * d.y - s * d.x, -20.0, 1e-9)
+    };
+    let mut first = [None; 5];
+    let mut on_line0 = vec![1];
+    for n in 2..=200 {
+        p.advance_frame();
+        for (i, f) in first.iter_mut().enumerate() {
+            if on(&p, i) {
+                f.get_or_insert(n);
+                if i == 0 {
+                    on_line0.push(n);
+                }
+            }
+        }
+    }
+    assert_eq!(on_line0, (1..=22).collect::<Vec<_>>(), "rolls on line 0 for frames 1–22");
+    assert_eq!((first[2], first[1], first[3]), (Some(44), Some(70), Some(107)));
+    // The floor puts the ball at H − its radius (the listing's undeclared `radius` typo).
+    p.run_frames(100);
+    assert_eq!(pos(&p.stage, p.demo.ball.id).y, 380.0);
 }

@@ -75,7 +75,15 @@ fn budgets(id: &str) -> (usize, usize) {
         "ch09-distance2" => (560, 4),            // 448, 0 (2026-12-17, lavapipe)
         "ch09-bubbles" => (1770, 8),             // 1415, 6 (2026-12-17, lavapipe)
         "ch09-bubbles2" => (5300, 40),           // 4239, 32 (2026-12-17, lavapipe)
+        "ch10-rotate1" => (250, 8),              // 198, 6 (2026-12-17, lavapipe)
+        "ch10-rotate2" => (250, 17),             // 199, 13 (2026-12-17, lavapipe)
+        "ch10-rotate3" => (1580, 87),            // 1257, 69 (2026-12-17, lavapipe)
+        "ch10-angle-bounce" | "ch10-angle-bounce-opt" => (940, 19), // 748, 15 (2026-12-17)
+        "ch10-angle-bounce-rotate" => (650, 13), // 520, 10 (2026-12-17, lavapipe)
+        "ch10-angle-bounce-hit-test" => (660, 15), // 521, 12 (2026-12-17, lavapipe)
+        "ch10-angle-bounce-bounds" => (650, 15), // 516, 12 (2026-12-17, lavapipe)
         "ch10-angle-bounce-final" => (660, 15),  // 522, 12
+        "ch10-multi-angle-bounce" => (1140, 4),  // 907, 0 (2026-12-17, lavapipe)
         "ch11-multi-billiard2" => (4380, 67),    // 3500, 53
         "ch12-node-garden-lines" => (4840, 4),   // 3865, 2
         // 1017, 7 with the six on-stage sliders (2026-12-17, lavapipe); 844, 10 before.

@@ -225,6 +225,43 @@ pub const GOLDENS: &[Golden] = &[
     },
     Golden { id: "ch09-bubbles", seed: 1, frames: 100, script: "", tolerance: AA },
     Golden { id: "ch09-bubbles2", seed: 1, frames: 200, script: "", tolerance: AA },
+    // Frame 30: the angle read was 29 × 0.05 = 1.45 rad.
+    Golden { id: "ch10-rotate1", seed: 1, frames: 30, script: "", tolerance: AA },
+    // From (403.3, 31.4), 1.5 rad clockwise about the centre.
+    Golden { id: "ch10-rotate2", seed: 2, frames: 30, script: "", tolerance: AA },
+    Golden {
+        id: "ch10-rotate3",
+        seed: 1,
+        frames: 10,
+        // 125 px right of the centre: 0.125 rad a frame, clockwise.
+        script: "1 move 400 200\n",
+        tolerance: AA,
+    },
+    // Frame 70: past the line's drawn end, rolling on its infinite extension.
+    Golden { id: "ch10-angle-bounce", seed: 1, frames: 70, script: "", tolerance: AA },
+    Golden { id: "ch10-angle-bounce-opt", seed: 1, frames: 70, script: "", tolerance: AA },
+    // The mouse 100 px left of the centre tilts the line 10°; frame 120 is past its end.
+    Golden {
+        id: "ch10-angle-bounce-rotate",
+        seed: 1,
+        frames: 120,
+        script: "1 move 175 200\n",
+        tolerance: AA,
+    },
+    Golden {
+        id: "ch10-angle-bounce-hit-test",
+        seed: 1,
+        frames: 120,
+        script: "1 move 175 200\n",
+        tolerance: AA,
+    },
+    Golden {
+        id: "ch10-angle-bounce-bounds",
+        seed: 1,
+        frames: 120,
+        script: "1 move 175 200\n",
+        tolerance: AA,
+    },
     Golden {
         id: "ch10-angle-bounce-final",
         seed: 1,
@@ -232,6 +269,7 @@ pub const GOLDENS: &[Golden] = &[
         script: "1 move 175 200\n",
         tolerance: AA,
     },
+    Golden { id: "ch10-multi-angle-bounce", seed: 1, frames: 100, script: "", tolerance: AA },
     Golden { id: "ch11-multi-billiard2", seed: 4, frames: 40, script: "", tolerance: AA },
     Golden { id: "ch12-node-garden-lines", seed: 5, frames: 30, script: "", tolerance: AA },
     Golden {
