@@ -375,6 +375,15 @@ pub const GOLDENS: &[Golden] = &[
         script: "1 move 516 388\n1 down 516 388\n4 move 420 320\n8 move 350 250\n10 up 350 250\n",
         tolerance: AA,
     },
+        id: "ch09-object-hit-test",
+        seed: 1,
+        frames: 2,
+        // Diagonally 84.85 px apart: the boxes overlap, the circles do not.
+        script: "1 move 335 260\n",
+        tolerance: AA,
+    },
+    // 27 boxes: 25 stacked on the floor and each other, one falling.
+    Golden { id: "ch09-boxes", seed: 1, frames: 1500, script: "", tolerance: AA },
     Golden {
         id: "ch09-point-hit-test",
         seed: 1,
@@ -387,6 +396,54 @@ pub const GOLDENS: &[Golden] = &[
         seed: 1,
         frames: 2,
         script: "1 move 280 205\n",
+        tolerance: AA,
+    },
+    Golden { id: "ch09-distance", seed: 1, frames: 2, script: "1 move 325 250\n", tolerance: AA },
+    Golden {
+        id: "ch09-distance2",
+        seed: 3,
+        frames: 2,
+        // Radii 64.04 and 39.48: 99.25 px apart, just overlapping.
+        script: "1 move 350 265\n",
+        tolerance: AA,
+    },
+    Golden { id: "ch09-bubbles", seed: 1, frames: 100, script: "", tolerance: AA },
+    Golden { id: "ch09-bubbles2", seed: 1, frames: 200, script: "", tolerance: AA },
+    // Frame 30: the angle read was 29 × 0.05 = 1.45 rad.
+    Golden { id: "ch10-rotate1", seed: 1, frames: 30, script: "", tolerance: AA },
+    // From (403.3, 31.4), 1.5 rad clockwise about the centre.
+    Golden { id: "ch10-rotate2", seed: 2, frames: 30, script: "", tolerance: AA },
+    Golden {
+        id: "ch10-rotate3",
+        seed: 1,
+        frames: 10,
+        // 125 px right of the centre: 0.125 rad a frame, clockwise.
+        script: "1 move 400 200\n",
+        tolerance: AA,
+    },
+    // Frame 70: past the line's drawn end, rolling on its infinite extension.
+    Golden { id: "ch10-angle-bounce", seed: 1, frames: 70, script: "", tolerance: AA },
+    Golden { id: "ch10-angle-bounce-opt", seed: 1, frames: 70, script: "", tolerance: AA },
+    // The mouse 100 px left of the centre tilts the line 10°; frame 120 is past its end.
+    Golden {
+        id: "ch10-angle-bounce-rotate",
+        seed: 1,
+        frames: 120,
+        script: "1 move 175 200\n",
+        tolerance: AA,
+    },
+    Golden {
+        id: "ch10-angle-bounce-hit-test",
+        seed: 1,
+        frames: 120,
+        script: "1 move 175 200\n",
+        tolerance: AA,
+    },
+    Golden {
+        id: "ch10-angle-bounce-bounds",
+        seed: 1,
+        frames: 120,
+        script: "1 move 175 200\n",
         tolerance: AA,
     },
     Golden {
@@ -403,6 +460,7 @@ pub const GOLDENS: &[Golden] = &[
     Golden { id: "ch11-billiard3", seed: 1, frames: 90, script: "", tolerance: AA },
     Golden { id: "ch11-billiard4", seed: 2, frames: 90, script: "", tolerance: AA },
     Golden { id: "ch11-multi-billiard", seed: 1, frames: 60, script: "", tolerance: AA },
+    Golden { id: "ch10-multi-angle-bounce", seed: 1, frames: 100, script: "", tolerance: AA },
     Golden { id: "ch11-multi-billiard2", seed: 4, frames: 40, script: "", tolerance: AA },
     Golden { id: "ch12-particle-template", seed: 1, frames: 5, script: "", tolerance: AA },
     Golden { id: "ch12-gravity", seed: 1, frames: 120, script: "", tolerance: AA },
