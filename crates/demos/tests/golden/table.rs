@@ -375,6 +375,7 @@ pub const GOLDENS: &[Golden] = &[
         script: "1 move 516 388\n1 down 516 388\n4 move 420 320\n8 move 350 250\n10 up 350 250\n",
         tolerance: AA,
     },
+    Golden {
         id: "ch09-object-hit-test",
         seed: 1,
         frames: 2,
@@ -453,6 +454,7 @@ pub const GOLDENS: &[Golden] = &[
         script: "1 move 175 200\n",
         tolerance: AA,
     },
+    Golden { id: "ch10-multi-angle-bounce", seed: 1, frames: 100, script: "", tolerance: AA },
     // Frame 120: 27 frames after the collision, the big ball drifting back left, the small
     // one away to the right.
     Golden { id: "ch11-billiard1", seed: 1, frames: 120, script: "", tolerance: AA },
@@ -460,7 +462,6 @@ pub const GOLDENS: &[Golden] = &[
     Golden { id: "ch11-billiard3", seed: 1, frames: 90, script: "", tolerance: AA },
     Golden { id: "ch11-billiard4", seed: 2, frames: 90, script: "", tolerance: AA },
     Golden { id: "ch11-multi-billiard", seed: 1, frames: 60, script: "", tolerance: AA },
-    Golden { id: "ch10-multi-angle-bounce", seed: 1, frames: 100, script: "", tolerance: AA },
     Golden { id: "ch11-multi-billiard2", seed: 4, frames: 40, script: "", tolerance: AA },
     Golden { id: "ch12-particle-template", seed: 1, frames: 5, script: "", tolerance: AA },
     Golden { id: "ch12-gravity", seed: 1, frames: 120, script: "", tolerance: AA },
@@ -471,6 +472,7 @@ pub const GOLDENS: &[Golden] = &[
     Golden { id: "ch12-node-garden", seed: 5, frames: 30, script: "", tolerance: AA },
     Golden { id: "ch12-node-garden-connections", seed: 5, frames: 30, script: "", tolerance: AA },
     Golden { id: "ch12-node-garden-lines", seed: 5, frames: 30, script: "", tolerance: AA },
+    Golden { id: "ch12-nodes-mass", seed: 5, frames: 60, script: "", tolerance: AA },
     Golden { id: "ch13-segment-sizes", seed: 1, frames: 1, script: "", tolerance: AA },
     Golden {
         id: "ch13-single-segment",
@@ -538,7 +540,6 @@ pub const GOLDENS: &[Golden] = &[
         script: "2 move 98 83\n2 down 98 83\n3 move 98 78\n4 move 98 73\n5 up 98 73\n",
         tolerance: AA,
     },
-    Golden { id: "ch12-nodes-mass", seed: 5, frames: 60, script: "", tolerance: AA },
     Golden {
         id: "ch13-real-walk",
         seed: 1,
