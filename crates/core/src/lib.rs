@@ -34,6 +34,7 @@ pub mod kinematics;
 pub mod matrices;
 pub mod motion;
 pub mod render_list;
+pub mod sound;
 pub mod stage;
 pub mod text;
 pub mod three;

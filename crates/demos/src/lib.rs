@@ -244,4 +244,5 @@ static CATALOG: &[DemoEntry] = &[
     DemoEntry::of::<ch19::TimeBased>(),
     DemoEntry::variant::<ch19::TimeBasedGravity>(),
     DemoEntry::of::<ch19::SameMass>(),
+    DemoEntry::of::<ch19::SoundEvents>(),
 ];

@@ -94,6 +94,7 @@ use crate::params::{ParamSpec, Params};
 use kinetica_core::display::PixelSnap;
 use kinetica_core::events::Event;
 use kinetica_core::geom::Point;
+use kinetica_core::sound::{SoundLibrary, SoundPlay};
 use kinetica_core::stage::{InputScript, ListenerResult, RawInput, attach};
 use kinetica_core::{RenderList, Stage};
 use std::fmt;
@@ -382,6 +383,10 @@ pub trait RunningDemo {
     fn take_errors(&mut self) -> Vec<String>;
     /// Debug shapes for the current frame (may be empty).
     fn overlays(&self) -> Vec<Overlay>;
+    /// Takes the sounds played since the last call (`Sound.play()`), with their times.
+    fn take_sound_plays(&mut self) -> Vec<SoundPlay>;
+    /// The demo's sounds, to play or mix the plays.
+    fn sounds(&self) -> &SoundLibrary;
 
     /// Queues a pointer move.
     fn pointer_move(&mut self, x: f64, y: f64) {
@@ -645,6 +650,12 @@ impl<D: BookDemo> RunningDemo for Run<D> {
     }
     fn overlays(&self) -> Vec<Overlay> {
         self.demo.overlays(&self.stage)
+    }
+    fn take_sound_plays(&mut self) -> Vec<SoundPlay> {
+        self.stage.sounds_mut().take_plays()
+    }
+    fn sounds(&self) -> &SoundLibrary {
+        self.stage.sounds()
     }
 }
 

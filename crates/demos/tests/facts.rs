@@ -941,3 +941,28 @@ fn same_mass_swaps_velocities_and_keeps_the_energy() {
     assert!(p.demo.balls.iter().all(|b| b.radius == 30.0 && b.mass == 30.0));
     assert!(near(energy(&p), e0, 1e-9 * e0), "{} vs {e0}", energy(&p));
 }
+
+#[test]
+fn sound_events_plays_a_boing_on_every_wall_hit() {
+    let mut p = player::<ch19::SoundEvents>(1);
+    let (mut plays, mut flips) = (Vec::new(), 0);
+    for _ in 0..120 {
+        let before = p.demo.ball.vel;
+        p.advance_frame();
+        let after = p.demo.ball.vel;
+        // A wall hit reverses (and damps) that axis: one boing per wall branch taken.
+        let frame_flips =
+            usize::from(before.x * after.x < 0.0) + usize::from(before.y * after.y < 0.0);
+        let frame_plays = p.stage.sounds_mut().take_plays();
+        assert_eq!(frame_plays.len(), frame_flips, "frame {}", p.stage.frame());
+        flips += frame_flips;
+        plays.extend(frame_plays);
+    }
+    assert!(flips >= 3, "{flips} hits in four seconds");
+    // Stamped with the virtual clock of the frame they happened in.
+    for play in &plays {
+        assert!((play.at_ms - play.frame as f64 * 1000.0 / 30.0).abs() < 1e-6, "{play:?}");
+    }
+    let boing = p.stage.sounds().get(plays[0].sound).unwrap();
+    assert!(boing.length_ms() > 300.0 && boing.samples().iter().any(|s| s.abs() > 0.5));
+}

@@ -258,6 +258,7 @@ fn budgets(id: &str) -> (usize, usize) {
         "ch19-timer1-repeat-count" => (0, 4),    // 0, 0 (2026-12-17, lavapipe)
         "ch19-time-based-gravity" => (260, 14),  // 205, 11 (2026-12-17, lavapipe)
         "ch19-same-mass" => (3630, 87),          // 2902, 69 (2026-12-17, lavapipe)
+        "ch19-sound-events" => (260, 15),        // 203, 12 (2026-12-17, lavapipe)
         // A demo added to the table without a measured budget must be measured first.
         _ => (0, 0),
     }

@@ -7,6 +7,7 @@
 //! - [`compare`]: per-channel image comparison for golden-image and parity tests.
 
 pub mod assets;
+pub mod audio;
 pub mod compare;
 pub mod cpu;
 pub mod draw;

@@ -76,6 +76,9 @@ pub struct RenderArgs {
     /// Put every K-th frame into the GIF.
     #[arg(long, value_name = "K", default_value_t = 1, requires = "gif")]
     pub every: u64,
+    /// Also write the run's sound track (every `Sound.play()` at its time) as a WAV file.
+    #[arg(long, value_name = "FILE.wav")]
+    pub wav: Option<PathBuf>,
     /// Print the lines the demo traced, before the summary.
     #[arg(long)]
     pub trace: bool,
@@ -154,6 +157,9 @@ where
             if let Some((path, n)) = &report.gif {
                 lines.push(format!("wrote {} ({n} frames)", path.display()));
             }
+            if let Some((path, n)) = &report.wav {
+                lines.push(format!("wrote {} ({n} sound plays)", path.display()));
+            }
             for l in lines {
                 writeln!(out, "{l}").map_err(|e| CliError::failure(format!("stdout: {e}")))?;
             }
@@ -213,6 +219,7 @@ fn job(args: RenderArgs) -> Result<RenderJob, CliError> {
         scale: args.scale,
         gif: args.gif,
         every: args.every,
+        wav: args.wav,
         params: args.set,
     })
 }

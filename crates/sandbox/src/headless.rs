@@ -6,13 +6,16 @@ use image::codecs::gif::{GifEncoder, Repeat};
 use image::{Delay, Frame, RgbaImage};
 use kinetica_core::stage::InputScript;
 use kinetica_demos::{DemoEntry, RunningDemo};
-use kinetica_render::CpuRenderer;
 #[cfg(feature = "gpu")]
 use kinetica_render::GpuRenderer;
+use kinetica_render::{CpuRenderer, audio};
 use std::fs::File;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
+
+/// Samples per second of `--wav` files.
+pub const WAV_RATE: u32 = 22_050;
 
 /// Most frames one GIF may hold; a longer run needs a larger `--every`.
 pub const MAX_GIF_FRAMES: u64 = 1000;
@@ -54,6 +57,8 @@ pub struct RenderJob {
     pub gif: Option<PathBuf>,
     /// A GIF frame every this many demo frames.
     pub every: u64,
+    /// The WAV sound track to write.
+    pub wav: Option<PathBuf>,
     /// Parameters set before the run, in order.
     pub params: Vec<(String, f64)>,
 }
@@ -67,6 +72,8 @@ pub struct RenderReport {
     pub png: Option<(PathBuf, u32, u32)>,
     /// The GIF and its frame count, if one was written.
     pub gif: Option<(PathBuf, u64)>,
+    /// The WAV and the number of sound plays it holds, if one was written.
+    pub wav: Option<(PathBuf, usize)>,
     /// The lines the demo traced during the run.
     pub trace: Vec<String>,
     /// The errors its listeners returned, as `frame N: message` (demo bugs; the CLI always
@@ -96,8 +103,10 @@ pub fn apply_params(demo: &mut dyn RunningDemo, params: &[(String, f64)]) -> Res
 /// Runs the job: start the demo, set parameters, advance `frames` frames feeding the script,
 /// and write the requested files.
 pub fn render(job: &RenderJob) -> Result<RenderReport, CliError> {
-    if job.out.is_none() && job.gif.is_none() {
-        return Err(CliError::usage("render needs --out FILE.png, --gif FILE.gif or both"));
+    if job.out.is_none() && job.gif.is_none() && job.wav.is_none() {
+        return Err(CliError::usage(
+            "render needs --out FILE.png, --gif FILE.gif or --wav FILE.wav (or several)",
+        ));
     }
     if !(job.scale.is_finite() && job.scale > 0.0) {
         return Err(CliError::usage(format!("--scale must be positive, got {}", job.scale)));
@@ -136,6 +145,7 @@ pub fn render(job: &RenderJob) -> Result<RenderReport, CliError> {
         sink.push(draw(&mut renderer, demo.as_ref(), job.scale)?, 1)?;
     }
     let mut errors = Vec::new();
+    let mut plays = demo.take_sound_plays();
     for f in 1..=job.frames {
         if let Some(script) = &job.input {
             for input in script.inputs_for(f) {
@@ -154,6 +164,7 @@ pub fn render(job: &RenderJob) -> Result<RenderReport, CliError> {
             demo.advance_frame();
         }
         trace.extend(demo.take_trace());
+        plays.extend(demo.take_sound_plays());
         errors.extend(demo.take_errors().into_iter().map(|e| format!("frame {f}: {e}")));
         if let Some(sink) = &mut gif
             && f % job.every == 0
@@ -174,6 +185,23 @@ pub fn render(job: &RenderJob) -> Result<RenderReport, CliError> {
         _ => None,
     };
 
+    let wav = match &job.wav {
+        Some(path) => {
+            // The run's length, plus the tail of the longest sound so the last one is whole.
+            let tail = plays
+                .iter()
+                .filter_map(|p| demo.sounds().get(p.sound))
+                .map(|s| s.length_ms())
+                .fold(0.0, f64::max);
+            let run_ms = job.frames as f64 * 1000.0 / demo.frame_rate().max(1e-3);
+            let samples = audio::mix(&plays, demo.sounds(), WAV_RATE, run_ms + tail);
+            std::fs::write(path, audio::encode_wav(&samples, WAV_RATE))
+                .map_err(|e| write_error(path, &e))?;
+            Some((path.clone(), plays.len()))
+        }
+        None => None,
+    };
+
     let png = match &job.out {
         Some(path) => {
             let img = draw(&mut renderer, demo.as_ref(), job.scale)?;
@@ -183,7 +211,7 @@ pub fn render(job: &RenderJob) -> Result<RenderReport, CliError> {
         }
         None => None,
     };
-    Ok(RenderReport { frame: demo.frame(), png, gif, trace, errors })
+    Ok(RenderReport { frame: demo.frame(), png, gif, wav, trace, errors })
 }
 
 fn write_error(path: &Path, e: &dyn std::fmt::Display) -> CliError {

@@ -117,6 +117,32 @@ fn gif_at_every_frame_holds_the_redraws_update_after_event_asks_for() {
 }
 
 #[test]
+fn wav_holds_the_sound_track_at_the_virtual_times() {
+    let dir = scratch("wav");
+    let wav = dir.join("boing.wav");
+    let out =
+        cli(&["render", "ch19-sound-events", "--frames", "60", "--wav", wav.to_str().unwrap()])
+            .unwrap();
+    assert!(out.contains("sound plays"), "{out}");
+    let bytes = std::fs::read(&wav).unwrap();
+    let track = kinetica_render::audio::decode_wav("boing.wav", &bytes).unwrap();
+    assert_eq!(track.sample_rate(), 22_050);
+    // Two seconds of run plus the last boing's tail.
+    assert!(track.length_ms() >= 2000.0, "{}", track.length_ms());
+    let loud = |from_ms: f64, to_ms: f64| {
+        let r = f64::from(track.sample_rate()) / 1000.0;
+        track.samples()[(from_ms * r) as usize..(to_ms * r) as usize].iter().any(|s| s.abs() > 0.1)
+    };
+    assert!(!loud(0.0, 100.0), "silent before the first wall");
+    assert!(loud(0.0, 2000.0), "the boings are in the track");
+    // A demo without sounds gives a silent track of the run's length.
+    let quiet = dir.join("quiet.wav");
+    cli(&["render", "ch05-velocity1", "--frames", "30", "--wav", quiet.to_str().unwrap()]).unwrap();
+    let track = kinetica_render::audio::decode_wav("q", &std::fs::read(&quiet).unwrap()).unwrap();
+    assert!((track.length_ms() - 1000.0).abs() < 1.0 && track.samples().iter().all(|&s| s == 0.0));
+}
+
+#[test]
 fn gif_holds_every_kth_frame() {
     let dir = scratch("gif");
     let gif = dir.join("run.gif");

@@ -208,6 +208,7 @@ pub struct Stage<S = ()> {
     update_requested: bool,
     rng: Pcg32,
     bitmaps: BitmapLibrary,
+    sounds: crate::sound::SoundLibrary,
     trace: Vec<String>,
 }
 
@@ -278,6 +279,7 @@ impl<S> Stage<S> {
             update_requested: false,
             rng: Pcg32::new(0),
             bitmaps: BitmapLibrary::new(),
+            sounds: crate::sound::SoundLibrary::default(),
             trace: Vec::new(),
         }
     }
@@ -285,6 +287,30 @@ impl<S> Stage<S> {
     /// The BitmapData this stage's `Bitmap` objects and bitmap fills refer to.
     pub fn bitmaps(&self) -> &BitmapLibrary {
         &self.bitmaps
+    }
+
+    /// The stage's sounds and the plays a host has not taken yet.
+    pub fn sounds(&self) -> &crate::sound::SoundLibrary {
+        &self.sounds
+    }
+
+    /// The sound library, to add sounds and take the plays.
+    pub fn sounds_mut(&mut self) -> &mut crate::sound::SoundLibrary {
+        &mut self.sounds
+    }
+
+    /// Flash `sound.play()`: starts `sound` now, at this frame's virtual-clock time. The host
+    /// hears it ([`SoundLibrary::take_plays`](crate::sound::SoundLibrary::take_plays)); a
+    /// headless run can mix the plays into a file.
+    ///
+    /// # Errors
+    /// [`SoundError::UnknownSound`](crate::sound::SoundError::UnknownSound).
+    pub fn play_sound(
+        &mut self,
+        sound: crate::sound::SoundId,
+    ) -> Result<(), crate::sound::SoundError> {
+        let (at, frame) = (self.clock_ms(), self.frame);
+        self.sounds.play(sound, at, frame)
     }
 
     /// The bitmap library, for adding, changing or disposing of BitmapData.

@@ -10,8 +10,10 @@ use kinetica_core::geom::Point;
 use kinetica_core::motion::Body;
 use kinetica_core::motion::bounds::Bounds;
 use kinetica_core::motion::time::FrameClock;
+use kinetica_core::sound::SoundId;
 use kinetica_core::stage::{ListenerResult, TimerId};
 use kinetica_core::{ObjectId, Stage};
+use kinetica_render::audio::decode_wav;
 use kinetica_render::draw_into;
 use std::f64::consts::PI;
 
@@ -576,5 +578,69 @@ impl BookDemo for SameMass {
 
     fn overlays(&self, _stage: &Stage<Self>) -> Vec<Overlay> {
         body_overlays(&self.balls)
+    }
+}
+
+/// The bundled "boing" (`scripts/make-boing`), embedded.
+pub const BOING: &[u8] = include_bytes!("../../assets/boing.wav");
+
+crate::params! {
+    /// SoundEvents' constant.
+    pub struct SoundEventsParams {
+        /// Velocity factor on a wall hit.
+        pub bounce: f64 = -0.7 => live("Bounce", -1.0, 0.0, 0.05);
+    }
+}
+
+/// SoundEvents: a red ball from the centre with vx ∈ [−5, 5) and vy = −10 bounces off the
+/// four walls (`bounce` −0.7, no gravity) and plays "boing" on every wall hit, inside each
+/// wall's branch. The book loads `boing.mp3` with `new Sound(new URLRequest(...))`; the port
+/// embeds a WAV it synthesises itself. The plays carry their virtual-clock time:
+/// `render --wav FILE` writes the run's sound track.
+#[derive(Debug)]
+pub struct SoundEvents {
+    /// The ball; `vel` is its velocity.
+    pub ball: Ball,
+    /// The boing.
+    pub boing: SoundId,
+    /// The constants.
+    pub p: SoundEventsParams,
+}
+
+impl BookDemo for SoundEvents {
+    const INFO: &'static DemoInfo = &DemoInfo::new(
+        "ch19-sound-events",
+        "SoundEvents",
+        19,
+        "Bouncing ball plays a boing on every wall hit",
+    );
+    type Params = SoundEventsParams;
+
+    fn new(stage: &mut Stage<Self>, p: SoundEventsParams) -> DemoResult<Self> {
+        let boing = stage.sounds_mut().insert(decode_wav("boing.wav", BOING)?);
+        let (w, h) = (stage.stage_width(), stage.stage_height());
+        let mut ball = Ball::new(stage, 40.0, 0xFF0000)?.at(stage, w / 2.0, h / 2.0)?;
+        ball.vel = Point::new(stage.random() * 10.0 - 5.0, -10.0);
+        Ok(SoundEvents { ball, boing, p })
+    }
+
+    fn params_mut(&mut self) -> Option<&mut SoundEventsParams> {
+        Some(&mut self.p)
+    }
+
+    fn enter_frame(&mut self, stage: &mut Stage<Self>) -> ListenerResult {
+        let mut pos = self.ball.advance(stage)?;
+        let walls = Bounds::stage(stage.stage_width(), stage.stage_height());
+        let half = self.ball.half();
+        let hits = walls.bounce(&mut pos, &mut self.ball.vel, half, self.p.bounce);
+        // One boing per wall branch taken (a corner hit plays two, as in the listing).
+        for _ in 0..u8::from(hits.x) + u8::from(hits.y) {
+            stage.play_sound(self.boing)?;
+        }
+        Ok(self.ball.set_pos(stage, pos)?)
+    }
+
+    fn overlays(&self, stage: &Stage<Self>) -> Vec<Overlay> {
+        self.ball.overlays(stage)
     }
 }

@@ -815,4 +815,5 @@ pub const GOLDENS: &[Golden] = &[
     Golden { id: "ch19-time-based", seed: 1, frames: 7, script: "", tolerance: AA },
     Golden { id: "ch19-time-based-gravity", seed: 1, frames: 25, script: "", tolerance: AA },
     Golden { id: "ch19-same-mass", seed: 4, frames: 40, script: "", tolerance: AA },
+    Golden { id: "ch19-sound-events", seed: 1, frames: 40, script: "", tolerance: AA },
 ];

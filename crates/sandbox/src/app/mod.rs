@@ -268,6 +268,11 @@ impl SandboxApp {
             }
             self.frames_run += 1;
         }
+        // The sandbox has no audio output yet; the plays are drained (and said) so they do
+        // not pile up. `render --wav` writes them as a sound track.
+        if let Some(play) = self.demo.take_sound_plays().last() {
+            self.message = format!("♪ sound played at {} ms (no audio output here)", play.at_ms);
+        }
         let errors: Vec<String> = self.demo.take_errors();
         if let Some(last) = errors.last() {
             self.message = format!("listener error at frame {}: {last}", self.demo.frame());

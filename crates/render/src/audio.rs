@@ -1,0 +1,200 @@
+//! Sound files for chapter 19's `Sound`: decoding PCM WAV into a [`Sound`], mixing a run's
+//! [`SoundPlay`]s at their virtual-clock times, and writing the mix as a WAV file, so a
+//! headless run is heard the way the sandbox would play it. Decoding is strict: a truncated
+//! or unsupported file is an [`AudioError`], never a panic.
+
+use kinetica_core::sound::{Sound, SoundLibrary, SoundPlay};
+use std::fmt;
+
+/// Most bytes a WAV file may have (a minute of 48 kHz 16-bit stereo is 11 MB).
+pub const MAX_WAV_BYTES: usize = 64 * 1024 * 1024;
+
+/// Why a sound file could not be decoded or a mix written.
+#[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum AudioError {
+    /// Not a PCM WAV file this decoder reads, or a corrupt or truncated one.
+    Decode {
+        /// The file.
+        name: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// The file or the mix is larger than [`MAX_WAV_BYTES`].
+    TooLarge {
+        /// The file.
+        name: String,
+    },
+}
+
+impl fmt::Display for AudioError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            AudioError::Decode { name, message } => {
+                write!(f, "cannot decode {name} as a WAV sound: {message}")
+            }
+            AudioError::TooLarge { name } => {
+                write!(f, "{name} is larger than {MAX_WAV_BYTES} bytes of WAV")
+            }
+        }
+    }
+}
+
+impl std::error::Error for AudioError {}
+
+fn u16_at(b: &[u8], i: usize) -> Option<u16> {
+    Some(u16::from_le_bytes(b.get(i..i + 2)?.try_into().ok()?))
+}
+
+fn u32_at(b: &[u8], i: usize) -> Option<u32> {
+    Some(u32::from_le_bytes(b.get(i..i + 4)?.try_into().ok()?))
+}
+
+/// Decodes an uncompressed PCM WAV (8- or 16-bit, any channel count, mixed down to mono).
+/// `name` is only used in errors.
+///
+/// # Errors
+/// [`AudioError::Decode`] for anything else or a file cut short; [`AudioError::TooLarge`].
+pub fn decode_wav(name: &str, bytes: &[u8]) -> Result<Sound, AudioError> {
+    let fail =
+        |message: &str| AudioError::Decode { name: name.to_string(), message: message.into() };
+    if bytes.len() > MAX_WAV_BYTES {
+        return Err(AudioError::TooLarge { name: name.to_string() });
+    }
+    if bytes.get(0..4) != Some(b"RIFF") || bytes.get(8..12) != Some(b"WAVE") {
+        return Err(fail("no RIFF/WAVE header"));
+    }
+    let (mut format, mut data) = (None, None);
+    let mut at = 12;
+    while at + 8 <= bytes.len() {
+        let id = &bytes[at..at + 4];
+        let len = u32_at(bytes, at + 4).ok_or_else(|| fail("chunk header cut short"))? as usize;
+        let body = bytes.get(at + 8..at + 8 + len).ok_or_else(|| fail("chunk cut short"))?;
+        match id {
+            b"fmt " => format = Some(body),
+            b"data" => data = Some(body),
+            _ => {}
+        }
+        at += 8 + len + len % 2;
+    }
+    let format = format.ok_or_else(|| fail("no fmt chunk"))?;
+    let data = data.ok_or_else(|| fail("no data chunk"))?;
+    let tag = u16_at(format, 0).ok_or_else(|| fail("fmt chunk cut short"))?;
+    let channels = u16_at(format, 2).ok_or_else(|| fail("fmt chunk cut short"))?;
+    let rate = u32_at(format, 4).ok_or_else(|| fail("fmt chunk cut short"))?;
+    let bits = u16_at(format, 14).ok_or_else(|| fail("fmt chunk cut short"))?;
+    if tag != 1 {
+        return Err(fail("only uncompressed PCM is supported"));
+    }
+    if channels == 0 || rate == 0 {
+        return Err(fail("zero channels or sample rate"));
+    }
+    let width = match bits {
+        8 => 1,
+        16 => 2,
+        _ => return Err(fail("only 8- and 16-bit samples are supported")),
+    };
+    let frame = width * usize::from(channels);
+    if data.len() % frame != 0 {
+        return Err(fail("data ends inside a sample frame"));
+    }
+    let sample = |s: &[u8]| -> f32 {
+        if width == 1 {
+            (f32::from(s[0]) - 128.0) / 128.0
+        } else {
+            f32::from(i16::from_le_bytes([s[0], s[1]])) / 32768.0
+        }
+    };
+    let mono = data
+        .chunks_exact(frame)
+        .map(|f| f.chunks_exact(width).map(sample).sum::<f32>() / f32::from(channels))
+        .collect();
+    Sound::new(mono, rate).map_err(|e| fail(&e.to_string()))
+}
+
+/// Mixes `plays` (sounds of `library`) into `duration_ms` of mono samples at `sample_rate`,
+/// each starting at its `at_ms` and resampled to the output rate by nearest sample;
+/// overlapping sounds add and the sum is clamped to −1..1. Plays of unknown sounds are
+/// skipped.
+pub fn mix(
+    plays: &[SoundPlay],
+    library: &SoundLibrary,
+    sample_rate: u32,
+    duration_ms: f64,
+) -> Vec<f32> {
+    let rate = f64::from(sample_rate.max(1));
+    let len = (duration_ms.max(0.0) * rate / 1000.0).min(MAX_WAV_BYTES as f64 / 2.0) as usize;
+    let mut out = vec![0.0f32; len];
+    for play in plays {
+        let Some(sound) = library.get(play.sound) else { continue };
+        let start = (play.at_ms.max(0.0) * rate / 1000.0) as usize;
+        let step = f64::from(sound.sample_rate()) / rate;
+        for (i, slot) in out.iter_mut().enumerate().skip(start) {
+            let Some(&s) = sound.samples().get(((i - start) as f64 * step) as usize) else { break };
+            *slot += s;
+        }
+    }
+    for s in &mut out {
+        *s = s.clamp(-1.0, 1.0);
+    }
+    out
+}
+
+/// 16-bit mono PCM WAV bytes of `samples` (−1..1) at `sample_rate`.
+pub fn encode_wav(samples: &[f32], sample_rate: u32) -> Vec<u8> {
+    let data_len = (samples.len() * 2) as u32;
+    let mut b = Vec::with_capacity(44 + samples.len() * 2);
+    b.extend_from_slice(b"RIFF");
+    b.extend_from_slice(&(36 + data_len).to_le_bytes());
+    b.extend_from_slice(b"WAVEfmt ");
+    b.extend_from_slice(&16u32.to_le_bytes());
+    b.extend_from_slice(&1u16.to_le_bytes());
+    b.extend_from_slice(&1u16.to_le_bytes());
+    b.extend_from_slice(&sample_rate.to_le_bytes());
+    b.extend_from_slice(&(sample_rate * 2).to_le_bytes());
+    b.extend_from_slice(&2u16.to_le_bytes());
+    b.extend_from_slice(&16u16.to_le_bytes());
+    b.extend_from_slice(b"data");
+    b.extend_from_slice(&data_len.to_le_bytes());
+    for s in samples {
+        b.extend_from_slice(&((s.clamp(-1.0, 1.0) * 32767.0).round() as i16).to_le_bytes());
+    }
+    b
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use kinetica_core::sound::SoundLibrary;
+
+    #[test]
+    fn round_trip_and_mix() {
+        let tone: Vec<f32> = (0..800).map(|i| (i as f32 * 0.1).sin() * 0.5).collect();
+        let wav = encode_wav(&tone, 8000);
+        let back = decode_wav("t.wav", &wav).unwrap();
+        assert_eq!((back.samples().len(), back.sample_rate()), (800, 8000));
+        assert!((back.samples()[10] - tone[10]).abs() < 1e-4);
+        assert!((back.length_ms() - 100.0).abs() < 1e-9);
+        let mut lib = SoundLibrary::default();
+        let id = lib.insert(back);
+        lib.play(id, 50.0, 2).unwrap();
+        lib.play(id, 60.0, 2).unwrap();
+        let out = mix(&lib.take_plays(), &lib, 8000, 200.0);
+        assert_eq!(out.len(), 1600);
+        assert!(out[..400].iter().all(|&s| s == 0.0), "silent before 50 ms");
+        assert!(out[400..1280].iter().any(|&s| s != 0.0));
+        assert!(out[1300..].iter().all(|&s| s == 0.0), "done after 160 ms");
+    }
+
+    #[test]
+    fn bad_files_are_errors() {
+        let wav = encode_wav(&[0.1, 0.2, 0.3], 8000);
+        assert!(decode_wav("x", &wav[..wav.len() - 1]).is_err(), "truncated");
+        assert!(decode_wav("x", b"RIFF....WAVE").is_err());
+        assert!(decode_wav("x", b"not a wav").unwrap_err().to_string().contains("x"));
+        let mut mp3ish = wav.clone();
+        mp3ish[20] = 85; // format tag: not PCM
+        assert!(decode_wav("x", &mp3ish).is_err());
+        assert!(mix(&[], &SoundLibrary::default(), 8000, f64::NAN).is_empty());
+    }
+}
