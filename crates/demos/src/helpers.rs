@@ -393,6 +393,14 @@ pub fn key_axis<S>(stage: &Stage<S>, negative: u32, positive: u32, amount: f64) 
     }
 }
 
+/// The book's drag demos' `onMouseUp`: on MOUSE_UP, whatever is being dragged is dropped
+/// (`stopDrag()`); other events are ignored. Call it from a demo's `on_event`.
+pub fn drop_on_release<S>(stage: &mut Stage<S>, event: &kinetica_core::events::Event) {
+    if event.kind() == kinetica_core::events::EventType::MouseUp && stage.dragged().is_some() {
+        stage.stop_drag();
+    }
+}
+
 /// The picture the chapter 4 bitmap demos load (a 320 × 240 landscape drawn by
 /// `scripts/make-picture`), embedded as the book's `[Embed]` does.
 pub const PICTURE: &[u8] = include_bytes!("../assets/picture.png");

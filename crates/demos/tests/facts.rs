@@ -966,3 +966,27 @@ fn sound_events_plays_a_boing_on_every_wall_hit() {
     let boing = p.stage.sounds().get(plays[0].sound).unwrap();
     assert!(boing.length_ms() > 300.0 && boing.samples().iter().any(|s| s.abs() > 0.5));
 }
+
+#[test]
+fn time_based_motion_is_the_same_per_second_at_10_30_and_60_fps() {
+    let at = |id: &str, fps: f64, seconds: f64| {
+        let mut demo = kinetica_demos::find(id).unwrap().create(0).unwrap();
+        demo.set_param("fps", fps).unwrap();
+        for _ in 0..(seconds * fps).round() as u64 {
+            demo.advance_frame();
+        }
+        let m = demo.render_list().items[0].matrix;
+        Point::new(m.tx, m.ty)
+    };
+    // Constant velocity telescopes (up to rounding): (300, −300) px/s for 0.5 s.
+    for fps in [10.0, 30.0, 60.0] {
+        let p = at("ch19-time-based", fps, 0.5);
+        assert!((p - Point::new(425.0, 50.0)).length() < 1e-9, "{fps} fps: {p:?}");
+    }
+    // With gravity Euler steps are "just about equal": within a few pixels after 0.4 s.
+    let reference = at("ch19-time-based-gravity", 60.0, 0.4);
+    for fps in [10.0, 30.0] {
+        let d = (at("ch19-time-based-gravity", fps, 0.4) - reference).length();
+        assert!(d < 10.0 && d > 0.0, "{fps} fps is {d} px from 60 fps");
+    }
+}

@@ -78,7 +78,7 @@ pub struct RenderArgs {
     pub every: u64,
     /// Also write the run's sound track (every `Sound.play()` at its time) as a WAV file.
     #[arg(long, value_name = "FILE.wav")]
-    pub wav: Option<PathBuf>,
+    pub audio: Option<PathBuf>,
     /// Print the lines the demo traced, before the summary.
     #[arg(long)]
     pub trace: bool,
@@ -157,7 +157,7 @@ where
             if let Some((path, n)) = &report.gif {
                 lines.push(format!("wrote {} ({n} frames)", path.display()));
             }
-            if let Some((path, n)) = &report.wav {
+            if let Some((path, n)) = &report.audio {
                 lines.push(format!("wrote {} ({n} sound plays)", path.display()));
             }
             for l in lines {
@@ -219,7 +219,7 @@ fn job(args: RenderArgs) -> Result<RenderJob, CliError> {
         scale: args.scale,
         gif: args.gif,
         every: args.every,
-        wav: args.wav,
+        audio: args.audio,
         params: args.set,
     })
 }

@@ -14,7 +14,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
-/// Samples per second of `--wav` files.
+/// Samples per second of `--audio` files.
 pub const WAV_RATE: u32 = 22_050;
 
 /// Most frames one GIF may hold; a longer run needs a larger `--every`.
@@ -57,8 +57,8 @@ pub struct RenderJob {
     pub gif: Option<PathBuf>,
     /// A GIF frame every this many demo frames.
     pub every: u64,
-    /// The WAV sound track to write.
-    pub wav: Option<PathBuf>,
+    /// The WAV sound track to write (`--audio`).
+    pub audio: Option<PathBuf>,
     /// Parameters set before the run, in order.
     pub params: Vec<(String, f64)>,
 }
@@ -73,7 +73,7 @@ pub struct RenderReport {
     /// The GIF and its frame count, if one was written.
     pub gif: Option<(PathBuf, u64)>,
     /// The WAV and the number of sound plays it holds, if one was written.
-    pub wav: Option<(PathBuf, usize)>,
+    pub audio: Option<(PathBuf, usize)>,
     /// The lines the demo traced during the run.
     pub trace: Vec<String>,
     /// The errors its listeners returned, as `frame N: message` (demo bugs; the CLI always
@@ -103,9 +103,9 @@ pub fn apply_params(demo: &mut dyn RunningDemo, params: &[(String, f64)]) -> Res
 /// Runs the job: start the demo, set parameters, advance `frames` frames feeding the script,
 /// and write the requested files.
 pub fn render(job: &RenderJob) -> Result<RenderReport, CliError> {
-    if job.out.is_none() && job.gif.is_none() && job.wav.is_none() {
+    if job.out.is_none() && job.gif.is_none() && job.audio.is_none() {
         return Err(CliError::usage(
-            "render needs --out FILE.png, --gif FILE.gif or --wav FILE.wav (or several)",
+            "render needs --out FILE.png, --gif FILE.gif or --audio FILE.wav (or several)",
         ));
     }
     if !(job.scale.is_finite() && job.scale > 0.0) {
@@ -185,7 +185,7 @@ pub fn render(job: &RenderJob) -> Result<RenderReport, CliError> {
         _ => None,
     };
 
-    let wav = match &job.wav {
+    let audio_track = match &job.audio {
         Some(path) => {
             // The run's length, plus the tail of the longest sound so the last one is whole.
             let tail = plays
@@ -211,7 +211,7 @@ pub fn render(job: &RenderJob) -> Result<RenderReport, CliError> {
         }
         None => None,
     };
-    Ok(RenderReport { frame: demo.frame(), png, gif, wav, trace, errors })
+    Ok(RenderReport { frame: demo.frame(), png, gif, audio: audio_track, trace, errors })
 }
 
 fn write_error(path: &Path, e: &dyn std::fmt::Display) -> CliError {

@@ -117,29 +117,51 @@ fn gif_at_every_frame_holds_the_redraws_update_after_event_asks_for() {
 }
 
 #[test]
-fn wav_holds_the_sound_track_at_the_virtual_times() {
-    let dir = scratch("wav");
+fn audio_track_has_a_boing_at_each_wall_hit_and_silence_elsewhere() {
+    let dir = scratch("audio");
     let wav = dir.join("boing.wav");
     let out =
-        cli(&["render", "ch19-sound-events", "--frames", "60", "--wav", wav.to_str().unwrap()])
+        cli(&["render", "ch19-sound-events", "--frames", "90", "--audio", wav.to_str().unwrap()])
             .unwrap();
-    assert!(out.contains("sound plays"), "{out}");
-    let bytes = std::fs::read(&wav).unwrap();
-    let track = kinetica_render::audio::decode_wav("boing.wav", &bytes).unwrap();
+    // The frames where the ball hits a wall, from the demo itself (seed 1, as the CLI).
+    let mut demo = kinetica_demos::find("ch19-sound-events").unwrap().create(1).unwrap();
+    let mut hit_ms = Vec::new();
+    for _ in 0..90 {
+        demo.advance_frame();
+        hit_ms.extend(demo.take_sound_plays().iter().map(|p| p.at_ms));
+    }
+    assert!(hit_ms.len() >= 2, "{hit_ms:?}");
+    assert!(out.contains(&format!("({} sound plays)", hit_ms.len())), "{out}");
+    let track =
+        kinetica_render::audio::decode_wav("boing.wav", &std::fs::read(&wav).unwrap()).unwrap();
     assert_eq!(track.sample_rate(), 22_050);
-    // Two seconds of run plus the last boing's tail.
-    assert!(track.length_ms() >= 2000.0, "{}", track.length_ms());
-    let loud = |from_ms: f64, to_ms: f64| {
+    let boing_ms = kinetica_render::audio::decode_wav("b", kinetica_demos::chapters::ch19::BOING)
+        .unwrap()
+        .length_ms();
+    assert!(track.length_ms() >= 3000.0, "the run plus the last boing's tail");
+    // In 10 ms windows: loud within the first 100 ms after each hit, silent where no boing
+    // is sounding.
+    let window = |ms: f64| {
         let r = f64::from(track.sample_rate()) / 1000.0;
-        track.samples()[(from_ms * r) as usize..(to_ms * r) as usize].iter().any(|s| s.abs() > 0.1)
+        let (a, b) = ((ms * r) as usize, ((ms + 10.0) * r) as usize);
+        track
+            .samples()
+            .get(a..b.min(track.samples().len()))
+            .unwrap_or(&[])
+            .iter()
+            .fold(0f32, |m, s| m.max(s.abs()))
     };
-    assert!(!loud(0.0, 100.0), "silent before the first wall");
-    assert!(loud(0.0, 2000.0), "the boings are in the track");
-    // A demo without sounds gives a silent track of the run's length.
-    let quiet = dir.join("quiet.wav");
-    cli(&["render", "ch05-velocity1", "--frames", "30", "--wav", quiet.to_str().unwrap()]).unwrap();
-    let track = kinetica_render::audio::decode_wav("q", &std::fs::read(&quiet).unwrap()).unwrap();
-    assert!((track.length_ms() - 1000.0).abs() < 1.0 && track.samples().iter().all(|&s| s == 0.0));
+    for &at in &hit_ms {
+        assert!((0..10).any(|k| window(at + f64::from(k) * 10.0) > 0.2), "a burst at {at} ms");
+    }
+    let mut t = 0.0;
+    while t + 10.0 < track.length_ms() {
+        let sounding = hit_ms.iter().any(|&at| t + 10.0 > at && t < at + boing_ms);
+        if !sounding {
+            assert_eq!(window(t), 0.0, "silence at {t} ms");
+        }
+        t += 10.0;
+    }
 }
 
 #[test]

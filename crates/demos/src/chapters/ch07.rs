@@ -1,6 +1,6 @@
 //! Chapter 7, user interaction: pressing, dragging and throwing.
 
-use crate::helpers::Ball;
+use crate::helpers::{Ball, drop_on_release};
 use crate::registry::{BookDemo, DemoInfo, DemoResult, Overlay, Variant};
 use kinetica_core::Stage;
 use kinetica_core::events::{Event, EventType};
@@ -225,13 +225,6 @@ fn draggable_ball<S: 'static>(
     ball.vel = Point::new(stage.random() * 10.0 - 5.0, -10.0);
     stage.add_event_listener(ball.id, EventType::MouseDown, on_press);
     Ok(ball)
-}
-
-/// Ends the drag on the stage's MOUSE_UP.
-fn drop_on_release<S>(stage: &mut Stage<S>, event: &Event) {
-    if event.kind() == EventType::MouseUp && stage.dragged().is_some() {
-        stage.stop_drag();
-    }
 }
 
 /// DragAndMove1: Bouncing2 (a red ball, r = 40, from the centre with vx ∈ [−5, 5), vy = −10,

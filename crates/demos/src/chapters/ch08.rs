@@ -1,6 +1,6 @@
 //! Chapter 8, easing and springing.
 
-use crate::helpers::{Ball, arrow};
+use crate::helpers::{Ball, arrow, drop_on_release};
 use crate::registry::{BookDemo, DemoInfo, DemoResult, Overlay, Variant};
 use kinetica_core::events::{Event, EventType};
 use kinetica_core::geom::Point;
@@ -42,13 +42,6 @@ fn toward<S>(stage: &Stage<S>, ball: &Ball, target: Point) -> Vec<Overlay> {
     let mut v = vec![Overlay::Marker { at: target }];
     v.extend(ball.overlays(stage));
     v
-}
-
-/// Ends the drag on the stage's MOUSE_UP.
-fn drop_on_release<S>(stage: &mut Stage<S>, event: &Event) {
-    if event.kind() == EventType::MouseUp && stage.dragged().is_some() {
-        stage.stop_drag();
-    }
 }
 
 crate::params! {

@@ -596,7 +596,7 @@ crate::params! {
 /// four walls (`bounce` −0.7, no gravity) and plays "boing" on every wall hit, inside each
 /// wall's branch. The book loads `boing.mp3` with `new Sound(new URLRequest(...))`; the port
 /// embeds a WAV it synthesises itself. The plays carry their virtual-clock time:
-/// `render --wav FILE` writes the run's sound track.
+/// `render --audio FILE.wav` writes the run's sound track.
 #[derive(Debug)]
 pub struct SoundEvents {
     /// The ball; `vel` is its velocity.

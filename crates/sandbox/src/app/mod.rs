@@ -269,7 +269,7 @@ impl SandboxApp {
             self.frames_run += 1;
         }
         // The sandbox has no audio output yet; the plays are drained (and said) so they do
-        // not pile up. `render --wav` writes them as a sound track.
+        // not pile up. `render --audio` writes them as a sound track.
         if let Some(play) = self.demo.take_sound_plays().last() {
             self.message = format!("♪ sound played at {} ms (no audio output here)", play.at_ms);
         }
