@@ -53,3 +53,41 @@ fn redraws_follow_the_input_and_timer_events_that_ask_for_them() {
     stage.advance_frame_with(&mut log, &mut |_| again += 1);
     assert_eq!(again, 0, "no input, the timer is done, the frame needs none");
 }
+
+#[test]
+fn sound_channels_complete_unless_stopped() {
+    use kinetica_core::sound::{Sound, SoundTransform};
+    let mut stage: Stage<Vec<String>> = Stage::new(100.0, 100.0);
+    // 100 ms of sound at 1 kHz.
+    let id = stage.sounds_mut().insert(Sound::new(vec![0.5; 100], 1000).unwrap());
+    let done = stage.play_sound(id).unwrap();
+    let twice = stage.play_sound_with(id, 50.0, 2, SoundTransform::new(0.5, 1.0)).unwrap();
+    let stopped = stage.play_sound(id).unwrap();
+    for (ch, name) in [(done, "done"), (twice, "twice"), (stopped, "stopped")] {
+        stage.add_event_listener(
+            ch,
+            EventType::SoundComplete,
+            move |log: &mut Vec<String>, s, _| {
+                log.push(format!("{name} at {}", s.get_timer()));
+                Ok(())
+            },
+        );
+    }
+    let mut log = Vec::new();
+    stage.advance_frame(&mut log);
+    stage.stop_channel(stopped).unwrap();
+    for _ in 0..5 {
+        stage.advance_frame(&mut log);
+    }
+    // 30 fps: 100 ms of sound ends by frame 3 (100 ms); (100 − 50) · 2 = 100 ms too.
+    assert_eq!(log, ["done at 100", "twice at 100"], "the stopped one sends none");
+    let c = stage.sounds().channel(twice).unwrap();
+    assert_eq!((c.duration_ms, c.play.loops, c.play.start_ms), (100.0, 2, 50.0));
+    assert_eq!(stage.sounds().channel(stopped).unwrap().stopped_at_ms, Some(1000.0 / 30.0));
+    // A channel id from another stage that this one never opened is an Err, not a panic.
+    let mut other: Stage<()> = Stage::new(10.0, 10.0);
+    let sid = other.sounds_mut().insert(Sound::new(vec![0.0; 10], 1000).unwrap());
+    let foreign = (0..5).map(|_| other.play_sound(sid).unwrap()).last().unwrap();
+    assert!(stage.stop_channel(foreign).is_err());
+    assert!(stage.set_channel_transform(foreign, SoundTransform::default()).is_err());
+}

@@ -1,6 +1,7 @@
 //! Sound files for chapter 19's `Sound`: decoding PCM WAV into a [`Sound`], mixing a run's
-//! [`SoundPlay`]s at their virtual-clock times, and writing the mix as a WAV file, so a
-//! headless run is heard the way the sandbox would play it. Decoding is strict: a truncated
+//! [`SoundPlay`]s at their virtual-clock times (start offsets, loops, stops, volume and pan)
+//! into stereo, and writing the mix as a WAV file, so a headless run is heard the way a
+//! player would play it. Decoding is strict: a truncated
 //! or unsupported file is an [`AudioError`], never a panic.
 
 use kinetica_core::sound::{Sound, SoundLibrary, SoundPlay};
@@ -112,52 +113,76 @@ pub fn decode_wav(name: &str, bytes: &[u8]) -> Result<Sound, AudioError> {
     Sound::new(mono, rate).map_err(|e| fail(&e.to_string()))
 }
 
-/// Mixes `plays` (sounds of `library`) into `duration_ms` of mono samples at `sample_rate`,
-/// each starting at its `at_ms` and resampled to the output rate by nearest sample;
-/// overlapping sounds add and the sum is clamped to −1..1. Plays of unknown sounds are
-/// skipped.
+/// Mixes `plays` (their sounds and channels in `library`) into `duration_ms` of stereo
+/// frames `[left, right]` at `sample_rate`. Each play starts at its `at_ms`, from its
+/// `start_ms` into the sound, repeats `loops` times, stops at its channel's `stop()`, and is
+/// weighted by the channel's volume and pan in force at each moment; sounds are resampled by
+/// nearest sample, overlapping ones add, and the sum is clamped to −1..1. Plays of unknown
+/// sounds or channels are skipped.
 pub fn mix(
     plays: &[SoundPlay],
     library: &SoundLibrary,
     sample_rate: u32,
     duration_ms: f64,
-) -> Vec<f32> {
+) -> Vec<[f32; 2]> {
     let rate = f64::from(sample_rate.max(1));
-    let len = (duration_ms.max(0.0) * rate / 1000.0).min(MAX_WAV_BYTES as f64 / 2.0) as usize;
-    let mut out = vec![0.0f32; len];
+    let len = (duration_ms.max(0.0) * rate / 1000.0).min(MAX_WAV_BYTES as f64 / 4.0) as usize;
+    let mut out = vec![[0.0f32; 2]; len];
     for play in plays {
-        let Some(sound) = library.get(play.sound) else { continue };
+        let (Some(sound), Some(channel)) = (library.get(play.sound), library.channel(play.channel))
+        else {
+            continue;
+        };
+        let samples = sound.samples();
+        let source_rate = f64::from(sound.sample_rate());
+        let first = (play.start_ms * source_rate / 1000.0) as usize;
+        let per_loop = samples.len().saturating_sub(first);
+        if per_loop == 0 {
+            continue;
+        }
+        let total = per_loop * play.loops.max(1) as usize;
         let start = (play.at_ms.max(0.0) * rate / 1000.0) as usize;
-        let step = f64::from(sound.sample_rate()) / rate;
+        let end_ms = channel.end_ms();
+        let step = source_rate / rate;
         for (i, slot) in out.iter_mut().enumerate().skip(start) {
-            let Some(&s) = sound.samples().get(((i - start) as f64 * step) as usize) else { break };
-            *slot += s;
+            let t_ms = i as f64 * 1000.0 / rate;
+            let k = ((i - start) as f64 * step) as usize;
+            if k >= total || t_ms >= end_ms {
+                break;
+            }
+            let s = f64::from(samples[first + k % per_loop]);
+            let [l, r] = channel.transform_at(t_ms).gains();
+            slot[0] += (s * l) as f32;
+            slot[1] += (s * r) as f32;
         }
     }
-    for s in &mut out {
-        *s = s.clamp(-1.0, 1.0);
+    for [l, r] in &mut out {
+        *l = l.clamp(-1.0, 1.0);
+        *r = r.clamp(-1.0, 1.0);
     }
     out
 }
 
-/// 16-bit mono PCM WAV bytes of `samples` (−1..1) at `sample_rate`.
-pub fn encode_wav(samples: &[f32], sample_rate: u32) -> Vec<u8> {
-    let data_len = (samples.len() * 2) as u32;
-    let mut b = Vec::with_capacity(44 + samples.len() * 2);
+/// 16-bit stereo PCM WAV bytes of `frames` (`[left, right]` in −1..1) at `sample_rate`.
+pub fn encode_wav(frames: &[[f32; 2]], sample_rate: u32) -> Vec<u8> {
+    let data_len = (frames.len() * 4) as u32;
+    let mut b = Vec::with_capacity(44 + frames.len() * 4);
     b.extend_from_slice(b"RIFF");
     b.extend_from_slice(&(36 + data_len).to_le_bytes());
     b.extend_from_slice(b"WAVEfmt ");
     b.extend_from_slice(&16u32.to_le_bytes());
     b.extend_from_slice(&1u16.to_le_bytes());
-    b.extend_from_slice(&1u16.to_le_bytes());
-    b.extend_from_slice(&sample_rate.to_le_bytes());
-    b.extend_from_slice(&(sample_rate * 2).to_le_bytes());
     b.extend_from_slice(&2u16.to_le_bytes());
+    b.extend_from_slice(&sample_rate.to_le_bytes());
+    b.extend_from_slice(&(sample_rate * 4).to_le_bytes());
+    b.extend_from_slice(&4u16.to_le_bytes());
     b.extend_from_slice(&16u16.to_le_bytes());
     b.extend_from_slice(b"data");
     b.extend_from_slice(&data_len.to_le_bytes());
-    for s in samples {
-        b.extend_from_slice(&((s.clamp(-1.0, 1.0) * 32767.0).round() as i16).to_le_bytes());
+    for frame in frames {
+        for s in frame {
+            b.extend_from_slice(&((s.clamp(-1.0, 1.0) * 32767.0).round() as i16).to_le_bytes());
+        }
     }
     b
 }
@@ -165,36 +190,70 @@ pub fn encode_wav(samples: &[f32], sample_rate: u32) -> Vec<u8> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use kinetica_core::sound::SoundLibrary;
+    use kinetica_core::sound::{SoundLibrary, SoundTransform};
+
+    fn tone() -> Sound {
+        let samples: Vec<f32> = (0..800).map(|i| (i as f32 * 0.1).sin() * 0.5).collect();
+        Sound::new(samples, 8000).unwrap()
+    }
+
+    fn loud(out: &[[f32; 2]], side: usize, from: usize, to: usize) -> bool {
+        out[from..to].iter().any(|f| f[side] != 0.0)
+    }
 
     #[test]
     fn round_trip_and_mix() {
-        let tone: Vec<f32> = (0..800).map(|i| (i as f32 * 0.1).sin() * 0.5).collect();
-        let wav = encode_wav(&tone, 8000);
-        let back = decode_wav("t.wav", &wav).unwrap();
+        let mono: Vec<[f32; 2]> = tone().samples().iter().map(|&s| [s, s]).collect();
+        let back = decode_wav("t.wav", &encode_wav(&mono, 8000)).unwrap();
         assert_eq!((back.samples().len(), back.sample_rate()), (800, 8000));
-        assert!((back.samples()[10] - tone[10]).abs() < 1e-4);
+        assert!((back.samples()[10] - tone().samples()[10]).abs() < 1e-4);
         assert!((back.length_ms() - 100.0).abs() < 1e-9);
         let mut lib = SoundLibrary::default();
         let id = lib.insert(back);
-        lib.play(id, 50.0, 2).unwrap();
-        lib.play(id, 60.0, 2).unwrap();
+        lib.play(id, 50.0, 2, 0.0, 1, SoundTransform::default()).unwrap();
+        lib.play(id, 60.0, 2, 0.0, 1, SoundTransform::default()).unwrap();
         let out = mix(&lib.take_plays(), &lib, 8000, 200.0);
         assert_eq!(out.len(), 1600);
-        assert!(out[..400].iter().all(|&s| s == 0.0), "silent before 50 ms");
-        assert!(out[400..1280].iter().any(|&s| s != 0.0));
-        assert!(out[1300..].iter().all(|&s| s == 0.0), "done after 160 ms");
+        assert!(!loud(&out, 0, 0, 400), "silent before 50 ms");
+        assert!(loud(&out, 0, 400, 1280) && loud(&out, 1, 400, 1280));
+        assert!(!loud(&out, 0, 1300, 1600), "done after 160 ms");
+    }
+
+    #[test]
+    fn loops_start_stop_volume_and_pan() {
+        let mut lib = SoundLibrary::default();
+        let id = lib.insert(tone());
+        // Twice from 50 ms into the 100 ms tone: 100 ms of sound.
+        let looped = lib.play(id, 0.0, 1, 50.0, 2, SoundTransform::new(1.0, -1.0)).unwrap();
+        let out = mix(&lib.take_plays(), &lib, 8000, 300.0);
+        assert!(loud(&out, 0, 0, 800) && !loud(&out, 0, 800, 2400), "100 ms of sound");
+        assert!(!loud(&out, 1, 0, 2400), "panned hard left");
+        assert_eq!(lib.channel(looped).unwrap().duration_ms, 100.0);
+        // Stopped at 30 ms; quieter from 10 ms on.
+        let stopped = lib.play(id, 0.0, 1, 0.0, 1, SoundTransform::default()).unwrap();
+        lib.stop(stopped, 30.0);
+        lib.set_transform(stopped, 10.0, SoundTransform::new(0.5, 0.0));
+        let plays = lib.take_plays();
+        let out = mix(&plays[..], &lib, 8000, 200.0);
+        assert!(loud(&out, 0, 0, 240) && !loud(&out, 0, 240, 1600), "silent from 30 ms");
+        let mut plain = SoundLibrary::default();
+        let i = plain.insert(tone());
+        plain.play(i, 0.0, 1, 0.0, 1, SoundTransform::default()).unwrap();
+        let full = mix(&plain.take_plays(), &plain, 8000, 200.0);
+        assert!((out[100][0] - full[100][0] * 0.5).abs() < 1e-6, "half volume after 10 ms");
+        assert!((out[40][0] - full[40][0]).abs() < 1e-6, "full volume before");
+        assert_eq!(SoundTransform::new(f64::NAN, 7.0), SoundTransform::new(1.0, 1.0));
     }
 
     #[test]
     fn bad_files_are_errors() {
-        let wav = encode_wav(&[0.1, 0.2, 0.3], 8000);
+        let wav = encode_wav(&[[0.1, 0.1], [0.2, 0.2], [0.3, 0.3]], 8000);
         assert!(decode_wav("x", &wav[..wav.len() - 1]).is_err(), "truncated");
         assert!(decode_wav("x", b"RIFF....WAVE").is_err());
         assert!(decode_wav("x", b"not a wav").unwrap_err().to_string().contains("x"));
-        let mut mp3ish = wav.clone();
-        mp3ish[20] = 85; // format tag: not PCM
-        assert!(decode_wav("x", &mp3ish).is_err());
+        let mut compressed = wav.clone();
+        compressed[20] = 85; // format tag: not PCM
+        assert!(decode_wav("x", &compressed).is_err());
         assert!(mix(&[], &SoundLibrary::default(), 8000, f64::NAN).is_empty());
     }
 }

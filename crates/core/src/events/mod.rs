@@ -28,6 +28,9 @@ pub enum EventType {
     Resize,
     /// `Event.COMPLETE`, "complete".
     Complete,
+    /// `Event.SOUND_COMPLETE`, "soundComplete": a sound channel finished playing (sent to
+    /// the channel; not after `stop()`).
+    SoundComplete,
     /// `Event.CHANGE`, "change": a control's value changed (the book's `SimpleSlider`
     /// sends it while dragged); bubbles, as Flash's does.
     Change,
@@ -74,6 +77,7 @@ impl EventType {
             EventType::RemovedFromStage => "removedFromStage",
             EventType::Resize => "resize",
             EventType::Complete => "complete",
+            EventType::SoundComplete => "soundComplete",
             EventType::Change => "change",
             EventType::Click => "click",
             EventType::DoubleClick => "doubleClick",
@@ -119,7 +123,7 @@ impl EventType {
     }
 }
 
-const ALL_BUILT_IN: [EventType; 22] = [
+const ALL_BUILT_IN: [EventType; 23] = [
     EventType::EnterFrame,
     EventType::Added,
     EventType::AddedToStage,
@@ -127,6 +131,7 @@ const ALL_BUILT_IN: [EventType; 22] = [
     EventType::RemovedFromStage,
     EventType::Resize,
     EventType::Complete,
+    EventType::SoundComplete,
     EventType::Change,
     EventType::Click,
     EventType::DoubleClick,
@@ -219,6 +224,8 @@ pub enum Dispatcher {
     Object(ObjectId),
     /// A [`Timer`](crate::stage::Timer).
     Timer(TimerId),
+    /// A sound channel ([`ChannelId`](crate::sound::ChannelId)).
+    Channel(crate::sound::ChannelId),
 }
 
 impl Dispatcher {
@@ -226,7 +233,7 @@ impl Dispatcher {
     pub fn object(self) -> Option<ObjectId> {
         match self {
             Dispatcher::Object(o) => Some(o),
-            Dispatcher::Timer(_) => None,
+            Dispatcher::Timer(_) | Dispatcher::Channel(_) => None,
         }
     }
 }
@@ -240,6 +247,12 @@ impl From<ObjectId> for Dispatcher {
 impl From<TimerId> for Dispatcher {
     fn from(t: TimerId) -> Self {
         Dispatcher::Timer(t)
+    }
+}
+
+impl From<crate::sound::ChannelId> for Dispatcher {
+    fn from(c: crate::sound::ChannelId) -> Self {
+        Dispatcher::Channel(c)
     }
 }
 

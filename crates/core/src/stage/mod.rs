@@ -111,6 +111,8 @@ pub enum StageError {
     BadSetting,
     /// Only sprites and the stage can take keyboard focus (Flash's `InteractiveObject`).
     NotInteractive,
+    /// The sound channel id names no channel of this stage.
+    UnknownChannel,
 }
 
 impl fmt::Display for StageError {
@@ -128,6 +130,7 @@ impl fmt::Display for StageError {
             StageError::NotInteractive => {
                 write!(f, "only sprites and the stage can take keyboard focus")
             }
+            StageError::UnknownChannel => write!(f, "no such sound channel on this stage"),
         }
     }
 }
@@ -299,18 +302,71 @@ impl<S> Stage<S> {
         &mut self.sounds
     }
 
-    /// Flash `sound.play()`: starts `sound` now, at this frame's virtual-clock time. The host
-    /// hears it ([`SoundLibrary::take_plays`](crate::sound::SoundLibrary::take_plays)); a
-    /// headless run can mix the plays into a file.
+    /// Flash `sound.play()`: starts `sound` now, at this frame's virtual-clock time, from its
+    /// beginning, once, at volume 1, centred. The host hears it
+    /// ([`SoundLibrary::take_plays`](crate::sound::SoundLibrary::take_plays)); a headless run
+    /// can mix the plays into a file.
     ///
     /// # Errors
     /// [`SoundError::UnknownSound`](crate::sound::SoundError::UnknownSound).
     pub fn play_sound(
         &mut self,
         sound: crate::sound::SoundId,
-    ) -> Result<(), crate::sound::SoundError> {
+    ) -> Result<crate::sound::ChannelId, crate::sound::SoundError> {
+        self.play_sound_with(sound, 0.0, 1, crate::sound::SoundTransform::default())
+    }
+
+    /// Flash `sound.play(startTime, loops, sndTransform)`: starts at `start_ms` into the
+    /// sound, plays `loops` times (0 and 1 mean once), with `transform`. Returns the
+    /// channel, which gets SOUND_COMPLETE when the last loop ends.
+    ///
+    /// # Errors
+    /// [`SoundError::UnknownSound`](crate::sound::SoundError::UnknownSound).
+    pub fn play_sound_with(
+        &mut self,
+        sound: crate::sound::SoundId,
+        start_ms: f64,
+        loops: u32,
+        transform: crate::sound::SoundTransform,
+    ) -> Result<crate::sound::ChannelId, crate::sound::SoundError> {
         let (at, frame) = (self.clock_ms(), self.frame);
-        self.sounds.play(sound, at, frame)
+        self.sounds.play(sound, at, frame, start_ms, loops, transform)
+    }
+
+    /// `SoundChannel.stop()`: the channel falls silent now and sends no SOUND_COMPLETE.
+    ///
+    /// # Errors
+    /// [`StageError::UnknownChannel`].
+    pub fn stop_channel(&mut self, channel: crate::sound::ChannelId) -> Result<(), StageError> {
+        let now = self.clock_ms();
+        self.sounds.stop(channel, now).then_some(()).ok_or(StageError::UnknownChannel)
+    }
+
+    /// `channel.soundTransform = transform`: volume and pan from now on.
+    ///
+    /// # Errors
+    /// [`StageError::UnknownChannel`].
+    pub fn set_channel_transform(
+        &mut self,
+        channel: crate::sound::ChannelId,
+        transform: crate::sound::SoundTransform,
+    ) -> Result<(), StageError> {
+        let now = self.clock_ms();
+        self.sounds
+            .set_transform(channel, now, transform)
+            .then_some(())
+            .ok_or(StageError::UnknownChannel)
+    }
+
+    fn send_sound_completes(&mut self, state: &mut S) {
+        for channel in self.sounds.take_completed(self.clock_ms() + 1e-9) {
+            let d = Dispatcher::Channel(channel);
+            let mut e = Event::of(EventType::SoundComplete);
+            e.target = Some(d);
+            e.phase = EventPhase::AtTarget;
+            self.dispatch_at(state, d, &mut e, false);
+            self.flush(state);
+        }
     }
 
     /// The bitmap library, for adding, changing or disposing of BitmapData.
@@ -563,6 +619,9 @@ impl<S> Stage<S> {
                     Err(StageError::StaleTimer)
                 }
             }
+            Dispatcher::Channel(c) => {
+                self.sounds.channel(c).map(|_| ()).ok_or(StageError::UnknownChannel)
+            }
         }
     }
 
@@ -666,7 +725,7 @@ impl<S> Stage<S> {
                 .unwrap_or_default()
                 .into_iter()
                 .any(|a| self.has_event_listener(a, kind)),
-            Dispatcher::Timer(_) => false,
+            Dispatcher::Timer(_) | Dispatcher::Channel(_) => false,
         }
     }
 
@@ -706,7 +765,7 @@ impl<S> Stage<S> {
                 }
                 self.display.ancestors(o).unwrap_or_default()
             }
-            Dispatcher::Timer(_) => Vec::new(),
+            Dispatcher::Timer(_) | Dispatcher::Channel(_) => Vec::new(),
         };
         self.dispatch_along(state, target, &path, &mut event);
         self.flush(state);
@@ -916,6 +975,7 @@ impl<S> Stage<S> {
         // The frame's own render follows ENTER_FRAME; a request made there needs no extra one.
         self.update_requested = false;
         self.fire_timers(state, on_update);
+        self.send_sound_completes(state);
         self.flush(state);
         self.update_requested = false;
     }
