@@ -113,6 +113,46 @@ pub fn decode_wav(name: &str, bytes: &[u8]) -> Result<Sound, AudioError> {
     Sound::new(mono, rate).map_err(|e| fail(&e.to_string()))
 }
 
+/// Decodes a sound file: PCM WAV with [`decode_wav`], MP3 and Ogg Vorbis (and the WAV
+/// flavours it does not read) through symphonia, mixed down to mono. `name` is only used in
+/// errors, and as a format hint by its extension.
+///
+/// # Errors
+/// [`AudioError::Decode`] for anything unreadable; [`AudioError::TooLarge`] past
+/// [`MAX_WAV_BYTES`] of file or of decoded samples.
+pub fn decode_sound(name: &str, bytes: &[u8]) -> Result<Sound, AudioError> {
+    use rodio::Source;
+    if bytes.len() > MAX_WAV_BYTES {
+        return Err(AudioError::TooLarge { name: name.to_string() });
+    }
+    if bytes.starts_with(b"RIFF")
+        && let Ok(sound) = decode_wav(name, bytes)
+    {
+        return Ok(sound);
+    }
+    let fail = |message: String| AudioError::Decode { name: name.to_string(), message };
+    let mut builder = rodio::Decoder::builder().with_data(std::io::Cursor::new(bytes.to_vec()));
+    if let Some(ext) = std::path::Path::new(name).extension().and_then(|e| e.to_str()) {
+        builder = builder.with_hint(ext);
+    }
+    let decoder = builder.build().map_err(|e| fail(e.to_string()))?;
+    let channels = usize::from(decoder.channels().get());
+    let rate = decoder.sample_rate().get();
+    let mut mono = Vec::new();
+    let mut frame = Vec::with_capacity(channels);
+    for s in decoder {
+        frame.push(s);
+        if frame.len() == channels {
+            mono.push(frame.iter().sum::<f32>() / channels as f32);
+            frame.clear();
+        }
+        if mono.len() > MAX_WAV_BYTES / 2 {
+            return Err(AudioError::TooLarge { name: name.to_string() });
+        }
+    }
+    Sound::new(mono, rate).map_err(|e| fail(e.to_string()))
+}
+
 /// Mixes `plays` (their sounds and channels in `library`) into `duration_ms` of stereo
 /// frames `[left, right]` at `sample_rate`. Each play starts at its `at_ms`, from its
 /// `start_ms` into the sound, repeats `loops` times, stops at its channel's `stop()`, and is
@@ -125,8 +165,23 @@ pub fn mix(
     sample_rate: u32,
     duration_ms: f64,
 ) -> Vec<[f32; 2]> {
+    mix_window(plays, library, sample_rate, 0.0, duration_ms)
+}
+
+/// [`mix`] of the time window `from_ms .. to_ms` only (the first frame is at `from_ms`): a
+/// player mixes one play as it starts, wherever it lies in a long run.
+pub fn mix_window(
+    plays: &[SoundPlay],
+    library: &SoundLibrary,
+    sample_rate: u32,
+    from_ms: f64,
+    to_ms: f64,
+) -> Vec<[f32; 2]> {
     let rate = f64::from(sample_rate.max(1));
-    let len = (duration_ms.max(0.0) * rate / 1000.0).min(MAX_WAV_BYTES as f64 / 4.0) as usize;
+    let from_ms = if from_ms.is_finite() { from_ms.max(0.0) } else { 0.0 };
+    let span = (to_ms - from_ms).max(0.0);
+    let len = (span * rate / 1000.0).min(MAX_WAV_BYTES as f64 / 4.0) as usize;
+    let offset = (from_ms * rate / 1000.0) as usize;
     let mut out = vec![[0.0f32; 2]; len];
     for play in plays {
         let (Some(sound), Some(channel)) = (library.get(play.sound), library.channel(play.channel))
@@ -144,7 +199,8 @@ pub fn mix(
         let start = (play.at_ms.max(0.0) * rate / 1000.0) as usize;
         let end_ms = channel.end_ms();
         let step = source_rate / rate;
-        for (i, slot) in out.iter_mut().enumerate().skip(start) {
+        for (j, slot) in out.iter_mut().enumerate().skip(start.saturating_sub(offset)) {
+            let i = j + offset;
             let t_ms = i as f64 * 1000.0 / rate;
             let k = ((i - start) as f64 * step) as usize;
             if k >= total || t_ms >= end_ms {
@@ -255,5 +311,35 @@ mod tests {
         compressed[20] = 85; // format tag: not PCM
         assert!(decode_wav("x", &compressed).is_err());
         assert!(mix(&[], &SoundLibrary::default(), 8000, f64::NAN).is_empty());
+        // Not a sound at all, as MP3 or Ogg: an Err naming the file.
+        let e = decode_sound("noise.mp3", &[0x55; 4096]).unwrap_err();
+        assert!(e.to_string().contains("noise.mp3"), "{e}");
+        assert!(decode_sound("empty.ogg", b"").is_err());
+        // A 24-bit WAV, which decode_wav refuses, decodes through symphonia.
+        let mut b = Vec::new();
+        let samples: Vec<i32> =
+            (0..200).map(|i| if i % 2 == 0 { 4_000_000 } else { -4_000_000 }).collect();
+        b.extend_from_slice(b"RIFF");
+        b.extend_from_slice(&(36 + 600u32).to_le_bytes());
+        b.extend_from_slice(b"WAVEfmt ");
+        b.extend_from_slice(&16u32.to_le_bytes());
+        b.extend_from_slice(&1u16.to_le_bytes());
+        b.extend_from_slice(&1u16.to_le_bytes());
+        b.extend_from_slice(&8000u32.to_le_bytes());
+        b.extend_from_slice(&24000u32.to_le_bytes());
+        b.extend_from_slice(&3u16.to_le_bytes());
+        b.extend_from_slice(&24u16.to_le_bytes());
+        b.extend_from_slice(b"data");
+        b.extend_from_slice(&600u32.to_le_bytes());
+        for v in &samples {
+            b.extend_from_slice(&v.to_le_bytes()[..3]);
+        }
+        assert!(decode_wav("deep.wav", &b).is_err(), "24-bit is not decode_wav's");
+        let deep = decode_sound("deep.wav", &b).unwrap();
+        assert_eq!((deep.samples().len(), deep.sample_rate()), (200, 8000));
+        assert!((deep.samples()[0] - 4_000_000.0 / 8_388_608.0).abs() < 1e-3);
+        // A WAV goes through the strict decoder.
+        let wav = encode_wav(&[[0.25, 0.25]; 100], 8000);
+        assert_eq!(decode_sound("a.wav", &wav).unwrap().samples().len(), 100);
     }
 }

@@ -13,7 +13,7 @@ use kinetica_core::motion::time::FrameClock;
 use kinetica_core::sound::SoundId;
 use kinetica_core::stage::{ListenerResult, TimerId};
 use kinetica_core::{ObjectId, Stage};
-use kinetica_render::audio::decode_wav;
+use kinetica_render::audio::decode_sound;
 use kinetica_render::draw_into;
 use std::f64::consts::PI;
 
@@ -617,7 +617,7 @@ impl BookDemo for SoundEvents {
     type Params = SoundEventsParams;
 
     fn new(stage: &mut Stage<Self>, p: SoundEventsParams) -> DemoResult<Self> {
-        let boing = stage.sounds_mut().insert(decode_wav("boing.wav", BOING)?);
+        let boing = stage.sounds_mut().insert(decode_sound("boing.wav", BOING)?);
         let (w, h) = (stage.stage_width(), stage.stage_height());
         let mut ball = Ball::new(stage, 40.0, 0xFF0000)?.at(stage, w / 2.0, h / 2.0)?;
         ball.vel = Point::new(stage.random() * 10.0 - 5.0, -10.0);

@@ -13,6 +13,7 @@ pub mod gpu_stage;
 mod graph;
 pub mod keys;
 pub mod overlay;
+pub mod speakers;
 pub mod view;
 
 use crate::clock::{FixedStep, SPEED_RANGE};
@@ -145,6 +146,10 @@ struct SandboxApp {
     /// Redraws a listener asked for during the last frame (`update_after_event`), each
     /// with the moment it goes on screen: they are spread over the frame's interval.
     redraws: VecDeque<(Instant, image::RgbaImage)>,
+    /// The audio device the demos' sounds play on.
+    speakers: speakers::Speakers,
+    /// Whether the missing audio device was mentioned for this demo.
+    sound_said: bool,
     search: String,
     trace: VecDeque<String>,
     show_bounds: bool,
@@ -204,6 +209,8 @@ impl SandboxApp {
             software,
             message: String::new(),
             redraws: VecDeque::new(),
+            speakers: speakers::Speakers::open(),
+            sound_said: false,
             stage_id: Id::unique("kinetica-stage"),
             pointer_pressed: false,
             modifiers: Modifiers::NONE,
@@ -235,6 +242,7 @@ impl SandboxApp {
         self.pointer_pressed = false;
         self.held_keys.clear();
         self.message = format!("opened {}", entry.info.id);
+        self.sound_said = false;
     }
 
     fn reset(&mut self) {
@@ -268,10 +276,12 @@ impl SandboxApp {
             }
             self.frames_run += 1;
         }
-        // The sandbox has no audio output yet; the plays are drained (and said) so they do
-        // not pile up. `render --audio` writes them as a sound track.
-        if let Some(play) = self.demo.take_sound_plays().last() {
-            self.message = format!("♪ sound played at {} ms (no audio output here)", play.at_ms);
+        let plays = self.demo.take_sound_plays();
+        self.speakers.update(&plays, self.demo.sounds());
+        if !plays.is_empty() && !self.speakers.is_open() && !self.sound_said {
+            // Said once per demo: the device is missing, not the sound.
+            self.message = self.speakers.status.clone();
+            self.sound_said = true;
         }
         let errors: Vec<String> = self.demo.take_errors();
         if let Some(last) = errors.last() {
