@@ -203,6 +203,33 @@ pub fn segment_sprite<S>(stage: &mut Stage<S>, seg: &Segment) -> Result<ObjectId
     Ok(id)
 }
 
+/// A [`segment_sprite`] for each segment, in order (later ones draw over earlier ones, as
+/// the book's `addChild` loops do).
+///
+/// # Errors
+/// None in practice.
+pub fn segment_sprites<S>(
+    stage: &mut Stage<S>,
+    segs: &[Segment],
+) -> Result<Vec<ObjectId>, DisplayError> {
+    segs.iter().map(|s| segment_sprite(stage, s)).collect()
+}
+
+/// [`place_segment`] for each (sprite, segment) pair.
+///
+/// # Errors
+/// `StaleId`.
+pub fn place_segments<S>(
+    stage: &mut Stage<S>,
+    ids: &[ObjectId],
+    segs: &[Segment],
+) -> Result<(), DisplayError> {
+    for (&id, seg) in ids.iter().zip(segs) {
+        place_segment(stage, id, seg)?;
+    }
+    Ok(())
+}
+
 /// Copies a segment's position and rotation to its sprite.
 ///
 /// # Errors

@@ -1,6 +1,6 @@
 //! Chapter 13, forward kinematics: making things walk.
 
-use crate::helpers::{place_segment, segment_sprite};
+use crate::helpers::{place_segment, place_segments, segment_sprite, segment_sprites};
 use crate::params::Param;
 use crate::registry::{BookDemo, DemoInfo, DemoResult, Overlay, Variant};
 use crate::slider::SimpleSlider;
@@ -17,23 +17,6 @@ const THIGH_RANGE: ParamRange = WalkParams::THIGH_RANGE;
 const THIGH_BASE: ParamRange = WalkParams::THIGH_BASE;
 const CALF_RANGE: ParamRange = WalkParams::CALF_RANGE;
 const CALF_OFFSET: ParamRange = WalkParams::CALF_OFFSET;
-
-/// A sprite per segment, in order (the listings' `addChild(segment)`).
-fn sprites<S>(stage: &mut Stage<S>, segs: &[Segment]) -> Result<Vec<ObjectId>, DisplayError> {
-    segs.iter().map(|s| segment_sprite(stage, s)).collect()
-}
-
-/// Copies each segment's pose to its sprite.
-fn place_all<S>(
-    stage: &mut Stage<S>,
-    ids: &[ObjectId],
-    segs: &[Segment],
-) -> Result<(), DisplayError> {
-    for (&id, seg) in ids.iter().zip(segs) {
-        place_segment(stage, id, seg)?;
-    }
-    Ok(())
-}
 
 /// On-stage sliders for `params`, the first at (x, y), each 20 px right of the one before.
 fn sliders<D: BookDemo>(
@@ -102,7 +85,7 @@ impl BookDemo for SingleSegment {
         } else {
             vec![Segment::new(100.0, 20.0).at(100.0, 100.0)]
         };
-        let ids = sprites(stage, &segs)?;
+        let ids = segment_sprites(stage, &segs)?;
         let sliders = if p.sizes {
             Vec::new()
         } else {
@@ -119,7 +102,7 @@ impl BookDemo for SingleSegment {
         for seg in &mut self.segs {
             seg.set_rotation(self.p.rotation);
         }
-        Ok(place_all(stage, &self.ids, &self.segs)?)
+        Ok(place_segments(stage, &self.ids, &self.segs)?)
     }
 
     fn overlays(&self, _stage: &Stage<Self>) -> Vec<Overlay> {
@@ -160,7 +143,7 @@ impl Arm {
     fn new<S>(stage: &mut Stage<S>, x: f64, y: f64) -> Result<Arm, DisplayError> {
         let mut segs = [Segment::new(100.0, 20.0).at(x, y), Segment::new(100.0, 20.0)];
         segs[1].set_position(segs[0].pin());
-        Ok(Arm { ids: sprites(stage, &segs)?, segs })
+        Ok(Arm { ids: segment_sprites(stage, &segs)?, segs })
     }
 
     /// Sets both rotations (the second's added to the first's when `mode` is relative), pins
@@ -172,7 +155,7 @@ impl Arm {
         mode: JointMode,
     ) -> ListenerResult {
         pose_chain(&mut self.segs, &angles, mode)?;
-        Ok(place_all(stage, &self.ids, &self.segs)?)
+        Ok(place_segments(stage, &self.ids, &self.segs)?)
     }
 }
 
@@ -509,7 +492,7 @@ impl Legs {
     fn new<S>(stage: &mut Stage<S>, thigh: Segment, calf: Segment) -> Result<Legs, DisplayError> {
         let leg = Leg::new(thigh, calf, Point::new(200.0, 100.0));
         let legs = [leg, leg];
-        Ok(Legs { ids: sprites(stage, &leg_segments(&legs))?, legs, cycle: 0.0 })
+        Ok(Legs { ids: segment_sprites(stage, &leg_segments(&legs))?, legs, cycle: 0.0 })
     }
 
     /// `walk(segment0, segment1, cycle)`, `walk(segment2, segment3, cycle + phase)`, then
@@ -518,7 +501,7 @@ impl Legs {
         self.legs[0].walk(self.cycle, gait);
         self.legs[1].walk(self.cycle + phase, gait);
         self.cycle += gait.speed;
-        Ok(place_all(stage, &self.ids, &leg_segments(&self.legs))?)
+        Ok(place_segments(stage, &self.ids, &leg_segments(&self.legs))?)
     }
 
     /// Each foot and how far it moved in the last frame.

@@ -3,7 +3,7 @@
 //! Every demo reads the mouse position each frame (the book uses no `startDrag`); the arms
 //! are chains of book `Segment`s whose sprites are re-placed after the math.
 
-use crate::helpers::{Ball, place_segment, segment_sprite};
+use crate::helpers::{Ball, place_segments, segment_sprites};
 use crate::registry::{BookDemo, DemoInfo, DemoResult, Overlay, Variant};
 use kinetica_core::geom::Point;
 use kinetica_core::kinematics::{
@@ -29,8 +29,7 @@ impl Arm {
     /// # Errors
     /// Display errors of the stage (a bug).
     pub fn new<S>(stage: &mut Stage<S>, segments: Vec<Segment>) -> DemoResult<Arm> {
-        let ids =
-            segments.iter().map(|seg| segment_sprite(stage, seg)).collect::<Result<_, _>>()?;
+        let ids = segment_sprites(stage, &segments)?;
         Ok(Arm { segments, ids })
     }
 
@@ -39,10 +38,7 @@ impl Arm {
     /// # Errors
     /// `StaleId` if a sprite was removed (a bug).
     pub fn show<S>(&self, stage: &mut Stage<S>) -> ListenerResult {
-        for (&id, seg) in self.ids.iter().zip(&self.segments) {
-            place_segment(stage, id, seg)?;
-        }
-        Ok(())
+        Ok(place_segments(stage, &self.ids, &self.segments)?)
     }
 
     /// The free end: the first segment's end pin.
@@ -480,8 +476,7 @@ impl BookDemo for PlayBall {
         if let Some(base) = segments.last_mut() {
             *base = base.at(stage.stage_width() / 2.0, stage.stage_height());
         }
-        let ids =
-            segments.iter().map(|seg| segment_sprite(stage, seg)).collect::<Result<_, _>>()?;
+        let ids = segment_sprites(stage, &segments)?;
         Ok(PlayBall { segments, ids, ball, sprite, p })
     }
 
@@ -499,10 +494,7 @@ impl BookDemo for PlayBall {
             ball.kick_if_touched(tip, nudge);
         }
         self.sprite.set_pos(stage, ball.position())?;
-        for (&id, seg) in self.ids.iter().zip(&self.segments) {
-            place_segment(stage, id, seg)?;
-        }
-        Ok(())
+        Ok(place_segments(stage, &self.ids, &self.segments)?)
     }
 
     fn overlays(&self, _stage: &Stage<Self>) -> Vec<Overlay> {
