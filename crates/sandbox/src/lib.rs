@@ -4,12 +4,10 @@
 //! - [`cli`]: argument parsing and the `list` and `render` commands, as [`cli::run`].
 //! - [`headless`]: running a demo without a window into PNG and GIF files.
 //! - [`app`]: the eframe app.
-//! - [`clock`]: the fixed-step clock that paces demo frames.
 //! - [`error`]: the one-line error type and exit codes.
 
 pub mod app;
 pub mod cli;
-pub mod clock;
 pub mod error;
 pub mod headless;
 

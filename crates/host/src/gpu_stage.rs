@@ -89,7 +89,7 @@ impl GpuStage {
         }
         if self.target.as_ref().is_none_or(|t| t.size != size) {
             let texture = self.state.device.create_texture(&wgpu::TextureDescriptor {
-                label: Some("kinetica sandbox stage"),
+                label: Some("kinetica stage"),
                 size: wgpu::Extent3d { width: size.0, height: size.1, depth_or_array_layers: 1 },
                 mip_level_count: 1,
                 sample_count: 1,
@@ -139,29 +139,5 @@ impl Drop for GpuStage {
         if let Some(id) = self.id.take() {
             self.state.renderer.write().free_texture(&id);
         }
-    }
-}
-
-/// The texture size in physical pixels for a stage shown `points` wide and high at
-/// `pixels_per_point`: rounded, at least 0, and non-finite sizes as 0.
-pub fn physical_size(points: (f32, f32), pixels_per_point: f32) -> (u32, u32) {
-    let px = |v: f32| {
-        let p = (v * pixels_per_point).round();
-        if p.is_finite() && p > 0.0 { p.min(u32::MAX as f32) as u32 } else { 0 }
-    };
-    (px(points.0), px(points.1))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::physical_size;
-
-    #[test]
-    fn physical_sizes_round_and_stay_finite() {
-        assert_eq!(physical_size((550.0, 400.0), 1.0), (550, 400));
-        assert_eq!(physical_size((412.4, 299.9), 2.0), (825, 600));
-        assert_eq!(physical_size((0.0, 400.0), 1.0), (0, 400));
-        assert_eq!(physical_size((f32::NAN, -3.0), 1.0), (0, 0));
-        assert_eq!(physical_size((f32::INFINITY, 1.0), 1.0), (0, 1));
     }
 }
