@@ -4,8 +4,8 @@
 /// Slowest and fastest playback speeds the app offers.
 pub const SPEED_RANGE: std::ops::RangeInclusive<f64> = 0.1..=4.0;
 
-/// Most demo frames advanced for one UI frame. After a stall (a dragged window, a slow
-/// frame) the clock drops the backlog instead of racing to catch up.
+/// Most demo frames advanced for one UI frame by default. After a stall (a dragged window,
+/// a slow frame) the clock drops the backlog instead of racing to catch up.
 pub const MAX_STEPS_PER_TICK: u32 = 8;
 
 /// Accumulates wall time and hands out whole demo frames.
@@ -16,15 +16,31 @@ pub struct FixedStep {
     playing: bool,
     /// Demo frames owed but not yet advanced, in frames (fractional).
     owed: f64,
+    /// Most frames one tick hands out.
+    max_steps: u32,
 }
 
 impl FixedStep {
     /// A paused-or-playing clock for a demo running at `fps`. A frame rate that is not
     /// positive and finite is treated as 30, Flash's usual default.
     pub fn new(fps: f64, playing: bool) -> Self {
-        let mut clock = FixedStep { fps: 30.0, speed: 1.0, playing, owed: 0.0 };
+        let mut clock =
+            FixedStep { fps: 30.0, speed: 1.0, playing, owed: 0.0, max_steps: MAX_STEPS_PER_TICK };
         clock.set_fps(fps);
         clock
+    }
+
+    /// Sets the most frames one tick may hand out (at least 1). With 1 the clock behaves as
+    /// Flash Player does when the machine falls behind: a late frame is not caught up, the
+    /// program runs slower, and each frame sees the input that arrived since the last one.
+    /// Larger values keep the frame count in step with wall time after short stalls.
+    pub fn set_max_steps(&mut self, max: u32) {
+        self.max_steps = max.max(1);
+    }
+
+    /// The most frames one tick hands out.
+    pub fn max_steps(&self) -> u32 {
+        self.max_steps
     }
 
     /// The demo's frame rate.
@@ -83,9 +99,9 @@ impl FixedStep {
         self.owed += dt * self.fps * self.speed;
         let whole = self.owed.floor();
         self.owed -= whole;
-        if whole > MAX_STEPS_PER_TICK as f64 {
+        if whole > f64::from(self.max_steps) {
             self.owed = 0.0;
-            return MAX_STEPS_PER_TICK;
+            return self.max_steps;
         }
         whole as u32
     }
@@ -126,6 +142,16 @@ mod tests {
         assert_eq!(c.speed(), 0.1);
         c.set_speed(f64::NAN);
         assert_eq!(c.speed(), 0.1);
+    }
+
+    #[test]
+    fn one_step_a_tick_drops_late_frames_as_flash_does() {
+        let mut c = FixedStep::new(30.0, true);
+        c.set_max_steps(0);
+        assert_eq!(c.max_steps(), 1, "at least one");
+        assert_eq!(c.tick(0.5), 1, "15 frames late: one is run, the rest dropped");
+        assert_eq!(c.tick(1.0 / 30.0), 1);
+        assert_eq!(c.tick(0.01), 0);
     }
 
     #[test]

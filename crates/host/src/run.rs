@@ -23,6 +23,12 @@ pub struct RunOptions {
     pub status_line: bool,
     /// Close the window after this many frames (for scripted runs).
     pub quit_after_frames: Option<u64>,
+    /// Run several frames in one window refresh to catch up after the machine fell behind
+    /// (up to [`MAX_STEPS_PER_TICK`](crate::clock::MAX_STEPS_PER_TICK)). Off by default, as
+    /// Flash Player: a late frame is dropped and the program slows down, so every frame sees
+    /// the input that arrived since the one before (a throw measured over a frame stays a
+    /// throw).
+    pub catch_up: bool,
 }
 
 impl Default for RunOptions {
@@ -32,6 +38,7 @@ impl Default for RunOptions {
             scale: 1.0,
             status_line: true,
             quit_after_frames: None,
+            catch_up: false,
         }
     }
 }
@@ -57,6 +64,13 @@ impl RunOptions {
     #[must_use]
     pub fn with_status_line(mut self, on: bool) -> Self {
         self.status_line = on;
+        self
+    }
+
+    /// Catches up late frames instead of dropping them (see [`RunOptions::catch_up`]).
+    #[must_use]
+    pub fn with_catch_up(mut self, on: bool) -> Self {
+        self.catch_up = on;
         self
     }
 
@@ -96,7 +110,7 @@ impl std::error::Error for HostError {}
 ///
 /// The stage keeps Flash's twip snapping (positions rounded to 1/20 px), so a port of a
 /// book listing moves exactly as it did in Flash; a game that wants exact positions calls
-/// `stage.set_pixel_snap(PixelSnap::Off)` first. Keys go to the stage from the first frame.
+/// `stage.set_pixel_snap(PixelSnap::Exact)` first. Keys go to the stage from the first frame.
 /// `trace` lines are printed to standard output and listener errors to standard error, and
 /// the last error stays on the status line.
 ///
@@ -140,7 +154,10 @@ pub fn play(game: impl Playable + 'static, options: RunOptions) -> Result<(), Ho
         &title,
         native,
         Box::new(move |cc| {
-            let view = StageView::new(cc.wgpu_render_state.as_ref()).with_autofocus(true);
+            let mut view = StageView::new(cc.wgpu_render_state.as_ref()).with_autofocus(true);
+            if !options.catch_up {
+                view.clock_mut().set_max_steps(1);
+            }
             Ok(Box::new(Runner { game, view, options, errors: VecDeque::new() }))
         }),
     )
