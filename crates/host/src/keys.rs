@@ -100,7 +100,8 @@ mod tests {
 
     #[test]
     fn book_key_codes() {
-        // T34: arrows 37–40, Enter 13, Space 32, Escape 27; letters are upper-case ASCII.
+        // Chapter 5 of the book: arrows 37–40, Enter 13, Space 32, Escape 27; letters are
+        // upper-case ASCII.
         assert_eq!(key_code(Key::ArrowLeft), Some(37));
         assert_eq!(key_code(Key::ArrowUp), Some(38));
         assert_eq!(key_code(Key::ArrowRight), Some(39));

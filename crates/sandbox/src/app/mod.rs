@@ -3,7 +3,8 @@
 //!
 //! The stage is kinetica-host's [`StageView`] widget (input mapping, the fixed-step clock,
 //! the GPU backend on eframe's device with the CPU fallback); this module adds the app's own
-//! state ([`UiState`]) and the smoke-test probe ([`probe`]).
+//! state (the catalog search, console, overlays and graph) and the smoke-test probe
+//! ([`probe`]).
 
 mod graph;
 pub mod overlay;
