@@ -100,8 +100,8 @@ mod tests {
 
     #[test]
     fn book_key_codes() {
-        // Chapter 5 of the book: arrows 37–40, Enter 13, Space 32, Escape 27; letters are
-        // upper-case ASCII.
+        // Flash key codes (the book, chapter 4): arrows 37–40, Enter 13, Space 32, Escape 27;
+        // letters are upper-case ASCII.
         assert_eq!(key_code(Key::ArrowLeft), Some(37));
         assert_eq!(key_code(Key::ArrowUp), Some(38));
         assert_eq!(key_code(Key::ArrowRight), Some(39));
