@@ -100,7 +100,7 @@ mod tests {
 
     #[test]
     fn book_key_codes() {
-        // Flash key codes (the book, chapter 4): arrows 37–40, Enter 13, Space 32, Escape 27;
+        // Flash key codes (the book, chapter 2): arrows 37–40, Enter 13, Space 32, Escape 27;
         // letters are upper-case ASCII.
         assert_eq!(key_code(Key::ArrowLeft), Some(37));
         assert_eq!(key_code(Key::ArrowUp), Some(38));
