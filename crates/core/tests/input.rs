@@ -745,6 +745,29 @@ fn virtual_clock_follows_the_frame_rate() {
 }
 
 #[test]
+fn skipped_time_moves_the_clock_and_timers_as_dropped_frames_do_in_flash() {
+    let mut s: Stage<Vec<u64>> = stage();
+    let t = s.create_timer(1000.0, 0).unwrap();
+    s.add_event_listener(t, EventType::Timer, |v: &mut Vec<u64>, st, _e| {
+        v.push(st.frame());
+        Ok(())
+    });
+    s.start_timer(t).unwrap();
+    let mut v = Vec::new();
+    s.advance_frame(&mut v);
+    // A host that fell 2 s behind runs one frame, having skipped the time of the others.
+    s.skip_time(2000.0);
+    assert_eq!(s.get_timer(), 2033);
+    s.advance_frame(&mut v);
+    assert_eq!((s.frame(), s.get_timer()), (2, 2066));
+    assert!(!v.is_empty() && v.iter().all(|&f| f == 2), "the late timer fired on frame 2: {v:?}");
+    for bad in [-5.0, f64::NAN, f64::INFINITY] {
+        s.skip_time(bad);
+    }
+    assert_eq!(s.get_timer(), 2066, "bad spans are ignored");
+}
+
+#[test]
 fn time_based_motion_is_frame_rate_independent() {
     // ch13-19 §5.9: v = 300 px/s with integer-ms getTimer covers 300 px per second at any fps.
     for fps in [7.0, 10.0, 30.0, 60.0] {

@@ -342,6 +342,9 @@ pub trait RunningDemo {
     fn advance_frame_with(&mut self, on_update: &mut dyn FnMut(RenderList<'_>));
     /// Frames advanced since the start or the last reset (0 = the initial state).
     fn frame(&self) -> u64;
+    /// Moves the stage's virtual clock on by `ms` without a frame ([`Stage::skip_time`]):
+    /// a real-time host's dropped frames.
+    fn skip_time(&mut self, ms: f64);
     /// The visible tree in paint order, for a renderer.
     fn render_list(&self) -> RenderList<'_>;
     /// The stage's current size (width, height) in pixels.
@@ -591,6 +594,9 @@ impl<D: BookDemo> RunningDemo for Run<D> {
     }
     fn frame(&self) -> u64 {
         self.stage.frame()
+    }
+    fn skip_time(&mut self, ms: f64) {
+        self.stage.skip_time(ms);
     }
     fn render_list(&self) -> RenderList<'_> {
         self.stage.render_list()

@@ -35,8 +35,9 @@ mod run;
 pub mod speakers;
 mod stage_view;
 
+pub use clock::Timing;
 pub use eframe;
 pub use fit::Fit;
 pub use playable::{Game, Playable};
 pub use run::{HostError, RunOptions, STATUS_HEIGHT, check_display, play, run};
-pub use stage_view::{FrameOutput, StageResponse, StageView};
+pub use stage_view::{FrameOutput, Rates, STEP_BUDGET_MS, StageResponse, StageView};

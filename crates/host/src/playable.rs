@@ -17,6 +17,9 @@ pub trait Playable {
     fn frame_rate(&self) -> f64;
     /// Frames advanced so far.
     fn frame(&self) -> u64;
+    /// Moves the program's clock (`getTimer()`, timers) on by `ms` milliseconds without a
+    /// frame: the time of the frames a real-time host dropped.
+    fn skip_time(&mut self, ms: f64);
     /// The visible tree in paint order, for the renderer.
     fn render_list(&self) -> RenderList<'_>;
     /// Queues one input (in stage pixels) for the next frame.
@@ -67,6 +70,9 @@ macro_rules! playable_stage {
         }
         fn frame(&self) -> u64 {
             self.$stage.frame()
+        }
+        fn skip_time(&mut self, ms: f64) {
+            self.$stage.skip_time(ms);
         }
         fn render_list(&self) -> RenderList<'_> {
             self.$stage.render_list()

@@ -1,5 +1,6 @@
 //! The one-call runner: a window the size of the stage that plays it until closed.
 
+use crate::clock::Timing;
 use crate::playable::{Game, Playable};
 use crate::stage_view::StageView;
 use eframe::egui::{self, Color32, RichText, ViewportCommand};
@@ -23,12 +24,12 @@ pub struct RunOptions {
     pub status_line: bool,
     /// Close the window after this many frames (for scripted runs).
     pub quit_after_frames: Option<u64>,
-    /// Run several frames in one window refresh to catch up after the machine fell behind
-    /// (up to [`MAX_STEPS_PER_TICK`](crate::clock::MAX_STEPS_PER_TICK)). Off by default, as
-    /// Flash Player: a late frame is dropped and the program slows down, so every frame sees
-    /// the input that arrived since the one before (a throw measured over a frame stays a
-    /// throw).
-    pub catch_up: bool,
+    /// What happens to frames the machine had no time for. [`Timing::RealTime`] by default,
+    /// as Flash Player plays: a late frame is dropped, `getTimer()` and timers follow the
+    /// wall clock, and every frame sees the input that arrived since the one before (a throw
+    /// measured over a frame stays a throw). [`Timing::EveryFrame`] runs late frames to catch
+    /// up instead, as the headless `render` does.
+    pub timing: Timing,
 }
 
 impl Default for RunOptions {
@@ -38,7 +39,7 @@ impl Default for RunOptions {
             scale: 1.0,
             status_line: true,
             quit_after_frames: None,
-            catch_up: false,
+            timing: Timing::RealTime,
         }
     }
 }
@@ -67,10 +68,10 @@ impl RunOptions {
         self
     }
 
-    /// Catches up late frames instead of dropping them (see [`RunOptions::catch_up`]).
+    /// Chooses what happens to late frames (see [`RunOptions::timing`]).
     #[must_use]
-    pub fn with_catch_up(mut self, on: bool) -> Self {
-        self.catch_up = on;
+    pub fn with_timing(mut self, timing: Timing) -> Self {
+        self.timing = timing;
         self
     }
 
@@ -155,9 +156,7 @@ pub fn play(game: impl Playable + 'static, options: RunOptions) -> Result<(), Ho
         native,
         Box::new(move |cc| {
             let mut view = StageView::new(cc.wgpu_render_state.as_ref()).with_autofocus(true);
-            if !options.catch_up {
-                view.clock_mut().set_max_steps(1);
-            }
+            view.clock_mut().set_timing(options.timing);
             Ok(Box::new(Runner { game, view, options, errors: VecDeque::new() }))
         }),
     )

@@ -34,6 +34,8 @@ pub struct StageResponse {
     pub fit: Fit,
     /// Program frames advanced during this UI frame.
     pub frames: u32,
+    /// Program frames that were due but not run (see [`Tick::dropped`](crate::clock::Tick)).
+    pub dropped: u32,
     /// Milliseconds spent advancing them.
     pub step_ms: f64,
     /// Milliseconds spent drawing the stage (0 when the picture was unchanged).
@@ -86,6 +88,37 @@ pub struct StageView {
     autofocus: bool,
     /// The last error, shown by hosts that have no console.
     last_error: Option<String>,
+    /// Seconds of wall time this view was shown for (the sum of the spans it was given).
+    elapsed: f64,
+    /// UI frames of the last second: when (on `elapsed`), frames run, frames dropped.
+    history: VecDeque<(f64, u32, u32)>,
+}
+
+/// Most milliseconds one UI frame spends running program frames: past it the rest of the
+/// frames due are dropped (and counted), so a slow program cannot freeze the window.
+pub const STEP_BUDGET_MS: f64 = 100.0;
+
+/// Rates measured over the last second of wall time.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[non_exhaustive]
+pub struct Rates {
+    /// Window refreshes per second.
+    pub ui_fps: f64,
+    /// Program frames run per second.
+    pub frames_per_s: f64,
+    /// Program frames per second asked for: the frame rate times the speed (0 when paused).
+    pub target_fps: f64,
+    /// Program frames per second that were due and not run.
+    pub dropped_per_s: f64,
+}
+
+impl Rates {
+    /// Whether the program runs visibly slower than asked: frames were dropped, or fewer
+    /// than 90% of the frames asked for ran. Always false while paused.
+    pub fn behind(&self) -> bool {
+        self.target_fps > 0.0
+            && (self.dropped_per_s > 0.0 || self.frames_per_s < 0.9 * self.target_fps)
+    }
 }
 
 impl std::fmt::Debug for StageView {
@@ -125,6 +158,8 @@ impl StageView {
             held_keys: BTreeSet::new(),
             autofocus: false,
             last_error: None,
+            elapsed: 0.0,
+            history: VecDeque::new(),
         };
         view.use_render_state(render_state);
         view
@@ -264,8 +299,13 @@ impl StageView {
         let t0 = Instant::now();
         // A program may change its own frame rate.
         self.clock.set_fps(game.frame_rate());
-        let frames = self.clock.tick(dt);
-        let output = self.step(game, frames);
+        let tick = self.clock.tick(dt);
+        if tick.skipped_ms > 0.0 {
+            game.skip_time(tick.skipped_ms);
+        }
+        let (output, frames) = self.step(game, tick.frames);
+        let dropped = tick.dropped + (tick.frames - frames);
+        self.record(dt, frames, dropped);
         let step_ms = t0.elapsed().as_secs_f64() * 1000.0;
         let size = crate::fit::physical_size(
             (fit.rect.width(), fit.rect.height()),
@@ -285,17 +325,58 @@ impl StageView {
             let wait = self.clock.until_next_frame();
             ui.ctx().request_repaint_after(Duration::from_secs_f64(wait));
         }
-        StageResponse { response, fit, frames, step_ms, render_ms, inputs, output }
+        StageResponse { response, fit, frames, dropped, step_ms, render_ms, inputs, output }
     }
 
     /// Advances `n` frames now, whatever the clock says (a Step button).
     pub fn step_frames(&mut self, game: &mut dyn Playable, n: u32) -> FrameOutput {
-        self.step(game, n)
+        self.step(game, n).0
     }
 
-    fn step(&mut self, game: &mut dyn Playable, n: u32) -> FrameOutput {
+    /// The rates of the last second.
+    pub fn rates(&self) -> Rates {
+        let (Some(first), Some(last)) = (self.history.front(), self.history.back()) else {
+            return Rates::default();
+        };
+        let span = last.0 - first.0;
+        let target = if self.clock.playing() { self.clock.fps() * self.clock.speed() } else { 0.0 };
+        if span <= 0.0 {
+            return Rates { target_fps: target, ..Rates::default() };
+        }
+        // The first entry opens the window: its frames ran before it.
+        let (frames, dropped) = self
+            .history
+            .iter()
+            .skip(1)
+            .fold((0u64, 0u64), |(f, d), e| (f + u64::from(e.1), d + u64::from(e.2)));
+        Rates {
+            ui_fps: (self.history.len() - 1) as f64 / span,
+            frames_per_s: frames as f64 / span,
+            target_fps: target,
+            dropped_per_s: dropped as f64 / span,
+        }
+    }
+
+    fn record(&mut self, dt: f64, frames: u32, dropped: u32) {
+        if dt.is_finite() && dt > 0.0 {
+            self.elapsed += dt;
+        }
+        let now = self.elapsed;
+        self.history.push_back((now, frames, dropped));
+        while self.history.front().is_some_and(|e| now - e.0 > 1.0) {
+            self.history.pop_front();
+        }
+    }
+
+    /// Runs up to `n` frames, stopping once [`STEP_BUDGET_MS`] is spent; returns what they
+    /// said and how many ran.
+    fn step(&mut self, game: &mut dyn Playable, n: u32) -> (FrameOutput, u32) {
+        let start = Instant::now();
+        let mut ran = 0;
         for i in 0..n {
-            if i + 1 < n {
+            ran += 1;
+            let last = i + 1 == n || start.elapsed().as_secs_f64() * 1000.0 > STEP_BUDGET_MS;
+            if !last {
                 game.advance_frame_with(&mut |_| {});
                 continue;
             }
@@ -311,6 +392,7 @@ impl StageView {
             if !self.redraws.is_empty() {
                 self.texture_frame = None;
             }
+            break;
         }
         let plays = game.take_sound_plays();
         let mut sound_missing = None;
@@ -329,7 +411,7 @@ impl StageView {
         if let Some(last) = errors.last() {
             self.last_error = Some(last.clone());
         }
-        FrameOutput { errors, trace: game.take_trace(), sound_missing }
+        (FrameOutput { errors, trace: game.take_trace(), sound_missing }, ran)
     }
 
     /// While the stage has focus, Tab and the arrows are the program's keys (Esc still hands

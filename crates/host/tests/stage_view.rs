@@ -124,6 +124,38 @@ fn frames_follow_the_clock_not_the_refresh_rate() {
 }
 
 #[test]
+fn real_time_keeps_the_program_clock_on_the_wall_clock_when_refreshes_are_slow() {
+    let ctx = egui::Context::default();
+    let (mut view, mut game) = (StageView::new(None), ball_game());
+    view.clock_mut().set_timing(kinetica_host::clock::Timing::RealTime);
+    frame(&ctx, &mut view, &mut game, 0.0, vec![]);
+    let mut dropped = 0;
+    for _ in 0..4 {
+        let (shown, _) = frame(&ctx, &mut view, &mut game, 0.5, vec![]);
+        dropped += shown.dropped;
+    }
+    // Two refreshes a second: one frame each, and getTimer() still covers the 2 s.
+    assert_eq!((game.state, dropped), (4, 56));
+    assert_eq!(game.stage.get_timer(), 2000);
+    let rates = view.rates();
+    assert!((rates.ui_fps - 2.0).abs() < 1e-9 && (rates.frames_per_s - 2.0).abs() < 1e-9);
+    assert!((rates.dropped_per_s - 28.0).abs() < 1e-9, "{rates:?}");
+    assert!(rates.behind(), "dropping frames is falling behind");
+
+    // Every frame, the same refreshes run up to the cap and the program falls behind.
+    let (mut view, mut game) = (StageView::new(None), ball_game());
+    frame(&ctx, &mut view, &mut game, 0.0, vec![]);
+    frame(&ctx, &mut view, &mut game, 0.5, vec![]);
+    assert_eq!(game.state, 8, "capped at MAX_STEPS_PER_TICK");
+    assert_eq!(game.stage.get_timer(), 266, "the clock counts frames run");
+    for _ in 0..30 {
+        frame(&ctx, &mut view, &mut game, 1.0 / 30.0, vec![]);
+    }
+    let rates = view.rates();
+    assert!((rates.frames_per_s - 30.0).abs() < 1.01 && !rates.behind(), "{rates:?}");
+}
+
+#[test]
 fn the_cpu_stage_is_uploaded_and_painted() {
     let (ctx, mut view, mut game) = (egui::Context::default(), StageView::new(None), ball_game());
     let (_, painted) = frame(&ctx, &mut view, &mut game, 0.1, vec![]);

@@ -488,6 +488,15 @@ impl<S> Stage<S> {
         // Tolerate float noise so 30 frames at 30 fps read exactly 1000.
         (self.clock_ms() + 1e-9).floor() as u64
     }
+    /// Moves the virtual clock on by `ms` milliseconds without running a frame: the time of
+    /// frames a slow host dropped, so `get_timer()` (and timers, and sound positions) follow
+    /// the wall clock as they do in Flash Player when it falls behind. Negative, NaN and
+    /// infinite spans are ignored.
+    pub fn skip_time(&mut self, ms: f64) {
+        if ms.is_finite() && ms > 0.0 {
+            self.clock_base_ms += ms;
+        }
+    }
     /// The next number in [0, 1) from the stage's seeded generator (`Math.random()`).
     pub fn random(&mut self) -> f64 {
         self.rng.next_f64()

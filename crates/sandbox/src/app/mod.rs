@@ -102,6 +102,9 @@ impl Playable for DemoPlay {
     fn frame(&self) -> u64 {
         self.0.frame()
     }
+    fn skip_time(&mut self, ms: f64) {
+        self.0.skip_time(ms);
+    }
     fn render_list(&self) -> RenderList<'_> {
         self.0.render_list()
     }
