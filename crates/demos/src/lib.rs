@@ -17,6 +17,7 @@ pub mod helpers;
 pub mod params;
 pub mod registry;
 pub mod slider;
+pub mod source;
 
 pub use kinetica_core as core;
 pub use params::{Param, ParamSpec, ParamValue, Params};

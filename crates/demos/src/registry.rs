@@ -154,6 +154,10 @@ pub struct DemoInfo {
     pub background: u32,
     /// Frames per second.
     pub frame_rate: f64,
+    /// Whether the demo is about wall-clock time (time-based motion, timers), so a player
+    /// should run it in real time, dropping frames as Flash does when it falls behind,
+    /// rather than stepping every frame.
+    pub real_time: bool,
 }
 
 impl DemoInfo {
@@ -175,7 +179,14 @@ impl DemoInfo {
             height: 400.0,
             background: 0xFFFFFF,
             frame_rate: 30.0,
+            real_time: false,
         }
+    }
+    /// Marks a demo about wall-clock time (see [`DemoInfo::real_time`]).
+    #[must_use]
+    pub const fn real_time(mut self) -> Self {
+        self.real_time = true;
+        self
     }
     /// With the input it reads and a hint.
     #[must_use]

@@ -27,6 +27,17 @@ impl Fit {
         Fit { rect: Rect::from_min_size(min, size), scale }
     }
 
+    /// The stage at `scale` screen points per stage pixel, centred in `area` (it may overflow
+    /// the area). A scale that is not positive and finite fits instead.
+    pub fn at_scale(area: Rect, stage: Vec2, scale: f32) -> Fit {
+        let ok = |v: f32| v.is_finite() && v > 0.0;
+        if !(ok(scale) && ok(stage.x) && ok(stage.y)) {
+            return Fit::new(area, stage);
+        }
+        let size = stage * scale;
+        Fit { rect: Rect::from_min_size(area.center() - size / 2.0, size), scale }
+    }
+
     /// The stage pixel under a screen point (may lie outside the stage).
     pub fn to_stage(&self, screen: Pos2) -> (f64, f64) {
         let local = (screen - self.rect.min) / self.scale;
@@ -94,6 +105,19 @@ mod tests {
         let v =
             Fit::new(Rect::from_min_size(pos2(0.0, 0.0), vec2(100.0, 100.0)), vec2(f32::NAN, 1.0));
         assert_eq!(v.scale, 1.0);
+    }
+
+    #[test]
+    fn a_fixed_scale_centres_the_stage() {
+        let area = Rect::from_min_size(pos2(0.0, 0.0), vec2(1000.0, 800.0));
+        let v = Fit::at_scale(area, vec2(550.0, 400.0), 1.0);
+        assert_eq!((v.rect.min, v.scale), (pos2(225.0, 200.0), 1.0));
+        let v = Fit::at_scale(area, vec2(550.0, 400.0), 2.0);
+        assert_eq!((v.rect.min, v.rect.width()), (pos2(-50.0, 0.0), 1100.0), "may overflow");
+        assert_eq!(
+            Fit::at_scale(area, vec2(550.0, 400.0), f32::NAN),
+            Fit::new(area, vec2(550.0, 400.0))
+        );
     }
 
     #[test]

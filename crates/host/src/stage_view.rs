@@ -86,6 +86,8 @@ pub struct StageView {
     held_keys: BTreeSet<u32>,
     /// Take the keyboard on the first frame (a game's own window) instead of on a click.
     autofocus: bool,
+    /// Screen points per stage pixel, or `None` to fit the space given.
+    zoom: Option<f32>,
     /// The last error, shown by hosts that have no console.
     last_error: Option<String>,
     /// Seconds of wall time this view was shown for (the sum of the spans it was given).
@@ -157,6 +159,7 @@ impl StageView {
             modifiers: Modifiers::NONE,
             held_keys: BTreeSet::new(),
             autofocus: false,
+            zoom: None,
             last_error: None,
             elapsed: 0.0,
             history: VecDeque::new(),
@@ -194,6 +197,17 @@ impl StageView {
     pub fn with_autofocus(mut self, on: bool) -> Self {
         self.autofocus = on;
         self
+    }
+
+    /// Shows the stage at `zoom` screen points per stage pixel (1.0 is 1:1), centred and
+    /// clipped to the space given, or fitted to it for `None` (the default).
+    pub fn set_zoom(&mut self, zoom: Option<f32>) {
+        self.zoom = zoom.filter(|z| z.is_finite() && *z > 0.0);
+    }
+
+    /// The fixed zoom, if one is set.
+    pub fn zoom(&self) -> Option<f32> {
+        self.zoom
     }
 
     /// The stage's egui id (focus, memory).
@@ -279,10 +293,14 @@ impl StageView {
         dt: f64,
     ) -> StageResponse {
         let (w, h) = game.stage_size();
-        let fit = Fit::new(ui.available_rect_before_wrap(), vec2(w as f32, h as f32));
+        let (area, stage) = (ui.available_rect_before_wrap(), vec2(w as f32, h as f32));
+        let fit = match self.zoom {
+            Some(z) => Fit::at_scale(area, stage, z),
+            None => Fit::new(area, stage),
+        };
         // Before the stage registers for focus: egui moves focus on Tab as widgets register.
         self.keep_keys(ui);
-        let response = ui.interact(fit.rect, self.id, Sense::click_and_drag());
+        let response = ui.interact(fit.rect.intersect(area), self.id, Sense::click_and_drag());
         if response.clicked() || response.drag_started() || self.autofocus {
             if !response.has_focus() {
                 response.request_focus();
@@ -313,7 +331,7 @@ impl StageView {
         );
         let (render_ms, texture) = self.refresh(ui.ctx(), game, size);
 
-        let painter = ui.painter_at(fit.rect.expand(2.0));
+        let painter = ui.painter_at(fit.rect.expand(2.0).intersect(area));
         if let Some(t) = texture {
             let uv = Rect::from_min_max(pos2(0.0, 0.0), pos2(1.0, 1.0));
             painter.image(t, fit.rect, uv, Color32::WHITE);

@@ -136,6 +136,7 @@ where
                 seed: cli.seed,
                 quit_after_frames: cli.quit_after_frames,
                 smoke_log: cli.smoke_log,
+                settings: crate::app::settings::default_path(),
             }))
         }
         Some(Command::List { long }) => {

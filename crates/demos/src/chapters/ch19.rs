@@ -51,6 +51,7 @@ impl BookDemo for TimeBased {
         19,
         "Runs at 10 fps (adjustable): bouncing ball with velocity in px/s",
     )
+    .real_time()
     .frame_rate(10.0);
     type Params = TimeBasedParams;
 
@@ -116,6 +117,7 @@ impl BookDemo for Timer2 {
         19,
         "At 1 fps, a 20 ms timer moves the ball in jumps",
     )
+    .real_time()
     .frame_rate(1.0);
     type Params = Timer2Params;
 
@@ -151,6 +153,7 @@ impl Variant for Timer2UpdateAfterEvent {
         19,
         "Timer2 with updateAfterEvent: smoother, but still slow",
     )
+    .real_time()
     .frame_rate(1.0);
     const PARAMS: Timer2Params = Timer2Params { update_after_event: true, ..Timer2Params::BOOK };
 }
@@ -168,6 +171,7 @@ impl Variant for TimeBasedGravity {
         19,
         "TimeBased plus gravity 450 px/s², applied per elapsed time",
     )
+    .real_time()
     .frame_rate(10.0);
     const PARAMS: TimeBasedParams = TimeBasedParams { gravity: 450.0, ..TimeBasedParams::BOOK };
 }
@@ -493,7 +497,8 @@ impl BookDemo for Timer1 {
         "Timer1",
         19,
         "Console only: a Timer traces \"timer!\" on each tick",
-    );
+    )
+    .real_time();
     type Params = Timer1Params;
 
     fn new(stage: &mut Stage<Self>, p: Timer1Params) -> DemoResult<Self> {
@@ -518,7 +523,8 @@ impl Variant for Timer1RepeatCount {
         "Timer1RepeatCount",
         19,
         "Console only: Timer(1000, 5), five ticks one second apart",
-    );
+    )
+    .real_time();
     const PARAMS: Timer1Params = Timer1Params { delay: 1000.0, repeat: 5 };
 }
 

@@ -1,50 +1,59 @@
-//! The desktop app: the catalog on the left, the stage in the centre, parameters, time
-//! controls, trace and overlays on the right, the frame-time graph at the bottom.
+//! The desktop app: the catalog on the left, the stage in the centre, the demo's controls
+//! (or its code) on the right, the frame-time graph and the status bar at the bottom.
 //!
 //! The stage is kinetica-host's [`StageView`] widget (input mapping, the fixed-step clock,
 //! the GPU backend on eframe's device with the CPU fallback); this module adds the app's own
-//! state (the catalog search, console, overlays and graph) and the smoke-test probe
-//! ([`probe`]).
+//! state (catalog, console, overlays, graph, recording) and the smoke-test probe
+//! ([`probe`]). Buttons and shortcuts queue an [`Action`] that runs once the frame is laid
+//! out, so every readout of a frame shows the same state.
 
+mod catalog;
+mod code;
+mod console;
+mod controls;
 mod graph;
+mod help;
 pub mod overlay;
 pub mod probe;
+mod record;
+pub mod settings;
 
 use crate::error::CliError;
-use eframe::egui::{
-    self, Color32, Key, Rect, Sense, Stroke, StrokeKind, ViewportCommand, pos2, vec2,
-};
+use eframe::egui::{self, Color32, Rect, RichText, Stroke, StrokeKind, ViewportCommand, vec2};
 use graph::{FrameTimes, Sample};
+use help::Command;
 use kinetica_core::render_list::RenderList;
 use kinetica_core::sound::{SoundLibrary, SoundPlay};
 use kinetica_core::stage::RawInput;
 use kinetica_demos::{self as demos, DemoEntry, Overlay, RunningDemo};
-use kinetica_host::clock::SPEED_RANGE;
-use kinetica_host::{Fit, FrameOutput, Playable, StageView};
+use kinetica_host::{Fit, FrameOutput, Playable, StageView, Timing};
 use probe::{ProbeFrame, SmokeProbe};
-use std::collections::VecDeque;
 use std::path::PathBuf;
-
-/// Trace lines kept in the console.
-const TRACE_LINES: usize = 500;
+use std::time::Instant;
 
 /// How the app starts.
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
 pub struct AppOptions {
-    /// The demo shown first (the catalog's first when `None`).
+    /// The demo shown first (the one last used, or the catalog's first, when `None`).
     pub demo: Option<String>,
     /// The seed demos start with.
     pub seed: u64,
-    /// Close the window after this many demo frames.
+    /// Close the window after this many demo frames, and print the measured rates.
     pub quit_after_frames: Option<u64>,
     /// A file that gets the stage's window rectangle and input counts, rewritten as they
     /// change, for scripted tests of the real window.
     pub smoke_log: Option<PathBuf>,
+    /// Where the demo last used is remembered ([`settings::default_path`]); `None` forgets.
+    pub settings: Option<PathBuf>,
 }
 
 /// The message printed when there is no display to open a window on.
 pub const NO_DISPLAY: &str = "no display found (DISPLAY and WAYLAND_DISPLAY are unset); render \
      headlessly instead: kinetica-sandbox render ID --frames N --out FILE.png";
+
+/// Most demo frames the app runs in one window refresh: enough for 4× speed at 30 fps on a
+/// display refreshing 4 times a second; the stage's time budget stops it earlier.
+const MAX_STEPS: u32 = 32;
 
 /// Opens the window and runs until it closes.
 ///
@@ -53,11 +62,13 @@ pub const NO_DISPLAY: &str = "no display found (DISPLAY and WAYLAND_DISPLAY are 
 /// graphics context cannot be created.
 pub fn open(options: AppOptions) -> Result<(), CliError> {
     kinetica_host::check_display().map_err(|_| CliError::failure(NO_DISPLAY))?;
+    let remembered = options.settings.as_deref().and_then(settings::last_demo);
     let entry = match options.demo.as_deref() {
         Some(id) => crate::headless::find_demo(id)?,
-        None => {
-            demos::catalog().first().ok_or_else(|| CliError::failure("the catalog is empty"))?
-        }
+        None => remembered.and_then(|id| demos::find(&id)).map_or_else(
+            || demos::catalog().first().ok_or_else(|| CliError::failure("the catalog is empty")),
+            Ok,
+        )?,
     };
     let demo = crate::headless::start_demo(entry, options.seed)?;
     let native = eframe::NativeOptions {
@@ -129,36 +140,79 @@ impl Playable for DemoPlay {
     }
 }
 
-/// The app's own state around the stage: the catalog search, the console, the overlays,
-/// the frame-time graph and the status message.
+/// What a button or a shortcut asks for; run once the frame is laid out.
+#[derive(Debug, Clone, Copy)]
+enum Action {
+    Open(&'static DemoEntry),
+    TogglePlay,
+    Step,
+    Reset,
+    RestoreDefaults,
+    SetParam(&'static str, f64),
+    SetTiming(Timing),
+    Screenshot,
+    ToggleRecord,
+    SaveTrace,
+    TogglePresentation,
+    Zoom(Option<f32>),
+    ZoomBy(f32),
+    ToggleHelp,
+    Search,
+    Quit,
+}
+
+/// The right-hand panel's tabs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+enum Tab {
+    #[default]
+    Controls,
+    Code,
+}
+
+/// The app's own state around the stage.
 #[derive(Debug)]
 struct UiState {
-    search: String,
-    trace: VecDeque<String>,
+    catalog: catalog::Catalog,
+    console: console::Console,
+    tab: Tab,
     show_bounds: bool,
     show_velocity: bool,
     times: FrameTimes,
     message: String,
-    /// Where the screenshot button saves (the current directory).
-    screenshot_dir: PathBuf,
+    /// Where screenshots, recordings and saved traces go (the current directory).
+    out_dir: PathBuf,
+    recording: Option<record::Recording>,
+    presentation: bool,
+    help: bool,
+    /// Inputs that reached the stage while paused (they wait for the next frame).
+    waiting_inputs: usize,
+    /// Put the keyboard in the search box on the next frame.
+    focus_search: bool,
 }
 
 impl UiState {
     fn new() -> Self {
         UiState {
-            search: String::new(),
-            trace: VecDeque::new(),
+            catalog: catalog::Catalog { scroll_to_open: true, ..Default::default() },
+            console: console::Console::default(),
+            tab: Tab::Controls,
             show_bounds: false,
             show_velocity: true,
             times: FrameTimes::new(),
             message: String::new(),
-            screenshot_dir: PathBuf::from("."),
+            out_dir: PathBuf::from("."),
+            recording: None,
+            presentation: false,
+            help: false,
+            waiting_inputs: 0,
+            focus_search: false,
         }
     }
 
-    /// Takes what the demo's frames said: trace and errors into the console, the last error
-    /// and the missing audio device into the status bar.
-    fn take(&mut self, out: FrameOutput) {
+    /// Takes what the demo's frames said (the frame they ended on is `frame`): trace and
+    /// errors into the console, the last error and the missing audio device into the
+    /// status bar.
+    fn take(&mut self, frame: u64, out: FrameOutput) {
         if let Some(s) = out.sound_missing {
             self.message = s;
         }
@@ -167,10 +221,7 @@ impl UiState {
         }
         let errors = out.errors.into_iter().map(|e| format!("error: {e}"));
         for line in out.trace.into_iter().chain(errors) {
-            if self.trace.len() == TRACE_LINES {
-                self.trace.pop_front();
-            }
-            self.trace.push_back(line);
+            self.console.push(frame, line);
         }
     }
 }
@@ -184,39 +235,69 @@ struct SandboxApp {
     view: StageView,
     ui: UiState,
     probe: SmokeProbe,
+    /// Actions asked for during this frame.
+    pending: Vec<Action>,
     /// What draws the UI, from the adapter, and whether that is a software fallback.
     adapter: String,
     software: bool,
     frames_run: u64,
+    ui_frames: u64,
+    started: Instant,
     quit_after_frames: Option<u64>,
-    last_tick: Option<std::time::Instant>,
+    settings: Option<PathBuf>,
+    last_tick: Option<Instant>,
+    /// The stage pixel under the pointer, for the readout.
+    pointer: Option<(f64, f64)>,
 }
 
 impl SandboxApp {
     fn new(
         entry: &'static DemoEntry,
         demo: Box<dyn RunningDemo>,
-        view: StageView,
+        mut view: StageView,
         options: AppOptions,
         adapter: String,
         software: bool,
     ) -> Self {
-        SandboxApp {
+        view.clock_mut().set_max_steps(MAX_STEPS);
+        let mut app = SandboxApp {
             entry,
             demo: DemoPlay(demo),
             seed: options.seed,
             view,
             ui: UiState::new(),
             probe: SmokeProbe::new(options.smoke_log),
+            pending: Vec::new(),
             adapter,
             software,
             frames_run: 0,
+            ui_frames: 0,
+            started: Instant::now(),
             quit_after_frames: options.quit_after_frames,
+            settings: options.settings,
             last_tick: None,
+            pointer: None,
+        };
+        app.opened();
+        app
+    }
+
+    /// What opening a demo sets: it plays, on the timing its kind wants.
+    fn opened(&mut self) {
+        let clock = self.view.clock_mut();
+        clock.set_playing(true);
+        clock.set_timing(if self.entry.info.real_time {
+            Timing::RealTime
+        } else {
+            Timing::EveryFrame
+        });
+        if let Some(path) = &self.settings {
+            settings::save_last_demo(path, self.entry.info.id);
         }
     }
 
-    /// Starts `entry` (or restarts the current demo) with the current seed.
+    /// Starts `entry` (or restarts the current demo) with the current seed. A newly opened
+    /// demo plays, whatever the last one was doing.
     fn switch_to(&mut self, entry: &'static DemoEntry) {
         let demo = match entry.create(self.seed) {
             Ok(d) => d,
@@ -228,193 +309,229 @@ impl SandboxApp {
         self.entry = entry;
         self.demo = DemoPlay(demo);
         self.view.restart();
-        self.ui.trace.clear();
+        self.ui.console.clear();
+        self.ui.waiting_inputs = 0;
+        self.opened();
         self.ui.message = format!("opened {}", entry.info.id);
     }
 
     fn reset(&mut self) {
         self.view.restart();
-        self.ui.trace.clear();
+        self.ui.console.clear();
+        self.ui.waiting_inputs = 0;
         self.ui.message = match self.demo.0.reset(self.seed) {
-            Ok(()) => format!("reset with seed {}", self.seed),
+            Ok(()) => format!("reset with seed {}, parameters kept", self.seed),
             Err(e) => e.to_string(),
         };
     }
 
+    /// Puts every parameter back to the value the book (or the variant) gives it, then
+    /// restarts.
+    fn restore_defaults(&mut self) {
+        for spec in self.demo.0.params() {
+            if let Some(v) = self.demo.0.param_default(spec.name)
+                && self.demo.0.param(spec.name) != Some(v)
+                && let Err(e) = self.demo.0.set_param(spec.name, v)
+            {
+                self.ui.message = e.to_string();
+                return;
+            }
+        }
+        self.reset();
+        self.ui.message =
+            format!("restored the book's parameters and reset with seed {}", self.seed);
+    }
+
+    fn set_param(&mut self, name: &'static str, v: f64) {
+        let restarts = self.demo.0.params().iter().any(|p| p.name == name && p.restarts);
+        // A restarting parameter rebuilds the stage, maybe at the same frame number.
+        self.view.invalidate();
+        match self.demo.0.set_param(name, v) {
+            Ok(()) if restarts => {
+                self.view.restart();
+                self.ui.message = format!("{name} = {v}: the demo restarted with it");
+            }
+            Ok(()) => {}
+            Err(e) => self.ui.message = e.to_string(),
+        }
+    }
+
     fn screenshot(&mut self) {
         let name = format!("kinetica-{}-frame{}.png", self.entry.info.id, self.demo.frame());
-        let path = self.ui.screenshot_dir.join(name);
+        let path = self.ui.out_dir.join(name);
         self.ui.message = match self.view.render_image(&self.demo.render_list()) {
             Ok(img) => match img.save(&path) {
-                Ok(()) => format!("saved {}", path.display()),
+                Ok(()) => format!("screenshot saved to {}", path.display()),
                 Err(e) => format!("cannot save {}: {e}", path.display()),
             },
             Err(e) => format!("cannot render: {e}"),
         };
     }
 
-    fn catalog_panel(&mut self, ui: &mut egui::Ui) {
-        ui.heading("Demos");
-        ui.add(egui::TextEdit::singleline(&mut self.ui.search).hint_text("search"));
-        ui.separator();
-        let needle = self.ui.search.to_lowercase();
-        let mut chosen = None;
-        egui::ScrollArea::vertical().show(ui, |ui| {
-            let mut chapter = None;
-            for entry in demos::catalog() {
-                let i = &entry.info;
-                let hay = format!("{} {} {}", i.id, i.name, i.description).to_lowercase();
-                if !needle.is_empty() && !hay.contains(&needle) {
-                    continue;
-                }
-                if chapter != Some(i.chapter) {
-                    chapter = Some(i.chapter);
-                    ui.add_space(4.0);
-                    ui.strong(format!("Chapter {}", i.chapter));
-                }
-                let selected = std::ptr::eq(entry, self.entry);
-                if ui.selectable_label(selected, i.name).on_hover_text(i.description).clicked() {
-                    chosen = Some(entry);
-                }
+    fn toggle_record(&mut self) {
+        match self.ui.recording.take() {
+            Some(r) => {
+                self.ui.message = match r.finish() {
+                    Ok((path, n)) => format!("recorded {n} frames to {}", path.display()),
+                    Err(e) => e,
+                };
             }
-        });
-        if let Some(entry) = chosen {
-            self.switch_to(entry);
+            None => {
+                let name =
+                    format!("kinetica-{}-frame{}.gif", self.entry.info.id, self.demo.frame());
+                let path = self.ui.out_dir.join(name);
+                self.ui.message = format!("recording to {} (press again to stop)", path.display());
+                self.ui.recording = Some(record::Recording::new(path, self.view.clock().fps()));
+            }
         }
     }
 
-    fn controls_panel(&mut self, ui: &mut egui::Ui) {
-        let info = self.demo.0.info();
-        ui.heading(info.name);
-        ui.label(info.description);
-        if !info.input_hint.is_empty() {
-            ui.label(egui::RichText::new(info.input_hint).italics());
-        }
-        ui.separator();
+    fn save_trace(&mut self) {
+        let path = self.ui.out_dir.join(format!("kinetica-{}-trace.txt", self.entry.info.id));
+        self.ui.message = match self.ui.console.save(&path) {
+            Ok(()) => format!("trace saved to {}", path.display()),
+            Err(e) => format!("cannot save {}: {e}", path.display()),
+        };
+    }
 
-        ui.strong("Time");
-        ui.horizontal(|ui| {
-            let playing = self.view.clock().playing();
-            if ui.button(if playing { "Pause" } else { "Play" }).clicked() {
+    fn apply(&mut self, ctx: &egui::Context, action: Action) {
+        match action {
+            Action::Open(entry) => self.switch_to(entry),
+            Action::TogglePlay => {
+                let playing = self.view.clock().playing();
                 self.view.clock_mut().set_playing(!playing);
+                self.ui.message = if playing { "paused".into() } else { "playing".into() };
             }
-            if ui.add_enabled(!playing, egui::Button::new("Step")).clicked() {
+            Action::Step => {
+                self.view.clock_mut().set_playing(false);
                 let out = self.view.step_frames(&mut self.demo, 1);
                 self.frames_run += 1;
-                self.ui.take(out);
+                self.ui.waiting_inputs = 0;
+                self.ui.take(self.demo.frame(), out);
             }
-        });
-        let mut speed = self.view.clock().speed();
-        let slider = egui::Slider::new(&mut speed, SPEED_RANGE).logarithmic(true).text("speed ×");
-        if ui.add(slider).changed() {
-            self.view.clock_mut().set_speed(speed);
-        }
-        ui.horizontal(|ui| {
-            ui.label("seed");
-            ui.add(egui::DragValue::new(&mut self.seed));
-            if ui.button("Reset").clicked() {
-                self.reset();
+            Action::Reset => self.reset(),
+            Action::RestoreDefaults => self.restore_defaults(),
+            Action::SetParam(name, v) => self.set_param(name, v),
+            Action::SetTiming(t) => {
+                self.view.clock_mut().set_timing(t);
+                self.ui.message = match t {
+                    Timing::EveryFrame => "timing: every frame (deterministic)".into(),
+                    Timing::RealTime => "timing: real time, dropping late frames as Flash".into(),
+                };
             }
-        });
-        ui.label(format!("frame {} at {} fps", self.demo.frame(), self.view.clock().fps()));
-        ui.separator();
-
-        ui.strong("Parameters");
-        let params = self.demo.0.params();
-        if params.is_empty() {
-            ui.label("none");
-        }
-        for spec in params {
-            let Some(mut v) = self.demo.0.param(spec.name) else { continue };
-            // The label goes above the slider so long labels wrap instead of widening the panel.
-            ui.add(egui::Label::new(spec.label).wrap());
-            let mut slider = egui::Slider::new(&mut v, spec.min..=spec.max);
-            if spec.step > 0.0 {
-                slider = slider.step_by(spec.step).fixed_decimals(decimals(spec.step));
-            }
-            if ui.add(slider).changed() {
-                // A restarting parameter rebuilds the stage, maybe at the same frame number.
-                self.view.invalidate();
-                if let Err(e) = self.demo.0.set_param(spec.name, v) {
-                    self.ui.message = e.to_string();
+            Action::Screenshot => self.screenshot(),
+            Action::ToggleRecord => self.toggle_record(),
+            Action::SaveTrace => self.save_trace(),
+            Action::TogglePresentation => {
+                self.ui.presentation = !self.ui.presentation;
+                if !self.ui.presentation {
+                    self.view.set_zoom(None);
                 }
             }
-        }
-        ui.separator();
-
-        ui.strong("Overlays");
-        ui.checkbox(&mut self.ui.show_bounds, "bounds boxes");
-        ui.checkbox(&mut self.ui.show_velocity, "velocity vectors and guides");
-        if ui.button("Screenshot").clicked() {
-            self.screenshot();
-        }
-        ui.separator();
-
-        ui.horizontal(|ui| {
-            ui.strong("Trace");
-            if ui.small_button("clear").clicked() {
-                self.ui.trace.clear();
+            Action::Zoom(z) => self.view.set_zoom(z),
+            Action::ZoomBy(k) => {
+                let now = self.view.zoom().unwrap_or(1.0);
+                self.view.set_zoom(Some((now * k).clamp(0.25, 8.0)));
             }
-        });
-        egui::ScrollArea::vertical().stick_to_bottom(true).auto_shrink([false, false]).show(
-            ui,
-            |ui| {
-                for line in &self.ui.trace {
-                    ui.monospace(line);
-                }
-            },
-        );
+            Action::ToggleHelp => self.ui.help = !self.ui.help,
+            Action::Search => {
+                self.ui.presentation = false;
+                self.ui.focus_search = true;
+            }
+            Action::Quit => ctx.send_viewport_cmd(ViewportCommand::Close),
+        }
+    }
+
+    fn shortcuts(&mut self, ctx: &egui::Context) {
+        let free = ctx.memory(|m| m.focused().is_none());
+        for c in help::read(ctx, free) {
+            self.pending.push(match c {
+                Command::TogglePlay => Action::TogglePlay,
+                Command::Step => Action::Step,
+                Command::Reset => Action::Reset,
+                Command::RestoreDefaults => Action::RestoreDefaults,
+                Command::TogglePresentation => Action::TogglePresentation,
+                Command::ZoomFit => Action::Zoom(None),
+                Command::ZoomOne => Action::Zoom(Some(1.0 / ctx.pixels_per_point())),
+                Command::ZoomIn => Action::ZoomBy(1.25),
+                Command::ZoomOut => Action::ZoomBy(0.8),
+                Command::ToggleHelp => Action::ToggleHelp,
+                Command::Screenshot => Action::Screenshot,
+                Command::ToggleRecord => Action::ToggleRecord,
+                Command::Search => Action::Search,
+                Command::Quit => Action::Quit,
+            });
+        }
     }
 
     fn graph_panel(&self, ui: &mut egui::Ui) {
         let mean = self.ui.times.mean();
-        ui.horizontal(|ui| {
+        let rates = self.view.rates();
+        ui.horizontal_wrapped(|ui| {
             ui.label(format!(
-                "frame {:.1} ms   demo step {:.2} ms   stage render {:.2} ms",
-                mean.frame_ms, mean.step_ms, mean.render_ms
+                "UI {:.1} fps, {:.1} ms work a frame   demo {:.1}/{:.1} fps, steps {:.2} ms   stage render {:.2} ms",
+                rates.ui_fps, mean.ui_ms, rates.frames_per_s, rates.target_fps, mean.step_ms, mean.render_ms
             ));
+            for (name, [r, g, b]) in graph::SERIES {
+                ui.colored_label(Color32::from_rgb(r, g, b), format!("— {name}"));
+            }
         });
-        let (rect, _) = ui.allocate_exact_size(vec2(ui.available_width(), 48.0), Sense::hover());
-        let painter = ui.painter_at(rect);
-        painter.rect_filled(rect, 2.0, ui.visuals().extreme_bg_color);
-        let top = self.ui.times.ceiling_ms();
-        let n = self.ui.times.samples().len().max(2) as f32;
-        let point = |i: usize, ms: f64| {
-            let x = rect.left() + rect.width() * (i as f32 / (n - 1.0));
-            pos2(x, rect.bottom() - rect.height() * (ms / top) as f32)
-        };
-        // A guide at the demo's frame interval.
+        let (rect, _) =
+            ui.allocate_exact_size(vec2(ui.available_width(), 56.0), egui::Sense::hover());
         let budget = 1000.0 / (self.view.clock().fps() * self.view.clock().speed());
-        if budget < top {
-            let y = point(0, budget).y;
-            painter.hline(rect.x_range(), y, Stroke::new(1.0, Color32::from_gray(90)));
-        }
-        let frame: Vec<_> =
-            self.ui.times.samples().enumerate().map(|(i, s)| point(i, s.frame_ms)).collect();
-        let work: Vec<_> = self
-            .ui
-            .times
-            .samples()
-            .enumerate()
-            .map(|(i, s)| point(i, s.step_ms + s.render_ms))
-            .collect();
-        painter.line(frame, Stroke::new(1.0, Color32::LIGHT_BLUE));
-        painter.line(work, Stroke::new(1.0, Color32::from_rgb(255, 160, 60)));
+        graph::paint(&self.ui.times, ui, rect, budget);
     }
 
     fn status_bar(&self, ui: &mut egui::Ui) {
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
+            let rates = self.view.rates();
+            ui.label(format!("{} · frame {}", self.entry.info.id, self.demo.frame()));
+            ui.separator();
+            let playing = self.view.clock().playing();
+            ui.label(if playing {
+                format!(
+                    "demo {:.1} of {:.1} fps · UI {:.1} fps",
+                    rates.frames_per_s, rates.target_fps, rates.ui_fps
+                )
+            } else {
+                format!("paused · UI {:.1} fps", rates.ui_fps)
+            });
+            if rates.behind() {
+                ui.colored_label(Color32::from_rgb(230, 90, 60), "can't keep up")
+                    .on_hover_text(controls::behind_text(&rates, self.view.clock().timing()));
+            }
+            ui.label(match self.view.clock().timing() {
+                Timing::EveryFrame => "every frame",
+                Timing::RealTime => "real time",
+            });
+            if let Some((x, y)) = self.pointer {
+                ui.separator();
+                ui.monospace(format!("x {x:7.1} y {y:7.1}"));
+            }
+            ui.separator();
             let ui_on = if self.software {
                 format!("UI on {} (software rasteriser, no hardware GPU)", self.adapter)
             } else {
                 format!("UI on {}", self.adapter)
             };
-            ui.label(format!("{ui_on}; {}", self.view.backend_line()));
-            ui.separator();
-            ui.label(format!("{} · frame {}", self.entry.info.id, self.demo.frame()));
+            ui.label(RichText::new(format!("{ui_on}; {}", self.view.backend_line())).weak());
             if ui.memory(|m| m.has_focus(self.view.id())) {
                 ui.separator();
                 ui.label("keys go to the stage (Esc returns them)");
+            }
+            if self.ui.waiting_inputs > 0 && !playing {
+                ui.separator();
+                ui.label(format!(
+                    "paused: {} input(s) wait for the next frame (Step or Play)",
+                    self.ui.waiting_inputs
+                ));
+            }
+            if let Some(r) = &self.ui.recording {
+                ui.separator();
+                ui.colored_label(
+                    Color32::from_rgb(230, 60, 60),
+                    format!("● recording {} frames", r.len()),
+                );
             }
             if !self.ui.message.is_empty() {
                 ui.separator();
@@ -428,7 +545,19 @@ impl SandboxApp {
         let shown = self.view.show_dt(ui, &mut self.demo, dt);
         self.frames_run += u64::from(shown.frames);
         self.probe.count(&shown.inputs);
-        self.ui.take(shown.output);
+        if !self.view.clock().playing() {
+            self.ui.waiting_inputs += shown.inputs.len();
+        } else if shown.frames > 0 {
+            self.ui.waiting_inputs = 0;
+        }
+        self.ui.take(self.demo.frame(), shown.output);
+        if shown.frames > 0 && self.ui.recording.is_some() {
+            let img = self.view.render_image(&self.demo.render_list());
+            if let (Some(r), Ok(img)) = (&mut self.ui.recording, img) {
+                r.push(img, shown.frames);
+            }
+        }
+        self.pointer = shown.response.hover_pos().map(|p| shown.fit.to_stage(p));
         self.paint_overlays(&ui.painter_at(shown.fit.rect), &shown.fit);
         let (r, ppp) = (shown.fit.rect, ui.ctx().pixels_per_point());
         self.probe.stage_px = [
@@ -486,11 +615,29 @@ impl SandboxApp {
             backend: &self.view.backend_line(),
         });
     }
+
+    /// The line a scripted run prints when it closes the window: the measured rates.
+    fn rates_line(&self) -> String {
+        let secs = self.started.elapsed().as_secs_f64().max(1e-9);
+        format!(
+            "sandbox: {} ran {} frames in {:.1} s: demo {:.1} fps (set {:.0} × {:.2}), UI {} frames \
+             = {:.1} fps; {}",
+            self.entry.info.id,
+            self.frames_run,
+            secs,
+            self.frames_run as f64 / secs,
+            self.view.clock().fps(),
+            self.view.clock().speed(),
+            self.ui_frames,
+            self.ui_frames as f64 / secs,
+            self.view.backend_line()
+        )
+    }
 }
 
 impl eframe::App for SandboxApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
-        let now = std::time::Instant::now();
+        let now = Instant::now();
         let dt = self.last_tick.map_or(0.0, |t| (now - t).as_secs_f64());
         self.last_tick = Some(now);
         self.show(ui, dt);
@@ -500,17 +647,43 @@ impl eframe::App for SandboxApp {
 impl SandboxApp {
     /// One UI frame, `dt` seconds of wall time after the previous one.
     fn show(&mut self, ui: &mut egui::Ui, dt: f64) {
-        let quit = ui.input(|i| i.modifiers.command && i.key_pressed(Key::Q));
-        egui::Panel::bottom("status").show(ui, |ui| self.status_bar(ui));
-        egui::Panel::bottom("graph").resizable(false).show(ui, |ui| self.graph_panel(ui));
-        egui::Panel::left("catalog").default_size(220.0).show(ui, |ui| self.catalog_panel(ui));
-        egui::Panel::right("controls").default_size(300.0).show(ui, |ui| self.controls_panel(ui));
-        let (step_ms, render_ms) =
-            egui::CentralPanel::default().show(ui, |ui| self.stage_panel(ui, dt)).inner;
-        self.ui.times.push(Sample { frame_ms: dt * 1000.0, step_ms, render_ms });
+        let t0 = Instant::now();
+        self.ui_frames += 1;
+        self.shortcuts(ui.ctx());
+        let timings = if self.ui.presentation {
+            let frame = egui::Frame::NONE.fill(Color32::from_gray(24));
+            egui::CentralPanel::default().frame(frame).show(ui, |ui| self.stage_panel(ui, dt)).inner
+        } else {
+            egui::Panel::bottom("status").show(ui, |ui| self.status_bar(ui));
+            egui::Panel::bottom("graph").resizable(false).show(ui, |ui| self.graph_panel(ui));
+            egui::Panel::left("catalog").default_size(240.0).show(ui, |ui| {
+                if std::mem::take(&mut self.ui.focus_search) {
+                    ui.memory_mut(|m| m.request_focus(catalog::search_id()));
+                }
+                if let Some(e) = self.ui.catalog.show(ui, self.entry) {
+                    self.pending.push(Action::Open(e));
+                }
+            });
+            egui::Panel::right("controls").default_size(320.0).show(ui, |ui| self.side_panel(ui));
+            egui::CentralPanel::default().show(ui, |ui| self.stage_panel(ui, dt)).inner
+        };
+        if self.ui.help && !help::show(ui.ctx()) {
+            self.ui.help = false;
+        }
+        let actions = std::mem::take(&mut self.pending);
+        if !actions.is_empty() {
+            ui.ctx().request_repaint();
+        }
+        for a in actions {
+            self.apply(ui.ctx(), a);
+        }
+        let (step_ms, render_ms) = timings;
+        let ui_ms = t0.elapsed().as_secs_f64() * 1000.0;
+        self.ui.times.push(Sample { ui_ms, step_ms, render_ms });
         self.write_probe();
-        let done = self.quit_after_frames.is_some_and(|n| self.frames_run >= n);
-        if quit || done {
+        if self.quit_after_frames.is_some_and(|n| self.frames_run >= n) {
+            println!("{}", self.rates_line());
+            self.quit_after_frames = None;
             ui.ctx().send_viewport_cmd(ViewportCommand::Close);
         }
     }
