@@ -158,7 +158,7 @@ fn spray_paint_one_frame() {
     let mut stage: Stage = Stage::new(550.0, 400.0);
     stage.set_seed(92);
     let bmp = stage.create_bitmap_from(BitmapData::new(550, 400, true, 0).unwrap());
-    let key = stage.get(bmp).unwrap().bitmap().unwrap().key;
+    let key = stage.get(bmp).unwrap().bitmap().unwrap().id;
     let spray = |stage: &mut Stage, mx: f64, my: f64| {
         for _ in 0..50 {
             let angle = stage.random() * std::f64::consts::TAU;

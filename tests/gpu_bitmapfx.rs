@@ -27,7 +27,7 @@ fn spray_paint_uploads_only_the_sprayed_region() {
     let bmp = stage.create_bitmap_from(BitmapData::new(550, 400, true, 0).unwrap());
     let root = stage.root();
     stage.add_child(root, bmp).unwrap();
-    let key = stage.get(bmp).unwrap().bitmap().unwrap().key;
+    let key = stage.get(bmp).unwrap().bitmap().unwrap().id;
     let first = r.render(&stage.render_list()).unwrap();
     assert_eq!(r.texels_uploaded_last_frame(), 550 * 400, "first frame uploads it whole");
     same_as_cpu(&stage, &first);
@@ -140,7 +140,7 @@ fn filtered_sprites_match_the_cpu_backend() {
 
 #[test]
 fn one_renderer_keeps_stages_apart() {
-    // Two stages whose bitmap keys, versions and object ids coincide.
+    // Two stages whose bitmap versions and object ids coincide.
     let Some(mut r) = gpu() else { return };
     let make = |color: u32, text: &str| {
         let mut stage: Stage = Stage::new(60.0, 40.0);

@@ -112,7 +112,7 @@ fn every_golden_scene_matches_the_cpu_backend() {
         ));
         let g = o.graphics_mut();
         let m = kinetica::Matrix::scaling(12.0, 12.0);
-        g.begin_bitmap_fill(kinetica::graphics::BitmapId(key), Some(m), false, true);
+        g.begin_bitmap_fill(key, Some(m), false, true);
         g.draw_rect(-70.0, -50.0, 140.0, 100.0);
         g.end_fill();
         let list = stage.render_list();

@@ -8,8 +8,8 @@ use kinetica::filters::{
     GradientBevelFilter, GradientGlowFilter, IDENTITY_COLOR_MATRIX, channel, stops_from_arrays,
 };
 use kinetica::graphics::{
-    BitmapId, CapsStyle, FillRule, GradientOptions, GradientType, GraphicsPathCommand,
-    InterpolationMethod, JointStyle, LineScaleMode, LineStyle, SpreadMethod,
+    CapsStyle, FillRule, GradientOptions, GradientType, GraphicsPathCommand, InterpolationMethod,
+    JointStyle, LineScaleMode, LineStyle, SpreadMethod,
 };
 use kinetica::render::Tolerance;
 use kinetica::stage::StageQuality;
@@ -547,7 +547,7 @@ pub fn bitmaps() -> Stage {
     let key = st.bitmaps_mut().insert(checker());
     let s = sprite(&mut st, 190.0, 70.0);
     let g = gfx(&mut st, s);
-    g.begin_bitmap_fill(BitmapId(key), Some(Matrix::scaling(2.0, 2.0)), true, false);
+    g.begin_bitmap_fill(key, Some(Matrix::scaling(2.0, 2.0)), true, false);
     g.draw_circle(0.0, 0.0, 55.0);
     g.end_fill();
     st

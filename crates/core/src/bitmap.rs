@@ -1,5 +1,5 @@
 //! Bitmap pixels: `BitmapData` (Flash's `flash.display.BitmapData`) and the library that
-//! owns them, which `Bitmap` display objects and bitmap fills refer to by key.
+//! owns them, which `Bitmap` display objects and bitmap fills refer to by [`BitmapId`].
 
 mod noise;
 mod ops;
@@ -10,6 +10,20 @@ pub use ops::{PixelRect, ThresholdOp, blend_over};
 use crate::geom::Rectangle;
 use std::collections::HashMap;
 use std::fmt;
+
+/// Names one BitmapData in a [`BitmapLibrary`]: the handle a `Bitmap` object
+/// ([`BitmapRef::id`](crate::display::BitmapRef::id)), a bitmap fill
+/// ([`BitmapFill::bitmap`](crate::graphics::BitmapFill::bitmap)) and a renderer's texture cache
+/// all use. [`BitmapLibrary::insert`] hands them out, unique across every library in the
+/// process, so a renderer drawing several stages can cache by id.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct BitmapId(pub u64);
+
+impl fmt::Display for BitmapId {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "bitmap #{}", self.0)
+    }
+}
 
 /// Largest width or height Flash Player 10 accepts for a BitmapData.
 pub const MAX_SIDE: u32 = 8191;
@@ -59,7 +73,7 @@ impl std::error::Error for BitmapError {}
 #[derive(Debug)]
 pub struct BitmapData {
     /// Unique to this BitmapData in the process (a clone gets its own), so renderers can
-    /// tell bitmaps of different stages apart when their library keys coincide.
+    /// tell a replaced BitmapData from the one it replaced under the same [`BitmapId`].
     id: u64,
     width: u32,
     height: u32,
@@ -180,8 +194,10 @@ impl BitmapData {
         Rectangle::new(0.0, 0.0, self.width as f64, self.height as f64)
     }
     /// This BitmapData's process-unique identity (new for every bitmap and every clone):
-    /// a renderer's cached texture is this bitmap's only if the ids match.
-    pub fn id(&self) -> u64 {
+    /// a renderer's cached texture is this bitmap's only if they match. Not the
+    /// [`BitmapId`] a library stores it under: replacing the data behind one `BitmapId`
+    /// (`*library.get_mut(id)? = other`) changes the instance id, not the `BitmapId`.
+    pub fn instance_id(&self) -> u64 {
         self.id
     }
     /// Bumped by every change, so renderers can cache uploads.
@@ -308,12 +324,12 @@ fn check_size(width: u32, height: u32) -> Result<(), BitmapError> {
     if ok { Ok(()) } else { Err(BitmapError::InvalidSize { width, height }) }
 }
 
-/// Owns every BitmapData of a stage under a `u64` key, the key that `Bitmap` objects
-/// ([`BitmapRef::key`](crate::display::BitmapRef)) and bitmap fills
-/// ([`BitmapId`](crate::graphics::BitmapId)) carry.
+/// Owns every BitmapData of a stage under a [`BitmapId`], the id that `Bitmap` objects
+/// ([`BitmapRef::id`](crate::display::BitmapRef::id)) and bitmap fills
+/// ([`BitmapFill::bitmap`](crate::graphics::BitmapFill::bitmap)) carry.
 #[derive(Debug, Clone, Default)]
 pub struct BitmapLibrary {
-    bitmaps: HashMap<u64, BitmapData>,
+    bitmaps: HashMap<BitmapId, BitmapData>,
 }
 
 impl BitmapLibrary {
@@ -322,23 +338,23 @@ impl BitmapLibrary {
         Self::default()
     }
 
-    /// Stores `data` and returns its key. Keys are unique across every library in the
-    /// process, so a renderer drawing several stages can cache textures by key.
-    pub fn insert(&mut self, data: BitmapData) -> u64 {
-        static NEXT_KEY: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
-        let key = NEXT_KEY.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-        self.bitmaps.insert(key, data);
-        key
+    /// Stores `data` and returns its id. Ids are unique across every library in the
+    /// process, so a renderer drawing several stages can cache textures by id.
+    pub fn insert(&mut self, data: BitmapData) -> BitmapId {
+        static NEXT_ID: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+        let id = BitmapId(NEXT_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed));
+        self.bitmaps.insert(id, data);
+        id
     }
 
-    /// The bitmap under `key`, if any.
-    pub fn get(&self, key: u64) -> Option<&BitmapData> {
-        self.bitmaps.get(&key)
+    /// The bitmap under `id`, if any.
+    pub fn get(&self, id: BitmapId) -> Option<&BitmapData> {
+        self.bitmaps.get(&id)
     }
 
-    /// The bitmap under `key` for changing, if any.
-    pub fn get_mut(&mut self, key: u64) -> Option<&mut BitmapData> {
-        self.bitmaps.get_mut(&key)
+    /// The bitmap under `id` for changing, if any.
+    pub fn get_mut(&mut self, id: BitmapId) -> Option<&mut BitmapData> {
+        self.bitmaps.get_mut(&id)
     }
 
     /// Starts a new change-tracking epoch in every bitmap
@@ -347,14 +363,14 @@ impl BitmapLibrary {
         self.bitmaps.values_mut().for_each(BitmapData::start_epoch);
     }
 
-    /// Every key and bitmap, in no particular order.
-    pub fn iter(&self) -> impl Iterator<Item = (u64, &BitmapData)> {
+    /// Every id and bitmap, in no particular order.
+    pub fn iter(&self) -> impl Iterator<Item = (BitmapId, &BitmapData)> {
         self.bitmaps.iter().map(|(&k, v)| (k, v))
     }
 
-    /// Removes and returns the bitmap under `key` (Flash `dispose`).
-    pub fn remove(&mut self, key: u64) -> Option<BitmapData> {
-        self.bitmaps.remove(&key)
+    /// Removes and returns the bitmap under `id` (Flash `dispose`).
+    pub fn remove(&mut self, id: BitmapId) -> Option<BitmapData> {
+        self.bitmaps.remove(&id)
     }
 
     /// How many bitmaps are stored.
@@ -457,8 +473,8 @@ mod tests {
         let a = BitmapData::new(2, 2, true, 5).unwrap();
         let b = BitmapData::new(2, 2, true, 5).unwrap();
         let c = a.clone();
-        assert_ne!(a.id(), b.id());
-        assert_ne!(a.id(), c.id(), "a clone is a new bitmap");
+        assert_ne!(a.instance_id(), b.instance_id());
+        assert_ne!(a.instance_id(), c.instance_id(), "a clone is a new bitmap");
         assert_eq!(a, b, "equality is by pixels");
         assert_eq!(a, c);
         assert_eq!(c.version(), a.version());

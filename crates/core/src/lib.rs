@@ -40,6 +40,7 @@ pub mod text;
 pub mod three;
 pub mod trace;
 
+pub use bitmap::BitmapId;
 pub use display::{DisplayError, DisplayList, DisplayObject, ObjectId};
 pub use geom::{ColorTransform, Matrix, MatrixError, Point, Rectangle};
 pub use graphics::Graphics;

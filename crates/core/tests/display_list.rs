@@ -1,7 +1,9 @@
 //! The display list against the book's facts (spec ch01-04 §5.3, ch09-12 §5.6) and Flash's
 //! container errors.
 
-use kinetica_core::display::{DisplayError, DisplayList, ObjectId, ObjectKind, PixelSnap};
+use kinetica_core::display::{
+    BitmapId, DisplayError, DisplayList, ObjectId, ObjectKind, PixelSnap,
+};
 use kinetica_core::geom::{Matrix, Point, Rectangle};
 
 fn list() -> DisplayList {
@@ -536,7 +538,7 @@ fn bitmaps_are_boxes_and_not_containers() {
     use kinetica_core::display::BitmapRef;
     let mut l = list();
     let root = l.root();
-    let bm = l.create_bitmap(BitmapRef::new(7, 40, 30));
+    let bm = l.create_bitmap(BitmapRef::new(BitmapId(7), 40, 30));
     l.add_child(root, bm).unwrap();
     l.get_mut(bm).unwrap().set_position(10.0, 20.0);
     assert_eq!(l.get_bounds(bm, root).unwrap(), Rectangle::new(10.0, 20.0, 40.0, 30.0));
@@ -546,7 +548,7 @@ fn bitmaps_are_boxes_and_not_containers() {
     assert_eq!(l.add_child(bm, s), Err(DisplayError::NotAContainer));
     // Not interactive: a click on it goes to its container (here the stage).
     assert_eq!(l.mouse_target(Point::new(20.0, 30.0)), root);
-    assert_eq!(l.get(bm).unwrap().bitmap().map(|b| b.key), Some(7));
+    assert_eq!(l.get(bm).unwrap().bitmap().map(|b| b.id), Some(BitmapId(7)));
 }
 
 mod properties {

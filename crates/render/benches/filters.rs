@@ -151,7 +151,7 @@ fn spray(c: &mut Criterion) {
     let shown = stage.create_bitmap_from(BitmapData::new(550, 400, true, 0).unwrap());
     let root = stage.root();
     stage.add_child(root, shown).unwrap();
-    let key = stage.get(shown).unwrap().bitmap().unwrap().key;
+    let key = stage.get(shown).unwrap().bitmap().unwrap().id;
     let mut pm = Pixmap::new(550, 400).unwrap();
     let mut r = CpuRenderer::new();
     g.bench_function("set_pixel32_then_cpu_frame", |b| {
@@ -209,7 +209,7 @@ fn gpu(c: &mut Criterion) {
     let shown = stage.create_bitmap_from(BitmapData::new(550, 400, true, 0).unwrap());
     let root = stage.root();
     stage.add_child(root, shown).unwrap();
-    let key = stage.get(shown).unwrap().bitmap().unwrap().key;
+    let key = stage.get(shown).unwrap().bitmap().unwrap().id;
     g.bench_function("frame_unchanged_bitmap", |b| {
         b.iter(|| {
             stage.advance_frame(&mut ());

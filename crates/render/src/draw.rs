@@ -8,7 +8,7 @@
 
 use crate::cpu::CpuRenderer;
 use crate::error::RenderError;
-use kinetica_core::bitmap::{BitmapData, BitmapLibrary};
+use kinetica_core::bitmap::{BitmapData, BitmapId, BitmapLibrary};
 use kinetica_core::display::DisplayList;
 use kinetica_core::render_list::RenderList;
 use kinetica_core::stage::Stage;
@@ -75,7 +75,7 @@ pub fn draw_object(
 /// [`RenderError::StaleObject`] when `source` is not on the stage.
 pub fn draw_into<S>(
     stage: &mut Stage<S>,
-    target_key: u64,
+    target_key: BitmapId,
     source: ObjectId,
     matrix: Option<Matrix>,
     color_transform: Option<ColorTransform>,
@@ -131,8 +131,8 @@ mod tests {
         assert_eq!(b.get_pixel32(0.0, 0.0) >> 24, 128);
         assert_eq!(b.get_pixel32(3.0, 3.0), 0);
         assert!(matches!(
-            draw_into(&mut stage, 99, s, None, None),
-            Err(RenderError::MissingBitmap(99))
+            draw_into(&mut stage, BitmapId(99), s, None, None),
+            Err(RenderError::MissingBitmap(BitmapId(99)))
         ));
         stage.dispose(s).ok();
         assert!(matches!(draw_into(&mut stage, key, s, None, None), Err(RenderError::StaleObject)));

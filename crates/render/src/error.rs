@@ -1,5 +1,6 @@
 //! What can go wrong when rendering.
 
+use kinetica_core::bitmap::BitmapId;
 use std::fmt;
 
 /// Largest width or height, in pixels, a renderer draws into; larger requests are an `Err`
@@ -22,8 +23,8 @@ pub enum RenderError {
     Image(image::ImageError),
     /// The object to draw is not in the display list (disposed, or from another stage).
     StaleObject,
-    /// No bitmap has this key in the library.
-    MissingBitmap(u64),
+    /// No bitmap has this id in the library.
+    MissingBitmap(BitmapId),
 }
 
 impl fmt::Display for RenderError {
@@ -38,7 +39,7 @@ impl fmt::Display for RenderError {
             }
             RenderError::Image(e) => write!(f, "image output failed: {e}"),
             RenderError::StaleObject => write!(f, "the object to draw is not in the display list"),
-            RenderError::MissingBitmap(k) => write!(f, "no BitmapData with key {k}"),
+            RenderError::MissingBitmap(k) => write!(f, "no BitmapData with id {}", k.0),
         }
     }
 }

@@ -22,6 +22,7 @@ mod list;
 mod object;
 mod spatial;
 
+pub use crate::bitmap::BitmapId;
 pub use crate::graphics::Graphics;
 pub use list::{DisplayError, DisplayList};
 pub use object::{

@@ -1,6 +1,7 @@
 //! One node of the display list: its kind, content and Flash's per-object properties.
 
 use super::{Graphics, ObjectId};
+use crate::bitmap::BitmapId;
 use crate::filters::BitmapFilter;
 use crate::geom::{ColorTransform, Matrix, Point};
 use crate::text::TextField;
@@ -79,8 +80,8 @@ pub enum PixelSnapping {
 /// need) and Flash's drawing flags.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct BitmapRef {
-    /// Key of the BitmapData in the library.
-    pub key: u64,
+    /// The BitmapData shown, in the stage's [`BitmapLibrary`](crate::bitmap::BitmapLibrary).
+    pub id: BitmapId,
     /// Width in pixels.
     pub width: u32,
     /// Height in pixels.
@@ -93,8 +94,8 @@ pub struct BitmapRef {
 
 impl BitmapRef {
     /// A reference with Flash's defaults: no smoothing, automatic snapping.
-    pub fn new(key: u64, width: u32, height: u32) -> Self {
-        BitmapRef { key, width, height, smoothing: false, pixel_snapping: PixelSnapping::Auto }
+    pub fn new(id: BitmapId, width: u32, height: u32) -> Self {
+        BitmapRef { id, width, height, smoothing: false, pixel_snapping: PixelSnapping::Auto }
     }
 }
 

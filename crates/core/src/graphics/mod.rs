@@ -34,15 +34,16 @@ mod path;
 mod shapes;
 mod style;
 
+/// The bitmap handle a bitmap fill records (defined in [`crate::bitmap`]).
+pub use crate::bitmap::BitmapId;
 pub use commands::{GraphicsError, GraphicsPathCommand, TriangleCulling};
 pub use curves::control_point_through;
 pub use path::{
     Contour, DEFAULT_TOLERANCE, FillPath, MAX_FLATTEN_STEPS, PathItem, Segment, StrokePath,
 };
 pub use style::{
-    BitmapFill, BitmapId, CapsStyle, Fill, FillRule, Gradient, GradientOptions, GradientStop,
-    GradientType, InterpolationMethod, JointStyle, LineScaleMode, LineStyle, MAX_THICKNESS,
-    SpreadMethod,
+    BitmapFill, CapsStyle, Fill, FillRule, Gradient, GradientOptions, GradientStop, GradientType,
+    InterpolationMethod, JointStyle, LineScaleMode, LineStyle, MAX_THICKNESS, SpreadMethod,
 };
 
 use crate::geom::{Matrix, Point, Rectangle};

@@ -1,6 +1,7 @@
 //! Paint and line styles: what `line_style`, `begin_fill` and their gradient and bitmap
 //! variants record, already normalised the way Flash normalises its arguments.
 
+use crate::bitmap::BitmapId;
 use crate::geom::Matrix;
 
 /// Widest stroke Flash accepts; thicker requests are clamped to it.
@@ -303,11 +304,6 @@ impl Gradient {
         })
     }
 }
-
-/// An opaque handle to a bitmap owned elsewhere (the bitmap store arrives later); the
-/// drawing API only records which one a fill uses.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub struct BitmapId(pub u64);
 
 /// A bitmap fill, as `begin_bitmap_fill` records it.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -3,7 +3,7 @@
 
 use crate::helpers::{PICTURE_PATH, picture, sprite};
 use crate::registry::{BookDemo, DemoInfo, DemoResult, Overlay, Variant};
-use kinetica_core::bitmap::BitmapData;
+use kinetica_core::bitmap::{BitmapData, BitmapId};
 use kinetica_core::events::{Event, EventType};
 use kinetica_core::filters::{BitmapFilter, BlurFilter, DropShadowFilter};
 use kinetica_core::geom::{ColorTransform, Matrix, Point};
@@ -739,8 +739,8 @@ crate::params! {
 pub struct SprayPaint {
     /// The Bitmap showing the canvas.
     pub bmp: ObjectId,
-    /// The canvas's key in the stage's bitmap library.
-    pub canvas: u64,
+    /// The canvas in the stage's bitmap library.
+    pub canvas: BitmapId,
     /// The spray colour, `0xAARRGGBB`.
     pub color: u32,
     /// Whether the button is held.
@@ -762,7 +762,7 @@ impl BookDemo for SprayPaint {
     fn new(stage: &mut Stage<Self>, p: SprayPaintParams) -> DemoResult<Self> {
         let (w, h) = (stage.stage_width() as u32, stage.stage_height() as u32);
         let bmp = stage.create_bitmap_from(BitmapData::new(w, h, true, 0x0000_0000)?);
-        let canvas = stage.get(bmp)?.bitmap().ok_or("a Bitmap has its data")?.key;
+        let canvas = stage.get(bmp)?.bitmap().ok_or("a Bitmap has its data")?.id;
         if p.blur {
             let blur = BlurFilter::new(2.0, 2.0, 3);
             stage.get_mut(bmp)?.set_filters(vec![BitmapFilter::Blur(blur)]);

@@ -3,7 +3,7 @@
 
 use crate::helpers::{Ball, ball_sprites, body_overlays, sync};
 use crate::registry::{BookDemo, DemoInfo, DemoResult, Overlay, Variant};
-use kinetica_core::bitmap::BitmapData;
+use kinetica_core::bitmap::{BitmapData, BitmapId};
 use kinetica_core::collision::billiard::{Exchange, Response, collide_all};
 use kinetica_core::events::EventType;
 use kinetica_core::geom::Point;
@@ -194,7 +194,7 @@ pub struct Brownian {
     /// The dots; `vel` is each one's velocity.
     pub dots: Vec<Ball>,
     /// Brownian2's trails: a stage-sized transparent bitmap every step is drawn into.
-    pub canvas: Option<u64>,
+    pub canvas: Option<BitmapId>,
     /// A sprite off the list holding this frame's steps, drawn into the canvas.
     pub ink: ObjectId,
     /// The constants.
@@ -216,7 +216,7 @@ impl BookDemo for Brownian {
             let bmp = stage.create_bitmap_from(BitmapData::new(w as u32, h as u32, true, 0)?);
             let root = stage.root();
             stage.add_child(root, bmp)?;
-            Some(stage.get(bmp)?.bitmap().ok_or("a Bitmap has its data")?.key)
+            Some(stage.get(bmp)?.bitmap().ok_or("a Bitmap has its data")?.id)
         } else {
             None
         };

@@ -7,7 +7,7 @@ pub(crate) mod stroke;
 
 use crate::error::{MAX_DIMENSION, RenderError};
 use image::RgbaImage;
-use kinetica_core::bitmap::BitmapLibrary;
+use kinetica_core::bitmap::{BitmapId, BitmapLibrary};
 use kinetica_core::display::PixelSnapping;
 use kinetica_core::filters::BitmapFilter;
 use kinetica_core::graphics::{Fill, FillRule, PathItem};
@@ -142,7 +142,7 @@ pub(crate) fn filtered_layer(
 /// converted once per bitmap however many objects and fills show it. It lives for one draw,
 /// so a changed bitmap can never be drawn stale.
 #[derive(Default)]
-struct BitmapMemo(RefCell<HashMap<u64, Rc<Pixmap>>>);
+struct BitmapMemo(RefCell<HashMap<BitmapId, Rc<Pixmap>>>);
 
 #[derive(Clone, Copy)]
 struct Context<'a> {
@@ -171,7 +171,7 @@ impl<'a> Context<'a> {
 
     /// The bitmap under `key` as premultiplied pixels through `ct`; shared within this draw
     /// when `ct` is the identity.
-    fn bitmap(&self, key: u64, ct: &ColorTransform) -> Option<Rc<Pixmap>> {
+    fn bitmap(&self, key: BitmapId, ct: &ColorTransform) -> Option<Rc<Pixmap>> {
         let data = self.bitmaps.get(key)?;
         if !ct.is_identity() {
             return paint::bitmap_pixmap(data, ct).map(Rc::new);
@@ -354,7 +354,7 @@ impl<'a> Context<'a> {
                 }
             }
             RenderContent::Bitmap(b) => {
-                let Some(pm) = self.bitmap(b.key, ct) else { return };
+                let Some(pm) = self.bitmap(b.id, ct) else { return };
                 let quality =
                     if b.smoothing { FilterQuality::Bilinear } else { FilterQuality::Nearest };
                 let paint = PixmapPaint { quality, ..PixmapPaint::default() };
@@ -410,7 +410,7 @@ impl<'a> Context<'a> {
         area: Rect,
     ) -> Option<Source> {
         let area = self.clip.and_then(|c| c.intersect(&area))?;
-        Source::new(fill, device, ct, area, |b| self.bitmap(b.bitmap.0, ct))
+        Source::new(fill, device, ct, area, |b| self.bitmap(b.bitmap, ct))
     }
 
     fn fill(

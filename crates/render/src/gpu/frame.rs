@@ -6,6 +6,7 @@ use super::cache::{MeshSpace, TessellationCache};
 use super::pipelines::PaintKind;
 use super::tessellate::{self, DEVICE_TOLERANCE, Mesh, Pen};
 use crate::cpu::{LayerOf, stroke};
+use kinetica_core::bitmap::BitmapId;
 use kinetica_core::filters::BitmapFilter;
 use kinetica_core::geom::color;
 use kinetica_core::graphics::{Fill, Gradient, GradientType, PathItem, SpreadMethod};
@@ -26,7 +27,7 @@ pub(crate) enum PaintSource<'a> {
     /// Path `index` of drawing `key` is painted by `gradient`.
     Gradient { key: GraphicsKey, index: usize, gradient: &'a Gradient },
     /// The bitmap with this library key.
-    Bitmap(u64),
+    Bitmap(BitmapId),
     /// A texture the frame made on the CPU (text, a filtered layer), by key.
     Layer(u64),
 }
@@ -98,8 +99,8 @@ fn layer_key(list: &RenderList<'_>, view: &Matrix, target: (u32, u32), of: Layer
         let version = match item.content {
             RenderContent::Graphics { key, .. } => key.version,
             RenderContent::Bitmap(b) => {
-                let d = list.bitmaps.get(b.key);
-                d.map_or(0, |d| d.id()).hash(&mut h);
+                let d = list.bitmaps.get(b.id);
+                d.map_or(0, |d| d.instance_id()).hash(&mut h);
                 d.map_or(0, |d| d.version())
             }
             RenderContent::Text(t) => t.version(),
@@ -244,7 +245,7 @@ impl FrameBuilder {
                     }
                 }
                 RenderContent::Bitmap(b) => {
-                    let Some(data) = list.bitmaps.get(b.key) else { continue };
+                    let Some(data) = list.bitmaps.get(b.id) else { continue };
                     let (w, h) = (data.width(), data.height());
                     let params =
                         [f64::from(w), f64::from(h), 0.0, if b.smoothing { 1.0 } else { 0.0 }];
@@ -252,7 +253,7 @@ impl FrameBuilder {
                     out.push(Element {
                         mesh: self.quad(w, h),
                         record: record(&placed, ct, [1.0, 0.0, 0.0, 1.0], [0.0, 0.0], params),
-                        paint: PaintSource::Bitmap(b.key),
+                        paint: PaintSource::Bitmap(b.id),
                     });
                 }
                 RenderContent::Text(t) => {
@@ -543,7 +544,7 @@ impl FrameBuilder {
                 }
             }
             Fill::Bitmap(b) => {
-                let Some(data) = list.bitmaps.get(b.bitmap.0) else { return };
+                let Some(data) = list.bitmaps.get(b.bitmap) else { return };
                 let Some(to_bitmap) = b.matrix.then(device).inverse() else { return };
                 let m = mesh_to_device.then(&to_bitmap);
                 let params = [
@@ -555,7 +556,7 @@ impl FrameBuilder {
                 Element {
                     mesh,
                     record: record(&mesh_to_device, ct, [m.a, m.b, m.c, m.d], [m.tx, m.ty], params),
-                    paint: PaintSource::Bitmap(b.bitmap.0),
+                    paint: PaintSource::Bitmap(b.bitmap),
                 }
             }
         };

@@ -33,6 +33,7 @@ use context::Gpu;
 use frame::{Element, FrameBuilder, PaintSource};
 use image::RgbaImage;
 use kinetica_core::Matrix;
+use kinetica_core::bitmap::BitmapId;
 use kinetica_core::render_list::RenderList;
 use kinetica_core::stage::StageQuality;
 use pipelines::{PaintKind, Pipelines};
@@ -60,7 +61,7 @@ struct Draw {
 enum PaintKey {
     /// The gradient ramp atlas.
     Ramps,
-    Bitmap(u64),
+    Bitmap(BitmapId),
     /// A texture the frame builder made (text, filtered layers).
     Layer(u64),
 }
@@ -458,9 +459,9 @@ impl GpuRenderer {
             }
             out
         };
-        // Only a texture made from this very bitmap can be patched (library keys of two
-        // stages can coincide).
-        let same = |t: &&mut PaintTexture| t.size == (w, h) && t.source == data.id();
+        // Only a texture made from this very bitmap can be patched (the data behind one
+        // BitmapId can be replaced).
+        let same = |t: &&mut PaintTexture| t.size == (w, h) && t.source == data.instance_id();
         if let Some(t) = self.textures.get_mut(&k).filter(same) {
             let region = match data.changed_since(t.version) {
                 Changes::None => return 0,
@@ -488,7 +489,7 @@ impl GpuRenderer {
         }
         let mut t =
             paint_texture(&self.gpu, &self.pipelines, w, h, &texels(0, 0, w, h), data.version());
-        t.source = data.id();
+        t.source = data.instance_id();
         self.textures.insert(k, t);
         (w * h) as usize
     }
