@@ -20,7 +20,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     stage.add_event_listener(ball, EventType::EnterFrame, move |game: &mut Game, stage, _| {
         game.vel.y += 0.5; // gravity
         let b = stage.get_mut(ball)?;
-        let mut pos = Point::new(b.x(), b.y()) + game.vel;
+        let mut pos = b.position() + game.vel;
         walls.bounce(&mut pos, &mut game.vel, Point::new(40.0, 40.0), -0.7);
         b.set_position(pos.x, pos.y);
         Ok(())

@@ -1,5 +1,5 @@
-//! The small conveniences the demos added: `stage.graphics(id)`, the trace log, and `Default`
-//! for the motion records the demos embed.
+//! The small conveniences the demos added: `stage.graphics(id)`, the trace log, `Default`
+//! for the motion records the demos embed, and the display-list methods on the stage.
 
 use kinetica_core::geom::Point;
 use kinetica_core::motion::attraction::NodeSpring;
@@ -41,4 +41,44 @@ fn defaults_are_the_books_starting_values() {
     assert_eq!((garden.min_dist, garden.spring, garden.use_mass), (100.0, 0.001, false));
     let mut clock = FrameClock::default();
     assert_eq!(clock.elapsed_seconds(250), 0.25);
+}
+
+#[test]
+fn tree_methods_take_the_root_in_the_same_call() {
+    // Each call borrows the stage mutably and reads `stage.root()` in its arguments: this
+    // compiles only because the stage has its own methods (no `DerefMut` to the list).
+    let mut stage: Stage = Stage::default();
+    let (a, b, c) = (stage.create_sprite(), stage.create_sprite(), stage.create_shape());
+    stage.add_child(stage.root(), a).unwrap();
+    stage.add_child_at(stage.root(), b, 0).unwrap();
+    stage.add_child(stage.root(), c).unwrap();
+    assert_eq!(stage.num_children(stage.root()), Ok(3));
+    assert_eq!(stage.get_child_at(stage.root(), 0), Ok(b));
+    assert_eq!(stage.get_child_index(stage.root(), a), Ok(1));
+    stage.set_child_index(stage.root(), c, 0).unwrap();
+    stage.swap_children(stage.root(), a, b).unwrap();
+    stage.swap_children_at(stage.root(), 0, 2).unwrap();
+    assert_eq!(stage.display().get(stage.root()).unwrap().children(), [b, a, c]);
+    assert_eq!(stage.contains(stage.root(), c), Ok(true));
+    stage.get_mut(a).unwrap().set_name("a");
+    assert_eq!(stage.get_child_by_name(stage.root(), "a"), Ok(Some(a)));
+    assert_eq!(stage.remove_child_at(stage.root(), 2), Ok(c));
+    stage.remove_child(stage.root(), b).unwrap();
+    assert_eq!(stage.remove_children(stage.root(), ..), Ok(vec![a]));
+    assert_eq!(stage.num_children(stage.root()), Ok(0));
+    assert_eq!(stage.get_objects_under_point(stage.root(), Point::ZERO), Ok(vec![]));
+    assert!(!stage.is_on_stage(a).unwrap());
+}
+
+#[test]
+fn position_reads_and_sets_x_and_y_together() {
+    let mut stage: Stage = Stage::default();
+    let s = stage.create_sprite();
+    stage.set_position(s, Point::new(12.5, -3.0)).unwrap();
+    assert_eq!(stage.get(s).unwrap().position(), Point::new(12.5, -3.0));
+    assert_eq!(stage.position(s), Ok(Point::new(12.5, -3.0)));
+    assert_eq!((stage.get(s).unwrap().x(), stage.get(s).unwrap().y()), (12.5, -3.0));
+    stage.dispose(s).unwrap();
+    assert_eq!(stage.position(s), Err(DisplayError::StaleId));
+    assert_eq!(stage.set_position(s, Point::ZERO), Err(DisplayError::StaleId));
 }

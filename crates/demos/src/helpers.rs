@@ -54,7 +54,7 @@ impl Ball {
     /// `StaleId`.
     pub fn pos<S>(&self, stage: &Stage<S>) -> Result<Point, DisplayError> {
         let o = stage.get(self.id)?;
-        Ok(Point::new(o.x(), o.y()))
+        Ok(o.position())
     }
 
     /// Moves the sprite to `p`.

@@ -536,7 +536,7 @@ impl<D: BookDemo> Run<D> {
         // Frame rates come from static catalog entries; a bad one keeps 30 fps.
         let _ = stage.set_frame_rate(info.frame_rate);
         stage.set_seed(seed);
-        stage.set_mouse_position(Point::new(info.width / 2.0, info.height / 2.0));
+        stage.display_mut().set_mouse_position(Point::new(info.width / 2.0, info.height / 2.0));
         let demo = D::new(&mut stage, values)
             .map_err(|e| DemoError::Init { demo: info.id, message: e.to_string() })?;
         attach(&mut stage, D::enter_frame, D::on_event);

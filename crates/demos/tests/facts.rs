@@ -28,7 +28,7 @@ fn pointer<D: BookDemo>(p: &mut Player<D>, x: f64, y: f64) {
 
 fn pos<D: BookDemo>(p: &Player<D>, id: kinetica_core::ObjectId) -> Point {
     let o = p.stage.get(id).unwrap();
-    Point::new(o.x(), o.y())
+    o.position()
 }
 
 fn near(a: f64, b: f64, tol: f64) -> bool {

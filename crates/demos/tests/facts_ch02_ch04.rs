@@ -20,7 +20,7 @@ fn variant<V: Variant>(seed: u64) -> Run<V::Base> {
 
 fn pos<D: BookDemo>(p: &Run<D>, id: ObjectId) -> Point {
     let o = p.stage.get(id).unwrap();
-    Point::new(o.x(), o.y())
+    o.position()
 }
 
 fn near(a: Point, b: Point, tol: f64) -> bool {

@@ -19,7 +19,7 @@ fn near(a: f64, b: f64) -> bool {
 
 fn pos<S>(stage: &Stage<S>, id: ObjectId) -> Point {
     let o = stage.get(id).unwrap();
-    Point::new(o.x(), o.y())
+    o.position()
 }
 
 fn near_pt(a: Point, b: Point) -> bool {

@@ -33,7 +33,7 @@ fn release<D: BookDemo>(p: &mut Run<D>, x: f64, y: f64) {
 
 fn pos<S>(stage: &Stage<S>, id: ObjectId) -> Point {
     let o = stage.get(id).unwrap();
-    Point::new(o.x(), o.y())
+    o.position()
 }
 
 fn near(a: f64, b: f64, tol: f64) -> bool {

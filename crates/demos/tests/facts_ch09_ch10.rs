@@ -23,7 +23,7 @@ fn pointer<D: BookDemo>(p: &mut Run<D>, x: f64, y: f64) {
 
 fn pos<S>(stage: &Stage<S>, id: ObjectId) -> Point {
     let o = stage.get(id).unwrap();
-    Point::new(o.x(), o.y())
+    o.position()
 }
 
 fn near(a: f64, b: f64, tol: f64) -> bool {
@@ -439,7 +439,7 @@ fn multi_angle_bounce_rolls_from_line_to_line() {
     let on = |p: &Run<ch10::MultiAngleBounce>, i: usize| {
         let l = p.stage.get(p.demo.lines[i]).unwrap();
         let (s, c) = l.rotation().to_radians().sin_cos();
-        let d = pos(&p.stage, p.demo.ball.id) - Point::new(l.x(), l.y());
+        let d = pos(&p.stage, p.demo.ball.id) - l.position();
         near(c * d.y - s * d.x, -20.0, 1e-9)
     };
     let mut first = [None; 5];

@@ -30,7 +30,7 @@ fn near_pt(a: Point, b: Point, tol: f64) -> bool {
 
 fn sprite_pos<S>(stage: &Stage<S>, id: ObjectId) -> Point {
     let o = stage.get(id).unwrap();
-    Point::new(o.x(), o.y())
+    o.position()
 }
 
 fn momentum(bodies: &[Body]) -> Point {

@@ -334,7 +334,7 @@ fn multi_segment_reach_ball_leaves_the_ball_alone() {
     assert!(touched > 0, "the tip reaches into the ball");
     assert!(kicked_elsewhere, "PlayBall's checkHit does kick it");
     let sprite = p.stage.get(p.demo.sprite.id).unwrap();
-    assert_eq!(Point::new(sprite.x(), sprite.y()), free.position());
+    assert_eq!(sprite.position(), free.position());
 }
 
 /// Runs Cosines (or its other bend) one frame with the mouse at `base + rel`.

@@ -86,7 +86,7 @@ fn perspective_scales_the_ball_toward_the_vanishing_point() {
         // Fact 2: (200, 300) at z = 250 lands at vp + (100, 150). The virtual mouse may lie
         // off the stage.
         p.demo.ball.pos.z = 250.0;
-        p.stage.set_mouse_position(Point::new(475.0, 500.0));
+        p.stage.display_mut().set_mouse_position(Point::new(475.0, 500.0));
         p.advance_frame();
         assert_eq!(sprite(&p.stage, ball), (375.0, 350.0, 0.5, 0.5, true));
     }

@@ -129,7 +129,7 @@ fn lines_3d1_projects_50_balls_and_draws_the_line_under_them() {
             let o = p.stage.get(b.id).unwrap();
             assert_eq!(p.stage.parent(b.id).unwrap(), Some(root));
             assert!(o.visible() && near(o.scale_x(), scale, 1e-12) && o.scale_y() == o.scale_x());
-            let q = Point::new(o.x(), o.y());
+            let q = o.position();
             assert!(near_pt(q, VP + Point::new(b.pos.x, b.pos.y) * scale, 1e-9));
             at.push(q);
         }

@@ -268,6 +268,10 @@ impl DisplayObject {
             self.y = self.snap.apply(y);
         }
     }
+    /// `x` and `y` together: where the object sits in its parent's space.
+    pub fn position(&self) -> Point {
+        Point::new(self.x, self.y)
+    }
     /// Sets both coordinates; see [`set_x`](Self::set_x).
     pub fn set_position(&mut self, x: f64, y: f64) {
         self.set_x(x);

@@ -76,14 +76,41 @@ pub use script::{InputScript, ScriptError, ScriptLine};
 pub use timer::{Timer, TimerId};
 
 use crate::bitmap::{BitmapData, BitmapLibrary};
-use crate::display::{BitmapRef, DisplayError, DisplayList, ObjectId, PixelSnap};
+use crate::display::{
+    BitmapRef, DisplayError, DisplayList, DisplayObject, ObjectId, ObjectKind, PixelSnap,
+};
 use crate::events::{Dispatcher, Event, EventPhase, EventType};
+use crate::geom::{Matrix, Point, Rectangle};
 use fast_hash::FastMap;
 use input::InputState;
 use slotmap::SlotMap;
 use std::collections::VecDeque;
 use std::fmt;
-use std::ops::{Deref, DerefMut};
+use std::ops::RangeBounds;
+
+/// Generates the stage's one-line forwards to its display list: each keeps its own doc line
+/// and links the `DisplayList` method, whose doc has the details and errors.
+macro_rules! forward_to_display {
+    () => {};
+    ($(#[doc = $doc:expr])* fn $name:ident(&self $(, $arg:ident: $ty:ty)* $(,)?) -> $ret:ty; $($rest:tt)*) => {
+        $(#[doc = $doc])*
+        #[doc = ""]
+        #[doc = concat!("Forwards to [`DisplayList::", stringify!($name), "`], which has the details and errors.")]
+        pub fn $name(&self $(, $arg: $ty)*) -> $ret {
+            self.display.$name($($arg),*)
+        }
+        forward_to_display!($($rest)*);
+    };
+    ($(#[doc = $doc:expr])* fn $name:ident(&mut self $(, $arg:ident: $ty:ty)* $(,)?) -> $ret:ty; $($rest:tt)*) => {
+        $(#[doc = $doc])*
+        #[doc = ""]
+        #[doc = concat!("Forwards to [`DisplayList::", stringify!($name), "`], which has the details and errors.")]
+        pub fn $name(&mut self $(, $arg: $ty)*) -> $ret {
+            self.display.$name($($arg),*)
+        }
+        forward_to_display!($($rest)*);
+    };
+}
 
 /// What a listener returns: `Ok(())`, or any error, which is recorded and does not stop the
 /// player.
@@ -182,7 +209,11 @@ struct Registration {
 }
 
 /// The stage: display list root, listeners, input, time and randomness for one program.
-/// Derefs to its [`DisplayList`], so tree and property calls read `stage.add_child(…)`.
+///
+/// The display list's tree, property and coordinate methods are forwarded as the stage's own
+/// (`stage.add_child(stage.root(), ball)`, `stage.get_mut(ball)?`, `stage.local_to_global(…)`);
+/// the rest of [`DisplayList`] is reached through [`display`](Self::display) and
+/// [`display_mut`](Self::display_mut).
 pub struct Stage<S = ()> {
     display: DisplayList,
     width: f64,
@@ -224,19 +255,6 @@ impl<S> fmt::Debug for Stage<S> {
             .field("objects", &self.display.len())
             .field("listeners", &self.callbacks.len())
             .finish_non_exhaustive()
-    }
-}
-
-impl<S> Deref for Stage<S> {
-    type Target = DisplayList;
-    fn deref(&self) -> &DisplayList {
-        &self.display
-    }
-}
-
-impl<S> DerefMut for Stage<S> {
-    fn deref_mut(&mut self) -> &mut DisplayList {
-        &mut self.display
     }
 }
 
@@ -382,11 +400,12 @@ impl<S> Stage<S> {
         self.display.create_bitmap(BitmapRef::new(key, width, height))
     }
 
-    /// The display list (also reachable through `Deref`).
+    /// The display list, for what the stage does not forward (its length, a raw pointer
+    /// position) and for code written against a bare [`DisplayList`].
     pub fn display(&self) -> &DisplayList {
         &self.display
     }
-    /// Mutable display list.
+    /// The display list, mutably; see [`display`](Self::display).
     pub fn display_mut(&mut self) -> &mut DisplayList {
         &mut self.display
     }
@@ -877,49 +896,147 @@ impl<S> Stage<S> {
         self.flushing = false;
     }
 
-    // ---- tree shorthands ---------------------------------------------------------------------
+    // ---- the display list's methods, on the stage -----------------------------------------
 
-    // These forward to the display list. They exist so `stage.add_child(stage.root(), b)`
-    // compiles: a method found through `DerefMut` borrows the stage before its arguments are
-    // read, an inherent one does not.
+    // Each forwards to the display list, so `stage.add_child(stage.root(), b)` reads as in
+    // Flash. They are inherent methods rather than a `Deref` to the list because a method
+    // found through `DerefMut` borrows the stage before its arguments are evaluated, so that
+    // call would not compile.
+    forward_to_display! {
+        /// The stage root, which is always on the list.
+        fn root(&self) -> ObjectId;
+        /// Whether the id still refers to a live object.
+        fn is_alive(&self, id: ObjectId) -> bool;
+        /// How new position values are snapped ([`set_pixel_snap`](Self::set_pixel_snap)).
+        fn pixel_snap(&self) -> PixelSnap;
+        /// A new, detached object of `kind` (a second stage is refused: `AddStage`).
+        fn create(&mut self, kind: ObjectKind) -> Result<ObjectId, DisplayError>;
+        /// A new, detached `Sprite` at (0, 0): it exists but is not drawn until added.
+        fn create_sprite(&mut self) -> ObjectId;
+        /// A new, detached `Shape`.
+        fn create_shape(&mut self) -> ObjectId;
+        /// A new, detached `TextField`: empty, 100×100, black 12-px text.
+        fn create_text_field(&mut self) -> ObjectId;
+        /// A new, detached `Bitmap` showing `bitmap` (see also
+        /// [`create_bitmap_from`](Self::create_bitmap_from)).
+        fn create_bitmap(&mut self, bitmap: BitmapRef) -> ObjectId;
+        /// Read access to an object's properties.
+        fn get(&self, id: ObjectId) -> Result<&DisplayObject, DisplayError>;
+        /// Write access to an object's properties.
+        fn get_mut(&mut self, id: ObjectId) -> Result<&mut DisplayObject, DisplayError>;
+        /// The parent of `id` (`None` when detached, and for the stage).
+        fn parent(&self, id: ObjectId) -> Result<Option<ObjectId>, DisplayError>;
+        /// Whether `id` is on the display list.
+        fn is_on_stage(&self, id: ObjectId) -> Result<bool, DisplayError>;
+        /// Ancestors of `id`, nearest first.
+        fn ancestors(&self, id: ObjectId) -> Result<Vec<ObjectId>, DisplayError>;
+        /// `id` and all its descendants, in render order.
+        fn subtree(&self, id: ObjectId) -> Result<Vec<ObjectId>, DisplayError>;
+        /// Number of children of a container (Flash `numChildren`).
+        fn num_children(&self, parent: ObjectId) -> Result<usize, DisplayError>;
+        /// Flash `addChild`: adds `child` on top of `parent`'s children, moving it from its
+        /// old parent.
+        fn add_child(&mut self, parent: ObjectId, child: ObjectId) -> Result<(), DisplayError>;
+        /// Flash `addChildAt`: inserts `child` at `index` (0 = bottom).
+        fn add_child_at(
+            &mut self,
+            parent: ObjectId,
+            child: ObjectId,
+            index: usize,
+        ) -> Result<(), DisplayError>;
+        /// Flash `removeChild`: detaches `child` without destroying it.
+        fn remove_child(&mut self, parent: ObjectId, child: ObjectId) -> Result<(), DisplayError>;
+        /// Flash `removeChildAt`: removes and returns the child at `index`.
+        fn remove_child_at(&mut self, parent: ObjectId, index: usize) -> Result<ObjectId, DisplayError>;
+        /// Flash `removeChildren`, with a Rust range of indices.
+        fn remove_children(
+            &mut self,
+            parent: ObjectId,
+            range: impl RangeBounds<usize>,
+        ) -> Result<Vec<ObjectId>, DisplayError>;
+        /// Flash `getChildAt`: the child at `index` (0 = bottom).
+        fn get_child_at(&self, parent: ObjectId, index: usize) -> Result<ObjectId, DisplayError>;
+        /// Flash `getChildByName`: the first child with that name, or `None`.
+        fn get_child_by_name(
+            &self,
+            parent: ObjectId,
+            name: &str,
+        ) -> Result<Option<ObjectId>, DisplayError>;
+        /// Flash `getChildIndex`: the index of `child` in `parent`.
+        fn get_child_index(&self, parent: ObjectId, child: ObjectId) -> Result<usize, DisplayError>;
+        /// Flash `setChildIndex`: moves `child` to `index`, shifting the others.
+        fn set_child_index(
+            &mut self,
+            parent: ObjectId,
+            child: ObjectId,
+            index: usize,
+        ) -> Result<(), DisplayError>;
+        /// Flash `swapChildren`: swaps the positions of two children.
+        fn swap_children(
+            &mut self,
+            parent: ObjectId,
+            a: ObjectId,
+            b: ObjectId,
+        ) -> Result<(), DisplayError>;
+        /// Flash `swapChildrenAt`: swaps the children at two indices.
+        fn swap_children_at(&mut self, parent: ObjectId, i: usize, j: usize) -> Result<(), DisplayError>;
+        /// Flash `contains`: whether `other` is `parent` or one of its descendants.
+        fn contains(&self, parent: ObjectId, other: ObjectId) -> Result<bool, DisplayError>;
+        /// `transform.matrix` of `id`.
+        fn matrix(&self, id: ObjectId) -> Result<Matrix, DisplayError>;
+        /// Assigns `transform.matrix` of `id`.
+        fn set_matrix(&mut self, id: ObjectId, m: Matrix) -> Result<(), DisplayError>;
+        /// `transform.concatenatedMatrix`: local space of `id` to stage space.
+        fn concatenated_matrix(&self, id: ObjectId) -> Result<Matrix, DisplayError>;
+        /// Flash `localToGlobal`: a point in `id`'s space to stage space.
+        fn local_to_global(&self, id: ObjectId, p: Point) -> Result<Point, DisplayError>;
+        /// Flash `globalToLocal`: a stage point to `id`'s space.
+        fn global_to_local(&self, id: ObjectId, p: Point) -> Result<Point, DisplayError>;
+        /// The pointer in stage space (`stage.mouseX`, `stage.mouseY`).
+        fn mouse_position(&self) -> Point;
+        /// The pointer's x in `id`'s local space (Flash `mouseX`).
+        fn mouse_x(&self, id: ObjectId) -> Result<f64, DisplayError>;
+        /// The pointer's y in `id`'s local space (Flash `mouseY`).
+        fn mouse_y(&self, id: ObjectId) -> Result<f64, DisplayError>;
+        /// The bounds of `id`'s own content and its descendants' in its local space.
+        fn content_bounds(&self, id: ObjectId, strokes: bool) -> Result<Option<Rectangle>, DisplayError>;
+        /// Flash `getBounds(space)`: `id`'s bounds, strokes included, in `space`'s coordinates.
+        fn get_bounds(&self, id: ObjectId, space: ObjectId) -> Result<Rectangle, DisplayError>;
+        /// Flash `getRect(space)`: as `get_bounds` without strokes.
+        fn get_rect(&self, id: ObjectId, space: ObjectId) -> Result<Rectangle, DisplayError>;
+        /// Width of `id`'s bounds in its parent's space (Flash `width`).
+        fn width(&self, id: ObjectId) -> Result<f64, DisplayError>;
+        /// Height of `id`'s bounds in its parent's space (Flash `height`).
+        fn height(&self, id: ObjectId) -> Result<f64, DisplayError>;
+        /// Sets Flash `width` by rescaling `id`.
+        fn set_width(&mut self, id: ObjectId, w: f64) -> Result<(), DisplayError>;
+        /// Sets Flash `height` by rescaling `id`.
+        fn set_height(&mut self, id: ObjectId, h: f64) -> Result<(), DisplayError>;
+        /// Flash `hitTestObject`: whether the stage bounds of `a` and `b` overlap.
+        fn hit_test_object(&self, a: ObjectId, b: ObjectId) -> Result<bool, DisplayError>;
+        /// Flash `hitTestPoint(x, y, shapeFlag)`, with a stage point.
+        fn hit_test_point(&self, id: ObjectId, x: f64, y: f64, shape_flag: bool) -> Result<bool, DisplayError>;
+        /// Flash `getObjectsUnderPoint`: the objects below `parent` under the stage point `p`.
+        fn get_objects_under_point(&self, parent: ObjectId, p: Point) -> Result<Vec<ObjectId>, DisplayError>;
+        /// The object that would receive a mouse event at the stage point `p`.
+        fn mouse_target(&self, p: Point) -> ObjectId;
+    }
 
-    /// [`DisplayList::add_child`].
+    /// Where `id` sits in its parent's space: its `x` and `y` together.
     ///
     /// # Errors
-    /// As `DisplayList::add_child`.
-    pub fn add_child(&mut self, parent: ObjectId, child: ObjectId) -> Result<(), DisplayError> {
-        self.display.add_child(parent, child)
+    /// `StaleId` for a disposed object.
+    pub fn position(&self, id: ObjectId) -> Result<Point, DisplayError> {
+        Ok(self.display.get(id)?.position())
     }
-    /// [`DisplayList::add_child_at`].
+
+    /// Moves `id` to `p` in its parent's space (both coordinates snapped as `set_x` does).
     ///
     /// # Errors
-    /// As `DisplayList::add_child_at`.
-    pub fn add_child_at(
-        &mut self,
-        parent: ObjectId,
-        child: ObjectId,
-        index: usize,
-    ) -> Result<(), DisplayError> {
-        self.display.add_child_at(parent, child, index)
-    }
-    /// [`DisplayList::remove_child`].
-    ///
-    /// # Errors
-    /// As `DisplayList::remove_child`.
-    pub fn remove_child(&mut self, parent: ObjectId, child: ObjectId) -> Result<(), DisplayError> {
-        self.display.remove_child(parent, child)
-    }
-    /// [`DisplayList::set_child_index`].
-    ///
-    /// # Errors
-    /// As `DisplayList::set_child_index`.
-    pub fn set_child_index(
-        &mut self,
-        parent: ObjectId,
-        child: ObjectId,
-        index: usize,
-    ) -> Result<(), DisplayError> {
-        self.display.set_child_index(parent, child, index)
+    /// `StaleId` for a disposed object.
+    pub fn set_position(&mut self, id: ObjectId, p: Point) -> Result<(), DisplayError> {
+        self.display.get_mut(id)?.set_position(p.x, p.y);
+        Ok(())
     }
 
     // ---- lifetime ---------------------------------------------------------------------------

@@ -51,7 +51,7 @@ impl BookDemo for RotateToMouse {
         let rotation = if self.p.atan {
             (dy / dx).atan().to_degrees()
         } else {
-            rotation_to(Point::new(a.x(), a.y()), mouse)
+            rotation_to(a.position(), mouse)
         };
         a.set_rotation(rotation);
         Ok(())
@@ -722,7 +722,7 @@ impl BookDemo for MouseDistance {
             return Ok(());
         }
         let (mouse, s) = (stage.mouse_position(), stage.get(self.sprite1)?);
-        let s = Point::new(s.x(), s.y());
+        let s = s.position();
         let root = stage.root();
         let g = stage.graphics(root)?;
         g.clear();

@@ -161,7 +161,7 @@ impl BookDemo for FollowMouse {
     fn enter_frame(&mut self, stage: &mut Stage<Self>) -> ListenerResult {
         let mouse = stage.mouse_position();
         let a = stage.get_mut(self.arrow)?;
-        let angle = angle_to(Point::new(a.x(), a.y()), mouse);
+        let angle = angle_to(a.position(), mouse);
         a.set_rotation(rad_to_deg(angle));
         if self.p.accelerate {
             self.vel += vector(angle, self.p.speed);
@@ -173,7 +173,7 @@ impl BookDemo for FollowMouse {
     }
 
     fn overlays(&self, stage: &Stage<Self>) -> Vec<Overlay> {
-        let at = stage.get(self.arrow).map_or(Point::ZERO, |a| Point::new(a.x(), a.y()));
+        let at = stage.get(self.arrow).map_or(Point::ZERO, |a| a.position());
         vec![
             Overlay::Velocity { at, velocity: self.vel },
             Overlay::Marker { at: stage.mouse_position() },

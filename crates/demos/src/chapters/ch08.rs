@@ -125,7 +125,7 @@ impl BookDemo for Easing1 {
     fn enter_frame(&mut self, stage: &mut Stage<Self>) -> ListenerResult {
         let e = self.p.easing;
         let o = stage.get_mut(self.sprite)?;
-        self.vel = (self.target - Point::new(o.x(), o.y())) * e;
+        self.vel = (self.target - o.position()) * e;
         o.set_position(o.x() + self.vel.x, o.y() + self.vel.y);
         if self.p.alpha {
             o.set_alpha(ease(o.alpha(), 1.0, e));
@@ -148,7 +148,7 @@ impl BookDemo for Easing1 {
 
     fn overlays(&self, stage: &Stage<Self>) -> Vec<Overlay> {
         let Ok(o) = stage.get(self.sprite) else { return Vec::new() };
-        let at = Point::new(o.x(), o.y());
+        let at = o.position();
         vec![Overlay::Marker { at: self.target }, Overlay::Velocity { at, velocity: self.vel }]
     }
 }

@@ -159,7 +159,7 @@ impl BookDemo for Boxes {
     fn overlays(&self, stage: &Stage<Self>) -> Vec<Overlay> {
         let falling = self.boxes.last().and_then(|b| Some((b, stage.get(b.id).ok()?)));
         falling
-            .map(|(b, o)| vec![Overlay::Velocity { at: Point::new(o.x(), o.y()), velocity: b.vel }])
+            .map(|(b, o)| vec![Overlay::Velocity { at: o.position(), velocity: b.vel }])
             .unwrap_or_default()
     }
 }

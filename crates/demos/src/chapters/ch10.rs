@@ -312,7 +312,7 @@ impl BookDemo for AngleBounceFinal {
         };
         if near_line {
             let l = stage.get(self.line)?;
-            let (origin, rotation) = (Point::new(l.x(), l.y()), l.rotation());
+            let (origin, rotation) = (l.position(), l.rotation());
             if p.under_fix {
                 AngledLine::infinite(origin, rotation).bounce(&mut pos, vel, half.y, p.bounce);
             } else {
@@ -326,7 +326,7 @@ impl BookDemo for AngleBounceFinal {
     fn overlays(&self, stage: &Stage<Self>) -> Vec<Overlay> {
         let mut out = self.ball.overlays(stage);
         if let Ok(l) = stage.get(self.line) {
-            let from = Point::new(l.x(), l.y());
+            let from = l.position();
             let to = from + Rotation::new(deg_to_rad(l.rotation())).forward(Point::new(300.0, 0.0));
             out.push(Overlay::Segment { from, to });
         }
@@ -470,7 +470,7 @@ impl MultiAngleBounce {
         i: usize,
     ) -> Result<AngledLine, kinetica_core::DisplayError> {
         let l = stage.get(self.lines[i])?;
-        Ok(AngledLine::segment(Point::new(l.x(), l.y()), l.rotation(), -50.0, 50.0, 1.0))
+        Ok(AngledLine::segment(l.position(), l.rotation(), -50.0, 50.0, 1.0))
     }
 }
 

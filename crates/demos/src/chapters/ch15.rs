@@ -42,7 +42,7 @@ fn ball_overlays<S>(stage: &Stage<S>, balls: &[Ball3D]) -> Vec<Overlay> {
     let on_screen = |b: &Ball3D| {
         let o = stage.get(b.id).ok().filter(|o| o.visible())?;
         let velocity = Point::new(b.vel.x, b.vel.y) * o.scale_x();
-        Some(Overlay::Velocity { at: Point::new(o.x(), o.y()), velocity })
+        Some(Overlay::Velocity { at: o.position(), velocity })
     };
     balls.iter().filter_map(on_screen).collect()
 }

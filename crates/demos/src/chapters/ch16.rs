@@ -158,7 +158,7 @@ impl BookDemo for Lines3D1 {
             ball.pos = rotate_y(rotate_x(ball.pos, angle_x), angle_y);
             ball.project(stage, self.p.fl, vp)?;
             let o = stage.get(ball.id)?;
-            at.push(Point::new(o.x(), o.y()));
+            at.push(o.position());
         }
         let root = stage.root();
         let g = stage.graphics(root)?;
