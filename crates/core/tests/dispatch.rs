@@ -445,3 +445,52 @@ fn disposing_a_branch_drops_its_listeners() {
     s.advance_frame(&mut n);
     assert_eq!(n, 1, "only the surviving listener runs");
 }
+
+#[test]
+fn the_error_hook_sees_each_error_as_it_happens() {
+    use std::cell::RefCell;
+    use std::rc::Rc;
+    let mut s: Stage<u32> = Stage::default();
+    let root = s.root();
+    let seen = Rc::new(RefCell::new(Vec::new()));
+    let log = Rc::clone(&seen);
+    s.on_listener_error(move |e| log.borrow_mut().push(e.to_string()));
+    let probe = Rc::clone(&seen);
+    s.add_event_listener(root, EventType::EnterFrame, move |n: &mut u32, _st, _e| {
+        // The previous frame's error reached the hook before this frame began.
+        assert_eq!(probe.borrow().len() as u32, *n);
+        *n += 1;
+        Err(format!("failure {n}").into())
+    });
+    let mut n = 0;
+    s.advance_frame(&mut n);
+    s.advance_frame(&mut n);
+    assert_eq!(
+        *seen.borrow(),
+        ["frame 1, enterFrame: failure 1", "frame 2, enterFrame: failure 2"]
+    );
+    // They are stored too, for a host that reads them later.
+    assert_eq!(s.take_listener_errors().len(), 2);
+    s.clear_listener_error_hook();
+    s.advance_frame(&mut n);
+    assert_eq!(seen.borrow().len(), 2, "no hook, no call");
+    assert_eq!(s.listener_errors()[0].frame, 3);
+}
+
+#[test]
+fn stored_listener_errors_are_capped_oldest_dropped() {
+    use kinetica_core::stage::MAX_STORED_LISTENER_ERRORS;
+    let mut s: Stage = Stage::default();
+    let root = s.root();
+    s.add_event_listener(root, EventType::EnterFrame, |_: &mut (), st, _e| {
+        Err(format!("at {}", st.frame()).into())
+    });
+    let frames = MAX_STORED_LISTENER_ERRORS as u64 + 20;
+    for _ in 0..frames {
+        s.advance_frame(&mut ());
+    }
+    let errs = s.listener_errors();
+    assert_eq!(errs.len(), MAX_STORED_LISTENER_ERRORS);
+    assert_eq!(errs[0].message, "at 21");
+    assert_eq!(errs.last().map(|e| e.frame), Some(frames));
+}

@@ -75,7 +75,10 @@
 //!   current parameter values. Same seed, same parameters, same input: same pixels.
 //! - [`take_trace`](RunningDemo::take_trace) drains the lines the demo `trace`d (Flash's
 //!   number formatting, see [`kinetica_core::trace`](mod@kinetica_core::trace)), and
-//!   [`take_errors`](RunningDemo::take_errors) the errors its listeners returned.
+//!   [`take_errors`](RunningDemo::take_errors) the errors its listeners returned (at most
+//!   [`MAX_STORED_LISTENER_ERRORS`](kinetica_core::stage::MAX_STORED_LISTENER_ERRORS),
+//!   oldest dropped); a host that wants each one as it happens installs
+//!   [`on_listener_error`](RunningDemo::on_listener_error), which survives a reset.
 //! - [`overlays`](RunningDemo::overlays) gives optional debug shapes the demo knows about
 //!   (velocity vectors, the line a ball bounces on); bounds boxes the sandbox computes itself
 //!   from the render list.
@@ -95,9 +98,21 @@ use kinetica_core::display::PixelSnap;
 use kinetica_core::events::Event;
 use kinetica_core::geom::Point;
 use kinetica_core::sound::{SoundLibrary, SoundPlay};
-use kinetica_core::stage::{InputScript, ListenerResult, RawInput, attach};
+use kinetica_core::stage::{InputScript, ListenerFailure, ListenerResult, RawInput, attach};
 use kinetica_core::{RenderList, Stage};
+use std::cell::RefCell;
 use std::fmt;
+use std::rc::Rc;
+
+/// A host's listener-error hook, shared so a reset's new stage calls the same one.
+#[derive(Clone)]
+struct SharedErrorHook(Rc<RefCell<Box<dyn FnMut(&ListenerFailure)>>>);
+
+impl fmt::Debug for SharedErrorHook {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("SharedErrorHook")
+    }
+}
 
 /// Which input devices a demo reads, for the sandbox's hints and focus handling.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -381,6 +396,11 @@ pub trait RunningDemo {
     fn take_trace(&mut self) -> Vec<String>;
     /// Messages of listener errors since the last call (a demo bug, shown in the console).
     fn take_errors(&mut self) -> Vec<String>;
+    /// Installs `hook`, called with each listener error (frame, event, message) the moment
+    /// a listener returns it; it replaces an earlier hook and survives
+    /// [`reset`](Self::reset). The errors are still stored for
+    /// [`take_errors`](Self::take_errors). See [`Stage::on_listener_error`].
+    fn on_listener_error(&mut self, hook: Box<dyn FnMut(&ListenerFailure)>);
     /// Debug shapes for the current frame (may be empty).
     fn overlays(&self) -> Vec<Overlay>;
     /// Takes the sounds played since the last call (`Sound.play()`), with their times.
@@ -504,6 +524,7 @@ pub struct Run<D: BookDemo> {
     defaults: D::Params,
     values: D::Params,
     seed: u64,
+    error_hook: Option<SharedErrorHook>,
 }
 
 /// Starts demo type `D` as the registry does (stage size, background, frame rate, exact
@@ -540,7 +561,19 @@ impl<D: BookDemo> Run<D> {
         let demo = D::new(&mut stage, values)
             .map_err(|e| DemoError::Init { demo: info.id, message: e.to_string() })?;
         attach(&mut stage, D::enter_frame, D::on_event);
-        Ok(Run { demo, stage, info, defaults, values, seed })
+        Ok(Run { demo, stage, info, defaults, values, seed, error_hook: None })
+    }
+
+    /// Installs a listener-error hook on this run's stage; see
+    /// [`RunningDemo::on_listener_error`].
+    pub fn on_listener_error(&mut self, hook: impl FnMut(&ListenerFailure) + 'static) {
+        self.share_error_hook(SharedErrorHook(Rc::new(RefCell::new(Box::new(hook)))));
+    }
+
+    fn share_error_hook(&mut self, hook: SharedErrorHook) {
+        let called = Rc::clone(&hook.0);
+        self.stage.on_listener_error(move |e| (called.borrow_mut())(e));
+        self.error_hook = Some(hook);
     }
 
     /// One frame.
@@ -636,7 +669,11 @@ impl<D: BookDemo> RunningDemo for Run<D> {
         Some((<D::Params as Params>::LIST[i].get)(&self.defaults))
     }
     fn reset(&mut self, seed: u64) -> Result<(), DemoError> {
+        let hook = self.error_hook.clone();
         *self = Run::build(self.info, self.defaults, self.values, seed)?;
+        if let Some(hook) = hook {
+            self.share_error_hook(hook);
+        }
         Ok(())
     }
     fn seed(&self) -> u64 {
@@ -647,6 +684,9 @@ impl<D: BookDemo> RunningDemo for Run<D> {
     }
     fn take_errors(&mut self) -> Vec<String> {
         self.stage.take_listener_errors().into_iter().map(|e| e.message).collect()
+    }
+    fn on_listener_error(&mut self, hook: Box<dyn FnMut(&ListenerFailure)>) {
+        self.share_error_hook(SharedErrorHook(Rc::new(RefCell::new(hook))));
     }
     fn overlays(&self) -> Vec<Overlay> {
         self.demo.overlays(&self.stage)

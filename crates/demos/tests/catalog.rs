@@ -264,3 +264,30 @@ fn input_kinds_match_the_spec_index() {
     assert_eq!(timed.frame_rate(), 60.0);
     assert_eq!(find("ch05-velocity1").unwrap().create(0).unwrap().frame_rate(), 30.0);
 }
+
+#[test]
+fn listener_errors_reach_the_hook_as_they_happen_and_after_a_reset() {
+    use kinetica_core::events::EventType;
+    use std::cell::RefCell;
+    use std::rc::Rc;
+    let mut run = kinetica_demos::start::<kinetica_demos::chapters::ch05::Velocity1>(1).unwrap();
+    let seen = Rc::new(RefCell::new(Vec::new()));
+    let log = Rc::clone(&seen);
+    RunningDemo::on_listener_error(
+        &mut run,
+        Box::new(move |e| log.borrow_mut().push(e.to_string())),
+    );
+    let fail = |run: &mut kinetica_demos::Run<_>| {
+        let root = run.stage.root();
+        run.stage.add_event_listener(root, EventType::EnterFrame, |_, _, _| Err("boom".into()));
+    };
+    fail(&mut run);
+    run.advance_frame();
+    assert_eq!(*seen.borrow(), ["frame 1, enterFrame: boom"]);
+    RunningDemo::reset(&mut run, 1).unwrap();
+    fail(&mut run);
+    run.advance_frame();
+    run.advance_frame();
+    assert_eq!(seen.borrow().len(), 3, "the hook outlives the reset's new stage");
+    assert_eq!(run.take_errors(), ["boom", "boom"], "and errors are still stored");
+}

@@ -60,7 +60,8 @@
 //!   the listener that caused them returns (or at the next dispatch or frame when the change
 //!   was made outside any listener), in the order the changes happened.
 //! - An `Err` returned by a listener does not stop the player, as Flash's uncaught errors do
-//!   not: it is recorded in [`listener_errors`](Stage::listener_errors).
+//!   not: it is stored for [`take_listener_errors`](Stage::take_listener_errors) and handed to
+//!   the host's [`on_listener_error`](Stage::on_listener_error) hook as it happens.
 
 mod demo;
 mod fast_hash;
@@ -184,7 +185,12 @@ pub enum StageQuality {
     Best,
 }
 
-/// A listener's `Err`, as recorded by the stage.
+/// How many listener errors a stage keeps for [`Stage::take_listener_errors`]; past it the
+/// oldest are dropped, so a listener that fails every frame cannot grow memory without end.
+pub const MAX_STORED_LISTENER_ERRORS: usize = 100;
+
+/// A listener's `Err`, as recorded by the stage. `Display` writes
+/// `frame 12, enterFrame: <message>`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ListenerFailure {
     /// Frame number when it happened (0 before the first frame).
@@ -194,6 +200,15 @@ pub struct ListenerFailure {
     /// The error's message.
     pub message: String,
 }
+
+impl fmt::Display for ListenerFailure {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "frame {}, {}: {}", self.frame, self.event.as_str(), self.message)
+    }
+}
+
+/// A host's hook for listener errors; see [`Stage::on_listener_error`].
+type ErrorHook = Box<dyn FnMut(&ListenerFailure)>;
 
 struct CallbackSlot<S> {
     f: Option<Callback<S>>,
@@ -228,6 +243,7 @@ pub struct Stage<S = ()> {
     enter_frame_targets: Vec<Dispatcher>,
     pool: Vec<Vec<ListenerId>>,
     errors: Vec<ListenerFailure>,
+    error_hook: Option<ErrorHook>,
     pending_stage: Vec<Event>,
     flushing: bool,
     current: Option<ListenerId>,
@@ -286,6 +302,7 @@ impl<S> Stage<S> {
             enter_frame_targets: Vec::new(),
             pool: Vec::new(),
             errors: Vec::new(),
+            error_hook: None,
             pending_stage: Vec::new(),
             flushing: false,
             current: None,
@@ -754,13 +771,36 @@ impl<S> Stage<S> {
         self.current
     }
 
-    /// Errors returned by listeners so far.
+    /// Errors returned by listeners since the last
+    /// [`take_listener_errors`](Self::take_listener_errors), oldest first: at most
+    /// [`MAX_STORED_LISTENER_ERRORS`], the oldest dropped past that.
     pub fn listener_errors(&self) -> &[ListenerFailure] {
         &self.errors
     }
-    /// Takes the recorded listener errors.
+    /// Takes the stored listener errors, leaving none.
     pub fn take_listener_errors(&mut self) -> Vec<ListenerFailure> {
         std::mem::take(&mut self.errors)
+    }
+    /// Installs `hook`, called with each listener error the moment the listener returns it
+    /// (frame number, event and message), so a host can log it or show it at once; it
+    /// replaces an earlier hook. Without a hook nothing is printed: errors are only stored
+    /// for [`take_listener_errors`](Self::take_listener_errors) (capped, oldest dropped), and
+    /// they still are with one, so a host may use either or both.
+    ///
+    /// ```
+    /// use kinetica_core::{Stage, events::EventType};
+    /// let mut stage: Stage = Stage::default();
+    /// stage.on_listener_error(|e| eprintln!("listener error: {e}"));
+    /// stage.add_event_listener(stage.root(), EventType::EnterFrame, |_, _, _| Err("oops".into()));
+    /// stage.advance_frame(&mut ()); // prints "listener error: frame 1, enterFrame: oops"
+    /// assert_eq!(stage.take_listener_errors()[0].message, "oops");
+    /// ```
+    pub fn on_listener_error(&mut self, hook: impl FnMut(&ListenerFailure) + 'static) {
+        self.error_hook = Some(Box::new(hook));
+    }
+    /// Removes the hook [`on_listener_error`](Self::on_listener_error) installed.
+    pub fn clear_listener_error_hook(&mut self) {
+        self.error_hook = None;
     }
 
     // ---- dispatch ---------------------------------------------------------------------------
@@ -855,11 +895,15 @@ impl<S> Stage<S> {
             slot.f = Some(f);
         }
         if let Err(e) = result {
-            self.errors.push(ListenerFailure {
-                frame: self.frame,
-                event: event.kind(),
-                message: e.to_string(),
-            });
+            let failure =
+                ListenerFailure { frame: self.frame, event: event.kind(), message: e.to_string() };
+            if let Some(hook) = self.error_hook.as_mut() {
+                hook(&failure);
+            }
+            if self.errors.len() == MAX_STORED_LISTENER_ERRORS {
+                self.errors.remove(0);
+            }
+            self.errors.push(failure);
         }
         self.flush(state);
     }
