@@ -22,6 +22,10 @@
 //!
 //! Numbers are `f64`, like ActionScript's `Number`; angles in the Flash API are degrees,
 //! clockwise-positive because y points down, while the math helpers take radians.
+//!
+//! Positions snap to twips (1/20 px) by default, as in Flash, because the book's listings and
+//! traced numbers depend on it; a game that wants exact positions builds its stage with
+//! `Stage::new(w, h).with_twips(false)` (see [`Stage::new`]).
 
 pub mod bitmap;
 pub mod collision;

@@ -82,3 +82,21 @@ fn position_reads_and_sets_x_and_y_together() {
     assert_eq!(stage.position(s), Err(DisplayError::StaleId));
     assert_eq!(stage.set_position(s, Point::ZERO), Err(DisplayError::StaleId));
 }
+
+#[test]
+fn twips_are_on_by_default_and_off_with_with_twips_false() {
+    use kinetica_core::display::PixelSnap;
+    let place = |mut stage: Stage| {
+        let s = stage.create_sprite();
+        stage.set_position(s, Point::new(10.03, -2.5049)).unwrap();
+        (stage.pixel_snap(), stage.position(s).unwrap())
+    };
+    // Flash truncates toward zero to a multiple of 0.05 px.
+    let (snap, p) = place(Stage::new(100.0, 100.0));
+    assert_eq!(snap, PixelSnap::Twips);
+    assert!((p.x - 10.0).abs() < 1e-12 && (p.y + 2.5).abs() < 1e-12, "{p:?}");
+    assert_eq!(place(Stage::new(100.0, 100.0).with_twips(true)).0, PixelSnap::Twips);
+    // Off: stored exactly.
+    let (snap, p) = place(Stage::new(100.0, 100.0).with_twips(false));
+    assert_eq!((snap, p), (PixelSnap::Exact, Point::new(10.03, -2.5049)));
+}

@@ -284,6 +284,22 @@ impl<S> Default for Stage<S> {
 impl<S> Stage<S> {
     /// A stage of `width × height` pixels at 30 fps, white background, twip snapping on, RNG
     /// seed 0. Non-positive or non-finite sizes fall back to 550×400.
+    ///
+    /// # Twips
+    /// Positions snap to twips (1/20 px, truncating) as in Flash: `set_x(10.03)` stores
+    /// `10.0`. That is the default because the book's listings and traced numbers depend on it
+    /// (chapter 8's easing stalls at 99.95 instead of reaching 100) and so do the demos'
+    /// golden images. A game that wants exact sub-twip positions turns it off:
+    ///
+    /// ```
+    /// use kinetica_core::Stage;
+    /// let mut stage: Stage = Stage::new(800.0, 600.0).with_twips(false);
+    /// let ball = stage.create_sprite();
+    /// stage.get_mut(ball).unwrap().set_x(10.03);
+    /// assert_eq!(stage.get(ball).unwrap().x(), 10.03);
+    /// ```
+    ///
+    /// [`set_pixel_snap`](Self::set_pixel_snap) switches it later.
     pub fn new(width: f64, height: f64) -> Self {
         let ok = |v: f64| v.is_finite() && v > 0.0;
         let (width, height) =
@@ -487,9 +503,18 @@ impl<S> Stage<S> {
     pub fn set_quality(&mut self, q: StageQuality) {
         self.quality = q;
     }
-    /// Switches twip snapping for every object (see [`PixelSnap`]).
+    /// Switches twip snapping for every object (see [`PixelSnap`] and [`Stage::new`]):
+    /// positions already stored keep their values, later sets follow the new mode.
     pub fn set_pixel_snap(&mut self, snap: PixelSnap) {
         self.display.set_pixel_snap(snap);
+    }
+    /// The stage with Flash's twip snapping on (`true`, the default of [`Stage::new`]) or off
+    /// (`false`: positions are stored exactly, [`PixelSnap::Exact`]), for building in one
+    /// expression: `Stage::new(800.0, 600.0).with_twips(false)`.
+    #[must_use]
+    pub fn with_twips(mut self, on: bool) -> Self {
+        self.set_pixel_snap(if on { PixelSnap::Twips } else { PixelSnap::Exact });
+        self
     }
     /// The object receiving key events, if any (Flash `stage.focus`).
     pub fn focus(&self) -> Option<ObjectId> {
