@@ -875,14 +875,11 @@ pub fn filter_displacement_map() -> Stage {
         wave.fill_rect(kinetica::Rectangle::new(0.0, y as f64, 80.0, 1.0), v << 16);
     }
     let mut noise = BitmapData::new(80, 80, false, 0).expect("valid");
-    noise.perlin_noise(&PerlinOptions {
-        base_x: 30.0,
-        base_y: 30.0,
-        num_octaves: 2,
-        random_seed: 5,
-        channel_options: channel::RED | channel::GREEN,
-        ..PerlinOptions::default()
-    });
+    noise.perlin_noise(
+        &PerlinOptions::new(30.0, 30.0, 2)
+            .with_seed(5)
+            .with_channels(channel::RED | channel::GREEN),
+    );
     let at = Point::new(-40.0, -40.0);
     let m = |map: &BitmapData, sx, sy, mode| {
         BitmapFilter::DisplacementMap(DisplacementMapFilter {
@@ -1151,13 +1148,7 @@ pub fn bitmap_data_ops() -> Stage {
     use kinetica::render::{apply_filter, draw_into};
     let mut st = stage(640.0, 120.0);
     let mut perlin = BitmapData::new(100, 100, false, 0).expect("valid");
-    perlin.perlin_noise(&PerlinOptions {
-        base_x: 40.0,
-        base_y: 40.0,
-        num_octaves: 3,
-        random_seed: 7,
-        ..PerlinOptions::default()
-    });
+    perlin.perlin_noise(&PerlinOptions::new(40.0, 40.0, 3).with_seed(7));
     let mut grey = BitmapData::new(100, 100, false, 0).expect("valid");
     grey.noise(3, 0, 255, channel::RED | channel::GREEN | channel::BLUE, true);
     let mut thr = BitmapData::new(100, 100, false, 0).expect("valid");

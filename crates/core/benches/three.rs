@@ -36,7 +36,7 @@ fn mesh_group(c: &mut Criterion, name: &str, mut mesh: Mesh) {
     });
     let mut m = mesh.clone();
     let mut list = FaceList::new();
-    let cull_only = RenderOptions { cull_back_faces: true, depth_sort: false };
+    let cull_only = RenderOptions::new().with_cull_back_faces(true).with_depth_sort(false);
     group.bench_function("rotate_project_cull", |b| {
         b.iter(|| {
             m.rotate_x(ANGLE_X);

@@ -32,6 +32,7 @@ pub const MAX_PIXELS: u64 = 16_777_215;
 
 /// Why a BitmapData could not be made.
 #[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum BitmapError {
     /// A side is 0, or past [`MAX_SIDE`], or the area past [`MAX_PIXELS`].
     InvalidSize {

@@ -563,6 +563,7 @@ impl Reach {
     }
 
     /// The sum of two reaches (one filter applied after another).
+    #[must_use]
     pub fn then(self, o: Reach) -> Reach {
         Reach {
             left: self.left + o.left,

@@ -66,6 +66,7 @@ impl Mat3 {
     }
 
     /// Rows and columns swapped.
+    #[must_use]
     pub fn transpose(&self) -> Mat3 {
         let m = &self.rows;
         Mat3::new([
@@ -152,6 +153,7 @@ pub fn rotate_z(p: Vec3, angle: f64) -> Vec3 {
 
 /// Why two matrices could not be combined, or a matrix built.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum MatrixShapeError {
     /// Rows of different lengths.
     Ragged {

@@ -116,6 +116,7 @@ impl ParamSpec {
     }
 
     /// The same spec, whole numbers only when `whole`.
+    #[must_use]
     pub const fn whole(mut self, whole: bool) -> Self {
         self.whole = whole;
         self

@@ -98,7 +98,9 @@ use kinetica_core::display::PixelSnap;
 use kinetica_core::events::Event;
 use kinetica_core::geom::Point;
 use kinetica_core::sound::{SoundLibrary, SoundPlay};
-use kinetica_core::stage::{InputScript, ListenerFailure, ListenerResult, RawInput, attach};
+use kinetica_core::stage::{
+    InputScript, ListenerErrorHook, ListenerFailure, ListenerResult, RawInput, attach,
+};
 use kinetica_core::{RenderList, Stage};
 use std::cell::RefCell;
 use std::fmt;
@@ -106,7 +108,7 @@ use std::rc::Rc;
 
 /// A host's listener-error hook, shared so a reset's new stage calls the same one.
 #[derive(Clone)]
-struct SharedErrorHook(Rc<RefCell<Box<dyn FnMut(&ListenerFailure)>>>);
+struct SharedErrorHook(Rc<RefCell<ListenerErrorHook>>);
 
 impl fmt::Debug for SharedErrorHook {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -400,7 +402,7 @@ pub trait RunningDemo {
     /// a listener returns it; it replaces an earlier hook and survives
     /// [`reset`](Self::reset). The errors are still stored for
     /// [`take_errors`](Self::take_errors). See [`Stage::on_listener_error`].
-    fn on_listener_error(&mut self, hook: Box<dyn FnMut(&ListenerFailure)>);
+    fn on_listener_error(&mut self, hook: ListenerErrorHook);
     /// Debug shapes for the current frame (may be empty).
     fn overlays(&self) -> Vec<Overlay>;
     /// Takes the sounds played since the last call (`Sound.play()`), with their times.
@@ -685,7 +687,7 @@ impl<D: BookDemo> RunningDemo for Run<D> {
     fn take_errors(&mut self) -> Vec<String> {
         self.stage.take_listener_errors().into_iter().map(|e| e.message).collect()
     }
-    fn on_listener_error(&mut self, hook: Box<dyn FnMut(&ListenerFailure)>) {
+    fn on_listener_error(&mut self, hook: ListenerErrorHook) {
         self.share_error_hook(SharedErrorHook(Rc::new(RefCell::new(hook))));
     }
     fn overlays(&self) -> Vec<Overlay> {

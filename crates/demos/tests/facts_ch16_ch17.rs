@@ -569,7 +569,7 @@ fn drawn(p: &Run<ch16::ExtrudedA>, options: RenderOptions) -> Vec<usize> {
 
 #[test]
 fn extruded_a_culling_fills_the_front_faces_in_array_order() {
-    let cull_only = RenderOptions { cull_back_faces: true, depth_sort: false };
+    let cull_only = RenderOptions::new().with_cull_back_faces(true).with_depth_sort(false);
     let mut p = variant::<ch17::ExtrudedACulling>();
     p.advance_frame();
     // ch15-17 fact 36: exactly 21 at rest, opaque, in their chapter 16 colours.
@@ -597,7 +597,10 @@ fn extruded_a_depth_sort_fills_farthest_first() {
     p.advance_frame();
     let mut want: Vec<usize> = (11..22).collect();
     want.extend((0..11).chain(22..44));
-    assert_eq!(drawn(&p, RenderOptions { cull_back_faces: false, depth_sort: true }), want);
+    assert_eq!(
+        drawn(&p, RenderOptions::new().with_cull_back_faces(false).with_depth_sort(true)),
+        want
+    );
     p.demo.p.cull = true;
     mouse(&mut p, 375.0, 300.0);
     for _ in 0..40 {

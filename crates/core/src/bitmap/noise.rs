@@ -19,6 +19,7 @@ impl SplitMix {
 
 /// Options of [`BitmapData::perlin_noise`], with Flash's defaults where it has them.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct PerlinOptions {
     /// Feature width in pixels (the period of the first octave).
     pub base_x: f64,
@@ -54,6 +55,51 @@ impl Default for PerlinOptions {
             gray_scale: false,
             offsets: Vec::new(),
         }
+    }
+}
+
+impl PerlinOptions {
+    /// Flash's three leading arguments, `perlinNoise(baseX, baseY, numOctaves, …)`, with the
+    /// defaults for the rest (seed 0, no stitching, fractal noise, red green and blue in
+    /// colour, no offsets); the `with_*` methods set those.
+    pub fn new(base_x: f64, base_y: f64, num_octaves: u32) -> Self {
+        PerlinOptions { base_x, base_y, num_octaves, ..PerlinOptions::default() }
+    }
+    /// These options with `random_seed`.
+    #[must_use]
+    pub fn with_seed(mut self, random_seed: i64) -> Self {
+        self.random_seed = random_seed;
+        self
+    }
+    /// These options with seamless tiling on or off.
+    #[must_use]
+    pub fn with_stitch(mut self, stitch: bool) -> Self {
+        self.stitch = stitch;
+        self
+    }
+    /// These options with fractal noise (`true`) or turbulence (`false`).
+    #[must_use]
+    pub fn with_fractal_noise(mut self, fractal_noise: bool) -> Self {
+        self.fractal_noise = fractal_noise;
+        self
+    }
+    /// These options writing the [`channel`] bits in `channels`.
+    #[must_use]
+    pub fn with_channels(mut self, channels: u32) -> Self {
+        self.channel_options = channels;
+        self
+    }
+    /// These options with one value for red, green and blue (`true`) or one each.
+    #[must_use]
+    pub fn with_gray_scale(mut self, gray_scale: bool) -> Self {
+        self.gray_scale = gray_scale;
+        self
+    }
+    /// These options with each octave's scroll offset in pixels.
+    #[must_use]
+    pub fn with_offsets(mut self, offsets: Vec<Point>) -> Self {
+        self.offsets = offsets;
+        self
     }
 }
 

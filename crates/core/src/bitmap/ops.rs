@@ -38,6 +38,7 @@ pub enum ThresholdOp {
 
 impl PixelRect {
     /// The smallest rectangle holding both.
+    #[must_use]
     pub fn union(self, o: PixelRect) -> PixelRect {
         let x0 = self.x.min(o.x);
         let y0 = self.y.min(o.y);

@@ -9,6 +9,7 @@ use std::ops::{Bound, RangeBounds};
 
 /// Why a display-list operation failed; the Flash error it stands for is named in each case.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum DisplayError {
     /// The id belongs to a disposed object.
     StaleId,

@@ -5,6 +5,7 @@ use std::fmt;
 
 /// Why a matrix operation failed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum MatrixError {
     /// The determinant is zero or not finite, so there is no inverse.
     NotInvertible,
@@ -113,6 +114,7 @@ impl Matrix {
     }
 
     /// The transform that applies `self` and then `m`, leaving both unchanged.
+    #[must_use]
     pub fn then(&self, m: &Matrix) -> Matrix {
         Matrix {
             a: self.a * m.a + self.b * m.c,

@@ -46,6 +46,7 @@ impl Point {
     /// This vector scaled to length `thickness`, as Flash's `normalize(thickness)`.
     ///
     /// The zero vector, or a non-finite one, stays unchanged: Flash leaves it as it is.
+    #[must_use]
     pub fn normalize(self, thickness: f64) -> Point {
         let len = self.length();
         if len == 0.0 || !len.is_finite() {

@@ -115,6 +115,7 @@ impl Rectangle {
     }
 
     /// The shared area, or an all-zero rectangle when there is none (as Flash).
+    #[must_use]
     pub fn intersection(&self, r: &Rectangle) -> Rectangle {
         if self.is_empty() || r.is_empty() {
             return Rectangle::default();
@@ -129,6 +130,7 @@ impl Rectangle {
     }
 
     /// The smallest rectangle holding both; an empty side is ignored (as Flash).
+    #[must_use]
     pub fn union(&self, r: &Rectangle) -> Rectangle {
         match (self.is_empty(), r.is_empty()) {
             (true, true) => Rectangle::default(),

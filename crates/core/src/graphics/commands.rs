@@ -67,6 +67,7 @@ pub enum TriangleCulling {
 
 /// Why a drawing call was refused. Flash throws for these; nothing is drawn.
 #[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum GraphicsError {
     /// `draw_triangles` vertex data must hold x, y pairs.
     OddVertexData {

@@ -146,30 +146,35 @@ impl LineStyle {
     }
 
     /// With pixel hinting on or off.
+    #[must_use]
     pub fn with_pixel_hinting(mut self, pixel_hinting: bool) -> Self {
         self.pixel_hinting = pixel_hinting;
         self
     }
 
     /// With another scale mode.
+    #[must_use]
     pub fn with_scale_mode(mut self, scale_mode: LineScaleMode) -> Self {
         self.scale_mode = scale_mode;
         self
     }
 
     /// With other end caps.
+    #[must_use]
     pub fn with_caps(mut self, caps: CapsStyle) -> Self {
         self.caps = caps;
         self
     }
 
     /// With other joins.
+    #[must_use]
     pub fn with_joints(mut self, joints: JointStyle) -> Self {
         self.joints = joints;
         self
     }
 
     /// With another miter limit, clamped to 1..=255; NaN keeps Flash's default of 3.
+    #[must_use]
     pub fn with_miter_limit(mut self, miter_limit: f64) -> Self {
         self.miter_limit = if miter_limit.is_nan() { 3.0 } else { miter_limit.clamp(1.0, 255.0) };
         self
@@ -215,6 +220,7 @@ pub struct GradientStop {
 /// The optional tail of `begin_gradient_fill` and `line_gradient_style`, with Flash's
 /// defaults.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct GradientOptions {
     /// Maps Flash's gradient square (−819.2..819.2 on both axes) into local space; build one
     /// with [`Matrix::gradient_box`]. Defaults to the identity.
@@ -240,8 +246,28 @@ impl Default for GradientOptions {
 
 impl GradientOptions {
     /// Defaults with the given matrix: the common five-argument `beginGradientFill` call.
+    #[must_use]
     pub fn with_matrix(matrix: Matrix) -> Self {
         GradientOptions { matrix, ..GradientOptions::default() }
+    }
+    /// These options with `spread` (Flash's `spreadMethod`).
+    #[must_use]
+    pub fn with_spread(mut self, spread: SpreadMethod) -> Self {
+        self.spread = spread;
+        self
+    }
+    /// These options with `interpolation` (Flash's `interpolationMethod`).
+    #[must_use]
+    pub fn with_interpolation(mut self, interpolation: InterpolationMethod) -> Self {
+        self.interpolation = interpolation;
+        self
+    }
+    /// These options with `focal_point_ratio` (radial gradients; −1 to 1, clamped when the
+    /// gradient is built).
+    #[must_use]
+    pub fn with_focal_point_ratio(mut self, ratio: f64) -> Self {
+        self.focal_point_ratio = ratio;
+        self
     }
 }
 

@@ -1164,3 +1164,21 @@ fn graphics_can_be_shared_across_threads() {
     check::<PathItem>();
     let _ = Graphics::default();
 }
+
+#[test]
+fn gradient_options_builders_reach_the_gradient() {
+    let o = GradientOptions::with_matrix(Matrix::scaling(2.0, 1.0))
+        .with_spread(SpreadMethod::Reflect)
+        .with_interpolation(InterpolationMethod::LinearRgb)
+        .with_focal_point_ratio(3.0);
+    let mut g = Graphics::new();
+    g.begin_gradient_fill(GradientType::Radial, &[0, 0xFF], &[1.0, 1.0], &[0.0, 255.0], &o);
+    g.draw_rect(0.0, 0.0, 10.0, 10.0);
+    let Some(Fill::Gradient(gr)) = g.current_fill() else { panic!("a gradient fill") };
+    assert_eq!(gr.matrix, Matrix::scaling(2.0, 1.0));
+    assert_eq!(
+        (gr.spread, gr.interpolation),
+        (SpreadMethod::Reflect, InterpolationMethod::LinearRgb)
+    );
+    assert_eq!(gr.focal_point_ratio, 1.0, "clamped to the edge");
+}

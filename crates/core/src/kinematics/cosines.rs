@@ -19,6 +19,7 @@ pub enum Elbow {
 
 /// Why the two-segment solver refused.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum IkError {
     /// A segment length was zero, negative or not finite.
     BadLength,

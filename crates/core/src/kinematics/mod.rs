@@ -44,6 +44,7 @@ use std::fmt;
 
 /// Why a chain operation was refused.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum KinematicsError {
     /// A per-segment array did not have one entry per segment.
     LengthMismatch {

@@ -106,12 +106,14 @@ impl Segment {
     }
 
     /// The same segment with another fill colour.
+    #[must_use]
     pub fn with_color(mut self, color: u32) -> Segment {
         self.color = color;
         self
     }
 
     /// The same segment with its pivot at (x, y).
+    #[must_use]
     pub fn at(mut self, x: f64, y: f64) -> Segment {
         self.x = x;
         self.y = y;

@@ -38,12 +38,14 @@ impl Body {
     }
 
     /// The same body with velocity (vx, vy).
+    #[must_use]
     pub const fn with_velocity(mut self, vx: f64, vy: f64) -> Self {
         self.vel = Point::new(vx, vy);
         self
     }
 
     /// The same body with the given mass.
+    #[must_use]
     pub const fn with_mass(mut self, mass: f64) -> Self {
         self.mass = mass;
         self

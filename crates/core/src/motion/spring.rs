@@ -38,6 +38,7 @@ impl Spring {
     }
 
     /// The same spring with a gravity pull.
+    #[must_use]
     pub const fn with_gravity(mut self, gravity: f64) -> Self {
         self.gravity = gravity;
         self

@@ -126,6 +126,7 @@ slotmap::new_key_type! {
 
 /// Why a stage operation failed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum StageError {
     /// A display-list error (stale id, not a child, …).
     Display(DisplayError),
@@ -207,8 +208,8 @@ impl fmt::Display for ListenerFailure {
     }
 }
 
-/// A host's hook for listener errors; see [`Stage::on_listener_error`].
-type ErrorHook = Box<dyn FnMut(&ListenerFailure)>;
+/// A host's hook for listener errors, boxed; see [`Stage::on_listener_error`].
+pub type ListenerErrorHook = Box<dyn FnMut(&ListenerFailure)>;
 
 struct CallbackSlot<S> {
     f: Option<Callback<S>>,
@@ -243,7 +244,7 @@ pub struct Stage<S = ()> {
     enter_frame_targets: Vec<Dispatcher>,
     pool: Vec<Vec<ListenerId>>,
     errors: Vec<ListenerFailure>,
-    error_hook: Option<ErrorHook>,
+    error_hook: Option<ListenerErrorHook>,
     pending_stage: Vec<Event>,
     flushing: bool,
     current: Option<ListenerId>,

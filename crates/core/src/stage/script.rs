@@ -29,6 +29,7 @@ pub struct ScriptLine {
 
 /// A parse error, with the 1-based line number.
 #[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
 pub struct ScriptError {
     /// Line number in the script text (1-based).
     pub line: usize,

@@ -51,6 +51,7 @@ pub fn triangle_depth(a: Vec3, b: Vec3, c: Vec3) -> f64 {
 
 /// Why a mesh could not be built.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum MeshError {
     /// A triangle refers to a vertex that does not exist.
     IndexOutOfRange {
@@ -90,6 +91,7 @@ impl std::error::Error for MeshError {}
 
 /// Which steps of the chapter-17 `Triangle` to apply when building a draw list.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
 pub struct RenderOptions {
     /// Skip triangles facing away (chapter 17's `isBackFace`). Off reproduces chapter 16.
     pub cull_back_faces: bool,
@@ -100,7 +102,26 @@ pub struct RenderOptions {
 impl Default for RenderOptions {
     /// Both on: the book's final `ExtrudedA`.
     fn default() -> Self {
+        RenderOptions::new()
+    }
+}
+
+impl RenderOptions {
+    /// Both steps on, as [`Default`]: the book's final `ExtrudedA`.
+    pub const fn new() -> Self {
         RenderOptions { cull_back_faces: true, depth_sort: true }
+    }
+    /// These options with back-face culling on or off.
+    #[must_use]
+    pub const fn with_cull_back_faces(mut self, on: bool) -> Self {
+        self.cull_back_faces = on;
+        self
+    }
+    /// These options with depth sorting on or off.
+    #[must_use]
+    pub const fn with_depth_sort(mut self, on: bool) -> Self {
+        self.depth_sort = on;
+        self
     }
 }
 

@@ -28,6 +28,7 @@ impl Vec3 {
     }
 
     /// Cross product `self × o`, written out as the book's `getLightFactor` does.
+    #[must_use]
     pub fn cross(self, o: Vec3) -> Vec3 {
         Vec3::new(
             self.y * o.z - self.z * o.y,

@@ -425,7 +425,7 @@ impl BookDemo for Triangles {
 
 /// Chapter 16's `Triangle`: every triangle drawn, in array order.
 pub(crate) const CHAPTER_16: RenderOptions =
-    RenderOptions { cull_back_faces: false, depth_sort: false };
+    RenderOptions::new().with_cull_back_faces(false).with_depth_sort(false);
 
 crate::params! {
     /// The solids' constants and switches (Cube, Pyramid, ExtrudedA and their versions).
@@ -448,7 +448,7 @@ crate::params! {
 impl SolidParams {
     /// The `Triangle` version these switches select.
     fn options(&self) -> RenderOptions {
-        RenderOptions { cull_back_faces: self.cull, depth_sort: self.depth_sort }
+        RenderOptions::new().with_cull_back_faces(self.cull).with_depth_sort(self.depth_sort)
     }
 }
 
