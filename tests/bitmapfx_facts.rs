@@ -1,5 +1,5 @@
-//! Filters, bitmaps and text checked on CPU-rendered pixels: the book's facts of spec ch01-04
-//! §5.7 (T85–T94) and Flash's rules for Bitmap smoothing, snapping and filter scaling.
+//! Filters, bitmaps and text checked on CPU-rendered pixels: the book's facts of chapter 4
+//! and Flash's rules for Bitmap smoothing, snapping and filter scaling.
 
 use image::RgbaImage;
 use kinetica::bitmap::BitmapData;
@@ -35,13 +35,13 @@ fn square_with_shadow(stage: &mut Stage, x: f64, y: f64, distance: f64, angle: f
 
 #[test]
 fn filters_are_assigned_as_a_whole() {
-    // T86: a fresh object's filter list is empty.
+    // Chapter 4: a fresh object's filter list is empty.
     let mut stage: Stage = Stage::new(100.0, 60.0);
     let fresh = stage.create_sprite();
     assert!(stage.get(fresh).unwrap().filters().is_empty());
     let s = square_with_shadow(&mut stage, 40.0, 20.0, 10.0, 0.0);
     let before = render(&stage);
-    // T85/T87: changing a copy of the list (or a filter in it) changes nothing drawn.
+    // Chapter 4: changing a copy of the list (or a filter in it) changes nothing drawn.
     let mut copy = stage.get(s).unwrap().filters().to_vec();
     if let BitmapFilter::DropShadow(d) = &mut copy[0] {
         d.distance = -10.0;
@@ -55,7 +55,7 @@ fn filters_are_assigned_as_a_whole() {
 
 #[test]
 fn animated_filters_shadow_is_opposite_the_mouse() {
-    // T89: mouse (300,200) right of the sprite at (200,200) gives distance −10 at 0°, so
+    // Chapter 4: mouse (300,200) right of the sprite at (200,200) gives distance −10 at 0°, so
     // the shadow falls 10 px to the left.
     let mut stage: Stage = Stage::new(300.0, 300.0);
     square_with_shadow(&mut stage, 200.0, 200.0, -10.0, 0.0);
@@ -88,7 +88,7 @@ fn filters_do_not_scale_with_the_object_but_do_with_the_view() {
 
 #[test]
 fn bitmap_data_shown_by_a_bitmap() {
-    // T90 and T94: a BitmapData is shown through a Bitmap display object.
+    // Chapter 4: a BitmapData is shown through a Bitmap display object.
     let mut stage: Stage = Stage::new(120.0, 120.0);
     let bmp = stage.create_bitmap_from(BitmapData::new(100, 100, false, 0xFF0000).unwrap());
     let root = stage.root();
@@ -153,7 +153,7 @@ fn pixel_snapping_puts_unscaled_bitmaps_on_whole_pixels() {
 
 #[test]
 fn spray_paint_one_frame() {
-    // T92 and T93: the book's SprayPaint writes up to 50 random drops within 50 px of the
+    // Chapter 4: the book's SprayPaint writes up to 50 random drops within 50 px of the
     // mouse each frame, with opaque colours; near an edge the misses are ignored.
     let mut stage: Stage = Stage::new(550.0, 400.0);
     stage.set_seed(92);

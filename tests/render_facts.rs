@@ -1,4 +1,4 @@
-//! The book's drawing facts checked on CPU-rendered pixels (spec ch01-04 §5.5–5.7), and the
+//! The book's drawing facts checked on CPU-rendered pixels (chapter 4), and the
 //! renderer's documented answers to bad input.
 
 #[path = "golden/scenes.rs"]
@@ -21,7 +21,7 @@ fn near(p: &Rgba<u8>, rgb: [u8; 3], tol: u8) -> bool {
 
 #[test]
 fn white_to_red_gradient_square() {
-    // T74.
+    // Chapter 4: a linear gradient, white on the left to red on the right.
     let img = render(&scenes::gradient_fill());
     assert!(near(img.get_pixel(0, 50), [255, 255, 255], 3), "{:?}", img.get_pixel(0, 50));
     assert!(near(img.get_pixel(99, 50), [255, 0, 0], 3), "{:?}", img.get_pixel(99, 50));
@@ -31,7 +31,7 @@ fn white_to_red_gradient_square() {
 
 #[test]
 fn gradient_box_away_from_the_shape_is_all_red() {
-    // T75 and T76.
+    // Chapter 4: a gradient box off the shape paints it all red; moved onto it, the blend shows.
     let img = render(&scenes::gradient_fill_all_red());
     for y in 100..200 {
         for x in 100..200 {
@@ -45,7 +45,7 @@ fn gradient_box_away_from_the_shape_is_all_red() {
 
 #[test]
 fn mismatched_gradient_arrays_draw_nothing() {
-    // T77.
+    // Chapter 4: mismatched gradient arrays draw nothing and raise no error.
     let mut st: Stage = Stage::new(100.0, 100.0);
     let s = sprite(&mut st, 0.0, 0.0);
     let g = gfx(&mut st, s);
@@ -63,13 +63,13 @@ fn mismatched_gradient_arrays_draw_nothing() {
 
 #[test]
 fn three_stop_blend_and_vertical_gradients() {
-    // T78: the middle of [white, blue, red] at [0, 128, 255] is blue.
+    // Chapter 4: the middle of [white, blue, red] at [0, 128, 255] is blue.
     let img = render(&scenes::gradient_rotations());
     assert!(near(img.get_pixel(85, 160), [0, 0, 255], 4), "{:?}", img.get_pixel(85, 160));
-    // T79: black fading to transparent over white.
+    // Chapter 4: black fading to transparent over white.
     assert!(near(img.get_pixel(181, 160), [0, 0, 0], 4));
     assert!(near(img.get_pixel(328, 160), [255, 255, 255], 4));
-    // T80: π/2 runs top (white) to bottom (red); −π/2 the other way; π right to left.
+    // Chapter 4: π/2 runs top (white) to bottom (red); −π/2 the other way; π right to left.
     assert!(near(img.get_pixel(125, 11), [255, 255, 255], 8));
     assert!(near(img.get_pixel(125, 78), [255, 0, 0], 8));
     assert!(near(img.get_pixel(205, 11), [255, 0, 0], 8));
@@ -78,7 +78,7 @@ fn three_stop_blend_and_vertical_gradients() {
 
 #[test]
 fn radial_centre_is_the_first_colour() {
-    // T81: centre is the first colour, the box's corner (past w/2) the last.
+    // Chapter 4: centre is the first colour, the box's corner (past w/2) the last.
     let img = render(&scenes::gradient_radial_focal());
     assert!(near(img.get_pixel(60, 60), [255, 255, 0], 8), "{:?}", img.get_pixel(60, 60));
     assert!(near(img.get_pixel(11, 11), [0, 0, 128], 0));
@@ -86,7 +86,7 @@ fn radial_centre_is_the_first_colour() {
 
 #[test]
 fn self_intersecting_fill_leaves_a_hole() {
-    // T63: even-odd through lineTo leaves the pentagram's centre empty; non-zero fills it.
+    // Chapter 4: even-odd through lineTo leaves the pentagram's centre empty; non-zero fills it.
     let img = render(&scenes::fill_rules());
     assert_eq!(img.get_pixel(65, 68).0, [255, 255, 255, 255]);
     assert!(near(img.get_pixel(195, 68), [0xCC, 0x66, 0x33], 0));
@@ -95,7 +95,7 @@ fn self_intersecting_fill_leaves_a_hole() {
 
 #[test]
 fn test_ellipse_of_chapter_two() {
-    // T69: drawEllipse(100, 100, 100, 100) covers (150, 150), not (105, 105).
+    // Chapter 4: drawEllipse(100, 100, 100, 100) covers (150, 150), not (105, 105).
     let mut st: Stage = Stage::new(250.0, 250.0);
     let s = sprite(&mut st, 0.0, 0.0);
     let g = gfx(&mut st, s);
@@ -110,7 +110,7 @@ fn test_ellipse_of_chapter_two() {
 
 #[test]
 fn negative_image_and_nested_alpha() {
-    // T82: 0x336699 becomes 0xCC9966.
+    // Chapter 4: 0x336699 becomes 0xCC9966.
     let img = render(&scenes::negative_image());
     assert_eq!(img.get_pixel(140, 110).0, [0xCC, 0x99, 0x66, 255]);
     assert_eq!(img.get_pixel(20, 110).0, [0, 255, 255, 255]);
@@ -125,7 +125,7 @@ fn negative_image_and_nested_alpha() {
 
 #[test]
 fn hairline_stays_one_pixel_at_ten_times() {
-    // T59.
+    // Chapter 4: a zero-width line is a hairline.
     let img = render(&scenes::hairline_scaled());
     // The hairline's left edge at x = 10 + 10·1 = 20: count red-ish pixels across row 100.
     let red: Vec<u32> = (0..220)

@@ -805,7 +805,7 @@ fn bars(g: &mut Graphics) {
     }
 }
 
-/// ColorMatrixFilter: identity; luminance greyscale; the negative (T82's 0x336699 →
+/// ColorMatrixFilter: identity; luminance greyscale; the negative (chapter 4's 0x336699 →
 /// 0xCC9966 as the last bar).
 pub fn filter_color_matrix() -> Stage {
     let (r, g, b) = (0.299, 0.587, 0.114);

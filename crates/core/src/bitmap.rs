@@ -391,11 +391,11 @@ mod tests {
 
     #[test]
     fn opaque_and_transparent_pixels() {
-        // T90.
+        // Chapter 4: an opaque red BitmapData reads 0xFF0000 (0xFFFF0000 with alpha) everywhere.
         let red = BitmapData::new(100, 100, false, 0xFF0000).unwrap();
         assert_eq!(red.get_pixel(0.0, 0.0), 0xFF0000);
         assert_eq!(red.get_pixel32(99.0, 99.0), 0xFFFF0000);
-        // T91.
+        // Chapter 4: a transparent BitmapData starts at 0 and keeps what setPixel32 writes.
         let mut clear = BitmapData::new(20, 20, true, 0).unwrap();
         assert_eq!(clear.get_pixel32(3.0, 3.0), 0);
         clear.set_pixel32(10.0, 10.0, 0xFF336699);
@@ -406,7 +406,7 @@ mod tests {
 
     #[test]
     fn out_of_range_is_ignored() {
-        // T93.
+        // Chapter 4: reads and writes outside the bitmap are ignored.
         let mut b = BitmapData::new(4, 4, true, 0).unwrap();
         for (x, y) in [(-1.0, 0.0), (4.0, 0.0), (0.0, 4.0), (f64::NAN, 1.0), (f64::INFINITY, 1.0)] {
             b.set_pixel32(x, y, 0xFFFFFFFF);

@@ -74,7 +74,7 @@ pub fn blur_reach(blur: f64, quality: u32) -> u32 {
     blur_pass_reach(blur) * sanitize_quality(quality)
 }
 
-/// The offset `distance · (cos angle, sin angle)` of a shadow or bevel, y down (T89).
+/// The offset `distance · (cos angle, sin angle)` of a shadow or bevel, y down: a negative distance points the other way (chapter 4).
 pub fn offset(distance: f64, angle_degrees: f64) -> Point {
     if !(distance.is_finite() && angle_degrees.is_finite()) {
         return Point::new(0.0, 0.0);
@@ -122,7 +122,7 @@ pub struct BlurFilter {
 }
 
 impl BlurFilter {
-    /// `new BlurFilter(blurX, blurY, quality)` (T88).
+    /// `new BlurFilter(blurX, blurY, quality)`.
     pub fn new(blur_x: f64, blur_y: f64, quality: u32) -> Self {
         BlurFilter { blur_x, blur_y, quality }
     }
@@ -636,14 +636,14 @@ mod tests {
 
     #[test]
     fn blur_filter_new_stores_parameters() {
-        // T88.
+        // Chapter 4: new BlurFilter(5, 5, 3) stores its three arguments.
         let b = BlurFilter::new(5.0, 5.0, 3);
         assert_eq!((b.blur_x, b.blur_y, b.quality), (5.0, 5.0, 3));
     }
 
     #[test]
     fn shadow_offset_is_opposite_the_mouse() {
-        // T89: distance −10 at 0° → (−10, 0); at 90° → (0, −10).
+        // Chapter 4: distance −10 at 0° → (−10, 0); at 90° → (0, −10).
         let p = offset(-10.0, 0.0);
         assert_eq!((p.x, p.y), (-10.0, 0.0));
         let p = offset(-10.0, 90.0);

@@ -377,7 +377,7 @@ mod tests {
 
     #[test]
     fn flash_matrix_mapping() {
-        // ch13-14-18-19 §5.8 2D mapping.
+        // 2D mapping.
         let t = placed(Matrix::IDENTITY, 275.0, 200.0);
         assert_eq!(t.transform_point(Point::new(-50.0, -50.0)), Point::new(225.0, 150.0));
         let r = Matrix::new(0.0, 1.0, -1.0, 0.0, 0.0, 0.0);
@@ -388,7 +388,7 @@ mod tests {
 
     #[test]
     fn matrix_rotate_frame_1() {
-        // ch13-14-18-19 §5.8 MatrixRotate: angle 0.05 at the centre of 550×400.
+        // MatrixRotate: angle 0.05 at the centre of 550×400.
         let m = placed(Matrix::rotation(0.05), 275.0, 200.0);
         assert!(near(m.transform_point(Point::new(50.0, 50.0)), 322.4385546, 252.4364715, 1e-7));
         let d = decompose(&m);
@@ -401,7 +401,7 @@ mod tests {
 
     #[test]
     fn skews() {
-        // ch13-14-18-19 §5.8 SkewX: skewX = 1.
+        // SkewX: skewX = 1.
         let m = placed(skew_x(1.0), 275.0, 200.0);
         let cases = [
             ((50.0, 50.0), (375.0, 250.0)),
@@ -424,7 +424,7 @@ mod tests {
 
     #[test]
     fn flash_methods() {
-        // ch13-14-18-19 §5.8 methods, on geom::Matrix.
+        // methods, on geom::Matrix.
         let mut m = Matrix::IDENTITY;
         m.create_box(2.0, 3.0, FRAC_PI_4, 10.0, 20.0);
         // 1.4142136, 2.1213203, −1.4142136, 2.1213203.
@@ -449,7 +449,7 @@ mod tests {
 
     #[test]
     fn row_vector_3d() {
-        // ch13-14-18-19 §5.8 3D, 90°.
+        // 3D, 90°.
         let q = FRAC_PI_2;
         assert!(near3(
             Vec3::new(1.0, 0.0, 0.0) * Mat3::rotation_z(q),
@@ -475,7 +475,7 @@ mod tests {
 
     #[test]
     fn sequential_assignment_bug() {
-        // ch13-14-18-19 §5.8 / pitfall 22: rotating (0,1,0) about x by 90° must give (0,0,1).
+        // rotating (0,1,0) about x by 90° must give (0,0,1).
         let p = rotate_x(Vec3::new(0.0, 1.0, 0.0), FRAC_PI_2);
         assert!(near3(p, Vec3::new(0.0, 0.0, 1.0), 1e-15));
         // The book's "translates roughly to" snippet reuses the new y and loses the point.
@@ -488,7 +488,7 @@ mod tests {
 
     #[test]
     fn addition_cells_and_products() {
-        // ch13-14-18-19 §5.8 helpers.
+        // helpers.
         assert_eq!(add_rows([100.0, 50.0, 75.0], [-10.0, 20.0, -35.0]), [90.0, 70.0, 40.0]);
         let m = Mat3::new([[1.0, 2.0, 3.0], [4.0, 5.0, 6.0], [7.0, 8.0, 9.0]]);
         assert_eq!(m.cell(2, 3), Some(6.0));
@@ -558,7 +558,7 @@ mod tests {
     proptest! {
         #[test]
         fn matrix_rotation_equals_chapter_15(p in v(), a in -10.0..10.0f64) {
-            // ch13-14-18-19 §5.8 property, 1e-12 relative to the point's size.
+            // property, 1e-12 relative to the point's size.
             let tol = 1e-12 * (1.0 + p.length());
             prop_assert!(near3(rotate_x(p, a), three::rotate_x(p, a), tol));
             prop_assert!(near3(rotate_y(p, a), three::rotate_y(p, a), tol));

@@ -118,14 +118,14 @@ mod tests {
 
     #[test]
     fn book_prints_match() {
-        // T95: the book's printed values.
+        // Chapter 2: the book's printed values.
         let deg = |r: f64| r * 180.0 / std::f64::consts::PI;
         assert_eq!(f((30f64).to_radians().sin()), "0.5");
         assert_eq!(f(deg(1f64.atan2(2.0))), "26.565051177078");
         assert_eq!(f(deg((-1f64).atan2(-2.0))), "-153.434948822922");
         assert_eq!(f((30f64).to_radians().cos()), "0.866025403784439");
         assert_eq!(f(-(30f64).to_radians().tan()), "-0.577350269189626");
-        // T96: integers print without a point.
+        // Chapter 2: integers print without a point.
         assert_eq!(f(f64::from(0xAC05A2)), "11273634");
         assert_eq!(f(-3.0), "-3");
     }

@@ -291,7 +291,7 @@ fn t43_enter_frame_reaches_every_listener_on_or_off_the_list() {
 
 #[test]
 fn easing_off_removes_its_own_enter_frame_listener() {
-    // ch05-08 §5.6 EasingOff: after "done", hasEventListener(ENTER_FRAME) is false.
+    // EasingOff: after "done", hasEventListener(ENTER_FRAME) is false.
     struct Ease {
         done_frame: Option<u64>,
     }

@@ -1,4 +1,4 @@
-//! The display list against the book's facts (spec ch01-04 §5.3, ch09-12 §5.6) and Flash's
+//! The display list against the book's facts (chapters 2 and 9) and Flash's
 //! container errors.
 
 use kinetica_core::display::{
@@ -121,7 +121,7 @@ fn local_global_round_trip_through_nested_transforms() {
 
 #[test]
 fn ch10_book_rotation_equals_local_to_global() {
-    // ch09-12 §1.3: the book's forward coordinate rotation plus the line's (x, y) is
+    // the book's forward coordinate rotation plus the line's (x, y) is
     // localToGlobal for an unscaled line under an identity parent.
     let mut l = list();
     let root = l.root();
@@ -245,7 +245,7 @@ fn width_and_height_setters_rescale() {
 
 #[test]
 fn transform_matrix_assignment() {
-    // ch13-19 §5.8: after transform.matrix = (cos a, sin a, −sin a, cos a, 275, 200).
+    // after transform.matrix = (cos a, sin a, −sin a, cos a, 275, 200).
     let mut l = list();
     let s = l.create_sprite();
     let a = 200f64.to_radians();
@@ -258,7 +258,7 @@ fn transform_matrix_assignment() {
 
 #[test]
 fn twips_are_per_stage_and_switchable() {
-    // ch05-08 §5.6, twips mode: easing 0.5 toward 100 stalls at 99.95 from the 11th step.
+    // twips mode: easing 0.5 toward 100 stalls at 99.95 from the 11th step.
     let mut l = DisplayList::new();
     let s = l.create_sprite();
     let mut trace = Vec::new();

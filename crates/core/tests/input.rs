@@ -1,5 +1,5 @@
 //! Raw input → Flash's mouse and key events; dragging; timers; clock; RNG; scripts.
-//! Facts from spec ch01-04 §5.2–5.3 and ch05-08 §5.5 are cited by id or section.
+//! The book's numbers for chapters 2, 7 and 8 where it gives them.
 
 use kinetica_core::display::{ObjectId, PixelSnap};
 use kinetica_core::events::{EventType, Keyboard, MouseEvent};
@@ -35,7 +35,7 @@ fn trace_on(s: &mut Stage<Trace>, target: ObjectId, kind: EventType, who: &'stat
 
 #[test]
 fn mouse_events_demo_ball_then_stage() {
-    // ch05-08 §5.5 MouseEvents: ball at (100,100), r = 40.
+    // MouseEvents: ball at (100,100), r = 40.
     let mut s: Stage<Trace> = stage();
     let root = s.root();
     let b = ball(&mut s, root, 40.0, 100.0, 100.0);
@@ -287,7 +287,7 @@ fn keys_go_to_the_focus_and_bubble_to_the_stage() {
 
 #[test]
 fn drag_keeps_the_offset_or_locks_the_centre() {
-    // ch05-08 §5.5 Drag.
+    // Drag.
     // The program state here is just the lockCenter flag.
     let mut s: Stage<bool> = stage();
     let root = s.root();
@@ -360,7 +360,7 @@ fn drag_in_a_moved_parent_uses_parent_coordinates() {
 
 #[test]
 fn the_drag_wins_over_motion_code_each_frame() {
-    // ch05-08 §1.5: the drag is applied at the start of each frame, before ENTER_FRAME, so
+    // the drag is applied at the start of each frame, before ENTER_FRAME, so
     // DragAndMove1's motion shifts the ball off the cursor by one step per frame ("slipping").
     let mut s: Stage<()> = stage();
     let root = s.root();
@@ -399,7 +399,7 @@ fn drop_target_is_what_lies_beneath() {
 
 #[test]
 fn mouse_move_drag_listens_on_the_stage_only_while_pressed() {
-    // ch05-08 §5.5 MouseMoveDrag: the centre snaps to the pointer; after MOUSE_UP more moves
+    // MouseMoveDrag: the centre snaps to the pointer; after MOUSE_UP more moves
     // do nothing; the stage listeners exist only between down and up.
     struct Mmd {
         ball: ObjectId,
@@ -449,7 +449,7 @@ fn mouse_move_drag_listens_on_the_stage_only_while_pressed() {
 
 #[test]
 fn multi_spring_release_reaches_the_document_by_bubbling() {
-    // ch05-08 §0.1 / §1.4: MultiSpring registers onRelease on the document sprite, not on the
+    // MultiSpring registers onRelease on the document sprite, not on the
     // stage; it fires only because the MOUSE_UP over the dragged handle bubbles up.
     let mut s: Stage<Trace> = stage();
     let root = s.root();
@@ -495,7 +495,7 @@ fn multi_spring_release_reaches_the_document_by_bubbling() {
     assert_eq!(s.dragged(), Some(handles[2]));
 }
 
-/// Throwing (ch05-08 §5.5) as the book writes it: swap ENTER_FRAME handlers on press and
+/// Throwing (chapter 7) as the book writes it: swap ENTER_FRAME handlers on press and
 /// release, track the velocity while dragging.
 #[derive(Default)]
 struct Throwing {
@@ -580,7 +580,7 @@ fn throwing_velocity_from_an_input_script() {
 
 #[test]
 fn throwing_press_and_release_in_one_frame_keeps_the_old_velocity() {
-    // ch05-08 §1.6 consequence: trackVelocity never runs.
+    // consequence: trackVelocity never runs.
     let (mut s, mut st) = throwing_stage();
     st.vx = 3.0;
     let b = st.ball.expect("ball");
@@ -610,7 +610,6 @@ fn replaying_a_script_is_deterministic() {
 
 #[test]
 fn timer_1000_5_ticks_five_times_then_completes() {
-    // ch13-19 §5.10.
     let mut s: Stage<Vec<(u64, &'static str)>> = stage();
     let t = s.create_timer(1000.0, 5).unwrap();
     s.add_event_listener(t, EventType::Timer, |v: &mut Vec<(u64, &'static str)>, st, _e| {
@@ -706,7 +705,7 @@ fn timer_rates_caps_costs_and_controls() {
 
 #[test]
 fn timer2_at_one_fps_jumps_once_per_frame() {
-    // ch13-19 §5.10: the rendered x advances by k·5 px per frame, k = ticks in that frame.
+    // the rendered x advances by k·5 px per frame, k = ticks in that frame.
     let mut s: Stage<()> = stage();
     s.set_frame_rate(1.0).unwrap();
     let root = s.root();
@@ -746,7 +745,7 @@ fn virtual_clock_follows_the_frame_rate() {
 
 #[test]
 fn time_based_motion_is_frame_rate_independent() {
-    // ch13-19 §5.9: v = 300 px/s with integer-ms getTimer covers 300 px per second at any fps.
+    // v = 300 px/s with integer-ms getTimer covers 300 px per second at any fps.
     for fps in [7.0, 10.0, 30.0, 60.0] {
         let mut s: Stage<(f64, u64)> = stage();
         s.set_frame_rate(fps).unwrap();
@@ -848,7 +847,7 @@ fn only_interactive_objects_take_focus() {
 
 #[test]
 fn rotational_velocity_reads_back_normalised() {
-    // ch05-08 §5.1 RotationalVelocity: rotation = 5n; frame 36 → 180, frame 37 → −175.
+    // RotationalVelocity: rotation = 5n; frame 36 → 180, frame 37 → −175.
     let mut s: Stage<Vec<f64>> = stage();
     let root = s.root();
     let arrow = ball(&mut s, root, 10.0, 275.0, 200.0);
@@ -867,7 +866,7 @@ fn rotational_velocity_reads_back_normalised() {
 
 #[test]
 fn drag_and_move_2_resets_velocity_on_press() {
-    // ch05-08 §5.5 DragAndMove2: MOUSE_DOWN zeroes the velocity and unregisters the motion;
+    // DragAndMove2: MOUSE_DOWN zeroes the velocity and unregisters the motion;
     // after MOUSE_UP the first frame gives vy = 0.5, vx = 0.
     struct Dm {
         ball: ObjectId,

@@ -106,7 +106,7 @@ pub fn sprite<S>(
 }
 
 /// The book's `Arrow` (chapter 3): a yellow arrow with a 1 px black outline pointing along
-/// +x, bounds [−50, 50]², area 5000 px² (T71). Returns the sprite, on the stage root.
+/// +x, bounds [−50, 50]², area 5000 px² (chapter 3). Returns the sprite, on the stage root.
 ///
 /// # Errors
 /// None in practice.

@@ -10,7 +10,7 @@
 //! - [`chapters`]: the demos, one module per chapter, one type per demo.
 //!
 //! Every demo runs on a stage with [`PixelSnap::Exact`](kinetica_core::display::PixelSnap)
-//! positions, so its numbers match the spec's testable facts exactly.
+//! positions, so its numbers match the book's exactly.
 
 pub mod chapters;
 pub mod helpers;

@@ -50,12 +50,12 @@
 //!
 //! # The contract
 //!
-//! - [`catalog`] lists every demo in book order; [`find`] looks one up by its id (exactly the
-//!   id in `spec/demos.md`); [`closest_ids`] suggests ids for a typo.
+//! - [`catalog`] lists every demo in book order; [`find`] looks one up by its id (the chapter
+//!   and the book's class name, `ch05-ship-sim`); [`closest_ids`] suggests ids for a typo.
 //! - [`DemoEntry::create`] starts a demo with a seed: the stage is built with the demo's size,
 //!   background and frame rate, its RNG seeded, the virtual mouse at the stage centre (see
 //!   below), and the demo constructed with its parameter values. Positions are exact
-//!   (`PixelSnap::Exact`), not twips, so the spec's numbers hold exactly. Nothing has
+//!   (`PixelSnap::Exact`), not twips, so the book's f64 numbers hold exactly. Nothing has
 //!   advanced yet: `frame() == 0` is the initial state.
 //! - **The starting mouse.** Every demo starts with the virtual mouse at the stage centre,
 //!   as if the reader's pointer rested over the middle of the stage. Flash reports (0, 0)
@@ -151,7 +151,7 @@ impl fmt::Display for InputKind {
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[non_exhaustive]
 pub struct DemoInfo {
-    /// The id from `spec/demos.md`, e.g. `ch05-ship-sim`.
+    /// The demo's id: chapter and book class name, e.g. `ch05-ship-sim`.
     pub id: &'static str,
     /// The book's class name, e.g. `ShipSim`.
     pub name: &'static str,

@@ -41,7 +41,7 @@ fn pixel<D: BookDemo>(p: &Player<D>, x: u32, y: u32) -> [u8; 4] {
 
 #[test]
 fn key_codes_moves_ten_pixels_per_arrow() {
-    // T33
+    // Chapter 2: the arrow keys move the ball 10 px; other keys do nothing.
     let mut p = player::<ch02::KeyCodes>(0);
     let ball = p.demo.ball.id;
     assert_eq!(pos(&p, ball), Point::new(275.0, 200.0));
@@ -59,7 +59,7 @@ fn key_codes_moves_ten_pixels_per_arrow() {
 
 #[test]
 fn reparenting_moves_the_ball_into_the_second_box() {
-    // T36
+    // Chapter 2: reparenting keeps the local (0, 0), so the stage position jumps by the parents' offset.
     let mut p = player::<ch02::Reparenting>(0);
     let (ball, [box1, box2]) = (p.demo.ball.id, p.demo.parents);
     let global =
@@ -83,11 +83,11 @@ fn rotate_to_mouse_points_at_the_mouse() {
     let arrow = p.demo.arrow;
     pointer(&mut p, 175.0, 200.0);
     p.advance_frame();
-    // T16: atan2, mouse to the left → 180 (pointing at it, not away).
+    // Chapter 3: atan2, mouse to the left → 180 (pointing at it, not away).
     assert_eq!(p.stage.get(arrow).unwrap().rotation(), 180.0);
     pointer(&mut p, 275.0, 300.0);
     p.advance_frame();
-    // T17: mouse straight below → +90.
+    // Chapter 3: mouse straight below → +90.
     assert_eq!(p.stage.get(arrow).unwrap().rotation(), 90.0);
     // The atan(dy/dx) variant points away from a mouse on the left: 0, not 180; and the
     // same as atan2 on the right.
@@ -105,7 +105,7 @@ fn rotate_to_mouse_points_at_the_mouse() {
 
 #[test]
 fn drawing_curves_gets_halfway_to_the_control_point() {
-    // T64: P0 (100,200), control = mouse (200,0), P2 (300,200) → B(½) = (200,100).
+    // Chapter 4: P0 (100,200), control = mouse (200,0), P2 (300,200) → B(½) = (200,100).
     let mut p = player::<ch04::DrawingCurves>(0);
     pointer(&mut p, 200.0, 0.0);
     p.advance_frame();
@@ -117,7 +117,7 @@ fn drawing_curves_gets_halfway_to_the_control_point() {
 
 #[test]
 fn radial_gradient_is_white_in_the_middle_red_at_the_edge() {
-    // T81
+    // Chapter 4: a radial gradient: the first colour at the centre, the last from w/2 out.
     let p = kinetica_demos::start_variant::<ch04::GradientFillRadial>(0).unwrap();
     let c = pixel(&p, 50, 50);
     assert!(c[0] >= 252 && c[1] >= 250 && c[2] >= 250, "{c:?}");
@@ -127,7 +127,7 @@ fn radial_gradient_is_white_in_the_middle_red_at_the_edge() {
 
 #[test]
 fn velocity1_moves_five_pixels_a_frame() {
-    // ch05-08 §5.1: x = 50 + 5n; frame 10 → 100, y stays 100.
+    // x = 50 + 5n; frame 10 → 100, y stays 100.
     let mut p = player::<ch05::Velocity1>(0);
     p.run_frames(10);
     assert_eq!(pos(&p, p.demo.ball.id), Point::new(100.0, 100.0));
@@ -135,7 +135,7 @@ fn velocity1_moves_five_pixels_a_frame() {
 
 #[test]
 fn ship_sim_thrust_and_turns() {
-    // ch05-08 §5.2: UP held 10 frames → vx = 2, x = W/2 + 11, flame; KEY_UP → flame gone.
+    // UP held 10 frames → vx = 2, x = W/2 + 11, flame; KEY_UP → flame gone.
     let mut p = player::<ch05::ShipSim>(0);
     assert_eq!(ch05::ShipSim::INFO.background, 0x000000);
     key_down(&mut p, Keyboard::UP);
@@ -159,7 +159,7 @@ fn ship_sim_thrust_and_turns() {
 
 #[test]
 fn fountain_particle_regenerates_on_frame_40() {
-    // ch05-08 §5.3: vy0 = −10 → apex H − 95 (frames 19–20), regenerates on frame 40.
+    // vy0 = −10 → apex H − 95 (frames 19–20), regenerates on frame 40.
     let mut p = player::<ch06::Fountain>(3);
     assert_eq!(p.demo.balls.len(), 100);
     p.demo.balls[0].vel = Point::new(0.0, -10.0);
@@ -180,7 +180,7 @@ fn fountain_particle_regenerates_on_frame_40() {
 
 #[test]
 fn bouncing_off_the_right_wall() {
-    // ch05-08 §5.3: x = 520, vx = 5 → x = 510, vx = −5 (bounce −1) or −3.5 (−0.7).
+    // x = 520, vx = 5 → x = 510, vx = −5 (bounce −1) or −3.5 (−0.7).
     for (bounce, vx) in [(-1.0, -5.0), (-0.7, -3.5)] {
         let mut p = player::<ch06::Bouncing>(1);
         p.demo.p.bounce = bounce;
@@ -194,7 +194,7 @@ fn bouncing_off_the_right_wall() {
 
 #[test]
 fn throwing_releases_with_the_last_frames_motion() {
-    // ch05-08 §5.5: dragged 150 → 170 in one frame gives vx = 20; the next frame after the
+    // dragged 150 → 170 in one frame gives vx = 20; the next frame after the
     // release moves on by that velocity with gravity added.
     let mut p = player::<ch07::Throwing>(2);
     let ball = p.demo.ball.id;
@@ -216,7 +216,7 @@ fn throwing_releases_with_the_last_frames_motion() {
 
 #[test]
 fn chain_hangs_fifty_pixels_per_link() {
-    // ch05-08 §5.8: mouse at (100,100) → (100,150), (100,200), (100,250).
+    // mouse at (100,100) → (100,150), (100,200), (100,250).
     let mut p = player::<ch08::Chain>(0);
     pointer(&mut p, 100.0, 100.0);
     p.run_frames(400);
@@ -228,7 +228,7 @@ fn chain_hangs_fifty_pixels_per_link() {
 
 #[test]
 fn point_hit_test_uses_the_shape() {
-    // ch09-12 §5.6: (305,230) is inside the box but 42.43 from the centre → no hit;
+    // (305,230) is inside the box but 42.43 from the centre → no hit;
     // (280,205) → hit.
     let mut p = kinetica_demos::start_variant::<ch09::PointHitTestShape>(0).unwrap();
     pointer(&mut p, 305.0, 230.0);
@@ -249,7 +249,7 @@ fn point_hit_test_uses_the_shape() {
 
 #[test]
 fn angle_bounce_final_first_bounce_on_frame_23() {
-    // ch09-12 §5.3 with the line held at 30° (mouse x = W/2 − 300): first bounce at frame 23.
+    // with the line held at 30° (mouse x = W/2 − 300): first bounce at frame 23.
     let mut p = player::<ch10::AngleBounceFinal>(0);
     pointer(&mut p, -25.0, 200.0);
     p.run_frames(22);
@@ -267,7 +267,7 @@ fn multi_billiard2_setup_and_overlap_fix() {
     // Catalog row: 20 balls, radius in [20, 70), mass = radius.
     assert_eq!(p.demo.balls.len(), 20);
     assert!(p.demo.balls.iter().all(|b| (20.0..70.0).contains(&b.radius) && b.mass == b.radius));
-    // ch09-12 §5.5 oblique case, moved 200 px from the walls: first hit at frame 16; with the
+    // oblique case, moved 200 px from the walls: first hit at frame 16; with the
     // overlap fix the balls end exactly touching, velocities (−166/349, −240/349), (1030/349, 480/349).
     let a = Body::new(200.0, 200.0, 20.0).with_mass(2.0).with_velocity(2.0, 0.0);
     let b = Body::new(300.0, 210.0, 20.0).with_mass(1.0).with_velocity(-2.0, 0.0);
@@ -282,7 +282,7 @@ fn multi_billiard2_setup_and_overlap_fix() {
 
 #[test]
 fn node_garden_pair_springs_and_fades() {
-    // ch09-12 §5.8: A (100,100), B (150,100) → A.vx += 0.05, B.vx −= 0.05, line alpha 0.5.
+    // A (100,100), B (150,100) → A.vx += 0.05, B.vx −= 0.05, line alpha 0.5.
     let mut p = player::<ch12::NodeGardenLines>(5);
     assert_eq!(p.demo.nodes.len(), 30);
     p.demo.nodes = vec![Body::new(100.0, 100.0, 5.0), Body::new(150.0, 100.0, 5.0)];
@@ -295,7 +295,6 @@ fn node_garden_pair_springs_and_fades() {
 
 #[test]
 fn real_walk_falls_then_lands_on_frame_45() {
-    // ch13-14-18-19 §5.6
     let mut p = player::<ch13::RealWalk>(0);
     let thigh = |p: &Player<ch13::RealWalk>| p.demo.walker.legs[0].thigh;
     p.advance_frame();
@@ -334,7 +333,7 @@ fn simple_slider_drags_its_parameter_and_follows_the_panel() {
     let mut p = player::<ch13::RealWalk>(0);
     let speed = p.demo.sliders[0];
     let handle_y = |p: &Player<ch13::RealWalk>| p.stage.get(speed.handle).unwrap().y();
-    // ch13 §5.2: (0, 0.3, 0.12) puts the handle at 56.4; the slider sits at (10, 10).
+    // (0, 0.3, 0.12) puts the handle at 56.4; the slider sits at (10, 10).
     assert!(near(handle_y(&p), 56.4, 1e-9));
     let changes = std::rc::Rc::new(std::cell::Cell::new(0));
     let seen = changes.clone();
@@ -384,7 +383,7 @@ fn simple_slider_drags_its_parameter_and_follows_the_panel() {
 
 #[test]
 fn play_ball_ball_escapes_the_corner() {
-    // ch13-14-18-19 §5.5 PlayBall ball: f1 (40,40) v(−9,−0.45) … f4 (56.2, 41.65).
+    // PlayBall ball: f1 (40,40) v(−9,−0.45) … f4 (56.2, 41.65).
     let mut p = player::<ch14::PlayBall>(0);
     let ball = |p: &Player<ch14::PlayBall>| p.demo.ball;
     p.advance_frame();
@@ -405,7 +404,7 @@ fn play_ball_ball_escapes_the_corner() {
 
 #[test]
 fn trees2_terminal_velocities() {
-    // ch15-17 fact 18: v = 49·(a − 0.3) vertically; vz with UP held → −49.
+    // v = 49·(a − 0.3) vertically; vz with UP held → −49.
     let mut p = player::<ch15::Trees2>(6);
     assert_eq!(p.demo.trees.len(), 100);
     p.run_frames(1500);
@@ -414,7 +413,7 @@ fn trees2_terminal_velocities() {
     key_down(&mut p, Keyboard::SPACE);
     p.run_frames(1500);
     assert!(near(p.demo.vel.y, 34.3, 1e-6) && near(p.demo.vel.z, -49.0, 1e-6));
-    // ch15-17 fact 17 (wrap) and the floor: every tree stays in range.
+    // (wrap) and the floor: every tree stays in range.
     assert!(p.demo.trees.iter().all(|t| t.y >= 50.0 && t.z >= -250.0 && t.z <= 9750.0));
     key_up(&mut p, Keyboard::UP);
     p.advance_frame();
@@ -423,7 +422,7 @@ fn trees2_terminal_velocities() {
 
 #[test]
 fn cube_move_center_translates_the_cube() {
-    // ch15-17 fact 7: at rest corner 0 projects to (203.5714, 128.5714).
+    // at rest corner 0 projects to (203.5714, 128.5714).
     let mut p = player::<ch16::CubeMoveCenter>(0);
     p.advance_frame();
     let corner = |p: &Player<ch16::CubeMoveCenter>| p.demo.cube.points[0].screen().unwrap();
@@ -445,7 +444,7 @@ fn cube_move_center_translates_the_cube() {
 
 #[test]
 fn extruded_a_lighting_draws_the_front_faces_shaded() {
-    // ch15-17 fact 36: at rest exactly 21 triangles face the viewer; all 0xcccccc (P18), lit.
+    // at rest exactly 21 triangles face the viewer; all 0xcccccc (the listing's colours), lit.
     let mut p = player::<ch17::ExtrudedALighting>(0);
     p.advance_frame();
     let root = p.stage.root();
@@ -456,13 +455,13 @@ fn extruded_a_lighting_draws_the_front_faces_shaded() {
     assert!(faces.iter().all(|f| f.color != 0xcccccc && f.light_factor.is_some()));
     p.demo.p.brightness = 0.0;
     p.advance_frame();
-    // Brightness 0: every face black (ch15-17 fact 41, factor 0).
+    // Brightness 0: every face black (a light factor of 0).
     assert_eq!(pixel(&p, 275, 200), [0, 0, 0, 255]);
 }
 
 #[test]
 fn skew_xy_matrix_follows_the_mouse() {
-    // ch13-14-18-19 §5.8: mouse offset (+100, +50) → Matrix(1, 0.5, 1, 1, 275, 200).
+    // mouse offset (+100, +50) → Matrix(1, 0.5, 1, 1, 275, 200).
     let mut p = player::<ch18::SkewXY>(0);
     pointer(&mut p, 375.0, 250.0);
     p.advance_frame();
@@ -479,7 +478,7 @@ fn skew_xy_matrix_follows_the_mouse() {
 
 #[test]
 fn time_based_speed_is_the_same_at_any_frame_rate() {
-    // ch13-14-18-19 §5.9: 300 px/s; 100 ms at 10 fps → 30 px; three frames at 30 fps too.
+    // 300 px/s; 100 ms at 10 fps → 30 px; three frames at 30 fps too.
     let mut p = player::<ch19::TimeBased>(0);
     assert_eq!(p.stage.frame_rate(), 10.0);
     p.advance_frame();
@@ -497,7 +496,7 @@ fn time_based_speed_is_the_same_at_any_frame_rate() {
 
 #[test]
 fn timer2_moves_in_jumps_and_its_variant_redraws_every_tick() {
-    // ch19 §5.10: at 1 fps a Timer(20) delivers at most 10 ticks per frame, 5 px each.
+    // at 1 fps a Timer(20) delivers at most 10 ticks per frame, 5 px each.
     let mut p = player::<ch19::Timer2>(0);
     let ball = p.demo.ball.id;
     p.advance_frame();
@@ -518,7 +517,7 @@ fn timer2_moves_in_jumps_and_its_variant_redraws_every_tick() {
 
 #[test]
 fn transform_color_makes_a_negative() {
-    // ch01-04 §5.7 T82: ColorTransform(−1, −1, −1, 1, 255, 255, 255, 0): each channel 255 − old.
+    // Chapter 4: ColorTransform(−1, −1, −1, 1, 255, 255, 255, 0): each channel 255 − old.
     let original =
         kinetica_render::assets::decode_image("p", kinetica_demos::helpers::PICTURE).unwrap();
     let p = player::<ch04::TransformColor>(0);
@@ -532,7 +531,7 @@ fn transform_color_makes_a_negative() {
 #[test]
 fn filters_assign_one_blur() {
     use kinetica_core::filters::{BitmapFilter, BlurFilter};
-    // T88: BlurFilter(5, 5, 3) stores blurX 5, blurY 5, quality 3; the array is assigned.
+    // Chapter 4: BlurFilter(5, 5, 3) stores blurX 5, blurY 5, quality 3; the array is assigned.
     let p = player::<ch04::Filters>(0);
     let filters = p.stage.get(p.demo.sprite).unwrap().filters().to_vec();
     assert_eq!(filters, [BitmapFilter::Blur(BlurFilter::new(5.0, 5.0, 3))]);
@@ -541,7 +540,7 @@ fn filters_assign_one_blur() {
 #[test]
 fn animated_filters_shadow_falls_away_from_the_mouse() {
     use kinetica_core::filters::BitmapFilter;
-    // T89: sprite (200, 200); mouse (300, 200) → distance −10, angle 0; (200, 300) → −10, 90.
+    // Chapter 4: sprite (200, 200); mouse (300, 200) → distance −10, angle 0; (200, 300) → −10, 90.
     let mut p = player::<ch04::AnimatedFilters>(0);
     for (mouse, angle) in [((300.0, 200.0), 0.0), ((200.0, 300.0), 90.0)] {
         pointer(&mut p, mouse.0, mouse.1);
@@ -555,7 +554,7 @@ fn animated_filters_shadow_falls_away_from_the_mouse() {
 
 #[test]
 fn bitmap_red_square_is_100_px_of_red() {
-    // T90: BitmapData(100, 100, false, 0xff0000).
+    // Chapter 4: BitmapData(100, 100, false, 0xff0000).
     let p = player::<ch04::BitmapRedSquare>(0);
     assert_eq!(pixel(&p, 0, 0), [255, 0, 0, 255]);
     assert_eq!(pixel(&p, 99, 99), [255, 0, 0, 255]);
@@ -564,7 +563,7 @@ fn bitmap_red_square_is_100_px_of_red() {
 
 #[test]
 fn spray_paint_sets_at_most_density_opaque_pixels_near_the_mouse() {
-    // T92: one frame at (275, 200): ≤ 50 pixels, each within 50 (+1) of the mouse, alpha 0xFF.
+    // Chapter 4: one frame at (275, 200): ≤ 50 pixels, each within 50 (+1) of the mouse, alpha 0xFF.
     let mut p = player::<ch04::SprayPaint>(3);
     pointer(&mut p, 275.0, 200.0);
     p.stage.queue_input(RawInput::PointerDown { x: 275.0, y: 200.0 });
@@ -584,7 +583,7 @@ fn spray_paint_sets_at_most_density_opaque_pixels_near_the_mouse() {
         }
     }
     assert!(set > 0 && set <= 50, "{set} pixels");
-    // T93: at the corner most of the spray falls off the canvas; nothing panics.
+    // Chapter 4: at the corner most of the spray falls off the canvas; nothing panics.
     pointer(&mut p, 0.0, 0.0);
     p.run_frames(3);
     p.stage.queue_input(RawInput::PointerUp { x: 0.0, y: 0.0 });
@@ -624,7 +623,7 @@ fn embed_asset_shows_the_picture_at_the_origin() {
     assert_eq!((o.x(), o.y()), (0.0, 0.0));
 }
 
-// ---- chapters 5 and 6 (ch05-08 §5.1–5.4) --------------------------------------------------
+// ---- chapters 5 and 6 ----------------------------------------------------------------------------
 
 #[test]
 fn velocity2_and_velocity_angle() {
@@ -736,7 +735,7 @@ fn ship_sim2_wraps_by_its_half_size_and_friction_caps_the_speed() {
 fn removal_removes_every_ball_and_then_its_listener() {
     let mut p = player::<ch06::Removal>(0);
     let root = p.stage.root();
-    // §5.3: a ball at x = 540 with vx = 1 is kept at frame 20 (560) and removed at 21 (561).
+    // a ball at x = 540 with vx = 1 is kept at frame 20 (560) and removed at 21 (561).
     let ball = p.demo.balls[0];
     p.stage.get_mut(ball.id).unwrap().set_position(540.0, 200.0);
     p.demo.balls[0].vel = Point::new(1.0, 0.0);
@@ -759,7 +758,7 @@ fn removal_removes_every_ball_and_then_its_listener() {
 
 #[test]
 fn bouncing2_comes_to_rest_on_the_floor() {
-    // §5.3: at rest on the floor y ends every frame at H − r = 360.
+    // at rest on the floor y ends every frame at H − r = 360.
     let mut p = kinetica_demos::start_variant::<ch06::Bouncing2>(7).unwrap();
     p.run_frames(600);
     for _ in 0..3 {
@@ -771,7 +770,7 @@ fn bouncing2_comes_to_rest_on_the_floor() {
 
 #[test]
 fn friction1_subtracts_and_friction2_multiplies() {
-    // §5.4: v0 = (3, 4): frame 1 → (2.94, 3.92); stopped from frame 51; moved (73.5, 98).
+    // v0 = (3, 4): frame 1 → (2.94, 3.92); stopped from frame 51; moved (73.5, 98).
     let mut p = player::<ch06::Friction1>(0);
     let start = pos(&p, p.demo.ball.id);
     p.demo.ball.vel = Point::new(3.0, 4.0);

@@ -1,4 +1,4 @@
-//! Chapters 2 and 4 demos against the spec's testable facts (ch01-04.md §5, ids cited),
+//! Chapters 2 and 4 demos against the book's numbers,
 //! through their concrete state; the console demos on their exact trace lines.
 
 use kinetica_core::events::{EventType, Keyboard};
@@ -92,7 +92,7 @@ fn mid(a: Point, b: Point) -> Point {
 
 #[test]
 fn test_draws_a_circle_with_draw_ellipse() {
-    // T69: drawEllipse(100, 100, 100, 100) is a circle of r = 50 around (150, 150).
+    // Chapter 4: drawEllipse(100, 100, 100, 100) is a circle of r = 50 around (150, 150).
     let p = player::<ch02::Test>(0);
     let g = p.stage.get(p.demo.canvas).unwrap().graphics();
     assert_eq!(g.rect(), Some(Rectangle::new(100.0, 100.0, 100.0, 100.0)));
@@ -105,7 +105,7 @@ fn test_draws_a_circle_with_draw_ellipse() {
 
 #[test]
 fn rules_preview_springs_with_gravity_and_draws_the_line() {
-    // The rules of [B L1332]: spring, gravity, friction, then the line ball → mouse.
+    // The rules of chapter 2's preview: spring, gravity, friction, then the line ball → mouse.
     let mut p = player::<ch02::RulesPreview>(0);
     let ball = p.demo.ball.id;
     assert_eq!(pos(&p, ball), Point::ZERO);
@@ -127,7 +127,7 @@ fn rules_preview_springs_with_gravity_and_draws_the_line() {
 
 #[test]
 fn first_animation_moves_one_pixel_a_frame() {
-    // T23, T43: x = 20 + n, y = stageHeight / 2; the ENTER_FRAME listener is on the ball.
+    // Chapter 2: x = 20 + n, y = stageHeight / 2; the ENTER_FRAME listener is on the ball.
     let mut p = player::<ch02::FirstAnimation>(0);
     let ball = p.demo.ball.id;
     assert_eq!(pos(&p, ball), Point::new(20.0, 200.0));
@@ -140,7 +140,7 @@ fn first_animation_moves_one_pixel_a_frame() {
 
 #[test]
 fn broken_for_loop_shows_only_the_final_position() {
-    // T24: the loop runs within one frame; the only x ever rendered is 499.
+    // Chapter 2: the loop runs within one frame; the only x ever rendered is 499.
     let mut p = variant::<ch02::BrokenForLoop>(0);
     let ball = p.demo.ball.id;
     assert_eq!(pos(&p, ball), Point::new(499.0, 200.0));
@@ -152,7 +152,7 @@ fn broken_for_loop_shows_only_the_final_position() {
 
 #[test]
 fn clip_event_motion_starts_at_100_100_and_adds_five() {
-    // [B L1455–1462]: onClipEvent(load) puts it at (100, 100); enterFrame adds 5 to x.
+    // The AS2 listing: onClipEvent(load) puts it at (100, 100); enterFrame adds 5 to x.
     let mut p = variant::<ch02::ClipEventMotion>(0);
     let ball = p.demo.ball.id;
     assert_eq!(pos(&p, ball), Point::new(100.0, 100.0));
@@ -162,8 +162,8 @@ fn clip_event_motion_starts_at_100_100_and_adds_five() {
 
 #[test]
 fn event_demo_traces_press_and_release_on_the_circle() {
-    // [B L1573]: a message on every press and every release on the r = 100 circle, once
-    // each (the listing's duplicated registration would not trace twice either, T44).
+    // A message on every press and every release on the r = 100 circle, once
+    // each (the listing's duplicated registration would not trace twice either: Flash registers a listener once).
     let mut p = player::<ch02::EventDemo>(0);
     assert_eq!(pos(&p, p.demo.sprite), Point::new(275.0, 200.0));
     input(&mut p, &[mv(275.0, 120.0), down(275.0, 120.0)]);
@@ -180,13 +180,13 @@ fn event_demo_traces_press_and_release_on_the_circle() {
 
 #[test]
 fn reparenting2_boxes_and_the_jump() {
-    // T70: a ParentBox at (60, 60) covers [10, 110]², outline only.
+    // Chapter 4: a ParentBox at (60, 60) covers [10, 110]², outline only.
     let mut p = variant::<ch02::Reparenting2>(0);
     let (ball, [box1, box2]) = (p.demo.ball.id, p.demo.parents);
     let root = p.stage.root();
     assert_eq!(p.stage.get_rect(box1, root).unwrap(), Rectangle::new(10.0, 10.0, 100.0, 100.0));
     assert!(paths(&p.stage, box1).iter().all(|i| matches!(i, PathItem::Stroke(_))), "no fill");
-    // T36: clicking the ball moves it 110 px right, keeping its local (0, 0) and graphics.
+    // Chapter 2: clicking the ball moves it 110 px right, keeping its local (0, 0) and graphics.
     let version = p.stage.get(ball).unwrap().graphics().version();
     assert_eq!(p.stage.local_to_global(ball, Point::ZERO).unwrap(), Point::new(60.0, 60.0));
     input(&mut p, &[mv(60.0, 60.0), down(60.0, 60.0), up(60.0, 60.0)]);
@@ -203,7 +203,7 @@ fn mouse_events_traces_each_type_on_the_circle() {
     use EventType::*;
     let mut p = player::<ch02::MouseEvents>(0);
     let sprite = p.demo.sprite;
-    // T40: one listener per MouseEvent type, ten in all.
+    // Chapter 2: one listener per MouseEvent type, ten in all.
     for kind in [
         Click,
         DoubleClick,
@@ -252,7 +252,7 @@ fn mouse_events_traces_each_type_on_the_circle() {
 
 #[test]
 fn mouse_events_hit_the_shape_not_the_box() {
-    // T41: r = 50 circle at (275, 200): offset (0, 40) hits, offset (45, 45) (inside the
+    // Chapter 2: r = 50 circle at (275, 200): offset (0, 40) hits, offset (45, 45) (inside the
     // bounding box, outside the circle) does not; a stage listener gets both.
     let mut p = player::<ch02::MouseEvents>(0);
     let root = p.stage.root();
@@ -276,7 +276,7 @@ fn mouse_events_hit_the_shape_not_the_box() {
 
 #[test]
 fn keyboard_events_traces_key_down_and_up() {
-    // [B L1964–1981], T34: any key, from stage listeners; Shift then "a" is two KEY_DOWNs.
+    // Chapter 2: any key, from stage listeners; Shift then "a" is two KEY_DOWNs.
     let mut p = player::<ch02::KeyboardEvents>(0);
     assert!(p.stage.render_list().items.is_empty(), "draws nothing");
     let key = |down: bool, key_code: u32, char_code: u32| {
@@ -305,7 +305,7 @@ fn keyboard_events_traces_key_down_and_up() {
 
 #[test]
 fn drawing_app_draws_only_while_pressed_and_keeps_its_lines() {
-    // [B L3374–3421]: press → moveTo, move → lineTo while pressed, release → stop.
+    // Press → moveTo, move → lineTo while pressed, release → stop.
     let mut p = player::<ch04::DrawingApp>(0);
     let canvas = p.demo.canvas;
     input(&mut p, &[mv(50.0, 50.0), mv(60.0, 40.0)]);
@@ -338,7 +338,7 @@ fn drawing_app_draws_only_while_pressed_and_keeps_its_lines() {
 
 #[test]
 fn curve_through_point_passes_through_the_mouse() {
-    // T65: target (200, 100), P0 (100, 200), P2 (300, 200) → control (200, 0), B(½) = target.
+    // Chapter 4: target (200, 100), P0 (100, 200), P2 (300, 200) → control (200, 0), B(½) = target.
     let mut p = variant::<ch04::CurveThroughPoint>(0);
     input(&mut p, &[mv(200.0, 100.0)]);
     p.advance_frame();
@@ -351,7 +351,7 @@ fn curve_through_point_passes_through_the_mouse() {
     p.advance_frame();
     let c = &stroke_contours(&p.stage, p.demo.canvas)[0];
     assert!(near(c.segments[0].point_at(c.start, 0.5), Point::new(333.0, 57.0), 1e-12));
-    // T64 for the base: the mouse is the control point; the curve gets halfway.
+    // Chapter 4: for the base: the mouse is the control point; the curve gets halfway.
     let mut p = player::<ch04::DrawingCurves>(0);
     input(&mut p, &[mv(200.0, 0.0)]);
     p.advance_frame();
@@ -368,7 +368,7 @@ fn check_points(points: &[Point]) {
 
 #[test]
 fn multi_curves1_draws_four_curves_meeting_at_the_even_points() {
-    // T66: one moveTo and (n − 1) / 2 = 4 curveTo's, through p1, p3, p5, p7 to p2 … p8.
+    // Chapter 4: one moveTo and (n − 1) / 2 = 4 curveTo's, through p1, p3, p5, p7 to p2 … p8.
     let p = player::<ch04::MultiCurves1>(3);
     let pts = &p.demo.points;
     check_points(pts);
@@ -381,7 +381,7 @@ fn multi_curves1_draws_four_curves_meeting_at_the_even_points() {
 
 #[test]
 fn multi_curves2_is_smooth_through_the_midpoints() {
-    // T67: n − 2 = 7 curves from p0; curve k ends at mid(p[k+1], p[k+2]), the last at p8;
+    // Chapter 4: n − 2 = 7 curves from p0; curve k ends at mid(p[k+1], p[k+2]), the last at p8;
     // each shared midpoint lies on the line between the two control points around it.
     let p = variant::<ch04::MultiCurves2>(3);
     let pts = &p.demo.points;
@@ -404,7 +404,7 @@ fn multi_curves2_is_smooth_through_the_midpoints() {
 
 #[test]
 fn multi_curves3_closes_the_loop() {
-    // T68: moveTo mid(p0, p8), n = 9 curves, the last back to that midpoint.
+    // Chapter 4: moveTo mid(p0, p8), n = 9 curves, the last back to that midpoint.
     let p = variant::<ch04::MultiCurves3>(3);
     let pts = &p.demo.points;
     check_points(pts);
@@ -424,7 +424,7 @@ fn multi_curves3_closes_the_loop() {
 
 #[test]
 fn multi_curves3_fill_is_purple_and_even_odd() {
-    // [B L3705–3707], T63: beginFill(0xff00ff) … endFill(); overlaps fill even-odd.
+    // Chapter 4: beginFill(0xff00ff) … endFill(); overlaps fill even-odd.
     let p = variant::<ch04::MultiCurves3Fill>(2);
     let items = paths(&p.stage, p.demo.canvas);
     let PathItem::Fill(f) = &items[0] else { panic!("the fill first, then its outline") };
@@ -478,13 +478,13 @@ fn gradient<S>(stage: &Stage<S>, square: ObjectId) -> kinetica_core::graphics::G
 #[test]
 fn gradient_fill_is_white_to_red_across_the_square() {
     let p = player::<ch04::GradientFill>(0);
-    // T72, T73: createGradientBox(100, 100, 0, 0, 0).
+    // Chapter 4: createGradientBox(100, 100, 0, 0, 0).
     let g = gradient(&p.stage, p.demo.square);
     assert_eq!((g.matrix.a, g.matrix.d), (0.06103515625, 0.06103515625));
     assert_eq!((g.matrix.b, g.matrix.c, g.matrix.tx, g.matrix.ty), (0.0, 0.0, 50.0, 50.0));
-    // T55: 0xffffffff keeps its low 24 bits: white.
+    // Chapter 4: 0xffffffff keeps its low 24 bits: white.
     assert_eq!(g.stops[0].color, 0xFFFFFF);
-    // T74: white at the left, red at the right, (255, 128, 128) ± 3 in the middle. The
+    // Chapter 4: white at the left, red at the right, (255, 128, 128) ± 3 in the middle. The
     // pixels next to the outline are 1.5 px (4 levels) into the ramp.
     let px = Pixels::of(&p);
     assert!(px.is(1, 50, 0xFFFFFF, 4) && px.is(98, 50, 0xFF0000, 4));
@@ -494,7 +494,7 @@ fn gradient_fill_is_white_to_red_across_the_square() {
 
 #[test]
 fn gradient_fill2_is_all_red_until_the_box_moves() {
-    // T75: the box ends at x = 100, where the square begins: every pixel red.
+    // Chapter 4: the box ends at x = 100, where the square begins: every pixel red.
     let mut p = player::<ch04::GradientFill2>(0);
     let px = Pixels::of(&p);
     for y in 101..199 {
@@ -502,7 +502,7 @@ fn gradient_fill2_is_all_red_until_the_box_moves() {
             assert!(px.is(x, y, 0xFF0000, 0), "({x}, {y}) {:?}", px.at(x, y));
         }
     }
-    // T76: createGradientBox(100, 100, 0, 100, 100): white on the left, red on the right.
+    // Chapter 4: createGradientBox(100, 100, 0, 100, 100): white on the left, red on the right.
     p.set_param("box_at", 100.0).unwrap();
     let px = Pixels::of(&p);
     assert!(px.is(101, 150, 0xFFFFFF, 4) && px.is(198, 150, 0xFF0000, 4));
@@ -511,7 +511,7 @@ fn gradient_fill2_is_all_red_until_the_box_moves() {
 
 #[test]
 fn gradient_variations_on_the_fixed_square() {
-    // T78: ratios [0, 128, 255] with white, blue, red: blue in the middle.
+    // Chapter 4: ratios [0, 128, 255] with white, blue, red: blue in the middle.
     let p = variant::<ch04::GradientFillThreeColors>(0);
     let px = Pixels::of(&p);
     assert!(px.is(150, 150, 0x0000FF, 3), "{:?}", px.at(150, 150));
@@ -520,7 +520,7 @@ fn gradient_variations_on_the_fixed_square() {
     let mut p = variant::<ch04::GradientFillThreeColors>(0);
     p.set_param("ratio", 64.0).unwrap();
     assert!(Pixels::of(&p).is(125, 150, 0x0000FF, 3));
-    // T79: alphas [1, 0]: opaque black on the left, the white stage on the right.
+    // Chapter 4: alphas [1, 0]: opaque black on the left, the white stage on the right.
     let p = variant::<ch04::GradientFillAlpha>(0);
     let px = Pixels::of(&p);
     assert!(px.is(101, 150, 0x000000, 4) && px.is(198, 150, 0xFFFFFF, 4));
@@ -536,7 +536,7 @@ fn gradient_variations_on_the_fixed_square() {
 
 #[test]
 fn gradient_rotations_turn_the_ramp() {
-    // T80: π/2 runs top → bottom, −π/2 bottom → top, π right → left.
+    // Chapter 4: π/2 runs top → bottom, −π/2 bottom → top, π right → left.
     let mut p = variant::<ch04::GradientFillRotateAxes>(0);
     let px = Pixels::of(&p);
     assert!(px.is(150, 101, 0xFFFFFF, 4) && px.is(150, 198, 0xFF0000, 4));

@@ -1,5 +1,5 @@
-//! Chapter 3's wave, circle and distance demos against the spec's testable facts (ch01-04
-//! §5.1–5.2, ids cited), through their concrete state. Frame n is the n-th ENTER_FRAME,
+//! Chapter 3's wave, circle and distance demos against the book's numbers,
+//! through their concrete state. Frame n is the n-th ENTER_FRAME,
 //! n ≥ 1, read after the handler; frame 0 is the state the constructor left.
 
 use kinetica_core::geom::Point;
@@ -41,7 +41,7 @@ fn wave(center: f64, range: f64, speed: f64, n: u64) -> f64 {
 
 #[test]
 fn bobbing_swings_between_150_and_250() {
-    // T25: y_n = 200 + 50 sin(0.1 (n − 1)), x = W/2; the ball sits at y = 0 before frame 1.
+    // Chapter 3: y_n = 200 + 50 sin(0.1 (n − 1)), x = W/2; the ball sits at y = 0 before frame 1.
     for mut p in [demo::<ch03::Bobbing>(), variant::<ch03::BobbingParams>()] {
         let ball = p.demo.ball.id;
         assert_eq!(pos(&p.stage, ball), Point::new(275.0, 0.0));
@@ -78,7 +78,7 @@ fn bobbing_centres_on_the_live_stage_the_named_form_on_200() {
 
 #[test]
 fn wave1_moves_one_pixel_right_along_the_sine() {
-    // T26: x_n = n, y_n = 200 + 50 sin(0.05 (n − 1)); the ball starts at (0, 0).
+    // Chapter 3: x_n = n, y_n = 200 + 50 sin(0.05 (n − 1)); the ball starts at (0, 0).
     let mut p = demo::<ch03::Wave1>();
     let ball = p.demo.ball.id;
     assert_eq!(pos(&p.stage, ball), Point::ZERO);
@@ -95,7 +95,7 @@ fn wave1_moves_one_pixel_right_along_the_sine() {
 
 #[test]
 fn pulse_scales_between_half_and_one_and_a_half() {
-    // T27: scale_n = 1 + 0.5 sin(0.1 (n − 1)) ∈ [0.5, 1.5], scaleX == scaleY, centred.
+    // Chapter 3: scale_n = 1 + 0.5 sin(0.1 (n − 1)) ∈ [0.5, 1.5], scaleX == scaleY, centred.
     let mut p = demo::<ch03::Pulse>();
     let ball = p.demo.ball.id;
     assert_eq!(pos(&p.stage, ball), Point::new(275.0, 200.0));
@@ -127,7 +127,7 @@ fn pulse_other_props_fades_alpha_at_full_size() {
 
 #[test]
 fn random_flies_two_independent_waves_inside_150_250() {
-    // T28: x = 200 + 50 sin(0.07 (n − 1)), y = 200 + 50 sin(0.11 (n − 1)), both in [150, 250].
+    // Chapter 3: x = 200 + 50 sin(0.07 (n − 1)), y = 200 + 50 sin(0.11 (n − 1)), both in [150, 250].
     let mut p = demo::<ch03::Random>();
     let ball = p.demo.ball.id;
     assert_eq!(pos(&p.stage, ball), Point::ZERO, "the listing's ball.x = 0, until frame 1");
@@ -175,7 +175,7 @@ fn stroke<D>(stage: &Stage<D>) -> (Point, Vec<Point>, f64, u32) {
 
 #[test]
 fn wave2_draws_a_vertex_per_frame_and_never_clears() {
-    // T29: moveTo(0, 200), then lineTo vertex k = (k, 200 + 50 sin(0.05 k)), k = 1..n; the
+    // Chapter 3: moveTo(0, 200), then lineTo vertex k = (k, 200 + 50 sin(0.05 k)), k = 1..n; the
     // angle advances *before* the sine. A 1-px black line.
     let mut p = demo::<ch03::Wave2>();
     assert!(p.stage.get(p.stage.root()).unwrap().graphics().paths().is_empty(), "no line yet");
@@ -193,7 +193,7 @@ fn wave2_draws_a_vertex_per_frame_and_never_clears() {
 
 #[test]
 fn circle_listing_form_starts_below_and_turns_counter_clockwise() {
-    // T31: x = 200 + 50 sin(angle), y = 200 + 50 cos(angle): frame 1 at (200, 250);
+    // Chapter 3: x = 200 + 50 sin(angle), y = 200 + 50 cos(angle): frame 1 at (200, 250);
     // angle π/2 → (250, 200), counter-clockwise on screen.
     let mut p = demo::<ch03::Circle>();
     let ball = p.demo.ball.id;
@@ -208,7 +208,7 @@ fn circle_listing_form_starts_below_and_turns_counter_clockwise() {
 
 #[test]
 fn circle_summary_form_starts_right_and_turns_clockwise() {
-    // T30: x = 200 + 50 cos(angle), y = 200 + 50 sin(angle): frame 1 at (250, 200);
+    // Chapter 3: x = 200 + 50 cos(angle), y = 200 + 50 sin(angle): frame 1 at (250, 200);
     // angle π/2 → (200, 250), below the centre: clockwise on screen.
     let mut p = variant::<ch03::CircleSummary>();
     let ball = p.demo.ball.id;
@@ -247,7 +247,7 @@ fn turn<D: BookDemo>(p: &mut Run<D>, ball: ObjectId) -> f64 {
 
 #[test]
 fn oval_stays_on_its_200_by_100_ellipse() {
-    // T32 for both forms: ((x − 200)/200)² + ((y − 200)/100)² = 1 every frame; the summary
+    // Chapter 3: for both forms: ((x − 200)/200)² + ((y − 200)/100)² = 1 every frame; the summary
     // form starts at (400, 200) and turns clockwise, the listing at (200, 300), the other way.
     let mut summary = variant::<ch03::OvalSummary>();
     let mut listing = demo::<ch03::Oval>();
@@ -273,7 +273,7 @@ fn oval_stays_on_its_200_by_100_ellipse() {
 
 #[test]
 fn distance_traces_the_distance_between_its_two_squares_once() {
-    // T21–T22: one trace line, sqrt(dx² + dy²) of the two random positions in Flash's
+    // Chapter 3: one trace line, sqrt(dx² + dy²) of the two random positions in Flash's
     // number format; never negative; the squares are 4×4, black then red.
     let mut p = demo::<ch03::Distance>();
     let [a, b] = p.demo.at;
@@ -318,7 +318,7 @@ fn mouse_distance_shows_the_line_and_its_length() {
     p.run_frames(3);
     assert_eq!(text(&p), "");
     assert!(p.stage.get(p.stage.root()).unwrap().graphics().paths().is_empty());
-    // T21: dx = 8, dy = 6 → 10, either way round.
+    // Chapter 3: dx = 8, dy = 6 → 10, either way round.
     for (x, y) in [(283.0, 206.0), (267.0, 194.0)] {
         p.stage.queue_input(RawInput::PointerMove { x, y });
         p.advance_frame();

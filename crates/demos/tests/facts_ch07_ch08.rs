@@ -1,4 +1,4 @@
-//! The chapter 7 and 8 demos against the spec's testable facts (ch05-08.md §5.5–5.9),
+//! The chapter 7 and 8 demos against the book's numbers,
 //! through their concrete state. Input is queued the way a window or a script delivers it,
 //! then frames advance.
 
@@ -54,7 +54,7 @@ fn lines_drawn<S>(stage: &Stage<S>) -> usize {
 
 #[test]
 fn mouse_events_traces_ball_then_stage() {
-    // §5.5 MouseEvents: ball at (100,100), r = 40.
+    // MouseEvents: ball at (100,100), r = 40.
     let mut p = player::<ch07::MouseEvents>(0);
     assert_eq!(pos(&p.stage, p.demo.ball.id), Point::new(100.0, 100.0));
     p.run_frames(2);
@@ -86,7 +86,7 @@ fn mouse_events_traces_ball_then_stage() {
 
 #[test]
 fn mouse_move_drag_snaps_the_centre_and_stops_on_release() {
-    // §5.5 MouseMoveDrag: press at (120,100), move to (300,300) → ball at (300,300).
+    // MouseMoveDrag: press at (120,100), move to (300,300) → ball at (300,300).
     let mut p = player::<ch07::MouseMoveDrag>(0);
     let (ball, root) = (p.demo.ball.id, p.stage.root());
     // The stage's move/up handlers are registered only between down and up: removing one
@@ -120,7 +120,7 @@ fn mouse_move_drag_snaps_the_centre_and_stops_on_release() {
 
 #[test]
 fn drag_keeps_the_offset_and_lock_center_snaps() {
-    // §5.5 Drag: ball (100,100), press (120,100), move (220,150) → (200,150).
+    // Drag: ball (100,100), press (120,100), move (220,150) → (200,150).
     let mut p = player::<ch07::Drag>(0);
     let ball = p.demo.ball.id;
     press(&mut p, 120.0, 100.0);
@@ -147,7 +147,7 @@ fn drag_keeps_the_offset_and_lock_center_snaps() {
 
 #[test]
 fn drag_bounds_clamps_to_the_rectangle() {
-    // §5.5 Bounded drag, Rectangle(100,100,300,300): x, y ∈ [100, 400].
+    // Bounded drag, Rectangle(100,100,300,300): x, y ∈ [100, 400].
     let mut p = variant::<ch07::DragBounds>(0);
     let ball = p.demo.ball.id;
     press(&mut p, 100.0, 100.0); // at the centre: offset 0
@@ -179,7 +179,7 @@ fn drag_and_move1_keeps_moving_while_dragged() {
     p.advance_frame();
     assert_eq!(pos(&p.stage, ball), Point::new(275.0, 200.0) + p.demo.ball.vel);
     release(&mut p, 275.0, 200.0);
-    // §5.3: at rest on the floor y ends every frame at H − r = 360, vy → −0.2058824.
+    // at rest on the floor y ends every frame at H − r = 360, vy → −0.2058824.
     p.run_frames(1500);
     assert_eq!(pos(&p.stage, ball).y, 360.0);
     assert!(near(p.demo.ball.vel.y, -0.7 * 0.5 / 1.7, 1e-6), "{}", p.demo.ball.vel.y);
@@ -187,7 +187,7 @@ fn drag_and_move1_keeps_moving_while_dragged() {
 
 #[test]
 fn drag_and_move2_pauses_and_drops_from_rest() {
-    // §5.5 DragAndMove2: MOUSE_DOWN zeroes v and pauses; after MOUSE_UP the first frame
+    // DragAndMove2: MOUSE_DOWN zeroes v and pauses; after MOUSE_UP the first frame
     // gives vy = 0.5, vx = 0.
     let mut p = player::<ch07::DragAndMove2>(3);
     let ball = p.demo.ball.id;
@@ -212,14 +212,14 @@ fn drag_and_move2_pauses_and_drops_from_rest() {
 
 #[test]
 fn easing1_covers_a_fifth_of_the_distance() {
-    // §5.6 Easing1: (275,200) from (0,0) → (55,40), (99,72), (134.2,97.6).
+    // Easing1: (275,200) from (0,0) → (55,40), (99,72), (134.2,97.6).
     let mut p = player::<ch08::Easing1>(0);
     let ball = p.demo.sprite;
     for at in [(55.0, 40.0), (99.0, 72.0), (134.2, 97.6)] {
         p.advance_frame();
         assert!(near_pt(pos(&p.stage, ball), at.into(), 1e-9), "{:?}", pos(&p.stage, ball));
     }
-    // §5.6 Easing 0.2, 0 → 100.
+    // Easing 0.2, 0 → 100.
     let mut p = player::<ch08::Easing1>(0);
     p.demo.target = Point::new(100.0, 0.0);
     let book =
@@ -233,7 +233,7 @@ fn easing1_covers_a_fifth_of_the_distance() {
         assert!(near(*x, b, 1e-6), "{x} vs {b}");
     }
     assert!(100.0 - xs[19] >= 1.0 && near(xs[20], 99.0777, 1e-4), "within 1 px after frame 21");
-    // §5.6 Easing 0.5 (the book's trace).
+    // Easing 0.5 (the book's trace).
     let mut p = player::<ch08::Easing1>(0);
     p.demo.target = Point::new(100.0, 0.0);
     p.demo.p.easing = 0.5;
@@ -250,7 +250,7 @@ fn easing1_covers_a_fifth_of_the_distance() {
 
 #[test]
 fn easing2_pauses_while_dragged_and_resumes_from_the_drop() {
-    // §5.5 Easing2.
+    // Easing2.
     let mut p = player::<ch08::Easing2>(0);
     let ball = p.demo.ball.id;
     p.advance_frame();
@@ -268,7 +268,7 @@ fn easing2_pauses_while_dragged_and_resumes_from_the_drop() {
 
 #[test]
 fn easing_off_stops_on_frame_27_and_removes_its_listener() {
-    // §5.6 EasingOff: W = 550 → "done" and the removal on frame 27, x == 275 exactly.
+    // EasingOff: W = 550 → "done" and the removal on frame 27, x == 275 exactly.
     let mut p = player::<ch08::EasingOff>(0);
     let ball = p.demo.ball.id;
     assert!(p.stage.has_event_listener(ball, EventType::EnterFrame));
@@ -295,7 +295,7 @@ fn easing_off_stops_on_frame_27_and_removes_its_listener() {
 
 #[test]
 fn ease_to_mouse_and_the_trailer() {
-    // §5.6 EaseToMouse: mouse (100,100), ball from (0,0) → (20,20), (36,36).
+    // EaseToMouse: mouse (100,100), ball from (0,0) → (20,20), (36,36).
     let mut p = player::<ch08::EaseToMouse>(0);
     assert_eq!(p.demo.balls.len(), 1);
     mouse_move(&mut p, 100.0, 100.0);
@@ -321,7 +321,7 @@ fn ease_to_mouse_and_the_trailer() {
 
 #[test]
 fn ease_alpha_fades_in() {
-    // §5.7 Alpha 0 → 1, easing 0.2: 0.2, 0.36, 0.488 (exact, no 1/256 steps).
+    // Alpha 0 → 1, easing 0.2: 0.2, 0.36, 0.488 (exact, no 1/256 steps).
     let mut p = variant::<ch08::EaseAlpha>(0);
     let ball = p.demo.sprite;
     assert_eq!(p.stage.get(ball).unwrap().alpha(), 0.0);
@@ -337,7 +337,7 @@ fn ease_alpha_fades_in() {
 
 #[test]
 fn ease_rotation_never_settles() {
-    // §5.7 Rotation 90 → 270 with Flash's (−180, 180] read-back: it cycles.
+    // Rotation 90 → 270 with Flash's (−180, 180] read-back: it cycles.
     let mut p = variant::<ch08::EaseRotation>(0);
     let arrow = p.demo.sprite;
     assert_eq!(p.stage.get(arrow).unwrap().rotation(), 90.0);
@@ -355,7 +355,7 @@ fn ease_rotation_never_settles() {
 
 #[test]
 fn ease_color_recombines_truncated_channels() {
-    // §5.7 Colour, easing 0.2: red 255 → 204, 163.2, 130.56, 104.448, 83.5584;
+    // Colour, easing 0.2: red 255 → 204, 163.2, 130.56, 104.448, 83.5584;
     // `red << 16` = 0xCC0000, 0xA30000, 0x820000, 0x680000, 0x530000. Blue rises
     // 51, 91.8, 124.44, 150.552, 171.4416 at the same time.
     let mut p = variant::<ch08::EaseColor>(0);
@@ -386,7 +386,7 @@ fn ease_color_recombines_truncated_channels() {
 
 #[test]
 fn spring1_oscillates_forever() {
-    // §5.8 Spring1, from 0 to 100 (targetX moved to 100 for the book's walkthrough).
+    // Spring1, from 0 to 100 (targetX moved to 100 for the book's walkthrough).
     let mut p = player::<ch08::Spring1>(0);
     let ball = p.demo.ball.id;
     assert_eq!(pos(&p.stage, ball), Point::new(0.0, 200.0));
@@ -423,7 +423,7 @@ fn spring1_oscillates_forever() {
 
 #[test]
 fn spring2_settles() {
-    // §5.8 Spring2 (friction 0.95), 0 → 100.
+    // Spring2 (friction 0.95), 0 → 100.
     let mut p = player::<ch08::Spring2>(0);
     let ball = p.demo.ball.id;
     p.demo.target_x = 100.0;
@@ -455,7 +455,7 @@ fn spring2_settles() {
 
 #[test]
 fn spring3_goes_straight_and_its_variant_curves() {
-    // §5.8 Spring3: from (0,0) to (275,200) along y = (200/275)·x.
+    // Spring3: from (0,0) to (275,200) along y = (200/275)·x.
     let mut p = player::<ch08::Spring3>(0);
     let ball = p.demo.ball.id;
     for _ in 0..500 {
@@ -491,7 +491,7 @@ fn spring4_follows_the_mouse() {
 
 #[test]
 fn spring5_hangs_fifty_pixels_below() {
-    // §5.8 Spring5: mouse fixed at (100,100) → (100, 150).
+    // Spring5: mouse fixed at (100,100) → (100, 150).
     let mut p = player::<ch08::Spring5>(0);
     let ball = p.demo.ball.id;
     mouse_move(&mut p, 100.0, 100.0);
@@ -502,11 +502,11 @@ fn spring5_hangs_fifty_pixels_below() {
 
 #[test]
 fn chain_array_hangs_five_balls() {
-    // §5.8 ChainArray(5): mouse (100,100) → (100,150) … (100,350).
+    // ChainArray(5): mouse (100,100) → (100,150) … (100,350).
     let mut p = player::<ch08::ChainArray>(0);
     assert_eq!(p.demo.balls.len(), 5);
     assert!(p.demo.balls.iter().all(|b| b.radius == 20.0));
-    // §5.9: the balls in addChild order, the line on the document's graphics beneath them.
+    // the balls in addChild order, the line on the document's graphics beneath them.
     let root = p.stage.root();
     let ids: Vec<ObjectId> = p.demo.balls.iter().map(|b| b.id).collect();
     assert_eq!(p.stage.get(root).unwrap().children(), &ids[..]);
@@ -530,12 +530,12 @@ fn chain_array_hangs_five_balls() {
 
 #[test]
 fn multi_spring_settles_at_the_centroid() {
-    // §5.8 MultiSpring: handles (100,100), (300,100), (200,400), ball from (0,0) →
+    // MultiSpring: handles (100,100), (300,100), (200,400), ball from (0,0) →
     // frame 1 v = (48, 48), pos (48, 48); converges to (200, 200).
     let mut p = player::<ch08::MultiSpring>(0);
     assert_eq!(p.demo.handles.len(), 3);
     assert!(p.demo.handles.iter().all(|h| h.radius == 10.0 && h.color == 0x0000FF));
-    // §5.9: ball first, handles on top.
+    // ball first, handles on top.
     let root = p.stage.root();
     let order: Vec<ObjectId> = p.stage.get(root).unwrap().children().to_vec();
     let mut want = vec![p.demo.ball.id];
@@ -567,7 +567,7 @@ fn multi_spring_settles_at_the_centroid() {
 
 #[test]
 fn offset_spring_rests_a_spring_length_away() {
-    // §5.8 OffsetSpring: mouse (200,0), ball from (0,0) → frame 1 vx = 9.5, x = 9.5;
+    // OffsetSpring: mouse (200,0), ball from (0,0) → frame 1 vx = 9.5, x = 9.5;
     // converges to (100, 0).
     let mut p = player::<ch08::OffsetSpring>(0);
     let ball = p.demo.ball.id;
@@ -590,7 +590,7 @@ fn offset_spring_rests_a_spring_length_away() {
 
 #[test]
 fn double_spring_keeps_a_hundred_pixels() {
-    // §5.8 DoubleSpring: balls already 100 apart stay exactly there.
+    // DoubleSpring: balls already 100 apart stay exactly there.
     let mut p = player::<ch08::DoubleSpring>(0);
     assert_eq!(p.demo.balls.len(), 2);
     let [a, b] = [p.demo.balls[0].id, p.demo.balls[1].id];
@@ -620,7 +620,7 @@ fn double_spring_keeps_a_hundred_pixels() {
 
 #[test]
 fn double_spring_skips_the_dragged_ball() {
-    // §5.8 DoubleSpring dragging: the held ball follows the drag only; the other springs to
+    // DoubleSpring dragging: the held ball follows the drag only; the other springs to
     // it. The stage's MOUSE_UP clears the flags.
     let mut p = player::<ch08::DoubleSpring>(0);
     let [a, b] = [p.demo.balls[0].id, p.demo.balls[1].id];

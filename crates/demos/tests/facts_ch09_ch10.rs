@@ -1,4 +1,4 @@
-//! Chapters 9 and 10's demos against the spec's testable facts (ch09-12 §5, sections cited),
+//! Chapters 9 and 10's demos against the book's numbers,
 //! through their concrete state. Frame n is the n-th ENTER_FRAME, read after the handler;
 //! frame 0 is the state the constructor left. Every demo starts with the mouse at the stage
 //! centre (275, 200).
@@ -41,7 +41,7 @@ fn hits_at<D: BookDemo>(p: &mut Run<D>, x: f64, y: f64) -> Vec<String> {
 
 #[test]
 fn object_hit_test_boxes_hit_before_the_circles_touch() {
-    // §5.6: r40 at (275,200) and r40 at (335,260): the boxes overlap, 84.85 > 80 apart.
+    // r40 at (275,200) and r40 at (335,260): the boxes overlap, 84.85 > 80 apart.
     let mut p = demo::<ch09::ObjectHitTest>(1);
     assert_eq!(pos(&p.stage, p.demo.ball1.id), Point::new(275.0, 200.0));
     // startDrag(true) puts ball2 on the mouse at once: the stage centre, on ball1.
@@ -72,7 +72,7 @@ fn distance2_compares_with_the_sum_of_the_radii() {
         let b = p.stage.get_bounds(p.demo.ball1.id, p.stage.root()).unwrap();
         assert!(near(b.width, 2.0 * r1, 1e-9), "the sprite is drawn with the radius");
     }
-    // §5.6: r 30 and r 20 touch at 50: 49.999 is a hit, 50 is not.
+    // r 30 and r 20 touch at 50: 49.999 is a hit, 50 is not.
     let mut p = demo::<ch09::Distance2>(1);
     p.demo.ball1.radius = 30.0;
     p.demo.ball2.radius = 20.0;
@@ -83,7 +83,7 @@ fn distance2_compares_with_the_sum_of_the_radii() {
 
 #[test]
 fn boxes_fall_as_the_closed_form_and_land_on_the_floor() {
-    // §5.10: y = 0.1·n(n+1) from y = 0; a box lands on the first frame with y + h/2 > 400
+    // y = 0.1·n(n+1) from y = 0; a box lands on the first frame with y + h/2 > 400
     // (h > 43.6: frame 61, as the book's 50-px box; h in (18.8, 43.6]: frame 62, as 25 px;
     // smaller: frame 63, as 10 px) and is put at 400 − h/2, and a new box spawns.
     let mut seen = [false; 3];
@@ -118,7 +118,7 @@ fn boxes_fall_as_the_closed_form_and_land_on_the_floor() {
 
 #[test]
 fn boxes_stack_without_sinking_through_each_other() {
-    // §5.10 and §4.17: a box that hits a placed box is put exactly on it
+    // a box that hits a placed box is put exactly on it
     // (`other.y − other.h/2 − h/2`); it never falls more than 12.6 px a frame, less than
     // the 20 px of two boxes, so none passes through another. The book lands on the first
     // box in spawn order, so a box may overlap a neighbour by less than one frame's fall.
@@ -175,7 +175,7 @@ fn bubbles_spring_out_of_the_centre_ball() {
         assert!((5.0..45.0).contains(&b.radius));
         assert!((-3.0..3.0).contains(&b.vel.x) && (-3.0..3.0).contains(&b.vel.y));
     }
-    // §5.8: a r30 ball at rest at (395, 200) is 120 < 130 from the centre; its target is
+    // a r30 ball at rest at (395, 200) is 120 < 130 from the centre; its target is
     // (405, 200), so it gains (405 − 395)·0.2 = 2 on x.
     p.demo.balls[0].pos = Point::new(395.0, 200.0);
     p.demo.balls[0].vel = Point::ZERO;
@@ -188,7 +188,7 @@ fn bubbles_spring_out_of_the_centre_ball() {
 
 #[test]
 fn bubbles_right_wall_reflects_unless_the_typo_is_on() {
-    // §4.10 / §5.8: the listing's `vx *= -bounce` keeps vx = 2 at x = W − r for ever.
+    // the listing's `vx *= -bounce` keeps vx = 2 at x = W − r for ever.
     for typo in [false, true] {
         let mut p = demo::<ch09::Bubbles>(1);
         p.demo.p.book_right_wall = typo;
@@ -213,7 +213,7 @@ fn bubbles2_pairs_spring_apart_equally_then_fall() {
     // Catalog row: 30 balls, r in [20, 50).
     assert_eq!(p.demo.balls.len(), 30);
     assert!(p.demo.balls.iter().all(|b| (20.0..50.0).contains(&b.radius)));
-    // §5.8: b0 (100,100) r30 and b1 (130,140) r30 are 50 < 60 apart; target (136, 148),
+    // b0 (100,100) r30 and b1 (130,140) r30 are 50 < 60 apart; target (136, 148),
     // a = (0.3, 0.4): b0.v −= a, b1.v += a; then gravity 0.1 and the move.
     let mut p = demo::<ch09::Bubbles2>(1);
     RunningDemo::set_param(&mut p, "count", 2.0).unwrap();
@@ -232,7 +232,7 @@ fn bubbles2_pairs_spring_apart_equally_then_fall() {
 
 #[test]
 fn rotate1_places_the_ball_from_the_angle_then_advances_it() {
-    // §5.2: after n frames the ball is at (W/2 + 150 cos((n−1)·0.05), H/2 + 150 sin(…)).
+    // after n frames the ball is at (W/2 + 150 cos((n−1)·0.05), H/2 + 150 sin(…)).
     let mut p = demo::<ch10::Rotate1>(1);
     assert_eq!(pos(&p.stage, p.demo.ball.id), Point::ZERO, "not placed before frame 1");
     for n in 1..=300 {
@@ -249,7 +249,7 @@ fn rotate2_turns_the_offset_and_keeps_the_radius() {
     let mut p = demo::<ch10::Rotate2>(1);
     let start = pos(&p.stage, p.demo.ball.id);
     assert!((0.0..550.0).contains(&start.x) && (0.0..400.0).contains(&start.y));
-    // §5.2: one step of (100, 0) about the centre → (99.87502603949663, 4.997916927067833).
+    // one step of (100, 0) about the centre → (99.87502603949663, 4.997916927067833).
     p.stage.get_mut(p.demo.ball.id).unwrap().set_position(375.0, 200.0);
     p.advance_frame();
     let at = pos(&p.stage, p.demo.ball.id) - Point::new(275.0, 200.0);
@@ -263,7 +263,7 @@ fn rotate2_turns_the_offset_and_keeps_the_radius() {
 
 #[test]
 fn rotate3_spins_by_the_mouse_offset() {
-    // §5.2: angle per frame = (mouseX − W/2)·0.001; the starting mouse (the centre) is a
+    // angle per frame = (mouseX − W/2)·0.001; the starting mouse (the centre) is a
     // fixed point, mouseX = 0 turns every ball by −0.275 rad a frame.
     let mut p = demo::<ch10::Rotate3>(1);
     assert_eq!(p.demo.balls.len(), 10);
@@ -305,7 +305,7 @@ fn contacts(p: &mut Run<ch10::AngleBounceFinal>, mouse_x: f64, frames: u64) -> V
 
 #[test]
 fn angle_bounce_and_opt_bounce_on_the_infinite_line() {
-    // §5.3: ball r40 at (100,100), line at (50,200) rotated 30°, gravity 0.3, bounce −0.6.
+    // ball r40 at (100,100), line at (50,200) rotated 30°, gravity 0.3, bounce −0.6.
     let mut full = variant::<ch10::AngleBounce>(1);
     let mut opt = variant::<ch10::AngleBounceOpt>(1);
     for p in [&mut full, &mut opt] {
@@ -351,7 +351,7 @@ fn angle_bounce_and_opt_bounce_on_the_infinite_line() {
 
 #[test]
 fn angle_bounce_rotate_tilts_the_line_by_the_mouse() {
-    // §1.1 / §2 row 14: rotation = (W/2 − mouseX)·0.1: flat at the starting mouse,
+    // row 14: rotation = (W/2 − mouseX)·0.1: flat at the starting mouse,
     // ±27.5° at the stage's edges; at 30° it is AngleBounceOpt.
     let mut p = variant::<ch10::AngleBounceRotate>(1);
     p.advance_frame();
@@ -369,7 +369,7 @@ fn angle_bounce_rotate_tilts_the_line_by_the_mouse() {
 
 #[test]
 fn angle_bounce_bounds_and_hit_test_let_the_ball_fall_off() {
-    // §5.3: the line's stroke-inclusive getBounds at 30°: left 49.316987, right 310.490634,
+    // the line's stroke-inclusive getBounds at 30°: left 49.316987, right 310.490634,
     // top 199.316987, bottom 350.683013; with the rotation held at 30° (mouse x = −25) the
     // bounds version bounces at frames 23 and 50 only, then falls off the right end.
     let mut p = variant::<ch10::AngleBounceBounds>(1);
@@ -389,7 +389,7 @@ fn angle_bounce_bounds_and_hit_test_let_the_ball_fall_off() {
 
 #[test]
 fn angle_bounce_final_does_not_lift_a_ball_from_under_the_line() {
-    // §5.4 with the book's ball (r 40, so −h/2 = −40) under the flat line (the mouse at
+    // with the book's ball (r 40, so −h/2 = −40) under the flat line (the mouse at
     // the centre) at (50, 200): (y2, vy1) after the move. Without the fix (the bounds
     // version) any y2 > −40 is put on top; the final version also needs y2 < vy1, i.e.
     // the ball was above the line last frame.
@@ -415,7 +415,7 @@ fn angle_bounce_final_does_not_lift_a_ball_from_under_the_line() {
 
 #[test]
 fn multi_angle_bounce_rolls_from_line_to_line() {
-    // §5.7 (550×400): the ball r20 starts at (100,100), the centre of line 0.
+    // (550×400): the ball r20 starts at (100,100), the centre of line 0.
     let mut p = demo::<ch10::MultiAngleBounce>(1);
     let root = p.stage.root();
     let ranges = [

@@ -1,5 +1,5 @@
-//! Chapters 11 and 12 (billiard balls, gravity, orbits, node gardens) against the spec's
-//! testable facts (ch09-12 §5.1, §5.5, §5.8, §5.9, section numbers cited), through each
+//! Chapters 11 and 12 (billiard balls, gravity, orbits, node gardens) against the book's
+//! numbers, through each
 //! demo's concrete state, plus conservation of momentum (and of kinetic energy where the
 //! collisions are elastic) over each golden case's frames. Frame n is the n-th ENTER_FRAME,
 //! read after the handler; frame 0 is the state the constructor left.
@@ -66,7 +66,7 @@ fn will_collide(a: &Body, b: &Body) -> bool {
 
 #[test]
 fn billiard1_meets_on_frame_93_and_leaves_at_minus_a_third_and_five_thirds() {
-    // §5.1 Billiard1 timeline
+    // Billiard1 timeline
     let mut p = demo::<ch11::Billiard1>(1);
     let [b0, b1] = p.demo.balls;
     assert_eq!(
@@ -96,7 +96,7 @@ fn billiard1_meets_on_frame_93_and_leaves_at_minus_a_third_and_five_thirds() {
 
 #[test]
 fn billiard1_conserves_momentum_and_energy() {
-    // §5.1: p 1 → 1, KE 1.5 → 1.5, over the golden case's 120 frames (the collision is 93).
+    // p 1 → 1, KE 1.5 → 1.5, over the golden case's 120 frames (the collision is 93).
     let mut p = demo::<ch11::Billiard1>(1);
     for _ in 0..120 {
         p.advance_frame();
@@ -108,7 +108,7 @@ fn billiard1_conserves_momentum_and_energy() {
 
 #[test]
 fn billiard2_shortcut_gives_billiard1_frame_for_frame() {
-    // §5.1: "Billiard2 gives identical results"; 5/3 comes out of 2 + (−1/3) bit for bit.
+    // "Billiard2 gives identical results"; 5/3 comes out of 2 + (−1/3) bit for bit.
     let mut a = demo::<ch11::Billiard1>(1);
     let mut b = variant::<ch11::Billiard2>(1);
     assert!(b.demo.p.shortcut && !a.demo.p.shortcut);
@@ -136,7 +136,7 @@ fn billiard3_starts_as_the_listing_says() {
 
 #[test]
 fn billiard3_oblique_unequal_collision_on_frame_16() {
-    // §5.5 oblique case, moved 200 px in from the walls; Billiard3's masses are 2 and 1.
+    // oblique case, moved 200 px in from the walls; Billiard3's masses are 2 and 1.
     let mut p = demo::<ch11::Billiard3>(1);
     p.demo.balls = [
         Body::new(200.0, 200.0, 20.0).with_velocity(2.0, 0.0).with_mass(2.0),
@@ -160,7 +160,7 @@ fn billiard3_oblique_unequal_collision_on_frame_16() {
 
 #[test]
 fn billiard4_equal_masses_swap_along_the_line_of_centres() {
-    // §5.5 equal masses, head-on and at 45°: each starts one step back, so it is where the
+    // equal masses, head-on and at 45°: each starts one step back, so it is where the
     // spec's case begins after the frame's move.
     let mut p = variant::<ch11::Billiard4>(1);
     (p.demo.p.mass0, p.demo.p.mass1) = (1.0, 1.0);
@@ -183,7 +183,7 @@ fn billiard4_equal_masses_swap_along_the_line_of_centres() {
     assert!(near_pt(b1.pos, Point::new(231.0, 231.0), 1e-9));
 }
 
-/// §5.5's overlapping pair: b0 m2 r30 at `at` with v(3, 1), b1 m1 r30 40 right of and 30
+/// 5's overlapping pair: b0 m2 r30 at `at` with v(3, 1), b1 m1 r30 40 right of and 30
 /// below it with v(−1, 0.5), 50 apart.
 fn overlapping_pair(at: Point) -> [Body; 2] {
     [
@@ -202,7 +202,7 @@ fn step_back(mut pair: [Body; 2]) -> [Body; 2] {
 
 #[test]
 fn billiard3_leaves_an_overlapping_pair_overlapping_and_it_sticks() {
-    // §5.5 overlap-fix limitation, without the fix: one collision leaves them 53.5 apart.
+    // overlap-fix limitation, without the fix: one collision leaves them 53.5 apart.
     let mut p = demo::<ch11::Billiard3>(1);
     p.demo.balls = step_back(overlapping_pair(Point::new(300.0, 300.0)));
     p.advance_frame();
@@ -215,7 +215,7 @@ fn billiard3_leaves_an_overlapping_pair_overlapping_and_it_sticks() {
     assert!(near_pt(momentum(&p.demo.balls), Point::new(5.0, 2.5), 1e-12));
     assert!(near(energy(&p.demo.balls), 10.625, 1e-12));
 
-    // §5.5 sticking reproduction: from the same start, move then check, 12 frames.
+    // sticking reproduction: from the same start, move then check, 12 frames.
     let mut p = demo::<ch11::Billiard3>(1);
     p.demo.balls = overlapping_pair(Point::new(300.0, 300.0));
     let mut hits = Vec::new();
@@ -320,7 +320,7 @@ fn multi_billiard_balls_do_not_stay_stuck_on_its_stage() {
 
 #[test]
 fn multi_billiard2_overlap_fix_unsticks_the_pair() {
-    // §5.5: with the overlap fix the same pair ends 50 + 210/29 apart after one collision
+    // with the overlap fix the same pair ends 50 + 210/29 apart after one collision
     // (not touching: both rotated velocities point the same way) …
     let mut p = demo::<ch11::MultiBilliard2>(4);
     p.demo.balls = step_back(overlapping_pair(Point::new(200.0, 150.0))).to_vec();
@@ -370,14 +370,14 @@ fn particle_template_sprinkles_thirty_particles_that_never_move() {
 
 #[test]
 fn gravity_pulls_with_m_a_m_b_over_d_squared() {
-    // §5.9: two m1 particles 100 apart → Δv = ±1e-4.
+    // two m1 particles 100 apart → Δv = ±1e-4.
     let mut p = demo::<ch12::Gravity>(1);
     p.demo.particles = vec![Body::new(100.0, 200.0, 5.0), Body::new(200.0, 200.0, 5.0)];
     p.advance_frame();
     let [a, b] = [p.demo.particles[0], p.demo.particles[1]];
     assert!(near(a.vel.x, 1e-4, 1e-18) && near(b.vel.x, -1e-4, 1e-18));
     assert_eq!((a.vel.y, b.vel.y), (0.0, 0.0));
-    // §5.9: m 2 and m 5, 50 apart at (30, 40): force 0.004, split by mass.
+    // m 2 and m 5, 50 apart at (30, 40): force 0.004, split by mass.
     p.demo.particles = vec![
         Body::new(100.0, 100.0, 5.0).with_mass(2.0),
         Body::new(130.0, 140.0, 5.0).with_mass(5.0),
@@ -386,7 +386,7 @@ fn gravity_pulls_with_m_a_m_b_over_d_squared() {
     let [a, b] = [p.demo.particles[0], p.demo.particles[1]];
     assert!(near_pt(a.vel, Point::new(0.0012, 0.0016), 1e-15));
     assert!(near_pt(b.vel, Point::new(-0.00048, -0.00064), 1e-15));
-    // §5.9: negative masses repel.
+    // negative masses repel.
     p.demo.particles = vec![
         Body::new(100.0, 100.0, 5.0).with_mass(-1.0),
         Body::new(110.0, 100.0, 5.0).with_mass(-1.0),
@@ -402,7 +402,7 @@ fn gravity_pulls_with_m_a_m_b_over_d_squared() {
 #[test]
 fn gravity_slingshots_and_conserves_momentum() {
     // The 30 particles start at rest (momentum 0) and attract; by the golden case's frame
-    // 120 close passes have flung some off the stage at high speed (§4.18), while the total
+    // 120 close passes have flung some off the stage at high speed (the book's listing has no minimum distance), while the total
     // momentum stays 0.
     let mut p = demo::<ch12::Gravity>(1);
     assert!(p.demo.particles.iter().all(|b| b.vel == Point::ZERO && b.mass == 1.0));
@@ -467,7 +467,7 @@ fn gravity_bounce_and_random_conserve_momentum_without_slingshots() {
 
 #[test]
 fn orbit_first_frame() {
-    // §5.9: moved first, so the first pull is at planet (475, 207): force 0.2496941247.
+    // moved first, so the first pull is at planet (475, 207): force 0.2496941247.
     let mut p = demo::<ch12::Orbit>(1);
     let [sun, planet] = p.demo.bodies;
     assert_eq!((sun.pos, sun.radius, sun.mass), (Point::new(275.0, 200.0), 100.0, 10000.0));
@@ -483,7 +483,7 @@ fn orbit_first_frame() {
 
 #[test]
 fn orbit_stays_between_191_and_201_and_goes_round_in_173_frames() {
-    // §5.9 over 2000 frames: the distance stays in [191.00, 201.36], the first revolution
+    // over 2000 frames: the distance stays in [191.00, 201.36], the first revolution
     // ends on frame 173, momentum stays (0, 7), the sun drifts to about (275.037, 201.409),
     // and the bodies never come within 110 px, so the collision never fires.
     let mut p = demo::<ch12::Orbit>(1);
@@ -561,7 +561,7 @@ fn lines_drawn<S>(stage: &Stage<S>) -> Vec<f64> {
 
 #[test]
 fn node_garden_springs_without_lines() {
-    // §5.8: A (100,100), B (150,100) → A.vx += 0.05, B.vx −= 0.05; none at 100 apart.
+    // A (100,100), B (150,100) → A.vx += 0.05, B.vx −= 0.05; none at 100 apart.
     let mut p = variant::<ch12::NodeGarden>(5);
     assert_eq!(p.stage.background_color(), 0x000000);
     assert_eq!(p.demo.nodes.len(), 30);
@@ -596,7 +596,7 @@ fn node_garden_connections_draws_opaque_lines() {
 
 #[test]
 fn nodes_mass_divides_the_pull_by_each_mass() {
-    // §5.8 NodesMass: masses 2 and 4, spring 0.0025 → ax = 0.125, A.vx += 0.0625,
+    // NodesMass: masses 2 and 4, spring 0.0025 → ax = 0.125, A.vx += 0.0625,
     // B.vx −= 0.03125; the line still fades (alpha 0.5).
     let mut p = variant::<ch12::NodesMass>(5);
     assert_eq!(p.demo.p.spring, 0.0025);

@@ -1,5 +1,5 @@
-//! Chapter 13's forward-kinematics demos against the spec's testable facts (ch13-14-18-19
-//! §5.1–5.3 and §5.6), through their concrete state. Frame n is the n-th ENTER_FRAME, read
+//! Chapter 13's forward-kinematics demos against the book's numbers,
+//! through their concrete state. Frame n is the n-th ENTER_FRAME, read
 //! after the handler; frame 0 is the state the constructor left.
 
 use kinetica_core::events::EventType;
@@ -51,7 +51,7 @@ fn drag<D: BookDemo>(p: &mut Run<D>, script: &str, last_frame: u64) {
 
 #[test]
 fn segment_sizes_line_up_their_left_pins() {
-    // §5.1 / Fig 13-1: Segment(100,20) at (100,50), (200,10) at (100,80), (80,40) at (100,120).
+    // Fig 13-1: Segment(100,20) at (100,50), (200,10) at (100,80), (80,40) at (100,120).
     let mut p = variant::<ch13::SegmentSizes>();
     p.advance_frame();
     let segs = &p.demo.segs;
@@ -75,7 +75,7 @@ fn segment_sizes_line_up_their_left_pins() {
 
 #[test]
 fn single_segment_pin_follows_the_rotation() {
-    // §5.1: Segment(100,20) at (100,100): 0 → pin (200,100), 90 → (100,200),
+    // Segment(100,20) at (100,100): 0 → pin (200,100), 90 → (100,200),
     // 45 → (170.7106781, 170.7106781), −90 → (100,0).
     let mut p = demo::<ch13::SingleSegment>();
     let seg = |p: &Run<ch13::SingleSegment>| p.demo.segs[0];
@@ -93,7 +93,7 @@ fn single_segment_pin_follows_the_rotation() {
 
 #[test]
 fn single_segment_slider_drives_the_rotation() {
-    // §5.2: SimpleSlider(−90, 90, 0) at (300, 20) puts its handle at 47.
+    // SimpleSlider(−90, 90, 0) at (300, 20) puts its handle at 47.
     let mut p = demo::<ch13::SingleSegment>();
     let slider = p.demo.sliders[0];
     assert_eq!(slider_at(&p.stage, &slider), (300.0, 20.0, 47.0));
@@ -131,7 +131,7 @@ fn two_segments_start_straight_and_pinned() {
     let [s0, s1] = p.demo.arm.segs;
     assert_eq!((s0.position(), s0.rotation()), (Point::new(100.0, 100.0), 0.0));
     assert_eq!((s1.position(), s1.rotation()), (Point::new(200.0, 100.0), 0.0));
-    // §5.2: both sliders (−90, 90, 0) at (320, 20) and (340, 20), handles at 47.
+    // both sliders (−90, 90, 0) at (320, 20) and (340, 20), handles at 47.
     let s = &p.demo.sliders;
     assert_eq!(slider_at(&p.stage, &s[0]), (320.0, 20.0, 47.0));
     assert_eq!(slider_at(&p.stage, &s[1]), (340.0, 20.0, 47.0));
@@ -139,7 +139,7 @@ fn two_segments_start_straight_and_pinned() {
 
 #[test]
 fn two_segments_absolute_vs_relative() {
-    // §5.3: sliders 30 and −60. Relative: elbow (186.6025404, 150), seg1.rotation −30,
+    // sliders 30 and −60. Relative: elbow (186.6025404, 150), seg1.rotation −30,
     // tip (273.2050808, 100). Absolute: tip (236.6025404, 63.3974596).
     let mut rel = demo::<ch13::TwoSegments2>();
     (rel.demo.p.shoulder, rel.demo.p.elbow) = (30.0, -60.0);
@@ -175,7 +175,7 @@ fn two_segments_sliders_reach_the_pose_by_dragging() {
 
 #[test]
 fn elbow_limit_slider_runs_from_minus_160_to_0() {
-    // §5.2: SimpleSlider(−160, 0, 0) puts its handle at the top, 0; slider0 stays at 47.
+    // SimpleSlider(−160, 0, 0) puts its handle at the top, 0; slider0 stays at 47.
     let mut p = variant::<ch13::TwoSegments2ElbowLimit>();
     let s = p.demo.sliders.clone();
     assert_eq!((s[1].min, s[1].max), (-160.0, 0.0));
@@ -193,7 +193,7 @@ fn elbow_limit_slider_runs_from_minus_160_to_0() {
 
 #[test]
 fn walking1_first_frame() {
-    // §5.3: frame 1 uses cycle 0.05 (incremented first): angle 4.4981252°,
+    // frame 1 uses cycle 0.05 (incremented first): angle 4.4981252°,
     // seg1.rotation 8.9962505°, elbow (299.6919900, 207.8426476), tip (398.4618476, 223.4796304).
     let mut p = demo::<ch13::Walking1>();
     assert_eq!(p.demo.arm.segs[0].position(), Point::new(200.0, 200.0));
@@ -217,7 +217,7 @@ fn walking1_first_frame() {
 
 #[test]
 fn walking2_first_frame() {
-    // §5.3: angle0 = 92.2490626°, angle1 = 47.2490626°, seg1.rotation = 139.4981252°.
+    // angle0 = 92.2490626°, angle1 = 47.2490626°, seg1.rotation = 139.4981252°.
     let mut p = demo::<ch13::Walking2>();
     p.advance_frame();
     let [s0, s1] = p.demo.arm.segs;
@@ -237,7 +237,7 @@ fn walking2_first_frame() {
 
 #[test]
 fn walking3_first_frame() {
-    // §5.3: angle1 = sin(0.05 − π/2)·45 + 45 = 0.0562383°.
+    // angle1 = sin(0.05 − π/2)·45 + 45 = 0.0562383°.
     let mut p = demo::<ch13::Walking3>();
     p.advance_frame();
     let [s0, s1] = p.demo.arm.segs;
@@ -271,7 +271,7 @@ fn walking4_legs_are_half_a_cycle_apart() {
 
 #[test]
 fn walking5_first_frame_and_sliders() {
-    // §5.3, cycle 0, default sliders. Leg 1: thigh 90°, calf 90.0000143°, knee (200, 200),
+    // cycle 0, default sliders. Leg 1: thigh 90°, calf 90.0000143°, knee (200, 200),
     // foot (199.9999751, 300). Leg 2 (cycle + π): thigh 90°, calf 179.9999857°,
     // foot (100, 200.0000249).
     let mut p = demo::<ch13::Walking5>();
@@ -283,7 +283,7 @@ fn walking5_first_frame_and_sliders() {
     assert!(near(b.thigh.rotation(), 90.0, 1e-12) && near(b.calf.rotation(), 179.9999857, 1e-7));
     assert!(near_pt(b.foot(), 100.0, 200.0000249, 1e-7));
     assert!(near(p.demo.legs.cycle, 0.12, 1e-15));
-    // §5.2 / Table 13-1: five sliders at x = 10 … 90, y = 10, handles at 56.4, 47, 47, 47, 70.5.
+    // Table 13-1: five sliders at x = 10 … 90, y = 10, handles at 56.4, 47, 47, 47, 70.5.
     let expect = [(0.0, 0.3, 56.4), (0.0, 90.0, 47.0), (0.0, 180.0, 47.0), (0.0, 90.0, 47.0)];
     let sliders = &p.demo.sliders;
     assert_eq!(sliders.len(), 5);
@@ -320,7 +320,7 @@ fn real_walk_stage_a_is_walking5_at_half_size() {
 
 #[test]
 fn real_walk_sliders_sit_across_the_top() {
-    // §5.3: six sliders at x = 10, 30 … 110, y = 10; gravity (0, 1, 0.2) → handle 75.2.
+    // six sliders at x = 10, 30 … 110, y = 10; gravity (0, 1, 0.2) → handle 75.2.
     for p in [demo::<ch13::RealWalk>(), variant::<ch13::RealWalkStageB>()] {
         let s = &p.demo.sliders;
         assert_eq!(s.len(), 6);
@@ -378,7 +378,7 @@ fn real_walk_stage_d_walks_off_the_screen() {
     let (mut d, mut full) = (variant::<ch13::RealWalkStageD>(), demo::<ch13::RealWalk>());
     d.run_frames(50);
     let w = &d.demo.walker;
-    // §5.6, frame 50: vx = 5.9940, vy = −2.0018, seg0.x ≈ 212.2, seg0.y 297.79.
+    // frame 50: vx = 5.9940, vy = −2.0018, seg0.x ≈ 212.2, seg0.y 297.79.
     assert!(near(w.vx, 5.9940, 1e-3) && near(w.vy, -2.0018, 1e-3), "{} {}", w.vx, w.vy);
     assert!(near(w.legs[0].thigh.x, 212.2, 0.1) && near(w.legs[0].thigh.y, 297.79, 0.01));
     full.run_frames(50);
@@ -404,7 +404,7 @@ fn real_walk_stage_d_walks_off_the_screen() {
 
 #[test]
 fn real_walk_long_run_stays_on_its_feet() {
-    // §5.6, Flash getBounds rule, frames 60–400: seg0.y in [288.7, 306.2], mean vx ≈ 5.2.
+    // Flash getBounds rule, frames 60–400: seg0.y in [288.7, 306.2], mean vx ≈ 5.2.
     let mut p = demo::<ch13::RealWalk>();
     p.run_frames(59);
     let (mut sum, mut lo, mut hi) = (0.0, f64::INFINITY, f64::NEG_INFINITY);

@@ -1,5 +1,5 @@
-//! Chapter 14's dragging, reaching and law-of-cosines demos against the spec's testable facts
-//! (ch13-14-18-19 §5.4, §5.5, §5.7 and pitfalls 13–21), through their concrete state. Frame n
+//! Chapter 14's dragging, reaching and law-of-cosines demos against the book's numbers and
+//! the pitfalls of its listings, through their concrete state. Frame n
 //! is the n-th ENTER_FRAME, read after the handler; the mouse starts at the stage centre
 //! (275, 200) and a move queued before a frame is seen by that frame.
 
@@ -62,7 +62,7 @@ fn one_segment_points_at_the_mouse_from_the_centre() {
     assert_eq!((seg(&p).length, seg(&p).thickness), (100.0, 20.0));
     mouse_to(&mut p, Point::new(375.0, 300.0), 1);
     assert!(near(seg(&p).rotation(), 45.0, 1e-12));
-    // Pin of a 45° segment (§5.1, moved to the centre).
+    // Pin of a 45° segment (as in chapter 13, moved to the centre).
     assert!(near_pt(seg(&p).pin(), Point::new(345.7106781, 270.7106781), 1e-7));
     sprites_match(&p, &p.demo.arm);
     // Far out of reach it still points at the mouse; the pivot never moves.
@@ -98,7 +98,7 @@ fn one_segment_drag_glues_the_pin_to_the_mouse() {
 
 #[test]
 fn two_segment_drag_from_the_origin() {
-    // §5.4: Segment(100, ·) at (0, 0) dragged to (300, 400): rotation 53.1301024°,
+    // Segment(100, ·) at (0, 0) dragged to (300, 400): rotation 53.1301024°,
     // position (240, 320), pin exactly (300, 400).
     let mut p = demo::<ch14::TwoSegmentDrag>();
     let segs = &p.demo.arm.segments;
@@ -114,7 +114,7 @@ fn two_segment_drag_from_the_origin() {
     assert!(near_pt(s1.pin(), s0.position(), 1e-9));
 }
 
-/// §5.4 invariant after any drag frame: `segments[0].pin == mouse` and
+/// invariant after any drag frame: `segments[0].pin == mouse` and
 /// `segments[i].pin == segments[i − 1].(x, y)`.
 fn drag_invariant(segs: &[Segment], mouse: Point) {
     assert!(near_pt(segs[0].pin(), mouse, 1e-9), "{:?} vs {mouse:?}", segs[0].pin());
@@ -168,7 +168,7 @@ fn two_segment_drag_inline_starts_from_one_segment_drag() {
 
 #[test]
 fn multi_segment_drag_one_frame_from_the_origin() {
-    // §5.4: 6 × Segment(50, 10) at the origin, one frame with the mouse at (300, 200).
+    // 6 × Segment(50, 10) at the origin, one frame with the mouse at (300, 200).
     let mut p = demo::<ch14::MultiSegmentDrag>();
     assert!(p.demo.arm.segments.iter().all(|s| s.position() == Point::ZERO && s.length == 50.0));
     mouse_to(&mut p, Point::new(300.0, 200.0), 1);
@@ -192,7 +192,7 @@ fn reach_frames(target: Point, frames: u64) -> Run<ch14::TwoSegmentReach> {
     p.stage.queue_input(RawInput::PointerMove { x: target.x, y: target.y });
     for _ in 0..frames {
         p.advance_frame();
-        // §5.5 invariant: segment0 sits on segment1's pin, the base never moves.
+        // invariant: segment0 sits on segment1's pin, the base never moves.
         let [s0, s1] = p.demo.arm.segments[..] else { panic!("two segments") };
         assert!(near_pt(s0.position(), s1.pin(), 1e-9));
         assert_eq!(s1.position(), CENTRE);
@@ -207,7 +207,7 @@ fn rotations(p: &Run<ch14::TwoSegmentReach>) -> (f64, f64) {
 
 #[test]
 fn two_segment_reach_converges_inside_reach() {
-    // §5.5: base segment1 at (275, 200), segment0 from (0, 0).
+    // base segment1 at (275, 200), segment0 from (0, 0).
     let p = demo::<ch14::TwoSegmentReach>();
     assert_eq!(p.demo.arm.segments[0].position(), Point::ZERO);
     assert_eq!(p.demo.arm.segments[1].position(), CENTRE);
@@ -221,7 +221,7 @@ fn two_segment_reach_converges_inside_reach() {
 
 #[test]
 fn two_segment_reach_straightens_beyond_reach() {
-    // §5.5: target (575, 200), beyond reach: straight by frame 10, tip (475, 200).
+    // target (575, 200), beyond reach: straight by frame 10, tip (475, 200).
     let p = reach_frames(Point::new(575.0, 200.0), 10);
     let (r1, r0) = rotations(&p);
     assert!(near(r1, 0.0, 1e-4) && near(r0, 0.0, 1e-4), "{r1} {r0}");
@@ -230,7 +230,7 @@ fn two_segment_reach_straightens_beyond_reach() {
 
 #[test]
 fn two_segment_reach_is_slow_at_full_extension() {
-    // §5.5 / pitfall 16: target (475, 200), exactly 200 away.
+    // target (475, 200), exactly 200 away.
     let p = reach_frames(Point::new(475.0, 200.0), 1);
     let (r1, r0) = rotations(&p);
     assert!(near(r1, -19.7916, 1e-4) && near(r0, 22.8337, 1e-4), "{r1} {r0}");
@@ -242,7 +242,7 @@ fn two_segment_reach_is_slow_at_full_extension() {
 
 #[test]
 fn two_segment_reach_for_its_own_base_folds_in_one_frame() {
-    // §5.5: the mouse starts on the base (275, 200): frame 1 folds the arm onto it.
+    // the mouse starts on the base (275, 200): frame 1 folds the arm onto it.
     let mut p = demo::<ch14::TwoSegmentReach>();
     p.run_frames(1);
     let (r1, r0) = rotations(&p);
@@ -275,7 +275,7 @@ fn two_segment_reach_inline_has_its_base_in_the_corner() {
 
 #[test]
 fn multi_segment_reach_from_a_fixed_centre() {
-    // 6 × Segment(50, 10); pitfall 19: the last is the base at the centre, the others start
+    // 6 × Segment(50, 10); the listing's catch: the last is the base at the centre, the others start
     // at (0, 0) and snap into place on frame 1.
     let mut p = demo::<ch14::MultiSegmentReach>();
     let segs = &p.demo.arm.segments;
@@ -307,7 +307,7 @@ fn multi_segment_reach_from_a_fixed_centre() {
 #[test]
 fn multi_segment_reach_ball_leaves_the_ball_alone() {
     // MultiSegmentReachBall is PlayBall without checkHit: the ball's path is that of a lone
-    // ball (§5.5 f1–f4), although the tip reaches into it; the arm's base is at (W/2, H).
+    // ball (its first four frames), although the tip reaches into it; the arm's base is at (W/2, H).
     let mut p = variant::<ch14::MultiSegmentReachBall>();
     assert!(!p.demo.p.kick);
     let mut free = BouncingBall::play_ball();
@@ -355,7 +355,7 @@ fn pose(p: &Run<ch14::Cosines>) -> (f64, f64, Point, Point) {
 
 #[test]
 fn cosines_law_of_cosines_facts() {
-    // §5.7, a = b = 100, targets relative to the base at the centre. E is read back the
+    // a = b = 100, targets relative to the base at the centre. E is read back the
     // way Flash normalises it (300 → −60, 405 → 45, 333.16 → −26.84).
     let cases = [
         // target, seg1.rotation, E read back, elbow
@@ -376,7 +376,7 @@ fn cosines_law_of_cosines_facts() {
 
 #[test]
 fn cosines_other_bend_facts() {
-    // §5.7 other bend: seg1 at D − B, E = D − B + π − C; the same tips.
+    // other bend: seg1 at D − B, E = D − B + π − C; the same tips.
     let cases = [
         ((100.0, 0.0), -60.0, 60.0, (50.0, -86.6025)),
         ((0.0, 141.4213562), 45.0, 135.0, (70.7107, 70.7107)),
@@ -394,7 +394,7 @@ fn cosines_other_bend_facts() {
 
 #[test]
 fn cosines_beyond_reach_is_a_straight_arm() {
-    // §5.7: target (300, 0): c = 200, B = 0, C = 180°, seg1 at 0, E = 360° (reads 0).
+    // target (300, 0): c = 200, B = 0, C = 180°, seg1 at 0, E = 360° (reads 0).
     for other in [false, true] {
         let (r1, r0, elbow, tip) = pose(&cosines(other, Point::new(300.0, 0.0)));
         assert!(near(r1, 0.0, 1e-9) && near(r0, 0.0, 1e-9), "{r1} {r0}");
@@ -412,7 +412,7 @@ fn cosines_beyond_reach_is_a_straight_arm() {
 
 #[test]
 fn cosines_never_nan_even_on_the_base() {
-    // §5.7 / pitfall 14: the book's formulas give NaN with the mouse on the base (0/0) ...
+    // the book's formulas give NaN with the mouse on the base (0/0) ...
     let book = solve_two_segment_book(CENTRE, 100.0, 100.0, CENTRE, Elbow::Clockwise);
     assert!(book.base_angle.is_nan() && book.base_rotation.is_nan());
     // ... the demo's guarded solver folds the arm onto it instead. The mouse starts there.
@@ -450,7 +450,7 @@ fn cosines_with_unequal_lengths_stays_finite_inside_their_difference() {
 
 #[test]
 fn cosines_reaches_every_reachable_target_in_both_bends() {
-    // §5.7: for |a − b| < dist ≤ a + b the tip lands on the target, either bend.
+    // for |a − b| < dist ≤ a + b the tip lands on the target, either bend.
     for other in [false, true] {
         let mut p =
             if other { variant::<ch14::CosinesOtherBend>() } else { demo::<ch14::Cosines>() };
@@ -465,7 +465,7 @@ fn cosines_reaches_every_reachable_target_in_both_bends() {
 
 #[test]
 fn law_of_cosines_three_four_five() {
-    // §5.7: a = 3, b = 4, c = 5: A = 36.8698976°, B = 53.1301024°, C = 90°.
+    // a = 3, b = 4, c = 5: A = 36.8698976°, B = 53.1301024°, C = 90°.
     let deg = |v: Option<f64>| v.unwrap().to_degrees();
     assert!(near(deg(triangle_angle(4.0, 5.0, 3.0)), 36.8698976, 1e-7));
     assert!(near(deg(triangle_angle(3.0, 5.0, 4.0)), 53.1301024, 1e-7));

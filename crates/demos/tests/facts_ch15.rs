@@ -1,4 +1,4 @@
-//! Chapter 15's 3D demos against the spec's testable facts (ch15-17 §5, fact numbers cited),
+//! Chapter 15's 3D demos against the book's numbers,
 //! through their concrete state. Frame n is the n-th ENTER_FRAME, read after the handler;
 //! input queued before `advance_frame` is dispatched at the start of that frame.
 
@@ -61,7 +61,7 @@ fn pixel<D: BookDemo>(p: &Run<D>, x: u32, y: u32) -> [u8; 4] {
 
 #[test]
 fn perspective_scales_the_ball_toward_the_vanishing_point() {
-    // Fact 1: scale = fl / (fl + z) for z = 0, 100, 200, 250, 300, 9750.
+    // scale = fl / (fl + z) for z = 0, 100, 200, 250, 300, 9750.
     for mut p in [demo::<ch15::Perspective1>(), variant::<ch15::Perspective2>()] {
         let ball = p.demo.ball.id;
         mouse(&mut p, 375.0, 350.0);
@@ -83,7 +83,7 @@ fn perspective_scales_the_ball_toward_the_vanishing_point() {
         p.demo.ball.pos.z = 9750.0;
         p.advance_frame();
         assert!(near(sprite(&p.stage, ball).2, 0.025));
-        // Fact 2: (200, 300) at z = 250 lands at vp + (100, 150). The virtual mouse may lie
+        // (200, 300) at z = 250 lands at vp + (100, 150). The virtual mouse may lie
         // off the stage.
         p.demo.ball.pos.z = 250.0;
         p.stage.display_mut().set_mouse_position(Point::new(475.0, 500.0));
@@ -94,7 +94,7 @@ fn perspective_scales_the_ball_toward_the_vanishing_point() {
 
 #[test]
 fn perspective1_mirrors_behind_the_eye_and_perspective2_hides_it() {
-    // Fact 3: z = −249 gives scale 250; z = −500 gives −1, mirrored through the vanishing
+    // z = −249 gives scale 250; z = −500 gives −1, mirrored through the vanishing
     // point; z = −250 divides by zero.
     let mut p = demo::<ch15::Perspective1>();
     let ball = p.demo.ball.id;
@@ -115,7 +115,7 @@ fn perspective1_mirrors_behind_the_eye_and_perspective2_hides_it() {
     assert_eq!(p.demo.ball.pos.z, -500.0);
     assert_eq!(sprite(&p.stage, ball), (175.0, 150.0, -1.0, -1.0, true), "opposite the mouse");
 
-    // Fact 4: with the guard, visible iff z > −fl.
+    // with the guard, visible iff z > −fl.
     let mut p = variant::<ch15::Perspective2>();
     let ball = p.demo.ball.id;
     for (z, visible) in [(-250.0, false), (-249.999, true), (-500.0, false), (0.0, true)] {
@@ -130,7 +130,7 @@ fn perspective1_mirrors_behind_the_eye_and_perspective2_hides_it() {
 
 #[test]
 fn velocity3d_moves_then_applies_friction() {
-    // Fact 15: v = (1, 0, 0) from rest: x = 1, vx = 0.98; then x = 1.98, vx = 0.9604.
+    // v = (1, 0, 0) from rest: x = 1, vx = 0.98; then x = 1.98, vx = 0.9604.
     let mut p = demo::<ch15::Velocity3D>();
     presses(&mut p, Keyboard::RIGHT, 1);
     assert_eq!((p.demo.ball.pos.x, p.demo.ball.vel.x), (1.0, 0.98));
@@ -156,7 +156,7 @@ fn velocity3d_moves_then_applies_friction() {
 
 #[test]
 fn bounce3d_puts_the_ball_back_against_the_wall() {
-    // Fact 14: xpos 90, vx 5, r 15, right 100 → 85, −5; −95, −5 → −85, 5. The front wall is
+    // xpos 90, vx 5, r 15, right 100 → 85, −5; −95, −5 → −85, 5. The front wall is
     // the larger z.
     let mut p = demo::<ch15::Bounce3D>();
     assert_eq!(p.demo.balls.len(), 1);
@@ -216,7 +216,7 @@ fn multi_bounce_keeps_50_balls_in_the_box_in_creation_order() {
 
 #[test]
 fn zsort_stacks_the_farthest_ball_at_the_bottom() {
-    // Fact 23: zpos {a: 10, b: −50, c: 30, d: 0} sort to [c, a, d, b]: c at index 0.
+    // zpos {a: 10, b: −50, c: 30, d: 0} sort to [c, a, d, b]: c at index 0.
     let mut p = variant::<ch15::Zsort>();
     p.set_param("count", 4.0).unwrap();
     assert_eq!(p.demo.balls.len(), 4);
@@ -246,7 +246,7 @@ fn fireworks_fall_and_bounce_on_the_floor() {
         assert!((-3.0..3.0).contains(&b.vel.x) && (-3.0..3.0).contains(&b.vel.z));
         assert!((-6.0..0.0).contains(&b.vel.y));
     }
-    // Fact 16: ypos 199, vy 5 → vy 5.2, ypos 204.2 below the floor → 200, vy −3.12.
+    // ypos 199, vy 5 → vy 5.2, ypos 204.2 below the floor → 200, vy −3.12.
     let b = &mut p.demo.balls[0];
     (b.pos, b.vel) = (Vec3::new(0.0, 199.0, 0.0), Vec3::new(0.0, 5.0, 0.0));
     let vy1 = p.demo.balls[1].vel.y;
@@ -275,7 +275,7 @@ fn trees_wrap_in_depth_and_fade_with_distance() {
     assert_eq!(p.demo.trees.len(), 100);
     assert!(p.demo.trees.iter().all(|t| t.y == 50.0 && t.z >= 0.0 && t.z < 10000.0));
     assert!(p.demo.trees.iter().all(|t| (-1000.0..1000.0).contains(&t.x)));
-    // Fact 17: −251 → 9749, 9751 → −249, −250 stays.
+    // −251 → 9749, 9751 → −249, −250 stays.
     for (t, z) in p.demo.trees.iter_mut().zip([-251.0, 9751.0, -250.0, 250.0]) {
         t.z = z;
     }
@@ -306,7 +306,7 @@ fn trees_wrap_in_depth_and_fade_with_distance() {
 
 #[test]
 fn easing3d_retargets_on_frame_45() {
-    // Fact 19: from (0, 0, 0) toward (100, 0, 0) with easing 0.1: x = 10 after frame 1, and
+    // from (0, 0, 0) toward (100, 0, 0) with easing 0.1: x = 10 after frame 1, and
     // the first pre-move distance under 1 comes on frame 45.
     let mut p = demo::<ch15::Easing3D>();
     let t = p.demo.target;
@@ -320,14 +320,14 @@ fn easing3d_retargets_on_frame_45() {
     assert_eq!(p.demo.target, target, "frame 44: still heading there");
     p.advance_frame();
     assert_ne!(p.demo.target, target, "frame 45: a new target");
-    // P34: within 0.9 px of the old target, not on it.
+    // Within 0.9 px of the old target, not on it.
     let d = Vec3::distance(p.demo.ball.pos, target);
     assert!(d > 0.0 && d < 0.9, "{d}");
 }
 
 #[test]
 fn spring3d_accelerates_toward_the_target_and_a_click_moves_it() {
-    // Fact 20: frame 1 x = 10, vx = 9.4; frame 2 x = 28.4, vx = 17.296.
+    // frame 1 x = 10, vx = 9.4; frame 2 x = 28.4, vx = 17.296.
     let mut p = demo::<ch15::Spring3D>();
     let target = Vec3::new(100.0, 0.0, 0.0);
     p.demo.target = target;
@@ -353,14 +353,14 @@ fn spring3d_accelerates_toward_the_target_and_a_click_moves_it() {
 
 #[test]
 fn rotations_follow_the_mouse_offset() {
-    // Fact 13: the mouse on the vanishing point (the start) means no rotation.
+    // the mouse on the vanishing point (the start) means no rotation.
     let mut p = demo::<ch15::RotateY>();
     assert_eq!(p.demo.balls.len(), 50);
     let start: Vec<Vec3> = p.demo.balls.iter().map(|b| b.pos).collect();
     assert!(start.iter().all(|v| [v.x, v.y, v.z].iter().all(|c| (-100.0..100.0).contains(c))));
     p.run_frames(5);
     assert!(p.demo.balls.iter().zip(&start).all(|(b, s)| b.pos == *s));
-    // Fact 11: 100 px right of centre is 0.1 rad per frame, and rotateY(0.1) takes
+    // 100 px right of centre is 0.1 rad per frame, and rotateY(0.1) takes
     // (0, 0, −100) to (9.983341664682815, 0, −99.50041652780259).
     mouse(&mut p, 375.0, 200.0);
     p.demo.balls[0].pos = Vec3::new(0.0, 0.0, -100.0);
@@ -376,7 +376,7 @@ fn rotations_follow_the_mouse_offset() {
     p.demo.balls[0].pos = Vec3::new(0.0, 0.0, -100.0);
     p.advance_frame();
     assert!(near3(p.demo.balls[0].pos, Vec3::new(0.0, 9.983341664682815, -99.50041652780259)));
-    // RotateXY: x first, then y, every frame; fact 12: lengths never change.
+    // RotateXY: x first, then y, every frame; rotation keeps lengths unchanged.
     let mut p = variant::<ch15::RotateXY>();
     let before: Vec<Vec3> = p.demo.balls.iter().map(|b| b.pos).collect();
     mouse(&mut p, 375.0, 250.0);
@@ -414,7 +414,7 @@ fn collision3d_turns_touching_balls_blue() {
     for b in &p.demo.balls {
         assert!([b.pos.x, b.pos.y, b.pos.z].iter().all(|c| (-200.0..200.0).contains(c)));
     }
-    // Fact 21: r = 15 balls touch below a distance of 30 (strictly); (3, 4, 12) is 13 away.
+    // r = 15 balls touch below a distance of 30 (strictly); (3, 4, 12) is 13 away.
     let blue = ColorTransform::new(0.0, 1.0, 1.0, 1.0, 0.0, 0.0, 255.0, 0.0);
     let tint = |p: &Run<ch15::Bounce3D>, i: usize| {
         p.stage.get(p.demo.balls[i].id).unwrap().color_transform()
@@ -428,7 +428,7 @@ fn collision3d_turns_touching_balls_blue() {
         let want = if hit { blue } else { ColorTransform::IDENTITY };
         assert_eq!((tint(&p, 0), tint(&p, 1)), (want, want), "{at:?}");
     }
-    // Fact 22: the transform turns the red fill 0x0000FF. The far ball (z = 0, at the
+    // the transform turns the red fill 0x0000FF. The far ball (z = 0, at the
     // centre) is drawn blue.
     let p = two_balls(Vec3::new(29.999, 0.0, 0.0));
     assert_eq!(pixel(&p, 275, 200), [0, 0, 255, 255]);

@@ -1,4 +1,4 @@
-//! Chapters 16 and 17's demos against the spec's testable facts (ch15-17 §5, ids cited),
+//! Chapters 16 and 17's demos against the book's numbers,
 //! through their concrete state and the document's drawing. Frame n is the n-th
 //! ENTER_FRAME, read after the handler. The mouse starts at the stage centre, (275, 200),
 //! the vanishing point: no spin until it moves.
@@ -118,13 +118,13 @@ fn lines_3d1_projects_50_balls_and_draws_the_line_under_them() {
             assert_eq!(b.radius, 5.0);
             assert!([b.pos.x, b.pos.y, b.pos.z].iter().all(|v| (-100.0..100.0).contains(v)));
         }
-        // ch15-17 fact 13: the mouse on the vanishing point turns nothing.
+        // the mouse on the vanishing point turns nothing.
         p.advance_frame();
         let root = p.stage.root();
         let mut at = Vec::new();
         for (b, start) in p.demo.balls.iter().zip(&at_start) {
             assert_eq!(b.pos, *start);
-            // ch15-17 fact 1: scale = fl / (fl + z), x = vpX + xpos·scale.
+            // scale = fl / (fl + z), x = vpX + xpos·scale.
             let scale = FL / (FL + b.pos.z);
             let o = p.stage.get(b.id).unwrap();
             assert_eq!(p.stage.parent(b.id).unwrap(), Some(root));
@@ -145,7 +145,7 @@ fn lines_3d1_projects_50_balls_and_draws_the_line_under_them() {
 #[test]
 fn lines_3d1_spins_by_the_mouse_and_hides_balls_behind_the_eye() {
     let mut p = demo::<ch16::Lines3D1>();
-    // ch15-17 fact 11 and 13: 100 px right of the vanishing point is angleY = 0.1 per frame;
+    // 100 px right of the vanishing point is angleY = 0.1 per frame;
     // rotateY(0.1) takes (0, 0, −100) to (9.983341664682815, 0, −99.50041652780259).
     p.demo.balls[0].pos = Vec3::new(0.0, 0.0, -100.0);
     let before: Vec<Vec3> = p.demo.balls.iter().map(|b| b.pos).collect();
@@ -160,7 +160,7 @@ fn lines_3d1_spins_by_the_mouse_and_hides_balls_behind_the_eye() {
         let want = rotate_y(rotate_x(rotate_y(*q, 0.1), 0.05), 0.1);
         assert!(near_v(b.pos, want, 1e-9));
     }
-    // ch15-17 fact 3–4 and P24: at z = −fl a ball is hidden and keeps its stale screen
+    // at z = −fl a ball is hidden and keeps its stale screen
     // position, which the line still runs through; at −249.999 it shows, 250 000× big.
     mouse(&mut p, 275.0, 200.0);
     p.advance_frame();
@@ -189,7 +189,7 @@ fn lines_3d2_is_lines_3d1_on_point3d_and_the_dotless_version_draws_only_lines() 
     assert!(bare.demo.balls.iter().all(|b| b.radius == 0.0));
     assert_eq!(points.demo.points.len(), 50);
     for q in &points.demo.points {
-        // ch15-17 fact 6: the focal length 250, no centre; the vanishing point was set.
+        // the focal length 250, no centre; the vanishing point was set.
         assert_eq!((q.fl, q.center, q.vanishing_point), (250.0, Vec3::ZERO, VP));
         assert!([q.x, q.y, q.z].iter().all(|v| (-100.0..100.0).contains(v)));
     }
@@ -215,7 +215,7 @@ fn lines_3d2_is_lines_3d1_on_point3d_and_the_dotless_version_draws_only_lines() 
     // Radius 0 balls draw nothing: the dotless version's pixels are Lines3D2's.
     assert!(pixels(&bare) == pixels(&points));
     assert!(pixels(&dots) != pixels(&points));
-    // ch15-17 fact 12 and P30: rotations keep each point's distance from the origin.
+    // rotations keep each point's distance from the origin.
     for (q, s) in points.demo.points.iter().zip(&start) {
         let mut want = *s;
         for &(ax, ay) in &reference {
@@ -228,7 +228,7 @@ fn lines_3d2_is_lines_3d1_on_point3d_and_the_dotless_version_draws_only_lines() 
 
 #[test]
 fn square_3d_draws_a_closed_outline_of_four_corners() {
-    // ch15-17 fact 25 and §2: four corners (±100, ±100, 100), no centre.
+    // four corners (±100, ±100, 100), no centre.
     let mut p = demo::<ch16::Square3D>();
     let want = [(-100.0, -100.0), (100.0, -100.0), (100.0, 100.0), (-100.0, 100.0)];
     assert_eq!(p.demo.points.len(), 4);
@@ -236,7 +236,7 @@ fn square_3d_draws_a_closed_outline_of_four_corners() {
         assert_eq!((q.x, q.y, q.z, q.center), (x, y, 100.0, Vec3::ZERO));
     }
     p.advance_frame();
-    // At rest: scale 250 / 350 (fact 1: z = 100 gives 0.7142857142857143).
+    // At rest: scale 250 / 350 (scale = fl / (fl + z): z = 100 gives 0.7142857142857143).
     let k = 0.7142857142857143;
     let (start, rest) = stroke(&p.stage);
     assert!(near_pt(start, VP + Point::new(-100.0, -100.0) * k, 1e-9));
@@ -252,7 +252,7 @@ fn square_3d_draws_a_closed_outline_of_four_corners() {
 
 #[test]
 fn spinning_e_is_pushed_out_by_its_centre_and_inverts_without_it() {
-    // ch15-17 fact 25 and §2: twelve corners at z = 100, closed; setCenter(0, 0, 200).
+    // twelve corners at z = 100, closed; setCenter(0, 0, 200).
     let mut p = demo::<ch16::SpinningE>();
     assert_eq!(p.demo.points.len(), 12);
     assert!(p.demo.points.iter().all(|q| q.z == 100.0));
@@ -264,7 +264,7 @@ fn spinning_e_is_pushed_out_by_its_centre_and_inverts_without_it() {
     assert!(near_pt(start, VP + Point::new(-150.0, -250.0) * k, 1e-9));
     assert_eq!((rest.len(), rest[11]), (12, start));
     assert!(fills(&p.stage).is_empty(), "an outline only");
-    // P8/P22: the corners reach ≈ 308 from the origin; pushed out 200 they never pass the
+    // The corners reach ≈ 308 from the origin; pushed out 200 they never pass the
     // eye, bare they do and project mirrored.
     let extent = p.demo.points.iter().map(|q| q.position().length()).fold(0.0, f64::max);
     assert!(near(extent, (150.0f64 * 150.0 + 250.0 * 250.0 + 100.0 * 100.0).sqrt(), 1e-9));
@@ -283,7 +283,7 @@ fn spinning_e_is_pushed_out_by_its_centre_and_inverts_without_it() {
 
 #[test]
 fn filled_e_fills_pink_inside_its_outline() {
-    // §2: lineStyle(0); beginFill(0xffcccc); the closed E; endFill().
+    // lineStyle(0); beginFill(0xffcccc); the closed E; endFill().
     let mut p = demo::<ch16::FilledE>();
     mouse(&mut p, 350.0, 260.0);
     p.run_frames(5);
@@ -304,7 +304,6 @@ fn filled_e_fills_pink_inside_its_outline() {
 fn triangles_fills_eleven_opaque_pink_triangles() {
     let mut p = demo::<ch16::Triangles>();
     let m = &p.demo.mesh;
-    // ch15-17 fact 25–27.
     assert_eq!((m.points.len(), m.triangles.len()), (11, 11));
     let xy = [
         (-50.0, -250.0),
@@ -340,7 +339,7 @@ fn triangles_fills_eleven_opaque_pink_triangles() {
         assert_eq!(corners(m, t), *want);
         assert_eq!(m.triangles[t].color, 0xffcccc);
     }
-    // ch15-17 fact 35: at rest all eleven face the viewer (wound clockwise).
+    // at rest all eleven face the viewer (wound clockwise).
     assert_eq!(front_facing(m).len(), 11);
     p.advance_frame();
     let f = fills(&p.stage);
@@ -356,7 +355,6 @@ fn triangles_fills_eleven_opaque_pink_triangles() {
 fn cube_draws_twelve_glass_triangles_in_array_order() {
     let mut p = demo::<ch16::Cube>();
     let m = &p.demo.mesh;
-    // ch15-17 fact 25 and 29.
     assert_eq!((m.points.len(), m.triangles.len()), (8, 12));
     let tris = [
         [0, 1, 2],
@@ -381,7 +379,7 @@ fn cube_draws_twelve_glass_triangles_in_array_order() {
         let xy = [(-100.0, -100.0), (100.0, -100.0), (100.0, 100.0), (-100.0, 100.0)][i % 4];
         assert_eq!((q.x, q.y, q.z), (xy.0, xy.1, if i < 4 { -100.0 } else { 100.0 }));
     }
-    // ch15-17 fact 7: the corners' screen positions at rest.
+    // the corners' screen positions at rest.
     p.advance_frame();
     let want = [
         (203.5714, 128.5714),
@@ -403,17 +401,17 @@ fn cube_draws_twelve_glass_triangles_in_array_order() {
         assert_eq!((color, alpha), (colors[t / 2], 0.5));
         assert_eq!(first, screen(&p.demo.mesh.points[tris[t][0]]));
     }
-    // ch15-17 fact 33: only the front's two triangles face the viewer at rest; turned half
+    // only the front's two triangles face the viewer at rest; turned half
     // round, the back's do.
     assert_eq!(front_facing(&p.demo.mesh), [0, 1]);
     let mut turned = p.demo.mesh.clone();
     turned.rotate_y(PI);
     assert_eq!((turned.is_back_face(0), turned.is_back_face(4)), (Some(true), Some(false)));
-    // ch15-17 fact 8: rotateY(π/2) takes corner (−100, −100, −100) to (100, −100, −100).
+    // rotateY(π/2) takes corner (−100, −100, −100) to (100, −100, −100).
     let mut quarter = p.demo.mesh.clone();
     quarter.rotate_y(FRAC_PI_2);
     assert!(near_v(quarter.points[0].position(), Vec3::new(100.0, -100.0, -100.0), 1e-12));
-    // ch15-17 fact 12: 300 frames of spin keep every corner 173.2050808 from the centre.
+    // 300 frames of spin keep every corner 173.2050808 from the centre.
     mouse(&mut p, 420.0, 120.0);
     p.run_frames(300);
     for q in &p.demo.mesh.points {
@@ -428,7 +426,7 @@ fn cube_draws_twelve_glass_triangles_in_array_order() {
 
 #[test]
 fn cube_move_points_offsets_the_points_and_keeps_the_other_axis() {
-    // P31: offsets are assigned, not accumulated, and every KEY_DOWN adds both.
+    // Offsets are assigned, not accumulated, and every KEY_DOWN adds both.
     let mut p = variant::<ch16::CubeMovePoints>();
     let start: Vec<Vec3> = p.demo.mesh.points.iter().map(Point3D::position).collect();
     let moved = |p: &Run<ch16::Cube>| p.demo.mesh.points[6].position() - start[6];
@@ -443,7 +441,7 @@ fn cube_move_points_offsets_the_points_and_keeps_the_other_axis() {
     p.advance_frame();
     assert_eq!(moved(&p), Vec3::new(-20.0, -15.0, 0.0), "any key repeats the last offsets");
     assert!(p.demo.mesh.points.iter().all(|q| q.center == Vec3::new(0.0, 0.0, 200.0)));
-    // P16: moved points orbit the world origin as the cube turns; a moved centre does not.
+    // Moved points orbit the world origin as the cube turns; a moved centre does not.
     let mut orbit = variant::<ch16::CubeMovePoints>();
     let mut center = demo::<ch16::CubeMoveCenter>();
     for _ in 0..10 {
@@ -473,7 +471,6 @@ fn cube_move_points_offsets_the_points_and_keeps_the_other_axis() {
 fn pyramid_has_five_points_and_six_triangles() {
     let mut p = demo::<ch16::Pyramid>();
     let m = &p.demo.mesh;
-    // ch15-17 fact 25 and 30.
     let pts = [
         (0.0, -200.0, 0.0),
         (200.0, 200.0, -200.0),
@@ -496,14 +493,14 @@ fn pyramid_has_five_points_and_six_triangles() {
     for (t, (want, color)) in tris.iter().enumerate() {
         assert_eq!((corners(m, t), m.triangles[t].color), (*want, *color));
     }
-    // ch15-17 fact 34: at rest only triangle 0 faces the viewer.
+    // at rest only triangle 0 faces the viewer.
     assert_eq!(front_facing(m), [0]);
     p.advance_frame();
     let f = fills(&p.stage);
     let colors: Vec<u32> = f.iter().map(|f| f.0).collect();
     assert_eq!(colors, tris.map(|t| t.1));
     assert!(f.iter().all(|f| f.1 == 0.5));
-    // P22: its corners reach ≈ 346 from the centre, less than 200 + 250: never behind the eye.
+    // Its corners reach ≈ 346 from the centre, less than 200 + 250: never behind the eye.
     mouse(&mut p, 60.0, 390.0);
     for _ in 0..200 {
         p.advance_frame();
@@ -516,7 +513,6 @@ fn pyramid_has_five_points_and_six_triangles() {
 fn extruded_a_has_22_points_and_44_triangles() {
     let mut p = demo::<ch16::ExtrudedA>();
     let m = &p.demo.mesh;
-    // ch15-17 fact 25, 26 and 28.
     assert_eq!((m.points.len(), m.triangles.len()), (22, 44));
     for k in 0..11 {
         let (front, back) = (m.points[k], m.points[11 + k]);
@@ -537,11 +533,11 @@ fn extruded_a_has_22_points_and_44_triangles() {
         };
         assert_eq!(tri.color, color, "triangle {t}");
     }
-    // ch15-17 fact 24: depths at rest, −50 but for the back's 50.
+    // depths at rest, −50 but for the back's 50.
     for t in 0..44 {
         assert_eq!(m.depth(t), Some(if (11..22).contains(&t) { 50.0 } else { -50.0 }));
     }
-    // ch15-17 fact 36: 21 triangles face the viewer at rest.
+    // 21 triangles face the viewer at rest.
     let mut want: Vec<usize> = (0..=10).collect();
     want.extend([28, 29, 32, 33, 38, 39, 40, 41, 42, 43]);
     assert_eq!(front_facing(m), want);
@@ -572,7 +568,7 @@ fn extruded_a_culling_fills_the_front_faces_in_array_order() {
     let cull_only = RenderOptions::new().with_cull_back_faces(true).with_depth_sort(false);
     let mut p = variant::<ch17::ExtrudedACulling>();
     p.advance_frame();
-    // ch15-17 fact 36: exactly 21 at rest, opaque, in their chapter 16 colours.
+    // exactly 21 at rest, opaque, in their chapter 16 colours.
     let mut want: Vec<usize> = (0..=10).collect();
     want.extend([28, 29, 32, 33, 38, 39, 40, 41, 42, 43]);
     assert_eq!(drawn(&p, cull_only), want);
@@ -591,7 +587,7 @@ fn extruded_a_culling_fills_the_front_faces_in_array_order() {
 #[test]
 fn extruded_a_depth_sort_fills_farthest_first() {
     let mut p = variant::<ch17::ExtrudedADepthSort>();
-    // ch15-17 fact 24: unculled at rest the descending sort puts the back, 11–21, first;
+    // unculled at rest the descending sort puts the back, 11–21, first;
     // ties keep array order.
     p.demo.p.cull = false;
     p.advance_frame();
@@ -618,7 +614,6 @@ fn extruded_a_depth_sort_fills_farthest_first() {
 fn cylinder_generates_an_open_tube_of_20_faces() {
     let mut p = demo::<ch16::Cylinder>();
     let m = &p.demo.mesh;
-    // ch15-17 fact 25 and 31.
     assert_eq!((m.points.len(), m.triangles.len()), (40, 40));
     let xyz = |i: usize| m.points[i].position();
     assert_eq!(xyz(0), Vec3::new(200.0, 0.0, -100.0));
@@ -631,7 +626,7 @@ fn cylinder_generates_an_open_tube_of_20_faces() {
     assert_eq!(corners(m, 39), [38, 0, 1]);
     assert!(m.triangles.iter().all(|t| t.color == 0x6666cc));
     assert!(m.points.iter().all(|q| q.center == Vec3::new(0.0, 0.0, 200.0)));
-    // ch15-17 fact 37 and P21: wound as printed, seen from inside, all 40 count as front at
+    // wound as printed, seen from inside, all 40 count as front at
     // rest; turned side on, the near half is culled. Harmless here: nothing is culled.
     assert_eq!(front_facing(m).len(), 40);
     let mut side = m.clone();
@@ -663,7 +658,7 @@ fn cylinder_generates_an_open_tube_of_20_faces() {
 
 #[test]
 fn extruded_a_lighting_shades_with_the_default_light() {
-    // ch15-17 fact 41–42: the front faces at rest get acos(−1/√3)/π = 0.6959…, so
+    // the front faces at rest get acos(−1/√3)/π = 0.6959…, so
     // 0xcccccc → 0x8d8d8d; at brightness 0.5 the factor halves: 0x464646.
     let mut p = demo::<ch17::ExtrudedALighting>();
     p.advance_frame();

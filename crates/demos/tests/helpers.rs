@@ -19,7 +19,7 @@ fn stage() -> Stage<()> {
 fn parent_box_and_box_are_centred_on_their_registration_point() {
     let mut s = stage();
     let id = parent_box(&mut s, 60.0, 60.0).unwrap();
-    // T70: drawRect(−50, −50, 100, 100) at (60, 60) covers [10, 110]² (plus the 1 px line).
+    // Chapter 4: drawRect(−50, −50, 100, 100) at (60, 60) covers [10, 110]² (plus the 1 px line).
     let b = s.get_bounds(id, s.root()).unwrap();
     assert!((b.x - 9.5).abs() < 1e-9 && (b.width - 101.0).abs() < 1e-9, "{b:?}");
     let boxed = BoxShape::new(&mut s, 50.0, 30.0, 0xFF0000).unwrap();

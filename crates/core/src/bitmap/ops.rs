@@ -366,7 +366,7 @@ mod tests {
 
     #[test]
     fn color_transform_on_a_region() {
-        // T82 on a bitmap: the negative of 0x336699 is 0xCC9966.
+        // Chapter 4: on a bitmap: the negative of 0x336699 is 0xCC9966.
         let mut b = BitmapData::new(2, 1, false, 0x336699).unwrap();
         let neg = ColorTransform::new(-1.0, -1.0, -1.0, 1.0, 255.0, 255.0, 255.0, 0.0);
         b.color_transform(Rectangle::new(1.0, 0.0, 1.0, 1.0), &neg);

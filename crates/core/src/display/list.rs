@@ -160,7 +160,7 @@ impl DisplayList {
         Ok(self.objects.insert(DisplayObject::new(kind, self.snap)))
     }
 
-    /// A new, detached `Sprite` at (0, 0): it exists but is not drawn until added (T35).
+    /// A new, detached `Sprite` at (0, 0): it exists but is not drawn until added.
     pub fn create_sprite(&mut self) -> ObjectId {
         self.objects.insert(DisplayObject::new(ObjectKind::Sprite, self.snap))
     }
@@ -257,7 +257,7 @@ impl DisplayList {
 
     /// Adds `child` on top of `parent`'s children. A child that already has a parent is
     /// moved (one parent only, keeping its local x/y, so its stage position jumps by the
-    /// parents' offset — T36); re-adding to the same parent moves it to the top and records
+    /// parents' offset); re-adding to the same parent moves it to the top and records
     /// no ADDED/REMOVED (it never left).
     ///
     /// # Errors
@@ -317,7 +317,7 @@ impl DisplayList {
     }
 
     /// Removes `child` from `parent` without destroying it: its graphics and properties are
-    /// kept for when it is added again (T37).
+    /// kept for when it is added again.
     ///
     /// # Errors
     /// A stale id, a non-container, or `NotAChild`.

@@ -469,7 +469,7 @@ mod tests {
     #[test]
     fn twips_truncate_like_flash() {
         let s = PixelSnap::Twips;
-        // ch05-08 §5.6: 93.75 + (100 − 93.75)·0.5 = 96.875 → 1937 twips → 96.85000000000001.
+        // 93.75 + (100 − 93.75)·0.5 = 96.875 → 1937 twips → 96.85000000000001.
         assert_eq!(s.apply(96.875), 96.85000000000001);
         assert_eq!(s.apply(99.975), 99.95);
         assert_eq!(s.apply(203.14159), 203.10000000000002);

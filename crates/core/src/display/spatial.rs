@@ -99,7 +99,7 @@ impl DisplayList {
         }
     }
 
-    /// The pointer's x in `id`'s local space (Flash `mouseX`; T38).
+    /// The pointer's x in `id`'s local space (Flash `mouseX`).
     pub fn mouse_x(&self, id: ObjectId) -> Result<f64, DisplayError> {
         Ok(self.global_to_local(id, self.mouse)?.x)
     }

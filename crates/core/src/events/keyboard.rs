@@ -69,7 +69,7 @@ mod tests {
 
     #[test]
     fn book_codes() {
-        // T34 and ch01-04 §1.5
+        // Chapter 2: "a" is 65 with or without Shift; Shift is 16.
         assert_eq!(Keyboard::SHIFT, 16);
         assert_eq!(
             (Keyboard::LEFT, Keyboard::UP, Keyboard::RIGHT, Keyboard::DOWN),

@@ -432,7 +432,7 @@ mod tests {
 
     #[test]
     fn flash_strings() {
-        // T39
+        // Chapter 2: event type strings are Flash's.
         assert_eq!(EventType::EnterFrame.as_str(), "enterFrame");
         assert_eq!(MouseEvent::MOUSE_DOWN.as_str(), "mouseDown");
         assert_eq!(MouseEvent::MOUSE_UP.as_str(), "mouseUp");
@@ -450,7 +450,7 @@ mod tests {
 
     #[test]
     fn exactly_ten_mouse_types() {
-        // T40
+        // Chapter 2: MouseEvent has exactly ten event types.
         let names: Vec<&str> = MouseEvent::TYPES.iter().map(|t| t.as_str()).collect();
         assert_eq!(
             names,

@@ -82,7 +82,7 @@ mod tests {
 
     #[test]
     fn book_numbers() {
-        // T45–T47.
+        // Chapter 4: colour counts and hex notation.
         assert_eq!(256u32.pow(3), 16_777_216);
         assert_eq!(0xFFFFFF, 16_777_215);
         assert_eq!((0xA, 0xF, 0x10, 0x2B3), (10, 15, 16, 691));
@@ -92,7 +92,7 @@ mod tests {
 
     #[test]
     fn combine_and_extract() {
-        // T48–T52.
+        // Chapter 4: combining and extracting colour channels.
         assert_eq!(combine24(0xFF, 0x55, 0xF3), 0xFF55F3);
         assert_eq!(combine24(255, 85, 243), 16_733_683);
         assert_eq!(extract24(0xFF55F3), (255, 85, 243));
@@ -101,10 +101,10 @@ mod tests {
         assert_eq!(combine32(0xFF, 0xFF, 0x55, 0xF3), 4_294_923_763);
         assert_eq!(0xFFFF_FFFFu32 as i32, -1);
         assert_eq!(combine24(0x1FF, 0, 0), 0xFF0000);
-        // T54.
+        // Chapter 4: the alpha byte of a 32-bit colour.
         assert_eq!(extract32(0x80FFFFFF).0, 128);
         assert_eq!(extract32(0x00FFFFFF).0, 0);
-        // T55: the drawing API keeps the low 24 bits.
+        // Chapter 4: the drawing API keeps the low 24 bits.
         assert_eq!(argb(0xFFFFFFFF, 1.0), 0xFFFFFFFF);
         assert_eq!(argb(0x12345678, 0.0), 0x00345678);
         assert_eq!(argb(0xFF, f64::NAN), 0xFF);

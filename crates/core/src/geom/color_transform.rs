@@ -130,7 +130,7 @@ mod tests {
 
     #[test]
     fn negative_image() {
-        // T82.
+        // Chapter 4: ColorTransform(−1, −1, −1, 1, 255, 255, 255, 0) makes the negative.
         let neg = ColorTransform::new(-1.0, -1.0, -1.0, 1.0, 255.0, 255.0, 255.0, 0.0);
         assert_eq!(
             neg.apply(color::combine32(77, 10, 100, 200)),
@@ -141,7 +141,7 @@ mod tests {
 
     #[test]
     fn clamps_per_channel() {
-        // T83: the book's AS2-to-AS3 example on (100, 100, 100, 255).
+        // Chapter 4: the book's AS2-to-AS3 example on (100, 100, 100, 255).
         let ct = ColorTransform::new(0.5, 0.4, 0.12, 0.4, 244.0, 112.0, 90.0, 70.0);
         assert_eq!(color::extract32(ct.apply(0xFF646464)), (172, 255, 152, 102));
         let dark = ColorTransform::new(1.0, 1.0, 1.0, 1.0, -300.0, 0.0, 0.0, 0.0);

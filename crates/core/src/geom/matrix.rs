@@ -243,7 +243,7 @@ mod tests {
 
     #[test]
     fn gradient_box_book_values() {
-        // T72: createGradientBox(100, 100, 0, 0, 0).
+        // Chapter 4: createGradientBox(100, 100, 0, 0, 0).
         let m = Matrix::gradient_box(100.0, 100.0, 0.0, 0.0, 0.0);
         assert_eq!(m.a, 0.06103515625);
         assert_eq!(m.d, 0.06103515625);
@@ -251,7 +251,7 @@ mod tests {
         // The gradient square's left edge lands on the box's left edge.
         let left = m.transform_point(Point::new(-GRADIENT_HALF_SIZE, 0.0));
         assert!(close(left.x, 0.0) && close(left.y, 50.0));
-        // T76's fix: the box moved to (100, 100).
+        // Chapter 4's fix: the gradient box moved to (100, 100).
         let moved = Matrix::gradient_box(100.0, 100.0, 0.0, 100.0, 100.0);
         assert_eq!((moved.tx, moved.ty), (150.0, 150.0));
     }

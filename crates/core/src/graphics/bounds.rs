@@ -178,7 +178,7 @@ mod tests {
 
     #[test]
     fn quad_bounds_use_the_true_peak() {
-        // T64's curve peaks at y = 100, not at its control point y = 0.
+        // Chapter 4's curve (100,200)–(200,0)–(300,200) peaks at y = 100, not at its control point y = 0.
         let s = Segment::Quad { ctrl: p(200.0, 0.0), to: p(300.0, 200.0) };
         let b = s.bounds(p(100.0, 200.0));
         assert!(close(b, Rectangle::new(100.0, 100.0, 200.0, 100.0)), "{b:?}");

@@ -5,7 +5,7 @@ use super::Graphics;
 use crate::geom::Point;
 
 /// The control point that makes the quadratic from `p0` to `p2` pass through `through` at
-/// its middle (t = ½): `2·through − (p0 + p2)/2` (T65). Non-finite input gives a
+/// its middle (t = ½): `2·through − (p0 + p2)/2`. Non-finite input gives a
 /// non-finite point, which `curve_to` then drops.
 pub fn control_point_through(p0: Point, through: Point, p2: Point) -> Point {
     Point::new(through.x * 2.0 - (p0.x + p2.x) / 2.0, through.y * 2.0 - (p0.y + p2.y) / 2.0)
@@ -20,7 +20,7 @@ impl Graphics {
     }
 
     /// The naive chain (MultiCurves1): `move_to(p[0])`, then `curve_to(p[i], p[i+1])` for
-    /// i = 1, 3, 5…, so the curves meet at the even points with visible kinks (T66).
+    /// i = 1, 3, 5…, so the curves meet at the even points with visible kinks.
     ///
     /// Needs an odd count of at least 3; with an even count the last point has no partner
     /// and is left out, as the book's loop would read past the end. Fewer than 3 points
@@ -38,7 +38,7 @@ impl Graphics {
     /// The smooth open chain (MultiCurves2): from `p[0]`, each inner point is a control point
     /// and the curves meet at the midpoints between controls, so the joins are
     /// tangent-continuous; the last curve ends exactly at the last point. n − 2 curves
-    /// (T67). Fewer than 3 points draws nothing.
+    /// (chapter 4). Fewer than 3 points draws nothing.
     pub fn multi_curve_smooth(&mut self, points: &[Point]) {
         let n = points.len();
         if n < 3 {
@@ -55,7 +55,7 @@ impl Graphics {
 
     /// The smooth closed loop (MultiCurves3): starts at the midpoint of the last and first
     /// points, uses every point as a control point and returns to the start, n curves
-    /// (T68). Fewer than 3 points draws nothing.
+    /// (chapter 4). Fewer than 3 points draws nothing.
     pub fn multi_curve_closed(&mut self, points: &[Point]) {
         let n = points.len();
         if n < 3 {

@@ -157,7 +157,7 @@ mod tests {
 
     #[test]
     fn linear_white_to_red() {
-        // T74: box 100×100 at the origin.
+        // Chapter 4: box 100×100 at the origin.
         let g = white_red(Matrix::gradient_box(100.0, 100.0, 0.0, 0.0, 0.0));
         assert!(close(px(&g, 0.0, 50.0), [255, 255, 255, 255], 3));
         assert!(close(px(&g, 99.0, 50.0), [255, 255, 0, 0], 3));
@@ -166,7 +166,7 @@ mod tests {
 
     #[test]
     fn box_away_from_the_shape_pads_to_red() {
-        // T75: every pixel of drawRect(100,100,100,100) is pure red.
+        // Chapter 4: every pixel of drawRect(100,100,100,100) is pure red.
         let g = white_red(Matrix::gradient_box(100.0, 100.0, 0.0, 0.0, 0.0));
         for y in (100..200).step_by(7) {
             for x in (100..200).step_by(7) {
@@ -176,7 +176,7 @@ mod tests {
                 );
             }
         }
-        // T76: the box moved onto the shape restores the blend.
+        // Chapter 4: the box moved onto the shape restores the blend.
         let g = white_red(Matrix::gradient_box(100.0, 100.0, 0.0, 100.0, 100.0));
         assert!(close(px(&g, 100.0, 150.0), [255, 255, 255, 255], 3));
         assert!(close(px(&g, 199.0, 150.0), [255, 255, 0, 0], 3));
@@ -185,7 +185,7 @@ mod tests {
 
     #[test]
     fn three_stops_put_blue_in_the_middle() {
-        // T78
+        // Chapter 4: ratios [0, 128, 255] of white, blue, red: blue in the middle.
         let m = Matrix::gradient_box(100.0, 100.0, 0.0, 0.0, 0.0);
         let g = gradient(
             GradientType::Linear,
@@ -199,7 +199,7 @@ mod tests {
 
     #[test]
     fn alpha_fades_out() {
-        // T79
+        // Chapter 4: alphas [1, 0]: opaque on the left, transparent on the right.
         let m = Matrix::gradient_box(100.0, 100.0, 0.0, 0.0, 0.0);
         let g = gradient(GradientType::Linear, &[0, 0], &[1.0, 0.0], &[0.0, 255.0], m);
         assert!(px(&g, 0.0, 50.0)[0] >= 252);
@@ -208,7 +208,7 @@ mod tests {
 
     #[test]
     fn rotation_turns_the_gradient() {
-        // T80: π/2 runs top to bottom, −π/2 bottom to top, π right to left.
+        // Chapter 4: π/2 runs top to bottom, −π/2 bottom to top, π right to left.
         let down = white_red(Matrix::gradient_box(100.0, 100.0, PI / 2.0, 0.0, 0.0));
         assert!(close(px(&down, 50.0, 0.0), [255, 255, 255, 255], 3));
         assert!(close(px(&down, 50.0, 99.0), [255, 255, 0, 0], 3));
@@ -222,7 +222,7 @@ mod tests {
 
     #[test]
     fn radial_centre_to_edge() {
-        // T81: first colour at the centre, last from w/2 outwards.
+        // Chapter 4: first colour at the centre, last from w/2 outwards.
         let m = Matrix::gradient_box(100.0, 100.0, 0.0, 0.0, 0.0);
         let g =
             gradient(GradientType::Radial, &[0xFFFFFF, 0x000000], &[1.0, 1.0], &[0.0, 255.0], m);

@@ -353,7 +353,7 @@ mod tests {
 
     #[test]
     fn pentagram_centre_even_odd_vs_non_zero() {
-        // T63: the star's centre is covered twice, so even-odd leaves it empty.
+        // Chapter 4: the star's centre is covered twice, so even-odd leaves it empty.
         let pts: Vec<(f64, f64)> = (0..5)
             .map(|i| {
                 let a = -std::f64::consts::FRAC_PI_2 + i as f64 * 4.0 * std::f64::consts::PI / 5.0;
@@ -370,7 +370,7 @@ mod tests {
 
     #[test]
     fn quad_fill_is_exact_near_the_curve() {
-        // Region under the T64 arch closed by its chord: the arch peaks at y = 100.
+        // Region under chapter 4's arch (100,200)–(200,0)–(300,200) closed by its chord: the arch peaks at y = 100.
         let mut c = Contour::new(p(100.0, 200.0));
         c.segments.push(Segment::Quad { ctrl: p(200.0, 0.0), to: p(300.0, 200.0) });
         let c = [c];

@@ -183,7 +183,7 @@ impl Graphics {
     }
 
     /// Removes everything drawn, forgets the line style and fill, and puts the pen back at
-    /// (0, 0) (T56).
+    /// (0, 0).
     pub fn clear(&mut self) {
         let version = self.version;
         *self = Graphics::default();
@@ -323,7 +323,7 @@ impl Graphics {
     }
 
     /// Ends the fill in progress: an open contour is closed with a line back to its start,
-    /// stroked with the current line style (T62). Without a fill it does nothing but bump
+    /// stroked with the current line style. Without a fill it does nothing but bump
     /// the version.
     pub fn end_fill(&mut self) {
         self.close_fill();

@@ -261,7 +261,7 @@ mod tests {
 
     #[test]
     fn quad_misses_its_control_point() {
-        // T64: B(0.5) of (100,200),(200,0),(300,200) is (200,100), halfway between the
+        // Chapter 4: B(0.5) of (100,200),(200,0),(300,200) is (200,100), halfway between the
         // control point and the chord midpoint (200,200).
         let s = Segment::Quad { ctrl: p(200.0, 0.0), to: p(300.0, 200.0) };
         let mid = s.point_at(p(100.0, 200.0), 0.5);

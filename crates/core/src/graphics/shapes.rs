@@ -5,7 +5,7 @@ use super::Graphics;
 use std::f64::consts::{FRAC_PI_4, FRAC_PI_8};
 
 impl Graphics {
-    /// A closed rectangle with top-left (x, y) (T70), as `move_to` plus four lines, so it
+    /// A closed rectangle with top-left (x, y), as `move_to` plus four lines, so it
     /// joins the current fill and line style and leaves the pen at (x, y).
     ///
     /// A negative width or height draws the mirrored rectangle, as Flash does; any
@@ -74,7 +74,7 @@ impl Graphics {
         self.draw_ellipse(x - r, y - r, 2.0 * r, 2.0 * r);
     }
 
-    /// An ellipse inside the box with top-left (x, y) and the given size (T69): eight
+    /// An ellipse inside the box with top-left (x, y) and the given size: eight
     /// quadratic curves from the right-hand end of the horizontal axis, clockwise on screen,
     /// ending there. Negative sizes mirror the box; non-finite input drops the call.
     pub fn draw_ellipse(&mut self, x: f64, y: f64, w: f64, h: f64) {

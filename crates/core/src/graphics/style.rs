@@ -374,7 +374,7 @@ mod tests {
 
     #[test]
     fn line_style_defaults_match_flash() {
-        // T58: lineStyle(1) is 1 px, black, opaque.
+        // Chapter 4: lineStyle(1) is 1 px, black, opaque.
         let s = LineStyle::new(1.0, 0, 1.0);
         assert_eq!((s.thickness, s.color, s.alpha), (1.0, 0, 1.0));
         assert!(!s.pixel_hinting);
@@ -386,7 +386,7 @@ mod tests {
 
     #[test]
     fn thickness_rounds_and_clamps() {
-        // T59: zero or negative is a hairline.
+        // Chapter 4: zero or negative is a hairline.
         assert!(LineStyle::new(0.0, 0, 1.0).is_hairline());
         assert!(LineStyle::new(-3.0, 0, 1.0).is_hairline());
         assert!(LineStyle::new(0.4, 0, 1.0).is_hairline());
@@ -440,7 +440,7 @@ mod tests {
 
     #[test]
     fn gradient_mismatched_arrays_give_nothing() {
-        // T77: three colours, two alphas.
+        // Chapter 4: three colours, two alphas.
         let o = GradientOptions::default();
         assert!(
             Gradient::new(GradientType::Linear, &[1, 2, 3], &[1.0, 1.0], &[0.0, 128.0, 255.0], &o)

@@ -1,4 +1,4 @@
-//! Flash drawing semantics, checked against the spec's facts (T56–T81) and bad input.
+//! Flash drawing semantics, checked against chapter 4's examples and bad input.
 
 use super::*;
 use crate::geom::{Matrix, Point, Rectangle};
@@ -53,7 +53,7 @@ fn new_is_empty_with_pen_at_origin() {
 
 #[test]
 fn clear_resets_everything() {
-    // T56
+    // Chapter 4: clear() forgets the commands and the line style and puts the pen at (0, 0).
     let mut g = Graphics::new();
     g.line_style(2.0, 0xFF0000, 1.0);
     g.begin_fill(0x00FF00, 1.0);
@@ -74,7 +74,7 @@ fn clear_resets_everything() {
 
 #[test]
 fn first_line_starts_at_origin() {
-    // T57
+    // Chapter 4: a first lineTo draws from (0, 0).
     let mut g = Graphics::new();
     g.line_style(1.0, 0, 1.0);
     g.line_to(100.0, 100.0);
@@ -90,7 +90,7 @@ fn first_line_starts_at_origin() {
 
 #[test]
 fn line_style_one_is_black_opaque_one_pixel() {
-    // T58
+    // Chapter 4: lineStyle(1) is 1 px, black, opaque.
     let mut g = Graphics::new();
     g.line_style(1.0, 0, 1.0);
     let s = g.current_line_style().unwrap();
@@ -100,7 +100,7 @@ fn line_style_one_is_black_opaque_one_pixel() {
 
 #[test]
 fn zero_or_negative_thickness_is_a_hairline() {
-    // T59: the stroke is recorded as a hairline (thickness 0), which renderers keep at 1 px
+    // Chapter 4: the stroke is recorded as a hairline (thickness 0), which renderers keep at 1 px
     // under any scale; locally it counts 1 unit wide.
     for t in [0.0, -3.0] {
         let mut g = Graphics::new();
@@ -130,7 +130,7 @@ fn thickness_is_rounded_and_clamped() {
 
 #[test]
 fn no_line_style_means_invisible_lines() {
-    // T60
+    // Chapter 4: lineStyle() without a width makes later lines invisible.
     let mut g = Graphics::new();
     g.line_to(100.0, 0.0);
     assert!(g.is_empty());
@@ -147,7 +147,7 @@ fn no_line_style_means_invisible_lines() {
 
 #[test]
 fn begin_fill_alpha_rules() {
-    // T61: Flash's default alpha is 1; NaN (an argument left out) gives 1 as well.
+    // Chapter 4: Flash's default alpha is 1; NaN (an argument left out) gives 1 as well.
     let mut g = Graphics::new();
     g.begin_fill(0xFF0000, f64::NAN);
     assert_eq!(g.current_fill(), Some(&Fill::Solid { color: 0xFF0000, alpha: 1.0 }));
@@ -159,7 +159,7 @@ fn begin_fill_alpha_rules() {
 
 #[test]
 fn end_fill_closes_with_current_line_style() {
-    // T62
+    // Chapter 4: endFill closes the fill and strokes the closing edge.
     let mut g = Graphics::new();
     g.line_style(1.0, 0x000000, 1.0);
     g.begin_fill(0xFF0000, 1.0);
@@ -266,7 +266,7 @@ fn unended_fill_counts_as_closed() {
 
 #[test]
 fn pentagram_leaves_its_centre_unfilled() {
-    // T63
+    // Chapter 4: even-odd filling leaves a pentagram's centre empty.
     let pts: Vec<Point> = (0..5)
         .map(|i| {
             let a = -std::f64::consts::FRAC_PI_2 + i as f64 * 4.0 * std::f64::consts::PI / 5.0;
@@ -298,7 +298,7 @@ fn pentagram_leaves_its_centre_unfilled() {
 
 #[test]
 fn curve_to_is_a_quadratic_that_misses_its_control() {
-    // T64
+    // Chapter 4: curveTo does not pass through its control point; B(½) gets halfway to it.
     let mut g = Graphics::new();
     g.line_style(1.0, 0, 1.0);
     g.move_to(100.0, 200.0);
@@ -317,7 +317,7 @@ fn curve_to_is_a_quadratic_that_misses_its_control() {
 
 #[test]
 fn curve_through_a_point() {
-    // T65
+    // Chapter 4: the control point 2·t − (p0 + p2)/2 puts the curve through t.
     let c = control_point_through(p(100.0, 200.0), p(200.0, 100.0), p(300.0, 200.0));
     assert_eq!(c, p(200.0, 0.0));
     let mut g = Graphics::new();
@@ -354,7 +354,7 @@ fn nine_points() -> Vec<Point> {
 
 #[test]
 fn multi_curve_naive_joins_at_even_points() {
-    // T66
+    // Chapter 4: MultiCurves1 with 9 points: one moveTo and 4 curveTo's.
     let pts = nine_points();
     let mut g = Graphics::new();
     g.line_style(1.0, 0, 1.0);
@@ -379,7 +379,7 @@ fn multi_curve_naive_joins_at_even_points() {
 
 #[test]
 fn multi_curve_smooth_is_tangent_continuous() {
-    // T67
+    // Chapter 4: MultiCurves2 with 9 points: one moveTo and 7 curveTo's through the midpoints.
     let pts = nine_points();
     let mut g = Graphics::new();
     g.line_style(1.0, 0, 1.0);
@@ -407,7 +407,7 @@ fn multi_curve_smooth_is_tangent_continuous() {
 
 #[test]
 fn multi_curve_closed_returns_to_its_start() {
-    // T68
+    // Chapter 4: MultiCurves3 with 9 points: 9 curveTo's, closed at mid(p0, p8).
     let pts = nine_points();
     let mut g = Graphics::new();
     g.line_style(1.0, 0, 1.0);
@@ -422,7 +422,7 @@ fn multi_curve_closed_returns_to_its_start() {
 
 #[test]
 fn draw_ellipse_uses_the_top_left_box() {
-    // T69
+    // Chapter 4: drawEllipse(100, 100, 100, 100) fills the circle of radius 50 around (150, 150).
     let mut g = Graphics::new();
     g.begin_fill(0xFF0000, 1.0);
     g.draw_ellipse(100.0, 100.0, 100.0, 100.0);
@@ -463,7 +463,7 @@ fn circle_is_eight_quads_close_to_round() {
 
 #[test]
 fn draw_rect_outline_only() {
-    // T70: an outline at (−50, −50) 100×100, no fill: the centre is not part of the shape.
+    // Chapter 4: an outline at (−50, −50) 100×100, no fill: the centre is not part of the shape.
     let mut g = Graphics::new();
     g.line_style(1.0, 0, 1.0);
     g.draw_rect(-50.0, -50.0, 100.0, 100.0);
@@ -490,7 +490,7 @@ fn draw_rect_negative_size_mirrors() {
 
 #[test]
 fn arrow_polygon_area_and_bounds() {
-    // T71
+    // Chapter 4: the arrow: area 5000 px², bounds [−50, 50]², tip on +x.
     let mut g = Graphics::new();
     g.line_style(1.0, 0, 1.0);
     g.begin_fill(0xFFFF00, 1.0);
@@ -565,7 +565,7 @@ fn cubic_curve_to_records_and_bounds() {
 
 #[test]
 fn mismatched_gradient_gives_no_fill() {
-    // T77: three colours and two alphas: no fill, no error, stroke untouched.
+    // Chapter 4: three colours and two alphas: no fill, no error, stroke untouched.
     let mut g = Graphics::new();
     g.line_style(1.0, 0, 1.0);
     g.begin_gradient_fill(
@@ -594,7 +594,7 @@ fn mismatched_gradient_gives_no_fill() {
 
 #[test]
 fn gradient_fill_is_recorded() {
-    // T72/T76: the matrix of createGradientBox(100,100,0,100,100) is kept as given.
+    // Chapter 4: the matrix of createGradientBox(100,100,0,100,100) is kept as given.
     let m = Matrix::gradient_box(100.0, 100.0, 0.0, 100.0, 100.0);
     let mut g = Graphics::new();
     g.begin_gradient_fill(

@@ -188,7 +188,7 @@ mod tests {
 
     #[test]
     fn three_four_five() {
-        // ch13-14-18-19 §5.7: a = 3, b = 4, c = 5.
+        // a = 3, b = 4, c = 5.
         let a_ang = triangle_angle(4.0, 5.0, 3.0).unwrap();
         let b_ang = triangle_angle(3.0, 5.0, 4.0).unwrap();
         let c_ang = triangle_angle(3.0, 4.0, 5.0).unwrap();
@@ -205,7 +205,7 @@ mod tests {
 
     #[test]
     fn target_100_0() {
-        // ch13-14-18-19 §5.7: B = C = 60°, D = 0.
+        // B = C = 60°, D = 0.
         let p =
             solve_two_segment(O, 100.0, 100.0, Point::new(100.0, 0.0), Elbow::Clockwise).unwrap();
         assert!(
@@ -227,7 +227,7 @@ mod tests {
 
     #[test]
     fn target_0_141() {
-        // ch13-14-18-19 §5.7: B = 45°, C = 90°, D = 90°.
+        // B = 45°, C = 90°, D = 90°.
         let t = Point::new(0.0, 141.4213562);
         let p = solve_two_segment(O, 100.0, 100.0, t, Elbow::Clockwise).unwrap();
         assert!((deg(p.base_angle) - 45.0).abs() < 1e-7);
@@ -246,7 +246,7 @@ mod tests {
 
     #[test]
     fn target_120_50() {
-        // ch13-14-18-19 §5.7: dist 130.
+        // dist 130.
         let t = Point::new(120.0, 50.0);
         let p = solve_two_segment(O, 100.0, 100.0, t, Elbow::Clockwise).unwrap();
         assert!((p.reach - 130.0).abs() < 1e-12);
@@ -265,7 +265,7 @@ mod tests {
 
     #[test]
     fn beyond_reach_is_a_straight_arm() {
-        // ch13-14-18-19 §5.7: target (300, 0).
+        // target (300, 0).
         let p =
             solve_two_segment(O, 100.0, 100.0, Point::new(300.0, 0.0), Elbow::Clockwise).unwrap();
         assert_eq!(p.reach, 200.0);
@@ -281,7 +281,7 @@ mod tests {
 
     #[test]
     fn target_on_the_base() {
-        // ch13-14-18-19 §5.7: book mode gives NaN, the guarded mode a finite folded arm.
+        // book mode gives NaN, the guarded mode a finite folded arm.
         let book = solve_two_segment_book(O, 100.0, 100.0, O, Elbow::Clockwise);
         assert!(book.base_angle.is_nan() && book.base_rotation.is_nan() && book.tip.x.is_nan());
         for elbow in [Elbow::Clockwise, Elbow::CounterClockwise] {

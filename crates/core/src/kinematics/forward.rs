@@ -345,7 +345,7 @@ mod tests {
 
     #[test]
     fn two_segments_relative_and_absolute() {
-        // ch13-14-18-19 §5.3 TwoSegments2 with sliders 30 and −60.
+        // TwoSegments2 with sliders 30 and −60.
         let mut arm = two(100.0, 100.0);
         pose_chain(&mut arm, &[30.0, -60.0], JointMode::Relative).unwrap();
         assert!(near(arm[1].position(), 186.6025404, 150.0, 1e-7));
@@ -370,7 +370,7 @@ mod tests {
 
     #[test]
     fn walking1_to_3_first_frame() {
-        // ch13-14-18-19 §5.3 Walking1: cycle 0.05, the same angle on both joints.
+        // Walking1: cycle 0.05, the same angle on both joints.
         let angle = 0.05f64.sin() * 90.0;
         assert!((angle - 4.4981252).abs() < 1e-7);
         let mut leg = two(200.0, 200.0);
@@ -398,7 +398,7 @@ mod tests {
 
     #[test]
     fn walking5_first_frame() {
-        // ch13-14-18-19 §5.3 Walking5 at cycle 0 with the default sliders.
+        // Walking5 at cycle 0 with the default sliders.
         let p = WalkParams::default();
         let hip = Point::new(200.0, 100.0);
         let mut a = Leg::new(Segment::new(100.0, 30.0), Segment::new(100.0, 20.0), hip);
@@ -420,7 +420,7 @@ mod tests {
     #[test]
     #[allow(clippy::approx_constant)]
     fn table_13_1_ranges() {
-        // ch13-14-18-19 §5.3 / Table 13-1.
+        // Table 13-1.
         let t = [
             (WalkParams::SPEED, 0.0, 0.3, 0.12),
             (WalkParams::THIGH_RANGE, 0.0, 90.0, 45.0),
@@ -440,7 +440,7 @@ mod tests {
     #[test]
     #[allow(clippy::approx_constant)]
     fn slider_mapping() {
-        // ch13-14-18-19 §5.2: handle.y with a 94-px travel.
+        // handle.y with a 94-px travel.
         let cases = [
             ((-90.0, 90.0, 0.0), 47.0),
             ((-160.0, 0.0, 0.0), 0.0),
@@ -468,7 +468,7 @@ mod tests {
 
     #[test]
     fn real_walk_first_frames() {
-        // ch13-14-18-19 §5.6: frame 1 vy = 0.2 and seg0 (200, 100.2); frame 2 vy = 0.4, seg0.y = 100.6.
+        // frame 1 vy = 0.2 and seg0 (200, 100.2); frame 2 vy = 0.4, seg0.y = 100.6.
         let mut w = Walker::new(550.0, 400.0);
         w.step();
         assert!((w.vy - 0.2).abs() < 1e-12 && w.vx == 0.0);
@@ -492,7 +492,7 @@ mod tests {
 
     #[test]
     fn real_walk_first_contact_and_frame_50() {
-        // ch13-14-18-19 §5.6: first contact on frame 45 (Flash rule) or 46 (tight).
+        // first contact on frame 45 (Flash rule) or 46 (tight).
         assert_eq!(first_contact(FloorRule::FlashBounds).0, 45);
         assert_eq!(first_contact(FloorRule::Tight).0, 46);
         for (rule, y) in [(FloorRule::FlashBounds, 297.79), (FloorRule::Tight, 298.85)] {
@@ -523,7 +523,7 @@ mod tests {
 
     #[test]
     fn real_walk_single_contact_sticks_the_foot() {
-        // ch13-14-18-19 §5.6: after a one-foot contact, (vx, vy) = −(the foot's limb-only displacement).
+        // after a one-foot contact, (vx, vy) = −(the foot's limb-only displacement).
         let mut w = Walker::new(550.0, 400.0);
         let mut checked = 0;
         for _ in 0..300 {
@@ -547,7 +547,7 @@ mod tests {
 
     #[test]
     fn real_walk_long_run_statistics() {
-        // ch13-14-18-19 §5.6: frames 60–400 and 60–2000: seg0.y within [288.7, 306.2], mean vx
+        // frames 60–400 and 60–2000: seg0.y within [288.7, 306.2], mean vx
         // ≈ 5.2 (Flash rule) vs ≈ 6.0 (tight), never both feet at once with the default sliders.
         for (rule, mean_vx, frames) in [
             (FloorRule::FlashBounds, 5.2, 400),
@@ -575,7 +575,7 @@ mod tests {
 
     #[test]
     fn real_walk_wraps() {
-        // ch13-14-18-19 §5.6: seg0.x = 651 → all x −= 750; −101 → all x += 750.
+        // seg0.x = 651 → all x −= 750; −101 → all x += 750.
         for (x, dx) in [(651.0, -750.0), (-101.0, 750.0)] {
             let mut w = Walker::new(550.0, 400.0);
             w.gravity = 0.0;

@@ -159,7 +159,6 @@ mod tests {
 
     #[test]
     fn one_segment_drag() {
-        // ch13-14-18-19 §5.4.
         let mut s = Segment::new(100.0, 20.0);
         drag(&mut s, Point::new(300.0, 400.0));
         assert!((s.rotation() - 53.1301024).abs() < 1e-7);
@@ -169,7 +168,7 @@ mod tests {
 
     #[test]
     fn multi_segment_drag() {
-        // ch13-14-18-19 §5.4: 6 × Segment(50,10) at the origin, mouse (300, 200).
+        // 6 × Segment(50,10) at the origin, mouse (300, 200).
         let mut chain = vec![Segment::new(50.0, 10.0); 6];
         let mouse = Point::new(300.0, 200.0);
         drag_chain(&mut chain, mouse);
@@ -209,7 +208,6 @@ mod tests {
 
     #[test]
     fn two_segment_reach() {
-        // ch13-14-18-19 §5.5.
         let arm = run_reach(Point::new(375.0, 250.0), 10);
         assert!(near(arm[0].pin(), 375.0, 250.0, 1e-4));
         assert!((arm[1].rotation() + 29.4471).abs() < 1e-4);
@@ -260,7 +258,7 @@ mod tests {
 
     #[test]
     fn play_ball_frames() {
-        // ch13-14-18-19 §5.5 PlayBall: g 0.5, bounce −0.9, r 40, 550×400.
+        // PlayBall: g 0.5, bounce −0.9, r 40, 550×400.
         let mut b = BouncingBall::play_ball();
         let expected = [
             (40.0, 40.0, -9.0, -0.45),

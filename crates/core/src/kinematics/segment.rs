@@ -250,7 +250,7 @@ mod tests {
 
     #[test]
     fn pin_at_book_angles() {
-        // ch13-14-18-19 §5.1: Segment(100,20) at (100,100).
+        // Segment(100,20) at (100,100).
         let mut s = Segment::new(100.0, 20.0).at(100.0, 100.0);
         assert!(near(s.pin(), 200.0, 100.0, 1e-9));
         s.set_rotation(90.0);
@@ -263,7 +263,7 @@ mod tests {
 
     #[test]
     fn local_bounds_and_drawing() {
-        // ch13-14-18-19 §5.1: Segment(100,20) spans 120×20, Segment(50,15) 65×15.
+        // Segment(100,20) spans 120×20, Segment(50,15) 65×15.
         let b = Segment::new(100.0, 20.0).local_bounds();
         assert_eq!((b.x, b.y, b.width, b.height), (-10.0, -10.0, 120.0, 20.0));
         let b = Segment::new(50.0, 15.0).local_bounds();
@@ -289,7 +289,7 @@ mod tests {
 
     #[test]
     fn rotation_normalises_like_flash() {
-        // ch13-14-18-19 §5.1: 450 → 90, 300 → −60, 405 → 45; the pin does not change.
+        // 450 → 90, 300 → −60, 405 → 45; the pin does not change.
         let mut s = Segment::new(100.0, 20.0).at(5.0, 7.0);
         for (set, read) in [(450.0, 90.0), (300.0, -60.0), (405.0, 45.0), (-180.0, 180.0)] {
             let raw = Point::new(
@@ -320,7 +320,7 @@ mod tests {
 
     #[test]
     fn flash_bounds_vs_tight_bounds() {
-        // ch13-14-18-19 §5.6: bottom offset below y for Segment(50,10); tight value in the second column.
+        // bottom offset below y for Segment(50,10); tight value in the second column.
         let cases = [
             (0.0, 5.0, 5.0),
             (30.0, 31.8301, 30.0),

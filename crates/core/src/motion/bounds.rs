@@ -357,7 +357,7 @@ mod tests {
 
     #[test]
     fn boxes_land_on_the_floor() {
-        // 9–12 §5.10 Boxes: gravity 0.2 from y = 0; y = 0.1·n(n+1); only the floor stops it
+        // Boxes: gravity 0.2 from y = 0; y = 0.1·n(n+1); only the floor stops it
         let stage = Bounds::new(0.0, f64::NEG_INFINITY, W, H);
         for (h, frame, rest) in [(50.0, 61, 375.0), (25.0, 62, 387.5), (10.0, 63, 395.0)] {
             let (mut p, mut v) = (Point::new(100.0, 0.0), Point::ZERO);

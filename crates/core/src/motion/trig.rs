@@ -183,7 +183,7 @@ pub(crate) mod tests {
 
     #[test]
     fn conversions() {
-        // T1, T2
+        // Chapter 3: radians and degrees.
         assert!((rad_to_deg(1.0) - 57.2958).abs() < 1e-4);
         assert_eq!(format!("{:.4}", 2.0 * PI), "6.2832");
         assert_eq!(deg_to_rad(180.0), PI);
@@ -193,23 +193,23 @@ pub(crate) mod tests {
 
     #[test]
     fn book_trig_prints() {
-        assert_eq!(fmt15(30f64.sin()), "-0.988031624092862"); // T3
-        assert_eq!(fmt15(deg_to_rad(30.0).sin()), "0.5"); // T4
-        assert!((deg_to_rad(-30.0).sin() + 0.5).abs() < EPS); // T5
-        assert_eq!(fmt15(deg_to_rad(-30.0).cos()), "0.866025403784439"); // T6
-        assert_eq!(fmt15(deg_to_rad(-30.0).tan()), "-0.577350269189626"); // T7
-        assert!((rad_to_deg(0.5f64.asin()) - 30.0).abs() < EPS); // T8
-        assert_eq!(fmt15(rad_to_deg(0.865f64.acos())), "30.1172947473221"); // T9
-        assert!((rad_to_deg(0.577f64.atan()) - 29.984946).abs() < 1e-5); // T10
-        assert!((rad_to_deg(0.5f64.atan()) - 26.57).abs() < 0.01); // T11
-        assert_eq!(fmt15(rad_to_deg(1f64.atan2(2.0))), "26.565051177078"); // T12
-        assert_eq!(fmt15(rad_to_deg((-1f64).atan2(-2.0))), "-153.434948822922"); // T13
-        assert_eq!(rad_to_deg((-1f64).atan2(-1.0)), -135.0); // T14
+        assert_eq!(fmt15(30f64.sin()), "-0.988031624092862"); // 30 read as radians: the classic bug
+        assert_eq!(fmt15(deg_to_rad(30.0).sin()), "0.5");
+        assert!((deg_to_rad(-30.0).sin() + 0.5).abs() < EPS);
+        assert_eq!(fmt15(deg_to_rad(-30.0).cos()), "0.866025403784439");
+        assert_eq!(fmt15(deg_to_rad(-30.0).tan()), "-0.577350269189626");
+        assert!((rad_to_deg(0.5f64.asin()) - 30.0).abs() < EPS);
+        assert_eq!(fmt15(rad_to_deg(0.865f64.acos())), "30.1172947473221");
+        assert!((rad_to_deg(0.577f64.atan()) - 29.984946).abs() < 1e-5);
+        assert!((rad_to_deg(0.5f64.atan()) - 26.57).abs() < 0.01);
+        assert_eq!(fmt15(rad_to_deg(1f64.atan2(2.0))), "26.565051177078");
+        assert_eq!(fmt15(rad_to_deg((-1f64).atan2(-2.0))), "-153.434948822922");
+        assert_eq!(rad_to_deg((-1f64).atan2(-1.0)), -135.0);
     }
 
     #[test]
     fn atan_cannot_tell_quadrants_apart_but_atan2_can() {
-        // T15: A (y=-1,x=2), B (1,2), C (1,-2), D (-1,-2)
+        // Chapter 3: A (y=-1,x=2), B (1,2), C (1,-2), D (-1,-2)
         let q = [(-1.0, 2.0), (1.0, 2.0), (1.0, -2.0), (-1.0, -2.0)];
         let ratios: Vec<f64> = q.iter().map(|&(y, x)| y / x).collect();
         assert_eq!(ratios, vec![-0.5, 0.5, -0.5, 0.5]);
@@ -223,10 +223,10 @@ pub(crate) mod tests {
     #[test]
     fn rotate_to_point() {
         let arrow = Point::new(275.0, 200.0);
-        // T16: mouse to the left → 180 with atan2; the atan form would give 0 (pointing away)
+        // Chapter 3: mouse to the left → 180 with atan2; the atan form would give 0 (pointing away)
         assert_eq!(rotation_to(arrow, Point::new(175.0, 200.0)), 180.0);
         assert_eq!(rad_to_deg((0.0f64 / -100.0).atan()).abs(), 0.0);
-        // T17: straight below → +90
+        // Chapter 3: straight below → +90
         assert_eq!(rotation_to(arrow, Point::new(275.0, 300.0)), 90.0);
         // coincident points: 0, not NaN
         assert_eq!(rotation_to(arrow, arrow), 0.0);
@@ -244,7 +244,7 @@ pub(crate) mod tests {
 
     #[test]
     fn unit_circle_values() {
-        // T18
+        // Chapter 3: sine over a full turn.
         let s = [0.0, PI / 2.0, PI, 3.0 * PI / 2.0, 2.0 * PI];
         let sines = [0.0, 1.0, 0.0, -1.0, 0.0];
         let cosines = [1.0, 0.0, -1.0, 0.0, 1.0];
@@ -256,7 +256,7 @@ pub(crate) mod tests {
 
     #[test]
     fn sine_loop_has_63_values_and_never_hits_one() {
-        // T19
+        // Chapter 3: a wave oscillates around its centre.
         let mut w = Wave::new(0.0, 1.0, 0.1);
         let mut values = Vec::new();
         while w.angle < std::f64::consts::TAU {
@@ -270,7 +270,7 @@ pub(crate) mod tests {
 
     #[test]
     fn distances() {
-        // T20, T21
+        // Chapter 3: distance by Pythagoras, the same either way round.
         assert_eq!(distance(Point::ZERO, Point::new(3.0, 4.0)), 5.0);
         let a = Point::new(50.0, 20.0);
         let b = Point::new(58.0, 26.0);
@@ -281,7 +281,7 @@ pub(crate) mod tests {
 
     #[test]
     fn waves_follow_the_book_formulas() {
-        // T25 bobbing, T26 wave1, T27 pulse, T28 random
+        // Chapter 3: bobbing, wave1, pulse, random
         let mut bob = Wave::new(200.0, 50.0, 0.1);
         let mut wave1 = Wave::new(200.0, 50.0, 0.05);
         let mut pulse = Wave::new(1.0, 0.5, 0.1);
@@ -303,14 +303,14 @@ pub(crate) mod tests {
     #[test]
     fn circles_and_ovals() {
         let c = Point::new(200.0, 200.0);
-        // T30: frame 1 at (250, 200); angle π/2 is below the centre (clockwise)
+        // Chapter 3: frame 1 at (250, 200); angle π/2 is below the centre (clockwise)
         assert_eq!(circle_point(c, 50.0, 0.0), Point::new(250.0, 200.0));
         let q = circle_point(c, 50.0, PI / 2.0);
         assert!((q.x - 200.0).abs() < EPS && (q.y - 250.0).abs() < EPS);
         for k in 0..100 {
             let p = circle_point(c, 50.0, k as f64 * 0.1);
             assert!((distance(c, p) - 50.0).abs() < 1e-9);
-            // T32
+            // Chapter 3: every oval point lies on the ellipse.
             let o = oval_point(c, 200.0, 100.0, k as f64 * 0.1);
             let e = ((o.x - 200.0) / 200.0).powi(2) + ((o.y - 200.0) / 100.0).powi(2);
             assert!((e - 1.0).abs() < 1e-12);

@@ -88,7 +88,6 @@ mod tests {
 
     #[test]
     fn adjust_color_truncates() {
-        // ch15-17 fact 41.
         assert_eq!(adjust_color(0xFF0000, 0.5), 0x7F0000);
         assert_eq!(adjust_color(0xFFFFFF, 0.5), 0x7F7F7F);
         assert_eq!(adjust_color(0xCCCCCC, 0.5), 0x666666);
@@ -106,7 +105,6 @@ mod tests {
 
     #[test]
     fn brightness_clamp() {
-        // ch15-17 fact 43.
         assert_eq!(Light::new(0.0, 0.0, 0.0, 2.0).brightness(), 1.0);
         let mut l = Light::default();
         assert_eq!((l.x, l.y, l.z, l.brightness()), (-100.0, -100.0, -100.0, 1.0));
@@ -120,18 +118,18 @@ mod tests {
 
     #[test]
     fn factor_by_angle() {
-        // ch15-17 fact 40: parallel 0, antiparallel full, perpendicular half.
+        // parallel 0, antiparallel full, perpendicular half.
         let n = Vec3::new(0.0, 0.0, 1.0);
         assert_eq!(Light::new(0.0, 0.0, 100.0, 1.0).factor(n), 0.0);
         assert_eq!(Light::new(0.0, 0.0, -100.0, 1.0).factor(n), 1.0);
         assert_eq!(Light::new(100.0, 0.0, 0.0, 1.0).factor(n), 0.5);
         assert_eq!(Light::new(100.0, 0.0, 0.0, 0.4).factor(n), 0.2);
-        // Fact 44: distance does not matter.
+        // distance does not matter.
         let n = Vec3::new(3.0, -1.0, 2.0);
         let near = Light::new(-1.0, -1.0, -1.0, 1.0).factor(n);
         let far = Light::new(-1e6, -1e6, -1e6, 1.0).factor(n);
         assert!((near - far).abs() < 1e-15);
-        // Fact 45 / P25: degenerate normal or a light at the origin → 0 (black).
+        // degenerate normal or a light at the origin → 0 (black).
         assert_eq!(Light::default().factor(Vec3::ZERO), 0.0);
         assert_eq!(Light::new(0.0, 0.0, 0.0, 1.0).factor(n), 0.0);
         assert_eq!(Light::default().factor(Vec3::new(f64::NAN, 0.0, 0.0)), 0.0);

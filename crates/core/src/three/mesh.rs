@@ -303,7 +303,6 @@ mod tests {
 
     #[test]
     fn screen_winding() {
-        // ch15-17 fact 32.
         let (a, b, c) = (Point::new(0.0, 0.0), Point::new(10.0, 0.0), Point::new(10.0, 10.0));
         assert!(!is_back_face(a, b, c));
         assert!(is_back_face(a, c, b));
@@ -312,7 +311,6 @@ mod tests {
 
     #[test]
     fn depth_is_minimum_z() {
-        // ch15-17 fact 24.
         let d = triangle_depth(
             Vec3::new(0.0, 0.0, 200.0),
             Vec3::new(0.0, 0.0, 250.0),
@@ -337,7 +335,7 @@ mod tests {
         assert_eq!(m.light_factor(1, &Light::default()), None);
         let faces = m.render(None, RenderOptions { cull_back_faces: false, depth_sort: true });
         assert_eq!(faces.len(), 1, "the degenerate triangle is kept, the bad one skipped");
-        // ch15-17 fact 45: a degenerate (zero-area) triangle under a light is black.
+        // a degenerate (zero-area) triangle under a light is black.
         let lit = m.render(Some(&Light::default()), RenderOptions::default());
         assert_eq!((lit.len(), lit[0].color, lit[0].light_factor), (1, 0x000000, Some(0.0)));
         assert!(Mesh::default().render(None, RenderOptions::default()).is_empty());

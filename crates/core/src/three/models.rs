@@ -272,7 +272,6 @@ mod tests {
 
     #[test]
     fn counts() {
-        // ch15-17 fact 25.
         assert_eq!(square().len(), 4);
         assert_eq!(letter_e().len(), 12);
         for (m, p, t) in [
@@ -292,7 +291,6 @@ mod tests {
 
     #[test]
     fn a_data() {
-        // ch15-17 fact 26–28.
         let flat = letter_a();
         let ex = extruded_a(ExtrudedAPalette::Faces);
         for (k, &(x, y)) in A_XY.iter().enumerate() {
@@ -319,7 +317,6 @@ mod tests {
 
     #[test]
     fn cube_and_pyramid_data() {
-        // ch15-17 fact 29–30.
         let c = cube();
         assert_eq!((c.points[2].x, c.points[2].y, c.points[2].z), (100.0, 100.0, -100.0));
         assert_eq!((c.points[6].x, c.points[6].y, c.points[6].z), (100.0, 100.0, 100.0));
@@ -333,7 +330,6 @@ mod tests {
 
     #[test]
     fn cylinder_data() {
-        // ch15-17 fact 31.
         let c = cylinder(20, CylinderWinding::Printed).unwrap();
         let xyz = |i: usize| (c.points[i].x, c.points[i].y, c.points[i].z);
         assert_eq!(xyz(0), (200.0, 0.0, -100.0));
@@ -361,7 +357,7 @@ mod tests {
 
     #[test]
     fn cube_screen_positions() {
-        // ch15-17 fact 7: vp (275, 200), centre (0, 0, 200).
+        // vp (275, 200), centre (0, 0, 200).
         let mut c = cube();
         c.set_vanishing_point(275.0, 200.0);
         let expected = [
@@ -382,7 +378,6 @@ mod tests {
 
     #[test]
     fn culling_at_rest() {
-        // ch15-17 fact 33–37.
         let mut c = cube();
         c.set_vanishing_point(275.0, 200.0);
         assert_eq!(front_facing(&c), vec![0, 1]);
@@ -397,7 +392,7 @@ mod tests {
         assert_eq!(ex, want);
         assert_eq!(ex.len(), 21);
         // The printed cylinder counts as all front at rest (seen from inside) and, turned side
-        // on, culls its near half: it renders inside-out (P21).
+        // on, culls its near half: it renders inside-out (the book's cylinder is wound clockwise).
         let mut printed = cylinder(20, CylinderWinding::Printed).unwrap();
         assert_eq!(front_facing(&printed).len(), 40);
         printed.rotate_y(FRAC_PI_2);
@@ -426,7 +421,7 @@ mod tests {
 
     #[test]
     fn depths_and_sort() {
-        // ch15-17 fact 24: ExtrudedA at rest: 0–10 depth −50, 11–21 50, sides −50; descending
+        // ExtrudedA at rest: 0–10 depth −50, 11–21 50, sides −50; descending
         // sort puts 11–21 first.
         let ex = extruded_a(ExtrudedAPalette::Faces);
         for t in 0..44 {
@@ -442,7 +437,6 @@ mod tests {
 
     #[test]
     fn cube_normals_and_light() {
-        // ch15-17 fact 38–39, 42.
         let c = cube();
         assert_eq!(c.normal(0), Some(Vec3::new(0.0, 0.0, 40000.0)));
         let light = Light::default();
@@ -498,7 +492,7 @@ mod tests {
 
     #[test]
     fn spinning_e_needs_its_centre() {
-        // P8/P22: tipped about x, the bare E swings a corner behind the eye.
+        // Tipped about x, the bare E swings a corner behind the eye.
         let mut e = letter_e();
         e.iter_mut().for_each(|p| p.rotate_x(1.95));
         assert!(e.iter().any(|p| p.screen().is_none()));

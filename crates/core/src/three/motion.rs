@@ -164,7 +164,6 @@ mod tests {
 
     #[test]
     fn bounce() {
-        // ch15-17 fact 14.
         let walls = Box3::cube(100.0);
         let mut b = Body3D::new(15.0);
         b.position.x = 90.0;
@@ -185,7 +184,6 @@ mod tests {
 
     #[test]
     fn velocity_with_friction() {
-        // ch15-17 fact 15.
         let mut b = Body3D { velocity: Vec3::new(1.0, 0.0, 0.0), ..Body3D::default() };
         b.step_with_friction(0.98);
         assert_eq!((b.position.x, b.velocity.x), (1.0, 0.98));
@@ -195,7 +193,6 @@ mod tests {
 
     #[test]
     fn fireworks_floor() {
-        // ch15-17 fact 16.
         let mut b = Body3D::new(3.0);
         b.position.y = 199.0;
         b.velocity.y = 5.0;
@@ -206,7 +203,6 @@ mod tests {
 
     #[test]
     fn trees_wrap() {
-        // ch15-17 fact 17.
         assert_eq!(wrap_depth(-251.0, 250.0, 10000.0), 9749.0);
         assert_eq!(wrap_depth(9751.0, 250.0, 10000.0), -249.0);
         assert_eq!(wrap_depth(-250.0, 250.0, 10000.0), -250.0);
@@ -215,7 +211,7 @@ mod tests {
 
     #[test]
     fn trees2_terminal_velocity() {
-        // ch15-17 fact 18: v = 49·(a − 0.3) with friction 0.98 and gravity 0.3.
+        // v = 49·(a − 0.3) with friction 0.98 and gravity 0.3.
         for (ay, az, vy, vz) in [(0.0, 0.0, -14.7, 0.0), (1.0, -1.0, 34.3, -49.0)] {
             let mut b = Body3D::default();
             for _ in 0..3000 {
@@ -229,7 +225,6 @@ mod tests {
 
     #[test]
     fn easing_retargets_on_frame_45() {
-        // ch15-17 fact 19.
         let mut b = Body3D::default();
         let target = Vec3::new(100.0, 0.0, 0.0);
         let before = b.ease_toward(target, 0.1);
@@ -246,7 +241,6 @@ mod tests {
 
     #[test]
     fn spring() {
-        // ch15-17 fact 20.
         let mut b = Body3D::default();
         let t = Vec3::new(100.0, 0.0, 0.0);
         b.spring_toward(t, 0.1, 0.94);
@@ -257,7 +251,6 @@ mod tests {
 
     #[test]
     fn sphere_collision_is_strict() {
-        // ch15-17 fact 21.
         let mut a = Body3D::new(15.0);
         let mut b = Body3D::new(15.0);
         b.position.x = 29.999;
@@ -273,7 +266,7 @@ mod tests {
 
     #[test]
     fn collision_turns_blue() {
-        // ch15-17 fact 22: ColorTransform(0,1,1,1,0,0,255,0).
+        // ColorTransform(0,1,1,1,0,0,255,0).
         let t = ColorTransform::new(0.0, 1.0, 1.0, 1.0, 0.0, 0.0, 255.0, 0.0);
         assert_eq!(t.apply(0xFFFF0000), 0xFF0000FF);
         assert_eq!(t.apply(0xFF000000), 0xFF0000FF);

@@ -82,7 +82,6 @@ mod tests {
 
     #[test]
     fn book_scales() {
-        // ch15-17 fact 1.
         let p = Perspective::default();
         let cases = [
             (0.0, 1.0),
@@ -99,7 +98,7 @@ mod tests {
 
     #[test]
     fn projects_about_the_vanishing_point() {
-        // ch15-17 fact 2: (200, 300) at z = 250 → vp + (100, 150).
+        // (200, 300) at z = 250 → vp + (100, 150).
         let p = Perspective::new(250.0, Point::new(275.0, 200.0));
         let r = p.project(Vec3::new(200.0, 300.0, 250.0)).unwrap();
         assert_eq!(r.screen, Point::new(375.0, 350.0));
@@ -110,7 +109,6 @@ mod tests {
 
     #[test]
     fn behind_the_viewer() {
-        // ch15-17 fact 3 and 4.
         assert_eq!(perspective_scale(250.0, -250.0), f64::INFINITY);
         assert_eq!(perspective_scale(250.0, -500.0), -1.0);
         let p = Perspective::default();

@@ -120,7 +120,6 @@ mod tests {
 
     #[test]
     fn screen_with_centre_and_vp() {
-        // ch15-17 fact 5.
         let mut p = Point3D::new(100.0, 0.0, 0.0);
         p.set_vanishing_point(275.0, 200.0);
         p.set_center(0.0, 0.0, 200.0);
@@ -132,7 +131,6 @@ mod tests {
 
     #[test]
     fn defaults() {
-        // ch15-17 fact 6.
         let p = Point3D::default();
         assert_eq!((p.fl, p.vanishing_point, p.center), (250.0, Point::ZERO, Vec3::ZERO));
         assert_eq!(p.screen_x(), 0.0);
@@ -153,7 +151,7 @@ mod tests {
 
     #[test]
     fn behind_the_eye_is_hidden() {
-        // The letter E's corner swung to z = −300 without a centre (P22).
+        // The letter E's corner swung to z = −300 without a centre: the book's Point3D has no behind-the-eye guard.
         let mut p = Point3D::new(10.0, 10.0, -250.0);
         assert_eq!(p.scale(), f64::INFINITY);
         assert_eq!(p.screen(), None);

@@ -56,7 +56,6 @@ mod tests {
 
     #[test]
     fn quarter_turns() {
-        // ch15-17 fact 8–10.
         assert!(near(
             rotate_y(Vec3::new(100.0, 0.0, 0.0), FRAC_PI_2),
             Vec3::new(0.0, 0.0, 100.0),
@@ -81,7 +80,6 @@ mod tests {
 
     #[test]
     fn small_y_turn_swings_the_front_right() {
-        // ch15-17 fact 11.
         let p = rotate_y(Vec3::new(0.0, 0.0, -100.0), 0.1);
         assert!((p.x - 9.983341664682815).abs() < 1e-12);
         assert_eq!(p.y, 0.0);
@@ -90,7 +88,7 @@ mod tests {
 
     #[test]
     fn cube_corner_keeps_its_distance() {
-        // ch15-17 fact 12: |p| = 173.2050808 for cube corners.
+        // |p| = 173.2050808 for cube corners.
         let mut p = Vec3::new(100.0, -100.0, 100.0);
         for i in 0..100 {
             p = rotate_z(rotate_y(rotate_x(p, 0.1 * i as f64), 0.37), -1.3);
@@ -100,7 +98,6 @@ mod tests {
 
     #[test]
     fn mouse_spin() {
-        // ch15-17 fact 13.
         let vp = Point::new(275.0, 200.0);
         assert_eq!(spin_from_mouse(vp, vp), (0.0, 0.0));
         let (ax, ay) = spin_from_mouse(Point::new(375.0, 200.0), vp);

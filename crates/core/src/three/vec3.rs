@@ -117,7 +117,7 @@ mod tests {
 
     #[test]
     fn distance_and_products() {
-        // ch15-17 fact 21: (0,0,0)–(3,4,12) = 13.
+        // (0,0,0)–(3,4,12) = 13.
         assert_eq!(Vec3::distance(Vec3::ZERO, Vec3::new(3.0, 4.0, 12.0)), 13.0);
         let a = Vec3::new(1.0, 2.0, 3.0);
         let b = Vec3::new(-2.0, 0.5, 4.0);

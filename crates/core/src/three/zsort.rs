@@ -44,7 +44,7 @@ mod tests {
 
     #[test]
     fn book_example() {
-        // ch15-17 fact 23: {a:10, b:−50, c:30, d:0} → [c, a, d, b]; c at display index 0.
+        // {a:10, b:−50, c:30, d:0} → [c, a, d, b]; c at display index 0.
         let z = [10.0, -50.0, 30.0, 0.0];
         assert_eq!(depth_order(&z), vec![2, 0, 3, 1]);
         let mut named = [('a', 10.0), ('b', -50.0), ('c', 30.0), ('d', 0.0)];

@@ -731,7 +731,7 @@ crate::params! {
 /// mouse picks a random opaque colour; every frame while it is held, `density` = 50 pixels
 /// are set at the mouse plus a random angle in [0, 2π) and radius in [0, `size` = 50).
 ///
-/// Book errata, fixed as the spec recommends: the listing registers both handlers for
+/// Book errata, fixed as the text intends: the listing registers both handlers for
 /// `MouseEvent.CLICK`, where the text means MOUSE_DOWN and MOUSE_UP; and it computes the colour
 /// as `random · 0xffffffff + 0xff000000`, which wraps to random alpha, where the text says a
 /// random 24-bit colour plus 0xFF000000 (opaque): the port uses the latter.
