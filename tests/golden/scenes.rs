@@ -3,9 +3,9 @@
 
 use kinetica::bitmap::{BitmapData, PerlinOptions};
 use kinetica::filters::{
-    BevelFilter, BitmapFilter, BitmapFilterType, BlurFilter, ConvolutionFilter,
+    BevelFilter, BitmapFilter, BitmapFilterType, BlurFilter, ColorMatrixFilter, ConvolutionFilter,
     DisplacementMapFilter, DisplacementMapMode, DropShadowFilter, FilterStop, GlowFilter,
-    GradientBevelFilter, GradientGlowFilter, IDENTITY_COLOR_MATRIX, channel, stops_from_arrays,
+    GradientBevelFilter, GradientGlowFilter, channel, stops_from_arrays,
 };
 use kinetica::graphics::{
     CapsStyle, FillRule, GradientOptions, GradientType, GraphicsPathCommand, InterpolationMethod,
@@ -818,9 +818,9 @@ pub fn filter_color_matrix() -> Stage {
         320.0,
         100.0,
         vec![
-            vec![BitmapFilter::ColorMatrix(IDENTITY_COLOR_MATRIX)],
-            vec![BitmapFilter::ColorMatrix(grey)],
-            vec![BitmapFilter::ColorMatrix(neg)],
+            vec![ColorMatrixFilter::default().into()],
+            vec![ColorMatrixFilter::new(grey).into()],
+            vec![ColorMatrixFilter::new(neg).into()],
         ],
         bars,
     )

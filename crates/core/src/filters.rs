@@ -33,9 +33,8 @@ pub enum BitmapFilter {
     GradientGlow(GradientGlowFilter),
     /// `GradientBevelFilter`.
     GradientBevel(GradientBevelFilter),
-    /// `ColorMatrixFilter`: a 4×5 matrix, row-major, applied to straight RGBA in 0..255
-    /// (the fifth column is an offset in those units).
-    ColorMatrix([f64; 20]),
+    /// `ColorMatrixFilter`.
+    ColorMatrix(ColorMatrixFilter),
     /// `ConvolutionFilter`.
     Convolution(ConvolutionFilter),
     /// `DisplacementMapFilter`.
@@ -49,6 +48,55 @@ pub const IDENTITY_COLOR_MATRIX: [f64; 20] = [
     0.0, 0.0, 1.0, 0.0, 0.0, //
     0.0, 0.0, 0.0, 1.0, 0.0,
 ];
+
+/// Flash's `ColorMatrixFilter(matrix = identity)`: a 4×5 matrix, row-major, applied to
+/// straight (not premultiplied) RGBA in 0..255; the fifth column is an offset in those units.
+/// Row `i` gives channel `i` (red, green, blue, alpha) of the result.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ColorMatrixFilter {
+    /// The 20 coefficients, row-major.
+    pub matrix: [f64; 20],
+}
+
+impl ColorMatrixFilter {
+    /// `new ColorMatrixFilter(matrix)`.
+    pub fn new(matrix: [f64; 20]) -> Self {
+        ColorMatrixFilter { matrix }
+    }
+}
+
+impl Default for ColorMatrixFilter {
+    /// The identity, Flash's default: pixels pass unchanged.
+    fn default() -> Self {
+        ColorMatrixFilter { matrix: IDENTITY_COLOR_MATRIX }
+    }
+}
+
+/// `filter.into()` wraps each filter type in its [`BitmapFilter`] variant, so a filter list
+/// reads `vec![BlurFilter::new(5.0, 5.0, 3).into()]`.
+macro_rules! into_bitmap_filter {
+    ($($ty:ident => $variant:ident),* $(,)?) => {
+        $(
+            impl From<$ty> for BitmapFilter {
+                fn from(f: $ty) -> Self {
+                    BitmapFilter::$variant(f)
+                }
+            }
+        )*
+    };
+}
+
+into_bitmap_filter! {
+    BlurFilter => Blur,
+    DropShadowFilter => DropShadow,
+    GlowFilter => Glow,
+    BevelFilter => Bevel,
+    GradientGlowFilter => GradientGlow,
+    GradientBevelFilter => GradientBevel,
+    ColorMatrixFilter => ColorMatrix,
+    ConvolutionFilter => Convolution,
+    DisplacementMapFilter => DisplacementMap,
+}
 
 /// A blur length made safe: NaN and negatives become 0, large values [`MAX_BLUR`].
 pub fn sanitize_blur(v: f64) -> f64 {
@@ -639,6 +687,17 @@ mod tests {
         // Chapter 4: new BlurFilter(5, 5, 3) stores its three arguments.
         let b = BlurFilter::new(5.0, 5.0, 3);
         assert_eq!((b.blur_x, b.blur_y, b.quality), (5.0, 5.0, 3));
+    }
+
+    #[test]
+    fn color_matrix_filter_is_a_filter_like_the_others() {
+        assert_eq!(ColorMatrixFilter::default().matrix, IDENTITY_COLOR_MATRIX);
+        let mut m = [0.0; 20];
+        m[18] = 0.5;
+        let f: BitmapFilter = ColorMatrixFilter::new(m).into();
+        assert_eq!(f, BitmapFilter::ColorMatrix(ColorMatrixFilter { matrix: m }));
+        let b: BitmapFilter = BlurFilter::new(2.0, 3.0, 1).into();
+        assert_eq!(b, BitmapFilter::Blur(BlurFilter { blur_x: 2.0, blur_y: 3.0, quality: 1 }));
     }
 
     #[test]

@@ -606,7 +606,7 @@ pub fn apply(layer: &mut Layer, filter: &BitmapFilter, origin: Point, scale: f64
         BitmapFilter::Bevel(b) => bevel(layer, b),
         BitmapFilter::GradientGlow(g) => gradient_glow(layer, g),
         BitmapFilter::GradientBevel(g) => gradient_bevel(layer, g),
-        BitmapFilter::ColorMatrix(m) => color_matrix(layer, m),
+        BitmapFilter::ColorMatrix(m) => color_matrix(layer, &m.matrix),
         BitmapFilter::Convolution(c) => convolution(layer, c),
         BitmapFilter::DisplacementMap(d) => displacement(layer, d, origin, scale),
     }
@@ -640,7 +640,7 @@ pub fn apply_filter(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use kinetica_core::filters::{BlurFilter, stops_from_arrays};
+    use kinetica_core::filters::{BlurFilter, ColorMatrixFilter, stops_from_arrays};
 
     fn square(size: usize, inset: usize) -> Layer {
         let mut l = Layer::new(size, size);
@@ -811,7 +811,7 @@ mod tests {
         let mut l = Layer::from_argb(1, 1, &[0x80FF_0000]);
         let mut m = [0.0; 20];
         (m[5], m[18]) = (1.0, 1.0);
-        apply(&mut l, &BitmapFilter::ColorMatrix(m), Point::default(), 1.0);
+        apply(&mut l, &ColorMatrixFilter::new(m).into(), Point::default(), 1.0);
         assert_eq!(l.to_argb(), vec![0x8000_FF00], "red → green, alpha kept");
     }
 
