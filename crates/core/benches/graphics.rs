@@ -3,7 +3,7 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use kinetica_core::Point;
-use kinetica_core::graphics::{Graphics, PathItem, Segment};
+use kinetica_core::graphics::{Graphics, PathItem, PathSegment};
 use std::f64::consts::TAU;
 use std::hint::black_box;
 
@@ -37,10 +37,10 @@ fn record(curves: &[[f64; 4]]) -> Graphics {
 }
 
 /// Baseline recording: the same segments pushed into a plain vector, no rules, no bounds.
-fn record_plain(curves: &[[f64; 4]]) -> Vec<Segment> {
+fn record_plain(curves: &[[f64; 4]]) -> Vec<PathSegment> {
     let mut v = Vec::new();
     for &[cx, cy, x, y] in curves {
-        v.push(Segment::Quad { ctrl: Point::new(cx, cy), to: Point::new(x, y) });
+        v.push(PathSegment::Quad { ctrl: Point::new(cx, cy), to: Point::new(x, y) });
     }
     v
 }

@@ -3,7 +3,7 @@
 
 use kinetica_core::Stage;
 use kinetica_core::events::EventType;
-use kinetica_core::stage::RawInput;
+use kinetica_core::stage::StageInput;
 
 #[test]
 fn redraws_follow_the_input_and_timer_events_that_ask_for_them() {
@@ -36,8 +36,8 @@ fn redraws_follow_the_input_and_timer_events_that_ask_for_them() {
     let mut log = Vec::new();
     // Outside a listener it does nothing.
     stage.update_after_event();
-    stage.queue_input(RawInput::PointerMove { x: 7.0, y: 1.0 });
-    stage.queue_input(RawInput::PointerMove { x: 9.0, y: 1.0 });
+    stage.queue_input(StageInput::PointerMove { x: 7.0, y: 1.0 });
+    stage.queue_input(StageInput::PointerMove { x: 9.0, y: 1.0 });
     let mut seen = Vec::new();
     stage.advance_frame_with(&mut log, &mut |s| {
         let o = s.get(ball).unwrap();
@@ -47,7 +47,7 @@ fn redraws_follow_the_input_and_timer_events_that_ask_for_them() {
     assert_eq!(log, ["move", "move", "frame", "tick", "tick", "tick"]);
     assert_eq!(seen, [(7.0, 0.0), (9.0, 0.0), (9.0, 1.0), (9.0, 2.0), (9.0, 3.0)]);
     // Plain advance_frame ignores the requests.
-    stage.queue_input(RawInput::PointerMove { x: 3.0, y: 1.0 });
+    stage.queue_input(StageInput::PointerMove { x: 3.0, y: 1.0 });
     stage.advance_frame(&mut log);
     let mut again = 0;
     stage.advance_frame_with(&mut log, &mut |_| again += 1);

@@ -99,7 +99,7 @@ use kinetica_core::events::Event;
 use kinetica_core::geom::Point;
 use kinetica_core::sound::{SoundLibrary, SoundPlay};
 use kinetica_core::stage::{
-    InputScript, ListenerErrorHook, ListenerFailure, ListenerResult, RawInput, attach,
+    InputScript, ListenerErrorHook, ListenerFailure, ListenerResult, StageInput, attach,
 };
 use kinetica_core::{RenderList, Stage};
 use std::cell::RefCell;
@@ -369,7 +369,7 @@ pub trait RunningDemo {
     /// player should step at this rate.
     fn frame_rate(&self) -> f64;
     /// Queues one raw input (stage pixels) for the next frame.
-    fn queue_input(&mut self, input: RawInput);
+    fn queue_input(&mut self, input: StageInput);
     /// Replays `script` up to and including frame `last_frame` (see
     /// [`Stage::run_script`]); frames count from the start of the demo.
     fn run_script(&mut self, script: &InputScript, last_frame: u64);
@@ -412,27 +412,27 @@ pub trait RunningDemo {
 
     /// Queues a pointer move.
     fn pointer_move(&mut self, x: f64, y: f64) {
-        self.queue_input(RawInput::PointerMove { x, y });
+        self.queue_input(StageInput::PointerMove { x, y });
     }
     /// Queues a button press.
     fn pointer_down(&mut self, x: f64, y: f64) {
-        self.queue_input(RawInput::PointerDown { x, y });
+        self.queue_input(StageInput::PointerDown { x, y });
     }
     /// Queues a button release.
     fn pointer_up(&mut self, x: f64, y: f64) {
-        self.queue_input(RawInput::PointerUp { x, y });
+        self.queue_input(StageInput::PointerUp { x, y });
     }
     /// Queues a wheel turn of `delta` lines.
     fn wheel(&mut self, x: f64, y: f64, delta: i32) {
-        self.queue_input(RawInput::Wheel { x, y, delta });
+        self.queue_input(StageInput::Wheel { x, y, delta });
     }
     /// Queues a key press (Flash key code, char code or 0).
     fn key_down(&mut self, key_code: u32, char_code: u32) {
-        self.queue_input(RawInput::KeyDown { key_code, char_code });
+        self.queue_input(StageInput::KeyDown { key_code, char_code });
     }
     /// Queues a key release.
     fn key_up(&mut self, key_code: u32, char_code: u32) {
-        self.queue_input(RawInput::KeyUp { key_code, char_code });
+        self.queue_input(StageInput::KeyUp { key_code, char_code });
     }
 }
 
@@ -639,7 +639,7 @@ impl<D: BookDemo> RunningDemo for Run<D> {
     fn frame_rate(&self) -> f64 {
         self.stage.frame_rate()
     }
-    fn queue_input(&mut self, input: RawInput) {
+    fn queue_input(&mut self, input: StageInput) {
         self.stage.queue_input(input);
     }
     fn run_script(&mut self, script: &InputScript, last_frame: u64) {

@@ -4,7 +4,7 @@
 use kinetica_core::events::{EventType, Keyboard};
 use kinetica_core::geom::Point;
 use kinetica_core::motion::Body;
-use kinetica_core::stage::RawInput;
+use kinetica_core::stage::StageInput;
 use kinetica_demos::Run as Player;
 use kinetica_demos::chapters::*;
 use kinetica_demos::{BookDemo, start};
@@ -15,15 +15,15 @@ fn player<D: BookDemo>(seed: u64) -> Player<D> {
 }
 
 fn key_down<D: BookDemo>(p: &mut Player<D>, key_code: u32) {
-    p.stage.queue_input(RawInput::KeyDown { key_code, char_code: 0 });
+    p.stage.queue_input(StageInput::KeyDown { key_code, char_code: 0 });
 }
 
 fn key_up<D: BookDemo>(p: &mut Player<D>, key_code: u32) {
-    p.stage.queue_input(RawInput::KeyUp { key_code, char_code: 0 });
+    p.stage.queue_input(StageInput::KeyUp { key_code, char_code: 0 });
 }
 
 fn pointer<D: BookDemo>(p: &mut Player<D>, x: f64, y: f64) {
-    p.stage.queue_input(RawInput::PointerMove { x, y });
+    p.stage.queue_input(StageInput::PointerMove { x, y });
 }
 
 fn pos<D: BookDemo>(p: &Player<D>, id: kinetica_core::ObjectId) -> Point {
@@ -66,9 +66,9 @@ fn reparenting_moves_the_ball_into_the_second_box() {
         |p: &Player<ch02::Reparenting>| p.stage.local_to_global(ball, Point::ZERO).unwrap();
     assert_eq!(global(&p), Point::new(60.0, 60.0));
     let version = p.stage.get(ball).unwrap().graphics().version();
-    p.stage.queue_input(RawInput::PointerMove { x: 70.0, y: 50.0 });
-    p.stage.queue_input(RawInput::PointerDown { x: 70.0, y: 50.0 });
-    p.stage.queue_input(RawInput::PointerUp { x: 70.0, y: 50.0 });
+    p.stage.queue_input(StageInput::PointerMove { x: 70.0, y: 50.0 });
+    p.stage.queue_input(StageInput::PointerDown { x: 70.0, y: 50.0 });
+    p.stage.queue_input(StageInput::PointerUp { x: 70.0, y: 50.0 });
     p.advance_frame();
     assert_eq!(global(&p), Point::new(170.0, 60.0));
     assert_eq!(p.stage.num_children(box1).unwrap(), 0);
@@ -199,7 +199,7 @@ fn throwing_releases_with_the_last_frames_motion() {
     let mut p = player::<ch07::Throwing>(2);
     let ball = p.demo.ball.id;
     pointer(&mut p, 275.0, 200.0);
-    p.stage.queue_input(RawInput::PointerDown { x: 275.0, y: 200.0 });
+    p.stage.queue_input(StageInput::PointerDown { x: 275.0, y: 200.0 });
     p.advance_frame();
     assert!(p.demo.tracker.is_some(), "the press hit the ball");
     assert_eq!(p.demo.ball.vel, Point::ZERO, "still pointer: no throw velocity");
@@ -208,7 +208,7 @@ fn throwing_releases_with_the_last_frames_motion() {
     pointer(&mut p, 315.0, 180.0);
     p.advance_frame();
     assert_eq!(p.demo.ball.vel, Point::new(20.0, -10.0));
-    p.stage.queue_input(RawInput::PointerUp { x: 315.0, y: 180.0 });
+    p.stage.queue_input(StageInput::PointerUp { x: 315.0, y: 180.0 });
     p.advance_frame();
     assert_eq!(pos(&p, ball), Point::new(335.0, 170.5));
     assert_eq!(p.demo.ball.vel, Point::new(20.0, -9.5));
@@ -343,7 +343,7 @@ fn simple_slider_drags_its_parameter_and_follows_the_panel() {
     });
     // Press the handle and drag it 29 px up: one CHANGE per mouse move while dragging.
     pointer(&mut p, 18.0, 69.0);
-    p.stage.queue_input(RawInput::PointerDown { x: 18.0, y: 69.0 });
+    p.stage.queue_input(StageInput::PointerDown { x: 18.0, y: 69.0 });
     p.advance_frame();
     pointer(&mut p, 18.0, 40.0);
     pointer(&mut p, 18.0, 40.0);
@@ -355,7 +355,7 @@ fn simple_slider_drags_its_parameter_and_follows_the_panel() {
     assert!(near(p.demo.walker.params.speed, dragged, 1e-12), "the walk uses it");
     // Dragging past the top clamps to the track: max.
     pointer(&mut p, 18.0, -500.0);
-    p.stage.queue_input(RawInput::PointerUp { x: 18.0, y: -500.0 });
+    p.stage.queue_input(StageInput::PointerUp { x: 18.0, y: -500.0 });
     p.advance_frame();
     assert_eq!(handle_y(&p), 0.0);
     assert!(near(p.demo.p.speed, 0.3, 1e-12));
@@ -566,7 +566,7 @@ fn spray_paint_sets_at_most_density_opaque_pixels_near_the_mouse() {
     // Chapter 4: one frame at (275, 200): ≤ 50 pixels, each within 50 (+1) of the mouse, alpha 0xFF.
     let mut p = player::<ch04::SprayPaint>(3);
     pointer(&mut p, 275.0, 200.0);
-    p.stage.queue_input(RawInput::PointerDown { x: 275.0, y: 200.0 });
+    p.stage.queue_input(StageInput::PointerDown { x: 275.0, y: 200.0 });
     p.advance_frame();
     let canvas = p.stage.bitmaps().get(p.demo.canvas).unwrap();
     let mut set = 0;
@@ -586,7 +586,7 @@ fn spray_paint_sets_at_most_density_opaque_pixels_near_the_mouse() {
     // Chapter 4: at the corner most of the spray falls off the canvas; nothing panics.
     pointer(&mut p, 0.0, 0.0);
     p.run_frames(3);
-    p.stage.queue_input(RawInput::PointerUp { x: 0.0, y: 0.0 });
+    p.stage.queue_input(StageInput::PointerUp { x: 0.0, y: 0.0 });
     p.advance_frame();
     assert!(!p.demo.spraying);
     assert!(p.stage.take_listener_errors().is_empty());

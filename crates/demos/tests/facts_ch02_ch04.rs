@@ -3,8 +3,8 @@
 
 use kinetica_core::events::{EventType, Keyboard};
 use kinetica_core::geom::{Point, Rectangle};
-use kinetica_core::graphics::{Contour, Fill, FillRule, PathItem, Segment};
-use kinetica_core::stage::RawInput;
+use kinetica_core::graphics::{Contour, Fill, FillRule, PathItem, PathSegment};
+use kinetica_core::stage::StageInput;
 use kinetica_core::{ObjectId, Stage};
 use kinetica_demos::chapters::*;
 use kinetica_demos::{BookDemo, Run, RunningDemo, Variant, start, start_variant};
@@ -27,20 +27,20 @@ fn near(a: Point, b: Point, tol: f64) -> bool {
     (a.x - b.x).abs() <= tol && (a.y - b.y).abs() <= tol
 }
 
-fn input<D: BookDemo>(p: &mut Run<D>, inputs: &[RawInput]) {
+fn input<D: BookDemo>(p: &mut Run<D>, inputs: &[StageInput]) {
     for &i in inputs {
         p.stage.queue_input(i);
     }
 }
 
-fn mv(x: f64, y: f64) -> RawInput {
-    RawInput::PointerMove { x, y }
+fn mv(x: f64, y: f64) -> StageInput {
+    StageInput::PointerMove { x, y }
 }
-fn down(x: f64, y: f64) -> RawInput {
-    RawInput::PointerDown { x, y }
+fn down(x: f64, y: f64) -> StageInput {
+    StageInput::PointerDown { x, y }
 }
-fn up(x: f64, y: f64) -> RawInput {
-    RawInput::PointerUp { x, y }
+fn up(x: f64, y: f64) -> StageInput {
+    StageInput::PointerUp { x, y }
 }
 
 /// The whole stage rendered by the CPU backend, as `[r, g, b, a]` per pixel.
@@ -78,7 +78,7 @@ fn quads(c: &Contour) -> Vec<(Point, Point)> {
     c.segments
         .iter()
         .map(|s| match *s {
-            Segment::Quad { ctrl, to } => (ctrl, to),
+            PathSegment::Quad { ctrl, to } => (ctrl, to),
             other => panic!("a curveTo expected, found {other:?}"),
         })
         .collect()
@@ -118,7 +118,7 @@ fn rules_preview_springs_with_gravity_and_draws_the_line() {
     let line = stroke_contours(&p.stage, root);
     assert_eq!(line.len(), 1);
     assert_eq!(line[0].start, pos(&p, ball));
-    assert_eq!(line[0].segments, [Segment::Line { to: Point::new(100.0, 100.0) }]);
+    assert_eq!(line[0].segments, [PathSegment::Line { to: Point::new(100.0, 100.0) }]);
     // With the mouse still it settles gravity / spring = 50 px below it.
     p.run_frames(400);
     assert!(near(pos(&p, ball), Point::new(100.0, 150.0), 1e-2), "{:?}", pos(&p, ball));
@@ -235,7 +235,7 @@ fn mouse_events_traces_each_type_on_the_circle() {
     input(&mut p, &[up(280.0, 210.0)]);
     p.advance_frame();
     assert_eq!(p.stage.take_trace(), ["mouseUp", "click"]);
-    input(&mut p, &[RawInput::Wheel { x: 280.0, y: 210.0, delta: -3 }]);
+    input(&mut p, &[StageInput::Wheel { x: 280.0, y: 210.0, delta: -3 }]);
     p.advance_frame();
     assert_eq!(p.stage.take_trace(), ["mouseWheel"]);
     // Two quick clicks: no "doubleClick", as doubleClickEnabled stays false.
@@ -281,9 +281,9 @@ fn keyboard_events_traces_key_down_and_up() {
     assert!(p.stage.render_list().items.is_empty(), "draws nothing");
     let key = |down: bool, key_code: u32, char_code: u32| {
         if down {
-            RawInput::KeyDown { key_code, char_code }
+            StageInput::KeyDown { key_code, char_code }
         } else {
-            RawInput::KeyUp { key_code, char_code }
+            StageInput::KeyUp { key_code, char_code }
         }
     };
     input(&mut p, &[key(true, Keyboard::A, 97)]);
@@ -318,7 +318,7 @@ fn drawing_app_draws_only_while_pressed_and_keeps_its_lines() {
     let lines = |p: &Run<ch04::DrawingApp>| -> Vec<(Point, Vec<Point>)> {
         stroke_contours(&p.stage, canvas)
             .iter()
-            .map(|c| (c.start, c.segments.iter().map(Segment::end).collect()))
+            .map(|c| (c.start, c.segments.iter().map(PathSegment::end).collect()))
             .collect()
     };
     let first =

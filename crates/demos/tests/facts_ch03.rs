@@ -3,8 +3,8 @@
 //! n ≥ 1, read after the handler; frame 0 is the state the constructor left.
 
 use kinetica_core::geom::Point;
-use kinetica_core::graphics::{Fill, PathItem, Segment};
-use kinetica_core::stage::RawInput;
+use kinetica_core::graphics::{Fill, PathItem, PathSegment};
+use kinetica_core::stage::StageInput;
 use kinetica_core::trace::format_number;
 use kinetica_core::{ObjectId, Stage};
 use kinetica_demos::chapters::ch03;
@@ -166,7 +166,7 @@ fn stroke<D>(stage: &Stage<D>) -> (Point, Vec<Point>, f64, u32) {
         .segments
         .iter()
         .map(|seg| match *seg {
-            Segment::Line { to } => to,
+            PathSegment::Line { to } => to,
             ref other => panic!("a straight line, got {other:?}"),
         })
         .collect();
@@ -320,18 +320,18 @@ fn mouse_distance_shows_the_line_and_its_length() {
     assert!(p.stage.get(p.stage.root()).unwrap().graphics().paths().is_empty());
     // Chapter 3: dx = 8, dy = 6 → 10, either way round.
     for (x, y) in [(283.0, 206.0), (267.0, 194.0)] {
-        p.stage.queue_input(RawInput::PointerMove { x, y });
+        p.stage.queue_input(StageInput::PointerMove { x, y });
         p.advance_frame();
         assert_eq!(text(&p), "10");
     }
-    p.stage.queue_input(RawInput::PointerMove { x: 400.0, y: 100.0 });
+    p.stage.queue_input(StageInput::PointerMove { x: 400.0, y: 100.0 });
     p.advance_frame();
     assert_eq!(text(&p), "160.078105935821");
     // The line is redrawn, not added to: one 1-px black stroke from the square to the mouse.
     let (start, points, thickness, color) = stroke(&p.stage);
     assert_eq!((start, points, thickness, color), (square, vec![Point::new(400.0, 100.0)], 1.0, 0));
     // Mouse on the square: 0.
-    p.stage.queue_input(RawInput::PointerMove { x: 275.0, y: 200.0 });
+    p.stage.queue_input(StageInput::PointerMove { x: 275.0, y: 200.0 });
     p.advance_frame();
     assert_eq!(text(&p), "0");
 }

@@ -4,7 +4,7 @@
 
 use kinetica_core::events::EventType;
 use kinetica_core::geom::Point;
-use kinetica_core::stage::RawInput;
+use kinetica_core::stage::StageInput;
 use kinetica_core::{ObjectId, Stage};
 use kinetica_demos::chapters::{ch07, ch08};
 use kinetica_demos::{BookDemo, Run, Variant, start, start_variant};
@@ -19,16 +19,16 @@ fn variant<V: Variant>(seed: u64) -> Run<V::Base> {
 }
 
 fn mouse_move<D: BookDemo>(p: &mut Run<D>, x: f64, y: f64) {
-    p.stage.queue_input(RawInput::PointerMove { x, y });
+    p.stage.queue_input(StageInput::PointerMove { x, y });
 }
 
 fn press<D: BookDemo>(p: &mut Run<D>, x: f64, y: f64) {
-    p.stage.queue_input(RawInput::PointerMove { x, y });
-    p.stage.queue_input(RawInput::PointerDown { x, y });
+    p.stage.queue_input(StageInput::PointerMove { x, y });
+    p.stage.queue_input(StageInput::PointerDown { x, y });
 }
 
 fn release<D: BookDemo>(p: &mut Run<D>, x: f64, y: f64) {
-    p.stage.queue_input(RawInput::PointerUp { x, y });
+    p.stage.queue_input(StageInput::PointerUp { x, y });
 }
 
 fn pos<S>(stage: &Stage<S>, id: ObjectId) -> Point {

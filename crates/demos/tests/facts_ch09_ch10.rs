@@ -4,7 +4,7 @@
 //! centre (275, 200).
 
 use kinetica_core::geom::Point;
-use kinetica_core::stage::RawInput;
+use kinetica_core::stage::StageInput;
 use kinetica_core::{ObjectId, Stage};
 use kinetica_demos::chapters::{ch09, ch10};
 use kinetica_demos::{BookDemo, Run, RunningDemo, Variant, start, start_variant};
@@ -18,7 +18,7 @@ fn variant<V: Variant>(seed: u64) -> Run<V::Base> {
 }
 
 fn pointer<D: BookDemo>(p: &mut Run<D>, x: f64, y: f64) {
-    p.stage.queue_input(RawInput::PointerMove { x, y });
+    p.stage.queue_input(StageInput::PointerMove { x, y });
 }
 
 fn pos<S>(stage: &Stage<S>, id: ObjectId) -> Point {

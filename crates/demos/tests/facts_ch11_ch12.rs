@@ -5,7 +5,7 @@
 //! read after the handler; frame 0 is the state the constructor left.
 
 use kinetica_core::geom::Point;
-use kinetica_core::graphics::{PathItem, Segment};
+use kinetica_core::graphics::{PathItem, PathSegment};
 use kinetica_core::motion::Body;
 use kinetica_core::motion::trig::distance;
 use kinetica_core::{ObjectId, Stage};
@@ -538,7 +538,7 @@ fn orbit_draw_traces_the_planet_and_moves_like_orbit() {
         .segments
         .iter()
         .map(|seg| match *seg {
-            Segment::Line { to } => to,
+            PathSegment::Line { to } => to,
             ref other => panic!("a straight line, got {other:?}"),
         })
         .collect();

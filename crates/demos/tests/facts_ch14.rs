@@ -7,7 +7,7 @@ use kinetica_core::geom::Point;
 use kinetica_core::kinematics::{
     BouncingBall, Elbow, Segment, solve_two_segment_book, triangle_angle,
 };
-use kinetica_core::stage::RawInput;
+use kinetica_core::stage::StageInput;
 use kinetica_demos::chapters::ch14::{self, Arm};
 use kinetica_demos::{BookDemo, Run, RunningDemo, Variant, start, start_variant};
 
@@ -31,7 +31,7 @@ fn near_pt(a: Point, b: Point, tol: f64) -> bool {
 
 /// Moves the mouse and runs `frames` frames.
 fn mouse_to<D: BookDemo>(run: &mut Run<D>, at: Point, frames: u64) {
-    run.stage.queue_input(RawInput::PointerMove { x: at.x, y: at.y });
+    run.stage.queue_input(StageInput::PointerMove { x: at.x, y: at.y });
     run.run_frames(frames);
 }
 
@@ -189,7 +189,7 @@ fn multi_segment_drag_one_frame_from_the_origin() {
 
 fn reach_frames(target: Point, frames: u64) -> Run<ch14::TwoSegmentReach> {
     let mut p = demo::<ch14::TwoSegmentReach>();
-    p.stage.queue_input(RawInput::PointerMove { x: target.x, y: target.y });
+    p.stage.queue_input(StageInput::PointerMove { x: target.x, y: target.y });
     for _ in 0..frames {
         p.advance_frame();
         // invariant: segment0 sits on segment1's pin, the base never moves.

@@ -4,7 +4,7 @@
 
 use kinetica_core::events::Keyboard;
 use kinetica_core::geom::{ColorTransform, Point};
-use kinetica_core::stage::RawInput;
+use kinetica_core::stage::StageInput;
 use kinetica_core::three::{Vec3, rotate_x, rotate_y};
 use kinetica_core::{ObjectId, Stage};
 use kinetica_demos::chapters::ch15;
@@ -30,7 +30,7 @@ fn variant<V: Variant>() -> Run<V::Base> {
 }
 
 fn key<D: BookDemo>(p: &mut Run<D>, key_code: u32) {
-    p.stage.queue_input(RawInput::KeyDown { key_code, char_code: 0 });
+    p.stage.queue_input(StageInput::KeyDown { key_code, char_code: 0 });
 }
 
 /// Presses `key_code` `n` times in one frame (auto-repeat), then runs that frame.
@@ -42,7 +42,7 @@ fn presses<D: BookDemo>(p: &mut Run<D>, key_code: u32, n: usize) {
 }
 
 fn mouse<D: BookDemo>(p: &mut Run<D>, x: f64, y: f64) {
-    p.stage.queue_input(RawInput::PointerMove { x, y });
+    p.stage.queue_input(StageInput::PointerMove { x, y });
 }
 
 /// (x, y, scaleX, scaleY, visible) of a sprite.
@@ -339,9 +339,9 @@ fn spring3d_accelerates_toward_the_target_and_a_click_moves_it() {
     assert!(near(b.pos.x, 28.4) && near(b.vel.x, 17.296), "{b:?}");
     // A click anywhere picks a new random target.
     for input in [
-        RawInput::PointerMove { x: 10.0, y: 10.0 },
-        RawInput::PointerDown { x: 10.0, y: 10.0 },
-        RawInput::PointerUp { x: 10.0, y: 10.0 },
+        StageInput::PointerMove { x: 10.0, y: 10.0 },
+        StageInput::PointerDown { x: 10.0, y: 10.0 },
+        StageInput::PointerUp { x: 10.0, y: 10.0 },
     ] {
         p.stage.queue_input(input);
     }

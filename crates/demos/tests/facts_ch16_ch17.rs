@@ -6,8 +6,8 @@
 use kinetica_core::Stage;
 use kinetica_core::events::Keyboard;
 use kinetica_core::geom::Point;
-use kinetica_core::graphics::{Fill, PathItem, Segment};
-use kinetica_core::stage::RawInput;
+use kinetica_core::graphics::{Fill, PathItem, PathSegment};
+use kinetica_core::stage::StageInput;
 use kinetica_core::three::models;
 use kinetica_core::three::{Mesh, Point3D, RenderOptions, Triangle, Vec3, rotate_x, rotate_y};
 use kinetica_demos::chapters::{ch16, ch17};
@@ -27,11 +27,11 @@ fn variant<V: Variant>() -> Run<V::Base> {
 }
 
 fn mouse<D: BookDemo>(p: &mut Run<D>, x: f64, y: f64) {
-    p.stage.queue_input(RawInput::PointerMove { x, y });
+    p.stage.queue_input(StageInput::PointerMove { x, y });
 }
 
 fn key<D: BookDemo>(p: &mut Run<D>, key_code: u32) {
-    p.stage.queue_input(RawInput::KeyDown { key_code, char_code: 0 });
+    p.stage.queue_input(StageInput::KeyDown { key_code, char_code: 0 });
 }
 
 fn near(a: f64, b: f64, tol: f64) -> bool {
@@ -51,11 +51,11 @@ fn items<S>(stage: &Stage<S>) -> &[PathItem] {
 }
 
 /// A contour's start and its straight segments' ends.
-fn vertices(start: Point, segments: &[Segment]) -> (Point, Vec<Point>) {
+fn vertices(start: Point, segments: &[PathSegment]) -> (Point, Vec<Point>) {
     let ends = segments
         .iter()
         .map(|s| match *s {
-            Segment::Line { to } => to,
+            PathSegment::Line { to } => to,
             ref other => panic!("a straight line, got {other:?}"),
         })
         .collect();

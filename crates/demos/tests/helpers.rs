@@ -3,7 +3,7 @@
 use kinetica_core::Stage;
 use kinetica_core::events::Keyboard;
 use kinetica_core::geom::Point;
-use kinetica_core::stage::RawInput;
+use kinetica_core::stage::StageInput;
 use kinetica_core::three::Vec3;
 use kinetica_demos::helpers::{
     Ball3D, BoxShape, PICTURE_PATH, key_axis, parent_box, picture, tree,
@@ -61,13 +61,13 @@ fn key_axis_reads_the_keys_the_stage_holds() {
     let mut s = stage();
     let axis = |s: &Stage<()>| key_axis(s, Keyboard::LEFT, Keyboard::RIGHT, 2.0);
     assert_eq!(axis(&s), 0.0);
-    s.queue_input(RawInput::KeyDown { key_code: Keyboard::LEFT, char_code: 0 });
+    s.queue_input(StageInput::KeyDown { key_code: Keyboard::LEFT, char_code: 0 });
     s.advance_frame(&mut ());
     assert_eq!(axis(&s), -2.0);
-    s.queue_input(RawInput::KeyDown { key_code: Keyboard::RIGHT, char_code: 0 });
+    s.queue_input(StageInput::KeyDown { key_code: Keyboard::RIGHT, char_code: 0 });
     s.advance_frame(&mut ());
     assert_eq!(axis(&s), 0.0, "both held cancel");
-    s.queue_input(RawInput::KeyUp { key_code: Keyboard::LEFT, char_code: 0 });
+    s.queue_input(StageInput::KeyUp { key_code: Keyboard::LEFT, char_code: 0 });
     s.advance_frame(&mut ());
     assert_eq!(axis(&s), 2.0);
 }

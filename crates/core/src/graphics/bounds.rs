@@ -1,7 +1,7 @@
 //! Tight bounding boxes of segments, curves measured by their true extrema rather than
 //! their control points.
 
-use super::path::Segment;
+use super::path::PathSegment;
 use crate::geom::{Point, Rectangle};
 
 /// A running min/max box that, unlike [`Rectangle::union`], keeps zero-area boxes: a
@@ -75,16 +75,16 @@ impl Extent {
     }
 
     /// Adds the drawn extent of `seg` (from `from`), without `from` itself.
-    pub fn add_segment(&mut self, from: Point, seg: &Segment) {
+    pub fn add_segment(&mut self, from: Point, seg: &PathSegment) {
         self.add_point(seg.end());
         match *seg {
-            Segment::Line { .. } => {}
-            Segment::Quad { ctrl, to } => {
+            PathSegment::Line { .. } => {}
+            PathSegment::Quad { ctrl, to } => {
                 for t in quad_extrema(from, ctrl, to).into_iter().flatten() {
                     self.add_point(seg.point_at(from, t));
                 }
             }
-            Segment::Cubic { ctrl1, ctrl2, to } => {
+            PathSegment::Cubic { ctrl1, ctrl2, to } => {
                 for t in cubic_extrema(from, ctrl1, ctrl2, to).into_iter().flatten() {
                     self.add_point(seg.point_at(from, t));
                 }
@@ -93,16 +93,16 @@ impl Extent {
     }
 
     /// The box of the control polygon: cheap and always holds the curve.
-    pub fn of_hull(from: Point, seg: &Segment) -> Extent {
+    pub fn of_hull(from: Point, seg: &PathSegment) -> Extent {
         let mut e = Extent::EMPTY;
         e.add_point(from);
         match *seg {
-            Segment::Line { to } => e.add_point(to),
-            Segment::Quad { ctrl, to } => {
+            PathSegment::Line { to } => e.add_point(to),
+            PathSegment::Quad { ctrl, to } => {
                 e.add_point(ctrl);
                 e.add_point(to);
             }
-            Segment::Cubic { ctrl1, ctrl2, to } => {
+            PathSegment::Cubic { ctrl1, ctrl2, to } => {
                 e.add_point(ctrl1);
                 e.add_point(ctrl2);
                 e.add_point(to);
@@ -179,7 +179,7 @@ mod tests {
     #[test]
     fn quad_bounds_use_the_true_peak() {
         // Chapter 4's curve (100,200)–(200,0)–(300,200) peaks at y = 100, not at its control point y = 0.
-        let s = Segment::Quad { ctrl: p(200.0, 0.0), to: p(300.0, 200.0) };
+        let s = PathSegment::Quad { ctrl: p(200.0, 0.0), to: p(300.0, 200.0) };
         let b = s.bounds(p(100.0, 200.0));
         assert!(close(b, Rectangle::new(100.0, 100.0, 200.0, 100.0)), "{b:?}");
     }
@@ -188,7 +188,8 @@ mod tests {
     fn cubic_bounds_use_the_true_extrema() {
         // Symmetric S: x(t) peaks at 3·100·t(1-t)² ... sampled reference below.
         let from = p(0.0, 0.0);
-        let s = Segment::Cubic { ctrl1: p(100.0, 100.0), ctrl2: p(-100.0, 100.0), to: p(0.0, 0.0) };
+        let s =
+            PathSegment::Cubic { ctrl1: p(100.0, 100.0), ctrl2: p(-100.0, 100.0), to: p(0.0, 0.0) };
         let b = s.bounds(from);
         let mut e = Extent::EMPTY;
         for i in 0..=100_000 {
@@ -209,7 +210,7 @@ mod tests {
         };
         for _ in 0..200 {
             let from = p(rnd(), rnd());
-            let s = Segment::Cubic {
+            let s = PathSegment::Cubic {
                 ctrl1: p(rnd(), rnd()),
                 ctrl2: p(rnd(), rnd()),
                 to: p(rnd(), rnd()),

@@ -2,7 +2,7 @@
 //! curves, strokes by distance to the centre line.
 
 use super::bounds::{Extent, cubic_axis_extrema};
-use super::path::{Contour, Segment, cubic_at, quad_at};
+use super::path::{Contour, PathSegment, cubic_at, quad_at};
 use super::style::FillRule;
 use crate::geom::Point;
 
@@ -48,7 +48,7 @@ impl ItemIndex {
         &'a self,
         contours: &'a [Contour],
         keep: impl Fn(&Extent) -> bool + 'a,
-    ) -> impl Iterator<Item = (Point, &'a [Segment])> + 'a {
+    ) -> impl Iterator<Item = (Point, &'a [PathSegment])> + 'a {
         self.chunks.iter().filter(move |c| keep(&c.extent)).filter_map(move |c| {
             let contour = contours.get(c.contour)?;
             let segs = contour.segments.get(c.first..c.first + c.len)?;
@@ -142,15 +142,15 @@ fn line_winding(a: Point, b: Point, p: Point) -> i64 {
     if x > p.x { dir } else { 0 }
 }
 
-fn segment_winding(from: Point, seg: &Segment, p: Point) -> i64 {
+fn segment_winding(from: Point, seg: &PathSegment, p: Point) -> i64 {
     let hull = Extent::of_hull(from, seg);
     if p.y < hull.min_y || p.y > hull.max_y || hull.max_x <= p.x {
         return 0;
     }
     let all_right = hull.min_x > p.x;
     match *seg {
-        Segment::Line { to } => line_winding(from, to, p),
-        Segment::Quad { ctrl, to } => {
+        PathSegment::Line { to } => line_winding(from, to, p),
+        PathSegment::Quad { ctrl, to } => {
             let den = from.y - 2.0 * ctrl.y + to.y;
             let split = if den != 0.0 {
                 let t = (from.y - ctrl.y) / den;
@@ -162,7 +162,7 @@ fn segment_winding(from: Point, seg: &Segment, p: Point) -> i64 {
             let solve = |t0: f64, t1: f64| quad_root(from.y, ctrl.y, to.y, p.y, t0, t1);
             monotone_pieces_winding(all_right, &eval, &solve, [split, None], from, to, p)
         }
-        Segment::Cubic { ctrl1, ctrl2, to } => {
+        PathSegment::Cubic { ctrl1, ctrl2, to } => {
             let q = [from, ctrl1, ctrl2, to];
             let eval = |t: f64| cubic_at(from, ctrl1, ctrl2, to, t);
             let solve = |t0: f64, t1: f64| cubic_root(q, p.y, t0, t1);
@@ -286,22 +286,22 @@ pub(crate) fn distance_to_line(p: Point, a: Point, b: Point) -> f64 {
 
 /// Whether the segment passes within `r` of `p`. Curves are halved until a piece is
 /// either too far by its hull or flat to within `r`·1e-6, so no nearby stretch is missed.
-pub(crate) fn segment_within(from: Point, seg: &Segment, p: Point, r: f64) -> bool {
+pub(crate) fn segment_within(from: Point, seg: &PathSegment, p: Point, r: f64) -> bool {
     match *seg {
-        Segment::Line { to } => distance_to_line(p, from, to) <= r,
-        Segment::Quad { ctrl, to } => {
+        PathSegment::Line { to } => distance_to_line(p, from, to) <= r,
+        PathSegment::Quad { ctrl, to } => {
             let c = ctrl;
             // Degree elevation keeps one subdivision routine for both curve kinds.
             let c1 = from + (c - from) * (2.0 / 3.0);
             let c2 = to + (c - to) * (2.0 / 3.0);
             cubic_within([from, c1, c2, to], p, r, 0)
         }
-        Segment::Cubic { ctrl1, ctrl2, to } => cubic_within([from, ctrl1, ctrl2, to], p, r, 0),
+        PathSegment::Cubic { ctrl1, ctrl2, to } => cubic_within([from, ctrl1, ctrl2, to], p, r, 0),
     }
 }
 
 fn cubic_within(q: [Point; 4], p: Point, r: f64, depth: u32) -> bool {
-    let hull = Extent::of_hull(q[0], &Segment::Cubic { ctrl1: q[1], ctrl2: q[2], to: q[3] });
+    let hull = Extent::of_hull(q[0], &PathSegment::Cubic { ctrl1: q[1], ctrl2: q[2], to: q[3] });
     if !hull.inflated(r).contains(p) {
         return false;
     }
@@ -333,7 +333,7 @@ mod tests {
     fn polygon(points: &[(f64, f64)]) -> Contour {
         let mut c = Contour::new(p(points[0].0, points[0].1));
         for &(x, y) in &points[1..] {
-            c.segments.push(Segment::Line { to: p(x, y) });
+            c.segments.push(PathSegment::Line { to: p(x, y) });
         }
         c
     }
@@ -372,7 +372,7 @@ mod tests {
     fn quad_fill_is_exact_near_the_curve() {
         // Region under chapter 4's arch (100,200)–(200,0)–(300,200) closed by its chord: the arch peaks at y = 100.
         let mut c = Contour::new(p(100.0, 200.0));
-        c.segments.push(Segment::Quad { ctrl: p(200.0, 0.0), to: p(300.0, 200.0) });
+        c.segments.push(PathSegment::Quad { ctrl: p(200.0, 0.0), to: p(300.0, 200.0) });
         let c = [c];
         assert!(fill_contains(&c, FillRule::EvenOdd, p(200.0, 100.0 + 1e-6)));
         assert!(!fill_contains(&c, FillRule::EvenOdd, p(200.0, 100.0 - 1e-6)));
@@ -390,7 +390,7 @@ mod tests {
         assert_eq!(distance_to_line(p(5.0, 3.0), p(0.0, 0.0), p(10.0, 0.0)), 3.0);
         assert_eq!(distance_to_line(p(13.0, 4.0), p(0.0, 0.0), p(10.0, 0.0)), 5.0);
         assert_eq!(distance_to_line(p(3.0, 4.0), p(0.0, 0.0), p(0.0, 0.0)), 5.0);
-        let s = Segment::Quad { ctrl: p(200.0, 0.0), to: p(300.0, 200.0) };
+        let s = PathSegment::Quad { ctrl: p(200.0, 0.0), to: p(300.0, 200.0) };
         assert!(segment_within(p(100.0, 200.0), &s, p(200.0, 97.0), 3.0 + 1e-9));
         assert!(!segment_within(p(100.0, 200.0), &s, p(200.0, 96.9), 3.0));
         assert!(segment_within(p(100.0, 200.0), &s, p(200.0, 103.0), 3.0 + 1e-9));

@@ -2,7 +2,7 @@
 //! renderer-neutral model of fill and stroke paths; it never rasterizes.
 //!
 //! - [`Graphics`]: the drawing methods, with Flash's rules, plus bounds and hit tests.
-//! - [`PathItem`], [`FillPath`], [`StrokePath`], [`Contour`], [`Segment`]: the model renderers
+//! - [`PathItem`], [`FillPath`], [`StrokePath`], [`Contour`], [`PathSegment`]: the model renderers
 //!   read, in paint order.
 //! - [`LineStyle`], [`Fill`], [`Gradient`] and the Flash style enums.
 //!
@@ -39,7 +39,7 @@ pub use crate::bitmap::BitmapId;
 pub use commands::{GraphicsError, GraphicsPathCommand, TriangleCulling};
 pub use curves::control_point_through;
 pub use path::{
-    Contour, DEFAULT_TOLERANCE, FillPath, MAX_FLATTEN_STEPS, PathItem, Segment, StrokePath,
+    Contour, DEFAULT_TOLERANCE, FillPath, MAX_FLATTEN_STEPS, PathItem, PathSegment, StrokePath,
 };
 pub use style::{
     BitmapFill, CapsStyle, Fill, FillRule, Gradient, GradientOptions, GradientStop, GradientType,
@@ -259,19 +259,19 @@ impl Graphics {
     /// A straight line from the pen to (x, y), which becomes the pen. Dropped if either is
     /// not finite.
     pub fn line_to(&mut self, x: f64, y: f64) {
-        self.segment(Segment::Line { to: Point::new(x, y) });
+        self.segment(PathSegment::Line { to: Point::new(x, y) });
     }
 
     /// A quadratic Bézier from the pen through control (cx, cy) to (x, y) (Flash `curveTo`).
     /// Dropped if any coordinate is not finite.
     pub fn curve_to(&mut self, cx: f64, cy: f64, x: f64, y: f64) {
-        self.segment(Segment::Quad { ctrl: Point::new(cx, cy), to: Point::new(x, y) });
+        self.segment(PathSegment::Quad { ctrl: Point::new(cx, cy), to: Point::new(x, y) });
     }
 
     /// A cubic Bézier from the pen with controls (c1x, c1y) and (c2x, c2y) to (x, y) (Flash
     /// `cubicCurveTo`). Dropped if any coordinate is not finite.
     pub fn cubic_curve_to(&mut self, c1x: f64, c1y: f64, c2x: f64, c2y: f64, x: f64, y: f64) {
-        self.segment(Segment::Cubic {
+        self.segment(PathSegment::Cubic {
             ctrl1: Point::new(c1x, c1y),
             ctrl2: Point::new(c2x, c2y),
             to: Point::new(x, y),
@@ -335,7 +335,7 @@ impl Graphics {
         let Some(f) = &self.fill else { return };
         if f.item.is_some() && f.contour_open && self.pen != f.start {
             let start = f.start;
-            self.segment(Segment::Line { to: start });
+            self.segment(PathSegment::Line { to: start });
         }
     }
 
@@ -367,7 +367,7 @@ impl Graphics {
     }
 
     /// Adds a segment from the pen to the active fill and stroke, then moves the pen.
-    fn segment(&mut self, seg: Segment) {
+    fn segment(&mut self, seg: PathSegment) {
         if !seg.is_finite() {
             return;
         }
@@ -419,7 +419,7 @@ fn push_into(
     item: &mut PathItem,
     contour_open: &mut bool,
     from: Point,
-    seg: Segment,
+    seg: PathSegment,
 ) -> (usize, usize) {
     let contours = item.contours_mut();
     if !*contour_open || contours.is_empty() {

@@ -14,7 +14,7 @@ pub const MAX_FLATTEN_STEPS: usize = 4096;
 
 /// One piece of a contour, starting where the previous one ended.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Segment {
+pub enum PathSegment {
     /// A straight line (`line_to`).
     Line {
         /// End point.
@@ -38,20 +38,22 @@ pub enum Segment {
     },
 }
 
-impl Segment {
+impl PathSegment {
     /// Where the segment ends.
     pub fn end(&self) -> Point {
         match *self {
-            Segment::Line { to } | Segment::Quad { to, .. } | Segment::Cubic { to, .. } => to,
+            PathSegment::Line { to }
+            | PathSegment::Quad { to, .. }
+            | PathSegment::Cubic { to, .. } => to,
         }
     }
 
     /// Whether every coordinate is finite.
     pub fn is_finite(&self) -> bool {
         match *self {
-            Segment::Line { to } => to.is_finite(),
-            Segment::Quad { ctrl, to } => ctrl.is_finite() && to.is_finite(),
-            Segment::Cubic { ctrl1, ctrl2, to } => {
+            PathSegment::Line { to } => to.is_finite(),
+            PathSegment::Quad { ctrl, to } => ctrl.is_finite() && to.is_finite(),
+            PathSegment::Cubic { ctrl1, ctrl2, to } => {
                 ctrl1.is_finite() && ctrl2.is_finite() && to.is_finite()
             }
         }
@@ -60,9 +62,9 @@ impl Segment {
     /// The point at parameter `t` (0 = `from`, 1 = the end).
     pub fn point_at(&self, from: Point, t: f64) -> Point {
         match *self {
-            Segment::Line { to } => from + (to - from) * t,
-            Segment::Quad { ctrl, to } => quad_at(from, ctrl, to, t),
-            Segment::Cubic { ctrl1, ctrl2, to } => cubic_at(from, ctrl1, ctrl2, to, t),
+            PathSegment::Line { to } => from + (to - from) * t,
+            PathSegment::Quad { ctrl, to } => quad_at(from, ctrl, to, t),
+            PathSegment::Cubic { ctrl1, ctrl2, to } => cubic_at(from, ctrl1, ctrl2, to, t),
         }
     }
 
@@ -82,16 +84,16 @@ impl Segment {
     pub fn flatten_into(&self, from: Point, tolerance: f64, out: &mut Vec<Point>) {
         let tol = sanitize_tolerance(tolerance);
         let steps = match *self {
-            Segment::Line { to } => {
+            PathSegment::Line { to } => {
                 out.push(to);
                 return;
             }
             // The chord of a piece of parameter length h strays at most |B''|·h²/8 from it.
-            Segment::Quad { ctrl, to } => {
+            PathSegment::Quad { ctrl, to } => {
                 let dd = (from - ctrl * 2.0 + to).length() * 2.0;
                 steps_for(dd, tol)
             }
-            Segment::Cubic { ctrl1, ctrl2, to } => {
+            PathSegment::Cubic { ctrl1, ctrl2, to } => {
                 let d1 = (from - ctrl1 * 2.0 + ctrl2).length();
                 let d2 = (ctrl1 - ctrl2 * 2.0 + to).length();
                 steps_for(6.0 * d1.max(d2), tol)
@@ -130,7 +132,7 @@ pub struct Contour {
     /// Where the pen went down.
     pub start: Point,
     /// The segments in drawing order.
-    pub segments: Vec<Segment>,
+    pub segments: Vec<PathSegment>,
 }
 
 impl Contour {
@@ -141,7 +143,7 @@ impl Contour {
 
     /// Where the last segment ends (the start when there is none).
     pub fn end(&self) -> Point {
-        self.segments.last().map_or(self.start, Segment::end)
+        self.segments.last().map_or(self.start, PathSegment::end)
     }
 
     /// Whether the contour ends exactly where it starts.
@@ -150,7 +152,7 @@ impl Contour {
     }
 
     /// Each segment with the point it starts from.
-    pub fn segments_from(&self) -> impl Iterator<Item = (Point, &Segment)> + '_ {
+    pub fn segments_from(&self) -> impl Iterator<Item = (Point, &PathSegment)> + '_ {
         let mut from = self.start;
         self.segments.iter().map(move |s| {
             let f = from;
@@ -170,7 +172,7 @@ impl Contour {
     }
 
     /// The contour as a polyline within `tolerance` of it, starting at `start`; see
-    /// [`Segment::flatten_into`].
+    /// [`PathSegment::flatten_into`].
     pub fn flatten(&self, tolerance: f64) -> Vec<Point> {
         let mut out = Vec::with_capacity(self.segments.len() + 1);
         out.push(self.start);
@@ -263,7 +265,7 @@ mod tests {
     fn quad_misses_its_control_point() {
         // Chapter 4: B(0.5) of (100,200),(200,0),(300,200) is (200,100), halfway between the
         // control point and the chord midpoint (200,200).
-        let s = Segment::Quad { ctrl: p(200.0, 0.0), to: p(300.0, 200.0) };
+        let s = PathSegment::Quad { ctrl: p(200.0, 0.0), to: p(300.0, 200.0) };
         let mid = s.point_at(p(100.0, 200.0), 0.5);
         assert_eq!(mid, p(200.0, 100.0));
         assert_eq!(mid, Point::interpolate(p(200.0, 0.0), p(200.0, 200.0), 0.5));
@@ -274,7 +276,8 @@ mod tests {
 
     #[test]
     fn cubic_ends_at_its_ends() {
-        let s = Segment::Cubic { ctrl1: p(0.0, 100.0), ctrl2: p(100.0, 100.0), to: p(100.0, 0.0) };
+        let s =
+            PathSegment::Cubic { ctrl1: p(0.0, 100.0), ctrl2: p(100.0, 100.0), to: p(100.0, 0.0) };
         assert_eq!(s.point_at(p(0.0, 0.0), 0.0), p(0.0, 0.0));
         assert_eq!(s.point_at(p(0.0, 0.0), 1.0), p(100.0, 0.0));
         assert_eq!(s.point_at(p(0.0, 0.0), 0.5), p(50.0, 75.0));
@@ -284,8 +287,12 @@ mod tests {
     fn flattening_stays_within_tolerance() {
         let from = p(0.0, 0.0);
         let segs = [
-            Segment::Quad { ctrl: p(50.0, 100.0), to: p(100.0, 0.0) },
-            Segment::Cubic { ctrl1: p(0.0, 200.0), ctrl2: p(300.0, -100.0), to: p(100.0, 50.0) },
+            PathSegment::Quad { ctrl: p(50.0, 100.0), to: p(100.0, 0.0) },
+            PathSegment::Cubic {
+                ctrl1: p(0.0, 200.0),
+                ctrl2: p(300.0, -100.0),
+                to: p(100.0, 50.0),
+            },
         ];
         for s in segs {
             for tol in [1.0, 0.1, 0.01] {
@@ -311,7 +318,7 @@ mod tests {
 
     #[test]
     fn flattening_bad_tolerance_is_default_and_capped() {
-        let s = Segment::Quad { ctrl: p(50.0, 100.0), to: p(100.0, 0.0) };
+        let s = PathSegment::Quad { ctrl: p(50.0, 100.0), to: p(100.0, 0.0) };
         let mut a = Vec::new();
         s.flatten_into(p(0.0, 0.0), f64::NAN, &mut a);
         let mut b = Vec::new();
@@ -324,7 +331,7 @@ mod tests {
         s.flatten_into(p(0.0, 0.0), 1e-300, &mut d);
         assert_eq!(d.len(), MAX_FLATTEN_STEPS);
         let mut e = Vec::new();
-        Segment::Line { to: p(3.0, 4.0) }.flatten_into(p(0.0, 0.0), 1e-9, &mut e);
+        PathSegment::Line { to: p(3.0, 4.0) }.flatten_into(p(0.0, 0.0), 1e-9, &mut e);
         assert_eq!(e, vec![p(3.0, 4.0)]);
     }
 
@@ -332,11 +339,11 @@ mod tests {
     fn contour_flatten_and_closure() {
         let mut c = Contour::new(p(0.0, 0.0));
         assert!(c.is_closed());
-        c.segments.push(Segment::Line { to: p(10.0, 0.0) });
-        c.segments.push(Segment::Line { to: p(10.0, 10.0) });
+        c.segments.push(PathSegment::Line { to: p(10.0, 0.0) });
+        c.segments.push(PathSegment::Line { to: p(10.0, 10.0) });
         assert!(!c.is_closed());
         assert_eq!(c.end(), p(10.0, 10.0));
-        c.segments.push(Segment::Line { to: p(0.0, 0.0) });
+        c.segments.push(PathSegment::Line { to: p(0.0, 0.0) });
         assert!(c.is_closed());
         assert_eq!(c.flatten(0.1), vec![p(0.0, 0.0), p(10.0, 0.0), p(10.0, 10.0), p(0.0, 0.0)]);
     }

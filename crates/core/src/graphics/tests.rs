@@ -82,7 +82,7 @@ fn first_line_starts_at_origin() {
     assert_eq!(s.len(), 1);
     assert_eq!(s[0].contours.len(), 1);
     assert_eq!(s[0].contours[0].start, Point::ZERO);
-    assert_eq!(s[0].contours[0].segments, vec![Segment::Line { to: p(100.0, 100.0) }]);
+    assert_eq!(s[0].contours[0].segments, vec![PathSegment::Line { to: p(100.0, 100.0) }]);
     assert_eq!(g.rect(), Some(Rectangle::new(0.0, 0.0, 100.0, 100.0)));
     assert!(g.hit_test(p(50.0, 50.0)));
     assert!(!g.hit_test(p(50.0, 52.0)));
@@ -170,7 +170,7 @@ fn end_fill_closes_with_current_line_style() {
     g.end_fill();
     let f = fills(&g);
     assert_eq!(f.len(), 1);
-    assert_eq!(f[0].contours[0].segments.last(), Some(&Segment::Line { to: p(0.0, 0.0) }));
+    assert_eq!(f[0].contours[0].segments.last(), Some(&PathSegment::Line { to: p(0.0, 0.0) }));
     assert!(f[0].contours[0].is_closed());
     let s = strokes(&g);
     assert_eq!(s.len(), 2);
@@ -178,7 +178,7 @@ fn end_fill_closes_with_current_line_style() {
     assert_eq!(s[0].contours[0].segments.len(), 2);
     assert_eq!(s[1].style.color, 0x0000FF);
     assert_eq!(s[1].contours[0].start, p(100.0, 100.0));
-    assert_eq!(s[1].contours[0].segments, vec![Segment::Line { to: p(0.0, 0.0) }]);
+    assert_eq!(s[1].contours[0].segments, vec![PathSegment::Line { to: p(0.0, 0.0) }]);
     assert_eq!(g.pen(), Point::ZERO);
     // The triangle is filled: below the diagonal y = x, and not above it.
     assert!(g.hit_test(p(80.0, 20.0)));
@@ -210,7 +210,7 @@ fn new_fill_ends_the_previous_one() {
     let f = fills(&g);
     assert_eq!(f.len(), 2);
     assert_eq!(f[0].fill, Fill::Solid { color: 0xFF0000, alpha: 1.0 });
-    assert_eq!(f[0].contours[0].segments.last(), Some(&Segment::Line { to: p(0.0, 0.0) }));
+    assert_eq!(f[0].contours[0].segments.last(), Some(&PathSegment::Line { to: p(0.0, 0.0) }));
     // The second fill starts where the pen was after the first closed: (0, 0).
     assert_eq!(f[1].contours[0].start, p(0.0, 0.0));
     assert_eq!(f[1].contours[0].segments.len(), 2);
@@ -306,7 +306,7 @@ fn curve_to_is_a_quadratic_that_misses_its_control() {
     let c = &strokes(&g)[0].contours[0];
     assert_eq!(c.start, p(100.0, 200.0));
     let seg = c.segments[0];
-    assert_eq!(seg, Segment::Quad { ctrl: p(200.0, 0.0), to: p(300.0, 200.0) });
+    assert_eq!(seg, PathSegment::Quad { ctrl: p(200.0, 0.0), to: p(300.0, 200.0) });
     assert_eq!(seg.point_at(c.start, 0.5), p(200.0, 100.0));
     assert!(g.hit_test(p(200.0, 100.0)));
     assert!(!g.hit_test(p(200.0, 0.0)));
@@ -325,12 +325,12 @@ fn curve_through_a_point() {
     g.move_to(100.0, 200.0);
     g.curve_through(200.0, 100.0, 300.0, 200.0);
     let contour = &strokes(&g)[0].contours[0];
-    assert_eq!(contour.segments[0], Segment::Quad { ctrl: p(200.0, 0.0), to: p(300.0, 200.0) });
+    assert_eq!(contour.segments[0], PathSegment::Quad { ctrl: p(200.0, 0.0), to: p(300.0, 200.0) });
     assert_eq!(contour.segments[0].point_at(contour.start, 0.5), p(200.0, 100.0));
     // Any target: B(½) is the target.
     let (p0, t, p2) = (p(-3.0, 7.5), p(12.25, -40.0), p(9.0, 1.0));
     let c = control_point_through(p0, t, p2);
-    assert_eq!(Segment::Quad { ctrl: c, to: p2 }.point_at(p0, 0.5), t);
+    assert_eq!(PathSegment::Quad { ctrl: c, to: p2 }.point_at(p0, 0.5), t);
     g.curve_through(f64::NAN, 0.0, 1.0, 1.0);
     assert_eq!(g.pen(), p(300.0, 200.0));
 }
@@ -365,7 +365,7 @@ fn multi_curve_naive_joins_at_even_points() {
     assert_eq!(c.start, pts[0]);
     assert_eq!(c.segments.len(), 4);
     for (k, seg) in c.segments.iter().enumerate() {
-        assert_eq!(*seg, Segment::Quad { ctrl: pts[2 * k + 1], to: pts[2 * k + 2] });
+        assert_eq!(*seg, PathSegment::Quad { ctrl: pts[2 * k + 1], to: pts[2 * k + 2] });
     }
     // An even count drops the unpaired last point; fewer than 3 draws nothing.
     let mut h = Graphics::new();
@@ -388,7 +388,8 @@ fn multi_curve_smooth_is_tangent_continuous() {
     assert_eq!(strokes(&g)[0].contours.len(), 1);
     assert_eq!(c.start, pts[0]);
     assert_eq!(c.segments.len(), 7);
-    let ctrl = |s: &Segment| if let Segment::Quad { ctrl, .. } = s { *ctrl } else { panic!() };
+    let ctrl =
+        |s: &PathSegment| if let PathSegment::Quad { ctrl, .. } = s { *ctrl } else { panic!() };
     for k in 0..6 {
         let mid = Point::interpolate(pts[k + 1], pts[k + 2], 0.5);
         assert_eq!(c.segments[k].end(), mid);
@@ -447,7 +448,7 @@ fn circle_is_eight_quads_close_to_round() {
     g.draw_circle(0.0, 0.0, 50.0);
     let c = &fills(&g)[0].contours[0];
     assert_eq!(c.segments.len(), 8);
-    assert!(c.segments.iter().all(|s| matches!(s, Segment::Quad { .. })));
+    assert!(c.segments.iter().all(|s| matches!(s, PathSegment::Quad { .. })));
     assert_eq!(c.start, p(50.0, 0.0));
     // A 45° quadratic bulges at most r·((cos 22.5° + 1/cos 22.5°)/2 − 1) ≈ 0.16 outwards.
     for q in c.flatten(0.001) {
@@ -694,9 +695,9 @@ fn draw_path_commands_and_short_data() {
     assert_eq!(
         s[0].contours[0].segments,
         vec![
-            Segment::Line { to: p(5.0, 1.0) },
-            Segment::Quad { ctrl: p(9.0, 1.0), to: p(9.0, 5.0) },
-            Segment::Line { to: p(9.0, 9.0) },
+            PathSegment::Line { to: p(5.0, 1.0) },
+            PathSegment::Quad { ctrl: p(9.0, 1.0), to: p(9.0, 5.0) },
+            PathSegment::Line { to: p(9.0, 9.0) },
         ]
     );
     assert_eq!(s[0].contours[1].start, p(20.0, 20.0));
@@ -835,7 +836,7 @@ fn bad_input_never_leaks_into_the_model() {
     for item in g.paths() {
         for c in item.contours() {
             assert!(c.start.is_finite());
-            assert!(c.segments.iter().all(Segment::is_finite));
+            assert!(c.segments.iter().all(PathSegment::is_finite));
         }
     }
     assert!(near(g.rect().unwrap(), Rectangle::new(-10.0, -20.0, 10.0, 20.0)));
@@ -1139,7 +1140,7 @@ fn helpers_with_bad_points_drop_only_the_bad_curves() {
     // Curve 2 (control p3) is dropped; the pen stays at p2 and curves 3 and 4 go on.
     let c = &strokes(&g)[0].contours[0];
     assert_eq!(c.segments.len(), 3);
-    assert!(c.segments.iter().all(Segment::is_finite));
+    assert!(c.segments.iter().all(PathSegment::is_finite));
     g.multi_curve_closed(&[p(0.0, 0.0), p(f64::INFINITY, 1.0), p(2.0, 2.0)]);
     for item in g.paths() {
         assert!(item.contours().iter().all(|c| c.start.is_finite()));

@@ -6,9 +6,10 @@ use crate::events::{Event, EventType, Keyboard, KeyboardData, MouseData};
 use crate::geom::{Point, Rectangle};
 use std::collections::BTreeSet;
 
-/// One raw input event, in stage pixels, as a window or a script delivers it.
+/// One raw input event, in stage pixels, as a window or a script delivers it. (Named so it
+/// does not collide with `egui::RawInput`, which a host converts into these.)
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub enum RawInput {
+pub enum StageInput {
     /// The pointer moved to (x, y).
     PointerMove {
         /// Stage x.
@@ -93,32 +94,32 @@ const DOUBLE_CLICK_MS: u64 = 500;
 
 impl<S> Stage<S> {
     /// Queues raw input for the next frame (or [`process_input`](Self::process_input)).
-    pub fn queue_input(&mut self, input: RawInput) {
+    pub fn queue_input(&mut self, input: StageInput) {
         self.queue.push_back(input);
     }
     /// Queues a pointer move.
     pub fn pointer_move(&mut self, x: f64, y: f64) {
-        self.queue_input(RawInput::PointerMove { x, y });
+        self.queue_input(StageInput::PointerMove { x, y });
     }
     /// Queues a button press.
     pub fn pointer_down(&mut self, x: f64, y: f64) {
-        self.queue_input(RawInput::PointerDown { x, y });
+        self.queue_input(StageInput::PointerDown { x, y });
     }
     /// Queues a button release.
     pub fn pointer_up(&mut self, x: f64, y: f64) {
-        self.queue_input(RawInput::PointerUp { x, y });
+        self.queue_input(StageInput::PointerUp { x, y });
     }
     /// Queues a wheel turn.
     pub fn wheel(&mut self, x: f64, y: f64, delta: i32) {
-        self.queue_input(RawInput::Wheel { x, y, delta });
+        self.queue_input(StageInput::Wheel { x, y, delta });
     }
     /// Queues a key press.
     pub fn key_down(&mut self, key_code: u32, char_code: u32) {
-        self.queue_input(RawInput::KeyDown { key_code, char_code });
+        self.queue_input(StageInput::KeyDown { key_code, char_code });
     }
     /// Queues a key release.
     pub fn key_up(&mut self, key_code: u32, char_code: u32) {
-        self.queue_input(RawInput::KeyUp { key_code, char_code });
+        self.queue_input(StageInput::KeyUp { key_code, char_code });
     }
     /// Number of inputs waiting.
     pub fn queued_input(&self) -> usize {
@@ -132,21 +133,21 @@ impl<S> Stage<S> {
         }
     }
 
-    pub(super) fn handle_input(&mut self, state: &mut S, input: RawInput) {
+    pub(super) fn handle_input(&mut self, state: &mut S, input: StageInput) {
         match input {
-            RawInput::PointerMove { x, y } => {
+            StageInput::PointerMove { x, y } => {
                 if let Some(t) = self.move_pointer(state, x, y) {
                     self.mouse_event(state, t, EventType::MouseMove, 0);
                 }
             }
-            RawInput::PointerDown { x, y } => {
+            StageInput::PointerDown { x, y } => {
                 if let Some(t) = self.move_pointer(state, x, y) {
                     self.input.button_down = true;
                     let t = self.mouse_event(state, t, EventType::MouseDown, 0);
                     self.input.press = Some(t);
                 }
             }
-            RawInput::PointerUp { x, y } => {
+            StageInput::PointerUp { x, y } => {
                 if let Some(t) = self.move_pointer(state, x, y) {
                     self.input.button_down = false;
                     let t = self.mouse_event(state, t, EventType::MouseUp, 0);
@@ -155,16 +156,16 @@ impl<S> Stage<S> {
                     }
                 }
             }
-            RawInput::Wheel { x, y, delta } => {
+            StageInput::Wheel { x, y, delta } => {
                 if let Some(t) = self.move_pointer(state, x, y) {
                     self.mouse_event(state, t, EventType::MouseWheel, delta);
                 }
             }
-            RawInput::KeyDown { key_code, char_code } => {
+            StageInput::KeyDown { key_code, char_code } => {
                 let repeat = !self.input.keys.insert(key_code);
                 self.key_event(state, EventType::KeyDown, key_code, char_code, repeat);
             }
-            RawInput::KeyUp { key_code, char_code } => {
+            StageInput::KeyUp { key_code, char_code } => {
                 self.input.keys.remove(&key_code);
                 self.key_event(state, EventType::KeyUp, key_code, char_code, false);
             }

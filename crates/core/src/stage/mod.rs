@@ -71,7 +71,7 @@ mod script;
 mod timer;
 
 pub use demo::{Demo, EventHook, FrameHook, Player, attach};
-pub use input::RawInput;
+pub use input::StageInput;
 pub use rng::Pcg32;
 pub use script::{InputScript, ScriptError, ScriptLine};
 pub use timer::{Timer, TimerId};
@@ -248,7 +248,7 @@ pub struct Stage<S = ()> {
     pending_stage: Vec<Event>,
     flushing: bool,
     current: Option<ListenerId>,
-    queue: VecDeque<RawInput>,
+    queue: VecDeque<StageInput>,
     input: InputState,
     frame: u64,
     clock_base_ms: f64,

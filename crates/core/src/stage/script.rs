@@ -15,7 +15,7 @@
 //! [`advance_frame`](super::Stage::advance_frame). Lines must be in frame order; `#` starts a
 //! comment; blank lines are ignored.
 
-use super::{RawInput, Stage};
+use super::{Stage, StageInput};
 use std::fmt;
 
 /// One parsed line.
@@ -24,7 +24,7 @@ pub struct ScriptLine {
     /// The frame (1-based) whose input queue gets this event.
     pub frame: u64,
     /// The event.
-    pub input: RawInput,
+    pub input: StageInput,
 }
 
 /// A parse error, with the 1-based line number.
@@ -120,25 +120,25 @@ impl InputScript {
                     arity(2, 2)?;
                     let (x, y) = (num(0)?, num(1)?);
                     match word {
-                        "move" => RawInput::PointerMove { x, y },
-                        "down" => RawInput::PointerDown { x, y },
-                        _ => RawInput::PointerUp { x, y },
+                        "move" => StageInput::PointerMove { x, y },
+                        "down" => StageInput::PointerDown { x, y },
+                        _ => StageInput::PointerUp { x, y },
                     }
                 }
                 "wheel" => {
                     arity(3, 3)?;
                     let delta = i32::try_from(int(2)?)
                         .map_err(|_| err("wheel delta is out of range".into()))?;
-                    RawInput::Wheel { x: num(0)?, y: num(1)?, delta }
+                    StageInput::Wheel { x: num(0)?, y: num(1)?, delta }
                 }
                 "keydown" | "keyup" => {
                     arity(1, 2)?;
                     let key_code = code(0)?;
                     let char_code = if args.len() == 2 { code(1)? } else { 0 };
                     if word == "keydown" {
-                        RawInput::KeyDown { key_code, char_code }
+                        StageInput::KeyDown { key_code, char_code }
                     } else {
-                        RawInput::KeyUp { key_code, char_code }
+                        StageInput::KeyUp { key_code, char_code }
                     }
                 }
                 other => {
@@ -154,7 +154,7 @@ impl InputScript {
 
     /// Appends a line; it must not go back in frame order (such a line is ignored and `false`
     /// returned), and frame 0 is refused the same way.
-    pub fn push(&mut self, frame: u64, input: RawInput) -> bool {
+    pub fn push(&mut self, frame: u64, input: StageInput) -> bool {
         if frame == 0 || self.lines.last().is_some_and(|l| l.frame > frame) {
             return false;
         }
@@ -168,7 +168,7 @@ impl InputScript {
     }
 
     /// The inputs for one frame.
-    pub fn inputs_for(&self, frame: u64) -> impl Iterator<Item = RawInput> + '_ {
+    pub fn inputs_for(&self, frame: u64) -> impl Iterator<Item = StageInput> + '_ {
         self.lines.iter().filter(move |l| l.frame == frame).map(|l| l.input)
     }
 
@@ -183,16 +183,16 @@ impl fmt::Display for InputScript {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         for l in &self.lines {
             match l.input {
-                RawInput::PointerMove { x, y } => writeln!(f, "{} move {x} {y}", l.frame)?,
-                RawInput::PointerDown { x, y } => writeln!(f, "{} down {x} {y}", l.frame)?,
-                RawInput::PointerUp { x, y } => writeln!(f, "{} up {x} {y}", l.frame)?,
-                RawInput::Wheel { x, y, delta } => {
+                StageInput::PointerMove { x, y } => writeln!(f, "{} move {x} {y}", l.frame)?,
+                StageInput::PointerDown { x, y } => writeln!(f, "{} down {x} {y}", l.frame)?,
+                StageInput::PointerUp { x, y } => writeln!(f, "{} up {x} {y}", l.frame)?,
+                StageInput::Wheel { x, y, delta } => {
                     writeln!(f, "{} wheel {x} {y} {delta}", l.frame)?
                 }
-                RawInput::KeyDown { key_code, char_code } => {
+                StageInput::KeyDown { key_code, char_code } => {
                     writeln!(f, "{} keydown {key_code} {char_code}", l.frame)?
                 }
-                RawInput::KeyUp { key_code, char_code } => {
+                StageInput::KeyUp { key_code, char_code } => {
                     writeln!(f, "{} keyup {key_code} {char_code}", l.frame)?
                 }
             }
@@ -226,9 +226,9 @@ mod tests {
         assert_eq!(s.lines().len(), 6);
         assert_eq!(
             s.lines()[2],
-            ScriptLine { frame: 4, input: RawInput::PointerUp { x: 220.5, y: 150.0 } }
+            ScriptLine { frame: 4, input: StageInput::PointerUp { x: 220.5, y: 150.0 } }
         );
-        assert_eq!(s.lines()[5].input, RawInput::KeyUp { key_code: 65, char_code: 0 });
+        assert_eq!(s.lines()[5].input, StageInput::KeyUp { key_code: 65, char_code: 0 });
         assert_eq!(s.last_frame(), 7);
         assert_eq!(InputScript::parse(&s.to_string()).unwrap(), s);
     }
@@ -257,9 +257,9 @@ mod tests {
     #[test]
     fn push_keeps_order() {
         let mut s = InputScript::default();
-        assert!(s.push(2, RawInput::PointerMove { x: 0.0, y: 0.0 }));
-        assert!(!s.push(1, RawInput::PointerMove { x: 0.0, y: 0.0 }));
-        assert!(!s.push(0, RawInput::PointerMove { x: 0.0, y: 0.0 }));
+        assert!(s.push(2, StageInput::PointerMove { x: 0.0, y: 0.0 }));
+        assert!(!s.push(1, StageInput::PointerMove { x: 0.0, y: 0.0 }));
+        assert!(!s.push(0, StageInput::PointerMove { x: 0.0, y: 0.0 }));
         assert_eq!(s.lines().len(), 1);
     }
 }

@@ -1,7 +1,7 @@
 //! Contours of the drawing model as tiny-skia paths.
 
 use kinetica_core::Point;
-use kinetica_core::graphics::{Contour, Segment};
+use kinetica_core::graphics::{Contour, PathSegment};
 use tiny_skia::{Path, PathBuilder};
 
 /// Builds one path from `contours`, mapping every point through `map`.
@@ -25,15 +25,15 @@ pub(crate) fn build(
         pb.move_to(x, y);
         for s in &c.segments {
             match *s {
-                Segment::Line { to } => {
+                PathSegment::Line { to } => {
                     let (x, y) = f(to);
                     pb.line_to(x, y);
                 }
-                Segment::Quad { ctrl, to } => {
+                PathSegment::Quad { ctrl, to } => {
                     let ((cx, cy), (x, y)) = (f(ctrl), f(to));
                     pb.quad_to(cx, cy, x, y);
                 }
-                Segment::Cubic { ctrl1, ctrl2, to } => {
+                PathSegment::Cubic { ctrl1, ctrl2, to } => {
                     let ((ax, ay), (bx, by), (x, y)) = (f(ctrl1), f(ctrl2), f(to));
                     pb.cubic_to(ax, ay, bx, by, x, y);
                 }

@@ -1,7 +1,7 @@
 //! Fill and stroke paths of the drawing model as triangle meshes, through lyon.
 
 use kinetica_core::Point;
-use kinetica_core::graphics::{CapsStyle, Contour, FillRule, JointStyle, Segment};
+use kinetica_core::graphics::{CapsStyle, Contour, FillRule, JointStyle, PathSegment};
 use lyon::math::point;
 use lyon::path::Path;
 use lyon::tessellation::{
@@ -64,13 +64,13 @@ fn build_path(contours: &[Contour], close_all: bool, map: &dyn Fn(Point) -> Poin
         b.begin(f(c.start)?);
         for s in &c.segments {
             match *s {
-                Segment::Line { to } => {
+                PathSegment::Line { to } => {
                     b.line_to(f(to)?);
                 }
-                Segment::Quad { ctrl, to } => {
+                PathSegment::Quad { ctrl, to } => {
                     b.quadratic_bezier_to(f(ctrl)?, f(to)?);
                 }
-                Segment::Cubic { ctrl1, ctrl2, to } => {
+                PathSegment::Cubic { ctrl1, ctrl2, to } => {
                     b.cubic_bezier_to(f(ctrl1)?, f(ctrl2)?, f(to)?);
                 }
             }
@@ -172,10 +172,12 @@ pub(crate) fn hairline(
         let mut mapped = Contour::new(map(c.start));
         for s in &c.segments {
             mapped.segments.push(match *s {
-                Segment::Line { to } => Segment::Line { to: map(to) },
-                Segment::Quad { ctrl, to } => Segment::Quad { ctrl: map(ctrl), to: map(to) },
-                Segment::Cubic { ctrl1, ctrl2, to } => {
-                    Segment::Cubic { ctrl1: map(ctrl1), ctrl2: map(ctrl2), to: map(to) }
+                PathSegment::Line { to } => PathSegment::Line { to: map(to) },
+                PathSegment::Quad { ctrl, to } => {
+                    PathSegment::Quad { ctrl: map(ctrl), to: map(to) }
+                }
+                PathSegment::Cubic { ctrl1, ctrl2, to } => {
+                    PathSegment::Cubic { ctrl1: map(ctrl1), ctrl2: map(ctrl2), to: map(to) }
                 }
             });
         }
@@ -215,11 +217,11 @@ fn hairline_points(c: &Contour) -> Vec<Point> {
     let mut out = vec![c.start];
     for (from, s) in c.segments_from() {
         let steps = match *s {
-            Segment::Line { to } => {
+            PathSegment::Line { to } => {
                 out.push(to);
                 continue;
             }
-            Segment::Quad { ctrl, .. } => {
+            PathSegment::Quad { ctrl, .. } => {
                 let cheap = |a: f64, b: f64| {
                     let (a, b) = (a.ceil() as u32, b.ceil() as u32);
                     if a > b { a + (b >> 1) } else { b + (a >> 1) }
@@ -231,7 +233,7 @@ fn hairline_points(c: &Contour) -> Vec<Point> {
                 );
                 1usize << ((33 - d.leading_zeros()) >> 1).min(5)
             }
-            Segment::Cubic { ctrl1, ctrl2, to } => {
+            PathSegment::Cubic { ctrl1, ctrl2, to } => {
                 let p13 = to * (1.0 / 3.0) + from * (2.0 / 3.0);
                 let p23 = from * (1.0 / 3.0) + to * (2.0 / 3.0);
                 let diff = [ctrl1 - p13, ctrl2 - p23]
@@ -280,7 +282,7 @@ mod tests {
     fn square(x: f64, y: f64, s: f64) -> Contour {
         let mut c = Contour::new(Point::new(x, y));
         for (px, py) in [(x + s, y), (x + s, y + s), (x, y + s), (x, y)] {
-            c.segments.push(Segment::Line { to: Point::new(px, py) });
+            c.segments.push(PathSegment::Line { to: Point::new(px, py) });
         }
         c
     }
@@ -311,7 +313,7 @@ mod tests {
     #[test]
     fn caps_add_area_to_open_strokes() {
         let mut c = Contour::new(Point::new(0.0, 0.0));
-        c.segments.push(Segment::Line { to: Point::new(100.0, 0.0) });
+        c.segments.push(PathSegment::Line { to: Point::new(100.0, 0.0) });
         let pen = |caps| Pen { width: 10.0, caps, joints: JointStyle::Round, miter_limit: 3.0 };
         let id = |p| p;
         let butt = area(&stroke(&[c.clone()], &pen(CapsStyle::None), 0.01, &id).unwrap());
@@ -326,7 +328,7 @@ mod tests {
     fn hairlines_are_one_pixel_along_the_minor_axis() {
         // A 45° line 10 px across: the band is 1 px tall, so its area is 10, not 10·√2.
         let mut c = Contour::new(Point::new(0.0, 0.0));
-        c.segments.push(Segment::Line { to: Point::new(10.0, 10.0) });
+        c.segments.push(PathSegment::Line { to: Point::new(10.0, 10.0) });
         let butt = hairline(&[c.clone()], CapsStyle::None, &|p| p).unwrap();
         assert!((area(&butt) - 10.0).abs() < 1e-4, "{}", area(&butt));
         // Square caps add ½ px along the line at each end.

@@ -24,7 +24,7 @@ use eframe::egui::{
 };
 use eframe::egui_wgpu::RenderState;
 use graph::{FrameTimes, Sample};
-use kinetica_core::stage::RawInput;
+use kinetica_core::stage::StageInput;
 use kinetica_demos::{self as demos, DemoEntry, Overlay, RunningDemo};
 use kinetica_render::CpuRenderer;
 use std::collections::VecDeque;
@@ -317,20 +317,20 @@ impl SandboxApp {
         Some(self.texture.as_ref().map(TextureHandle::id))
     }
 
-    fn queue(&mut self, input: RawInput) {
+    fn queue(&mut self, input: StageInput) {
         match input {
-            RawInput::KeyDown { key_code, .. } => {
+            StageInput::KeyDown { key_code, .. } => {
                 self.smoke.key_inputs += 1;
                 self.held_keys.insert(key_code);
             }
-            RawInput::KeyUp { key_code, .. } => {
+            StageInput::KeyUp { key_code, .. } => {
                 self.smoke.key_inputs += 1;
                 self.held_keys.remove(&key_code);
             }
-            RawInput::PointerMove { x, y }
-            | RawInput::PointerDown { x, y }
-            | RawInput::PointerUp { x, y }
-            | RawInput::Wheel { x, y, .. } => {
+            StageInput::PointerMove { x, y }
+            | StageInput::PointerDown { x, y }
+            | StageInput::PointerUp { x, y }
+            | StageInput::Wheel { x, y, .. } => {
                 self.smoke.pointer_inputs += 1;
                 self.smoke.pointer_last = (x, y);
             }
@@ -694,16 +694,16 @@ impl SandboxApp {
             match event {
                 Event::PointerMoved(p) if view.contains(p) || self.pointer_pressed => {
                     let (x, y) = view.to_stage(p);
-                    self.queue(RawInput::PointerMove { x, y });
+                    self.queue(StageInput::PointerMove { x, y });
                 }
                 Event::PointerButton { pos, button: PointerButton::Primary, pressed, .. } => {
                     let (x, y) = view.to_stage(pos);
                     if pressed && view.contains(pos) {
                         self.pointer_pressed = true;
-                        self.queue(RawInput::PointerDown { x, y });
+                        self.queue(StageInput::PointerDown { x, y });
                     } else if !pressed && self.pointer_pressed {
                         self.pointer_pressed = false;
-                        self.queue(RawInput::PointerUp { x, y });
+                        self.queue(StageInput::PointerUp { x, y });
                     }
                 }
                 Event::MouseWheel { delta, .. } if delta.y != 0.0 => {
@@ -714,7 +714,7 @@ impl SandboxApp {
                         // Flash counts wheel lines, positive away from the user.
                         let delta =
                             delta.y.signum() as i32 * (delta.y.abs().ceil() as i32).clamp(1, 3);
-                        self.queue(RawInput::Wheel { x, y, delta });
+                        self.queue(StageInput::Wheel { x, y, delta });
                     }
                 }
                 Event::Key { key, pressed, modifiers, .. } if focused => {
@@ -724,9 +724,9 @@ impl SandboxApp {
                     if let Some(key_code) = keys::key_code(key) {
                         let char_code = keys::char_code(key, modifiers);
                         self.queue(if pressed {
-                            RawInput::KeyDown { key_code, char_code }
+                            StageInput::KeyDown { key_code, char_code }
                         } else {
-                            RawInput::KeyUp { key_code, char_code }
+                            StageInput::KeyUp { key_code, char_code }
                         });
                     }
                 }
@@ -736,14 +736,14 @@ impl SandboxApp {
         if focused {
             for (key_code, down) in keys::modifier_changes(self.modifiers, modifiers) {
                 self.queue(if down {
-                    RawInput::KeyDown { key_code, char_code: 0 }
+                    StageInput::KeyDown { key_code, char_code: 0 }
                 } else {
-                    RawInput::KeyUp { key_code, char_code: 0 }
+                    StageInput::KeyUp { key_code, char_code: 0 }
                 });
             }
         } else {
             for key_code in std::mem::take(&mut self.held_keys) {
-                self.queue(RawInput::KeyUp { key_code, char_code: 0 });
+                self.queue(StageInput::KeyUp { key_code, char_code: 0 });
             }
         }
         self.modifiers = modifiers;
