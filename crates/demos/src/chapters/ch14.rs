@@ -369,7 +369,7 @@ impl Variant for TwoSegmentReachInline {
 
 /// MultiSegmentReach: `numSegments` = 6 `Segment(50, 10)`s; the last one is the base, its
 /// pivot at the stage centre, the others start at (0, 0) and snap into place on frame 1.
-/// Every frame each segment from the tip (segments[0], reaching for the mouse) to the base
+/// Every frame each segment from the tip (`segments[0]`, reaching for the mouse) to the base
 /// reaches for the point the previous one needs, then the chain is re-assembled outward from
 /// the base.
 #[derive(Debug)]
