@@ -3,13 +3,13 @@
 
 use kinetica::bitmap::{BitmapData, PerlinOptions};
 use kinetica::filters::{
-    BevelFilter, BitmapFilter, BitmapFilterType, BlurFilter, ConvolutionFilter,
+    BevelFilter, BitmapFilter, BitmapFilterType, BlurFilter, ColorMatrixFilter, ConvolutionFilter,
     DisplacementMapFilter, DisplacementMapMode, DropShadowFilter, FilterStop, GlowFilter,
-    GradientBevelFilter, GradientGlowFilter, IDENTITY_COLOR_MATRIX, channel, stops_from_arrays,
+    GradientBevelFilter, GradientGlowFilter, channel, stops_from_arrays,
 };
 use kinetica::graphics::{
-    BitmapId, CapsStyle, FillRule, GradientOptions, GradientType, GraphicsPathCommand,
-    InterpolationMethod, JointStyle, LineScaleMode, LineStyle, SpreadMethod,
+    CapsStyle, FillRule, GradientOptions, GradientType, GraphicsPathCommand, InterpolationMethod,
+    JointStyle, LineScaleMode, LineStyle, SpreadMethod,
 };
 use kinetica::render::Tolerance;
 use kinetica::stage::StageQuality;
@@ -547,7 +547,7 @@ pub fn bitmaps() -> Stage {
     let key = st.bitmaps_mut().insert(checker());
     let s = sprite(&mut st, 190.0, 70.0);
     let g = gfx(&mut st, s);
-    g.begin_bitmap_fill(BitmapId(key), Some(Matrix::scaling(2.0, 2.0)), true, false);
+    g.begin_bitmap_fill(key, Some(Matrix::scaling(2.0, 2.0)), true, false);
     g.draw_circle(0.0, 0.0, 55.0);
     g.end_fill();
     st
@@ -805,7 +805,7 @@ fn bars(g: &mut Graphics) {
     }
 }
 
-/// ColorMatrixFilter: identity; luminance greyscale; the negative (T82's 0x336699 →
+/// ColorMatrixFilter: identity; luminance greyscale; the negative (chapter 4's 0x336699 →
 /// 0xCC9966 as the last bar).
 pub fn filter_color_matrix() -> Stage {
     let (r, g, b) = (0.299, 0.587, 0.114);
@@ -818,9 +818,9 @@ pub fn filter_color_matrix() -> Stage {
         320.0,
         100.0,
         vec![
-            vec![BitmapFilter::ColorMatrix(IDENTITY_COLOR_MATRIX)],
-            vec![BitmapFilter::ColorMatrix(grey)],
-            vec![BitmapFilter::ColorMatrix(neg)],
+            vec![ColorMatrixFilter::default().into()],
+            vec![ColorMatrixFilter::new(grey).into()],
+            vec![ColorMatrixFilter::new(neg).into()],
         ],
         bars,
     )
@@ -875,14 +875,11 @@ pub fn filter_displacement_map() -> Stage {
         wave.fill_rect(kinetica::Rectangle::new(0.0, y as f64, 80.0, 1.0), v << 16);
     }
     let mut noise = BitmapData::new(80, 80, false, 0).expect("valid");
-    noise.perlin_noise(&PerlinOptions {
-        base_x: 30.0,
-        base_y: 30.0,
-        num_octaves: 2,
-        random_seed: 5,
-        channel_options: channel::RED | channel::GREEN,
-        ..PerlinOptions::default()
-    });
+    noise.perlin_noise(
+        &PerlinOptions::new(30.0, 30.0, 2)
+            .with_seed(5)
+            .with_channels(channel::RED | channel::GREEN),
+    );
     let at = Point::new(-40.0, -40.0);
     let m = |map: &BitmapData, sx, sy, mode| {
         BitmapFilter::DisplacementMap(DisplacementMapFilter {
@@ -1151,13 +1148,7 @@ pub fn bitmap_data_ops() -> Stage {
     use kinetica::render::{apply_filter, draw_into};
     let mut st = stage(640.0, 120.0);
     let mut perlin = BitmapData::new(100, 100, false, 0).expect("valid");
-    perlin.perlin_noise(&PerlinOptions {
-        base_x: 40.0,
-        base_y: 40.0,
-        num_octaves: 3,
-        random_seed: 7,
-        ..PerlinOptions::default()
-    });
+    perlin.perlin_noise(&PerlinOptions::new(40.0, 40.0, 3).with_seed(7));
     let mut grey = BitmapData::new(100, 100, false, 0).expect("valid");
     grey.noise(3, 0, 255, channel::RED | channel::GREEN | channel::BLUE, true);
     let mut thr = BitmapData::new(100, 100, false, 0).expect("valid");

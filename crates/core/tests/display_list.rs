@@ -1,7 +1,9 @@
-//! The display list against the book's facts (spec ch01-04 §5.3, ch09-12 §5.6) and Flash's
+//! The display list against the book's facts (chapters 2 and 9) and Flash's
 //! container errors.
 
-use kinetica_core::display::{DisplayError, DisplayList, ObjectId, ObjectKind, PixelSnap};
+use kinetica_core::display::{
+    BitmapId, DisplayError, DisplayList, ObjectId, ObjectKind, PixelSnap,
+};
 use kinetica_core::geom::{Matrix, Point, Rectangle};
 
 fn list() -> DisplayList {
@@ -119,7 +121,7 @@ fn local_global_round_trip_through_nested_transforms() {
 
 #[test]
 fn ch10_book_rotation_equals_local_to_global() {
-    // ch09-12 §1.3: the book's forward coordinate rotation plus the line's (x, y) is
+    // the book's forward coordinate rotation plus the line's (x, y) is
     // localToGlobal for an unscaled line under an identity parent.
     let mut l = list();
     let root = l.root();
@@ -243,7 +245,7 @@ fn width_and_height_setters_rescale() {
 
 #[test]
 fn transform_matrix_assignment() {
-    // ch13-19 §5.8: after transform.matrix = (cos a, sin a, −sin a, cos a, 275, 200).
+    // after transform.matrix = (cos a, sin a, −sin a, cos a, 275, 200).
     let mut l = list();
     let s = l.create_sprite();
     let a = 200f64.to_radians();
@@ -256,7 +258,7 @@ fn transform_matrix_assignment() {
 
 #[test]
 fn twips_are_per_stage_and_switchable() {
-    // ch05-08 §5.6, twips mode: easing 0.5 toward 100 stalls at 99.95 from the 11th step.
+    // twips mode: easing 0.5 toward 100 stalls at 99.95 from the 11th step.
     let mut l = DisplayList::new();
     let s = l.create_sprite();
     let mut trace = Vec::new();
@@ -536,7 +538,7 @@ fn bitmaps_are_boxes_and_not_containers() {
     use kinetica_core::display::BitmapRef;
     let mut l = list();
     let root = l.root();
-    let bm = l.create_bitmap(BitmapRef::new(7, 40, 30));
+    let bm = l.create_bitmap(BitmapRef::new(BitmapId(7), 40, 30));
     l.add_child(root, bm).unwrap();
     l.get_mut(bm).unwrap().set_position(10.0, 20.0);
     assert_eq!(l.get_bounds(bm, root).unwrap(), Rectangle::new(10.0, 20.0, 40.0, 30.0));
@@ -546,7 +548,7 @@ fn bitmaps_are_boxes_and_not_containers() {
     assert_eq!(l.add_child(bm, s), Err(DisplayError::NotAContainer));
     // Not interactive: a click on it goes to its container (here the stage).
     assert_eq!(l.mouse_target(Point::new(20.0, 30.0)), root);
-    assert_eq!(l.get(bm).unwrap().bitmap().map(|b| b.key), Some(7));
+    assert_eq!(l.get(bm).unwrap().bitmap().map(|b| b.id), Some(BitmapId(7)));
 }
 
 mod properties {

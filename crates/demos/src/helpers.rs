@@ -54,7 +54,7 @@ impl Ball {
     /// `StaleId`.
     pub fn pos<S>(&self, stage: &Stage<S>) -> Result<Point, DisplayError> {
         let o = stage.get(self.id)?;
-        Ok(Point::new(o.x(), o.y()))
+        Ok(o.position())
     }
 
     /// Moves the sprite to `p`.
@@ -106,7 +106,7 @@ pub fn sprite<S>(
 }
 
 /// The book's `Arrow` (chapter 3): a yellow arrow with a 1 px black outline pointing along
-/// +x, bounds [−50, 50]², area 5000 px² (T71). Returns the sprite, on the stage root.
+/// +x, bounds [−50, 50]², area 5000 px² (chapter 3). Returns the sprite, on the stage root.
 ///
 /// # Errors
 /// None in practice.

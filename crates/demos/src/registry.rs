@@ -50,12 +50,12 @@
 //!
 //! # The contract
 //!
-//! - [`catalog`] lists every demo in book order; [`find`] looks one up by its id (exactly the
-//!   id in `spec/demos.md`); [`closest_ids`] suggests ids for a typo.
+//! - [`catalog`] lists every demo in book order; [`find`] looks one up by its id (the chapter
+//!   and the book's class name, `ch05-ship-sim`); [`closest_ids`] suggests ids for a typo.
 //! - [`DemoEntry::create`] starts a demo with a seed: the stage is built with the demo's size,
 //!   background and frame rate, its RNG seeded, the virtual mouse at the stage centre (see
 //!   below), and the demo constructed with its parameter values. Positions are exact
-//!   (`PixelSnap::Exact`), not twips, so the spec's numbers hold exactly. Nothing has
+//!   (`PixelSnap::Exact`), not twips, so the book's f64 numbers hold exactly. Nothing has
 //!   advanced yet: `frame() == 0` is the initial state.
 //! - **The starting mouse.** Every demo starts with the virtual mouse at the stage centre,
 //!   as if the reader's pointer rested over the middle of the stage. Flash reports (0, 0)
@@ -75,7 +75,10 @@
 //!   current parameter values. Same seed, same parameters, same input: same pixels.
 //! - [`take_trace`](RunningDemo::take_trace) drains the lines the demo `trace`d (Flash's
 //!   number formatting, see [`kinetica_core::trace`](mod@kinetica_core::trace)), and
-//!   [`take_errors`](RunningDemo::take_errors) the errors its listeners returned.
+//!   [`take_errors`](RunningDemo::take_errors) the errors its listeners returned (at most
+//!   [`MAX_STORED_LISTENER_ERRORS`](kinetica_core::stage::MAX_STORED_LISTENER_ERRORS),
+//!   oldest dropped); a host that wants each one as it happens installs
+//!   [`on_listener_error`](RunningDemo::on_listener_error), which survives a reset.
 //! - [`overlays`](RunningDemo::overlays) gives optional debug shapes the demo knows about
 //!   (velocity vectors, the line a ball bounces on); bounds boxes the sandbox computes itself
 //!   from the render list.
@@ -95,9 +98,23 @@ use kinetica_core::display::PixelSnap;
 use kinetica_core::events::Event;
 use kinetica_core::geom::Point;
 use kinetica_core::sound::{SoundLibrary, SoundPlay};
-use kinetica_core::stage::{InputScript, ListenerResult, RawInput, attach};
+use kinetica_core::stage::{
+    InputScript, ListenerErrorHook, ListenerFailure, ListenerResult, StageInput, attach,
+};
 use kinetica_core::{RenderList, Stage};
+use std::cell::RefCell;
 use std::fmt;
+use std::rc::Rc;
+
+/// A host's listener-error hook, shared so a reset's new stage calls the same one.
+#[derive(Clone)]
+struct SharedErrorHook(Rc<RefCell<ListenerErrorHook>>);
+
+impl fmt::Debug for SharedErrorHook {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("SharedErrorHook")
+    }
+}
 
 /// Which input devices a demo reads, for the sandbox's hints and focus handling.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -134,7 +151,7 @@ impl fmt::Display for InputKind {
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[non_exhaustive]
 pub struct DemoInfo {
-    /// The id from `spec/demos.md`, e.g. `ch05-ship-sim`.
+    /// The demo's id: chapter and book class name, e.g. `ch05-ship-sim`.
     pub id: &'static str,
     /// The book's class name, e.g. `ShipSim`.
     pub name: &'static str,
@@ -366,7 +383,7 @@ pub trait RunningDemo {
     /// player should step at this rate.
     fn frame_rate(&self) -> f64;
     /// Queues one raw input (stage pixels) for the next frame.
-    fn queue_input(&mut self, input: RawInput);
+    fn queue_input(&mut self, input: StageInput);
     /// Replays `script` up to and including frame `last_frame` (see
     /// [`Stage::run_script`]); frames count from the start of the demo.
     fn run_script(&mut self, script: &InputScript, last_frame: u64);
@@ -395,6 +412,11 @@ pub trait RunningDemo {
     fn take_trace(&mut self) -> Vec<String>;
     /// Messages of listener errors since the last call (a demo bug, shown in the console).
     fn take_errors(&mut self) -> Vec<String>;
+    /// Installs `hook`, called with each listener error (frame, event, message) the moment
+    /// a listener returns it; it replaces an earlier hook and survives
+    /// [`reset`](Self::reset). The errors are still stored for
+    /// [`take_errors`](Self::take_errors). See [`Stage::on_listener_error`].
+    fn on_listener_error(&mut self, hook: ListenerErrorHook);
     /// Debug shapes for the current frame (may be empty).
     fn overlays(&self) -> Vec<Overlay>;
     /// Takes the sounds played since the last call (`Sound.play()`), with their times.
@@ -404,27 +426,27 @@ pub trait RunningDemo {
 
     /// Queues a pointer move.
     fn pointer_move(&mut self, x: f64, y: f64) {
-        self.queue_input(RawInput::PointerMove { x, y });
+        self.queue_input(StageInput::PointerMove { x, y });
     }
     /// Queues a button press.
     fn pointer_down(&mut self, x: f64, y: f64) {
-        self.queue_input(RawInput::PointerDown { x, y });
+        self.queue_input(StageInput::PointerDown { x, y });
     }
     /// Queues a button release.
     fn pointer_up(&mut self, x: f64, y: f64) {
-        self.queue_input(RawInput::PointerUp { x, y });
+        self.queue_input(StageInput::PointerUp { x, y });
     }
     /// Queues a wheel turn of `delta` lines.
     fn wheel(&mut self, x: f64, y: f64, delta: i32) {
-        self.queue_input(RawInput::Wheel { x, y, delta });
+        self.queue_input(StageInput::Wheel { x, y, delta });
     }
     /// Queues a key press (Flash key code, char code or 0).
     fn key_down(&mut self, key_code: u32, char_code: u32) {
-        self.queue_input(RawInput::KeyDown { key_code, char_code });
+        self.queue_input(StageInput::KeyDown { key_code, char_code });
     }
     /// Queues a key release.
     fn key_up(&mut self, key_code: u32, char_code: u32) {
-        self.queue_input(RawInput::KeyUp { key_code, char_code });
+        self.queue_input(StageInput::KeyUp { key_code, char_code });
     }
 }
 
@@ -518,6 +540,7 @@ pub struct Run<D: BookDemo> {
     defaults: D::Params,
     values: D::Params,
     seed: u64,
+    error_hook: Option<SharedErrorHook>,
 }
 
 /// Starts demo type `D` as the registry does (stage size, background, frame rate, exact
@@ -550,11 +573,23 @@ impl<D: BookDemo> Run<D> {
         // Frame rates come from static catalog entries; a bad one keeps 30 fps.
         let _ = stage.set_frame_rate(info.frame_rate);
         stage.set_seed(seed);
-        stage.set_mouse_position(Point::new(info.width / 2.0, info.height / 2.0));
+        stage.display_mut().set_mouse_position(Point::new(info.width / 2.0, info.height / 2.0));
         let demo = D::new(&mut stage, values)
             .map_err(|e| DemoError::Init { demo: info.id, message: e.to_string() })?;
         attach(&mut stage, D::enter_frame, D::on_event);
-        Ok(Run { demo, stage, info, defaults, values, seed })
+        Ok(Run { demo, stage, info, defaults, values, seed, error_hook: None })
+    }
+
+    /// Installs a listener-error hook on this run's stage; see
+    /// [`RunningDemo::on_listener_error`].
+    pub fn on_listener_error(&mut self, hook: impl FnMut(&ListenerFailure) + 'static) {
+        self.share_error_hook(SharedErrorHook(Rc::new(RefCell::new(Box::new(hook)))));
+    }
+
+    fn share_error_hook(&mut self, hook: SharedErrorHook) {
+        let called = Rc::clone(&hook.0);
+        self.stage.on_listener_error(move |e| (called.borrow_mut())(e));
+        self.error_hook = Some(hook);
     }
 
     /// One frame.
@@ -621,7 +656,7 @@ impl<D: BookDemo> RunningDemo for Run<D> {
     fn frame_rate(&self) -> f64 {
         self.stage.frame_rate()
     }
-    fn queue_input(&mut self, input: RawInput) {
+    fn queue_input(&mut self, input: StageInput) {
         self.stage.queue_input(input);
     }
     fn run_script(&mut self, script: &InputScript, last_frame: u64) {
@@ -653,7 +688,11 @@ impl<D: BookDemo> RunningDemo for Run<D> {
         Some((<D::Params as Params>::LIST[i].get)(&self.defaults))
     }
     fn reset(&mut self, seed: u64) -> Result<(), DemoError> {
+        let hook = self.error_hook.clone();
         *self = Run::build(self.info, self.defaults, self.values, seed)?;
+        if let Some(hook) = hook {
+            self.share_error_hook(hook);
+        }
         Ok(())
     }
     fn seed(&self) -> u64 {
@@ -664,6 +703,9 @@ impl<D: BookDemo> RunningDemo for Run<D> {
     }
     fn take_errors(&mut self) -> Vec<String> {
         self.stage.take_listener_errors().into_iter().map(|e| e.message).collect()
+    }
+    fn on_listener_error(&mut self, hook: ListenerErrorHook) {
+        self.share_error_hook(SharedErrorHook(Rc::new(RefCell::new(hook))));
     }
     fn overlays(&self) -> Vec<Overlay> {
         self.demo.overlays(&self.stage)

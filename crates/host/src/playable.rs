@@ -3,7 +3,7 @@
 
 use kinetica_core::render_list::RenderList;
 use kinetica_core::sound::{SoundLibrary, SoundPlay};
-use kinetica_core::stage::{Demo, ListenerFailure, Player, RawInput, Stage};
+use kinetica_core::stage::{Demo, ListenerFailure, Player, Stage, StageInput};
 
 /// Something a [`StageView`](crate::StageView) or [`run`](crate::run) can play.
 ///
@@ -23,7 +23,7 @@ pub trait Playable {
     /// The visible tree in paint order, for the renderer.
     fn render_list(&self) -> RenderList<'_>;
     /// Queues one input (in stage pixels) for the next frame.
-    fn queue_input(&mut self, input: RawInput);
+    fn queue_input(&mut self, input: StageInput);
     /// Advances one frame, calling `on_update` with each redraw a listener asked for within
     /// it (`updateAfterEvent`), so the host can show them before the frame's own picture.
     fn advance_frame_with(&mut self, on_update: &mut dyn FnMut(RenderList<'_>));
@@ -77,7 +77,7 @@ macro_rules! playable_stage {
         fn render_list(&self) -> RenderList<'_> {
             self.$stage.render_list()
         }
-        fn queue_input(&mut self, input: RawInput) {
+        fn queue_input(&mut self, input: StageInput) {
             self.$stage.queue_input(input);
         }
         fn advance_frame_with(&mut self, on_update: &mut dyn FnMut(RenderList<'_>)) {

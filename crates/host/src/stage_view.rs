@@ -18,7 +18,7 @@ use eframe::egui::{
 };
 use eframe::egui_wgpu::RenderState;
 use kinetica_core::render_list::RenderList;
-use kinetica_core::stage::RawInput;
+use kinetica_core::stage::StageInput;
 use kinetica_render::CpuRenderer;
 use std::collections::{BTreeSet, VecDeque};
 use std::time::{Duration, Instant};
@@ -41,7 +41,7 @@ pub struct StageResponse {
     /// Milliseconds spent drawing the stage (0 when the picture was unchanged).
     pub render_ms: f64,
     /// The inputs sent to the stage during this UI frame, in stage pixels.
-    pub inputs: Vec<RawInput>,
+    pub inputs: Vec<StageInput>,
     /// The errors, trace and sound news of the frames advanced.
     pub output: FrameOutput,
 }
@@ -450,22 +450,22 @@ impl StageView {
         });
     }
 
-    fn feed_input(&mut self, ui: &egui::Ui, fit: &Fit, focused: bool, out: &mut Vec<RawInput>) {
+    fn feed_input(&mut self, ui: &egui::Ui, fit: &Fit, focused: bool, out: &mut Vec<StageInput>) {
         let (events, modifiers) = ui.input(|i| (i.events.clone(), i.modifiers));
         for event in events {
             match event {
                 Event::PointerMoved(p) if fit.contains(p) || self.pointer_pressed => {
                     let (x, y) = fit.to_stage(p);
-                    out.push(RawInput::PointerMove { x, y });
+                    out.push(StageInput::PointerMove { x, y });
                 }
                 Event::PointerButton { pos, button: PointerButton::Primary, pressed, .. } => {
                     let (x, y) = fit.to_stage(pos);
                     if pressed && fit.contains(pos) {
                         self.pointer_pressed = true;
-                        out.push(RawInput::PointerDown { x, y });
+                        out.push(StageInput::PointerDown { x, y });
                     } else if !pressed && self.pointer_pressed {
                         self.pointer_pressed = false;
-                        out.push(RawInput::PointerUp { x, y });
+                        out.push(StageInput::PointerUp { x, y });
                     }
                 }
                 Event::MouseWheel { delta, .. } if delta.y != 0.0 => {
@@ -476,7 +476,7 @@ impl StageView {
                         // Flash counts wheel lines, positive away from the user.
                         let delta =
                             delta.y.signum() as i32 * (delta.y.abs().ceil() as i32).clamp(1, 3);
-                        out.push(RawInput::Wheel { x, y, delta });
+                        out.push(StageInput::Wheel { x, y, delta });
                     }
                 }
                 Event::Key { key, pressed, modifiers, .. } if focused => {
@@ -487,10 +487,10 @@ impl StageView {
                         let char_code = keys::char_code(key, modifiers);
                         if pressed {
                             self.held_keys.insert(key_code);
-                            out.push(RawInput::KeyDown { key_code, char_code });
+                            out.push(StageInput::KeyDown { key_code, char_code });
                         } else {
                             self.held_keys.remove(&key_code);
-                            out.push(RawInput::KeyUp { key_code, char_code });
+                            out.push(StageInput::KeyUp { key_code, char_code });
                         }
                     }
                 }
@@ -500,14 +500,14 @@ impl StageView {
         if focused {
             for (key_code, down) in keys::modifier_changes(self.modifiers, modifiers) {
                 out.push(if down {
-                    RawInput::KeyDown { key_code, char_code: 0 }
+                    StageInput::KeyDown { key_code, char_code: 0 }
                 } else {
-                    RawInput::KeyUp { key_code, char_code: 0 }
+                    StageInput::KeyUp { key_code, char_code: 0 }
                 });
             }
         } else {
             for key_code in std::mem::take(&mut self.held_keys) {
-                out.push(RawInput::KeyUp { key_code, char_code: 0 });
+                out.push(StageInput::KeyUp { key_code, char_code: 0 });
             }
         }
         self.modifiers = modifiers;

@@ -45,7 +45,7 @@ fn frame_sized(
     events: Vec<Event>,
     size: egui::Vec2,
 ) -> (StageResponse, Vec<egui::TextureId>) {
-    let input = egui::RawInput {
+    let input = egui::StageInput {
         screen_rect: Some(Rect::from_min_size(Pos2::ZERO, size)),
         events,
         focused: true,
@@ -84,7 +84,7 @@ fn the_stage_fits_and_maps_the_pointer_to_stage_pixels() {
         modifiers: Default::default(),
     };
     let (shown, _) = frame(&ctx, &mut view, &mut game, 0.0, vec![Event::PointerMoved(p), press]);
-    use kinetica_core::stage::RawInput::{PointerDown, PointerMove};
+    use kinetica_core::stage::StageInput::{PointerDown, PointerMove};
     assert_eq!(
         shown.inputs,
         [PointerMove { x: 137.5, y: 100.0 }, PointerDown { x: 137.5, y: 100.0 }]
@@ -97,7 +97,7 @@ fn the_stage_fits_and_maps_the_pointer_to_stage_pixels() {
         modifiers: Default::default(),
     };
     let (shown, _) = frame(&ctx, &mut view, &mut game, 0.0, vec![release]);
-    assert_eq!(shown.inputs, [kinetica_core::stage::RawInput::PointerUp { x: 137.5, y: 100.0 }]);
+    assert_eq!(shown.inputs, [kinetica_core::stage::StageInput::PointerUp { x: 137.5, y: 100.0 }]);
     assert!(ctx.memory(|m| m.has_focus(view.id())), "a click on the stage takes the keyboard");
 }
 

@@ -1,6 +1,7 @@
 //! One node of the display list: its kind, content and Flash's per-object properties.
 
 use super::{Graphics, ObjectId};
+use crate::bitmap::BitmapId;
 use crate::filters::BitmapFilter;
 use crate::geom::{ColorTransform, Matrix, Point};
 use crate::text::TextField;
@@ -79,8 +80,8 @@ pub enum PixelSnapping {
 /// need) and Flash's drawing flags.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct BitmapRef {
-    /// Key of the BitmapData in the library.
-    pub key: u64,
+    /// The BitmapData shown, in the stage's [`BitmapLibrary`](crate::bitmap::BitmapLibrary).
+    pub id: BitmapId,
     /// Width in pixels.
     pub width: u32,
     /// Height in pixels.
@@ -93,8 +94,8 @@ pub struct BitmapRef {
 
 impl BitmapRef {
     /// A reference with Flash's defaults: no smoothing, automatic snapping.
-    pub fn new(key: u64, width: u32, height: u32) -> Self {
-        BitmapRef { key, width, height, smoothing: false, pixel_snapping: PixelSnapping::Auto }
+    pub fn new(id: BitmapId, width: u32, height: u32) -> Self {
+        BitmapRef { id, width, height, smoothing: false, pixel_snapping: PixelSnapping::Auto }
     }
 }
 
@@ -266,6 +267,10 @@ impl DisplayObject {
         if y.is_finite() && self.kind != ObjectKind::Stage {
             self.y = self.snap.apply(y);
         }
+    }
+    /// `x` and `y` together: where the object sits in its parent's space.
+    pub fn position(&self) -> Point {
+        Point::new(self.x, self.y)
     }
     /// Sets both coordinates; see [`set_x`](Self::set_x).
     pub fn set_position(&mut self, x: f64, y: f64) {
@@ -464,7 +469,7 @@ mod tests {
     #[test]
     fn twips_truncate_like_flash() {
         let s = PixelSnap::Twips;
-        // ch05-08 §5.6: 93.75 + (100 − 93.75)·0.5 = 96.875 → 1937 twips → 96.85000000000001.
+        // 93.75 + (100 − 93.75)·0.5 = 96.875 → 1937 twips → 96.85000000000001.
         assert_eq!(s.apply(96.875), 96.85000000000001);
         assert_eq!(s.apply(99.975), 99.95);
         assert_eq!(s.apply(203.14159), 203.10000000000002);

@@ -1,6 +1,7 @@
 //! Paint and line styles: what `line_style`, `begin_fill` and their gradient and bitmap
 //! variants record, already normalised the way Flash normalises its arguments.
 
+use crate::bitmap::BitmapId;
 use crate::geom::Matrix;
 
 /// Widest stroke Flash accepts; thicker requests are clamped to it.
@@ -145,30 +146,35 @@ impl LineStyle {
     }
 
     /// With pixel hinting on or off.
+    #[must_use]
     pub fn with_pixel_hinting(mut self, pixel_hinting: bool) -> Self {
         self.pixel_hinting = pixel_hinting;
         self
     }
 
     /// With another scale mode.
+    #[must_use]
     pub fn with_scale_mode(mut self, scale_mode: LineScaleMode) -> Self {
         self.scale_mode = scale_mode;
         self
     }
 
     /// With other end caps.
+    #[must_use]
     pub fn with_caps(mut self, caps: CapsStyle) -> Self {
         self.caps = caps;
         self
     }
 
     /// With other joins.
+    #[must_use]
     pub fn with_joints(mut self, joints: JointStyle) -> Self {
         self.joints = joints;
         self
     }
 
     /// With another miter limit, clamped to 1..=255; NaN keeps Flash's default of 3.
+    #[must_use]
     pub fn with_miter_limit(mut self, miter_limit: f64) -> Self {
         self.miter_limit = if miter_limit.is_nan() { 3.0 } else { miter_limit.clamp(1.0, 255.0) };
         self
@@ -214,6 +220,7 @@ pub struct GradientStop {
 /// The optional tail of `begin_gradient_fill` and `line_gradient_style`, with Flash's
 /// defaults.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct GradientOptions {
     /// Maps Flash's gradient square (−819.2..819.2 on both axes) into local space; build one
     /// with [`Matrix::gradient_box`]. Defaults to the identity.
@@ -239,8 +246,28 @@ impl Default for GradientOptions {
 
 impl GradientOptions {
     /// Defaults with the given matrix: the common five-argument `beginGradientFill` call.
+    #[must_use]
     pub fn with_matrix(matrix: Matrix) -> Self {
         GradientOptions { matrix, ..GradientOptions::default() }
+    }
+    /// These options with `spread` (Flash's `spreadMethod`).
+    #[must_use]
+    pub fn with_spread(mut self, spread: SpreadMethod) -> Self {
+        self.spread = spread;
+        self
+    }
+    /// These options with `interpolation` (Flash's `interpolationMethod`).
+    #[must_use]
+    pub fn with_interpolation(mut self, interpolation: InterpolationMethod) -> Self {
+        self.interpolation = interpolation;
+        self
+    }
+    /// These options with `focal_point_ratio` (radial gradients; −1 to 1, clamped when the
+    /// gradient is built).
+    #[must_use]
+    pub fn with_focal_point_ratio(mut self, ratio: f64) -> Self {
+        self.focal_point_ratio = ratio;
+        self
     }
 }
 
@@ -304,11 +331,6 @@ impl Gradient {
     }
 }
 
-/// An opaque handle to a bitmap owned elsewhere (the bitmap store arrives later); the
-/// drawing API only records which one a fill uses.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub struct BitmapId(pub u64);
-
 /// A bitmap fill, as `begin_bitmap_fill` records it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BitmapFill {
@@ -352,7 +374,7 @@ mod tests {
 
     #[test]
     fn line_style_defaults_match_flash() {
-        // T58: lineStyle(1) is 1 px, black, opaque.
+        // Chapter 4: lineStyle(1) is 1 px, black, opaque.
         let s = LineStyle::new(1.0, 0, 1.0);
         assert_eq!((s.thickness, s.color, s.alpha), (1.0, 0, 1.0));
         assert!(!s.pixel_hinting);
@@ -364,7 +386,7 @@ mod tests {
 
     #[test]
     fn thickness_rounds_and_clamps() {
-        // T59: zero or negative is a hairline.
+        // Chapter 4: zero or negative is a hairline.
         assert!(LineStyle::new(0.0, 0, 1.0).is_hairline());
         assert!(LineStyle::new(-3.0, 0, 1.0).is_hairline());
         assert!(LineStyle::new(0.4, 0, 1.0).is_hairline());
@@ -418,7 +440,7 @@ mod tests {
 
     #[test]
     fn gradient_mismatched_arrays_give_nothing() {
-        // T77: three colours, two alphas.
+        // Chapter 4: three colours, two alphas.
         let o = GradientOptions::default();
         assert!(
             Gradient::new(GradientType::Linear, &[1, 2, 3], &[1.0, 1.0], &[0.0, 128.0, 255.0], &o)

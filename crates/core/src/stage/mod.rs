@@ -60,7 +60,8 @@
 //!   the listener that caused them returns (or at the next dispatch or frame when the change
 //!   was made outside any listener), in the order the changes happened.
 //! - An `Err` returned by a listener does not stop the player, as Flash's uncaught errors do
-//!   not: it is recorded in [`listener_errors`](Stage::listener_errors).
+//!   not: it is stored for [`take_listener_errors`](Stage::take_listener_errors) and handed to
+//!   the host's [`on_listener_error`](Stage::on_listener_error) hook as it happens.
 
 mod demo;
 mod fast_hash;
@@ -70,20 +71,47 @@ mod script;
 mod timer;
 
 pub use demo::{Demo, EventHook, FrameHook, Player, attach};
-pub use input::RawInput;
+pub use input::StageInput;
 pub use rng::Pcg32;
 pub use script::{InputScript, ScriptError, ScriptLine};
 pub use timer::{Timer, TimerId};
 
 use crate::bitmap::{BitmapData, BitmapLibrary};
-use crate::display::{BitmapRef, DisplayError, DisplayList, ObjectId, PixelSnap};
+use crate::display::{
+    BitmapRef, DisplayError, DisplayList, DisplayObject, ObjectId, ObjectKind, PixelSnap,
+};
 use crate::events::{Dispatcher, Event, EventPhase, EventType};
+use crate::geom::{Matrix, Point, Rectangle};
 use fast_hash::FastMap;
 use input::InputState;
 use slotmap::SlotMap;
 use std::collections::VecDeque;
 use std::fmt;
-use std::ops::{Deref, DerefMut};
+use std::ops::RangeBounds;
+
+/// Generates the stage's one-line forwards to its display list: each keeps its own doc line
+/// and links the `DisplayList` method, whose doc has the details and errors.
+macro_rules! forward_to_display {
+    () => {};
+    ($(#[doc = $doc:expr])* fn $name:ident(&self $(, $arg:ident: $ty:ty)* $(,)?) -> $ret:ty; $($rest:tt)*) => {
+        $(#[doc = $doc])*
+        #[doc = ""]
+        #[doc = concat!("Forwards to [`DisplayList::", stringify!($name), "`], which has the details and errors.")]
+        pub fn $name(&self $(, $arg: $ty)*) -> $ret {
+            self.display.$name($($arg),*)
+        }
+        forward_to_display!($($rest)*);
+    };
+    ($(#[doc = $doc:expr])* fn $name:ident(&mut self $(, $arg:ident: $ty:ty)* $(,)?) -> $ret:ty; $($rest:tt)*) => {
+        $(#[doc = $doc])*
+        #[doc = ""]
+        #[doc = concat!("Forwards to [`DisplayList::", stringify!($name), "`], which has the details and errors.")]
+        pub fn $name(&mut self $(, $arg: $ty)*) -> $ret {
+            self.display.$name($($arg),*)
+        }
+        forward_to_display!($($rest)*);
+    };
+}
 
 /// What a listener returns: `Ok(())`, or any error, which is recorded and does not stop the
 /// player.
@@ -98,6 +126,7 @@ slotmap::new_key_type! {
 
 /// Why a stage operation failed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum StageError {
     /// A display-list error (stale id, not a child, …).
     Display(DisplayError),
@@ -157,7 +186,12 @@ pub enum StageQuality {
     Best,
 }
 
-/// A listener's `Err`, as recorded by the stage.
+/// How many listener errors a stage keeps for [`Stage::take_listener_errors`]; past it the
+/// oldest are dropped, so a listener that fails every frame cannot grow memory without end.
+pub const MAX_STORED_LISTENER_ERRORS: usize = 100;
+
+/// A listener's `Err`, as recorded by the stage. `Display` writes
+/// `frame 12, enterFrame: <message>`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ListenerFailure {
     /// Frame number when it happened (0 before the first frame).
@@ -167,6 +201,15 @@ pub struct ListenerFailure {
     /// The error's message.
     pub message: String,
 }
+
+impl fmt::Display for ListenerFailure {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "frame {}, {}: {}", self.frame, self.event.as_str(), self.message)
+    }
+}
+
+/// A host's hook for listener errors, boxed; see [`Stage::on_listener_error`].
+pub type ListenerErrorHook = Box<dyn FnMut(&ListenerFailure)>;
 
 struct CallbackSlot<S> {
     f: Option<Callback<S>>,
@@ -182,7 +225,11 @@ struct Registration {
 }
 
 /// The stage: display list root, listeners, input, time and randomness for one program.
-/// Derefs to its [`DisplayList`], so tree and property calls read `stage.add_child(…)`.
+///
+/// The display list's tree, property and coordinate methods are forwarded as the stage's own
+/// (`stage.add_child(stage.root(), ball)`, `stage.get_mut(ball)?`, `stage.local_to_global(…)`);
+/// the rest of [`DisplayList`] is reached through [`display`](Self::display) and
+/// [`display_mut`](Self::display_mut).
 pub struct Stage<S = ()> {
     display: DisplayList,
     width: f64,
@@ -197,10 +244,11 @@ pub struct Stage<S = ()> {
     enter_frame_targets: Vec<Dispatcher>,
     pool: Vec<Vec<ListenerId>>,
     errors: Vec<ListenerFailure>,
+    error_hook: Option<ListenerErrorHook>,
     pending_stage: Vec<Event>,
     flushing: bool,
     current: Option<ListenerId>,
-    queue: VecDeque<RawInput>,
+    queue: VecDeque<StageInput>,
     input: InputState,
     frame: u64,
     clock_base_ms: f64,
@@ -227,19 +275,6 @@ impl<S> fmt::Debug for Stage<S> {
     }
 }
 
-impl<S> Deref for Stage<S> {
-    type Target = DisplayList;
-    fn deref(&self) -> &DisplayList {
-        &self.display
-    }
-}
-
-impl<S> DerefMut for Stage<S> {
-    fn deref_mut(&mut self) -> &mut DisplayList {
-        &mut self.display
-    }
-}
-
 impl<S> Default for Stage<S> {
     /// 550×400 (the Flash IDE default), 30 fps, white, twips on, seed 0.
     fn default() -> Self {
@@ -250,6 +285,22 @@ impl<S> Default for Stage<S> {
 impl<S> Stage<S> {
     /// A stage of `width × height` pixels at 30 fps, white background, twip snapping on, RNG
     /// seed 0. Non-positive or non-finite sizes fall back to 550×400.
+    ///
+    /// # Twips
+    /// Positions snap to twips (1/20 px, truncating) as in Flash: `set_x(10.03)` stores
+    /// `10.0`. That is the default because the book's listings and traced numbers depend on it
+    /// (chapter 8's easing stalls at 99.95 instead of reaching 100) and so do the demos'
+    /// golden images. A game that wants exact sub-twip positions turns it off:
+    ///
+    /// ```
+    /// use kinetica_core::Stage;
+    /// let mut stage: Stage = Stage::new(800.0, 600.0).with_twips(false);
+    /// let ball = stage.create_sprite();
+    /// stage.get_mut(ball).unwrap().set_x(10.03);
+    /// assert_eq!(stage.get(ball).unwrap().x(), 10.03);
+    /// ```
+    ///
+    /// [`set_pixel_snap`](Self::set_pixel_snap) switches it later.
     pub fn new(width: f64, height: f64) -> Self {
         let ok = |v: f64| v.is_finite() && v > 0.0;
         let (width, height) =
@@ -268,6 +319,7 @@ impl<S> Stage<S> {
             enter_frame_targets: Vec::new(),
             pool: Vec::new(),
             errors: Vec::new(),
+            error_hook: None,
             pending_stage: Vec::new(),
             flushing: false,
             current: None,
@@ -382,11 +434,12 @@ impl<S> Stage<S> {
         self.display.create_bitmap(BitmapRef::new(key, width, height))
     }
 
-    /// The display list (also reachable through `Deref`).
+    /// The display list, for what the stage does not forward (its length, a raw pointer
+    /// position) and for code written against a bare [`DisplayList`].
     pub fn display(&self) -> &DisplayList {
         &self.display
     }
-    /// Mutable display list.
+    /// The display list, mutably; see [`display`](Self::display).
     pub fn display_mut(&mut self) -> &mut DisplayList {
         &mut self.display
     }
@@ -451,9 +504,18 @@ impl<S> Stage<S> {
     pub fn set_quality(&mut self, q: StageQuality) {
         self.quality = q;
     }
-    /// Switches twip snapping for every object (see [`PixelSnap`]).
+    /// Switches twip snapping for every object (see [`PixelSnap`] and [`Stage::new`]):
+    /// positions already stored keep their values, later sets follow the new mode.
     pub fn set_pixel_snap(&mut self, snap: PixelSnap) {
         self.display.set_pixel_snap(snap);
+    }
+    /// The stage with Flash's twip snapping on (`true`, the default of [`Stage::new`]) or off
+    /// (`false`: positions are stored exactly, [`PixelSnap::Exact`]), for building in one
+    /// expression: `Stage::new(800.0, 600.0).with_twips(false)`.
+    #[must_use]
+    pub fn with_twips(mut self, on: bool) -> Self {
+        self.set_pixel_snap(if on { PixelSnap::Twips } else { PixelSnap::Exact });
+        self
     }
     /// The object receiving key events, if any (Flash `stage.focus`).
     pub fn focus(&self) -> Option<ObjectId> {
@@ -744,13 +806,36 @@ impl<S> Stage<S> {
         self.current
     }
 
-    /// Errors returned by listeners so far.
+    /// Errors returned by listeners since the last
+    /// [`take_listener_errors`](Self::take_listener_errors), oldest first: at most
+    /// [`MAX_STORED_LISTENER_ERRORS`], the oldest dropped past that.
     pub fn listener_errors(&self) -> &[ListenerFailure] {
         &self.errors
     }
-    /// Takes the recorded listener errors.
+    /// Takes the stored listener errors, leaving none.
     pub fn take_listener_errors(&mut self) -> Vec<ListenerFailure> {
         std::mem::take(&mut self.errors)
+    }
+    /// Installs `hook`, called with each listener error the moment the listener returns it
+    /// (frame number, event and message), so a host can log it or show it at once; it
+    /// replaces an earlier hook. Without a hook nothing is printed: errors are only stored
+    /// for [`take_listener_errors`](Self::take_listener_errors) (capped, oldest dropped), and
+    /// they still are with one, so a host may use either or both.
+    ///
+    /// ```
+    /// use kinetica_core::{Stage, events::EventType};
+    /// let mut stage: Stage = Stage::default();
+    /// stage.on_listener_error(|e| eprintln!("listener error: {e}"));
+    /// stage.add_event_listener(stage.root(), EventType::EnterFrame, |_, _, _| Err("oops".into()));
+    /// stage.advance_frame(&mut ()); // prints "listener error: frame 1, enterFrame: oops"
+    /// assert_eq!(stage.take_listener_errors()[0].message, "oops");
+    /// ```
+    pub fn on_listener_error(&mut self, hook: impl FnMut(&ListenerFailure) + 'static) {
+        self.error_hook = Some(Box::new(hook));
+    }
+    /// Removes the hook [`on_listener_error`](Self::on_listener_error) installed.
+    pub fn clear_listener_error_hook(&mut self) {
+        self.error_hook = None;
     }
 
     // ---- dispatch ---------------------------------------------------------------------------
@@ -845,11 +930,15 @@ impl<S> Stage<S> {
             slot.f = Some(f);
         }
         if let Err(e) = result {
-            self.errors.push(ListenerFailure {
-                frame: self.frame,
-                event: event.kind(),
-                message: e.to_string(),
-            });
+            let failure =
+                ListenerFailure { frame: self.frame, event: event.kind(), message: e.to_string() };
+            if let Some(hook) = self.error_hook.as_mut() {
+                hook(&failure);
+            }
+            if self.errors.len() == MAX_STORED_LISTENER_ERRORS {
+                self.errors.remove(0);
+            }
+            self.errors.push(failure);
         }
         self.flush(state);
     }
@@ -886,49 +975,147 @@ impl<S> Stage<S> {
         self.flushing = false;
     }
 
-    // ---- tree shorthands ---------------------------------------------------------------------
+    // ---- the display list's methods, on the stage -----------------------------------------
 
-    // These forward to the display list. They exist so `stage.add_child(stage.root(), b)`
-    // compiles: a method found through `DerefMut` borrows the stage before its arguments are
-    // read, an inherent one does not.
+    // Each forwards to the display list, so `stage.add_child(stage.root(), b)` reads as in
+    // Flash. They are inherent methods rather than a `Deref` to the list because a method
+    // found through `DerefMut` borrows the stage before its arguments are evaluated, so that
+    // call would not compile.
+    forward_to_display! {
+        /// The stage root, which is always on the list.
+        fn root(&self) -> ObjectId;
+        /// Whether the id still refers to a live object.
+        fn is_alive(&self, id: ObjectId) -> bool;
+        /// How new position values are snapped ([`set_pixel_snap`](Self::set_pixel_snap)).
+        fn pixel_snap(&self) -> PixelSnap;
+        /// A new, detached object of `kind` (a second stage is refused: `AddStage`).
+        fn create(&mut self, kind: ObjectKind) -> Result<ObjectId, DisplayError>;
+        /// A new, detached `Sprite` at (0, 0): it exists but is not drawn until added.
+        fn create_sprite(&mut self) -> ObjectId;
+        /// A new, detached `Shape`.
+        fn create_shape(&mut self) -> ObjectId;
+        /// A new, detached `TextField`: empty, 100×100, black 12-px text.
+        fn create_text_field(&mut self) -> ObjectId;
+        /// A new, detached `Bitmap` showing `bitmap` (see also
+        /// [`create_bitmap_from`](Self::create_bitmap_from)).
+        fn create_bitmap(&mut self, bitmap: BitmapRef) -> ObjectId;
+        /// Read access to an object's properties.
+        fn get(&self, id: ObjectId) -> Result<&DisplayObject, DisplayError>;
+        /// Write access to an object's properties.
+        fn get_mut(&mut self, id: ObjectId) -> Result<&mut DisplayObject, DisplayError>;
+        /// The parent of `id` (`None` when detached, and for the stage).
+        fn parent(&self, id: ObjectId) -> Result<Option<ObjectId>, DisplayError>;
+        /// Whether `id` is on the display list.
+        fn is_on_stage(&self, id: ObjectId) -> Result<bool, DisplayError>;
+        /// Ancestors of `id`, nearest first.
+        fn ancestors(&self, id: ObjectId) -> Result<Vec<ObjectId>, DisplayError>;
+        /// `id` and all its descendants, in render order.
+        fn subtree(&self, id: ObjectId) -> Result<Vec<ObjectId>, DisplayError>;
+        /// Number of children of a container (Flash `numChildren`).
+        fn num_children(&self, parent: ObjectId) -> Result<usize, DisplayError>;
+        /// Flash `addChild`: adds `child` on top of `parent`'s children, moving it from its
+        /// old parent.
+        fn add_child(&mut self, parent: ObjectId, child: ObjectId) -> Result<(), DisplayError>;
+        /// Flash `addChildAt`: inserts `child` at `index` (0 = bottom).
+        fn add_child_at(
+            &mut self,
+            parent: ObjectId,
+            child: ObjectId,
+            index: usize,
+        ) -> Result<(), DisplayError>;
+        /// Flash `removeChild`: detaches `child` without destroying it.
+        fn remove_child(&mut self, parent: ObjectId, child: ObjectId) -> Result<(), DisplayError>;
+        /// Flash `removeChildAt`: removes and returns the child at `index`.
+        fn remove_child_at(&mut self, parent: ObjectId, index: usize) -> Result<ObjectId, DisplayError>;
+        /// Flash `removeChildren`, with a Rust range of indices.
+        fn remove_children(
+            &mut self,
+            parent: ObjectId,
+            range: impl RangeBounds<usize>,
+        ) -> Result<Vec<ObjectId>, DisplayError>;
+        /// Flash `getChildAt`: the child at `index` (0 = bottom).
+        fn get_child_at(&self, parent: ObjectId, index: usize) -> Result<ObjectId, DisplayError>;
+        /// Flash `getChildByName`: the first child with that name, or `None`.
+        fn get_child_by_name(
+            &self,
+            parent: ObjectId,
+            name: &str,
+        ) -> Result<Option<ObjectId>, DisplayError>;
+        /// Flash `getChildIndex`: the index of `child` in `parent`.
+        fn get_child_index(&self, parent: ObjectId, child: ObjectId) -> Result<usize, DisplayError>;
+        /// Flash `setChildIndex`: moves `child` to `index`, shifting the others.
+        fn set_child_index(
+            &mut self,
+            parent: ObjectId,
+            child: ObjectId,
+            index: usize,
+        ) -> Result<(), DisplayError>;
+        /// Flash `swapChildren`: swaps the positions of two children.
+        fn swap_children(
+            &mut self,
+            parent: ObjectId,
+            a: ObjectId,
+            b: ObjectId,
+        ) -> Result<(), DisplayError>;
+        /// Flash `swapChildrenAt`: swaps the children at two indices.
+        fn swap_children_at(&mut self, parent: ObjectId, i: usize, j: usize) -> Result<(), DisplayError>;
+        /// Flash `contains`: whether `other` is `parent` or one of its descendants.
+        fn contains(&self, parent: ObjectId, other: ObjectId) -> Result<bool, DisplayError>;
+        /// `transform.matrix` of `id`.
+        fn matrix(&self, id: ObjectId) -> Result<Matrix, DisplayError>;
+        /// Assigns `transform.matrix` of `id`.
+        fn set_matrix(&mut self, id: ObjectId, m: Matrix) -> Result<(), DisplayError>;
+        /// `transform.concatenatedMatrix`: local space of `id` to stage space.
+        fn concatenated_matrix(&self, id: ObjectId) -> Result<Matrix, DisplayError>;
+        /// Flash `localToGlobal`: a point in `id`'s space to stage space.
+        fn local_to_global(&self, id: ObjectId, p: Point) -> Result<Point, DisplayError>;
+        /// Flash `globalToLocal`: a stage point to `id`'s space.
+        fn global_to_local(&self, id: ObjectId, p: Point) -> Result<Point, DisplayError>;
+        /// The pointer in stage space (`stage.mouseX`, `stage.mouseY`).
+        fn mouse_position(&self) -> Point;
+        /// The pointer's x in `id`'s local space (Flash `mouseX`).
+        fn mouse_x(&self, id: ObjectId) -> Result<f64, DisplayError>;
+        /// The pointer's y in `id`'s local space (Flash `mouseY`).
+        fn mouse_y(&self, id: ObjectId) -> Result<f64, DisplayError>;
+        /// The bounds of `id`'s own content and its descendants' in its local space.
+        fn content_bounds(&self, id: ObjectId, strokes: bool) -> Result<Option<Rectangle>, DisplayError>;
+        /// Flash `getBounds(space)`: `id`'s bounds, strokes included, in `space`'s coordinates.
+        fn get_bounds(&self, id: ObjectId, space: ObjectId) -> Result<Rectangle, DisplayError>;
+        /// Flash `getRect(space)`: as `get_bounds` without strokes.
+        fn get_rect(&self, id: ObjectId, space: ObjectId) -> Result<Rectangle, DisplayError>;
+        /// Width of `id`'s bounds in its parent's space (Flash `width`).
+        fn width(&self, id: ObjectId) -> Result<f64, DisplayError>;
+        /// Height of `id`'s bounds in its parent's space (Flash `height`).
+        fn height(&self, id: ObjectId) -> Result<f64, DisplayError>;
+        /// Sets Flash `width` by rescaling `id`.
+        fn set_width(&mut self, id: ObjectId, w: f64) -> Result<(), DisplayError>;
+        /// Sets Flash `height` by rescaling `id`.
+        fn set_height(&mut self, id: ObjectId, h: f64) -> Result<(), DisplayError>;
+        /// Flash `hitTestObject`: whether the stage bounds of `a` and `b` overlap.
+        fn hit_test_object(&self, a: ObjectId, b: ObjectId) -> Result<bool, DisplayError>;
+        /// Flash `hitTestPoint(x, y, shapeFlag)`, with a stage point.
+        fn hit_test_point(&self, id: ObjectId, x: f64, y: f64, shape_flag: bool) -> Result<bool, DisplayError>;
+        /// Flash `getObjectsUnderPoint`: the objects below `parent` under the stage point `p`.
+        fn get_objects_under_point(&self, parent: ObjectId, p: Point) -> Result<Vec<ObjectId>, DisplayError>;
+        /// The object that would receive a mouse event at the stage point `p`.
+        fn mouse_target(&self, p: Point) -> ObjectId;
+    }
 
-    /// [`DisplayList::add_child`].
+    /// Where `id` sits in its parent's space: its `x` and `y` together.
     ///
     /// # Errors
-    /// As `DisplayList::add_child`.
-    pub fn add_child(&mut self, parent: ObjectId, child: ObjectId) -> Result<(), DisplayError> {
-        self.display.add_child(parent, child)
+    /// `StaleId` for a disposed object.
+    pub fn position(&self, id: ObjectId) -> Result<Point, DisplayError> {
+        Ok(self.display.get(id)?.position())
     }
-    /// [`DisplayList::add_child_at`].
+
+    /// Moves `id` to `p` in its parent's space (both coordinates snapped as `set_x` does).
     ///
     /// # Errors
-    /// As `DisplayList::add_child_at`.
-    pub fn add_child_at(
-        &mut self,
-        parent: ObjectId,
-        child: ObjectId,
-        index: usize,
-    ) -> Result<(), DisplayError> {
-        self.display.add_child_at(parent, child, index)
-    }
-    /// [`DisplayList::remove_child`].
-    ///
-    /// # Errors
-    /// As `DisplayList::remove_child`.
-    pub fn remove_child(&mut self, parent: ObjectId, child: ObjectId) -> Result<(), DisplayError> {
-        self.display.remove_child(parent, child)
-    }
-    /// [`DisplayList::set_child_index`].
-    ///
-    /// # Errors
-    /// As `DisplayList::set_child_index`.
-    pub fn set_child_index(
-        &mut self,
-        parent: ObjectId,
-        child: ObjectId,
-        index: usize,
-    ) -> Result<(), DisplayError> {
-        self.display.set_child_index(parent, child, index)
+    /// `StaleId` for a disposed object.
+    pub fn set_position(&mut self, id: ObjectId, p: Point) -> Result<(), DisplayError> {
+        self.display.get_mut(id)?.set_position(p.x, p.y);
+        Ok(())
     }
 
     // ---- lifetime ---------------------------------------------------------------------------

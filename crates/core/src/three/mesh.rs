@@ -51,6 +51,7 @@ pub fn triangle_depth(a: Vec3, b: Vec3, c: Vec3) -> f64 {
 
 /// Why a mesh could not be built.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum MeshError {
     /// A triangle refers to a vertex that does not exist.
     IndexOutOfRange {
@@ -90,6 +91,7 @@ impl std::error::Error for MeshError {}
 
 /// Which steps of the chapter-17 `Triangle` to apply when building a draw list.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
 pub struct RenderOptions {
     /// Skip triangles facing away (chapter 17's `isBackFace`). Off reproduces chapter 16.
     pub cull_back_faces: bool,
@@ -100,7 +102,26 @@ pub struct RenderOptions {
 impl Default for RenderOptions {
     /// Both on: the book's final `ExtrudedA`.
     fn default() -> Self {
+        RenderOptions::new()
+    }
+}
+
+impl RenderOptions {
+    /// Both steps on, as [`Default`]: the book's final `ExtrudedA`.
+    pub const fn new() -> Self {
         RenderOptions { cull_back_faces: true, depth_sort: true }
+    }
+    /// These options with back-face culling on or off.
+    #[must_use]
+    pub const fn with_cull_back_faces(mut self, on: bool) -> Self {
+        self.cull_back_faces = on;
+        self
+    }
+    /// These options with depth sorting on or off.
+    #[must_use]
+    pub const fn with_depth_sort(mut self, on: bool) -> Self {
+        self.depth_sort = on;
+        self
     }
 }
 
@@ -282,7 +303,6 @@ mod tests {
 
     #[test]
     fn screen_winding() {
-        // ch15-17 fact 32.
         let (a, b, c) = (Point::new(0.0, 0.0), Point::new(10.0, 0.0), Point::new(10.0, 10.0));
         assert!(!is_back_face(a, b, c));
         assert!(is_back_face(a, c, b));
@@ -291,7 +311,6 @@ mod tests {
 
     #[test]
     fn depth_is_minimum_z() {
-        // ch15-17 fact 24.
         let d = triangle_depth(
             Vec3::new(0.0, 0.0, 200.0),
             Vec3::new(0.0, 0.0, 250.0),
@@ -316,7 +335,7 @@ mod tests {
         assert_eq!(m.light_factor(1, &Light::default()), None);
         let faces = m.render(None, RenderOptions { cull_back_faces: false, depth_sort: true });
         assert_eq!(faces.len(), 1, "the degenerate triangle is kept, the bad one skipped");
-        // ch15-17 fact 45: a degenerate (zero-area) triangle under a light is black.
+        // a degenerate (zero-area) triangle under a light is black.
         let lit = m.render(Some(&Light::default()), RenderOptions::default());
         assert_eq!((lit.len(), lit[0].color, lit[0].light_factor), (1, 0x000000, Some(0.0)));
         assert!(Mesh::default().render(None, RenderOptions::default()).is_empty());

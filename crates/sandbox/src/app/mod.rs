@@ -24,7 +24,7 @@ use graph::{FrameTimes, Sample};
 use help::Command;
 use kinetica_core::render_list::RenderList;
 use kinetica_core::sound::{SoundLibrary, SoundPlay};
-use kinetica_core::stage::RawInput;
+use kinetica_core::stage::StageInput;
 use kinetica_demos::{self as demos, DemoEntry, Overlay, RunningDemo};
 use kinetica_host::{Fit, FrameOutput, Playable, StageView, Timing};
 use probe::{ProbeFrame, SmokeProbe};
@@ -119,7 +119,7 @@ impl Playable for DemoPlay {
     fn render_list(&self) -> RenderList<'_> {
         self.0.render_list()
     }
-    fn queue_input(&mut self, input: RawInput) {
+    fn queue_input(&mut self, input: StageInput) {
         self.0.queue_input(input);
     }
     fn advance_frame_with(&mut self, on_update: &mut dyn FnMut(RenderList<'_>)) {
@@ -709,7 +709,7 @@ fn describe_adapter(info: &eframe::wgpu::AdapterInfo) -> (String, bool) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use eframe::egui::{Event, Key, Modifiers, PointerButton, Pos2, RawInput};
+    use eframe::egui::{Event, Key, Modifiers, PointerButton, Pos2, RawInput, pos2};
 
     /// Drives the app through egui without a window: each call is one UI frame.
     struct Harness {
@@ -717,6 +717,8 @@ mod tests {
         app: SandboxApp,
         /// The textures the last frame painted meshes with.
         painted: Vec<egui::TextureId>,
+        /// The texts the last frame painted.
+        texts: Vec<String>,
     }
 
     impl Harness {
@@ -726,7 +728,7 @@ mod tests {
             let view = StageView::new(None);
             let app =
                 SandboxApp::new(entry, demo, view, AppOptions::default(), "test".into(), true);
-            Harness { ctx: egui::Context::default(), app, painted: Vec::new() }
+            Harness { ctx: egui::Context::default(), app, painted: Vec::new(), texts: Vec::new() }
         }
 
         fn frame(&mut self, dt: f64, events: Vec<Event>) {
@@ -748,6 +750,18 @@ mod tests {
                     _ => None,
                 })
                 .collect();
+            self.texts = out
+                .shapes
+                .iter()
+                .filter_map(|c| match &c.shape {
+                    egui::Shape::Text(t) => Some(t.galley.text().to_string()),
+                    _ => None,
+                })
+                .collect();
+        }
+
+        fn shows(&self, text: &str) -> bool {
+            self.texts.iter().any(|t| t.contains(text))
         }
 
         /// The stage's rectangle on screen (points; the test context has 1 pixel per point).
@@ -840,18 +854,17 @@ mod tests {
     #[test]
     fn listener_errors_reach_the_console_and_the_status_bar() {
         let mut h = Harness::new("ch05-velocity1");
-        h.app.ui.take(FrameOutput::default());
         let mut out = FrameOutput::default();
         out.errors.push("frame 3: it broke".into());
         out.trace.push("hello".into());
-        h.app.ui.take(out);
+        h.app.ui.take(3, out);
         assert_eq!(h.app.ui.message, "listener error at frame 3: it broke");
-        let lines: Vec<_> = h.app.ui.trace.iter().cloned().collect();
-        assert_eq!(lines, ["hello", "error: frame 3: it broke"]);
+        let lines: Vec<_> = h.app.ui.console.stamped().collect();
+        assert_eq!(lines, ["[frame 3] hello", "[frame 3] error: frame 3: it broke"]);
     }
 
     #[test]
-    fn switching_and_resetting_restart_the_demo() {
+    fn switching_and_resetting_restart_the_demo_and_a_new_demo_plays() {
         let mut h = Harness::new("ch05-velocity1");
         h.frame(0.5, vec![]);
         h.frame(0.5, vec![]);
@@ -859,9 +872,11 @@ mod tests {
         h.app.seed = 7;
         h.app.reset();
         assert_eq!((h.app.demo.frame(), h.app.demo.0.seed()), (0, 7));
+        h.app.view.clock_mut().set_playing(false);
         h.app.switch_to(demos::find("ch06-bouncing").unwrap());
         assert_eq!(h.app.demo.0.info().id, "ch06-bouncing");
         assert_eq!(h.app.demo.frame(), 0);
+        assert!(h.app.view.clock().playing(), "pause belonged to the demo paused");
         h.frame(0.0, vec![]);
         let id = h.app.view.cpu_texture().expect("the stage was uploaded");
         assert!(h.painted.contains(&id), "and painted");
@@ -874,17 +889,163 @@ mod tests {
     }
 
     #[test]
-    fn screenshot_saves_the_stage_at_its_own_size() {
+    fn reset_keeps_parameters_and_restore_defaults_brings_back_the_books() {
+        let mut h = Harness::new("ch07-throwing");
+        h.app.set_param("gravity", 1.5);
+        h.frame(0.5, vec![]);
+        h.app.reset();
+        assert_eq!(h.app.demo.0.param("gravity"), Some(1.5), "Reset keeps the slider");
+        h.app.restore_defaults();
+        assert_eq!(h.app.demo.0.param("gravity"), Some(0.5), "the book's gravity");
+        assert_eq!(h.app.demo.frame(), 0);
+        assert!(h.app.ui.message.starts_with("restored the book's parameters"));
+        // A restarting parameter says so.
+        let mut h = Harness::new("ch19-brownian1");
+        h.app.set_param("count", 10.0);
+        assert_eq!(h.app.ui.message, "count = 10: the demo restarted with it");
+    }
+
+    #[test]
+    fn shortcuts_work_with_and_without_the_stage_holding_the_keys() {
+        let mut h = Harness::new("ch05-ship-sim");
+        h.frame(0.0, vec![]);
+        assert!(h.app.view.clock().playing());
+        h.frame(0.0, vec![key(Key::Space, true)]);
+        assert!(!h.app.view.clock().playing(), "Space pauses while nothing has the keys");
+        let before = h.app.demo.frame();
+        h.frame(0.0, vec![key(Key::ArrowRight, true)]);
+        assert_eq!(h.app.demo.frame(), before + 1, "→ steps");
+        // Give the stage the keyboard: bare Space is the demo's now, Ctrl+Space the app's.
+        let c = h.stage_rect().center();
+        h.frame(0.0, vec![Event::PointerMoved(c), button(c, true)]);
+        h.frame(0.0, vec![button(c, false)]);
+        assert!(h.focused());
+        let keys_before = h.app.probe.key_inputs;
+        let ctrl = |k: Key| Event::Key {
+            key: k,
+            physical_key: None,
+            pressed: true,
+            repeat: false,
+            modifiers: Modifiers::COMMAND,
+        };
+        h.frame(0.0, vec![ctrl(Key::Space)]);
+        assert!(h.app.view.clock().playing(), "Ctrl+Space plays");
+        assert_eq!(h.app.probe.key_inputs, keys_before, "and the demo did not get it");
+        h.frame(0.0, vec![key(Key::Space, true), key(Key::Space, false)]);
+        assert!(h.app.view.clock().playing(), "bare Space went to the demo");
+        assert_eq!(h.app.probe.key_inputs, keys_before + 2);
+        // F1 opens the help, whoever has the keys.
+        h.frame(0.0, vec![key(Key::F1, true)]);
+        // A new window sizes itself unseen on its first frame.
+        h.frame(0.0, vec![]);
+        h.frame(0.0, vec![]);
+        assert!(h.shows("Keyboard shortcuts") && h.shows("presentation mode"));
+        h.frame(0.0, vec![key(Key::F1, true)]);
+        h.frame(0.0, vec![]);
+        assert!(!h.shows("Keyboard shortcuts"));
+    }
+
+    #[test]
+    fn presentation_mode_hides_the_panels_and_zooms() {
+        let mut h = Harness::new("ch06-bouncing");
+        h.frame(0.0, vec![]);
+        h.frame(0.0, vec![]);
+        let normal = h.stage_rect();
+        assert!(h.shows("Demos"), "the catalog is there");
+        h.frame(0.0, vec![key(Key::F11, true)]);
+        h.frame(0.0, vec![]);
+        let big = h.stage_rect();
+        assert!(!h.shows("Demos") && !h.shows("Parameters"), "no panels");
+        assert!(big.width() > normal.width() * 1.2, "{normal:?} -> {big:?}");
+        assert_eq!(big.height(), 760.0, "the stage fills the window's height");
+        let one = Event::Key {
+            key: Key::Num1,
+            physical_key: None,
+            pressed: true,
+            repeat: false,
+            modifiers: Modifiers::COMMAND,
+        };
+        h.frame(0.0, vec![one]);
+        h.frame(0.0, vec![]);
+        assert_eq!(h.stage_rect().size(), vec2(550.0, 400.0), "1:1");
+        h.frame(0.0, vec![key(Key::F11, true)]);
+        h.frame(0.0, vec![]);
+        assert_eq!(h.stage_rect(), normal, "back, fitted again");
+    }
+
+    #[test]
+    fn search_opens_moves_and_clears_from_the_keyboard() {
+        let mut h = Harness::new("ch06-bouncing");
+        h.frame(0.0, vec![]);
+        h.app.ui.focus_search = true;
+        h.frame(0.0, vec![]);
+        h.frame(0.0, vec![Event::Text("xyzzy".into())]);
+        h.frame(0.0, vec![]);
+        assert!(h.shows("no matches"), "{:?}", h.texts);
+        h.frame(0.0, vec![key(Key::Escape, true)]);
+        assert!(h.app.ui.catalog.search.is_empty(), "Esc clears");
+        h.app.ui.focus_search = true;
+        h.frame(0.0, vec![]);
+        h.frame(0.0, vec![Event::Text("throwing".into())]);
+        let found = catalog::matching("throwing");
+        assert!(found.len() >= 1);
+        h.frame(0.0, vec![key(Key::Enter, true)]);
+        h.frame(0.0, vec![]);
+        assert_eq!(h.app.entry.info.id, found[0].info.id, "Enter opens the first match");
+    }
+
+    #[test]
+    fn the_code_tab_shows_the_demos_rust() {
+        let mut h = Harness::new("ch07-throwing");
+        h.app.ui.tab = Tab::Code;
+        h.frame(0.0, vec![]);
+        h.frame(0.0, vec![]);
+        assert!(h.shows("Throwing — chapter 7"), "{:?}", h.texts);
+        assert!(h.shows("impl BookDemo for Throwing"));
+    }
+
+    #[test]
+    fn time_based_demos_open_in_real_time_and_4x_runs_4x() {
+        let h = Harness::new("ch19-time-based");
+        assert_eq!(h.app.view.clock().timing(), Timing::RealTime);
+        let mut h = Harness::new("ch05-velocity1");
+        assert_eq!(h.app.view.clock().timing(), Timing::EveryFrame);
+        h.app.view.clock_mut().set_speed(4.0);
+        // A slow UI: 10 refreshes a second, 12 demo frames each.
+        for _ in 0..11 {
+            h.frame(0.1, vec![]);
+        }
+        let rates = h.app.view.rates();
+        assert!((rates.frames_per_s - 120.0).abs() < 1.0, "{rates:?}");
+        assert!(!rates.behind(), "{rates:?}");
+    }
+
+    #[test]
+    fn screenshots_and_recordings_say_where_they_went() {
         let dir = std::env::temp_dir().join(format!("kinetica-shot-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         let mut h = Harness::new("ch06-bouncing");
-        h.app.ui.screenshot_dir = dir.clone();
+        h.app.ui.out_dir = dir.clone();
         h.frame(0.1, vec![]);
         h.app.screenshot();
         let path = dir.join(format!("kinetica-ch06-bouncing-frame{}.png", h.app.demo.frame()));
-        assert_eq!(h.app.ui.message, format!("saved {}", path.display()));
+        assert_eq!(h.app.ui.message, format!("screenshot saved to {}", path.display()));
         assert_eq!(image::open(&path).unwrap().to_rgba8().dimensions(), (550, 400));
-        h.app.ui.screenshot_dir = dir.join("missing");
+
+        h.app.toggle_record();
+        let gif = dir.join(format!("kinetica-ch06-bouncing-frame{}.gif", h.app.demo.frame()));
+        for _ in 0..5 {
+            h.frame(1.0 / 30.0, vec![]);
+        }
+        h.frame(0.0, vec![]);
+        assert!(h.shows("● recording"));
+        h.app.toggle_record();
+        assert!(h.app.ui.message.starts_with("recorded"), "{}", h.app.ui.message);
+        assert!(h.app.ui.message.ends_with(&gif.display().to_string()));
+        let bytes = std::fs::read(&gif).unwrap();
+        assert!(bytes.starts_with(b"GIF89a"));
+
+        h.app.ui.out_dir = dir.join("missing");
         h.app.screenshot();
         assert!(h.app.ui.message.starts_with("cannot save"), "{}", h.app.ui.message);
         std::fs::remove_dir_all(&dir).unwrap();

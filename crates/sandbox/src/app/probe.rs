@@ -1,7 +1,7 @@
 //! The smoke-test probe: a file that tells a script driving the real window where the stage
 //! is, what input reached it and what draws it (`--smoke-log`).
 
-use kinetica_core::stage::RawInput;
+use kinetica_core::stage::StageInput;
 use std::path::PathBuf;
 
 /// Counters and geometry written to the smoke log.
@@ -42,14 +42,14 @@ impl SmokeProbe {
     }
 
     /// Counts the inputs the stage received this frame.
-    pub fn count(&mut self, inputs: &[RawInput]) {
+    pub fn count(&mut self, inputs: &[StageInput]) {
         for input in inputs {
             match *input {
-                RawInput::KeyDown { .. } | RawInput::KeyUp { .. } => self.key_inputs += 1,
-                RawInput::PointerMove { x, y }
-                | RawInput::PointerDown { x, y }
-                | RawInput::PointerUp { x, y }
-                | RawInput::Wheel { x, y, .. } => {
+                StageInput::KeyDown { .. } | StageInput::KeyUp { .. } => self.key_inputs += 1,
+                StageInput::PointerMove { x, y }
+                | StageInput::PointerDown { x, y }
+                | StageInput::PointerUp { x, y }
+                | StageInput::Wheel { x, y, .. } => {
                     self.pointer_inputs += 1;
                     self.pointer_last = (x, y);
                 }
@@ -88,9 +88,9 @@ mod tests {
         let path = std::env::temp_dir().join(format!("kinetica-probe-{}.log", std::process::id()));
         let mut p = SmokeProbe::new(Some(path.clone()));
         p.count(&[
-            RawInput::PointerMove { x: 1.0, y: 2.0 },
-            RawInput::KeyDown { key_code: 37, char_code: 0 },
-            RawInput::PointerDown { x: 3.0, y: 4.0 },
+            StageInput::PointerMove { x: 1.0, y: 2.0 },
+            StageInput::KeyDown { key_code: 37, char_code: 0 },
+            StageInput::PointerDown { x: 3.0, y: 4.0 },
         ]);
         assert_eq!((p.pointer_inputs, p.key_inputs, p.pointer_last), (2, 1, (3.0, 4.0)));
         let frame = ProbeFrame {
