@@ -8,12 +8,13 @@
 
 use crate::cpu::CpuRenderer;
 use crate::error::RenderError;
+use crate::raster::{demultiply, premultiply};
 use kinetica_core::bitmap::{BitmapData, BitmapLibrary};
 use kinetica_core::display::DisplayList;
 use kinetica_core::render_list::RenderList;
 use kinetica_core::stage::Stage;
 use kinetica_core::{ColorTransform, Matrix, ObjectId};
-use tiny_skia::{Pixmap, PremultipliedColorU8};
+use tiny_skia::Pixmap;
 
 /// Draws `source` (with its children, in its own coordinates mapped by `matrix`, ignoring
 /// its own transform, as Flash) over the pixels of `target`, tinted by `color_transform`.
@@ -44,25 +45,10 @@ pub fn draw_object(
     let mut pm = Pixmap::new(w, h)
         .ok_or(RenderError::InvalidSize { width: f64::from(w), height: f64::from(h) })?;
     for (dst, &src) in pm.pixels_mut().iter_mut().zip(target.pixels()) {
-        let (a, r, g, b) = kinetica_core::geom::color::extract32(src);
-        let pm8 = |c: u32| ((c * a + 127) / 255) as u8;
-        *dst = PremultipliedColorU8::from_rgba(pm8(r), pm8(g), pm8(b), a as u8)
-            .unwrap_or(PremultipliedColorU8::TRANSPARENT);
+        *dst = premultiply(src);
     }
     CpuRenderer::new().draw_over(&list, &mut pm, &Matrix::IDENTITY);
-    let pixels: Vec<u32> = pm
-        .pixels()
-        .iter()
-        .map(|p| {
-            let c = p.demultiply();
-            kinetica_core::geom::color::combine32(
-                u32::from(c.alpha()),
-                u32::from(c.red()),
-                u32::from(c.green()),
-                u32::from(c.blue()),
-            )
-        })
-        .collect();
+    let pixels: Vec<u32> = pm.pixels().iter().map(|&p| demultiply(p)).collect();
     target.set_vector(target.rect(), &pixels).map_err(|_| RenderError::StaleObject)?;
     Ok(())
 }

@@ -14,6 +14,8 @@ pub mod draw;
 mod error;
 #[cfg(feature = "gpu")]
 pub mod gpu;
+mod raster;
+mod stroke;
 
 pub use compare::{Comparison, Parity, Tolerance, compare, parity};
 pub use cpu::CpuRenderer;

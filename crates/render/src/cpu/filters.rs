@@ -562,33 +562,7 @@ fn displacement(layer: &mut Layer, f: &DisplacementMapFilter, origin: Point, sca
     }
 }
 
-/// The filter with its lengths multiplied by `s` (the view's scale; never the object's).
-pub fn scaled(f: &BitmapFilter, s: f64) -> BitmapFilter {
-    let mut f = f.clone();
-    if s == 1.0 {
-        return f;
-    }
-    match &mut f {
-        BitmapFilter::Blur(b) => (b.blur_x, b.blur_y) = (b.blur_x * s, b.blur_y * s),
-        BitmapFilter::DropShadow(d) => {
-            (d.blur_x, d.blur_y, d.distance) = (d.blur_x * s, d.blur_y * s, d.distance * s)
-        }
-        BitmapFilter::Glow(g) => (g.blur_x, g.blur_y) = (g.blur_x * s, g.blur_y * s),
-        BitmapFilter::Bevel(b) => {
-            (b.blur_x, b.blur_y, b.distance) = (b.blur_x * s, b.blur_y * s, b.distance * s)
-        }
-        BitmapFilter::GradientGlow(g) => {
-            (g.blur_x, g.blur_y, g.distance) = (g.blur_x * s, g.blur_y * s, g.distance * s)
-        }
-        BitmapFilter::GradientBevel(b) => {
-            (b.blur_x, b.blur_y, b.distance) = (b.blur_x * s, b.blur_y * s, b.distance * s)
-        }
-        BitmapFilter::ColorMatrix(_)
-        | BitmapFilter::Convolution(_)
-        | BitmapFilter::DisplacementMap(_) => {}
-    }
-    f
-}
+pub use crate::raster::scaled_filter as scaled;
 
 /// Applies one filter to `layer` in place. `origin` is the object's local origin in layer
 /// pixels and `scale` the view's scale (displacement maps are in object pixels).

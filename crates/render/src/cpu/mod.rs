@@ -3,12 +3,12 @@
 pub mod filters;
 mod paint;
 mod path;
-pub(crate) mod stroke;
 
-use crate::error::{MAX_DIMENSION, RenderError};
+use crate::error::RenderError;
+use crate::raster::{self, LayerOf, snap};
+use crate::stroke;
 use image::RgbaImage;
 use kinetica_core::bitmap::BitmapLibrary;
-use kinetica_core::display::PixelSnapping;
 use kinetica_core::filters::BitmapFilter;
 use kinetica_core::graphics::{Fill, FillRule, PathItem};
 use kinetica_core::render_list::{RenderContent, RenderItem, RenderList};
@@ -55,13 +55,11 @@ impl CpuRenderer {
         list: &RenderList<'_>,
         scale: f64,
     ) -> Result<RgbaImage, RenderError> {
-        if !(scale.is_finite() && scale > 0.0) {
-            return Err(RenderError::InvalidScale(scale));
-        }
-        let (w, h) = ((list.width * scale).ceil(), (list.height * scale).ceil());
-        let mut pixmap = new_pixmap(w, h)?;
-        self.draw(list, &mut pixmap, &Matrix::scaling(scale, scale));
-        Ok(to_image(pixmap))
+        let ((w, h), view) = raster::scaled_view(list, scale)?;
+        let mut pixmap = Pixmap::new(w, h)
+            .ok_or(RenderError::InvalidSize { width: w.into(), height: h.into() })?;
+        self.draw(list, &mut pixmap, &view);
+        Ok(raster::to_image(pixmap))
     }
 
     /// Renders `list` and writes it as a PNG file.
@@ -93,49 +91,41 @@ impl CpuRenderer {
         let mut next_group = 0;
         ctx.range(target, list, 0..list.items.len(), &mut next_group, view);
     }
-}
 
-/// What [`filtered_layer`] draws.
-#[derive(Debug, Clone, Copy)]
-#[cfg_attr(not(feature = "gpu"), allow(dead_code))]
-pub(crate) enum LayerOf {
-    /// The filtered item at this index.
-    Item(usize),
-    /// The filter group at this index of `list.groups`.
-    Group(usize),
-}
-
-/// The CPU-filtered pixels of one filtered item or group, as a premultiplied pixmap and the
-/// target pixel of its top-left corner, for a `(width, height)` target seen through `view`.
-/// `None` when nothing would be drawn, or the region passes [`MAX_FILTER_PIXELS`]. The GPU
-/// backend draws filters with it, so both backends' filters are the same pixels.
-#[cfg_attr(not(feature = "gpu"), allow(dead_code))]
-///
-/// With `run_filters` false the layer is the same region unfiltered (filters of items and
-/// groups nested inside a group still run), for a backend that runs the outer filters
-/// itself.
-pub(crate) fn filtered_layer(
-    list: &RenderList<'_>,
-    view: &Matrix,
-    target: (u32, u32),
-    of: LayerOf,
-    run_filters: bool,
-) -> Option<(i32, i32, Pixmap)> {
-    let memo = BitmapMemo::default();
-    let ctx = Context::new(list, view, target, &memo);
-    let (x0, y0, pm) = match of {
-        LayerOf::Item(i) => {
-            let item = list.items.get(i)?;
-            let device = item.matrix.then(view);
-            ctx.filtered_layer(target, item, &device, run_filters)?
-        }
-        LayerOf::Group(g) => {
-            let group = list.groups.get(g)?;
-            let mut next = g + 1;
-            ctx.group_layer(target, list, group, &mut next, view, run_filters).ok()?
-        }
-    };
-    Some((x0 as i32, y0 as i32, pm))
+    /// The CPU-filtered pixels of one filtered item or group, as a premultiplied pixmap and
+    /// the target pixel of its top-left corner, for a `(width, height)` target seen through
+    /// `view`. `None` when nothing would be drawn, or the region passes
+    /// [`MAX_FILTER_PIXELS`]. The GPU backend draws the filters it cannot run itself with
+    /// this, so both backends' filters are the same pixels.
+    ///
+    /// With `run_filters` false the layer is the same region unfiltered (filters of items
+    /// and groups nested inside a group still run), for a backend that runs the outer
+    /// filters itself.
+    #[cfg_attr(not(feature = "gpu"), allow(dead_code))]
+    pub(crate) fn filtered_layer(
+        &self,
+        list: &RenderList<'_>,
+        view: &Matrix,
+        target: (u32, u32),
+        of: LayerOf,
+        run_filters: bool,
+    ) -> Option<(i32, i32, Pixmap)> {
+        let memo = BitmapMemo::default();
+        let ctx = Context::new(list, view, target, &memo);
+        let (x0, y0, pm) = match of {
+            LayerOf::Item(i) => {
+                let item = list.items.get(i)?;
+                let device = item.matrix.then(view);
+                ctx.filtered_layer(target, item, &device, run_filters)?
+            }
+            LayerOf::Group(g) => {
+                let group = list.groups.get(g)?;
+                let mut next = g + 1;
+                ctx.group_layer(target, list, group, &mut next, view, run_filters).ok()?
+            }
+        };
+        Some((x0 as i32, y0 as i32, pm))
+    }
 }
 
 /// Premultiplied copies of the BitmapData one draw call shows without a colour transform,
@@ -164,7 +154,7 @@ impl<'a> Context<'a> {
             anti_alias: list.quality != StageQuality::Low,
             bitmaps: list.bitmaps,
             memo,
-            view_scale: (view.a.hypot(view.b) * view.c.hypot(view.d)).sqrt(),
+            view_scale: raster::view_scale(view),
             clip: Rect::from_xywh(0.0, 0.0, w as f32, h as f32),
         }
     }
@@ -254,7 +244,7 @@ impl<'a> Context<'a> {
         run_filters: bool,
     ) -> Result<(f64, f64, Pixmap), usize> {
         let filters: Vec<_> =
-            g.filters.iter().map(|f| filters::scaled(f, self.view_scale)).collect();
+            g.filters.iter().map(|f| raster::scaled_filter(f, self.view_scale)).collect();
         // What the branch draws, grown by the filters inside it (items' and inner groups').
         let mut inner = kinetica_core::filters::Reach::default();
         let mut bounds: Option<kinetica_core::Rectangle> = None;
@@ -264,13 +254,16 @@ impl<'a> Context<'a> {
                 continue;
             };
             let scaled: Vec<_> =
-                item.filters.iter().map(|f| filters::scaled(f, self.view_scale)).collect();
+                item.filters.iter().map(|f| raster::scaled_filter(f, self.view_scale)).collect();
             let grown = BitmapFilter::list_reach(&scaled).grow(b);
             bounds = Some(bounds.map_or(grown, |u| u.union(&grown)));
         }
         for inner_group in list.groups[*next_group..].iter().take_while(|x| x.start < g.end) {
-            let scaled: Vec<_> =
-                inner_group.filters.iter().map(|f| filters::scaled(f, self.view_scale)).collect();
+            let scaled: Vec<_> = inner_group
+                .filters
+                .iter()
+                .map(|f| raster::scaled_filter(f, self.view_scale))
+                .collect();
             inner = inner.then(BitmapFilter::list_reach(&scaled));
         }
         let reach = BitmapFilter::list_reach(&filters);
@@ -322,7 +315,7 @@ impl<'a> Context<'a> {
         let mut dev = content_bounds(item).and_then(|r| device_rect(&r, device))?;
         dev.inflate(2.0, 2.0);
         let filters: Vec<_> =
-            item.filters.iter().map(|f| filters::scaled(f, self.view_scale)).collect();
+            item.filters.iter().map(|f| raster::scaled_filter(f, self.view_scale)).collect();
         let reach = BitmapFilter::list_reach(&filters);
         let (x0, y0, mut pm) = offscreen(target, dev, reach)?;
         let sub = Context {
@@ -381,15 +374,12 @@ impl<'a> Context<'a> {
         device: &Matrix,
         ct: &ColorTransform,
     ) {
-        let det = (device.a * device.d - device.b * device.c).abs();
-        let scale = det.sqrt().clamp(0.05, 16.0);
+        let scale = raster::text_raster_scale(device);
         let Some(mask) = t.rasterize(scale) else { return };
         let Some(pm) = paint::mask_pixmap(&mask, ct.apply(0xFF00_0000 | t.text_color())) else {
             return;
         };
-        let placed = Matrix::scaling(1.0 / scale, 1.0 / scale)
-            .then(&Matrix::translation(t.x_shift(), 0.0))
-            .then(device);
+        let placed = raster::text_placement(t, scale, device);
         let paint = PixmapPaint { quality: FilterQuality::Bilinear, ..PixmapPaint::default() };
         target.draw_pixmap(0, 0, pm.as_ref(), &paint, paint::transform(&placed), None);
     }
@@ -534,58 +524,5 @@ fn content_bounds(item: &RenderItem<'_>) -> Option<kinetica_core::Rectangle> {
         RenderContent::Text(t) => {
             Some(kinetica_core::Rectangle::new(t.x_shift(), 0.0, t.width(), t.height()))
         }
-    }
-}
-
-/// A bitmap's device matrix with its translation on whole pixels where its snapping asks.
-pub(crate) fn snap(device: &Matrix, mode: PixelSnapping) -> Matrix {
-    let axis_aligned_unit = (device.a - 1.0).abs() < 1e-9
-        && (device.d - 1.0).abs() < 1e-9
-        && device.b.abs() < 1e-9
-        && device.c.abs() < 1e-9;
-    let snapped = match mode {
-        PixelSnapping::Never => false,
-        PixelSnapping::Always => true,
-        PixelSnapping::Auto => axis_aligned_unit,
-    };
-    if snapped {
-        Matrix { tx: device.tx.round(), ty: device.ty.round(), ..*device }
-    } else {
-        *device
-    }
-}
-
-fn new_pixmap(w: f64, h: f64) -> Result<Pixmap, RenderError> {
-    let ok = |v: f64| v.is_finite() && v >= 1.0 && v <= f64::from(MAX_DIMENSION);
-    if !(ok(w) && ok(h)) {
-        return Err(RenderError::InvalidSize { width: w, height: h });
-    }
-    Pixmap::new(w as u32, h as u32).ok_or(RenderError::InvalidSize { width: w, height: h })
-}
-
-/// Premultiplied pixmap to straight-alpha RGBA image.
-fn to_image(pixmap: Pixmap) -> RgbaImage {
-    let (w, h) = (pixmap.width(), pixmap.height());
-    let data = pixmap.take_demultiplied();
-    RgbaImage::from_raw(w, h, data).unwrap_or_else(|| RgbaImage::new(w, h))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn snapping_rounds_only_where_asked() {
-        let m = Matrix::translation(5.4, 7.6);
-        assert_eq!(
-            (snap(&m, PixelSnapping::Auto).tx, snap(&m, PixelSnapping::Auto).ty),
-            (5.0, 8.0)
-        );
-        assert_eq!(snap(&m, PixelSnapping::Never), m);
-        let scaled = Matrix::scaling(2.0, 2.0).then(&m);
-        assert_eq!(snap(&scaled, PixelSnapping::Auto), scaled, "auto leaves scaled bitmaps alone");
-        assert_eq!(snap(&scaled, PixelSnapping::Always).tx, 5.0);
-        let rotated = Matrix::rotation(0.3).then(&m);
-        assert_eq!(snap(&rotated, PixelSnapping::Auto), rotated);
     }
 }

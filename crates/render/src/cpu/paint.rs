@@ -1,6 +1,7 @@
 //! Paints for fills and strokes: solid colours, Flash gradients and bitmap patterns, each
 //! with the item's colour transform applied.
 
+use crate::raster::{coverage_alpha, premultiply};
 use kinetica_core::bitmap::BitmapData;
 use kinetica_core::geom::color;
 use kinetica_core::graphics::{
@@ -9,21 +10,13 @@ use kinetica_core::graphics::{
 use kinetica_core::{ColorTransform, Matrix, Point};
 use std::rc::Rc;
 use tiny_skia::{
-    Color, FilterQuality, GradientStop, LinearGradient, Pattern, Pixmap, PremultipliedColorU8,
-    RadialGradient, Rect, Shader, SpreadMode, Transform,
+    Color, FilterQuality, GradientStop, LinearGradient, Pattern, Pixmap, RadialGradient, Rect,
+    Shader, SpreadMode, Transform,
 };
 
 /// Converts a kinetica matrix to tiny-skia's `f32` transform.
 pub(crate) fn transform(m: &Matrix) -> Transform {
     Transform::from_row(m.a as f32, m.b as f32, m.c as f32, m.d as f32, m.tx as f32, m.ty as f32)
-}
-
-/// A straight `0xAARRGGBB` colour as premultiplied bytes.
-fn premultiply(argb: u32) -> PremultipliedColorU8 {
-    let (a, r, g, b) = color::extract32(argb);
-    let pm = |c: u32| ((c * a + 127) / 255) as u8;
-    PremultipliedColorU8::from_rgba(pm(r), pm(g), pm(b), a as u8)
-        .unwrap_or(PremultipliedColorU8::TRANSPARENT)
 }
 
 /// Straight ARGB pixels with the colour transform applied, as a premultiplied pixmap.
@@ -44,10 +37,7 @@ pub(crate) fn mask_pixmap(mask: &kinetica_core::text::TextMask, argb: u32) -> Op
     }
     let mut pm = Pixmap::new(mask.width, mask.height)?;
     for (dst, &c) in pm.pixels_mut().iter_mut().zip(&mask.coverage) {
-        let alpha = (u32::from(c) * a + 127) / 255;
-        let pm8 = |v: u32| ((v * alpha + 127) / 255) as u8;
-        *dst = PremultipliedColorU8::from_rgba(pm8(r), pm8(g), pm8(b), alpha as u8)
-            .unwrap_or(PremultipliedColorU8::TRANSPARENT);
+        *dst = premultiply(color::combine32(coverage_alpha(c, a), r, g, b));
     }
     Some(pm)
 }

@@ -5,7 +5,9 @@ use super::blur::GpuFilter;
 use super::cache::{MeshSpace, TessellationCache};
 use super::pipelines::PaintKind;
 use super::tessellate::{self, DEVICE_TOLERANCE, Mesh, Pen};
-use crate::cpu::{LayerOf, stroke};
+use crate::CpuRenderer;
+use crate::raster::{self, LayerOf};
+use crate::stroke;
 use kinetica_core::filters::BitmapFilter;
 use kinetica_core::geom::color;
 use kinetica_core::graphics::{Fill, Gradient, GradientType, PathItem, SpreadMethod};
@@ -205,7 +207,7 @@ impl FrameBuilder {
         layers: &mut Vec<LayerTexels>,
         has_layer: &dyn Fn(u64) -> bool,
     ) {
-        let view_scale = (view.a.hypot(view.b) * view.c.hypot(view.d)).sqrt();
+        let view_scale = raster::view_scale(view);
         let anti_alias = list.quality != kinetica_core::stage::StageQuality::Low;
         self.cache.begin_frame();
         let (mut i, mut next_group) = (0, 0);
@@ -248,7 +250,7 @@ impl FrameBuilder {
                     let (w, h) = (data.width(), data.height());
                     let params =
                         [f64::from(w), f64::from(h), 0.0, if b.smoothing { 1.0 } else { 0.0 }];
-                    let placed = crate::cpu::snap(&device, b.pixel_snapping);
+                    let placed = raster::snap(&device, b.pixel_snapping);
                     out.push(Element {
                         mesh: self.quad(w, h),
                         record: record(&placed, ct, [1.0, 0.0, 0.0, 1.0], [0.0, 0.0], params),
@@ -299,9 +301,8 @@ impl FrameBuilder {
             LayerOf::Item(i) => list.items[i].filters,
             LayerOf::Group(g) => list.groups[g].filters,
         };
-        let view_scale = (view.a.hypot(view.b) * view.c.hypot(view.d)).sqrt();
-        let scaled: Vec<_> =
-            filters.iter().map(|f| crate::cpu::filters::scaled(f, view_scale)).collect();
+        let view_scale = raster::view_scale(view);
+        let scaled: Vec<_> = filters.iter().map(|f| raster::scaled_filter(f, view_scale)).collect();
         let gpu = match scaled.as_slice() {
             [BitmapFilter::DropShadow(d)] => {
                 Some(GpuFilter::Shadow(super::blur::ShadowPlan::drop_shadow(d)))
@@ -319,7 +320,8 @@ impl FrameBuilder {
                 .map(|v| GpuFilter::Blur(v.concat())),
         };
         let on_gpu = gpu.is_some();
-        let Some((x0, y0, pm)) = crate::cpu::filtered_layer(list, view, target, of, !on_gpu) else {
+        let Some((x0, y0, pm)) = CpuRenderer::new().filtered_layer(list, view, target, of, !on_gpu)
+        else {
             return;
         };
         let (w, h) = (pm.width(), pm.height());
@@ -331,17 +333,7 @@ impl FrameBuilder {
         if kept.is_some() {
             self.layer_places.insert(key, ((x0, y0, w, h), frame));
         }
-        let rgba = if on_gpu {
-            pm.data().to_vec()
-        } else {
-            pm.pixels()
-                .iter()
-                .flat_map(|p| {
-                    let c = p.demultiply();
-                    [c.red(), c.green(), c.blue(), c.alpha()]
-                })
-                .collect()
-        };
+        let rgba = if on_gpu { pm.data().to_vec() } else { raster::straight_rgba(&pm) };
         layers.push(LayerTexels { key, width: w, height: h, rgba, gpu });
         self.push_layer(out, key, x0, y0, w, h);
     }
@@ -384,8 +376,7 @@ impl FrameBuilder {
         layers: &mut Vec<LayerTexels>,
         has_layer: &dyn Fn(u64) -> bool,
     ) {
-        let det = (device.a * device.d - device.b * device.c).abs();
-        let scale = det.sqrt().clamp(0.05, 16.0);
+        let scale = raster::text_raster_scale(device);
         let tint = ct.apply(0xFF00_0000 | t.text_color());
         let mut hasher = std::collections::hash_map::DefaultHasher::new();
         ("text", object, t.version(), scale.to_bits(), tint).hash(&mut hasher);
@@ -397,7 +388,7 @@ impl FrameBuilder {
             let rgba = mask
                 .coverage
                 .iter()
-                .flat_map(|&c| [r as u8, g as u8, b as u8, ((u32::from(c) * a + 127) / 255) as u8])
+                .flat_map(|&c| [r as u8, g as u8, b as u8, raster::coverage_alpha(c, a) as u8])
                 .collect();
             layers.push(LayerTexels {
                 key,
@@ -407,9 +398,7 @@ impl FrameBuilder {
                 gpu: None,
             });
         }
-        let placed = Matrix::scaling(1.0 / scale, 1.0 / scale)
-            .then(&Matrix::translation(t.x_shift(), 0.0))
-            .then(device);
+        let placed = raster::text_placement(t, scale, device);
         let params = [f64::from(w), f64::from(h), 0.0, 1.0];
         out.push(Element {
             mesh: self.quad(w, h),

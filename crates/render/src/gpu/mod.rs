@@ -28,7 +28,6 @@ pub use cache::SCALE_BAND;
 pub use error::GpuError;
 pub use fallback::Renderer;
 
-use crate::error::{MAX_DIMENSION, RenderError};
 use context::Gpu;
 use frame::{Element, FrameBuilder, PaintSource};
 use image::RgbaImage;
@@ -259,21 +258,13 @@ impl GpuRenderer {
         list: &RenderList<'_>,
         scale: f64,
     ) -> Result<RgbaImage, GpuError> {
-        if !(scale.is_finite() && scale > 0.0) {
-            return Err(RenderError::InvalidScale(scale).into());
-        }
-        let (w, h) = ((list.width * scale).ceil(), (list.height * scale).ceil());
-        let ok = |v: f64| v.is_finite() && v >= 1.0 && v <= f64::from(MAX_DIMENSION);
-        if !(ok(w) && ok(h)) {
-            return Err(RenderError::InvalidSize { width: w, height: h }.into());
-        }
+        let ((w, h), view) = crate::raster::scaled_view(list, scale)?;
         self.check_device()?;
-        let (w, h) = (w as u32, h as u32);
         let format = HEADLESS_FORMAT;
         let resolve = attachment(&self.gpu.device, &mut self.resolve, (w, h, 1), format, true);
-        let view = resolve.view.clone();
+        let target_view = resolve.view.clone();
         let texture = resolve.texture.clone();
-        self.draw(list, &view, (w, h), format, &Matrix::scaling(scale, scale))?;
+        self.draw(list, &target_view, (w, h), format, &view)?;
         self.read_back(&texture, w, h)
     }
 
@@ -290,11 +281,11 @@ impl GpuRenderer {
         width: u32,
         height: u32,
     ) -> Result<(), GpuError> {
-        if width == 0 || height == 0 || !(list.width > 0.0 && list.height > 0.0) {
+        let Some(view) = crate::raster::fill_view(list, (width, height)) else { return Ok(()) };
+        if width == 0 || height == 0 {
             return Ok(());
         }
         self.check_device()?;
-        let view = Matrix::scaling(f64::from(width) / list.width, f64::from(height) / list.height);
         self.draw(list, target, (width, height), self.format, &view)
     }
 
@@ -452,8 +443,7 @@ impl GpuRenderer {
             for row in y..y + rh {
                 let start = (row * w + x) as usize;
                 for &c in &data.pixels()[start..start + rw as usize] {
-                    let [a, r, g, b] = c.to_be_bytes();
-                    out.extend_from_slice(&[r, g, b, a]);
+                    out.extend_from_slice(&crate::raster::argb_to_rgba(c));
                 }
             }
             out

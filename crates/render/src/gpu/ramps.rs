@@ -95,10 +95,7 @@ impl RampAtlas {
                     let texels: Vec<u8> = gradient
                         .ramp()
                         .iter()
-                        .flat_map(|&c| {
-                            let [a, r, g, b] = c.to_be_bytes();
-                            [r, g, b, a]
-                        })
+                        .flat_map(|&c| crate::raster::argb_to_rgba(c))
                         .collect();
                     gpu.queue.write_texture(
                         wgpu::TexelCopyTextureInfo {

@@ -92,21 +92,12 @@ pub(crate) fn read_texture(
     for y in 0..h as usize {
         let start = y * row as usize;
         for px in mapped[start..start + w as usize * 4].chunks_exact(4) {
-            pixels.extend_from_slice(&demultiply([px[0], px[1], px[2], px[3]]));
+            pixels.extend_from_slice(&crate::raster::demultiply_rgba([px[0], px[1], px[2], px[3]]));
         }
     }
     drop(mapped);
     buffer.unmap();
     RgbaImage::from_raw(w, h, pixels).ok_or_else(|| GpuError::Readback("short image buffer".into()))
-}
-
-/// Premultiplied to straight alpha, rounding to nearest.
-pub(crate) fn demultiply([r, g, b, a]: [u8; 4]) -> [u8; 4] {
-    if a == 0 || a == 255 {
-        return if a == 0 { [0, 0, 0, 0] } else { [r, g, b, a] };
-    }
-    let f = |c: u8| ((u32::from(c) * 255 + u32::from(a) / 2) / u32::from(a)).min(255) as u8;
-    [f(r), f(g), f(b), a]
 }
 
 pub(crate) fn attachment<'s>(
@@ -291,17 +282,5 @@ impl Records {
             );
         }
         records.uploaded = data;
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn demultiply_rounds_and_keeps_extremes() {
-        assert_eq!(demultiply([0, 0, 0, 0]), [0, 0, 0, 0]);
-        assert_eq!(demultiply([10, 20, 30, 255]), [10, 20, 30, 255]);
-        assert_eq!(demultiply([64, 0, 128, 128]), [128, 0, 255, 128]);
     }
 }
