@@ -5,7 +5,7 @@
 //! adapter with `WGPU_BACKEND=vulkan` or `WGPU_BACKEND=gl`.
 
 use kinetica::graphics::{GradientOptions, GradientType, LineStyle};
-use kinetica::render::{GpuRenderer, Renderer};
+use kinetica::render::{Backend, Renderer};
 use kinetica::{Matrix, Stage};
 
 fn scene() -> Stage {
@@ -38,16 +38,12 @@ fn scene() -> Stage {
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let path = std::env::args().nth(1).unwrap_or_else(|| "gpu_headless.png".into());
     let stage = scene();
-    let mut renderer = match GpuRenderer::new_headless() {
-        Ok(gpu) => {
-            println!("GPU adapter: {}", gpu.adapter_name().unwrap_or_default());
-            Renderer::Gpu(Box::new(gpu))
-        }
-        Err(e) => {
-            println!("{e}; using the CPU backend");
-            Renderer::gpu_or_cpu()
-        }
-    };
+    let mut renderer = Renderer::gpu_or_cpu();
+    match renderer.fallback_reason() {
+        Some(why) => println!("{why}; using the CPU backend"),
+        None => println!("{} adapter: {}", renderer.backend(), renderer.adapter()),
+    }
+    debug_assert!(renderer.backend() == Backend::Gpu || renderer.fallback_reason().is_some());
     renderer.render(&stage.render_list())?.save(&path)?;
     println!("wrote {path}");
     Ok(())

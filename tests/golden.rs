@@ -9,7 +9,8 @@
 mod scenes;
 
 use image::RgbaImage;
-use kinetica::render::{CpuRenderer, compare};
+use kinetica::render::CpuRenderer;
+use kinetica_test_support::GoldenDir;
 use std::path::PathBuf;
 
 fn dir() -> PathBuf {
@@ -23,35 +24,11 @@ fn render(build: fn() -> kinetica::Stage) -> RgbaImage {
 
 #[test]
 fn golden_scenes_match() {
-    let bless = std::env::var("KINETICA_BLESS").ok();
-    let mut failures = Vec::new();
+    let mut goldens = GoldenDir::new(dir(), "KINETICA_BLESS");
     for scene in scenes::SCENES {
-        let actual = render(scene.build);
-        let expected_path = dir().join(format!("{}.png", scene.name));
-        if bless.as_deref() == Some(scene.name) {
-            actual.save(&expected_path).expect("write expected image");
-            eprintln!("blessed {}", expected_path.display());
-            continue;
-        }
-        let Ok(expected) = image::open(&expected_path) else {
-            failures.push(format!(
-                "{}: no expected image at {}",
-                scene.name,
-                expected_path.display()
-            ));
-            actual.save(dir().join(format!("{}.actual.png", scene.name))).ok();
-            continue;
-        };
-        let result = compare(&expected.to_rgba8(), &actual, scene.tolerance);
-        if !result.passed {
-            actual.save(dir().join(format!("{}.actual.png", scene.name))).ok();
-            if let Some(diff) = &result.diff {
-                diff.save(dir().join(format!("{}.diff.png", scene.name))).ok();
-            }
-            failures.push(format!("{} (tolerance {:?}): {result}", scene.name, scene.tolerance));
-        }
+        goldens.check(scene.name, &render(scene.build), scene.tolerance);
     }
-    assert!(failures.is_empty(), "golden mismatches:\n{}", failures.join("\n"));
+    goldens.finish(scenes::SCENES.iter().map(|s| s.name));
 }
 
 #[test]

@@ -6,12 +6,14 @@
 
 use kinetica::graphics::{GradientOptions, GradientType};
 use kinetica::render::gpu::GpuError;
-use kinetica::render::{CpuRenderer, GpuRenderer, RenderError, Renderer, Tolerance, compare};
+use kinetica::render::tiny_skia;
+use kinetica::render::{Backend, CpuRenderer, GpuRenderer, RenderError, Renderer};
 use kinetica::stage::StageQuality;
 use kinetica::{Matrix, ObjectId, Stage};
+use kinetica_test_support::{Tolerance, compare, gpu_or_skip};
 
 fn gpu() -> Option<GpuRenderer> {
-    GpuRenderer::new_headless_or_skip("GPU backend test")
+    gpu_or_skip("GPU backend test")
 }
 
 fn circle(stage: &mut Stage, x: f64, y: f64, color: u32) -> ObjectId {
@@ -288,7 +290,7 @@ fn the_fallback_renderer_draws_like_the_cpu_backend() {
     let list = stage.render_list();
     let mut auto = Renderer::gpu_or_cpu();
     if std::env::var_os("KINETICA_SKIP_GPU").is_none() {
-        assert!(auto.is_gpu(), "this machine has an adapter");
+        assert_eq!(auto.backend(), Backend::Gpu, "this machine has an adapter");
     }
     let expected = CpuRenderer::new().render(&list).unwrap();
     let actual = auto.render(&list).unwrap();
@@ -304,7 +306,11 @@ fn no_adapter_is_a_clear_error_and_the_fallback_is_the_cpu() {
         let e = GpuRenderer::new_headless().expect_err("no adapter for the Metal backend here");
         assert!(matches!(e, GpuError::NoAdapter(_)), "{e}");
         assert!(e.to_string().starts_with("no GPU adapter: backends"), "{e}");
-        assert!(!Renderer::gpu_or_cpu().is_gpu());
+        let fallback = Renderer::gpu_or_cpu();
+        assert_eq!(fallback.backend(), Backend::Cpu);
+        assert!(fallback.fallback_reason().is_some_and(|r| r.starts_with("no GPU adapter")));
+        let e = Renderer::gpu().expect_err("no adapter");
+        assert!(matches!(&e, RenderError::Gpu(g) if matches!(**g, GpuError::NoAdapter(_))), "{e}");
         return;
     }
     if cfg!(target_os = "macos") {
@@ -372,4 +378,92 @@ fn the_ramp_atlas_grows_and_reuses_rows() {
         g.draw_rect(0.0, 0.0, 20.0, 20.0);
     }
     check(&r.render(&stage.render_list()).unwrap(), &recolour);
+}
+
+/// `Renderer::gpu()`, or `None` where `gpu_or_skip` would skip.
+fn gpu_front_door() -> Option<Renderer> {
+    match Renderer::gpu() {
+        Ok(r) => Some(r),
+        Err(e) => {
+            assert!(std::env::var_os(kinetica_test_support::SKIP_GPU_VAR).is_some(), "{e}");
+            None
+        }
+    }
+}
+
+#[test]
+fn the_gpu_renderer_draws_like_the_cpu_and_says_what_it_runs_on() {
+    let Some(mut r) = gpu_front_door() else { return };
+    let Some(own) = gpu() else { return };
+    assert_eq!(r.backend(), Backend::Gpu);
+    assert_eq!(r.fallback_reason(), None);
+    assert_eq!(Some(r.adapter()), own.adapter_name());
+    let info = own.adapter_info().expect("a headless renderer chose its adapter");
+    assert_eq!(r.is_software(), info.device_type == wgpu::DeviceType::Cpu);
+    assert_eq!(r.sample_count(StageQuality::High), 4);
+    assert_eq!(r.sample_count(StageQuality::Low), 1);
+    assert!(r.as_gpu().is_some() && r.as_cpu_mut().is_none());
+    let mut stage: Stage = Stage::new(50.0, 40.0);
+    circle(&mut stage, 25.0, 20.0, 0x3366CC);
+    let list = stage.render_list();
+    let mut cpu = Renderer::cpu();
+    // The parity tolerances of tests/gpu_parity.rs: one circle's anti-aliased edge.
+    let check = kinetica_test_support::parity(
+        &cpu.render(&list).unwrap(),
+        &r.render(&list).unwrap(),
+        80,
+        0,
+    );
+    assert!(check.passed(), "{check}");
+    let scaled = r.render_scaled(&list, 2.0).unwrap();
+    assert_eq!(scaled.dimensions(), (100, 80));
+    // Into a pixmap: the same frame, read back into the caller's premultiplied pixels.
+    let mut pixmap = tiny_skia::Pixmap::new(50, 40).unwrap();
+    r.render_into(&list, &mut pixmap).unwrap();
+    let into = image::RgbaImage::from_raw(50, 40, pixmap.clone().take_demultiplied()).unwrap();
+    assert!(compare(&r.render(&list).unwrap(), &into, Tolerance::new(1, 0)).passed);
+    let mut double = tiny_skia::Pixmap::new(100, 80).unwrap();
+    r.render_into(&list, &mut double).unwrap();
+    let into = image::RgbaImage::from_raw(100, 80, double.take_demultiplied()).unwrap();
+    assert!(compare(&scaled, &into, Tolerance::new(1, 0)).passed, "stretched over the pixmap");
+    // Errors arrive as RenderError: a bad size is the same variant as on the CPU.
+    let mut empty = stage.render_list();
+    empty.width = 0.0;
+    assert!(matches!(r.render(&empty), Err(RenderError::InvalidSize { .. })));
+    assert!(matches!(r.render_into(&empty, &mut pixmap), Err(RenderError::InvalidSize { .. })));
+    assert!(matches!(r.render_scaled(&list, f64::NAN), Err(RenderError::InvalidScale(_))));
+}
+
+#[test]
+fn the_renderer_on_a_host_device_draws_into_its_views() {
+    let Some(headless) = gpu() else { return };
+    let (device, queue) = (headless.device().clone(), headless.queue().clone());
+    let format = wgpu::TextureFormat::Rgba8Unorm;
+    let mut r = Renderer::on_device(device.clone(), queue, format);
+    assert_eq!(r.backend(), Backend::Gpu);
+    assert_eq!(r.adapter(), "host wgpu device");
+    assert!(!r.is_software(), "a host's adapter is not known");
+    let mut stage: Stage = Stage::new(64.0, 48.0);
+    circle(&mut stage, 30.0, 20.0, 0xCC3300);
+    let list = stage.render_list();
+    r.render_to_view(&list, &target(&device, 64, 48, format), 64, 48).unwrap();
+    r.render_to_view(&list, &target(&device, 1, 1, format), 0, 0).unwrap();
+    assert!(compare(&headless_render(&list), &r.render(&list).unwrap(), Tolerance::EXACT).passed);
+    // The CPU backend has no device to draw into a texture with: an error, not a no-op.
+    let e = Renderer::cpu().render_to_view(&list, &target(&device, 64, 48, format), 64, 48);
+    assert!(matches!(e, Err(RenderError::NeedsGpu("render_to_view"))), "{e:?}");
+}
+
+fn headless_render(list: &kinetica::RenderList<'_>) -> image::RgbaImage {
+    GpuRenderer::new_headless().expect("an adapter").render(list).expect("renders")
+}
+
+#[test]
+fn gpu_errors_keep_their_message_and_cause() {
+    let e = RenderError::from(GpuError::Render(RenderError::InvalidScale(0.0)));
+    assert!(matches!(e, RenderError::InvalidScale(_)), "a size or scale error is unwrapped");
+    let e = RenderError::from(GpuError::NoAdapter("backends METAL".into()));
+    assert!(e.to_string().starts_with("no GPU adapter: backends METAL"), "{e}");
+    assert!(matches!(&e, RenderError::Gpu(g) if matches!(**g, GpuError::NoAdapter(_))));
+    assert!(std::error::Error::source(&e).is_none(), "transparent: the GpuError's own source");
 }

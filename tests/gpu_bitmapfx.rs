@@ -6,11 +6,12 @@
 use kinetica::Stage;
 use kinetica::bitmap::BitmapData;
 use kinetica::filters::{BitmapFilter, BlurFilter};
-use kinetica::render::{CpuRenderer, GpuRenderer, Tolerance, compare};
+use kinetica::render::{CpuRenderer, GpuRenderer};
 use kinetica::text::AutoSize;
+use kinetica_test_support::{Tolerance, compare, gpu_or_skip};
 
 fn gpu() -> Option<GpuRenderer> {
-    GpuRenderer::new_headless_or_skip("GPU upload test")
+    gpu_or_skip("GPU upload test")
 }
 
 fn same_as_cpu(stage: &Stage, gpu_image: &image::RgbaImage) {

@@ -6,7 +6,7 @@
 //!   edge pixels. Interiors are computed with the same arithmetic on both backends (colour
 //!   transform, premultiplication, gradient ramp index per pixel centre), so a wrong ramp
 //!   entry, interpolation or spread shows up over whole areas and exceeds the budget.
-//! - `shape`: at most [`PARITY_SHAPE_CHANNEL`] levels — what 4× MSAA's quarter steps of coverage
+//! - `shape`: at most [`PARITY_SHAPE_CHANNEL`](kinetica_test_support::PARITY_SHAPE_CHANNEL) levels — what 4× MSAA's quarter steps of coverage
 //!   can differ from tiny-skia's analytic coverage on a full-contrast edge — except a small
 //!   budget. A missing cap, a wrong fill rule or a lost stroke changes whole pixels by far
 //!   more than that and fails.
@@ -28,8 +28,8 @@
 #[path = "golden/scenes.rs"]
 mod scenes;
 
-use kinetica::render::compare::PARITY_SHAPE_CHANNEL;
-use kinetica::render::{CpuRenderer, GpuRenderer, Tolerance, compare, parity};
+use kinetica::render::{CpuRenderer, GpuRenderer};
+use kinetica_test_support::{ParityRun, gpu_or_skip};
 use std::path::PathBuf;
 
 /// (interior budget, shape budget) in pixels per scene: the edge pixels counted on this
@@ -62,13 +62,11 @@ fn budgets(name: &str) -> (usize, usize) {
 }
 
 fn out_dir() -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("gpu_parity");
-    std::fs::create_dir_all(&d).ok();
-    d
+    PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("gpu_parity")
 }
 
 fn renderer() -> Option<GpuRenderer> {
-    GpuRenderer::new_headless_or_skip("GPU parity")
+    gpu_or_skip("GPU parity")
 }
 
 #[test]
@@ -76,25 +74,13 @@ fn every_golden_scene_matches_the_cpu_backend() {
     let Some(mut gpu) = renderer() else { return };
     eprintln!("GPU parity on {}", gpu.adapter_name().unwrap_or_default());
     let mut cpu = CpuRenderer::new();
-    let mut failures = Vec::new();
+    let mut run = ParityRun::new(out_dir());
     for scene in scenes::SCENES {
         let stage = (scene.build)();
         let list = stage.render_list();
         let expected = cpu.render(&list).expect("CPU renders");
         let actual = gpu.render(&list).unwrap_or_else(|e| panic!("{}: {e}", scene.name));
-        let (interior_budget, shape_budget) = budgets(scene.name);
-        let check = parity(&expected, &actual, interior_budget, shape_budget);
-        eprintln!("{:32} {check}", scene.name);
-        if !check.passed() || std::env::var_os("KINETICA_PARITY_SAVE").is_some() {
-            actual.save(out_dir().join(format!("{}.gpu.png", scene.name))).ok();
-            expected.save(out_dir().join(format!("{}.cpu.png", scene.name))).ok();
-            if let Some(d) = &check.interior.diff {
-                d.save(out_dir().join(format!("{}.diff.png", scene.name))).ok();
-            }
-        }
-        if !check.passed() {
-            failures.push(format!("{}: {check}", scene.name));
-        }
+        run.check(scene.name, &expected, &actual, budgets(scene.name));
     }
     // Beyond the goldens: a smoothed (bilinear), clamped bitmap fill, scaled and rotated, under
     // a colour transform with alpha.
@@ -118,13 +104,7 @@ fn every_golden_scene_matches_the_cpu_backend() {
         let list = stage.render_list();
         let expected = cpu.render(&list).expect("CPU renders");
         let actual = gpu.render(&list).expect("GPU renders");
-        let check = parity(&expected, &actual, 450, 0);
-        eprintln!("smooth bitmap fill: {check}");
-        if !check.passed() {
-            actual.save(out_dir().join("smooth_bitmap.gpu.png")).ok();
-            expected.save(out_dir().join("smooth_bitmap.cpu.png")).ok();
-            failures.push(format!("smooth bitmap fill: {check}"));
-        }
+        run.check("smooth_bitmap", &expected, &actual, (450, 0));
     }
     // A 2× screenshot: hairlines become 2-px device strokes on both backends.
     for (name, shape_budget) in [("combined", 24), ("hairline_scaled_10x", 20)] {
@@ -133,16 +113,7 @@ fn every_golden_scene_matches_the_cpu_backend() {
         let list = stage.render_list();
         let expected = cpu.render_scaled(&list, 2.0).expect("CPU renders");
         let actual = gpu.render_scaled(&list, 2.0).expect("GPU renders");
-        let shape = compare(&expected, &actual, Tolerance::new(PARITY_SHAPE_CHANNEL, shape_budget));
-        eprintln!("{name} at 2×: shape outliers {} / {shape_budget}", shape.outliers);
-        if !shape.passed {
-            failures.push(format!("{name} at 2×: {shape}"));
-        }
+        run.check_shape(&format!("{name} at 2×"), &expected, &actual, shape_budget);
     }
-    assert!(
-        failures.is_empty(),
-        "GPU differs from CPU (images in {}):\n{}",
-        out_dir().display(),
-        failures.join("\n")
-    );
+    run.finish();
 }

@@ -11,10 +11,10 @@ use kinetica::graphics::{
     BitmapId, CapsStyle, FillRule, GradientOptions, GradientType, GraphicsPathCommand,
     InterpolationMethod, JointStyle, LineScaleMode, LineStyle, SpreadMethod,
 };
-use kinetica::render::Tolerance;
 use kinetica::stage::StageQuality;
 use kinetica::text::{AutoSize, TextAlign, TextField, TextFormat};
 use kinetica::{ColorTransform, Graphics, Matrix, ObjectId, Point, Stage};
+use kinetica_test_support::Tolerance;
 use std::sync::Arc;
 
 /// One golden scene.

@@ -12,7 +12,8 @@
 #![allow(missing_docs)]
 
 use criterion::{BenchmarkId, Criterion, SamplingMode, criterion_group, criterion_main};
-use kinetica_bench::bunnymark::{Backend, DirectBunnies, KineticaBunnies, Mode, kinetica_frame};
+use kinetica_bench::bunnymark::{DirectBunnies, KineticaBunnies, Mode, kinetica_frame};
+use kinetica_render::Renderer;
 use std::time::{Duration, Instant};
 
 fn counts() -> Vec<usize> {
@@ -78,13 +79,13 @@ fn note(id: &str, skip: &Skip) {
 }
 
 fn bunnymark(c: &mut Criterion) {
-    let mut backends = vec![Backend::cpu()];
-    match Backend::gpu() {
-        Some(g) => {
+    let mut backends = vec![Renderer::cpu()];
+    match Renderer::gpu() {
+        Ok(g) => {
             eprintln!("GPU adapter: {}", g.adapter());
             backends.push(g);
         }
-        None => eprintln!("no GPU adapter: Bunnymark runs on the CPU backend only"),
+        Err(e) => eprintln!("{e}: Bunnymark runs on the CPU backend only"),
     }
     for mode in modes() {
         let mut group = c.benchmark_group(format!("bunnymark_{}", mode.name()));
@@ -103,7 +104,7 @@ fn bunnymark(c: &mut Criterion) {
                 });
             }
             for backend in &mut backends {
-                let id = format!("kinetica_{}", backend.name());
+                let id = format!("kinetica_{}", backend.backend());
                 let mut bunnies = KineticaBunnies::new(mode, n);
                 if let Some(skip) = check(|| kinetica_frame(&mut bunnies, backend)) {
                     note(&format!("bunnymark_{}/{id}/{n}", mode.name()), &skip);

@@ -7,7 +7,7 @@ use kinetica_core::display::BitmapRef;
 use kinetica_core::graphics::{GradientOptions, GradientType};
 use kinetica_core::stage::Pcg32;
 use kinetica_core::{Matrix, ObjectId, Rectangle, Stage};
-use kinetica_render::{CpuRenderer, GpuRenderer};
+use kinetica_render::Renderer;
 use tiny_skia::{
     Color, FillRule, GradientStop, Paint, Path, PathBuilder, Pixmap, PixmapPaint, Point,
     RadialGradient, SpreadMode, Transform,
@@ -134,6 +134,8 @@ pub struct KineticaBunnies {
     ids: Vec<ObjectId>,
     motion: Vec<Motion>,
     rng: Pcg32,
+    /// The 800×600 frame every render draws into, reused so a CPU frame allocates nothing.
+    frame: Pixmap,
 }
 
 impl KineticaBunnies {
@@ -188,7 +190,8 @@ impl KineticaBunnies {
             stage.add_child(root, id).expect("root is a container");
             ids.push(id);
         }
-        KineticaBunnies { stage, ids, motion, rng }
+        let frame = Pixmap::new(WIDTH as u32, HEIGHT as u32).expect("800×600 is valid");
+        KineticaBunnies { stage, ids, motion, rng, frame }
     }
 
     /// Number of sprites.
@@ -215,60 +218,15 @@ impl KineticaBunnies {
     pub fn stage(&self) -> &Stage {
         &self.stage
     }
-}
 
-/// A Kinetica backend drawing the stage's render list each frame.
-pub enum Backend {
-    /// tiny-skia into a reused 800×600 pixmap.
-    Cpu(CpuRenderer, Box<Pixmap>),
-    /// wgpu, with the frame read back into an image (as a headless frame must be).
-    Gpu(Box<GpuRenderer>),
-}
-
-impl Backend {
-    /// The CPU backend.
-    pub fn cpu() -> Backend {
-        let pixmap = Pixmap::new(WIDTH as u32, HEIGHT as u32).expect("800×600 is valid");
-        Backend::Cpu(CpuRenderer::new(), Box::new(pixmap))
-    }
-
-    /// The GPU backend on the default headless adapter, or `None` without one.
-    pub fn gpu() -> Option<Backend> {
-        GpuRenderer::new_headless().ok().map(|g| Backend::Gpu(Box::new(g)))
-    }
-
-    /// `"cpu"` or `"gpu"`.
-    pub fn name(&self) -> &'static str {
-        match self {
-            Backend::Cpu(..) => "cpu",
-            Backend::Gpu(_) => "gpu",
-        }
-    }
-
-    /// The adapter drawing the frames (`"tiny-skia"` for the CPU backend).
-    pub fn adapter(&self) -> String {
-        match self {
-            Backend::Cpu(..) => "tiny-skia (CPU)".into(),
-            Backend::Gpu(g) => g.adapter_name().unwrap_or_else(|| "unknown adapter".into()),
-        }
-    }
-
-    /// The render half of a frame.
+    /// The render half of a frame: the stage's render list drawn into the reused frame
+    /// pixmap (the GPU backend reads its frame back into it, as a headless frame must).
     ///
     /// # Errors
-    /// The GPU backend's error, as text.
-    pub fn draw(&mut self, stage: &Stage) -> Result<(), String> {
-        let list = stage.render_list();
-        match self {
-            Backend::Cpu(r, pixmap) => {
-                r.draw(&list, pixmap, &Matrix::IDENTITY);
-                Ok(())
-            }
-            Backend::Gpu(g) => g
-                .render(&list)
-                .map(|img| drop(std::hint::black_box(img)))
-                .map_err(|e| e.to_string()),
-        }
+    /// The renderer's error, as text.
+    pub fn draw(&mut self, renderer: &mut Renderer) -> Result<(), String> {
+        let list = self.stage.render_list();
+        renderer.render_into(&list, &mut self.frame).map_err(|e| e.to_string())
     }
 }
 
@@ -276,9 +234,9 @@ impl Backend {
 ///
 /// # Errors
 /// The backend's error.
-pub fn kinetica_frame(b: &mut KineticaBunnies, backend: &mut Backend) -> Result<(), String> {
+pub fn kinetica_frame(b: &mut KineticaBunnies, renderer: &mut Renderer) -> Result<(), String> {
     b.update();
-    backend.draw(b.stage())
+    b.draw(renderer)
 }
 
 enum Sprite {
@@ -423,7 +381,7 @@ mod tests {
             }
             assert_eq!(k.motion, d.motion);
             assert_eq!(k.len(), 50);
-            let mut cpu = Backend::cpu();
+            let mut cpu = Renderer::cpu();
             assert!(kinetica_frame(&mut k, &mut cpu).is_ok());
         }
     }

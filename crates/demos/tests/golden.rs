@@ -8,7 +8,8 @@
 
 use kinetica_core::stage::InputScript;
 use kinetica_demos::{catalog, find};
-use kinetica_render::{CpuRenderer, compare};
+use kinetica_render::CpuRenderer;
+use kinetica_test_support::GoldenDir;
 use std::path::PathBuf;
 
 #[path = "golden/table.rs"]
@@ -21,10 +22,9 @@ fn dir() -> PathBuf {
 
 #[test]
 fn demo_goldens_match() {
-    let bless = std::env::var("KINETICA_BLESS_DEMO").ok();
-    let mut failures = Vec::new();
+    let mut goldens = GoldenDir::new(dir(), "KINETICA_BLESS_DEMO");
     for g in GOLDENS {
-        if bless.as_deref().is_some_and(|b| b != g.id) {
+        if goldens.skips(g.id) {
             continue;
         }
         let mut demo = find(g.id).expect("golden id in the catalog").create(g.seed).unwrap();
@@ -33,30 +33,9 @@ fn demo_goldens_match() {
         assert_eq!(demo.frame(), g.frames);
         assert!(demo.take_errors().is_empty(), "{}: listener errors", g.id);
         let actual = CpuRenderer::new().render(&demo.render_list()).expect("renders");
-        let path = dir().join(format!("{}.png", g.id));
-        if bless.as_deref() == Some(g.id) {
-            actual.save(&path).expect("write golden");
-            eprintln!("blessed {}", path.display());
-            continue;
-        }
-        let Ok(expected) = image::open(&path) else {
-            actual.save(dir().join(format!("{}.actual.png", g.id))).ok();
-            failures.push(format!("{}: no golden at {}", g.id, path.display()));
-            continue;
-        };
-        let result = compare(&expected.to_rgba8(), &actual, g.tolerance);
-        if !result.passed {
-            actual.save(dir().join(format!("{}.actual.png", g.id))).ok();
-            if let Some(diff) = &result.diff {
-                diff.save(dir().join(format!("{}.diff.png", g.id))).ok();
-            }
-            failures.push(format!("{} (tolerance {:?}): {result}", g.id, g.tolerance));
-        }
+        goldens.check(g.id, &actual, g.tolerance);
     }
-    if let Some(b) = bless {
-        assert!(GOLDENS.iter().any(|g| g.id == b), "no golden named {b}");
-    }
-    assert!(failures.is_empty(), "golden mismatches:\n{}", failures.join("\n"));
+    goldens.finish(GOLDENS.iter().map(|g| g.id));
 }
 
 #[test]

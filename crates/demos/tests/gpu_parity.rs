@@ -6,7 +6,7 @@
 //! - `interior`: at most 3 levels per channel except on a budget of anti-aliased edge
 //!   pixels. Both backends compute fills, gradients and colour transforms with the same
 //!   arithmetic, so a wrong colour, ramp or colour transform shows over whole areas.
-//! - `shape`: at most [`PARITY_SHAPE_CHANNEL`](kinetica_render::compare::PARITY_SHAPE_CHANNEL) levels (how far 4× MSAA's coverage steps can differ
+//! - `shape`: at most [`PARITY_SHAPE_CHANNEL`](kinetica_test_support::PARITY_SHAPE_CHANNEL) levels (how far 4× MSAA's coverage steps can differ
 //!   from tiny-skia's analytic coverage on a full-contrast edge) except a small budget; a
 //!   missing stroke, cap or wrong fill rule changes whole pixels by more and fails.
 //!
@@ -23,7 +23,8 @@ mod table;
 
 use kinetica_core::stage::InputScript;
 use kinetica_demos::find;
-use kinetica_render::{CpuRenderer, GpuRenderer, parity};
+use kinetica_render::{CpuRenderer, GpuRenderer};
+use kinetica_test_support::{ParityRun, gpu_or_skip};
 use std::path::PathBuf;
 use table::GOLDENS;
 
@@ -265,13 +266,11 @@ fn budgets(id: &str) -> (usize, usize) {
 }
 
 fn out_dir() -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("demo_gpu_parity");
-    std::fs::create_dir_all(&d).ok();
-    d
+    PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("demo_gpu_parity")
 }
 
 fn renderer() -> Option<GpuRenderer> {
-    GpuRenderer::new_headless_or_skip("demo GPU parity")
+    gpu_or_skip("demo GPU parity")
 }
 
 #[test]
@@ -279,8 +278,7 @@ fn every_demo_golden_matches_on_the_gpu() {
     let Some(mut gpu) = renderer() else { return };
     eprintln!("demo GPU parity on {}", gpu.adapter_name().unwrap_or_default());
     let mut cpu = CpuRenderer::new();
-    let save = std::env::var_os("KINETICA_PARITY_SAVE").is_some();
-    let mut failures = Vec::new();
+    let mut run = ParityRun::new(out_dir());
     for g in GOLDENS {
         let mut demo = find(g.id).expect("golden id in the catalog").create(g.seed).unwrap();
         let script = InputScript::parse(g.script).expect("golden script parses");
@@ -289,24 +287,7 @@ fn every_demo_golden_matches_on_the_gpu() {
         let list = demo.render_list();
         let expected = cpu.render(&list).expect("CPU renders");
         let actual = gpu.render(&list).unwrap_or_else(|e| panic!("{}: {e}", g.id));
-        let (interior_budget, shape_budget) = budgets(g.id);
-        let check = parity(&expected, &actual, interior_budget, shape_budget);
-        eprintln!("{:28} {check}", g.id);
-        if !check.passed() || save {
-            actual.save(out_dir().join(format!("{}.gpu.png", g.id))).ok();
-            expected.save(out_dir().join(format!("{}.cpu.png", g.id))).ok();
-            if let Some(d) = &check.interior.diff {
-                d.save(out_dir().join(format!("{}.diff.png", g.id))).ok();
-            }
-        }
-        if !check.passed() {
-            failures.push(format!("{}: {check}", g.id));
-        }
+        run.check(g.id, &expected, &actual, budgets(g.id));
     }
-    assert!(
-        failures.is_empty(),
-        "GPU differs from CPU (images in {}):\n{}",
-        out_dir().display(),
-        failures.join("\n")
-    );
+    run.finish();
 }

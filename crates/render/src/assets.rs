@@ -115,8 +115,15 @@ pub fn decode_image(name: &str, bytes: &[u8]) -> Result<BitmapData, AssetError> 
         )));
     }
     // A decoder bug on hostile input must not take the program down with it.
-    let decoded = std::panic::catch_unwind(move || reader.decode())
-        .map_err(|_| decode_err("the decoder failed on malformed data".into()))?;
+    let decoded = std::panic::catch_unwind(move || reader.decode()).map_err(|panic| {
+        // The panic's own message is the only cause there is; keep it.
+        let why = panic
+            .downcast_ref::<&str>()
+            .map(|s| (*s).to_string())
+            .or_else(|| panic.downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "no message".into());
+        decode_err(format!("the decoder failed on malformed data: {why}"))
+    })?;
     let img = decoded.map_err(|e| match e {
         image::ImageError::Limits(l) => too_large(l.to_string()),
         other => decode_err(other.to_string()),

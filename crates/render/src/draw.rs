@@ -49,7 +49,7 @@ pub fn draw_object(
     }
     CpuRenderer::new().draw_over(&list, &mut pm, &Matrix::IDENTITY);
     let pixels: Vec<u32> = pm.pixels().iter().map(|&p| demultiply(p)).collect();
-    target.set_vector(target.rect(), &pixels).map_err(|_| RenderError::StaleObject)?;
+    target.set_vector(target.rect(), &pixels).map_err(RenderError::Bitmap)?;
     Ok(())
 }
 
@@ -72,8 +72,7 @@ pub fn draw_into<S>(
     draw_object(stage.display(), stage.bitmaps(), source, matrix, color_transform, &mut target)?;
     let slot =
         stage.bitmaps_mut().get_mut(target_key).ok_or(RenderError::MissingBitmap(target_key))?;
-    slot.set_vector(slot.rect(), target.pixels())
-        .map_err(|_| RenderError::MissingBitmap(target_key))
+    slot.set_vector(slot.rect(), target.pixels()).map_err(RenderError::Bitmap)
 }
 
 #[cfg(test)]

@@ -3,9 +3,11 @@
 //! values, so tests drive it in-process.
 
 use crate::error::CliError;
-use crate::headless::{self, Backend, RenderJob};
+use crate::headless::{self, RenderJob};
+use clap::builder::TypedValueParser;
 use clap::{Args, Parser, Subcommand};
 use kinetica_core::stage::InputScript;
+use kinetica_render::Backend;
 use std::ffi::OsString;
 use std::io::Write;
 use std::path::PathBuf;
@@ -65,7 +67,12 @@ pub struct RenderArgs {
     pub input: Option<PathBuf>,
     /// The renderer: cpu (tiny-skia) or gpu (wgpu on this machine's adapter; an error when
     /// there is none).
-    #[arg(long, value_enum, default_value_t = Backend::Cpu)]
+    #[arg(
+        long,
+        default_value_t = Backend::Cpu,
+        value_parser = clap::builder::PossibleValuesParser::new(Backend::ALL.map(Backend::name))
+            .try_map(|s| s.parse::<Backend>())
+    )]
     pub backend: Backend,
     /// Output pixels per stage pixel.
     #[arg(long, value_name = "K", default_value_t = 1.0)]

@@ -6,9 +6,7 @@ use image::codecs::gif::{GifEncoder, Repeat};
 use image::{Delay, Frame, RgbaImage};
 use kinetica_core::stage::InputScript;
 use kinetica_demos::{DemoEntry, RunningDemo};
-#[cfg(feature = "gpu")]
-use kinetica_render::GpuRenderer;
-use kinetica_render::{CpuRenderer, audio};
+use kinetica_render::{Backend, Renderer, audio};
 use std::fs::File;
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -24,18 +22,6 @@ pub const MAX_GIF_FRAMES: u64 = 1000;
 /// `--frames` ends with a message instead of a run that never finishes.
 pub const MAX_FRAMES: u64 = 1_000_000;
 
-/// Which renderer draws the stage.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
-pub enum Backend {
-    /// tiny-skia on the CPU (always available, the reference).
-    #[default]
-    Cpu,
-    /// wgpu on the GPU (`GpuRenderer`, headless on the machine's adapter). Without an
-    /// adapter, or in a build without the `gpu` feature, `render` fails with a one-line error
-    /// instead of falling back, so a script asking for the GPU never silently gets the CPU.
-    Gpu,
-}
-
 /// Everything `render` needs, already parsed.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RenderJob {
@@ -49,7 +35,9 @@ pub struct RenderJob {
     pub seed: u64,
     /// Input replayed into the stage, by frame.
     pub input: Option<InputScript>,
-    /// The renderer.
+    /// The renderer. `Gpu` needs an adapter: without one, or in a build without the `gpu`
+    /// feature, `render` fails with a one-line error instead of falling back, so a script
+    /// asking for the GPU never silently gets the CPU.
     pub backend: Backend,
     /// Output pixels per stage pixel.
     pub scale: f64,
@@ -128,7 +116,7 @@ pub fn render(job: &RenderJob) -> Result<RenderReport, CliError> {
     apply_params(demo.as_mut(), &job.params)?;
 
     // After every cheap check, so a usage error never waits for a device.
-    let mut renderer = Drawer::new(job.backend)?;
+    let mut renderer = open_renderer(job.backend)?;
     let mut trace = demo.take_trace();
     // The GIF is encoded into memory and written at the end; its file is created first so a
     // bad path fails before a long run rather than after.
@@ -218,49 +206,27 @@ fn write_error(path: &Path, e: &dyn std::fmt::Display) -> CliError {
     CliError::failure(format!("cannot write {}: {e}", path.display()))
 }
 
-/// The backend a render job draws with.
-enum Drawer {
-    Cpu(CpuRenderer),
-    #[cfg(feature = "gpu")]
-    Gpu(Box<GpuRenderer>),
-}
-
-impl Drawer {
-    /// Opens the backend; the GPU one needs an adapter and reports its absence.
-    fn new(backend: Backend) -> Result<Drawer, CliError> {
-        match backend {
-            Backend::Cpu => Ok(Drawer::Cpu(CpuRenderer::new())),
-            #[cfg(feature = "gpu")]
-            Backend::Gpu => GpuRenderer::new_headless()
-                .map(|g| Drawer::Gpu(Box::new(g)))
-                .map_err(|e| CliError::failure(format!("--backend gpu: {e}"))),
-            #[cfg(not(feature = "gpu"))]
-            Backend::Gpu => Err(CliError::failure(
-                "--backend gpu: this build has no GPU backend (built without the `gpu` feature)",
-            )),
-        }
-    }
+/// Opens the backend; the GPU one needs an adapter and reports its absence (never a silent
+/// fallback to the CPU).
+fn open_renderer(backend: Backend) -> Result<Renderer, CliError> {
+    Renderer::of(backend).map_err(|e| CliError::failure(format!("--backend {backend}: {e}")))
 }
 
 /// Draws the demo's current frame.
-fn draw(r: &mut Drawer, demo: &dyn RunningDemo, scale: f64) -> Result<RgbaImage, CliError> {
+fn draw(r: &mut Renderer, demo: &dyn RunningDemo, scale: f64) -> Result<RgbaImage, CliError> {
     draw_list(r, &demo.render_list(), scale, demo.frame())
 }
 
 /// Draws one render list of frame `frame`.
 fn draw_list(
-    r: &mut Drawer,
+    r: &mut Renderer,
     list: &kinetica_core::RenderList<'_>,
     scale: f64,
     frame: u64,
 ) -> Result<RgbaImage, CliError> {
     let fail =
         |e: &dyn std::fmt::Display| CliError::failure(format!("cannot render frame {frame}: {e}"));
-    match r {
-        Drawer::Cpu(c) => c.render_scaled(list, scale).map_err(|e| fail(&e)),
-        #[cfg(feature = "gpu")]
-        Drawer::Gpu(g) => g.render_scaled(list, scale).map_err(|e| fail(&e)),
-    }
+    r.render_scaled(list, scale).map_err(|e| fail(&e))
 }
 
 /// An animated GIF encoded frame by frame, so long runs do not hold every image.

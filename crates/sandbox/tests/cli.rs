@@ -324,7 +324,7 @@ mod gpu {
     use super::*;
 
     /// The GPU/CPU parity check of the root package's parity test
-    /// ([`kinetica_render::parity`]): a lost shape, cap or fill rule fails its shape check; a
+    /// ([`kinetica_test_support::parity`]): a lost shape, cap or fill rule fails its shape check; a
     /// wrong colour, gradient or colour transform fails its interior check.
     fn assert_parity(
         what: &str,
@@ -332,7 +332,7 @@ mod gpu {
         gpu: &image::RgbaImage,
         (interior_budget, shape_budget): (usize, usize),
     ) {
-        let check = kinetica_render::parity(cpu, gpu, interior_budget, shape_budget);
+        let check = kinetica_test_support::parity(cpu, gpu, interior_budget, shape_budget);
         eprintln!("{what}: {check}");
         assert!(check.passed(), "{what}: GPU differs from CPU: {check}");
     }
@@ -406,10 +406,13 @@ mod gpu {
             assert_eq!(c.delay(), g.delay());
             // The GIF's palette quantisation adds its own error, so only the shape check applies
             // here: measured 4, 6 and 12 outliers on llvmpipe (2026-12-13); budget 16.
-            let shape = kinetica_render::compare(
+            let shape = kinetica_test_support::compare(
                 c.buffer(),
                 g.buffer(),
-                kinetica_render::Tolerance::new(kinetica_render::compare::PARITY_SHAPE_CHANNEL, 16),
+                kinetica_test_support::Tolerance::new(
+                    kinetica_test_support::PARITY_SHAPE_CHANNEL,
+                    16,
+                ),
             );
             eprintln!("GIF frame {i}: shape outliers {}", shape.outliers);
             assert!(shape.passed, "GIF frame {i}: {shape}");

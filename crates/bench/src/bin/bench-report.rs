@@ -7,8 +7,9 @@
 //! Bunnymark count under 16.7 ms is timed here (same frame code as the bench), bounded by a
 //! doubling-then-bisection over counts up to [`SEARCH_CAP`].
 
-use kinetica_bench::bunnymark::{Backend, DirectBunnies, KineticaBunnies, Mode, kinetica_frame};
+use kinetica_bench::bunnymark::{DirectBunnies, KineticaBunnies, Mode, kinetica_frame};
 use kinetica_bench::estimates::{Medians, read_all};
+use kinetica_render::Renderer;
 use plotters::prelude::*;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -388,7 +389,7 @@ fn main() {
 
 fn run() -> Result<(), String> {
     let args = parse_args()?;
-    let gpu = Backend::gpu();
+    let gpu = Renderer::gpu().ok();
     let adapter = gpu.as_ref().map_or("no GPU adapter".into(), |g| g.adapter());
     let mut ctx = Ctx {
         medians: read_all(&args.criterion),
@@ -533,7 +534,7 @@ fn run() -> Result<(), String> {
                     true
                 })
             });
-            let mut cpu = Backend::cpu();
+            let mut cpu = Renderer::cpu();
             let c = largest_at_60fps(|n| {
                 let mut s = KineticaBunnies::new(mode, n);
                 frame_ms(|| kinetica_frame(&mut s, &mut cpu).is_ok())

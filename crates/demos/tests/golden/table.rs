@@ -3,7 +3,7 @@
 //! the frozen PNG) and the CPU/GPU parity test (`gpu_parity.rs`, which renders the same
 //! states on both backends).
 
-use kinetica_render::Tolerance;
+use kinetica_test_support::Tolerance;
 
 /// One golden case.
 pub struct Golden {

@@ -8,7 +8,8 @@ use std::fmt;
 pub enum GpuError {
     /// No adapter (GPU or software rasteriser) was found for the enabled backends. Install a
     /// driver (Mesa's `mesa-vulkan-drivers` gives lavapipe, `libgl1-mesa-dri` llvmpipe) or
-    /// fall back to [`CpuRenderer`](crate::CpuRenderer), as [`Renderer`](super::Renderer) does.
+    /// fall back to [`CpuRenderer`](crate::CpuRenderer), as
+    /// [`Renderer::gpu_or_cpu`](crate::Renderer::gpu_or_cpu) does.
     NoAdapter(String),
     /// The adapter refused to create a device.
     RequestDevice(String),

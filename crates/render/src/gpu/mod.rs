@@ -11,13 +11,13 @@
 //! Anti-aliasing is MSAA, chosen by the list's [`StageQuality`].
 //!
 //! Without any adapter [`GpuRenderer::new_headless`] returns [`GpuError::NoAdapter`];
-//! [`Renderer::gpu_or_cpu`] falls back to the [`CpuRenderer`](crate::CpuRenderer) then.
+//! [`Renderer::gpu_or_cpu`](crate::Renderer::gpu_or_cpu) falls back to the
+//! [`CpuRenderer`](crate::CpuRenderer) then.
 
 mod blur;
 mod cache;
 mod context;
 mod error;
-mod fallback;
 mod frame;
 mod pipelines;
 mod ramps;
@@ -26,7 +26,6 @@ mod tessellate;
 
 pub use cache::SCALE_BAND;
 pub use error::GpuError;
-pub use fallback::Renderer;
 
 use context::Gpu;
 use frame::{Element, FrameBuilder, PaintSource};
@@ -38,7 +37,7 @@ use pipelines::{PaintKind, Pipelines};
 use ramps::RampAtlas;
 use resources::{
     Attachment, GroupBuffers, PaintTexture, RECORDS_PER_ROW, Records, attachment, bind_texture,
-    build_group, paint_texture, read_texture,
+    build_group, paint_texture, read_texture, read_texture_rows,
 };
 use std::collections::HashMap;
 use std::hash::{Hash, Hasher};
@@ -110,26 +109,6 @@ impl GpuRenderer {
         Ok(GpuRenderer::from_gpu(gpu, HEADLESS_FORMAT, true))
     }
 
-    /// A headless renderer for a test suite that needs an adapter: `None` (with a line on
-    /// stderr naming `what` is skipped) only when there is none and `KINETICA_SKIP_GPU` is
-    /// set, so a machine without drivers fails loudly instead of passing silently.
-    ///
-    /// # Panics
-    /// When no renderer can be made and `KINETICA_SKIP_GPU` is not set.
-    pub fn new_headless_or_skip(what: &str) -> Option<GpuRenderer> {
-        match GpuRenderer::new_headless() {
-            Ok(r) => Some(r),
-            Err(e) if std::env::var_os("KINETICA_SKIP_GPU").is_some() => {
-                eprintln!("SKIPPING {what} (KINETICA_SKIP_GPU set): {e}");
-                None
-            }
-            Err(e) => panic!(
-                "{what} needs a GPU adapter and found none: {e}\n\
-                 install mesa-vulkan-drivers (lavapipe) or set KINETICA_SKIP_GPU=1 to skip"
-            ),
-        }
-    }
-
     /// A renderer on the host's device and queue (e.g. egui-wgpu's), drawing into views of
     /// `format` with [`render_to_view`](Self::render_to_view). [`render`](Self::render) still
     /// works and reads back through its own texture.
@@ -186,6 +165,12 @@ impl GpuRenderer {
     /// The adapter's full description, when this renderer chose the adapter.
     pub fn adapter_info(&self) -> Option<&wgpu::AdapterInfo> {
         self.gpu.adapter.as_ref()
+    }
+
+    /// Whether the adapter is a software rasteriser (wgpu's `DeviceType::Cpu`, such as
+    /// llvmpipe or lavapipe); `false` on a host's device, whose adapter it was not told.
+    pub fn is_software(&self) -> bool {
+        self.gpu.adapter.as_ref().is_some_and(|a| a.device_type == wgpu::DeviceType::Cpu)
     }
 
     /// The device drawn with.
@@ -266,6 +251,41 @@ impl GpuRenderer {
         let texture = resolve.texture.clone();
         self.draw(list, &target_view, (w, h), format, &view)?;
         self.read_back(&texture, w, h)
+    }
+
+    /// Renders `list` stretched over `target`'s size on its background colour and reads it
+    /// back into `target`'s premultiplied pixels, as
+    /// [`CpuRenderer::draw`](crate::CpuRenderer::draw) draws into one.
+    ///
+    /// # Errors
+    /// [`GpuError::Render`] with [`RenderError::InvalidSize`](crate::RenderError::InvalidSize)
+    /// for an empty stage or a pixmap larger than [`MAX_DIMENSION`](crate::MAX_DIMENSION) on
+    /// a side, and the GPU errors of [`render`](Self::render).
+    pub fn render_into(
+        &mut self,
+        list: &RenderList<'_>,
+        target: &mut tiny_skia::Pixmap,
+    ) -> Result<(), GpuError> {
+        let (w, h) = (target.width(), target.height());
+        crate::raster::check_size(f64::from(w), f64::from(h))?;
+        let Some(view) = crate::raster::fill_view(list, (w, h)) else {
+            let size = crate::RenderError::InvalidSize { width: list.width, height: list.height };
+            return Err(size.into());
+        };
+        self.check_device()?;
+        let format = HEADLESS_FORMAT;
+        let resolve = attachment(&self.gpu.device, &mut self.resolve, (w, h, 1), format, true);
+        let (target_view, texture) = (resolve.view.clone(), resolve.texture.clone());
+        self.draw(list, &target_view, (w, h), format, &view)?;
+        let stride = w as usize * 4;
+        let pixels = target.data_mut();
+        let (result, caught) = self.gpu.scoped(|| {
+            read_texture_rows(&self.gpu, &texture, w, h, |y, row| {
+                pixels[y * stride..(y + 1) * stride].copy_from_slice(row);
+            })
+        });
+        self.finish_read_back(caught)?;
+        result
     }
 
     /// Draws `list` into `target` (a view of a `width`×`height` texture in the format given
@@ -614,13 +634,18 @@ impl GpuRenderer {
         h: u32,
     ) -> Result<RgbaImage, GpuError> {
         let (result, caught) = self.gpu.scoped(|| read_texture(&self.gpu, texture, w, h));
+        self.finish_read_back(caught)?;
+        result
+    }
+
+    /// What a read-back's error scopes caught, or the device's loss, as the error to report.
+    fn finish_read_back(&mut self, caught: Option<String>) -> Result<(), GpuError> {
         if self.gpu.is_lost() {
             return self.check_device().and(Err(GpuError::DeviceLost));
         }
         if let Some(e) = caught {
             return Err(GpuError::Wgpu(e));
         }
-        self.check_errors()?;
-        result
+        self.check_errors()
     }
 }

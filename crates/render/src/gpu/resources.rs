@@ -5,6 +5,7 @@ use super::context::Gpu;
 use super::error::GpuError;
 use super::frame::{Element, RECORD_FLOATS};
 use super::pipelines::{Pipelines, Vertex};
+use crate::raster::demultiply_rgba;
 use image::RgbaImage;
 use wgpu::util::DeviceExt;
 
@@ -42,12 +43,31 @@ pub(crate) struct Attachment {
     pub view: wgpu::TextureView,
 }
 
+/// Reads a `w`×`h` texture back as a straight-alpha image.
 pub(crate) fn read_texture(
     gpu: &Gpu,
     texture: &wgpu::Texture,
     w: u32,
     h: u32,
 ) -> Result<RgbaImage, GpuError> {
+    let mut pixels = Vec::with_capacity((w * h * 4) as usize);
+    read_texture_rows(gpu, texture, w, h, |_, row| {
+        for px in row.chunks_exact(4) {
+            pixels.extend_from_slice(&demultiply_rgba([px[0], px[1], px[2], px[3]]));
+        }
+    })?;
+    RgbaImage::from_raw(w, h, pixels).ok_or_else(|| GpuError::Readback("short image buffer".into()))
+}
+
+/// Reads a `w`×`h` texture back, handing `row(y, bytes)` each row's premultiplied RGBA
+/// bytes (what the stage target holds) in order.
+pub(crate) fn read_texture_rows(
+    gpu: &Gpu,
+    texture: &wgpu::Texture,
+    w: u32,
+    h: u32,
+    mut each_row: impl FnMut(usize, &[u8]),
+) -> Result<(), GpuError> {
     let device = &gpu.device;
     let row =
         (w * 4).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
@@ -88,16 +108,13 @@ pub(crate) fn read_texture(
         .map_err(|e| GpuError::Readback(e.to_string()))?
         .map_err(|e| GpuError::Readback(e.to_string()))?;
     let mapped = buffer.get_mapped_range(..).map_err(|e| GpuError::Readback(e.to_string()))?;
-    let mut pixels = Vec::with_capacity((w * h * 4) as usize);
     for y in 0..h as usize {
         let start = y * row as usize;
-        for px in mapped[start..start + w as usize * 4].chunks_exact(4) {
-            pixels.extend_from_slice(&crate::raster::demultiply_rgba([px[0], px[1], px[2], px[3]]));
-        }
+        each_row(y, &mapped[start..start + w as usize * 4]);
     }
     drop(mapped);
     buffer.unmap();
-    RgbaImage::from_raw(w, h, pixels).ok_or_else(|| GpuError::Readback("short image buffer".into()))
+    Ok(())
 }
 
 pub(crate) fn attachment<'s>(

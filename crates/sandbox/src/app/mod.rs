@@ -1128,7 +1128,7 @@ mod tests {
     #[cfg(feature = "gpu")]
     #[test]
     fn the_gpu_stage_is_an_offscreen_native_texture_matching_the_cpu() {
-        use kinetica_render::{Tolerance, compare};
+        use kinetica_test_support::{Tolerance, compare};
         let Some(rs) = render_state() else { return };
         let mut h = Harness::new("ch06-bouncing");
         h.app.backend = StageBackend::Undecided;
