@@ -3,6 +3,7 @@
 
 use super::blur::GpuFilter;
 use super::cache::{MeshSpace, TessellationCache};
+use super::filter_key::FilterKey;
 use super::pipelines::PaintKind;
 use super::tessellate::{self, DEVICE_TOLERANCE, Mesh, Pen};
 use crate::CpuRenderer;
@@ -77,23 +78,15 @@ type LayerPlace = (i32, i32, u32, u32);
 /// A key that changes whenever a filtered item's or group's pixels may: every item's
 /// object, content version, device matrix and colour transform, and the filters. `None`
 /// (never kept) when a filter holds a displacement map, whose pixels are not hashed.
-fn layer_key(list: &RenderList<'_>, view: &Matrix, target: (u32, u32), of: LayerOf) -> Option<u64> {
+fn layer_key(cx: &FrameContext<'_, '_>, of: LayerOf) -> Option<u64> {
+    let (list, view) = (cx.list, &cx.view);
     let (range, filters) = match of {
         LayerOf::Item(i) => (i..i + 1, list.items[i].filters),
         LayerOf::Group(g) => (list.groups[g].start..list.groups[g].end, list.groups[g].filters),
     };
     let mut h = std::collections::hash_map::DefaultHasher::new();
-    ("filter layer", target).hash(&mut h);
-    let hash_filters = |fs: &[BitmapFilter], h: &mut std::collections::hash_map::DefaultHasher| {
-        if fs.iter().any(|f| matches!(f, BitmapFilter::DisplacementMap(_))) {
-            return false;
-        }
-        format!("{fs:?}").hash(h);
-        true
-    };
-    if !hash_filters(filters, &mut h) {
-        return None;
-    }
+    ("filter layer", cx.target).hash(&mut h);
+    FilterKey::of(filters)?.hash(&mut h);
     for item in &list.items[range] {
         let m = item.matrix.then(view);
         let ct = &item.color_transform;
@@ -122,9 +115,7 @@ fn layer_key(list: &RenderList<'_>, view: &Matrix, target: (u32, u32), of: Layer
         ] {
             v.to_bits().hash(&mut h);
         }
-        if !hash_filters(item.filters, &mut h) {
-            return None;
-        }
+        FilterKey::of(item.filters)?.hash(&mut h);
     }
     Some(h.finish())
 }
@@ -191,24 +182,46 @@ fn record(
     values.map(|v| if v.is_finite() { v as f32 } else { 0.0 })
 }
 
+/// One frame's build: what every part of it reads (the list, the view from stage to target
+/// pixels, the target's size, the frame number, which layer textures the renderer holds)
+/// and the two lists it appends to.
+pub(crate) struct FrameContext<'f, 'a> {
+    /// The render list drawn.
+    pub list: &'f RenderList<'a>,
+    /// Stage to target pixels.
+    pub view: Matrix,
+    /// The target's width and height in pixels.
+    pub target: (u32, u32),
+    /// The frame number, for what layers and caches keep.
+    pub frame: u64,
+    /// The frame's elements, in drawing order.
+    pub out: &'f mut Vec<Element<'a>>,
+    /// Pixels of layers made this frame, for the renderer to upload.
+    pub layers: &'f mut Vec<LayerTexels>,
+    /// Whether the renderer already holds the texture of a layer key.
+    pub has_layer: &'f dyn Fn(u64) -> bool,
+}
+
+impl FrameContext<'_, '_> {
+    /// The view's uniform scale (filter lengths, hairline widths).
+    fn view_scale(&self) -> f64 {
+        raster::view_scale(&self.view)
+    }
+
+    /// Whether the list's quality anti-aliases.
+    fn anti_alias(&self) -> bool {
+        self.list.quality != kinetica_core::stage::StageQuality::Low
+    }
+}
+
 impl FrameBuilder {
-    /// Appends the draws of `list`, seen through `view` (stage to target pixels) onto a
-    /// `target`-sized image, to `out`. Filtered items and groups are drawn and filtered by
-    /// the CPU backend into layers, and text by the shared glyph rasteriser; their pixels go
-    /// to `layers` unless `has_layer` says the renderer already holds that key's texture.
-    #[allow(clippy::too_many_arguments)]
-    pub(crate) fn build<'a>(
-        &mut self,
-        list: &RenderList<'a>,
-        view: &Matrix,
-        target: (u32, u32),
-        frame: u64,
-        out: &mut Vec<Element<'a>>,
-        layers: &mut Vec<LayerTexels>,
-        has_layer: &dyn Fn(u64) -> bool,
-    ) {
-        let view_scale = raster::view_scale(view);
-        let anti_alias = list.quality != kinetica_core::stage::StageQuality::Low;
+    /// Appends the draws of `cx.list`, seen through `cx.view` onto a `cx.target`-sized
+    /// image, to `cx.out`. Filtered items and groups are drawn and filtered by the CPU
+    /// backend into layers, and text by the shared glyph rasteriser; their pixels go to
+    /// `cx.layers` unless `cx.has_layer` says the renderer already holds that key's texture.
+    pub(crate) fn build(&mut self, cx: &mut FrameContext<'_, '_>) {
+        let list = cx.list;
+        let view = cx.view;
         self.cache.begin_frame();
         let (mut i, mut next_group) = (0, 0);
         while i < list.items.len() {
@@ -219,8 +232,7 @@ impl FrameBuilder {
                     while list.groups.get(next_group).is_some_and(|n| n.start < g.end) {
                         next_group += 1;
                     }
-                    let of = LayerOf::Group(this);
-                    self.layer(list, view, target, frame, of, out, layers, has_layer);
+                    self.layer(cx, LayerOf::Group(this));
                     i = g.end;
                 }
                 continue;
@@ -228,21 +240,19 @@ impl FrameBuilder {
             let item = &list.items[i];
             let index = i;
             i += 1;
-            let device = item.matrix.then(view);
+            let device = item.matrix.then(&view);
             if !device.is_finite() {
                 continue;
             }
             if !item.filters.is_empty() {
-                let of = LayerOf::Item(index);
-                self.layer(list, view, target, frame, of, out, layers, has_layer);
+                self.layer(cx, LayerOf::Item(index));
                 continue;
             }
             let ct = &item.color_transform;
             match item.content {
                 RenderContent::Graphics { graphics, key } => {
                     for (index, path) in graphics.paths().iter().enumerate() {
-                        let view = (view_scale, anti_alias);
-                        self.path(list, key, index, path, &device, view, ct, out);
+                        self.path(cx, key, index, path, &device, ct);
                     }
                 }
                 RenderContent::Bitmap(b) => {
@@ -251,19 +261,20 @@ impl FrameBuilder {
                     let params =
                         [f64::from(w), f64::from(h), 0.0, if b.smoothing { 1.0 } else { 0.0 }];
                     let placed = raster::snap(&device, b.pixel_snapping);
-                    out.push(Element {
+                    cx.out.push(Element {
                         mesh: self.quad(w, h),
                         record: record(&placed, ct, [1.0, 0.0, 0.0, 1.0], [0.0, 0.0], params),
                         paint: PaintSource::Bitmap(b.key),
                     });
                 }
                 RenderContent::Text(t) => {
-                    self.text(item.object, t, &device, ct, out, layers, has_layer);
+                    self.text(cx, item.object, t, &device, ct);
                 }
             }
         }
         self.cache.end_frame();
         // Forget places of layers not drawn this frame (the renderer drops their textures).
+        let frame = cx.frame;
         self.layer_places.retain(|_, (_, f)| *f == frame);
     }
 
@@ -272,27 +283,17 @@ impl FrameBuilder {
     }
 
     /// A filtered item or group: its CPU-filtered pixels as a layer at a whole pixel.
-    #[allow(clippy::too_many_arguments)]
-    fn layer<'a>(
-        &mut self,
-        list: &RenderList<'a>,
-        view: &Matrix,
-        target: (u32, u32),
-        frame: u64,
-        of: LayerOf,
-        out: &mut Vec<Element<'a>>,
-        layers: &mut Vec<LayerTexels>,
-        has_layer: &dyn Fn(u64) -> bool,
-    ) {
+    fn layer(&mut self, cx: &mut FrameContext<'_, '_>, of: LayerOf) {
+        let (list, view, target, frame) = (cx.list, &cx.view, cx.target, cx.frame);
         // An unchanged filtered layer the renderer still holds is drawn again as it is.
-        let kept = layer_key(list, view, target, of);
+        let kept = layer_key(cx, of);
         if let Some(key) = kept
-            && has_layer(key)
+            && (cx.has_layer)(key)
             && let Some(entry) = self.layer_places.get_mut(&key)
         {
             entry.1 = frame;
             let (x0, y0, w, h) = entry.0;
-            self.push_layer(out, key, x0, y0, w, h);
+            self.push_layer(cx.out, key, x0, y0, w, h);
             return;
         }
         // Blur lists and a lone drop shadow or glow run as GPU passes; every other filter
@@ -301,7 +302,7 @@ impl FrameBuilder {
             LayerOf::Item(i) => list.items[i].filters,
             LayerOf::Group(g) => list.groups[g].filters,
         };
-        let view_scale = raster::view_scale(view);
+        let view_scale = cx.view_scale();
         let scaled: Vec<_> = filters.iter().map(|f| raster::scaled_filter(f, view_scale)).collect();
         let gpu = match scaled.as_slice() {
             [BitmapFilter::DropShadow(d)] => {
@@ -327,15 +328,15 @@ impl FrameBuilder {
         let (w, h) = (pm.width(), pm.height());
         let key = kept.unwrap_or_else(|| {
             let mut hasher = std::collections::hash_map::DefaultHasher::new();
-            ("one-frame filter layer", frame, layers.len()).hash(&mut hasher);
+            ("one-frame filter layer", frame, cx.layers.len()).hash(&mut hasher);
             hasher.finish()
         });
         if kept.is_some() {
             self.layer_places.insert(key, ((x0, y0, w, h), frame));
         }
         let rgba = if on_gpu { pm.data().to_vec() } else { raster::straight_rgba(&pm) };
-        layers.push(LayerTexels { key, width: w, height: h, rgba, gpu });
-        self.push_layer(out, key, x0, y0, w, h);
+        cx.layers.push(LayerTexels { key, width: w, height: h, rgba, gpu });
+        self.push_layer(cx.out, key, x0, y0, w, h);
     }
 
     fn push_layer(
@@ -365,16 +366,13 @@ impl FrameBuilder {
     /// A TextField: its glyph mask (the CPU backend's, at the device scale), tinted with the
     /// colour transform applied, drawn smoothed through the rest of the device matrix. The
     /// texture is kept while the text, scale and colour stay the same.
-    #[allow(clippy::too_many_arguments)]
     fn text(
         &mut self,
+        cx: &mut FrameContext<'_, '_>,
         object: kinetica_core::ObjectId,
         t: &kinetica_core::text::TextField,
         device: &Matrix,
         ct: &ColorTransform,
-        out: &mut Vec<Element<'_>>,
-        layers: &mut Vec<LayerTexels>,
-        has_layer: &dyn Fn(u64) -> bool,
     ) {
         let scale = raster::text_raster_scale(device);
         let tint = ct.apply(0xFF00_0000 | t.text_color());
@@ -382,7 +380,7 @@ impl FrameBuilder {
         ("text", object, t.version(), scale.to_bits(), tint).hash(&mut hasher);
         let key = hasher.finish();
         let (w, h) = ((t.width() * scale).ceil() as u32, (t.height() * scale).ceil() as u32);
-        if !has_layer(key) {
+        if !(cx.has_layer)(key) {
             let Some(mask) = t.rasterize(scale) else { return };
             let (a, r, g, b) = color::extract32(tint);
             let rgba = mask
@@ -390,7 +388,7 @@ impl FrameBuilder {
                 .iter()
                 .flat_map(|&c| [r as u8, g as u8, b as u8, raster::coverage_alpha(c, a) as u8])
                 .collect();
-            layers.push(LayerTexels {
+            cx.layers.push(LayerTexels {
                 key,
                 width: mask.width,
                 height: mask.height,
@@ -400,7 +398,7 @@ impl FrameBuilder {
         }
         let placed = raster::text_placement(t, scale, device);
         let params = [f64::from(w), f64::from(h), 0.0, 1.0];
-        out.push(Element {
+        cx.out.push(Element {
             mesh: self.quad(w, h),
             record: record(
                 &placed,
@@ -413,18 +411,16 @@ impl FrameBuilder {
         });
     }
 
-    #[allow(clippy::too_many_arguments)]
     fn path<'a>(
         &mut self,
-        list: &RenderList<'a>,
+        cx: &mut FrameContext<'_, 'a>,
         key: GraphicsKey,
         index: usize,
         path: &'a PathItem,
         device: &Matrix,
-        (view_scale, anti_alias): (f64, bool),
         ct: &ColorTransform,
-        out: &mut Vec<Element<'a>>,
     ) {
+        let (list, view_scale, anti_alias) = (cx.list, cx.view_scale(), cx.anti_alias());
         let scale = scale_of(device);
         // Thin strokes are drawn as hairlines with their alpha scaled by this, as tiny-skia
         // does: the colour transform's alpha terms carry it into every paint's shader.
@@ -548,6 +544,6 @@ impl FrameBuilder {
                 }
             }
         };
-        out.push(element);
+        cx.out.push(element);
     }
 }

@@ -18,6 +18,7 @@ mod blur;
 mod cache;
 mod context;
 mod error;
+mod filter_key;
 mod frame;
 mod pipelines;
 mod ramps;
@@ -347,7 +348,15 @@ impl GpuRenderer {
         let mut made = Vec::new();
         let textures = &self.textures;
         let has_layer = |k: u64| textures.contains_key(&PaintKey::Layer(k));
-        self.frames.build(list, view, target, frame, &mut elements, &mut made, &has_layer);
+        self.frames.build(&mut frame::FrameContext {
+            list,
+            view: *view,
+            target,
+            frame,
+            out: &mut elements,
+            layers: &mut made,
+            has_layer: &has_layer,
+        });
         let mut made: HashMap<u64, frame::LayerTexels> =
             made.into_iter().map(|l| (l.key, l)).collect();
         let max = RECORDS_PER_ROW * self.gpu.device.limits().max_texture_dimension_2d as usize;
