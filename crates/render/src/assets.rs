@@ -27,6 +27,7 @@ pub const IO_ERROR: EventType = EventType::Custom("ioError");
 /// Why an image could not be loaded. Every variant names the file (or the name given
 /// with the bytes).
 #[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum AssetError {
     /// Reading the file failed.
     Io {

@@ -46,6 +46,7 @@ impl fmt::Display for Backend {
 
 /// A backend name that is neither `cpu` nor `gpu`.
 #[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
 pub struct UnknownBackend(pub String);
 
 impl fmt::Display for UnknownBackend {
@@ -102,6 +103,7 @@ enum Inner {
 
 impl Renderer {
     /// The CPU backend.
+    #[must_use]
     pub fn cpu() -> Renderer {
         Renderer { inner: Inner::Cpu(CpuRenderer::new()), fallback: None }
     }
@@ -127,6 +129,7 @@ impl Renderer {
 
     /// The GPU backend if [`gpu`](Self::gpu) succeeds, else the CPU backend, remembering why
     /// in [`fallback_reason`](Self::fallback_reason).
+    #[must_use]
     pub fn gpu_or_cpu() -> Renderer {
         match Renderer::gpu() {
             Ok(r) => r,
@@ -150,6 +153,7 @@ impl Renderer {
     /// views of `format` with [`render_to_view`](Self::render_to_view); see
     /// [`GpuRenderer::with_device`].
     #[cfg(feature = "gpu")]
+    #[must_use]
     pub fn on_device(
         device: wgpu::Device,
         queue: wgpu::Queue,

@@ -18,6 +18,7 @@ impl Tolerance {
     pub const EXACT: Tolerance = Tolerance { channel: 0, outliers: 0 };
 
     /// A tolerance of `channel` per channel and `outliers` pixels beyond it.
+    #[must_use]
     pub const fn new(channel: u8, outliers: usize) -> Self {
         Tolerance { channel, outliers }
     }

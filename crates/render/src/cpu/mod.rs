@@ -32,6 +32,7 @@ pub struct CpuRenderer {
 
 impl CpuRenderer {
     /// A renderer.
+    #[must_use]
     pub fn new() -> Self {
         CpuRenderer::default()
     }

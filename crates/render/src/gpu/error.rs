@@ -5,6 +5,7 @@ use std::fmt;
 
 /// Why the GPU backend could not start or render.
 #[derive(Debug)]
+#[non_exhaustive]
 pub enum GpuError {
     /// No adapter (GPU or software rasteriser) was found for the enabled backends. Install a
     /// driver (Mesa's `mesa-vulkan-drivers` gives lavapipe, `libgl1-mesa-dri` llvmpipe) or

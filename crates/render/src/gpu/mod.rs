@@ -118,6 +118,7 @@ impl GpuRenderer {
     /// (1 and 4), so `Medium` and `Best` use 4. For `*Srgb` formats the shaders write linear
     /// values, so opaque colours store the same bytes as the CPU backend; blending then
     /// happens in linear light, so translucent edges differ slightly.
+    #[must_use]
     pub fn with_device(
         device: wgpu::Device,
         queue: wgpu::Queue,
