@@ -9,11 +9,11 @@ pub const MAX_DIMENSION: u32 = 8192;
 /// Why a frame could not be rendered: the one error type of [`Renderer`](crate::Renderer),
 /// the CPU backend and `BitmapData.draw`.
 ///
-/// The GPU backend's own calls ([`GpuRenderer`](crate::GpuRenderer)) return its
-/// `GpuError`, whose `Render` variant wraps this type for a bad size or scale. Through
+/// The GPU backend's own calls (`GpuRenderer`, cargo feature `gpu`) return its `GpuError`,
+/// whose `Render` variant wraps this type for a bad size or scale. Through
 /// [`Renderer`](crate::Renderer) a `GpuError` arrives unwrapped: a bad size or scale is the
-/// same variant here on either backend, and every GPU-only failure is
-/// [`RenderError::Gpu`], which displays as the `GpuError` itself and passes its
+/// same variant here on either backend, and every GPU-only failure is `RenderError::Gpu`,
+/// which displays as the `GpuError` itself and passes its
 /// [`source`](std::error::Error::source) through.
 #[derive(Debug)]
 #[non_exhaustive]

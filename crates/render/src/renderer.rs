@@ -83,9 +83,9 @@ impl FromStr for Backend {
 /// }
 /// ```
 ///
-/// Every call returns [`RenderError`]; a GPU failure is [`RenderError::Gpu`] and a bad size
+/// Every call returns [`RenderError`]; a GPU failure is `RenderError::Gpu` and a bad size
 /// or scale is the same variant on both backends. [`CpuRenderer`] and
-/// [`GpuRenderer`](crate::GpuRenderer) stay public for what only one backend offers (GPU
+/// `GpuRenderer` stay public for what only one backend offers (GPU
 /// counters, the CPU's `draw_over`): reach them with [`as_cpu_mut`](Self::as_cpu_mut) and
 /// `as_gpu_mut`.
 #[derive(Debug)]
@@ -112,7 +112,7 @@ impl Renderer {
     /// else the best one, else a software one).
     ///
     /// # Errors
-    /// [`RenderError::Gpu`] when there is no adapter or it refuses a device, and
+    /// `RenderError::Gpu` when there is no adapter or it refuses a device, and
     /// [`RenderError::GpuNotBuilt`] in a build without the `gpu` feature. It never falls back
     /// to the CPU; [`gpu_or_cpu`](Self::gpu_or_cpu) does.
     pub fn gpu() -> Result<Renderer, RenderError> {
@@ -214,7 +214,7 @@ impl Renderer {
     ///
     /// # Errors
     /// [`RenderError::InvalidSize`] for an empty stage or one larger than
-    /// [`MAX_DIMENSION`](crate::MAX_DIMENSION) on a side; [`RenderError::Gpu`] when the GPU
+    /// [`MAX_DIMENSION`](crate::MAX_DIMENSION) on a side; `RenderError::Gpu` when the GPU
     /// reports an error or its device was lost (a headless renderer makes a new device, so
     /// the next call works).
     pub fn render(&mut self, list: &RenderList<'_>) -> Result<RgbaImage, RenderError> {
@@ -274,7 +274,7 @@ impl Renderer {
     ///
     /// # Errors
     /// [`RenderError::NeedsGpu`] on the CPU backend, which has no device to draw into a
-    /// texture with; [`RenderError::Gpu`] as for [`render`](Self::render).
+    /// texture with; `RenderError::Gpu` as for [`render`](Self::render).
     #[cfg(feature = "gpu")]
     pub fn render_to_view(
         &mut self,

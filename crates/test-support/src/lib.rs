@@ -1,5 +1,5 @@
 //! Kinetica's shared test harness, kept out of the published crates: image comparison
-//! ([`compare`], [`parity`]), the golden-image check with its bless and diff files
+//! ([`compare()`], [`parity()`]), the golden-image check with its bless and diff files
 //! ([`golden`]), a parity run that collects failures and saves the images ([`ParityRun`]),
 //! and the rule that a GPU suite fails loudly without an adapter unless told to skip
 //! (`gpu_or_skip`, cargo feature `gpu`).

@@ -1,4 +1,4 @@
-//! One CPU/GPU parity run: each case checked under [`parity`](crate::parity) with its
+//! One CPU/GPU parity run: each case checked under [`parity`](crate::parity()) with its
 //! budgets, the images of a failing case (or of every case, with `KINETICA_PARITY_SAVE`)
 //! saved for a look, and every failure reported together at the end.
 

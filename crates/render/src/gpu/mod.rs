@@ -226,7 +226,7 @@ impl GpuRenderer {
     /// Renders `list` at the stage's size on its background colour and reads it back.
     ///
     /// # Errors
-    /// [`GpuError::Render`] with [`RenderError::InvalidSize`] for an empty or oversized stage;
+    /// [`GpuError::Render`] with [`RenderError::InvalidSize`](crate::RenderError::InvalidSize) for an empty or oversized stage;
     /// [`GpuError::DeviceLost`] when the device was lost (a headless renderer has already
     /// made a new device, so the next call works); [`GpuError::Wgpu`] or
     /// [`GpuError::Readback`] when the GPU reported an error.
@@ -238,7 +238,7 @@ impl GpuRenderer {
     /// [`CpuRenderer::render_scaled`](crate::CpuRenderer::render_scaled).
     ///
     /// # Errors
-    /// As [`render`](Self::render), and [`RenderError::InvalidScale`] for a scale that is not
+    /// As [`render`](Self::render), and [`RenderError::InvalidScale`](crate::RenderError::InvalidScale) for a scale that is not
     /// positive and finite.
     pub fn render_scaled(
         &mut self,
