@@ -2,7 +2,7 @@
 //! Kinetica's `StageView`, and its wgpu `Device` draws Kinetica's stage. It compiles only if
 //! those are the very crates Kinetica uses, and it checks the pixels it gets.
 use kinetica::host::{Game, StageView};
-use kinetica::render::GpuRenderer;
+use kinetica::Renderer;
 use kinetica::{Stage, events::EventType};
 
 fn game() -> Game<u32> {
@@ -38,7 +38,7 @@ fn main() {
     let (device, queue): (wgpu::Device, wgpu::Queue) =
         pollster::block_on(adapter.request_device(&Default::default())).expect("a device");
     let format = wgpu::TextureFormat::Rgba8Unorm;
-    let mut renderer = GpuRenderer::with_device(device, queue, format);
+    let mut renderer = Renderer::on_device(device, queue, format);
     let img = renderer.render(&game.stage.render_list()).expect("renders");
     let (left, right) = (img.get_pixel(8, 24).0, img.get_pixel(56, 24).0);
     assert_eq!((left, right), ([255, 0, 0, 255], [255, 255, 255, 255]));

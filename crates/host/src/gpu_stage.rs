@@ -1,13 +1,13 @@
 //! The stage drawn by the GPU backend on eframe's own device: an offscreen texture the size
 //! of the stage on screen (in physical pixels), drawn with its own MSAA by
-//! [`GpuRenderer::render_to_view`] and registered with egui as a native texture, so a frame
+//! [`Renderer::render_to_view`] and registered with egui as a native texture, so a frame
 //! never leaves the GPU.
 
 use eframe::egui::TextureId;
 use eframe::egui_wgpu::RenderState;
 use eframe::wgpu;
 use kinetica_core::render_list::RenderList;
-use kinetica_render::{GpuError, GpuRenderer};
+use kinetica_render::{GpuError, RenderError, Renderer};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -17,7 +17,7 @@ pub const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
 /// The offscreen stage target and the egui texture that shows it.
 pub struct GpuStage {
-    renderer: GpuRenderer,
+    renderer: Renderer,
     state: RenderState,
     target: Option<Target>,
     id: Option<TextureId>,
@@ -48,7 +48,7 @@ impl GpuStage {
     /// device (the caller then keeps the CPU backend).
     pub fn new(state: &RenderState) -> Result<GpuStage, String> {
         let scope = state.device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let renderer = GpuRenderer::with_device(state.device.clone(), state.queue.clone(), FORMAT);
+        let renderer = Renderer::on_device(state.device.clone(), state.queue.clone(), FORMAT);
         if let Some(e) = pollster::block_on(scope.pop()) {
             return Err(e.to_string());
         }
@@ -69,18 +69,18 @@ impl GpuStage {
     /// panel) keeps the last image.
     ///
     /// # Errors
-    /// What the GPU backend reports ([`GpuError`]), and [`GpuError::DeviceLost`] once
+    /// What the GPU backend reports, and [`GpuError::DeviceLost`] once
     /// eframe's device is lost; the caller falls back to the CPU.
     pub fn draw(
         &mut self,
         list: &RenderList<'_>,
         size: (u32, u32),
-    ) -> Result<Option<TextureId>, GpuError> {
+    ) -> Result<Option<TextureId>, RenderError> {
         // A non-blocking poll runs the device's maintenance, which is where a loss is noticed
         // and the callback called; it waits for nothing.
         let _ = self.state.device.poll(wgpu::PollType::Poll);
         if self.lost.load(Ordering::SeqCst) {
-            return Err(GpuError::DeviceLost);
+            return Err(GpuError::DeviceLost.into());
         }
         let max = self.state.device.limits().max_texture_dimension_2d;
         let size = (size.0.min(max), size.1.min(max));
@@ -129,7 +129,7 @@ impl GpuStage {
     }
 
     /// The renderer, for screenshots at the stage's own size.
-    pub fn renderer(&mut self) -> &mut GpuRenderer {
+    pub fn renderer(&mut self) -> &mut Renderer {
         &mut self.renderer
     }
 }

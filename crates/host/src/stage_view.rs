@@ -19,7 +19,7 @@ use eframe::egui::{
 use eframe::egui_wgpu::RenderState;
 use kinetica_core::render_list::RenderList;
 use kinetica_core::stage::StageInput;
-use kinetica_render::CpuRenderer;
+use kinetica_render::Renderer;
 use std::collections::{BTreeSet, VecDeque};
 use std::time::{Duration, Instant};
 
@@ -62,7 +62,8 @@ pub struct StageView {
     id: Id,
     clock: FixedStep,
     last_tick: Option<Instant>,
-    cpu: CpuRenderer,
+    /// The CPU backend: the fallback, and the redraws within a frame.
+    cpu: Renderer,
     /// Why the CPU backend draws the stage; `None` while the GPU one does.
     cpu_reason: Option<String>,
     texture: Option<TextureHandle>,
@@ -142,7 +143,7 @@ impl StageView {
             id: Id::unique(("kinetica-stage", next_view())),
             clock: FixedStep::new(30.0, true),
             last_tick: None,
-            cpu: CpuRenderer::new(),
+            cpu: Renderer::cpu(),
             cpu_reason: None,
             texture: None,
             #[cfg(feature = "gpu")]

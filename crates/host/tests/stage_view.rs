@@ -45,7 +45,7 @@ fn frame_sized(
     events: Vec<Event>,
     size: egui::Vec2,
 ) -> (StageResponse, Vec<egui::TextureId>) {
-    let input = egui::StageInput {
+    let input = egui::RawInput {
         screen_rect: Some(Rect::from_min_size(Pos2::ZERO, size)),
         events,
         focused: true,
@@ -238,7 +238,8 @@ fn read_back(rs: &RenderState, texture: &eframe::wgpu::Texture) -> image::RgbaIm
 
 #[test]
 fn the_gpu_stage_is_an_offscreen_native_texture_matching_the_cpu() {
-    use kinetica_render::{CpuRenderer, Tolerance, compare};
+    use kinetica_render::CpuRenderer;
+    use kinetica_test_support::{Tolerance, compare};
     let Some(rs) = render_state() else { return };
     let (ctx, mut game) = (egui::Context::default(), ball_game());
     let mut view = StageView::new(Some(&rs));

@@ -5,10 +5,12 @@ use std::fmt;
 
 /// Why the GPU backend could not start or render.
 #[derive(Debug)]
+#[non_exhaustive]
 pub enum GpuError {
     /// No adapter (GPU or software rasteriser) was found for the enabled backends. Install a
     /// driver (Mesa's `mesa-vulkan-drivers` gives lavapipe, `libgl1-mesa-dri` llvmpipe) or
-    /// fall back to [`CpuRenderer`](crate::CpuRenderer), as [`Renderer`](super::Renderer) does.
+    /// fall back to [`CpuRenderer`](crate::CpuRenderer), as
+    /// [`Renderer::gpu_or_cpu`](crate::Renderer::gpu_or_cpu) does.
     NoAdapter(String),
     /// The adapter refused to create a device.
     RequestDevice(String),

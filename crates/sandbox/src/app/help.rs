@@ -39,48 +39,76 @@ pub enum Command {
     Quit,
 }
 
-/// Every shortcut: the bare key (when nothing has the keyboard), the Ctrl form, and what it
-/// does, as the help overlay lists them.
-pub const SHORTCUTS: [(Option<Key>, Option<(Modifiers, Key)>, Command, &str); 14] = [
-    (Some(Key::Space), Some((Modifiers::COMMAND, Key::Space)), Command::TogglePlay, "play / pause"),
-    (
+/// One shortcut: the bare key (when nothing has the keyboard), the chord (always), what it
+/// runs and what the help overlay says of it.
+#[derive(Debug, Clone, Copy)]
+pub struct Shortcut {
+    bare: Option<Key>,
+    chord: Option<(Modifiers, Key)>,
+    command: Command,
+    what: &'static str,
+}
+
+const fn s(
+    bare: Option<Key>,
+    chord: Option<(Modifiers, Key)>,
+    command: Command,
+    what: &'static str,
+) -> Shortcut {
+    Shortcut { bare, chord, command, what }
+}
+
+/// Every shortcut, as the help overlay lists them.
+pub const SHORTCUTS: [Shortcut; 14] = [
+    s(
+        Some(Key::Space),
+        Some((Modifiers::COMMAND, Key::Space)),
+        Command::TogglePlay,
+        "play / pause",
+    ),
+    s(
         Some(Key::ArrowRight),
         Some((Modifiers::COMMAND, Key::ArrowRight)),
         Command::Step,
         "step one frame",
     ),
-    (
+    s(
         Some(Key::R),
         Some((Modifiers::COMMAND, Key::R)),
         Command::Reset,
         "reset (keeps the parameters)",
     ),
-    (
+    s(
         None,
         Some((Modifiers::COMMAND.plus(Modifiers::SHIFT), Key::R)),
         Command::RestoreDefaults,
         "restore the book's parameters",
     ),
-    (Some(Key::F11), None, Command::TogglePresentation, "presentation mode"),
-    (None, Some((Modifiers::COMMAND, Key::Num0)), Command::ZoomFit, "fit the stage (presentation)"),
-    (None, Some((Modifiers::COMMAND, Key::Num1)), Command::ZoomOne, "stage at 1:1 (presentation)"),
-    (None, Some((Modifiers::COMMAND, Key::Equals)), Command::ZoomIn, "zoom in"),
-    (None, Some((Modifiers::COMMAND, Key::Minus)), Command::ZoomOut, "zoom out"),
-    (
+    s(Some(Key::F11), None, Command::TogglePresentation, "presentation mode"),
+    s(
+        None,
+        Some((Modifiers::COMMAND, Key::Num0)),
+        Command::ZoomFit,
+        "fit the stage (presentation)",
+    ),
+    s(None, Some((Modifiers::COMMAND, Key::Num1)), Command::ZoomOne, "stage at 1:1 (presentation)"),
+    s(None, Some((Modifiers::COMMAND, Key::Equals)), Command::ZoomIn, "zoom in"),
+    s(None, Some((Modifiers::COMMAND, Key::Minus)), Command::ZoomOut, "zoom out"),
+    s(
         Some(Key::F1),
         Some((Modifiers::SHIFT, Key::Slash)),
         Command::ToggleHelp,
         "this help (also ?)",
     ),
-    (Some(Key::F12), Some((Modifiers::COMMAND, Key::S)), Command::Screenshot, "screenshot (PNG)"),
-    (
+    s(Some(Key::F12), Some((Modifiers::COMMAND, Key::S)), Command::Screenshot, "screenshot (PNG)"),
+    s(
         Some(Key::F9),
         Some((Modifiers::COMMAND, Key::G)),
         Command::ToggleRecord,
         "record / stop (GIF)",
     ),
-    (None, Some((Modifiers::COMMAND, Key::F)), Command::Search, "search the catalog"),
-    (None, Some((Modifiers::COMMAND, Key::Q)), Command::Quit, "quit"),
+    s(None, Some((Modifiers::COMMAND, Key::F)), Command::Search, "search the catalog"),
+    s(None, Some((Modifiers::COMMAND, Key::Q)), Command::Quit, "quit"),
 ];
 
 /// The shortcuts pressed this frame. `free` says nothing has the keyboard, so bare keys
@@ -88,7 +116,7 @@ pub const SHORTCUTS: [(Option<Key>, Option<(Modifiers, Key)>, Command, &str); 14
 pub fn read(ctx: &egui::Context, free: bool) -> Vec<Command> {
     let mut out = Vec::new();
     ctx.input_mut(|i| {
-        for (bare, chord, command, _) in SHORTCUTS {
+        for Shortcut { bare, chord, command, .. } in SHORTCUTS {
             // `?` is Shift+/ on a US keyboard, and counts even when the stage has the keys
             // only through F1; Shift+/ is a character a demo may want.
             let chord_ok = match chord {
@@ -143,7 +171,7 @@ pub fn show(ctx: &egui::Context) -> bool {
             ui.label("Click the stage to give it the keyboard; Esc hands it back.");
             ui.separator();
             egui::Grid::new("shortcuts").striped(true).show(ui, |ui| {
-                for (bare, chord, _, what) in SHORTCUTS {
+                for Shortcut { bare, chord, what, .. } in SHORTCUTS {
                     ui.monospace(keys_text(bare, chord));
                     ui.label(what);
                     ui.end_row();
@@ -160,7 +188,7 @@ mod tests {
     #[test]
     fn every_command_has_a_key_and_keys_are_unique() {
         let mut seen = std::collections::HashSet::new();
-        for (bare, chord, _, what) in SHORTCUTS {
+        for Shortcut { bare, chord, what, .. } in SHORTCUTS {
             assert!(bare.is_some() || chord.is_some(), "{what}");
             assert!(!keys_text(bare, chord).is_empty());
             for k in [bare.map(|k| (Modifiers::NONE, k)), chord].into_iter().flatten() {

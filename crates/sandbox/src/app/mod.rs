@@ -988,7 +988,7 @@ mod tests {
         h.frame(0.0, vec![]);
         h.frame(0.0, vec![Event::Text("throwing".into())]);
         let found = catalog::matching("throwing");
-        assert!(found.len() >= 1);
+        assert!(!found.is_empty());
         h.frame(0.0, vec![key(Key::Enter, true)]);
         h.frame(0.0, vec![]);
         assert_eq!(h.app.entry.info.id, found[0].info.id, "Enter opens the first match");
