@@ -142,25 +142,23 @@ pub fn play(game: impl Playable + 'static, options: RunOptions) -> Result<(), Ho
     let (w, h) = game.stage_size();
     let status = if options.status_line { STATUS_HEIGHT } else { 0.0 };
     let size = [w as f32 * options.scale, h as f32 * options.scale + status];
-    let native = eframe::NativeOptions {
-        viewport: egui::ViewportBuilder::default()
-            .with_title(options.title.clone())
-            .with_inner_size(size)
-            .with_min_inner_size([64.0, 48.0]),
-        renderer: eframe::Renderer::Wgpu,
-        ..Default::default()
-    };
+    let viewport = egui::ViewportBuilder::default()
+        .with_title(options.title.clone())
+        .with_inner_size(size)
+        .with_min_inner_size([64.0, 48.0]);
     let title = options.title.clone();
-    eframe::run_native(
-        &title,
-        native,
-        Box::new(move |cc| {
-            let mut view = StageView::new(cc.wgpu_render_state.as_ref()).with_autofocus(true);
-            view.clock_mut().set_timing(options.timing);
-            Ok(Box::new(Runner { game, view, options, errors: VecDeque::new() }))
-        }),
-    )
-    .map_err(|e| HostError::Window(e.to_string()))
+    let mut game = Some(game);
+    crate::window::open_window(&title, viewport, |cc, choice| {
+        let rs = cc.wgpu_render_state.as_ref();
+        let mut view = StageView::new(rs).with_autofocus(true);
+        if rs.is_none() {
+            view.use_cpu(&choice.why);
+        }
+        view.clock_mut().set_timing(options.timing);
+        let game = game.take().ok_or("the game was already handed to a window")?;
+        Ok(Box::new(Runner { game, view, options: options.clone(), errors: VecDeque::new() }))
+    })
+    .map_err(HostError::Window)
 }
 
 /// Fails early, with a message a user can act on, where no window can open.

@@ -64,6 +64,9 @@ pub struct StageView {
     last_tick: Option<Instant>,
     /// The CPU backend: the fallback, and the redraws within a frame.
     cpu: Renderer,
+    /// The CPU backend's target, reused frame to frame and uploaded as it is (premultiplied,
+    /// as egui's textures are), so a frame costs no conversion.
+    pixmap: Option<kinetica_render::tiny_skia::Pixmap>,
     /// Why the CPU backend draws the stage; `None` while the GPU one does.
     cpu_reason: Option<String>,
     texture: Option<TextureHandle>,
@@ -144,6 +147,7 @@ impl StageView {
             clock: FixedStep::new(30.0, true),
             last_tick: None,
             cpu: Renderer::cpu(),
+            pixmap: None,
             cpu_reason: None,
             texture: None,
             #[cfg(feature = "gpu")]
@@ -189,6 +193,18 @@ impl StageView {
             let _ = render_state;
             self.cpu_reason = Some("built without the `gpu` feature".to_string());
         }
+        self.texture_frame = None;
+    }
+
+    /// Draws with the CPU backend from now on, saying `why` in
+    /// [`backend_line`](Self::backend_line).
+    pub fn use_cpu(&mut self, why: &str) {
+        #[cfg(feature = "gpu")]
+        {
+            self.gpu = None;
+            self.gpu_texture = None;
+        }
+        self.cpu_reason = Some(why.to_string());
         self.texture_frame = None;
     }
 
@@ -585,9 +601,26 @@ impl StageView {
             return (0.0, id(&self.texture));
         }
         let t0 = Instant::now();
-        match self.cpu.render(&game.render_list()) {
-            Ok(img) => self.upload(ctx, &img),
-            Err(e) => self.last_error = Some(format!("render failed: {e}")),
+        let list = game.render_list();
+        let (w, h) = (list.width.ceil().max(1.0) as u32, list.height.ceil().max(1.0) as u32);
+        if self.pixmap.as_ref().is_none_or(|p| (p.width(), p.height()) != (w, h)) {
+            self.pixmap = kinetica_render::tiny_skia::Pixmap::new(w, h);
+        }
+        match self.pixmap.as_mut().map(|p| self.cpu.render_into(&list, p)) {
+            Some(Ok(())) => {
+                if let Some(p) = &self.pixmap {
+                    let size = [p.width() as usize, p.height() as usize];
+                    let color = ColorImage::from_rgba_premultiplied(size, p.data());
+                    match &mut self.texture {
+                        Some(t) => t.set(color, TextureOptions::LINEAR),
+                        None => {
+                            self.texture = Some(ctx.load_texture("stage", color, TextureOptions::LINEAR))
+                        }
+                    }
+                }
+            }
+            Some(Err(e)) => self.last_error = Some(format!("render failed: {e}")),
+            None => self.last_error = Some(format!("render failed: no {w}×{h} pixmap")),
         }
         self.texture_frame = Some(frame);
         (t0.elapsed().as_secs_f64() * 1000.0, id(&self.texture))

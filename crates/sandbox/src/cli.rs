@@ -31,6 +31,13 @@ pub struct Cli {
     /// Write the stage's window rectangle and input counts to this file (for the smoke test).
     #[arg(long, value_name = "FILE", hide = true)]
     pub smoke_log: Option<PathBuf>,
+    /// What draws the stage in the app: `auto` (the GPU backend on a hardware GPU, the CPU
+    /// backend on a software rasteriser such as llvmpipe, where it is faster), `gpu` or `cpu`.
+    #[arg(long, value_name = "BACKEND", default_value = "auto", value_parser = ["auto", "gpu", "cpu"])]
+    pub stage: String,
+    /// Start in presentation mode (the stage alone; F11 toggles it).
+    #[arg(long)]
+    pub presentation: bool,
 }
 
 /// The subcommands.
@@ -144,6 +151,12 @@ where
                 quit_after_frames: cli.quit_after_frames,
                 smoke_log: cli.smoke_log,
                 settings: crate::app::settings::default_path(),
+                presentation: cli.presentation,
+                stage: match cli.stage.as_str() {
+                    "gpu" => crate::app::StageChoice::Gpu,
+                    "cpu" => crate::app::StageChoice::Cpu,
+                    _ => crate::app::StageChoice::Auto,
+                },
             }))
         }
         Some(Command::List { long }) => {

@@ -45,7 +45,7 @@ impl Catalog {
         let edit = ui.add(
             egui::TextEdit::singleline(&mut self.search)
                 .id(search_id())
-                .hint_text("search (Enter opens, ↑↓ move, Esc clears)")
+                .hint_text("search: Enter opens, Up/Down move, Esc clears")
                 .desired_width(f32::INFINITY),
         );
         let found = matching(&self.search);
@@ -112,7 +112,7 @@ impl Catalog {
                             let selected = std::ptr::eq(e, open);
                             let lit = highlighted.is_some_and(|h| std::ptr::eq(h, e));
                             let name = if indent {
-                                format!("  ↳ {}", e.info.name)
+                                format!("    {} (variant)", e.info.name)
                             } else {
                                 e.info.name.to_string()
                             };

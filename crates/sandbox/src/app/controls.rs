@@ -163,7 +163,7 @@ impl SandboxApp {
             };
             let flag = spec.whole && spec.min == 0.0 && spec.max == 1.0;
             let label =
-                if spec.restarts { format!("{} ↻", spec.label) } else { spec.label.to_string() };
+                if spec.restarts { format!("{} (restarts)", spec.label) } else { spec.label.to_string() };
             let changed = if flag {
                 let mut on = v != 0.0;
                 let r = ui.checkbox(&mut on, label).on_hover_text(&tip);
@@ -183,7 +183,7 @@ impl SandboxApp {
             }
         }
         if self.demo.0.params().iter().any(|p| p.restarts) {
-            ui.weak("↻ restarts the demo when changed");
+            ui.weak("(restarts): changing it restarts the demo");
         }
     }
 }

@@ -33,6 +33,8 @@ pub enum Command {
     Screenshot,
     /// Start or stop recording a GIF.
     ToggleRecord,
+    /// Show the demo's code, or its controls again.
+    ToggleCode,
     /// Focus the catalog's search box.
     Search,
     /// Quit.
@@ -59,7 +61,7 @@ const fn s(
 }
 
 /// Every shortcut, as the help overlay lists them.
-pub const SHORTCUTS: [Shortcut; 14] = [
+pub const SHORTCUTS: [Shortcut; 15] = [
     s(
         Some(Key::Space),
         Some((Modifiers::COMMAND, Key::Space)),
@@ -107,6 +109,7 @@ pub const SHORTCUTS: [Shortcut; 14] = [
         Command::ToggleRecord,
         "record / stop (GIF)",
     ),
+    s(Some(Key::F2), Some((Modifiers::COMMAND, Key::U)), Command::ToggleCode, "the demo's code / its controls"),
     s(None, Some((Modifiers::COMMAND, Key::F)), Command::Search, "search the catalog"),
     s(None, Some((Modifiers::COMMAND, Key::Q)), Command::Quit, "quit"),
 ];
@@ -127,7 +130,7 @@ pub fn read(ctx: &egui::Context, free: bool) -> Vec<Command> {
                 None => false,
             };
             let bare_ok = bare.is_some_and(|k| {
-                let always = matches!(k, Key::F1 | Key::F9 | Key::F11 | Key::F12);
+                let always = matches!(k, Key::F1 | Key::F2 | Key::F9 | Key::F11 | Key::F12);
                 (free || always) && i.consume_key(Modifiers::NONE, k)
             });
             if chord_ok || bare_ok {

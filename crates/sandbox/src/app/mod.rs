@@ -4,7 +4,7 @@
 //! The stage is kinetica-host's [`StageView`] widget (input mapping, the fixed-step clock,
 //! the GPU backend on eframe's device with the CPU fallback); this module adds the app's own
 //! state (catalog, console, overlays, graph, recording) and the smoke-test probe
-//! ([`probe`]). Buttons and shortcuts queue an [`Action`] that runs once the frame is laid
+//! ([`probe`]). Buttons and shortcuts queue an action that runs once the frame is laid
 //! out, so every readout of a frame shows the same state.
 
 mod catalog;
@@ -45,6 +45,23 @@ pub struct AppOptions {
     pub smoke_log: Option<PathBuf>,
     /// Where the demo last used is remembered ([`settings::default_path`]); `None` forgets.
     pub settings: Option<PathBuf>,
+    /// What draws the stage.
+    pub stage: StageChoice,
+    /// Start in presentation mode.
+    pub presentation: bool,
+}
+
+/// What draws the stage in the app (`--stage`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum StageChoice {
+    /// The GPU backend on a hardware GPU; the CPU backend on a software rasteriser, where
+    /// it measured faster (`scripts/measure-sandbox-fps`, in the README).
+    #[default]
+    Auto,
+    /// The GPU backend on eframe's device whatever the adapter.
+    Gpu,
+    /// The CPU backend, its image uploaded as a texture.
+    Cpu,
 }
 
 /// The message printed when there is no display to open a window on.
@@ -70,28 +87,36 @@ pub fn open(options: AppOptions) -> Result<(), CliError> {
             Ok,
         )?,
     };
-    let demo = crate::headless::start_demo(entry, options.seed)?;
-    let native = eframe::NativeOptions {
-        viewport: egui::ViewportBuilder::default()
-            .with_title("Kinetica sandbox")
-            .with_inner_size([1280.0, 760.0])
-            .with_min_inner_size([800.0, 500.0]),
-        renderer: eframe::Renderer::Wgpu,
-        ..Default::default()
-    };
-    eframe::run_native(
-        "Kinetica sandbox",
-        native,
-        Box::new(move |cc| {
-            let rs = cc.wgpu_render_state.as_ref();
-            let (adapter, software) = match rs {
-                Some(rs) => describe_adapter(&rs.adapter.get_info()),
-                None => ("no wgpu adapter".to_string(), true),
-            };
-            let view = StageView::new(rs);
-            Ok(Box::new(SandboxApp::new(entry, demo, view, options, adapter, software)))
-        }),
-    )
+    let mut demo = Some(crate::headless::start_demo(entry, options.seed)?);
+    let viewport = egui::ViewportBuilder::default()
+        .with_title("Kinetica sandbox")
+        .with_inner_size([1280.0, 760.0])
+        .with_min_inner_size([800.0, 500.0]);
+    kinetica_host::open_window("Kinetica sandbox", viewport, |cc, choice| {
+        let rs = cc.wgpu_render_state.as_ref();
+        let (adapter, software) = match rs {
+            Some(rs) => describe_adapter(&rs.adapter.get_info()),
+            None => (format!("OpenGL (adapter {}; {})", choice.adapter, choice.why), choice.software),
+        };
+        let cpu = match options.stage {
+            StageChoice::Cpu => Some("--stage cpu".to_string()),
+            _ if rs.is_none() => Some("the window is drawn with OpenGL".to_string()),
+            StageChoice::Auto if software => {
+                Some("the UI's adapter is a software rasteriser, where it is faster".to_string())
+            }
+            _ => None,
+        };
+        let mut view = StageView::new(if cpu.is_some() { None } else { rs });
+        if let Some(why) = &cpu {
+            view.use_cpu(why);
+        }
+        // A second try (another renderer) starts the demo again.
+        let demo = match demo.take() {
+            Some(d) => d,
+            None => entry.create(options.seed).map_err(|e| e.to_string())?,
+        };
+        Ok(Box::new(SandboxApp::new(entry, demo, view, options.clone(), adapter, software)))
+    })
     .map_err(|e| {
         CliError::failure(format!(
             "cannot open the window: {e}; render headlessly instead: kinetica-sandbox render ID \
@@ -157,6 +182,7 @@ enum Action {
     Zoom(Option<f32>),
     ZoomBy(f32),
     ToggleHelp,
+    ToggleCode,
     Search,
     Quit,
 }
@@ -260,6 +286,7 @@ impl SandboxApp {
         software: bool,
     ) -> Self {
         view.clock_mut().set_max_steps(MAX_STEPS);
+        let presentation = options.presentation;
         let mut app = SandboxApp {
             entry,
             demo: DemoPlay(demo),
@@ -278,6 +305,7 @@ impl SandboxApp {
             last_tick: None,
             pointer: None,
         };
+        app.ui.presentation = presentation;
         app.opened();
         app
     }
@@ -434,6 +462,10 @@ impl SandboxApp {
                 self.view.set_zoom(Some((now * k).clamp(0.25, 8.0)));
             }
             Action::ToggleHelp => self.ui.help = !self.ui.help,
+            Action::ToggleCode => {
+                self.ui.presentation = false;
+                self.ui.tab = if self.ui.tab == Tab::Code { Tab::Controls } else { Tab::Code };
+            }
             Action::Search => {
                 self.ui.presentation = false;
                 self.ui.focus_search = true;
@@ -458,6 +490,7 @@ impl SandboxApp {
                 Command::ToggleHelp => Action::ToggleHelp,
                 Command::Screenshot => Action::Screenshot,
                 Command::ToggleRecord => Action::ToggleRecord,
+                Command::ToggleCode => Action::ToggleCode,
                 Command::Search => Action::Search,
                 Command::Quit => Action::Quit,
             });
@@ -530,7 +563,7 @@ impl SandboxApp {
                 ui.separator();
                 ui.colored_label(
                     Color32::from_rgb(230, 60, 60),
-                    format!("● recording {} frames", r.len()),
+                    format!("REC {} frames", r.len()),
                 );
             }
             if !self.ui.message.is_empty() {
@@ -607,29 +640,40 @@ impl SandboxApp {
 
     fn write_probe(&mut self) {
         let adapter = format!("{}{}", self.adapter, if self.software { " (software)" } else { "" });
+        let state = format!(
+            "playing {} presentation {} tab {} help {} recording {}",
+            u8::from(self.view.clock().playing()),
+            u8::from(self.ui.presentation),
+            if self.ui.tab == Tab::Code { "code" } else { "controls" },
+            u8::from(self.ui.help),
+            self.ui.recording.as_ref().map_or("off".to_string(), |r| r.len().to_string()),
+        );
         self.probe.write(&ProbeFrame {
             demo: self.entry.info.id,
             stage_size: self.demo.stage_size(),
             frames: self.frames_run,
             adapter: &adapter,
             backend: &self.view.backend_line(),
+            state: &state,
         });
     }
 
     /// The line a scripted run prints when it closes the window: the measured rates.
     fn rates_line(&self) -> String {
         let secs = self.started.elapsed().as_secs_f64().max(1e-9);
+        let last = self.view.rates();
         format!(
-            "sandbox: {} ran {} frames in {:.1} s: demo {:.1} fps (set {:.0} × {:.2}), UI {} frames \
-             = {:.1} fps; {}",
+            "sandbox: {} ran {} frames in {:.1} s (demo {:.1} fps, UI {:.1} fps); last second: \
+             demo {:.1} of {:.1} fps, UI {:.1} fps, {:.1} ms work a UI frame; {}",
             self.entry.info.id,
             self.frames_run,
             secs,
             self.frames_run as f64 / secs,
-            self.view.clock().fps(),
-            self.view.clock().speed(),
-            self.ui_frames,
             self.ui_frames as f64 / secs,
+            last.frames_per_s,
+            last.target_fps,
+            last.ui_fps,
+            self.ui.times.mean().ui_ms,
             self.view.backend_line()
         )
     }
@@ -1038,7 +1082,7 @@ mod tests {
             h.frame(1.0 / 30.0, vec![]);
         }
         h.frame(0.0, vec![]);
-        assert!(h.shows("● recording"));
+        assert!(h.shows("REC "));
         h.app.toggle_record();
         assert!(h.app.ui.message.starts_with("recorded"), "{}", h.app.ui.message);
         assert!(h.app.ui.message.ends_with(&gif.display().to_string()));

@@ -33,6 +33,8 @@ pub struct ProbeFrame<'a> {
     pub adapter: &'a str,
     /// What draws the stage.
     pub backend: &'a str,
+    /// The app's state a script can check: `playing 1 presentation 0 tab controls …`.
+    pub state: &'a str,
 }
 
 impl SmokeProbe {
@@ -67,8 +69,8 @@ impl SmokeProbe {
         let text = format!(
             "demo {}\nstage {x} {y} {pw} {ph}\nstage_size {w} {h}\npointer_inputs {}\n\
              pointer_last {px:.1} {py:.1}\nkey_inputs {}\nframes {}\nadapter {}\n\
-             stage_backend {}\n",
-            f.demo, self.pointer_inputs, self.key_inputs, f.frames, f.adapter, f.backend
+             stage_backend {}\nstate {}\n",
+            f.demo, self.pointer_inputs, self.key_inputs, f.frames, f.adapter, f.backend, f.state
         );
         if self.written.as_deref() != Some(text.as_str()) {
             let tmp = path.with_extension("tmp");
@@ -99,10 +101,12 @@ mod tests {
             frames: 7,
             adapter: "a",
             backend: "b",
+            state: "playing 1",
         };
         p.write(&frame);
         let text = std::fs::read_to_string(&path).unwrap();
         assert!(text.contains("pointer_inputs 2\n") && text.contains("frames 7\n"), "{text}");
+        assert!(text.ends_with("state playing 1\n"), "{text}");
         std::fs::remove_file(&path).unwrap();
         p.write(&frame);
         assert!(!path.exists(), "unchanged: not rewritten");
