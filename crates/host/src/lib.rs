@@ -41,5 +41,5 @@ pub use eframe;
 pub use fit::Fit;
 pub use playable::{Game, Playable};
 pub use run::{HostError, RunOptions, STATUS_HEIGHT, check_display, play, run};
-pub use window::{WindowRenderer, choose_window_renderer, open_window};
 pub use stage_view::{FrameOutput, Rates, STEP_BUDGET_MS, StageResponse, StageView};
+pub use window::{WindowRenderer, choose_window_renderer, open_window};

@@ -614,7 +614,8 @@ impl StageView {
                     match &mut self.texture {
                         Some(t) => t.set(color, TextureOptions::LINEAR),
                         None => {
-                            self.texture = Some(ctx.load_texture("stage", color, TextureOptions::LINEAR))
+                            self.texture =
+                                Some(ctx.load_texture("stage", color, TextureOptions::LINEAR))
                         }
                     }
                 }

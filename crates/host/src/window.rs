@@ -30,7 +30,10 @@ pub fn choose_window_renderer() -> WindowRenderer {
     let (name, software) = match &adapter {
         Some(a) => {
             let info = a.get_info();
-            (format!("{:?} on {}", info.backend, info.name), info.device_type == wgpu::DeviceType::Cpu)
+            (
+                format!("{:?} on {}", info.backend, info.name),
+                info.device_type == wgpu::DeviceType::Cpu,
+            )
         }
         None => ("none".to_string(), true),
     };
@@ -49,29 +52,6 @@ fn decide(forced: Option<&str>, adapter: String, software: bool) -> WindowRender
         _ => (eframe::Renderer::Wgpu, "wgpu on the GPU".into()),
     };
     WindowRenderer { renderer, adapter, software, why }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn software_adapters_get_gl_unless_told_otherwise() {
-        let r = decide(None, "Vulkan on llvmpipe".into(), true);
-        assert_eq!(r.renderer, eframe::Renderer::Glow);
-        assert!(r.why.contains("software rasteriser"));
-        assert_eq!(decide(None, "Vulkan on RTX".into(), false).renderer, eframe::Renderer::Wgpu);
-        assert_eq!(decide(Some("wgpu"), "x".into(), true).renderer, eframe::Renderer::Wgpu);
-        assert_eq!(decide(Some("glow"), "x".into(), false).renderer, eframe::Renderer::Glow);
-        assert_eq!(decide(Some("bogus"), "x".into(), false).renderer, eframe::Renderer::Wgpu);
-    }
-
-    #[test]
-    fn the_probe_answers_on_this_machine() {
-        // Whatever the machine has, the probe names it and picks one of the two.
-        let r = choose_window_renderer();
-        assert!(!r.adapter.is_empty() && !r.why.is_empty());
-    }
 }
 
 /// Opens a native window drawn by [`choose_window_renderer`]'s pick and runs `make`'s app
@@ -120,4 +100,27 @@ pub fn open_window(
         }
     }
     Err(last)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn software_adapters_get_gl_unless_told_otherwise() {
+        let r = decide(None, "Vulkan on llvmpipe".into(), true);
+        assert_eq!(r.renderer, eframe::Renderer::Glow);
+        assert!(r.why.contains("software rasteriser"));
+        assert_eq!(decide(None, "Vulkan on RTX".into(), false).renderer, eframe::Renderer::Wgpu);
+        assert_eq!(decide(Some("wgpu"), "x".into(), true).renderer, eframe::Renderer::Wgpu);
+        assert_eq!(decide(Some("glow"), "x".into(), false).renderer, eframe::Renderer::Glow);
+        assert_eq!(decide(Some("bogus"), "x".into(), false).renderer, eframe::Renderer::Wgpu);
+    }
+
+    #[test]
+    fn the_probe_answers_on_this_machine() {
+        // Whatever the machine has, the probe names it and picks one of the two.
+        let r = choose_window_renderer();
+        assert!(!r.adapter.is_empty() && !r.why.is_empty());
+    }
 }

@@ -31,12 +31,7 @@ pub fn show(ui: &mut egui::Ui, entry: &DemoEntry) {
     });
     ui.separator();
     egui::ScrollArea::both().auto_shrink([false, false]).show(ui, |ui| {
-        let mut text = src.code.as_str();
-        ui.add(
-            egui::TextEdit::multiline(&mut text)
-                .code_editor()
-                .desired_width(f32::INFINITY)
-                .id_salt("demo-code"),
-        );
+        // Unwrapped, as in an editor: long lines scroll sideways.
+        ui.add(egui::Label::new(egui::RichText::new(&src.code).monospace()).extend());
     });
 }

@@ -162,8 +162,11 @@ impl SandboxApp {
                 "\nApplied live, from the next frame."
             };
             let flag = spec.whole && spec.min == 0.0 && spec.max == 1.0;
-            let label =
-                if spec.restarts { format!("{} (restarts)", spec.label) } else { spec.label.to_string() };
+            let label = if spec.restarts {
+                format!("{} (restarts)", spec.label)
+            } else {
+                spec.label.to_string()
+            };
             let changed = if flag {
                 let mut on = v != 0.0;
                 let r = ui.checkbox(&mut on, label).on_hover_text(&tip);

@@ -96,9 +96,15 @@ pub fn paint(times: &FrameTimes, ui: &eframe::egui::Ui, rect: eframe::egui::Rect
     let font = FontId::monospace(9.0);
     for v in [0.0, top / 2.0, top] {
         let y = plot.bottom() - plot.height() * (v / top) as f32;
+        // The end labels sit inside the graph, not half outside it.
+        let align = match v {
+            v if v <= 0.0 => Align2::RIGHT_BOTTOM,
+            v if v >= top => Align2::RIGHT_TOP,
+            _ => Align2::RIGHT_CENTER,
+        };
         painter.text(
             pos2(rect.left() + axis - 3.0, y),
-            Align2::RIGHT_CENTER,
+            align,
             format!("{v:.0} ms"),
             font.clone(),
             text,

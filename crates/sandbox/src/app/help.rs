@@ -109,7 +109,12 @@ pub const SHORTCUTS: [Shortcut; 15] = [
         Command::ToggleRecord,
         "record / stop (GIF)",
     ),
-    s(Some(Key::F2), Some((Modifiers::COMMAND, Key::U)), Command::ToggleCode, "the demo's code / its controls"),
+    s(
+        Some(Key::F2),
+        Some((Modifiers::COMMAND, Key::U)),
+        Command::ToggleCode,
+        "the demo's code / its controls",
+    ),
     s(None, Some((Modifiers::COMMAND, Key::F)), Command::Search, "search the catalog"),
     s(None, Some((Modifiers::COMMAND, Key::Q)), Command::Quit, "quit"),
 ];

@@ -96,7 +96,9 @@ pub fn open(options: AppOptions) -> Result<(), CliError> {
         let rs = cc.wgpu_render_state.as_ref();
         let (adapter, software) = match rs {
             Some(rs) => describe_adapter(&rs.adapter.get_info()),
-            None => (format!("OpenGL (adapter {}; {})", choice.adapter, choice.why), choice.software),
+            None => {
+                (format!("OpenGL (adapter {}; {})", choice.adapter, choice.why), choice.software)
+            }
         };
         let cpu = match options.stage {
             StageChoice::Cpu => Some("--stage cpu".to_string()),
@@ -561,10 +563,7 @@ impl SandboxApp {
             }
             if let Some(r) = &self.ui.recording {
                 ui.separator();
-                ui.colored_label(
-                    Color32::from_rgb(230, 60, 60),
-                    format!("REC {} frames", r.len()),
-                );
+                ui.colored_label(Color32::from_rgb(230, 60, 60), format!("REC {} frames", r.len()));
             }
             if !self.ui.message.is_empty() {
                 ui.separator();
