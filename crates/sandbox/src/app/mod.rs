@@ -1038,6 +1038,23 @@ mod tests {
     }
 
     #[test]
+    fn clicks_while_paused_wait_for_the_next_frame_and_the_app_says_so() {
+        let mut h = Harness::new("ch07-throwing");
+        h.frame(0.0, vec![]);
+        h.app.view.clock_mut().set_playing(false);
+        let c = h.stage_rect().center();
+        h.frame(0.0, vec![Event::PointerMoved(c), button(c, true)]);
+        h.frame(0.0, vec![]);
+        assert_eq!(h.app.ui.waiting_inputs, 2);
+        assert!(h.shows("paused: 2 input(s) wait for the next frame"), "{:?}", h.texts);
+        let before = h.app.demo.frame();
+        h.app.apply(&h.ctx.clone(), Action::Step);
+        assert_eq!(h.app.demo.frame(), before + 1);
+        assert_eq!(h.app.ui.waiting_inputs, 0, "the step delivered them");
+        assert!(h.app.demo.0.param("gravity").is_some());
+    }
+
+    #[test]
     fn the_code_tab_shows_the_demos_rust() {
         let mut h = Harness::new("ch07-throwing");
         h.app.ui.tab = Tab::Code;
