@@ -580,10 +580,10 @@ impl Reach {
         let px = |v: f64| v.abs().ceil().min(f64::from(u16::MAX)) as u32;
         let (dx, dy) = (px(d.x), px(d.y));
         Reach {
-            left: self.left + if d.x < 0.0 { dx } else { 0 },
-            right: self.right + if d.x > 0.0 { dx } else { 0 },
-            top: self.top + if d.y < 0.0 { dy } else { 0 },
-            bottom: self.bottom + if d.y > 0.0 { dy } else { 0 },
+            left: self.left.saturating_add(if d.x < 0.0 { dx } else { 0 }),
+            right: self.right.saturating_add(if d.x > 0.0 { dx } else { 0 }),
+            top: self.top.saturating_add(if d.y < 0.0 { dy } else { 0 }),
+            bottom: self.bottom.saturating_add(if d.y > 0.0 { dy } else { 0 }),
         }
     }
 
@@ -605,19 +605,20 @@ impl Reach {
         Rectangle::new(
             rect.x - f64::from(self.left),
             rect.y - f64::from(self.top),
-            rect.width + f64::from(self.left + self.right),
-            rect.height + f64::from(self.top + self.bottom),
+            rect.width + f64::from(self.left) + f64::from(self.right),
+            rect.height + f64::from(self.top) + f64::from(self.bottom),
         )
     }
 
-    /// The sum of two reaches (one filter applied after another).
+    /// The sum of two reaches (one filter applied after another), saturating at `u32::MAX`
+    /// (a reach that large is past any layer a renderer would make anyway).
     #[must_use]
     pub fn then(self, o: Reach) -> Reach {
         Reach {
-            left: self.left + o.left,
-            top: self.top + o.top,
-            right: self.right + o.right,
-            bottom: self.bottom + o.bottom,
+            left: self.left.saturating_add(o.left),
+            top: self.top.saturating_add(o.top),
+            right: self.right.saturating_add(o.right),
+            bottom: self.bottom.saturating_add(o.bottom),
         }
     }
 }
@@ -709,6 +710,19 @@ mod tests {
         assert!(p.x.abs() < 1e-12 && (p.y + 10.0).abs() < 1e-12);
         let p = offset(f64::NAN, 0.0);
         assert_eq!((p.x, p.y), (0.0, 0.0));
+    }
+
+    #[test]
+    fn reach_sums_saturate() {
+        // 70,000 far shadows: each adds 65,535 + its blur, past u32 in sum.
+        let far = BitmapFilter::DropShadow(DropShadowFilter {
+            distance: 1e19,
+            ..DropShadowFilter::default()
+        });
+        let r = BitmapFilter::list_reach(&vec![far; 70_000]);
+        assert_eq!((r.right, r.bottom), (u32::MAX, u32::MAX));
+        let grown = r.grow(Rectangle::new(0.0, 0.0, 1.0, 1.0));
+        assert_eq!(grown.width, 1.0 + f64::from(u32::MAX) + f64::from(r.left));
     }
 
     #[test]

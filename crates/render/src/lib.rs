@@ -9,6 +9,7 @@
 //! - [`cpu`]: the CPU backend on tiny-skia, headless, to an `image::RgbaImage` or PNG.
 //! - [`assets`]: PNG/JPEG decoding into BitmapData under limits, and Flash's `Loader`.
 //! - [`draw`]: `BitmapData.draw`, any display object rendered into a BitmapData.
+//! - [`limits`]: what both backends refuse to draw, so no render list can crash or hang them.
 //! - `gpu` (cargo feature `gpu`): the wgpu backend with lyon tessellation and MSAA.
 
 pub mod assets;
@@ -18,6 +19,7 @@ pub mod draw;
 mod error;
 #[cfg(feature = "gpu")]
 pub mod gpu;
+pub mod limits;
 mod raster;
 mod renderer;
 mod stroke;

@@ -200,7 +200,13 @@ pub(crate) fn blur<const N: usize>(
 
 /// `plane` moved by (dx, dy) whole pixels; uncovered pixels take `fill`.
 fn shifted(plane: &[f32], w: usize, h: usize, d: Point, fill: f32) -> Vec<f32> {
-    let (dx, dy) = (d.x.round() as i64, d.y.round() as i64);
+    // A shift past the plane's size moves everything out; clamping there keeps the
+    // arithmetic below in range for any distance (1e19 included).
+    let bound = |v: f64, n: usize| {
+        let n = n as f64 + 1.0;
+        if v.is_finite() { v.round().clamp(-n, n) as i64 } else { 0 }
+    };
+    let (dx, dy) = (bound(d.x, w), bound(d.y, h));
     if dx == 0 && dy == 0 {
         return plane.to_vec();
     }
@@ -518,6 +524,9 @@ fn component(argb: u32, which: u32) -> Option<f64> {
 }
 
 /// `origin` is where the object's local (0, 0) lies in the layer, `scale` the view's scale.
+/// Largest displacement, in pixels, the displacement map filter computes with.
+const MAX_SHIFT: f64 = 1_099_511_627_776.0;
+
 fn displacement(layer: &mut Layer, f: &DisplacementMapFilter, origin: Point, scale: f64) {
     let Some(map) = f.map_bitmap.as_deref() else { return };
     let finite = |v: f64| if v.is_finite() { v } else { 0.0 };
@@ -540,8 +549,11 @@ fn displacement(layer: &mut Layer, f: &DisplacementMapFilter, origin: Point, sca
                 }
                 component(m, comp).map_or(0.0, |c| k * (c - 128.0) / 256.0)
             };
-            let tx = x + shift(f.component_x, sx).round() as i64;
-            let ty = y + shift(f.component_y, sy).round() as i64;
+            // Clamped before the cast so a scale of 1e19 cannot overflow the sum; a shift
+            // of 2^40 px is as far outside (or, wrapped, as arbitrary) as any larger one.
+            let px = |v: f64| v.round().clamp(-MAX_SHIFT, MAX_SHIFT) as i64;
+            let tx = x + px(shift(f.component_x, sx));
+            let ty = y + px(shift(f.component_y, sy));
             let inside = tx >= 0 && ty >= 0 && tx < w && ty < h;
             let px = if inside {
                 src[(ty * w + tx) as usize]
@@ -615,6 +627,36 @@ pub fn apply_filter(
 mod tests {
     use super::*;
     use kinetica_core::filters::{BlurFilter, ColorMatrixFilter, stops_from_arrays};
+
+    #[test]
+    fn huge_distances_and_scales_move_everything_out_without_overflow() {
+        use kinetica_core::filters::{BevelFilter, BitmapFilterType, DisplacementMapFilter};
+        for d in [1e19, -1e19, 1e300, -1e6] {
+            let mut l = square(8, 2);
+            let f = DropShadowFilter { distance: d, hide_object: true, ..Default::default() };
+            apply(&mut l, &f.into(), Point::new(0.0, 0.0), 1.0);
+            assert!(l.pixels.iter().all(|p| p[3] == 0.0), "the shadow is shifted out: {d}");
+            let mut l = square(8, 2);
+            let f = BevelFilter { distance: d, kind: BitmapFilterType::Full, ..Default::default() };
+            apply(&mut l, &f.into(), Point::new(0.0, 0.0), 1.0);
+        }
+        let map = kinetica_core::bitmap::BitmapData::new(8, 8, false, 0xFF00FF).unwrap();
+        for mode in
+            [DisplacementMapMode::Wrap, DisplacementMapMode::Clamp, DisplacementMapMode::Color]
+        {
+            let mut l = square(8, 2);
+            let f = DisplacementMapFilter {
+                map_bitmap: Some(std::sync::Arc::new(map.clone())),
+                component_x: kinetica_core::filters::channel::RED,
+                component_y: kinetica_core::filters::channel::BLUE,
+                scale_x: 1e19,
+                scale_y: -1e300,
+                mode,
+                ..Default::default()
+            };
+            apply(&mut l, &f.into(), Point::new(0.0, 0.0), 1.0);
+        }
+    }
 
     fn square(size: usize, inset: usize) -> Layer {
         let mut l = Layer::new(size, size);

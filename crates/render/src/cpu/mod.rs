@@ -5,6 +5,7 @@ mod paint;
 mod path;
 
 use crate::error::RenderError;
+use crate::limits::{self, MAX_FILTER_DEPTH, MAX_FILTERS};
 use crate::raster::{self, LayerOf, snap};
 use crate::stroke;
 use image::RgbaImage;
@@ -142,6 +143,8 @@ struct Context<'a> {
     memo: &'a BitmapMemo,
     view_scale: f64,
     clip: Option<Rect>,
+    /// How many filtered groups enclose what is being drawn ([`MAX_FILTER_DEPTH`]).
+    depth: usize,
 }
 
 impl<'a> Context<'a> {
@@ -157,6 +160,7 @@ impl<'a> Context<'a> {
             memo,
             view_scale: raster::view_scale(view),
             clip: Rect::from_xywh(0.0, 0.0, w as f32, h as f32),
+            depth: 0,
         }
     }
 
@@ -176,7 +180,12 @@ impl<'a> Context<'a> {
     }
 
     fn item(&self, target: &mut Pixmap, item: &RenderItem<'_>, device: &Matrix) {
-        if item.filters.is_empty() {
+        if let RenderContent::Graphics { graphics, .. } = item.content
+            && !limits::drawable(graphics)
+        {
+            return;
+        }
+        if item.filters.is_empty() || item.filters.len() > MAX_FILTERS {
             self.content(target, item, device);
         } else {
             self.filtered(target, item, device);
@@ -197,7 +206,12 @@ impl<'a> Context<'a> {
         while i < range.end {
             if let Some(g) = list.groups.get(*next_group).filter(|g| g.start == i) {
                 *next_group += 1;
-                if g.end > g.start {
+                // Past the depth limit (or the filter count limit) a group's items are drawn
+                // here, unfiltered, and its inner groups are passed over the same way.
+                if g.end > g.start
+                    && self.depth < MAX_FILTER_DEPTH
+                    && g.filters.len() <= MAX_FILTERS
+                {
                     self.group(target, list, g, next_group, view);
                     i = g.end;
                 }
@@ -259,7 +273,20 @@ impl<'a> Context<'a> {
             let grown = BitmapFilter::list_reach(&scaled).grow(b);
             bounds = Some(bounds.map_or(grown, |u| u.union(&grown)));
         }
+        // Only inner groups that will be filtered grow the region; the scan stops at the
+        // depth limit so deep chains stay linear.
+        let mut open_ends: Vec<usize> = Vec::new();
         for inner_group in list.groups[*next_group..].iter().take_while(|x| x.start < g.end) {
+            while open_ends.last().is_some_and(|&end| inner_group.start >= end) {
+                open_ends.pop();
+            }
+            if self.depth + 1 + open_ends.len() >= MAX_FILTER_DEPTH {
+                break;
+            }
+            open_ends.push(inner_group.end);
+            if inner_group.filters.len() > MAX_FILTERS {
+                continue;
+            }
             let scaled: Vec<_> = inner_group
                 .filters
                 .iter()
@@ -276,6 +303,7 @@ impl<'a> Context<'a> {
         let Some((x0, y0, mut pm)) = off else { return Err(*next_group) };
         let sub = Context {
             clip: Rect::from_xywh(0.0, 0.0, pm.width() as f32, pm.height() as f32),
+            depth: self.depth + 1,
             ..*self
         };
         let local_view = view.then(&Matrix::translation(-x0, -y0));
@@ -353,6 +381,15 @@ impl<'a> Context<'a> {
                     if b.smoothing { FilterQuality::Bilinear } else { FilterQuality::Nearest };
                 let paint = PixmapPaint { quality, ..PixmapPaint::default() };
                 let placed = snap(device, b.pixel_snapping);
+                let rect = kinetica_core::Rectangle::new(
+                    0.0,
+                    0.0,
+                    f64::from(pm.width()),
+                    f64::from(pm.height()),
+                );
+                if !device_rect(&rect, &placed).is_some_and(|r| limits::in_range(&r)) {
+                    return;
+                }
                 target.draw_pixmap(
                     0,
                     0,
@@ -381,6 +418,11 @@ impl<'a> Context<'a> {
             return;
         };
         let placed = raster::text_placement(t, scale, device);
+        let rect =
+            kinetica_core::Rectangle::new(0.0, 0.0, f64::from(pm.width()), f64::from(pm.height()));
+        if !device_rect(&rect, &placed).is_some_and(|r| limits::in_range(&r)) {
+            return;
+        }
         let paint = PixmapPaint { quality: FilterQuality::Bilinear, ..PixmapPaint::default() };
         target.draw_pixmap(0, 0, pm.as_ref(), &paint, paint::transform(&placed), None);
     }
@@ -414,6 +456,9 @@ impl<'a> Context<'a> {
         let Some(path) = path::build(&f.contours, true, |p| device.transform_point(p)) else {
             return;
         };
+        if !limits::rect_in_range(&path.bounds()) {
+            return;
+        }
         let Some(source) = self.source(&f.fill, device, ct, path.bounds()) else { return };
         let Some(paint) = self.paint(&source, &Matrix::IDENTITY) else { return };
         let rule = match f.rule {
@@ -465,6 +510,9 @@ impl<'a> Context<'a> {
         ) else {
             return;
         };
+        if !limits::rect_in_range(&area) {
+            return;
+        }
         let Some(source) = self.source(&s.paint, device, ct, area) else { return };
         let Some(paint) = self.paint(&source, &path_transform) else { return };
         target.stroke_path(&path, &paint, &plan.stroke, paint::transform(&path_transform), None);

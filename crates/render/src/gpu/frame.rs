@@ -7,6 +7,7 @@ use super::filter_key::FilterKey;
 use super::pipelines::PaintKind;
 use super::tessellate::{self, DEVICE_TOLERANCE, Mesh, Pen};
 use crate::CpuRenderer;
+use crate::limits::{self, MAX_FILTERS};
 use crate::raster::{self, LayerOf};
 use crate::stroke;
 use kinetica_core::bitmap::BitmapId;
@@ -229,7 +230,9 @@ impl FrameBuilder {
             if let Some(g) = list.groups.get(next_group).filter(|g| g.start == i) {
                 let this = next_group;
                 next_group += 1;
-                if g.end > g.start {
+                // A group with too many filters draws its items (and inner groups) unfiltered
+                // at this level, as the CPU backend does.
+                if g.end > g.start && g.filters.len() <= MAX_FILTERS {
                     while list.groups.get(next_group).is_some_and(|n| n.start < g.end) {
                         next_group += 1;
                     }
@@ -245,7 +248,12 @@ impl FrameBuilder {
             if !device.is_finite() {
                 continue;
             }
-            if !item.filters.is_empty() {
+            if let RenderContent::Graphics { graphics, .. } = item.content
+                && !limits::drawable(graphics)
+            {
+                continue;
+            }
+            if !item.filters.is_empty() && item.filters.len() <= MAX_FILTERS {
                 self.layer(cx, LayerOf::Item(index));
                 continue;
             }
@@ -262,6 +270,11 @@ impl FrameBuilder {
                     let params =
                         [f64::from(w), f64::from(h), 0.0, if b.smoothing { 1.0 } else { 0.0 }];
                     let placed = raster::snap(&device, b.pixel_snapping);
+                    if !device_extent(&[(0.0, 0.0), (f64::from(w), f64::from(h))], &placed, 0.0)
+                        .is_some_and(|r| limits::in_range(&r))
+                    {
+                        continue;
+                    }
                     cx.out.push(Element {
                         mesh: self.quad(w, h),
                         record: record(&placed, ct, [1.0, 0.0, 0.0, 1.0], [0.0, 0.0], params),
@@ -398,6 +411,11 @@ impl FrameBuilder {
             });
         }
         let placed = raster::text_placement(t, scale, device);
+        if !device_extent(&[(0.0, 0.0), (f64::from(w), f64::from(h))], &placed, 0.0)
+            .is_some_and(|r| limits::in_range(&r))
+        {
+            return;
+        }
         let params = [f64::from(w), f64::from(h), 0.0, 1.0];
         cx.out.push(Element {
             mesh: self.quad(w, h),
@@ -426,13 +444,43 @@ impl FrameBuilder {
         // Thin strokes are drawn as hairlines with their alpha scaled by this, as tiny-skia
         // does: the colour transform's alpha terms carry it into every paint's shader.
         let mut coverage = 1.0;
+        // The same rule as the CPU backend's: geometry reaching past the coordinate range
+        // draws nothing, and huge geometry is flattened coarser so lyon's work is bounded.
+        let pad = match path {
+            PathItem::Fill(_) => 0.0,
+            PathItem::Stroke(s) => {
+                let plan = stroke::plan(&s.style, device, view_scale);
+                let w = f64::from(plan.stroke.width);
+                let reach = if plan.device_space {
+                    w.max(1.0)
+                } else {
+                    w * device.a.hypot(device.b).max(device.c.hypot(device.d))
+                };
+                let miter = if s.style.joints == kinetica_core::graphics::JointStyle::Miter {
+                    s.style.miter_limit
+                } else {
+                    1.0
+                };
+                (reach / 2.0 + 1.0) * miter
+            }
+        };
+        let contours = match path {
+            PathItem::Fill(f) => &f.contours,
+            PathItem::Stroke(s) => &s.contours,
+        };
+        let Some(extent) = contour_extent(contours, device, pad) else { return };
+        if !limits::in_range(&extent) {
+            return;
+        }
+        let coarse = limits::tolerance_factor(extent.width.max(extent.height));
         let (mesh, mesh_to_device, paint) = match path {
             PathItem::Fill(f) => {
                 if !(scale > 0.0 && scale.is_finite()) {
                     return;
                 }
                 let mesh = self.cache.mesh(key, index, MeshSpace::Local { scale }, || {
-                    tessellate::fill(&f.contours, f.rule, DEVICE_TOLERANCE / scale, &|p| p)
+                    let tolerance = DEVICE_TOLERANCE * coarse / scale;
+                    tessellate::fill(&f.contours, f.rule, tolerance, &|p| p)
                 });
                 (mesh, *device, &f.fill)
             }
@@ -478,12 +526,13 @@ impl FrameBuilder {
                         return;
                     }
                     let mesh = self.cache.mesh(key, index, MeshSpace::Local { scale }, || {
-                        tessellate::stroke(contours, &pen, DEVICE_TOLERANCE / scale, &|p| p)
+                        let tolerance = DEVICE_TOLERANCE * coarse / scale;
+                        tessellate::stroke(contours, &pen, tolerance, &|p| p)
                     });
                     (mesh, *device, &s.paint)
                 } else {
                     let mesh = self.cache.mesh(key, index, space, || {
-                        tessellate::stroke(contours, &pen, DEVICE_TOLERANCE, &map)
+                        tessellate::stroke(contours, &pen, DEVICE_TOLERANCE * coarse, &map)
                     });
                     (mesh, to_device, &s.paint)
                 }
@@ -547,4 +596,62 @@ impl FrameBuilder {
         };
         cx.out.push(element);
     }
+}
+
+/// The device box of local points `pts` through `device`, grown by `pad` on each side;
+/// `None` when a point is not finite.
+fn device_extent(
+    pts: &[(f64, f64)],
+    device: &Matrix,
+    pad: f64,
+) -> Option<kinetica_core::Rectangle> {
+    let (x0, y0) = pts[0];
+    let (x1, y1) = pts[pts.len() - 1];
+    let corners = [(x0, y0), (x1, y0), (x0, y1), (x1, y1)];
+    let mut r = kinetica_core::Rectangle::from_points(
+        corners.iter().map(|&(x, y)| device.transform_point(Point::new(x, y))),
+    )?;
+    r.inflate(pad, pad);
+    Some(r)
+}
+
+/// The device box of every point of `contours` (curve control points included, as the CPU
+/// backend's tiny-skia bounds) through `device`, grown by `pad`; `None` for no point or a
+/// non-finite one.
+fn contour_extent(
+    contours: &[kinetica_core::graphics::Contour],
+    device: &Matrix,
+    pad: f64,
+) -> Option<kinetica_core::Rectangle> {
+    let (mut lo, mut hi) = (
+        Point::new(f64::INFINITY, f64::INFINITY),
+        Point::new(f64::NEG_INFINITY, f64::NEG_INFINITY),
+    );
+    let mut add = |p: Point| {
+        let q = device.transform_point(p);
+        lo = Point::new(lo.x.min(q.x), lo.y.min(q.y));
+        hi = Point::new(hi.x.max(q.x), hi.y.max(q.y));
+        q.is_finite()
+    };
+    let mut finite = true;
+    for c in contours.iter().filter(|c| !c.segments.is_empty()) {
+        finite &= add(c.start);
+        for s in &c.segments {
+            finite &= match *s {
+                kinetica_core::graphics::PathSegment::Line { to } => add(to),
+                kinetica_core::graphics::PathSegment::Quad { ctrl, to } => add(ctrl) & add(to),
+                kinetica_core::graphics::PathSegment::Cubic { ctrl1, ctrl2, to } => {
+                    add(ctrl1) & add(ctrl2) & add(to)
+                }
+            };
+        }
+    }
+    (finite && lo.x <= hi.x).then(|| {
+        kinetica_core::Rectangle::new(
+            lo.x - pad,
+            lo.y - pad,
+            hi.x - lo.x + 2.0 * pad,
+            hi.y - lo.y + 2.0 * pad,
+        )
+    })
 }
