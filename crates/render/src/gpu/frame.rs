@@ -202,6 +202,9 @@ pub(crate) struct FrameContext<'f, 'a> {
     pub layers: &'f mut Vec<LayerTexels>,
     /// Whether the renderer already holds the texture of a layer key.
     pub has_layer: &'f dyn Fn(u64) -> bool,
+    /// Whether blurs, drop shadows and glows may run as GPU passes; when not (a device
+    /// without float render targets), every filter runs on the CPU.
+    pub gpu_filters: bool,
 }
 
 impl FrameContext<'_, '_> {
@@ -318,21 +321,27 @@ impl FrameBuilder {
         };
         let view_scale = cx.view_scale();
         let scaled: Vec<_> = filters.iter().map(|f| raster::scaled_filter(f, view_scale)).collect();
-        let gpu = match scaled.as_slice() {
-            [BitmapFilter::DropShadow(d)] => {
-                Some(GpuFilter::Shadow(super::blur::ShadowPlan::drop_shadow(d)))
+        let gpu = if !cx.gpu_filters {
+            None
+        } else {
+            match scaled.as_slice() {
+                [BitmapFilter::DropShadow(d)] => {
+                    Some(GpuFilter::Shadow(super::blur::ShadowPlan::drop_shadow(d)))
+                }
+                [BitmapFilter::Glow(g)] => {
+                    Some(GpuFilter::Shadow(super::blur::ShadowPlan::glow(g)))
+                }
+                list => list
+                    .iter()
+                    .map(|f| match f {
+                        BitmapFilter::Blur(b) => {
+                            Some(super::blur::passes(b.blur_x, b.blur_y, b.quality))
+                        }
+                        _ => None,
+                    })
+                    .collect::<Option<Vec<_>>>()
+                    .map(|v| GpuFilter::Blur(v.concat())),
             }
-            [BitmapFilter::Glow(g)] => Some(GpuFilter::Shadow(super::blur::ShadowPlan::glow(g))),
-            list => list
-                .iter()
-                .map(|f| match f {
-                    BitmapFilter::Blur(b) => {
-                        Some(super::blur::passes(b.blur_x, b.blur_y, b.quality))
-                    }
-                    _ => None,
-                })
-                .collect::<Option<Vec<_>>>()
-                .map(|v| GpuFilter::Blur(v.concat())),
         };
         let on_gpu = gpu.is_some();
         let Some((x0, y0, pm)) = CpuRenderer::new().filtered_layer(list, view, target, of, !on_gpu)

@@ -72,7 +72,10 @@ pub struct GpuRenderer {
     owns_device: bool,
     format: wgpu::TextureFormat,
     pipelines: Pipelines,
-    blur: blur::BlurPipelines,
+    /// The GPU filter passes; `None` where the device cannot render to their float work
+    /// textures (`Rgba32Float` on OpenGL ES / WebGL2), and then every filter runs on the CPU
+    /// backend's code, which draws the same pixels.
+    blur: Option<blur::BlurPipelines>,
     globals: wgpu::Buffer,
     records: Option<Records>,
     frames: FrameBuilder,
@@ -136,7 +139,10 @@ impl GpuRenderer {
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
-        let blur = blur::BlurPipelines::new(&gpu.device);
+        // Made inside an error scope: a device that cannot render float textures refuses
+        // these pipelines with a validation error, and filters then run on the CPU.
+        let (blur, refused) = gpu.scoped(|| blur::BlurPipelines::new(&gpu.device));
+        let blur = refused.is_none().then_some(blur);
         GpuRenderer {
             gpu,
             owns_device,
@@ -358,6 +364,7 @@ impl GpuRenderer {
             out: &mut elements,
             layers: &mut made,
             has_layer: &has_layer,
+            gpu_filters: self.blur.is_some(),
         });
         let mut made: HashMap<u64, frame::LayerTexels> =
             made.into_iter().map(|l| (l.key, l)).collect();
@@ -426,8 +433,16 @@ impl GpuRenderer {
                 PaintSource::Layer(key) => {
                     let k = PaintKey::Layer(key);
                     if let Some(l) = made.remove(&key) {
-                        let t = match &l.gpu {
-                            None => paint_texture(
+                        // The frame builder plans GPU filters only when `blur` is there;
+                        // without it every layer comes already filtered.
+                        let t = match (&l.gpu, &self.blur) {
+                            (Some(f), Some(blur)) => {
+                                let size = (l.width, l.height);
+                                let done = blur.run(&self.gpu, size, &l.rgba, f);
+                                self.blur_passes_last_frame += f.pass_count();
+                                bind_texture(&self.gpu, &self.pipelines, done, size, 0)
+                            }
+                            _ => paint_texture(
                                 &self.gpu,
                                 &self.pipelines,
                                 l.width,
@@ -435,12 +450,6 @@ impl GpuRenderer {
                                 &l.rgba,
                                 0,
                             ),
-                            Some(f) => {
-                                let size = (l.width, l.height);
-                                let done = self.blur.run(&self.gpu, size, &l.rgba, f);
-                                self.blur_passes_last_frame += f.pass_count();
-                                bind_texture(&self.gpu, &self.pipelines, done, size, 0)
-                            }
                         };
                         self.texels_last_frame += (l.width * l.height) as usize;
                         self.textures.insert(k, t);
