@@ -214,3 +214,31 @@ fn deeply_nested_filtered_containers_do_not_overflow_the_stack() {
     assert!(MAX_FILTER_DEPTH < 10_000);
     assert_eq!(pixel, [255, 0, 0, 255], "the shape is drawn");
 }
+
+#[test]
+fn filter_work_past_the_limit_draws_the_object_unfiltered_on_both_backends() {
+    use kinetica::render::limits::{MAX_FILTER_WORK, MAX_FILTERS, filter_cost};
+    // 64 quality-15 bevels over a 1024² layer: minutes of filtering, past MAX_FILTER_WORK.
+    let bevels = vec![
+        BitmapFilter::Bevel(BevelFilter { quality: 15, ..BevelFilter::default() });
+        MAX_FILTERS
+    ];
+    assert!(1024 * 1024 * filter_cost(&bevels) > MAX_FILTER_WORK);
+    let mut stage: Stage = Stage::new(1024.0, 1024.0);
+    let root = stage.root();
+    let s = stage.create_shape();
+    stage.add_child(root, s).unwrap();
+    let o = stage.get_mut(s).unwrap();
+    o.set_filters(bevels);
+    let g = o.graphics_mut();
+    g.begin_fill(0xFF0000, 1.0);
+    g.draw_rect(0.0, 0.0, 1024.0, 1024.0);
+    let list = stage.render_list();
+    let cpu = CpuRenderer::new().render(&list).unwrap();
+    assert_eq!(cpu.get_pixel(0, 0).0, [255, 0, 0, 255], "no bevel highlight: unfiltered");
+    #[cfg(feature = "gpu")]
+    if let Some(mut gpu) = kinetica_test_support::gpu_or_skip("filter work limit") {
+        let img = gpu.render(&list).unwrap();
+        assert_eq!(img.get_pixel(0, 0).0, [255, 0, 0, 255], "the GPU draws it unfiltered too");
+    }
+}

@@ -17,6 +17,11 @@ use std::sync::Arc;
 pub const MAX_BLUR: f64 = 255.0;
 /// Largest number of blur passes Flash runs.
 pub const MAX_QUALITY: u32 = 15;
+/// Largest shadow or bevel distance, in pixels, a filter draws at (see [`offset`]): the
+/// side of the largest image a renderer makes, so a shadow past it is off any image its
+/// object is on, while the off-screen layers and shifts stay bounded (a distance of −1e6
+/// otherwise made a 131,000-px-wide layer).
+pub const MAX_FILTER_OFFSET: f64 = 8192.0;
 
 /// One filter in a display object's filter list, in Flash's `flash.filters` terms.
 #[derive(Debug, Clone, PartialEq)]
@@ -123,10 +128,14 @@ pub fn blur_reach(blur: f64, quality: u32) -> u32 {
 }
 
 /// The offset `distance · (cos angle, sin angle)` of a shadow or bevel, y down: a negative distance points the other way (chapter 4).
+///
+/// The distance counts up to ±[`MAX_FILTER_OFFSET`]: a shadow further away is drawn at that
+/// distance, so no filter's work or reach grows with an unbounded distance.
 pub fn offset(distance: f64, angle_degrees: f64) -> Point {
     if !(distance.is_finite() && angle_degrees.is_finite()) {
         return Point::new(0.0, 0.0);
     }
+    let distance = distance.clamp(-MAX_FILTER_OFFSET, MAX_FILTER_OFFSET);
     let a = angle_degrees.to_radians();
     Point::new(distance * a.cos(), distance * a.sin())
 }
@@ -577,7 +586,7 @@ impl Reach {
     }
 
     fn shifted(self, d: Point) -> Reach {
-        let px = |v: f64| v.abs().ceil().min(f64::from(u16::MAX)) as u32;
+        let px = |v: f64| v.abs().ceil().min(MAX_FILTER_OFFSET) as u32;
         let (dx, dy) = (px(d.x), px(d.y));
         Reach {
             left: self.left.saturating_add(if d.x < 0.0 { dx } else { 0 }),
@@ -714,15 +723,22 @@ mod tests {
 
     #[test]
     fn reach_sums_saturate() {
-        // 70,000 far shadows: each adds 65,535 + its blur, past u32 in sum.
+        // 70,000 far shadows: each adds its clamped offset and its blur; sums saturate.
         let far = BitmapFilter::DropShadow(DropShadowFilter {
             distance: 1e19,
+            angle: 0.0,
             ..DropShadowFilter::default()
         });
-        let r = BitmapFilter::list_reach(&vec![far; 70_000]);
+        let r = BitmapFilter::list_reach(&vec![far.clone(); 70_000]);
+        assert_eq!(r.right, 70_000 * (8192 + 2), "each counts its offset up to the limit");
+        let huge = Reach { left: 7, right: u32::MAX, top: 0, bottom: u32::MAX - 1 };
+        let r = huge.then(far.reach());
         assert_eq!((r.right, r.bottom), (u32::MAX, u32::MAX));
         let grown = r.grow(Rectangle::new(0.0, 0.0, 1.0, 1.0));
         assert_eq!(grown.width, 1.0 + f64::from(u32::MAX) + f64::from(r.left));
+        // A shadow's offset is clamped to MAX_FILTER_OFFSET along its direction.
+        let p = offset(-1e6, 0.0);
+        assert_eq!((p.x, p.y), (-MAX_FILTER_OFFSET, 0.0));
     }
 
     #[test]

@@ -8,6 +8,7 @@
 //! within the range draws exactly as before.
 
 use kinetica_core::Rectangle;
+use kinetica_core::filters::{BitmapFilter, sanitize_quality};
 use kinetica_core::graphics::{Graphics, PathItem};
 
 /// Largest distance from the target's origin, in device pixels, any drawn geometry may
@@ -38,6 +39,40 @@ pub const MAX_FILTERS: usize = 64;
 /// is drawn: at most a few thousand per curve. Up to it curves are flattened to
 /// the GPU backend's usual 0.1 px, as before.
 pub const EXACT_FLATTEN_EXTENT: f64 = 65_536.0;
+
+/// Most filter work one off-screen layer may take, in pixel-passes (the layer's pixels
+/// times [`filter_cost`] of its filters): 2^28, a full-size 16-megapixel layer through a
+/// quality-3 glow and then some. A layer past it draws its content unfiltered, as Flash
+/// drops filters past its limits, so no filter list can take minutes a frame.
+pub const MAX_FILTER_WORK: u64 = 1 << 28;
+
+/// The passes over a layer that `filters` take: two box passes per blur quality step, plus
+/// the shifts and compositing of shadows, glows and bevels, one for a colour matrix or
+/// displacement map, and the kernel size for a convolution.
+pub fn filter_cost(filters: &[BitmapFilter]) -> u64 {
+    let blur = |q: u32| 2 * u64::from(sanitize_quality(q));
+    filters
+        .iter()
+        .map(|f| {
+            match f {
+                BitmapFilter::Blur(b) => blur(b.quality),
+                BitmapFilter::DropShadow(d) => blur(d.quality) + 2,
+                BitmapFilter::Glow(g) => blur(g.quality) + 2,
+                BitmapFilter::GradientGlow(g) => blur(g.quality) + 2,
+                BitmapFilter::Bevel(b) => blur(b.quality) + 3,
+                BitmapFilter::GradientBevel(b) => blur(b.quality) + 3,
+                BitmapFilter::ColorMatrix(_) | BitmapFilter::DisplacementMap(_) => 1,
+                BitmapFilter::Convolution(c) => u64::from(c.matrix_x) * u64::from(c.matrix_y),
+            }
+            .max(1)
+        })
+        .fold(0u64, u64::saturating_add)
+}
+
+/// Whether a `w`×`h` layer may run `filters` ([`MAX_FILTER_WORK`]).
+pub(crate) fn filter_work_ok(w: u64, h: u64, filters: &[BitmapFilter]) -> bool {
+    w.saturating_mul(h).saturating_mul(filter_cost(filters)) <= MAX_FILTER_WORK
+}
 
 /// Whether the device rectangle `r` lies within ±[`MAX_DEVICE_COORD`] and is finite.
 pub(crate) fn in_range(r: &Rectangle) -> bool {
@@ -89,5 +124,21 @@ mod tests {
         assert!(!in_range(&Rectangle::new(f64::NAN, 0.0, 1.0, 1.0)));
         assert_eq!(tolerance_factor(10.0), 1.0);
         assert_eq!(tolerance_factor(EXACT_FLATTEN_EXTENT * 4.0), 4.0);
+    }
+
+    #[test]
+    fn filter_work_is_pixels_times_passes() {
+        use kinetica_core::filters::{BevelFilter, BlurFilter, ColorMatrixFilter};
+        let blur3: BitmapFilter = BlurFilter::new(4.0, 4.0, 3).into();
+        assert_eq!(filter_cost(&[blur3.clone()]), 6);
+        assert_eq!(filter_cost(&[ColorMatrixFilter::default().into()]), 1);
+        let bevel = BevelFilter { quality: 99, ..Default::default() };
+        assert_eq!(filter_cost(&[bevel.into()]), 2 * 15 + 3, "quality is Flash's 0..=15");
+        assert!(filter_work_ok(4096, 4096, &[blur3.clone()]));
+        // 64 quality-15 bevels on a 4096² layer: past the limit, drawn unfiltered.
+        let bevels =
+            vec![BitmapFilter::Bevel(BevelFilter { quality: 15, ..Default::default() }); 64];
+        assert!(!filter_work_ok(4096, 4096, &bevels));
+        assert!(!filter_work_ok(u64::MAX, 2, &[blur3]), "no overflow");
     }
 }

@@ -298,7 +298,7 @@ impl<'a> Context<'a> {
         let off = bounds.and_then(|mut dev| {
             dev = inner.grow(dev);
             dev.inflate(2.0, 2.0);
-            offscreen(target, dev, reach)
+            offscreen(target, dev, reach, &filters)
         });
         let Some((x0, y0, mut pm)) = off else { return Err(*next_group) };
         let sub = Context {
@@ -346,7 +346,7 @@ impl<'a> Context<'a> {
         let filters: Vec<_> =
             item.filters.iter().map(|f| raster::scaled_filter(f, self.view_scale)).collect();
         let reach = BitmapFilter::list_reach(&filters);
-        let (x0, y0, mut pm) = offscreen(target, dev, reach)?;
+        let (x0, y0, mut pm) = offscreen(target, dev, reach, &filters)?;
         let sub = Context {
             clip: Rect::from_xywh(0.0, 0.0, pm.width() as f32, pm.height() as f32),
             ..*self
@@ -524,12 +524,14 @@ impl<'a> Context<'a> {
 pub const MAX_FILTER_PIXELS: u64 = kinetica_core::bitmap::MAX_PIXELS;
 
 /// A transparent off-screen pixmap for device rectangle `dev` grown by `reach`, clipped
-/// to what can reach `target`, with its top-left corner; `None` when empty or past
-/// [`MAX_FILTER_PIXELS`].
+/// to what can reach `target`, with its top-left corner; `None` when empty, past
+/// [`MAX_FILTER_PIXELS`], or past [`MAX_FILTER_WORK`](limits::MAX_FILTER_WORK) for
+/// `filters`.
 fn offscreen(
     (tw, th): (u32, u32),
     dev: kinetica_core::Rectangle,
     reach: kinetica_core::filters::Reach,
+    filters: &[BitmapFilter],
 ) -> Option<(f64, f64, Pixmap)> {
     let screen = kinetica_core::Rectangle::new(0.0, 0.0, f64::from(tw), f64::from(th));
     let area = reach.grow(dev).intersection(&reach.grow(screen));
@@ -538,7 +540,7 @@ fn offscreen(
     }
     let (x0, y0) = (area.x.floor(), area.y.floor());
     let (w, h) = ((area.right().ceil() - x0) as u64, (area.bottom().ceil() - y0) as u64);
-    if w * h > MAX_FILTER_PIXELS {
+    if w.saturating_mul(h) > MAX_FILTER_PIXELS || !limits::filter_work_ok(w, h, filters) {
         return None;
     }
     Some((x0, y0, Pixmap::new(w as u32, h as u32)?))

@@ -239,8 +239,13 @@ impl FrameBuilder {
                     while list.groups.get(next_group).is_some_and(|n| n.start < g.end) {
                         next_group += 1;
                     }
-                    self.layer(cx, LayerOf::Group(this));
-                    i = g.end;
+                    if self.layer(cx, LayerOf::Group(this)) {
+                        i = g.end;
+                    } else {
+                        // Past the layer limits the branch draws unfiltered, as on the CPU
+                        // backend: its items one by one, its inner groups as their own layers.
+                        next_group = this + 1;
+                    }
                 }
                 continue;
             }
@@ -256,8 +261,11 @@ impl FrameBuilder {
             {
                 continue;
             }
-            if !item.filters.is_empty() && item.filters.len() <= MAX_FILTERS {
-                self.layer(cx, LayerOf::Item(index));
+            // An item whose layer is past the limits draws unfiltered, as on the CPU backend.
+            if !item.filters.is_empty()
+                && item.filters.len() <= MAX_FILTERS
+                && self.layer(cx, LayerOf::Item(index))
+            {
                 continue;
             }
             let ct = &item.color_transform;
@@ -299,8 +307,9 @@ impl FrameBuilder {
         self.quads.entry((w, h)).or_insert_with(|| Arc::new(Mesh::rect(w as f32, h as f32))).clone()
     }
 
-    /// A filtered item or group: its CPU-filtered pixels as a layer at a whole pixel.
-    fn layer(&mut self, cx: &mut FrameContext<'_, '_>, of: LayerOf) {
+    /// A filtered item or group: its CPU-filtered pixels as a layer at a whole pixel. False
+    /// when there is no layer to draw (nothing visible, or past the layer limits).
+    fn layer(&mut self, cx: &mut FrameContext<'_, '_>, of: LayerOf) -> bool {
         let (list, view, target, frame) = (cx.list, &cx.view, cx.target, cx.frame);
         // An unchanged filtered layer the renderer still holds is drawn again as it is.
         let kept = layer_key(cx, of);
@@ -311,7 +320,7 @@ impl FrameBuilder {
             entry.1 = frame;
             let (x0, y0, w, h) = entry.0;
             self.push_layer(cx.out, key, x0, y0, w, h);
-            return;
+            return true;
         }
         // Blur lists and a lone drop shadow or glow run as GPU passes; every other filter
         // list on the CPU backend.
@@ -346,7 +355,7 @@ impl FrameBuilder {
         let on_gpu = gpu.is_some();
         let Some((x0, y0, pm)) = CpuRenderer::new().filtered_layer(list, view, target, of, !on_gpu)
         else {
-            return;
+            return false;
         };
         let (w, h) = (pm.width(), pm.height());
         let key = kept.unwrap_or_else(|| {
@@ -360,6 +369,7 @@ impl FrameBuilder {
         let rgba = if on_gpu { pm.data().to_vec() } else { raster::straight_rgba(&pm) };
         cx.layers.push(LayerTexels { key, width: w, height: h, rgba, gpu });
         self.push_layer(cx.out, key, x0, y0, w, h);
+        true
     }
 
     fn push_layer(
