@@ -19,9 +19,11 @@ pub const MAX_DEVICE_COORD: f64 = 107_374_182.0;
 
 /// Most path segments (lines and curves, over all its fills and strokes) one drawing may
 /// hold and still be drawn; past it the item draws nothing. Rendering cost grows with the
-/// segment count (the GPU tessellates every one, the CPU rasterises every one each frame),
-/// and a drawing past this is a runaway `line_to` loop rather than a picture.
-pub const MAX_PATH_SEGMENTS: usize = 200_000;
+/// segment count (the GPU tessellates every one, the CPU rasterises every one each frame:
+/// 100,000 stage-wide zigzag segments filled and stroked take about 5 s in a debug build,
+/// and a million took over 10 minutes), and a drawing past this is a runaway `line_to` loop
+/// rather than a picture.
+pub const MAX_PATH_SEGMENTS: usize = 100_000;
 
 /// Deepest nesting of filtered containers that each get their own filtered layer. Each
 /// level is an off-screen layer drawn and filtered inside its parent's, so the depth is
