@@ -56,7 +56,8 @@ fn a_stroke_reaching_past_the_coordinate_range_draws_nothing() {
 
 #[test]
 fn huge_circles_fills_strokes_and_curves_do_not_panic() {
-    let cases: Vec<Box<dyn Fn(&mut kinetica::graphics::Graphics)>> = vec![
+    type Draw = Box<dyn Fn(&mut kinetica::graphics::Graphics)>;
+    let cases: Vec<Draw> = vec![
         Box::new(|g| {
             g.begin_fill(0xFF0000, 1.0);
             g.draw_circle(0.0, 0.0, 2e9);
@@ -211,7 +212,7 @@ fn deeply_nested_filtered_containers_do_not_overflow_the_stack() {
         .join()
         .expect("no stack overflow");
     // Past MAX_FILTER_DEPTH the inner branches draw unfiltered; the shape still shows.
-    assert!(MAX_FILTER_DEPTH < 10_000);
+    const { assert!(MAX_FILTER_DEPTH < 10_000) };
     assert_eq!(pixel, [255, 0, 0, 255], "the shape is drawn");
 }
 

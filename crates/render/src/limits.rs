@@ -132,11 +132,11 @@ mod tests {
     fn filter_work_is_pixels_times_passes() {
         use kinetica_core::filters::{BevelFilter, BlurFilter, ColorMatrixFilter};
         let blur3: BitmapFilter = BlurFilter::new(4.0, 4.0, 3).into();
-        assert_eq!(filter_cost(&[blur3.clone()]), 6);
+        assert_eq!(filter_cost(std::slice::from_ref(&blur3)), 6);
         assert_eq!(filter_cost(&[ColorMatrixFilter::default().into()]), 1);
         let bevel = BevelFilter { quality: 99, ..Default::default() };
         assert_eq!(filter_cost(&[bevel.into()]), 2 * 15 + 3, "quality is Flash's 0..=15");
-        assert!(filter_work_ok(4096, 4096, &[blur3.clone()]));
+        assert!(filter_work_ok(4096, 4096, std::slice::from_ref(&blur3)));
         // 64 quality-15 bevels on a 4096² layer: past the limit, drawn unfiltered.
         let bevels =
             vec![BitmapFilter::Bevel(BevelFilter { quality: 15, ..Default::default() }); 64];
