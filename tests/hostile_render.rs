@@ -124,6 +124,18 @@ fn huge_object_matrices_and_nan_do_not_panic() {
             g.draw_circle(5.0, 5.0, 20.0);
         });
         stage.get_mut(s).unwrap().set_matrix(m);
+        // A bitmap (and a bitmap fill) through the same matrix.
+        let data = kinetica::bitmap::BitmapData::new(16, 16, true, 0xFF00_FF00).unwrap();
+        let b = stage.create_bitmap_from(data);
+        let root = stage.root();
+        stage.add_child(root, b).unwrap();
+        stage.get_mut(b).unwrap().set_matrix(m);
+        let key = stage
+            .bitmaps_mut()
+            .insert(kinetica::bitmap::BitmapData::new(4, 4, false, 0xFF).unwrap());
+        let g = stage.get_mut(s).unwrap().graphics_mut();
+        g.begin_bitmap_fill(key, Some(m), true, true);
+        g.draw_rect(0.0, 0.0, 30.0, 30.0);
         render_both(&stage);
         stage.get_mut(s).unwrap().set_filters(vec![DropShadowFilter::default().into()]);
         render_both(&stage);
