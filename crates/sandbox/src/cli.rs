@@ -6,7 +6,6 @@ use crate::error::CliError;
 use crate::headless::{self, RenderJob};
 use clap::builder::TypedValueParser;
 use clap::{Args, Parser, Subcommand};
-use kinetica_core::stage::InputScript;
 use kinetica_render::Backend;
 use std::ffi::OsString;
 use std::io::Write;
@@ -218,31 +217,25 @@ fn help_or_error(e: clap::Error, out: &mut dyn Write) -> Result<Action, CliError
 
 /// Builds the render job, reading the input script.
 fn job(args: RenderArgs) -> Result<RenderJob, CliError> {
-    let input = match &args.input {
-        Some(path) => {
-            let text = std::fs::read_to_string(path).map_err(|e| {
-                CliError::failure(format!("cannot read input script {}: {e}", path.display()))
-            })?;
-            Some(
-                InputScript::parse(&text)
-                    .map_err(|e| CliError::failure(format!("{}: {e}", path.display())))?,
-            )
-        }
-        None => None,
-    };
-    Ok(RenderJob {
+    let mut job = RenderJob {
         id: args.id,
         frames: args.frames,
         out: args.out,
         seed: args.seed,
-        input,
+        input: None,
         backend: args.backend,
         scale: args.scale,
         gif: args.gif,
         every: args.every,
         audio: args.audio,
         params: args.set,
-    })
+    };
+    // Before the script is read, so `--gif script.txt` is refused with the script intact.
+    let inputs: Vec<(&str, &std::path::Path)> =
+        args.input.iter().map(|p| ("--input", p.as_path())).collect();
+    headless::check_outputs(&job, &inputs)?;
+    job.input = args.input.as_deref().map(headless::read_script).transpose()?;
+    Ok(job)
 }
 
 /// Prints the catalog: `id  chapter  name  input`.

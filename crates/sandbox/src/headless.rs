@@ -1,5 +1,10 @@
 //! The `render` command: runs a demo without a window and writes a PNG of its last frame
 //! and, on request, an animated GIF of the run.
+//!
+//! No run destroys a file it was not asked to write, or leaves one half-written: every output
+//! path and format is checked before the first frame ([`check_outputs`]), each file is
+//! written to a temporary file beside its target and renamed over it only once complete, and
+//! an output that is also an input, or named twice, is refused.
 
 use crate::error::CliError;
 use image::codecs::gif::{GifEncoder, Repeat};
@@ -7,8 +12,6 @@ use image::{Delay, Frame, RgbaImage};
 use kinetica_core::stage::InputScript;
 use kinetica_demos::{DemoEntry, RunningDemo};
 use kinetica_render::{Backend, Renderer, audio};
-use std::fs::File;
-use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
@@ -21,6 +24,98 @@ pub const MAX_GIF_FRAMES: u64 = 1000;
 /// Most frames one render may advance: about nine hours of a 30 fps demo, so a typo in
 /// `--frames` ends with a message instead of a run that never finishes.
 pub const MAX_FRAMES: u64 = 1_000_000;
+
+/// Most bytes of an input script (`--input`): 128 MiB, about ten million lines, far more than
+/// any recorded interaction; the file is read no further, so `--input /dev/zero` or an
+/// endless pipe is refused instead of filling memory.
+pub const MAX_SCRIPT_BYTES: u64 = 128 << 20;
+
+/// Reads an input script, refusing one over [`MAX_SCRIPT_BYTES`] and one that is not text.
+pub fn read_script(path: &Path) -> Result<InputScript, CliError> {
+    use std::io::Read;
+    let fail = |e: &dyn std::fmt::Display| {
+        CliError::failure(format!("cannot read input script {}: {e}", path.display()))
+    };
+    let file = std::fs::File::open(path).map_err(|e| fail(&e))?;
+    let mut bytes = Vec::new();
+    file.take(MAX_SCRIPT_BYTES + 1).read_to_end(&mut bytes).map_err(|e| fail(&e))?;
+    if bytes.len() as u64 > MAX_SCRIPT_BYTES {
+        return Err(fail(&format!("larger than {} MiB", MAX_SCRIPT_BYTES >> 20)));
+    }
+    let text = String::from_utf8(bytes).map_err(|_| fail(&"not UTF-8 text"))?;
+    InputScript::parse(&text).map_err(|e| CliError::failure(format!("{}: {e}", path.display())))
+}
+
+/// The files `job` writes: option name, path and the extension its format needs.
+fn outputs(job: &RenderJob) -> Vec<(&'static str, &Path, &'static str)> {
+    let named =
+        [("--out", &job.out, "png"), ("--gif", &job.gif, "gif"), ("--audio", &job.audio, "wav")];
+    named.into_iter().filter_map(|(flag, p, ext)| p.as_deref().map(|p| (flag, p, ext))).collect()
+}
+
+/// Where `path` really is: the canonical path of an existing file, or the canonical parent
+/// plus the name for one not yet written (so `./x.png`, `x.png` and a symlink to it compare
+/// equal). `None` when the parent directory does not exist.
+fn identity(path: &Path) -> Option<PathBuf> {
+    if let Ok(p) = path.canonicalize() {
+        return Some(p);
+    }
+    let name = path.file_name()?;
+    let parent = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    };
+    Some(parent.canonicalize().ok()?.join(name))
+}
+
+/// Checks every output of `job` before anything runs: each has its format's extension
+/// (`.png`, `.gif`, `.wav`, any case), lies in an existing directory and is not a directory
+/// itself, and no file is named twice or is also one of `inputs` (the script being read).
+///
+/// # Errors
+/// A usage error (exit 2) naming the option: these are command-line mistakes, found before
+/// any frame so a long run never ends in a refusal, and no file is touched.
+pub fn check_outputs(job: &RenderJob, inputs: &[(&str, &Path)]) -> Result<(), CliError> {
+    let mut seen: Vec<(&str, PathBuf)> = Vec::new();
+    for (flag, path) in inputs {
+        if let Some(id) = identity(path) {
+            seen.push((flag, id));
+        }
+    }
+    for (flag, path, ext) in outputs(job) {
+        let shown = path.display();
+        let has_ext = path.extension().is_some_and(|e| e.eq_ignore_ascii_case(ext));
+        if !has_ext {
+            return Err(CliError::usage(format!("{flag} must name a .{ext} file, got '{shown}'")));
+        }
+        if path.is_dir() {
+            return Err(CliError::usage(format!("{flag} '{shown}' is a directory")));
+        }
+        let Some(id) = identity(path) else {
+            return Err(CliError::usage(format!("{flag} '{shown}': its directory does not exist")));
+        };
+        if let Some((other, _)) = seen.iter().find(|(_, p)| *p == id) {
+            return Err(CliError::usage(format!(
+                "{flag} '{shown}' is the same file as {other}; name another file"
+            )));
+        }
+        seen.push((flag, id));
+    }
+    Ok(())
+}
+
+/// Writes `bytes` to a temporary file beside `path`, then renames it over `path`, so a
+/// failure leaves the old file (or none) rather than a truncated one.
+fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let tmp = path.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
+    let result = std::fs::write(&tmp, bytes).and_then(|()| std::fs::rename(&tmp, path));
+    if let Err(e) = result {
+        let _ = std::fs::remove_file(&tmp);
+        return Err(write_error(path, &e));
+    }
+    Ok(())
+}
 
 /// Everything `render` needs, already parsed.
 #[derive(Debug, Clone, PartialEq)]
@@ -105,6 +200,7 @@ pub fn render(job: &RenderJob) -> Result<RenderReport, CliError> {
     if job.every == 0 {
         return Err(CliError::usage("--every must be at least 1"));
     }
+    check_outputs(job, &[])?;
     let gif_frames = job.frames / job.every + 1;
     if job.gif.is_some() && gif_frames > MAX_GIF_FRAMES {
         return Err(CliError::usage(format!(
@@ -114,19 +210,15 @@ pub fn render(job: &RenderJob) -> Result<RenderReport, CliError> {
     let entry = find_demo(&job.id)?;
     let mut demo = start_demo(entry, job.seed)?;
     apply_params(demo.as_mut(), &job.params)?;
+    check_scale(demo.as_ref(), job.scale)?;
 
     // After every cheap check, so a usage error never waits for a device.
     let mut renderer = open_renderer(job.backend)?;
     let mut trace = demo.take_trace();
-    // The GIF is encoded into memory and written at the end; its file is created first so a
-    // bad path fails before a long run rather than after.
-    let mut gif_file = match &job.gif {
-        Some(path) => Some((path, File::create(path).map_err(|e| write_error(path, &e))?)),
-        None => None,
-    };
+    // The GIF is encoded into memory and written at the end (its path was checked above).
     let mut gif_bytes = Vec::new();
-    let mut gif = match &gif_file {
-        Some((path, _)) => Some(GifSink::new(&mut gif_bytes, path, demo.frame_rate(), job.every)?),
+    let mut gif = match &job.gif {
+        Some(path) => Some(GifSink::new(&mut gif_bytes, path, demo.frame_rate(), job.every)?),
         None => None,
     };
     if let Some(sink) = &mut gif {
@@ -165,10 +257,10 @@ pub fn render(job: &RenderJob) -> Result<RenderReport, CliError> {
         }
     }
     let gif_frames = gif.map(|sink| sink.frames);
-    let gif = match (gif_file.as_mut(), gif_frames) {
-        (Some((path, file)), Some(frames)) => {
-            file.write_all(&gif_bytes).map_err(|e| write_error(path, &e))?;
-            Some((path.to_path_buf(), frames))
+    let gif = match (&job.gif, gif_frames) {
+        (Some(path), Some(frames)) => {
+            write_atomic(path, &gif_bytes)?;
+            Some((path.clone(), frames))
         }
         _ => None,
     };
@@ -183,8 +275,7 @@ pub fn render(job: &RenderJob) -> Result<RenderReport, CliError> {
                 .fold(0.0, f64::max);
             let run_ms = job.frames as f64 * 1000.0 / demo.frame_rate().max(1e-3);
             let samples = audio::mix(&plays, demo.sounds(), WAV_RATE, run_ms + tail);
-            std::fs::write(path, audio::encode_wav(&samples, WAV_RATE))
-                .map_err(|e| write_error(path, &e))?;
+            write_atomic(path, &audio::encode_wav(&samples, WAV_RATE))?;
             Some((path.clone(), plays.len()))
         }
         None => None,
@@ -194,12 +285,29 @@ pub fn render(job: &RenderJob) -> Result<RenderReport, CliError> {
         Some(path) => {
             let img = draw(&mut renderer, demo.as_ref(), job.scale)?;
             let (w, h) = img.dimensions();
-            img.save(path).map_err(|e| write_error(path, &e))?;
+            let mut png = std::io::Cursor::new(Vec::new());
+            img.write_to(&mut png, image::ImageFormat::Png).map_err(|e| write_error(path, &e))?;
+            write_atomic(path, png.get_ref())?;
             Some((path.clone(), w, h))
         }
         None => None,
     };
     Ok(RenderReport { frame: demo.frame(), png, gif, audio: audio_track, trace, errors })
+}
+
+/// Refuses a `--scale` whose image would be empty or over
+/// [`MAX_DIMENSION`](kinetica_render::MAX_DIMENSION) on a side, before any frame runs.
+fn check_scale(demo: &dyn RunningDemo, scale: f64) -> Result<(), CliError> {
+    let list = demo.render_list();
+    let (w, h) = ((list.width * scale).ceil(), (list.height * scale).ceil());
+    let max = f64::from(kinetica_render::MAX_DIMENSION);
+    if !(w >= 1.0 && h >= 1.0 && w <= max && h <= max) {
+        return Err(CliError::usage(format!(
+            "--scale {scale} makes a {w}x{h} image of the {}x{} stage; each side must be 1 to {max} pixels",
+            list.width, list.height
+        )));
+    }
+    Ok(())
 }
 
 fn write_error(path: &Path, e: &dyn std::fmt::Display) -> CliError {

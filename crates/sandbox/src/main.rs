@@ -1,5 +1,6 @@
 //! The `kinetica-sandbox` binary: parses the command line, then runs a command or opens the app.
 
+use std::io::Write;
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
@@ -15,7 +16,9 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("kinetica-sandbox: {e}");
+            // `eprintln!` panics (exit 101) when stderr is closed or a full pipe; the exit
+            // code still tells the caller what happened, so a lost message is ignored.
+            let _ = writeln!(std::io::stderr(), "kinetica-sandbox: {e}");
             ExitCode::from(e.code)
         }
     }

@@ -310,12 +310,125 @@ fn scripts_and_files_that_fail_are_runtime_errors() {
     std::fs::write(&bad, "1 move 10 10\n2 jump 5 5\n").unwrap();
     let m = failure(&["render", id, "--input", bad.to_str().unwrap(), "--out", out]);
     assert!(m.contains("line 2"), "{m}");
-    let m = failure(&["render", id, "--scale", "1000", "--out", out]);
-    assert!(m.contains("cannot render"), "a 550000-pixel-wide image: {m}");
-    let m = failure(&["render", id, "--out", dir.join("no/such/dir/x.png").to_str().unwrap()]);
-    assert!(m.contains("cannot write"), "{m}");
-    let m = failure(&["render", id, "--gif", dir.join("no/such/x.gif").to_str().unwrap()]);
-    assert!(m.contains("cannot write"), "{m}");
+}
+
+#[test]
+fn bad_outputs_and_scales_are_usage_errors_before_any_frame() {
+    let dir = scratch("outputs");
+    let out = dir.join("x.png");
+    let out = out.to_str().unwrap();
+    let id = "ch06-bouncing";
+    // A million frames would take minutes: each refusal comes before the first one.
+    let long = ["render", id, "--frames", "1000000"];
+    fn with<'a>(long: &[&'a str], extra: &[&'a str]) -> Vec<&'a str> {
+        [long, extra].concat()
+    }
+    let m = usage_error(&with(&long, &["--scale", "1000", "--out", out]));
+    assert!(m.contains("--scale 1000 makes a 550000x400000 image"), "{m}");
+    let m = usage_error(&with(&long, &["--out", dir.join("no/such/dir/x.png").to_str().unwrap()]));
+    assert!(m.contains("directory does not exist"), "{m}");
+    let m = usage_error(&with(&long, &["--gif", dir.join("no/such/x.gif").to_str().unwrap()]));
+    assert!(m.contains("directory does not exist"), "{m}");
+    let m = usage_error(&with(&long, &["--out", dir.to_str().unwrap()]));
+    assert!(m.contains("--out must name a .png"), "{m}");
+    let sub = dir.join("d.png");
+    std::fs::create_dir(&sub).unwrap();
+    assert!(
+        usage_error(&with(&long, &["--out", sub.to_str().unwrap()])).contains("is a directory")
+    );
+    assert!(!dir.join("x.png").exists(), "nothing written");
+}
+
+#[test]
+fn no_run_destroys_a_file() {
+    let dir = scratch("keep");
+    let id = "ch06-bouncing";
+    let keep = |name: &str, text: &str| {
+        let p = dir.join(name);
+        std::fs::write(&p, text).unwrap();
+        p
+    };
+    // A format the PNG writer cannot encode used to truncate the file and then fail.
+    for name in ["photo.jpg", "photo.bmp", "photo.PNG.txt"] {
+        let photo = keep(name, "my photo");
+        let m = usage_error(&["render", id, "--out", photo.to_str().unwrap()]);
+        assert!(m.contains("--out must name a .png file"), "{m}");
+        assert_eq!(std::fs::read_to_string(&photo).unwrap(), "my photo");
+    }
+    // The script named as the GIF: refused before the script is read or the GIF created.
+    let script = keep("s.txt", "1 move 3 3\n");
+    let s = script.to_str().unwrap();
+    let m = usage_error(&["render", id, "--input", s, "--gif", s, "--scale", "1e6"]);
+    assert!(m.contains("--gif must name a .gif"), "{m}");
+    let script_gif = keep("s.gif", "1 move 3 3\n");
+    let sg = script_gif.to_str().unwrap();
+    let m = usage_error(&["render", id, "--input", sg, "--gif", sg]);
+    assert!(m.contains("same file as --input"), "{m}");
+    // The same file through another spelling of its path.
+    let dotted = format!("{}/./s.gif", dir.display());
+    let m = usage_error(&["render", id, "--input", sg, "--gif", &dotted]);
+    assert!(m.contains("same file as --input"), "{m}");
+    assert_eq!(std::fs::read_to_string(&script_gif).unwrap(), "1 move 3 3\n");
+    let m = usage_error(&["render", id, "--out", "same.gif", "--gif", "same.gif"]);
+    assert!(m.contains("--out must name a .png"), "{m}");
+    // A failing run leaves the old GIF whole and no temporary file behind.
+    let old = keep("old.gif", "old animation");
+    let bad = keep("bad.txt", "1 move 1 1\n2 jump 1 1\n");
+    let args = ["render", id, "--input", bad.to_str().unwrap(), "--gif", old.to_str().unwrap()];
+    assert!(failure(&args).contains("line 2"));
+    assert_eq!(std::fs::read_to_string(&old).unwrap(), "old animation");
+    // A successful run replaces it, through a renamed temporary file.
+    cli(&["render", id, "--frames", "2", "--gif", old.to_str().unwrap()]).unwrap();
+    assert!(std::fs::read(&old).unwrap().starts_with(b"GIF8"));
+    let names: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().file_name()).collect();
+    assert!(!names.iter().any(|n| n.to_string_lossy().ends_with(".tmp")), "{names:?}");
+}
+
+#[test]
+fn endless_or_huge_scripts_are_refused_at_the_cap() {
+    let dir = scratch("endless");
+    let out = dir.join("x.png");
+    let m = failure(&[
+        "render",
+        "ch06-bouncing",
+        "--input",
+        "/dev/zero",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(m.contains("larger than 128 MiB"), "{m}");
+    assert_eq!(kinetica_sandbox::headless::MAX_SCRIPT_BYTES, 128 << 20);
+}
+
+#[test]
+fn scripts_with_a_byte_order_mark_are_read() {
+    let dir = scratch("bom");
+    let script = dir.join("bom.txt");
+    std::fs::write(&script, "\u{feff}1 move 10 10\n").unwrap();
+    let out = dir.join("x.png");
+    let args = ["render", "ch06-bouncing", "--frames", "1", "--input", script.to_str().unwrap()];
+    cli(&[&args[..], &["--out", out.to_str().unwrap()]].concat()).unwrap();
+}
+
+#[test]
+fn messages_quote_a_short_prefix_of_huge_values() {
+    let huge = "1".repeat(100_000);
+    let m = usage_error(&["render", "ch06-bouncing", "--frames", &huge, "--out", "x.png"]);
+    assert!(m.len() < 300 && m.contains('…'), "{} bytes", m.len());
+    let m = usage_error(&["render", "ch06-bouncing", "--set", &format!("bounce={huge}x")]);
+    assert!(m.len() < 300, "{} bytes", m.len());
+    let dir = scratch("huge-script");
+    let script = dir.join("s.txt");
+    std::fs::write(&script, format!("1 move {huge}x 1\n")).unwrap();
+    let args = ["render", "ch06-bouncing", "--input", script.to_str().unwrap(), "--out", "x.png"];
+    let m = failure(&args);
+    assert!(m.len() < 400 && m.contains('…'), "{} bytes", m.len());
+}
+
+#[test]
+fn whole_number_parameters_refuse_fractions() {
+    let m = usage_error(&["render", "ch12-gravity", "--set", "count=2.5", "--out", "x.png"]);
+    assert!(m.contains("whole numbers"), "{m}");
 }
 
 /// `render --backend gpu`: parity with the CPU render, GIFs, and the no-adapter error.
@@ -509,4 +622,19 @@ fn binary_errors_are_one_line_with_non_zero_status() {
     let (code, out, _) = binary(&["list"], true);
     assert_eq!(code, 0);
     assert_eq!(out.lines().count(), kinetica_demos::catalog().len());
+}
+
+#[test]
+fn binary_with_stderr_closed_exits_with_its_code_not_a_panic() {
+    use std::process::Stdio;
+    let exe = env!("CARGO_BIN_EXE_kinetica-sandbox");
+    // A closed pipe stands for a closed or full stderr: the write fails, the code stands.
+    let mut child = Command::new(exe)
+        .arg("bogus")
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stderr.take());
+    assert_eq!(child.wait().unwrap().code(), Some(i32::from(EXIT_USAGE)));
 }

@@ -13,10 +13,23 @@
 //!
 //! Frames count from 1: a line for frame `n` is queued just before the stage's `n`-th
 //! [`advance_frame`](super::Stage::advance_frame). Lines must be in frame order; `#` starts a
-//! comment; blank lines are ignored.
+//! comment; blank lines are ignored. A UTF-8 byte-order mark at the start is skipped (some
+//! editors write one). A bad word is quoted in the error by its first
+//! [`MAX_QUOTED_CHARS`] characters only, so a huge token cannot make a huge message.
 
 use super::{Stage, StageInput};
 use std::fmt;
+
+/// Most characters of a bad word that an error message quotes; the rest becomes `…`.
+pub const MAX_QUOTED_CHARS: usize = 40;
+
+/// `s`, or its first [`MAX_QUOTED_CHARS`] characters and `…`.
+fn short(s: &str) -> String {
+    match s.char_indices().nth(MAX_QUOTED_CHARS) {
+        Some((cut, _)) => format!("{}…", &s[..cut]),
+        None => s.to_string(),
+    }
+}
 
 /// One parsed line.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -60,6 +73,7 @@ impl InputScript {
     pub fn parse(text: &str) -> Result<InputScript, ScriptError> {
         let mut lines = Vec::new();
         let mut last = 0u64;
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         for (i, raw) in text.lines().enumerate() {
             let n = i + 1;
             let err = |message: String| ScriptError { line: n, message };
@@ -70,7 +84,7 @@ impl InputScript {
             let words: Vec<&str> = body.split_whitespace().collect();
             let frame: u64 = words[0]
                 .parse()
-                .map_err(|_| err(format!("frame number expected, found '{}'", words[0])))?;
+                .map_err(|_| err(format!("frame number expected, found '{}'", short(words[0]))))?;
             if frame == 0 {
                 return Err(err("frames count from 1".into()));
             }
@@ -89,8 +103,9 @@ impl InputScript {
                 match s.parse::<f64>() {
                     Ok(v) if v.is_finite() => Ok(v),
                     _ => Err(err(format!(
-                        "argument {} of '{word}' must be a finite number, found '{s}'",
-                        k + 1
+                        "argument {} of '{word}' must be a finite number, found '{}'",
+                        k + 1,
+                        short(s)
                     ))),
                 }
             };
@@ -99,7 +114,7 @@ impl InputScript {
                     err(format!(
                         "argument {} of '{word}' must be an integer, found '{}'",
                         k + 1,
-                        args[k]
+                        short(args[k])
                     ))
                 })
             };
@@ -143,7 +158,8 @@ impl InputScript {
                 }
                 other => {
                     return Err(err(format!(
-                        "unknown event '{other}' (expected move, down, up, wheel, keydown or keyup)"
+                        "unknown event '{}' (expected move, down, up, wheel, keydown or keyup)",
+                        short(other)
                     )));
                 }
             };
@@ -167,9 +183,18 @@ impl InputScript {
         &self.lines
     }
 
-    /// The inputs for one frame.
+    /// The lines for one frame, found by binary search: the lines are kept in frame order
+    /// (by [`parse`](Self::parse) and [`push`](Self::push)), so a replay of `F` frames costs
+    /// `O(F log L + L)` rather than `O(F × L)` for `L` lines.
+    pub fn lines_for(&self, frame: u64) -> &[ScriptLine] {
+        let start = self.lines.partition_point(|l| l.frame < frame);
+        let len = self.lines[start..].partition_point(|l| l.frame == frame);
+        &self.lines[start..start + len]
+    }
+
+    /// The inputs for one frame (see [`lines_for`](Self::lines_for)).
     pub fn inputs_for(&self, frame: u64) -> impl Iterator<Item = StageInput> + '_ {
-        self.lines.iter().filter(move |l| l.frame == frame).map(|l| l.input)
+        self.lines_for(frame).iter().map(|l| l.input)
     }
 
     /// The last frame with input (0 for an empty script).
@@ -261,5 +286,37 @@ mod tests {
         assert!(!s.push(1, StageInput::PointerMove { x: 0.0, y: 0.0 }));
         assert!(!s.push(0, StageInput::PointerMove { x: 0.0, y: 0.0 }));
         assert_eq!(s.lines().len(), 1);
+    }
+
+    #[test]
+    fn a_byte_order_mark_is_skipped() {
+        let s = InputScript::parse("\u{feff}1 move 3 4\n").unwrap();
+        assert_eq!(
+            s.lines(),
+            [ScriptLine { frame: 1, input: StageInput::PointerMove { x: 3.0, y: 4.0 } }]
+        );
+    }
+
+    #[test]
+    fn errors_quote_a_short_prefix_of_a_huge_word() {
+        let huge = "9".repeat(100_000);
+        for text in [format!("{huge} move 1 2"), format!("1 move 1 {huge}x"), format!("1 {huge}")] {
+            let e = InputScript::parse(&text).unwrap_err().to_string();
+            assert!(e.len() < 200 && e.contains('…'), "{} chars", e.len());
+        }
+    }
+
+    #[test]
+    fn lines_for_is_the_frames_slice_of_the_ordered_lines() {
+        let text = "1 move 1 1\n3 move 3 3\n3 down 3 3\n3 up 3 3\n7 move 7 7\n";
+        let s = InputScript::parse(text).unwrap();
+        // A slice of `lines()` found by search, not a filtered scan of every line.
+        assert_eq!(s.lines_for(3).as_ptr(), s.lines()[1..].as_ptr());
+        assert_eq!(s.lines_for(3).len(), 3);
+        assert!(s.lines_for(2).is_empty() && s.lines_for(8).is_empty());
+        assert_eq!(
+            s.inputs_for(7).collect::<Vec<_>>(),
+            [StageInput::PointerMove { x: 7.0, y: 7.0 }]
+        );
     }
 }
