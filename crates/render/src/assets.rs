@@ -5,6 +5,13 @@
 //! `kinetica-core` stays free of codecs. Every decode runs under [`image::Limits`] sized to
 //! Flash's BitmapData limits, so a corrupt, truncated or absurdly large file is an
 //! [`AssetError`] naming it, never a panic or an unbounded allocation.
+//!
+//! Decoders are lenient: given a truncated file they may fill the missing rows with grey and
+//! report success. Before decoding, [`check_complete`] walks the file's structure (PNG
+//! chunks to `IEND`, GIF blocks to the trailer, JPEG segments to the end-of-image marker,
+//! with data enough for the blocks the header declares), so a truncated file is an `Err`,
+//! as the README says. Files are read through a byte cap ([`MAX_FILE_BYTES`]) rather than
+//! trusting the reported size, which is 0 for a pipe or `/dev/zero`.
 
 use kinetica_core::ObjectId;
 use kinetica_core::bitmap::{BitmapData, MAX_PIXELS, MAX_SIDE};
@@ -115,6 +122,18 @@ pub fn decode_image(name: &str, bytes: &[u8]) -> Result<BitmapData, AssetError> 
             "{w}×{h} pixels; a BitmapData holds at most {MAX_SIDE} a side and {MAX_PIXELS} in all"
         )));
     }
+    check_complete(reader.format(), bytes).map_err(|why| decode_err(why.into()))?;
+    if reader.format() == Some(image::ImageFormat::Jpeg) {
+        // Huffman coding spends at least one bit on each 8×8 block's DC value, so a file
+        // with fewer bytes than blocks / 8 cannot hold the image its header claims.
+        let blocks = u64::from(w.div_ceil(8)) * u64::from(h.div_ceil(8));
+        if (bytes.len() as u64) < blocks / 8 {
+            return Err(decode_err(format!(
+                "truncated: {} bytes cannot hold a {w}×{h} JPEG ({blocks} blocks)",
+                bytes.len()
+            )));
+        }
+    }
     // A decoder bug on hostile input must not take the program down with it.
     let decoded = std::panic::catch_unwind(move || reader.decode()).map_err(|panic| {
         // The panic's own message is the only cause there is; keep it.
@@ -142,6 +161,104 @@ pub fn decode_image(name: &str, bytes: &[u8]) -> Result<BitmapData, AssetError> 
     BitmapData::from_argb(w, h, transparent, pixels).map_err(|e| too_large(e.to_string()))
 }
 
+/// Checks that `bytes` hold a whole file of `format`, up to its end marker.
+///
+/// # Errors
+/// Why the file is truncated or malformed. Formats other than PNG, GIF and JPEG pass.
+fn check_complete(format: Option<image::ImageFormat>, bytes: &[u8]) -> Result<(), &'static str> {
+    match format {
+        Some(image::ImageFormat::Png) => png_complete(bytes),
+        Some(image::ImageFormat::Gif) => gif_complete(bytes),
+        Some(image::ImageFormat::Jpeg) => jpeg_complete(bytes),
+        _ => Ok(()),
+    }
+}
+
+const TRUNCATED: &str = "truncated: the file ends before its end marker";
+
+/// PNG: length-prefixed chunks after the 8-byte signature, up to a whole `IEND`.
+fn png_complete(bytes: &[u8]) -> Result<(), &'static str> {
+    let mut at = 8usize;
+    loop {
+        let head = bytes.get(at..at + 8).ok_or(TRUNCATED)?;
+        let len = u32::from_be_bytes([head[0], head[1], head[2], head[3]]) as usize;
+        // Data plus the 4-byte CRC.
+        let end = (at + 8).checked_add(len).and_then(|e| e.checked_add(4)).ok_or(TRUNCATED)?;
+        if end > bytes.len() {
+            return Err(TRUNCATED);
+        }
+        if &head[4..8] == b"IEND" {
+            return Ok(());
+        }
+        at = end;
+    }
+}
+
+/// GIF: header, screen descriptor and colour table, then extension and image blocks (each
+/// a run of length-prefixed sub-blocks) up to the `;` trailer.
+fn gif_complete(bytes: &[u8]) -> Result<(), &'static str> {
+    let byte = |i: usize| bytes.get(i).copied().ok_or(TRUNCATED);
+    let table = |flags: u8| if flags & 0x80 != 0 { 3usize << ((flags & 7) + 1) } else { 0 };
+    // Skips the sub-blocks starting at `i`, returning the index after the terminator.
+    let sub_blocks = |mut i: usize| -> Result<usize, &'static str> {
+        loop {
+            let n = usize::from(byte(i)?);
+            i += 1 + n;
+            if n == 0 {
+                return Ok(i);
+            }
+        }
+    };
+    let mut at = 13 + table(byte(10)?);
+    loop {
+        match byte(at)? {
+            0x3B => return Ok(()),
+            0x21 => at = sub_blocks(at + 2)?,
+            0x2C => {
+                let flags = byte(at + 9)?;
+                // Descriptor, local colour table, the LZW code size byte, then the data.
+                at = sub_blocks(at + 10 + table(flags) + 1)?;
+            }
+            _ => return Err("malformed: an unknown block in the GIF stream"),
+        }
+    }
+}
+
+/// JPEG: marker segments from the start-of-image, then the scans, up to an end-of-image
+/// marker (`FF D9`). Scan data cannot hold `FF D9` (a data `FF` is followed by `00`), and
+/// segments such as EXIF, which may embed a thumbnail with its own markers, are skipped by
+/// their length.
+fn jpeg_complete(bytes: &[u8]) -> Result<(), &'static str> {
+    let mut at = 2usize;
+    loop {
+        if *bytes.get(at).ok_or(TRUNCATED)? != 0xFF {
+            return Err("malformed: JPEG segments do not follow each other");
+        }
+        while bytes.get(at + 1) == Some(&0xFF) {
+            at += 1; // fill bytes
+        }
+        let marker = *bytes.get(at + 1).ok_or(TRUNCATED)?;
+        match marker {
+            0xD9 => return Ok(()),
+            // Markers without a length: restart markers and TEM.
+            0xD0..=0xD7 | 0x01 => at += 2,
+            0xDA => {
+                // The scans run to the end-of-image marker.
+                let rest = &bytes[at + 2..];
+                return if rest.windows(2).any(|w| w == [0xFF, 0xD9]) {
+                    Ok(())
+                } else {
+                    Err(TRUNCATED)
+                };
+            }
+            _ => {
+                let len = bytes.get(at + 2..at + 4).ok_or(TRUNCATED)?;
+                at += 2 + usize::from(u16::from_be_bytes([len[0], len[1]]));
+            }
+        }
+    }
+}
+
 /// Reads and decodes the image file at `path` (at most [`MAX_FILE_BYTES`]).
 ///
 /// # Errors
@@ -151,14 +268,17 @@ pub fn load_image(path: impl AsRef<Path>) -> Result<BitmapData, AssetError> {
     let path = path.as_ref();
     let name = path.display().to_string();
     let io = |e: std::io::Error| AssetError::Io { name: name.clone(), message: e.to_string() };
-    let len = std::fs::metadata(path).map_err(io)?.len();
-    if len > MAX_FILE_BYTES {
+    // The reported size is 0 for a pipe or `/dev/zero`: cap the bytes actually read instead.
+    let file = std::fs::File::open(path).map_err(io)?;
+    let mut bytes = Vec::new();
+    std::io::Read::read_to_end(&mut std::io::Read::take(file, MAX_FILE_BYTES + 1), &mut bytes)
+        .map_err(io)?;
+    if bytes.len() as u64 > MAX_FILE_BYTES {
         return Err(AssetError::TooLarge {
             name,
-            message: format!("{len} bytes, the limit is {MAX_FILE_BYTES}"),
+            message: format!("more than {MAX_FILE_BYTES} bytes, the limit"),
         });
     }
-    let bytes = std::fs::read(path).map_err(io)?;
     decode_image(&name, &bytes)
 }
 
@@ -339,6 +459,65 @@ mod tests {
         assert!(e.to_string().contains("wide.png"), "{e}");
         let e = load_image("/nonexistent/dir/picture.jpg").unwrap_err();
         assert!(matches!(e, AssetError::Io { .. }) && e.to_string().contains("picture.jpg"));
+    }
+
+    fn jpeg(w: u32, h: u32) -> Vec<u8> {
+        let img = image::RgbImage::from_fn(w, h, |x, y| image::Rgb([x as u8, y as u8, 90]));
+        let mut out = Cursor::new(Vec::new());
+        img.write_to(&mut out, image::ImageFormat::Jpeg).unwrap();
+        out.into_inner()
+    }
+
+    fn gif(w: u32, h: u32) -> Vec<u8> {
+        let mut out = Vec::new();
+        {
+            let mut enc = image::codecs::gif::GifEncoder::new(&mut out);
+            for k in 0..2u8 {
+                let img = image::RgbaImage::from_pixel(w, h, image::Rgba([k * 100, 50, 9, 255]));
+                enc.encode_frame(image::Frame::new(img)).unwrap();
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn every_truncation_of_a_png_jpeg_or_gif_is_an_error() {
+        for (name, whole) in
+            [("a.png", png(20, 12)), ("a.jpg", jpeg(20, 12)), ("a.gif", gif(20, 12))]
+        {
+            assert!(decode_image(name, &whole).is_ok(), "{name} whole");
+            // Every cut that keeps the signature, so the format is still recognised.
+            for cut in 8..whole.len() {
+                let r = decode_image(name, &whole[..cut]);
+                assert!(
+                    matches!(r, Err(AssetError::Decode { .. })),
+                    "{name} cut to {cut} of {} bytes: {r:?}",
+                    whole.len()
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn a_jpeg_header_claiming_more_than_its_data_holds_is_an_error() {
+        let mut j = jpeg(16, 16);
+        // Patch the baseline frame header (FF C0, length, precision, height, width).
+        let sof = j.windows(2).position(|w| w == [0xFF, 0xC0]).unwrap();
+        j[sof + 5..sof + 7].copy_from_slice(&2048u16.to_be_bytes());
+        j[sof + 7..sof + 9].copy_from_slice(&8191u16.to_be_bytes());
+        assert!(j.len() < 1000, "{}", j.len());
+        let e = decode_image("liar.jpg", &j).unwrap_err();
+        assert!(
+            matches!(e, AssetError::Decode { .. }) && e.to_string().contains("truncated"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn endless_files_stop_at_the_byte_cap() {
+        let e = load_image("/dev/zero").unwrap_err();
+        assert!(matches!(e, AssetError::TooLarge { .. }), "{e}");
+        assert!(e.to_string().contains(&MAX_FILE_BYTES.to_string()), "{e}");
     }
 
     #[test]
