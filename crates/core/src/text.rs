@@ -9,8 +9,15 @@
 //! Layout follows Flash's `TextField`: a 2-pixel gutter on every side, lines as tall as the
 //! font's ascent + descent + line gap, `text_width`/`text_height` measuring the text alone,
 //! and `auto_size` growing the box to `text_width + 4` by `text_height + 4`.
+//!
+//! Layout is lazy: a change marks it stale and the next read lays the text out once, so
+//! 20,000 `append_text` calls cost one layout rather than 20,000 (a centre- or right-auto-sized
+//! field without wrap is the exception: where its box moves depends on every intermediate
+//! size, so it lays out at each change, as Flash does). Rasterising skips the lines and
+//! glyphs outside the box, so a clipped field costs what it shows.
 
 use ab_glyph::{Font, FontRef, GlyphId, PxScale, ScaleFont, point};
+use std::cell::OnceCell;
 use std::sync::OnceLock;
 
 /// Flash's gutter between a TextField's box and its text, in pixels.
@@ -124,20 +131,47 @@ pub struct TextMask {
 /// Setters re-lay the text at once, so `text_width`, `text_height` and an auto-sized box
 /// are always current. Line breaks (`\n`, `\r`, `\r\n`) always break, as in a dynamic Flash
 /// field; `multiline` only matters for typed input, which Kinetica's fields do not take.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct TextField {
     text: String,
     format: TextFormat,
     multiline: bool,
     word_wrap: bool,
     auto_size: AutoSize,
+    /// The box and shift as of the last layout committed by a change (the layout starts
+    /// from them: an auto-sized box moves relative to where it was).
     x_shift: f64,
     width: f64,
     height: f64,
+    /// The layout of the current state, computed on first read after a change.
+    laid: OnceCell<Laid>,
+    version: u64,
+}
+
+/// A finished layout: the lines and the box they give.
+#[derive(Debug, Clone, PartialEq)]
+struct Laid {
     lines: Vec<Line>,
     text_width: f64,
     text_height: f64,
-    version: u64,
+    width: f64,
+    height: f64,
+    x_shift: f64,
+}
+
+impl PartialEq for TextField {
+    fn eq(&self, other: &Self) -> bool {
+        (&self.text, self.format, self.multiline, self.word_wrap, self.auto_size, self.version)
+            == (
+                &other.text,
+                other.format,
+                other.multiline,
+                other.word_wrap,
+                other.auto_size,
+                other.version,
+            )
+            && self.laid() == other.laid()
+    }
 }
 
 impl Default for TextField {
@@ -158,9 +192,7 @@ impl TextField {
             x_shift: 0.0,
             width: 100.0,
             height: 100.0,
-            lines: Vec::new(),
-            text_width: 0.0,
-            text_height: 0.0,
+            laid: OnceCell::new(),
             version: 0,
         };
         t.relayout();
@@ -173,11 +205,13 @@ impl TextField {
     }
     /// Replaces the text (Flash `tf.text = …`).
     pub fn set_text(&mut self, text: impl Into<String>) {
+        self.commit(false);
         self.text = text.into();
         self.relayout();
     }
     /// Appends to the text (Flash `appendText`).
     pub fn append_text(&mut self, text: &str) {
+        self.commit(false);
         self.text.push_str(text);
         self.relayout();
     }
@@ -192,6 +226,7 @@ impl TextField {
         f.size =
             if f.size.is_finite() { f.size.clamp(1.0, MAX_FONT_SIZE) } else { self.format.size };
         f.color &= 0xFF_FFFF;
+        self.commit(false);
         self.format = f;
         self.relayout();
     }
@@ -210,6 +245,7 @@ impl TextField {
     }
     /// Sets `multiline`.
     pub fn set_multiline(&mut self, v: bool) {
+        self.commit(false);
         self.multiline = v;
         self.relayout();
     }
@@ -219,6 +255,7 @@ impl TextField {
     }
     /// Sets `word_wrap`.
     pub fn set_word_wrap(&mut self, v: bool) {
+        self.commit(true);
         self.word_wrap = v;
         self.relayout();
     }
@@ -228,21 +265,23 @@ impl TextField {
     }
     /// Sets the auto-size mode; the box fits the text at once.
     pub fn set_auto_size(&mut self, v: AutoSize) {
+        self.commit(true);
         self.auto_size = v;
         self.relayout();
     }
     /// Box width in pixels.
     pub fn width(&self) -> f64 {
-        self.width
+        self.laid().width
     }
     /// Box height in pixels.
     pub fn height(&self) -> f64 {
-        self.height
+        self.laid().height
     }
     /// Sets the box width (Flash `tf.width`, which resizes rather than scales); NaN,
     /// infinite and negative values are ignored.
     pub fn set_width(&mut self, w: f64) {
         if w.is_finite() && w >= 0.0 {
+            self.commit(true);
             self.width = w;
             self.relayout();
         }
@@ -250,26 +289,31 @@ impl TextField {
     /// Sets the box height; NaN, infinite and negative values are ignored.
     pub fn set_height(&mut self, h: f64) {
         if h.is_finite() && h >= 0.0 {
+            // The layout pending now comes first: its auto-size must not undo this height.
+            self.laid();
+            if let Some(l) = self.laid.get_mut() {
+                l.height = h;
+            }
             self.height = h;
             self.bump();
         }
     }
     /// Width of the widest line, in pixels (Flash `textWidth`).
     pub fn text_width(&self) -> f64 {
-        self.text_width
+        self.laid().text_width
     }
     /// Height of all lines, in pixels (Flash `textHeight`).
     pub fn text_height(&self) -> f64 {
-        self.text_height
+        self.laid().text_height
     }
     /// How far an auto-sized box has moved its left edge (centre and right auto-size grow
     /// leftwards); add it to the object's x to place the box.
     pub fn x_shift(&self) -> f64 {
-        self.x_shift
+        self.laid().x_shift
     }
     /// The laid-out lines.
     pub fn lines(&self) -> &[Line] {
-        &self.lines
+        &self.laid().lines
     }
     /// Changed by every change that alters what is drawn, so backends can cache masks; new
     /// values come from one process-wide counter, so no two fields share one.
@@ -278,7 +322,7 @@ impl TextField {
     }
     /// Number of lines (Flash `numLines`).
     pub fn num_lines(&self) -> usize {
-        self.lines.len()
+        self.laid().lines.len()
     }
 
     fn scale(&self) -> PxScale {
@@ -304,14 +348,45 @@ impl TextField {
         self.version = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     }
 
+    /// The layout of the current state, computed now if a change made it stale.
+    fn laid(&self) -> &Laid {
+        self.laid.get_or_init(|| self.layout())
+    }
+
+    /// Commits the current layout's box before a change, since the next layout starts from
+    /// it. A pending layout is computed first when `force` is set (a change of mode, which
+    /// alters what the pending layout would give) or when the field is centre- or
+    /// right-auto-sized without wrap, whose box moves by the difference of each size from
+    /// the one before. Otherwise a pending layout's box does not depend on where it starts,
+    /// so it is skipped: that is what makes a run of appends cost one layout.
+    fn commit(&mut self, force: bool) {
+        if force
+            || (!self.word_wrap && matches!(self.auto_size, AutoSize::Center | AutoSize::Right))
+        {
+            self.laid();
+        }
+        if let Some(l) = self.laid.take() {
+            self.width = l.width;
+            self.height = l.height;
+            self.x_shift = l.x_shift;
+        }
+    }
+
+    /// Marks the layout stale after a change made behind [`commit`](Self::commit).
     fn relayout(&mut self) {
+        self.laid = OnceCell::new();
         self.bump();
+    }
+
+    fn layout(&self) -> Laid {
+        #[cfg(test)]
+        tests::LAYOUTS.with(|n| n.set(n.get() + 1));
+        let (mut width, mut height, mut x_shift) = (self.width, self.height, self.x_shift);
         let f = font();
         let sf = f.as_scaled(self.scale());
         let extra = self.bold_extra();
         let advance = |id: GlyphId| f64::from(sf.h_advance(id)) + extra;
-        let wrap_at =
-            if self.word_wrap { Some((self.width - 2.0 * GUTTER).max(0.0)) } else { None };
+        let wrap_at = if self.word_wrap { Some((width - 2.0 * GUTTER).max(0.0)) } else { None };
         // Paragraphs, then words within them (spaces kept with the word before).
         let mut raw_lines: Vec<Vec<(char, GlyphId, f64)>> = Vec::new();
         let text: String = self.text.chars().take(MAX_CHARS).collect();
@@ -378,22 +453,22 @@ impl TextField {
             widest = widest.max(width);
             lines.push(Line { glyphs, width });
         }
-        self.text_width = widest;
-        self.text_height = if self.text.is_empty() { 0.0 } else { lines.len() as f64 * line_h };
+        let text_width = widest;
+        let text_height = if self.text.is_empty() { 0.0 } else { lines.len() as f64 * line_h };
         if self.auto_size != AutoSize::None {
-            let new_h = self.text_height.max(line_h) + 2.0 * GUTTER;
+            let new_h = text_height.max(line_h) + 2.0 * GUTTER;
             if !self.word_wrap {
-                let new_w = self.text_width + 2.0 * GUTTER;
-                self.x_shift = match self.auto_size {
-                    AutoSize::Center => (self.width - new_w) / 2.0,
-                    AutoSize::Right => self.width - new_w,
+                let new_w = text_width + 2.0 * GUTTER;
+                x_shift = match self.auto_size {
+                    AutoSize::Center => (width - new_w) / 2.0,
+                    AutoSize::Right => width - new_w,
                     _ => 0.0,
                 };
-                self.width = new_w;
+                width = new_w;
             }
-            self.height = new_h;
+            height = new_h;
         }
-        let inner = (self.width - 2.0 * GUTTER).max(0.0);
+        let inner = (width - 2.0 * GUTTER).max(0.0);
         for line in &mut lines {
             let dx = GUTTER
                 + match self.format.align {
@@ -405,7 +480,7 @@ impl TextField {
                 g.x += dx;
             }
         }
-        self.lines = lines;
+        Laid { lines, text_width, text_height, width, height, x_shift }
     }
 
     /// Rasterises the text at `scale` mask pixels per field pixel, clipped to the box (as
@@ -419,22 +494,53 @@ impl TextField {
         let px = self.scale();
         let s = scale as f32;
         let glyph_scale = PxScale { x: px.x * s, y: px.y * s };
-        let w = (self.width * scale).ceil();
-        let h = (self.height * scale).ceil();
+        let w = (self.width() * scale).ceil();
+        let h = (self.height() * scale).ceil();
         if w < 1.0 || h < 1.0 || w * h > 16_777_215.0 {
             return None;
         }
         let (w, h) = (w as u32, h as u32);
         let mut coverage = vec![0u8; (w * h) as usize];
         let extra = (self.bold_extra() * scale).round().max(0.0) as i64;
-        for line in &self.lines {
+        let sf = f.as_scaled(px);
+        let (ascent, descent) = (f64::from(sf.ascent()), f64::from(-sf.descent()));
+        // How far a glyph's ink may reach left of its origin or right of its advance
+        // (bearings, kerning, bold): one em is generous for any glyph of this font.
+        let reach = self.format.size + self.bold_extra();
+        let (wf, hf) = (f64::from(w), f64::from(h));
+        for line in self.lines() {
+            let Some(first) = line.glyphs.first() else { continue };
+            // Lines go down the box: once one starts below it, so do the rest.
+            if (first.y - ascent - reach) * scale >= hf {
+                break;
+            }
+            if (first.y + descent + reach) * scale <= 0.0 {
+                continue;
+            }
             for g in &line.glyphs {
+                // Glyphs go rightwards: once one starts past the box, so do the rest.
+                if (g.x - reach) * scale >= wf {
+                    break;
+                }
+                if (g.x + 2.0 * reach) * scale <= 0.0 {
+                    continue;
+                }
                 let glyph = GlyphId(g.id).with_scale_and_position(
                     glyph_scale,
                     point((g.x * scale) as f32, (g.y * scale) as f32),
                 );
                 let Some(outlined) = f.outline_glyph(glyph) else { continue };
                 let b = outlined.px_bounds();
+                // Bold repeats the glyph up to `extra` pixels to the right.
+                if f64::from(b.max.x) + extra as f64 <= 0.0
+                    || f64::from(b.max.y) <= 0.0
+                    || f64::from(b.min.x) >= wf
+                    || f64::from(b.min.y) >= hf
+                {
+                    continue;
+                }
+                #[cfg(test)]
+                tests::DRAWN.with(|n| n.set(n.get() + 1));
                 let (gx, gy) = (b.min.x as i64, b.min.y as i64);
                 outlined.draw(|x, y, c| {
                     let v = (c.clamp(0.0, 1.0) * 255.0).round() as u8;
@@ -461,6 +567,68 @@ impl TextField {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::cell::Cell;
+
+    thread_local! {
+        /// Layouts computed on this thread (each test runs on its own).
+        pub(super) static LAYOUTS: Cell<usize> = const { Cell::new(0) };
+        /// Glyphs rasterised on this thread.
+        pub(super) static DRAWN: Cell<usize> = const { Cell::new(0) };
+    }
+
+    #[test]
+    fn clipped_glyphs_are_not_rasterised() {
+        let mut t = TextField::new();
+        t.set_format(TextFormat { size: MAX_FONT_SIZE, ..TextFormat::default() });
+        // 100 lines of 100 glyphs, each an em wide, in Flash's default 100×100 box.
+        let row = "W".repeat(100);
+        t.set_text(vec![row; 100].join("\n"));
+        assert_eq!(t.lines().iter().map(|l| l.glyphs.len()).sum::<usize>(), 10_000);
+        DRAWN.with(|n| n.set(0));
+        t.rasterize(1.0);
+        let drawn = DRAWN.with(Cell::get);
+        assert!(drawn <= 2, "only the glyphs reaching into the box: {drawn}");
+        // The same at 100k characters, the most laid out.
+        t.set_text("W".repeat(MAX_CHARS * 2));
+        DRAWN.with(|n| n.set(0));
+        t.rasterize(1.0);
+        assert!(DRAWN.with(Cell::get) <= 2);
+    }
+
+    #[test]
+    fn appends_lay_out_once_when_read() {
+        let mut t = TextField::new();
+        t.set_word_wrap(true);
+        t.set_auto_size(AutoSize::Left);
+        LAYOUTS.with(|n| n.set(0));
+        for k in 0..20_000 {
+            t.append_text(if k % 10 == 9 { "word\n" } else { "word " });
+        }
+        let h = t.text_height();
+        assert_eq!(LAYOUTS.with(Cell::get), 1, "one layout for 20,000 appends");
+        let mut eager = TextField::new();
+        eager.set_word_wrap(true);
+        eager.set_auto_size(AutoSize::Left);
+        eager.set_text(t.text());
+        assert_eq!(
+            (h, t.width(), t.height()),
+            (eager.text_height(), eager.width(), eager.height())
+        );
+        assert_eq!(t.lines(), eager.lines());
+    }
+
+    #[test]
+    fn a_centred_box_moves_by_each_change_as_before() {
+        // The shift is relative to the box before each change, so every change lays out.
+        let mut t = TextField::new();
+        t.set_auto_size(AutoSize::Center);
+        t.set_text("a much longer piece of text");
+        let first = t.width();
+        t.set_text("short");
+        assert!((t.x_shift() - (first - t.width()) / 2.0).abs() < 1e-9);
+        t.set_height(50.0);
+        assert_eq!(t.height(), 50.0, "an explicit height stands until the next change");
+    }
 
     fn field(text: &str) -> TextField {
         let mut t = TextField::new();
