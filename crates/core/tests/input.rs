@@ -933,3 +933,45 @@ fn drag_and_move_2_resets_velocity_on_press() {
     s.advance_frame(&mut d);
     assert_eq!((d.vx, d.vy), (0.0, 0.5));
 }
+
+/// A chain of `depth` sprites under the root with a ball at the bottom, its ancestors all
+/// under the pointer; returns the ball.
+fn deep_chain<S>(s: &mut Stage<S>, depth: usize) -> ObjectId {
+    let mut parent = s.root();
+    for _ in 0..depth {
+        let c = s.create_sprite();
+        s.add_child(parent, c).unwrap();
+        parent = c;
+    }
+    ball(s, parent, 20.0, 100.0, 100.0)
+}
+
+#[test]
+fn a_pointer_move_into_a_deep_tree_is_linear_in_its_depth() {
+    // 100,000 levels: quadratic roll bookkeeping made this one move take far over 300 s.
+    let mut s: Stage<Trace> = stage();
+    let leaf = deep_chain(&mut s, 100_000);
+    s.pointer_move(100.0, 100.0);
+    s.process_input(&mut Vec::new());
+    let mut t = Vec::new();
+    trace_on(&mut s, leaf, EventType::MouseOut, "leaf");
+    s.pointer_move(300.0, 300.0);
+    s.process_input(&mut t);
+    assert_eq!(t, ["mouseOut - leaf"]);
+}
+
+#[test]
+fn roll_events_still_reach_the_ancestors_entered_and_left() {
+    let mut s: Stage<Trace> = stage();
+    let leaf = deep_chain(&mut s, 3);
+    let top = s.get(leaf).unwrap().parent().unwrap();
+    trace_on(&mut s, top, EventType::RollOver, "parent");
+    trace_on(&mut s, top, EventType::RollOut, "parent");
+    trace_on(&mut s, leaf, EventType::RollOver, "leaf");
+    let mut t = Vec::new();
+    s.pointer_move(100.0, 100.0);
+    s.process_input(&mut t);
+    s.pointer_move(300.0, 300.0);
+    s.process_input(&mut t);
+    assert_eq!(t, ["rollOver - parent", "rollOver - leaf", "rollOut - parent"]);
+}

@@ -236,16 +236,29 @@ impl<S> Stage<S> {
         v
     }
 
+    /// Whether any listener for `kind` is registered anywhere.
+    fn listened(&self, kind: EventType) -> bool {
+        self.type_counts.get(&kind).is_some_and(|&c| c > 0)
+    }
+
+    /// Sends OUT/OVER to the old and new targets and ROLL_OUT/ROLL_OVER to the ancestors
+    /// the pointer left or entered. Linear in the depth of the two chains: membership is
+    /// a set lookup, and the roll events, one per ancestor, are skipped outright when
+    /// nobody listens for them (each dispatch walks the object's whole ancestry, so a
+    /// 100,000-deep chain would otherwise cost 10^10 steps for nothing).
     fn hover_change(&mut self, state: &mut S, old: Option<ObjectId>, new: Option<ObjectId>) {
-        let old_chain = self.chain(old);
-        let new_chain = self.chain(new);
+        let rolls = self.listened(EventType::RollOut) || self.listened(EventType::RollOver);
+        let (old_chain, new_chain) =
+            if rolls { (self.chain(old), self.chain(new)) } else { (Vec::new(), Vec::new()) };
+        let old_set: std::collections::HashSet<ObjectId> = old_chain.iter().copied().collect();
+        let new_set: std::collections::HashSet<ObjectId> = new_chain.iter().copied().collect();
         if let Some(o) = old {
             self.mouse_event_to(state, o, EventType::MouseOut, 0, new);
         }
-        for &o in old_chain.iter().filter(|o| !new_chain.contains(o)) {
+        for &o in old_chain.iter().filter(|o| !new_set.contains(o)) {
             self.mouse_event_to(state, o, EventType::RollOut, 0, new);
         }
-        for &o in new_chain.iter().rev().filter(|o| !old_chain.contains(o)) {
+        for &o in new_chain.iter().rev().filter(|o| !old_set.contains(o)) {
             self.mouse_event_to(state, o, EventType::RollOver, 0, old);
         }
         if let Some(n) = new {
