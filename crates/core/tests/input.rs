@@ -975,3 +975,25 @@ fn roll_events_still_reach_the_ancestors_entered_and_left() {
     s.process_input(&mut t);
     assert_eq!(t, ["rollOver - parent", "rollOver - leaf", "rollOut - parent"]);
 }
+
+#[test]
+fn huge_timer_delays_are_bounded_and_the_stage_keeps_running() {
+    let mut s: Stage<u32> = stage();
+    let mut n = 0u32;
+    for delay in [f64::MAX, 1.7e308, 1e300, 1e-300, 5e-324, 0.0] {
+        let t = s.create_timer(delay, 0).unwrap();
+        s.add_event_listener(t, EventType::Timer, |n: &mut u32, _s, _e| {
+            *n += 1;
+            Ok(())
+        });
+        s.start_timer(t).unwrap();
+        assert!(s.timer(t).unwrap().delay() <= kinetica_core::stage::MAX_TIMER_DELAY_MS);
+    }
+    for _ in 0..5 {
+        s.advance_frame(&mut n);
+    }
+    // The three tiny delays tick at most the cap per frame; the huge ones not yet.
+    assert!(n > 0 && n <= 3 * 10 * 5, "{n}");
+    s.set_timer_tick_cap(u32::MAX);
+    assert_eq!(s.timer_tick_cap(), kinetica_core::stage::MAX_TIMER_TICK_CAP);
+}

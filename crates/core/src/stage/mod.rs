@@ -74,7 +74,7 @@ pub use demo::{Demo, EventHook, FrameHook, Player, attach};
 pub use input::StageInput;
 pub use rng::Pcg32;
 pub use script::{InputScript, ScriptError, ScriptLine};
-pub use timer::{Timer, TimerId};
+pub use timer::{MAX_TIMER_DELAY_MS, MAX_TIMER_TICK_CAP, Timer, TimerId};
 
 use crate::bitmap::{BitmapData, BitmapLibrary};
 use crate::display::{

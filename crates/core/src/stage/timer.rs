@@ -3,6 +3,17 @@
 use super::{Stage, StageError};
 use crate::events::{Dispatcher, Event, EventPhase, EventType};
 
+/// Longest timer delay, in milliseconds: `i32::MAX` (about 24.8 days), the limit of Flash's
+/// and the browsers' millisecond timers. A longer delay is clamped to it, so due times stay
+/// finite and exact enough on the virtual clock; such a timer simply never ticks in a
+/// normal run.
+pub const MAX_TIMER_DELAY_MS: f64 = 2_147_483_647.0;
+
+/// Most ticks one timer may deliver in a frame, the upper bound of
+/// [`set_timer_tick_cap`](Stage::set_timer_tick_cap): a 0 ms timer fires its cap every
+/// frame, so the cap is what bounds the frame's work.
+pub const MAX_TIMER_TICK_CAP: u32 = 1000;
+
 slotmap::new_key_type! {
     /// A `Copy` handle to a timer; listen on it with `stage.add_event_listener(timer, …)`.
     pub struct TimerId;
@@ -51,6 +62,8 @@ impl Timer {
 impl<S> Stage<S> {
     /// Flash `new Timer(delay, repeatCount)`: a stopped timer.
     ///
+    /// A delay over [`MAX_TIMER_DELAY_MS`] is clamped to it.
+    ///
     /// # Errors
     /// `BadDelay` for a negative or non-finite delay.
     pub fn create_timer(
@@ -62,7 +75,7 @@ impl<S> Stage<S> {
             return Err(StageError::BadDelay);
         }
         let id = self.timers.insert(Timer {
-            delay: delay_ms,
+            delay: delay_ms.min(MAX_TIMER_DELAY_MS),
             repeat_count,
             current_count: 0,
             running: false,
@@ -119,7 +132,8 @@ impl<S> Stage<S> {
         Ok(())
     }
 
-    /// Changes the delay; a running timer's next tick is rescheduled from now.
+    /// Changes the delay; a running timer's next tick is rescheduled from now. A delay over
+    /// [`MAX_TIMER_DELAY_MS`] is clamped to it.
     ///
     /// # Errors
     /// `StaleTimer`, or `BadDelay` for a negative or non-finite delay.
@@ -127,6 +141,7 @@ impl<S> Stage<S> {
         if !(delay_ms.is_finite() && delay_ms >= 0.0) {
             return Err(StageError::BadDelay);
         }
+        let delay_ms = delay_ms.min(MAX_TIMER_DELAY_MS);
         let now = self.clock_ms();
         let t = self.timer_mut(id)?;
         t.delay = delay_ms;
@@ -150,7 +165,9 @@ impl<S> Stage<S> {
     /// # Errors
     /// `StaleTimer`.
     pub fn set_timer_handler_cost(&mut self, id: TimerId, ms: f64) -> Result<(), StageError> {
-        self.timer_mut(id)?.handler_cost_ms = if ms.is_finite() && ms > 0.0 { ms } else { 0.0 };
+        // Bounded like a delay, so a due time plus it stays finite.
+        self.timer_mut(id)?.handler_cost_ms =
+            if ms.is_finite() && ms > 0.0 { ms.min(MAX_TIMER_DELAY_MS) } else { 0.0 };
         Ok(())
     }
 
@@ -158,9 +175,9 @@ impl<S> Stage<S> {
     pub fn timer_tick_cap(&self) -> u32 {
         self.timer_cap
     }
-    /// Sets the per-frame tick cap (at least 1).
+    /// Sets the per-frame tick cap, clamped to `1..=`[`MAX_TIMER_TICK_CAP`].
     pub fn set_timer_tick_cap(&mut self, cap: u32) {
-        self.timer_cap = cap.max(1);
+        self.timer_cap = cap.clamp(1, MAX_TIMER_TICK_CAP);
     }
 
     /// Destroys a timer and its listener registrations.
