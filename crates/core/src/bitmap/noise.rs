@@ -138,11 +138,17 @@ impl Perlin {
     }
 
     /// Noise in about −1..1 at (x, y); `period` wraps the lattice so the result tiles.
+    /// A point too far out to place on the lattice (a base size near zero) gives 0; lattice
+    /// indices wrap, since only their low bits pick a gradient.
     fn at(&self, x: f64, y: f64, period: Option<(i64, i64)>) -> f64 {
+        if !(x.is_finite() && y.is_finite()) {
+            return 0.0;
+        }
         let (x0, y0) = (x.floor(), y.floor());
         let (fx, fy) = (x - x0, y - y0);
+        // `as` saturates past ±2^63; the cell beyond then wraps instead of overflowing.
         let (mut ix, mut iy) = (x0 as i64, y0 as i64);
-        let (mut ix1, mut iy1) = (ix + 1, iy + 1);
+        let (mut ix1, mut iy1) = (ix.wrapping_add(1), iy.wrapping_add(1));
         if let Some((px, py)) = period {
             ix = ix.rem_euclid(px);
             iy = iy.rem_euclid(py);
@@ -312,7 +318,11 @@ mod tests {
         let seam = (0..64).map(|y| (px(&s, 63, y) - px(&s, 0, y)).abs()).max().unwrap();
         assert!(seam <= 16, "seam {seam}");
         let before = s.clone();
-        s.perlin_noise(&PerlinOptions { base_x: f64::NAN, ..opts });
+        s.perlin_noise(&PerlinOptions { base_x: f64::NAN, ..opts.clone() });
         assert_eq!(s, before, "invalid base leaves the bitmap alone");
+        // A base near zero puts the lattice past i64: no overflow, a finite fill.
+        for (base, stitch) in [(1e-300, false), (1e-300, true), (5e-324, true)] {
+            s.perlin_noise(&PerlinOptions { base_x: base, base_y: base, stitch, ..opts.clone() });
+        }
     }
 }

@@ -165,8 +165,12 @@ pub fn solve_two_segment(
     let lo = (a - b).abs().max((a + b) * 1e-12);
     let c = if dist.is_finite() { dist.clamp(lo, a + b) } else { a + b };
     let clamp = |v: f64| v.clamp(-1.0, 1.0);
-    let big_b = clamp((b * b - a * a - c * c) / (-2.0 * a * c)).acos();
-    let big_c = clamp((c * c - a * a - b * b) / (-2.0 * a * b)).acos();
+    // The cosines are ratios of squares: scale the lengths to at most 1 first, so lengths
+    // like 1e200 do not square to infinity and divide to NaN.
+    let s = a.max(b);
+    let (an, bn, cn) = (a / s, b / s, c / s);
+    let big_b = clamp((bn * bn - an * an - cn * cn) / (-2.0 * an * cn)).acos();
+    let big_c = clamp((cn * cn - an * an - bn * bn) / (-2.0 * an * bn)).acos();
     Ok(pose(base, a, b, target, elbow, (c, big_b, big_c)))
 }
 
@@ -177,6 +181,15 @@ mod tests {
     use proptest::prelude::*;
 
     const O: Point = Point::ZERO;
+
+    #[test]
+    fn huge_lengths_give_a_finite_pose() {
+        for (a, b, t) in [(1e200, 1e200, 1e200), (1e200, 5e199, 3e199), (1e150, 1e-150, 1e150)] {
+            let p = solve_two_segment(O, a, b, Point::new(t, t / 2.0), Elbow::Clockwise).unwrap();
+            let s = format!("{p:?}");
+            assert!(!s.contains("NaN"), "{a} {b}: {s}");
+        }
+    }
 
     fn near(p: Point, x: f64, y: f64, tol: f64) -> bool {
         (p.x - x).abs() < tol && (p.y - y).abs() < tol
