@@ -633,3 +633,61 @@ mod properties {
         }
     }
 }
+
+/// Every number a reader of `id` can get: position, scales, size and bounds.
+fn readings(l: &DisplayList, id: ObjectId) -> Vec<f64> {
+    let o = l.get(id).unwrap();
+    let b = l.get_bounds(id, l.root()).unwrap();
+    vec![
+        o.x(),
+        o.y(),
+        o.scale_x(),
+        o.scale_y(),
+        l.width(id).unwrap(),
+        l.height(id).unwrap(),
+        b.x,
+        b.y,
+        b.width,
+        b.height,
+    ]
+}
+
+#[test]
+fn extreme_setters_clamp_so_no_reading_is_nan_or_infinite() {
+    use kinetica_core::display::{MAX_COORDINATE, MAX_SCALE};
+    for snap in [PixelSnap::Exact, PixelSnap::Twips] {
+        let mut l = DisplayList::new();
+        l.set_pixel_snap(snap);
+        let root = l.root();
+        let b = ball(&mut l, 10.0, 0.0, 0.0);
+        l.add_child(root, b).unwrap();
+        let o = l.get_mut(b).unwrap();
+        o.set_x(1e307);
+        o.set_y(-f64::MAX);
+        // Twips read back as `twips × 0.05`, a hair off the limit.
+        assert!((o.x() - MAX_COORDINATE).abs() < 1e-6, "{}", o.x());
+        assert!((o.y() + MAX_COORDINATE).abs() < 1e-6, "{}", o.y());
+        o.set_scale_x(f64::MAX);
+        o.set_scale_y(-f64::MAX);
+        assert_eq!((o.scale_x(), o.scale_y()), (MAX_SCALE, -MAX_SCALE));
+        assert!(readings(&l, b).iter().all(|v| v.is_finite()), "{snap:?}: {:?}", readings(&l, b));
+        let o = l.get_mut(b).unwrap();
+        o.set_matrix(Matrix::new(f64::MAX, f64::MAX, -f64::MAX, f64::MAX, f64::MAX, 1.0));
+        assert!(readings(&l, b).iter().all(|v| v.is_finite()), "{snap:?}: {:?}", readings(&l, b));
+    }
+}
+
+#[test]
+fn a_colour_transform_with_nan_is_ignored() {
+    use kinetica_core::geom::ColorTransform;
+    let mut l = list();
+    let b = ball(&mut l, 10.0, 0.0, 0.0);
+    let o = l.get_mut(b).unwrap();
+    let before = o.color_transform();
+    let bad = ColorTransform { red_offset: f64::NAN, ..ColorTransform::default() };
+    o.set_color_transform(bad);
+    assert_eq!(o.color_transform(), before);
+    let inf = ColorTransform { alpha_multiplier: f64::INFINITY, ..ColorTransform::default() };
+    o.set_color_transform(inf);
+    assert_eq!(o.alpha(), before.alpha_multiplier);
+}

@@ -26,7 +26,8 @@ pub use crate::bitmap::BitmapId;
 pub use crate::graphics::Graphics;
 pub use list::{DisplayError, DisplayList};
 pub use object::{
-    BitmapRef, DisplayObject, ObjectKind, PixelSnap, PixelSnapping, normalize_degrees,
+    BitmapRef, DisplayObject, MAX_COORDINATE, MAX_SCALE, ObjectKind, PixelSnap, PixelSnapping,
+    normalize_degrees,
 };
 
 slotmap::new_key_type! {

@@ -6,6 +6,24 @@ use crate::filters::BitmapFilter;
 use crate::geom::{ColorTransform, Matrix, Point};
 use crate::text::TextField;
 
+/// Largest `|x|` or `|y|` an object may have, in pixels: Flash stores positions as 32-bit
+/// twips, so `i32::MAX / 20` px is as far as it goes, and a larger value is clamped to it.
+/// It keeps every position, and the bounds computed from it, finite.
+pub const MAX_COORDINATE: f64 = 107_374_182.35;
+
+/// Largest `|scale_x|` or `|scale_y|`: a million, far past any useful zoom; a larger
+/// scale is clamped to it, so a position times a scale times a shape's size stays finite
+/// (Flash's own matrices are 16.16 fixed point and overflow near 32,768).
+pub const MAX_SCALE: f64 = 1_000_000.0;
+
+fn clamp_coordinate(v: f64) -> f64 {
+    v.clamp(-MAX_COORDINATE, MAX_COORDINATE)
+}
+
+fn clamp_scale(v: f64) -> f64 {
+    v.clamp(-MAX_SCALE, MAX_SCALE)
+}
+
 /// How `x` and `y` are stored: Flash keeps positions in twips (1/20 px).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum PixelSnap {
@@ -256,16 +274,18 @@ impl DisplayObject {
     pub fn y(&self) -> f64 {
         self.y
     }
-    /// Sets `x`, snapped per [`PixelSnap`]. Non-finite values are ignored.
+    /// Sets `x`, snapped per [`PixelSnap`] and clamped to ±[`MAX_COORDINATE`]. Non-finite
+    /// values are ignored.
     pub fn set_x(&mut self, x: f64) {
         if x.is_finite() && self.kind != ObjectKind::Stage {
-            self.x = self.snap.apply(x);
+            self.x = self.snap.apply(clamp_coordinate(x));
         }
     }
-    /// Sets `y`, snapped per [`PixelSnap`]. Non-finite values are ignored.
+    /// Sets `y`, snapped per [`PixelSnap`] and clamped to ±[`MAX_COORDINATE`]. Non-finite
+    /// values are ignored.
     pub fn set_y(&mut self, y: f64) {
         if y.is_finite() && self.kind != ObjectKind::Stage {
-            self.y = self.snap.apply(y);
+            self.y = self.snap.apply(clamp_coordinate(y));
         }
     }
     /// `x` and `y` together: where the object sits in its parent's space.
@@ -301,16 +321,18 @@ impl DisplayObject {
     pub fn scale_y(&self) -> f64 {
         self.scale_y
     }
-    /// Sets the horizontal scale (negative mirrors). Non-finite values are ignored.
+    /// Sets the horizontal scale (negative mirrors), clamped to ±[`MAX_SCALE`]. Non-finite
+    /// values are ignored.
     pub fn set_scale_x(&mut self, s: f64) {
         if s.is_finite() && self.kind != ObjectKind::Stage {
-            self.scale_x = s;
+            self.scale_x = clamp_scale(s);
         }
     }
-    /// Sets the vertical scale (negative mirrors). Non-finite values are ignored.
+    /// Sets the vertical scale (negative mirrors), clamped to ±[`MAX_SCALE`]. Non-finite
+    /// values are ignored.
     pub fn set_scale_y(&mut self, s: f64) {
         if s.is_finite() && self.kind != ObjectKind::Stage {
-            self.scale_y = s;
+            self.scale_y = clamp_scale(s);
         }
     }
 
@@ -366,11 +388,19 @@ impl DisplayObject {
     }
 
     /// Assigns `transform.matrix`: position (snapped), rotation, scales and skew are read
-    /// out of it as Flash does. A matrix holding NaN or infinities is ignored.
+    /// out of it as Flash does, the scales clamped to ±[`MAX_SCALE`] and the position to
+    /// ±[`MAX_COORDINATE`]. A matrix holding NaN or infinities is ignored.
     pub fn set_matrix(&mut self, m: Matrix) {
         if !m.is_finite() || self.kind == ObjectKind::Stage {
             return;
         }
+        // Scaled down first, so the column lengths of ±f64::MAX entries stay finite.
+        let m = if [m.a, m.b, m.c, m.d].iter().any(|v| v.abs() > MAX_SCALE) {
+            let k = MAX_SCALE / [m.a, m.b, m.c, m.d].iter().fold(0.0f64, |x, v| x.max(v.abs()));
+            Matrix::new(m.a * k, m.b * k, m.c * k, m.d * k, m.tx, m.ty)
+        } else {
+            m
+        };
         let mut sx = m.a.hypot(m.b);
         let mut sy = m.c.hypot(m.d);
         let rx = if sx == 0.0 { 0.0 } else { m.b.atan2(m.a) };
@@ -390,8 +420,8 @@ impl DisplayObject {
         if skew.abs() < 1e-12 {
             skew = 0.0;
         }
-        self.scale_x = sx;
-        self.scale_y = sy;
+        self.scale_x = clamp_scale(sx);
+        self.scale_y = clamp_scale(sy);
         self.rotation = normalize_degrees(rx.to_degrees());
         self.skew = skew;
         self.set_x(m.tx);
@@ -402,9 +432,22 @@ impl DisplayObject {
     pub fn color_transform(&self) -> ColorTransform {
         self.color_transform
     }
-    /// Assigns the colour transform (this also sets `alpha`, as in Flash).
+    /// Assigns the colour transform (this also sets `alpha`, as in Flash). A transform with
+    /// a NaN or infinite field is ignored, as the other setters ignore such numbers.
     pub fn set_color_transform(&mut self, ct: ColorTransform) {
-        self.color_transform = ct;
+        let fields = [
+            ct.red_multiplier,
+            ct.green_multiplier,
+            ct.blue_multiplier,
+            ct.alpha_multiplier,
+            ct.red_offset,
+            ct.green_offset,
+            ct.blue_offset,
+            ct.alpha_offset,
+        ];
+        if fields.iter().all(|v| v.is_finite()) {
+            self.color_transform = ct;
+        }
     }
 
     /// The filter list. Read-only: assign a new list with [`set_filters`](Self::set_filters),
