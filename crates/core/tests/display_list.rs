@@ -674,6 +674,17 @@ fn extreme_setters_clamp_so_no_reading_is_nan_or_infinite() {
         let o = l.get_mut(b).unwrap();
         o.set_matrix(Matrix::new(f64::MAX, f64::MAX, -f64::MAX, f64::MAX, f64::MAX, 1.0));
         assert!(readings(&l, b).iter().all(|v| v.is_finite()), "{snap:?}: {:?}", readings(&l, b));
+        // A hairline-thin shape stretched to 1e308 px would need an infinite scale.
+        let thin = l.create_sprite();
+        l.add_child(root, thin).unwrap();
+        let g = l.get_mut(thin).unwrap().graphics_mut();
+        g.begin_fill(0, 1.0);
+        g.draw_rect(0.0, 0.0, 1e-300, 1e-300);
+        g.end_fill();
+        l.set_width(thin, 1e308).unwrap();
+        l.set_height(thin, f64::MAX).unwrap();
+        assert_eq!(l.get(thin).unwrap().scale_x(), MAX_SCALE);
+        assert!(readings(&l, thin).iter().all(|v| v.is_finite()), "{:?}", readings(&l, thin));
     }
 }
 

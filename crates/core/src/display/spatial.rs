@@ -1,6 +1,6 @@
 //! Coordinates, bounds and hit tests over the tree, all with explicit stacks.
 
-use super::{DisplayError, DisplayList, ObjectId, ObjectKind};
+use super::{DisplayError, DisplayList, MAX_SCALE, ObjectId, ObjectKind};
 use crate::geom::{Matrix, Point, Rectangle};
 
 /// The axis-aligned box around `r` transformed by `m` (Flash's loose bounds rule).
@@ -225,7 +225,7 @@ impl DisplayList {
     /// Sets `width` by rescaling, as Flash: unrotated, `scale_x = w / local width`. When the
     /// object is rotated, the scale of the axis that contributes more to the parent-space
     /// width is solved for, keeping the other one. An empty object, a negative or non-finite
-    /// `w` are silent no-ops.
+    /// `w` are silent no-ops; the scale solved for is clamped to [`MAX_SCALE`].
     pub fn set_width(&mut self, id: ObjectId, w: f64) -> Result<(), DisplayError> {
         self.set_extent(id, w, true)
     }
@@ -258,11 +258,12 @@ impl DisplayList {
         let via_own = own_coef * own_len;
         let via_other = other_coef * other_len;
         if via_own >= via_other && via_own > 0.0 {
-            let mag = ((target - via_other * theirs.abs()) / via_own).max(0.0);
+            // A tiny shape stretched to a huge size would need an infinite scale.
+            let mag = ((target - via_other * theirs.abs()) / via_own).clamp(0.0, MAX_SCALE);
             let v = if mine < 0.0 { -mag } else { mag };
             if horizontal { o.scale_x = v } else { o.scale_y = v }
         } else if via_other > 0.0 {
-            let mag = ((target - via_own * mine.abs()) / via_other).max(0.0);
+            let mag = ((target - via_own * mine.abs()) / via_other).clamp(0.0, MAX_SCALE);
             let v = if theirs < 0.0 { -mag } else { mag };
             if horizontal { o.scale_y = v } else { o.scale_x = v }
         }
