@@ -119,12 +119,7 @@ pub fn open(options: AppOptions) -> Result<(), CliError> {
         };
         Ok(Box::new(SandboxApp::new(entry, demo, view, options.clone(), adapter, software)))
     })
-    .map_err(|e| {
-        CliError::failure(format!(
-            "cannot open the window: {e}; render headlessly instead: kinetica-sandbox render ID \
-             --frames N --out FILE.png"
-        ))
-    })
+    .map_err(CliError::window)
 }
 
 /// A running demo as the stage widget plays it.
