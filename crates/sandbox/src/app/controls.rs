@@ -155,7 +155,7 @@ impl SandboxApp {
         for spec in params {
             let Some(mut v) = self.demo.0.param(spec.name) else { continue };
             let default = self.demo.0.param_default(spec.name).unwrap_or(v);
-            let mut tip = format!("In the listing: `{} = {}`", spec.name, number(default));
+            let mut tip = format!("The listing's value: `{} = {}`", spec.name, number(default));
             tip += if spec.restarts {
                 "\nChanging it restarts the demo."
             } else {
