@@ -548,7 +548,11 @@ impl StageView {
 
     fn upload(&mut self, ctx: &egui::Context, img: &image::RgbaImage) {
         let size = [img.width() as usize, img.height() as usize];
-        let color = ColorImage::from_rgba_unmultiplied(size, img.as_raw());
+        self.show_image(ctx, ColorImage::from_rgba_unmultiplied(size, img.as_raw()));
+    }
+
+    /// Puts `color` on the CPU path's texture, made on first use.
+    fn show_image(&mut self, ctx: &egui::Context, color: ColorImage) {
         match &mut self.texture {
             Some(t) => t.set(color, TextureOptions::LINEAR),
             None => self.texture = Some(ctx.load_texture("stage", color, TextureOptions::LINEAR)),
@@ -611,13 +615,7 @@ impl StageView {
                 if let Some(p) = &self.pixmap {
                     let size = [p.width() as usize, p.height() as usize];
                     let color = ColorImage::from_rgba_premultiplied(size, p.data());
-                    match &mut self.texture {
-                        Some(t) => t.set(color, TextureOptions::LINEAR),
-                        None => {
-                            self.texture =
-                                Some(ctx.load_texture("stage", color, TextureOptions::LINEAR))
-                        }
-                    }
+                    self.show_image(ctx, color);
                 }
             }
             Some(Err(e)) => self.last_error = Some(format!("render failed: {e}")),

@@ -118,9 +118,12 @@ mod tests {
     }
 
     #[test]
-    fn the_probe_answers_on_this_machine() {
-        // Whatever the machine has, the probe names it and picks one of the two.
+    fn the_probe_picks_gl_exactly_when_the_adapter_is_software() {
+        if std::env::var_os(RENDERER_ENV).is_some() {
+            return; // forced: the choice is the override's, tested above
+        }
         let r = choose_window_renderer();
-        assert!(!r.adapter.is_empty() && !r.why.is_empty());
+        assert!(!r.adapter.is_empty());
+        assert_eq!(r.renderer == eframe::Renderer::Glow, r.software, "{r:?}");
     }
 }

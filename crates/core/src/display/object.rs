@@ -435,17 +435,7 @@ impl DisplayObject {
     /// Assigns the colour transform (this also sets `alpha`, as in Flash). A transform with
     /// a NaN or infinite field is ignored, as the other setters ignore such numbers.
     pub fn set_color_transform(&mut self, ct: ColorTransform) {
-        let fields = [
-            ct.red_multiplier,
-            ct.green_multiplier,
-            ct.blue_multiplier,
-            ct.alpha_multiplier,
-            ct.red_offset,
-            ct.green_offset,
-            ct.blue_offset,
-            ct.alpha_offset,
-        ];
-        if fields.iter().all(|v| v.is_finite()) {
+        if ct.fields().iter().all(|v| v.is_finite()) {
             self.color_transform = ct;
         }
     }

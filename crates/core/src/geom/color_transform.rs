@@ -118,6 +118,21 @@ impl ColorTransform {
         )
     }
 
+    /// The eight numbers in Flash's constructor order: the four multipliers (red, green,
+    /// blue, alpha), then the four offsets.
+    pub fn fields(&self) -> [f64; 8] {
+        [
+            self.red_multiplier,
+            self.green_multiplier,
+            self.blue_multiplier,
+            self.alpha_multiplier,
+            self.red_offset,
+            self.green_offset,
+            self.blue_offset,
+            self.alpha_offset,
+        ]
+    }
+
     /// Whether this transform leaves every colour unchanged.
     pub fn is_identity(&self) -> bool {
         *self == ColorTransform::IDENTITY
@@ -127,6 +142,12 @@ impl ColorTransform {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn fields_come_in_constructor_order() {
+        let ct = ColorTransform::new(1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0);
+        assert_eq!(ct.fields(), [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0]);
+    }
 
     #[test]
     fn negative_image() {

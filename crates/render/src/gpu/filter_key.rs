@@ -40,6 +40,23 @@ impl FilterKey {
         });
     }
 
+    fn gradient(
+        &mut self,
+        tag: u64,
+        numbers: [f64; 5],
+        stops: &[FilterStop],
+        (quality, kind, knockout): (u32, BitmapFilterType, bool),
+    ) {
+        self.0.push(tag);
+        for v in numbers {
+            self.f(v);
+        }
+        self.stops(stops);
+        self.u(quality);
+        self.kind(kind);
+        self.b(knockout);
+    }
+
     fn stops(&mut self, stops: &[FilterStop]) {
         self.0.push(stops.len() as u64);
         for s in stops {
@@ -92,26 +109,19 @@ impl FilterKey {
                 self.kind(b.kind);
                 self.b(b.knockout);
             }
-            BitmapFilter::GradientGlow(g) => {
-                self.0.push(5);
-                for v in [g.distance, g.angle, g.blur_x, g.blur_y, g.strength] {
-                    self.f(v);
-                }
-                self.stops(&g.stops);
-                self.u(g.quality);
-                self.kind(g.kind);
-                self.b(g.knockout);
-            }
-            BitmapFilter::GradientBevel(g) => {
-                self.0.push(6);
-                for v in [g.distance, g.angle, g.blur_x, g.blur_y, g.strength] {
-                    self.f(v);
-                }
-                self.stops(&g.stops);
-                self.u(g.quality);
-                self.kind(g.kind);
-                self.b(g.knockout);
-            }
+            // The two gradient filters have the same fields; the tag tells them apart.
+            BitmapFilter::GradientGlow(g) => self.gradient(
+                5,
+                [g.distance, g.angle, g.blur_x, g.blur_y, g.strength],
+                &g.stops,
+                (g.quality, g.kind, g.knockout),
+            ),
+            BitmapFilter::GradientBevel(g) => self.gradient(
+                6,
+                [g.distance, g.angle, g.blur_x, g.blur_y, g.strength],
+                &g.stops,
+                (g.quality, g.kind, g.knockout),
+            ),
             BitmapFilter::ColorMatrix(m) => {
                 self.0.push(7);
                 for &v in m.matrix.iter() {

@@ -105,16 +105,7 @@ fn layer_key(cx: &FrameContext<'_, '_>, of: LayerOf) -> Option<u64> {
         for v in [m.a, m.b, m.c, m.d, m.tx, m.ty] {
             v.to_bits().hash(&mut h);
         }
-        for v in [
-            ct.red_multiplier,
-            ct.green_multiplier,
-            ct.blue_multiplier,
-            ct.alpha_multiplier,
-            ct.red_offset,
-            ct.green_offset,
-            ct.blue_offset,
-            ct.alpha_offset,
-        ] {
+        for v in ct.fields() {
             v.to_bits().hash(&mut h);
         }
         FilterKey::of(item.filters)?.hash(&mut h);

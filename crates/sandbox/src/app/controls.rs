@@ -152,6 +152,7 @@ impl SandboxApp {
         if params.is_empty() {
             ui.label("none");
         }
+        let any_restarts = params.iter().any(|p| p.restarts);
         for spec in params {
             let Some(mut v) = self.demo.0.param(spec.name) else { continue };
             let default = self.demo.0.param_default(spec.name).unwrap_or(v);
@@ -185,7 +186,7 @@ impl SandboxApp {
                 self.pending.push(Action::SetParam(spec.name, v));
             }
         }
-        if self.demo.0.params().iter().any(|p| p.restarts) {
+        if any_restarts {
             ui.weak("(restarts): changing it restarts the demo");
         }
     }

@@ -633,6 +633,9 @@ impl SandboxApp {
     }
 
     fn write_probe(&mut self) {
+        if !self.probe.is_on() {
+            return;
+        }
         let adapter = format!("{}{}", self.adapter, if self.software { " (software)" } else { "" });
         let state = format!(
             "playing {} presentation {} tab {} help {} recording {}",

@@ -43,6 +43,11 @@ impl SmokeProbe {
         SmokeProbe { path, ..Default::default() }
     }
 
+    /// Whether a log is written (so the caller can skip building what it reports).
+    pub fn is_on(&self) -> bool {
+        self.path.is_some()
+    }
+
     /// Counts the inputs the stage received this frame.
     pub fn count(&mut self, inputs: &[StageInput]) {
         for input in inputs {
