@@ -117,3 +117,38 @@ fn every_golden_scene_matches_the_cpu_backend() {
     }
     run.finish();
 }
+
+#[path = "common/drawing_api.rs"]
+mod drawing_api;
+
+/// (interior budget, shape budget) per drawing-API scene: anti-aliased edge pixels
+/// counted on this machine's adapter, with headroom.
+fn drawing_api_budgets(name: &str) -> (usize, usize) {
+    // Measured on llvmpipe/lavapipe 2026-12-17 (interior, shape). uv-mapped triangles are
+    // one fill each, so their shared edges are anti-aliased twice on both backends; the
+    // perspective triangle has 64 such pieces.
+    match name {
+        "triangles_overlap" => (120, 4),     // 80, 0
+        "triangles_uv" => (120, 4),          // 80, 0
+        "triangles_perspective" => (600, 4), // 432, 0
+        "round_rect_complex" => (220, 8),    // 146, 3
+        "line_bitmap_style" => (60, 4),      // 36, 0
+        "graphics_data" => (900, 6),         // 647, 0
+        _ => (0, 0),
+    }
+}
+
+#[test]
+fn drawing_api_scenes_match_the_cpu_backend() {
+    let Some(mut gpu) = renderer() else { return };
+    let mut cpu = CpuRenderer::new();
+    let mut run = ParityRun::new(out_dir().join("drawing_api"));
+    for (name, build) in drawing_api::SCENES {
+        let stage = build();
+        let list = stage.render_list();
+        let expected = cpu.render(&list).expect("CPU renders");
+        let actual = gpu.render(&list).unwrap_or_else(|e| panic!("{name}: {e}"));
+        run.check(name, &expected, &actual, drawing_api_budgets(name));
+    }
+    run.finish();
+}

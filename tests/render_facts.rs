@@ -262,3 +262,84 @@ fn one_bitmap_shown_by_many_objects_keeps_each_colour_transform() {
     assert_eq!(img.get_pixel(15, 5).0, [0xCC, 0x99, 0x66, 255]);
     assert_eq!(img.get_pixel(25, 5).0, [0x33, 0x66, 0x99, 255]);
 }
+
+#[path = "common/drawing_api.rs"]
+#[allow(dead_code)]
+mod drawing_api;
+
+#[test]
+fn overlapping_triangles_fill_solid_and_stop_at_a_bad_index() {
+    // Two triangles wound opposite ways over one square: the overlap (the top-right half)
+    // stays red; the bottom-left half belongs to the triangle after the bad index, not drawn.
+    let img = render(&drawing_api::triangles_overlap());
+    assert_eq!(img.get_pixel(70, 30).0, [255, 0, 0, 255], "overlap filled, no hole");
+    assert_eq!(img.get_pixel(30, 70).0, [255, 255, 255, 255], "nothing from the bad index on");
+}
+
+#[test]
+fn uv_triangles_map_the_bitmap_affinely() {
+    // uv (0,0) at the top-right corner, u running down, v running left: the bitmap's
+    // red (top-left) quadrant lands top-right, green (top-right) bottom-right, blue
+    // (bottom-left) top-left and yellow bottom-left.
+    let img = render(&drawing_api::triangles_uv());
+    let [red, green, blue, yellow] = drawing_api::QUADRANT_COLOURS;
+    for ((x, y), rgb) in [((80, 40), red), ((80, 80), green), ((40, 40), blue), ((40, 80), yellow)]
+    {
+        let p = img.get_pixel(x, y).0;
+        let want = [(rgb >> 16) as u8, (rgb >> 8) as u8, rgb as u8, 255];
+        assert_eq!(p, want, "({x}, {y})");
+    }
+    assert_eq!(img.get_pixel(10, 10).0, [255, 255, 255, 255], "outside the square");
+}
+
+#[test]
+fn uvt_triangles_are_drawn_in_perspective() {
+    // Along the top edge at x = 60 the affine map would show u = 0.625 (blue); with the
+    // right corner at t = 0.25, u = 0.625·0.25 / (0.375 + 0.625·0.25) ≈ 0.29: red.
+    let img = render(&drawing_api::triangles_perspective());
+    assert_eq!(img.get_pixel(60, 2).0, [255, 0, 0, 255]);
+    // Past u = 0.5 (x above 76.8 on screen) it turns blue.
+    assert_eq!(img.get_pixel(86, 2).0, [0, 0, 255, 255]);
+}
+
+#[test]
+fn round_rect_complex_corners_take_their_own_radii() {
+    let img = render(&drawing_api::round_rect_complex());
+    let green = [0, 255, 0, 255];
+    let white = [255, 255, 255, 255];
+    // Top left square (radius 0): filled right up to the outline.
+    assert_eq!(img.get_pixel(13, 23).0, green);
+    // Top right radius 10: the tip of the box is outside the curve.
+    assert_eq!(img.get_pixel(109, 20).0, white);
+    assert_eq!(img.get_pixel(104, 28).0, green);
+    // Bottom right radius 40 clamped to 30 (half the height): centre (80, 50).
+    assert_eq!(img.get_pixel(104, 74).0, white);
+    assert_eq!(img.get_pixel(95, 65).0, green);
+    // Bottom left radius 20, centre (30, 60).
+    assert_eq!(img.get_pixel(14, 76).0, white);
+    assert_eq!(img.get_pixel(20, 70).0, green);
+    // The blue outline runs along the straight top edge.
+    assert_eq!(img.get_pixel(60, 20).0, [0, 0, 255, 255]);
+}
+
+#[test]
+fn line_bitmap_style_paints_the_stroke_with_the_bitmap() {
+    // The bitmap ×8 covers 0..32 on both axes and clamps past its edge: the line at y = 12
+    // shows the top row (red, then green from x = 16), the one at y = 26 the bottom row.
+    let img = render(&drawing_api::line_bitmap_style());
+    assert_eq!(img.get_pixel(8, 12).0, [255, 0, 0, 255]);
+    assert_eq!(img.get_pixel(24, 12).0, [0, 255, 0, 255]);
+    assert_eq!(img.get_pixel(60, 12).0, [0, 255, 0, 255], "clamped: the edge column");
+    assert_eq!(img.get_pixel(8, 26).0, [0, 0, 255, 255]);
+    assert_eq!(img.get_pixel(24, 26).0, [255, 255, 0, 255]);
+    assert_eq!(img.get_pixel(50, 50).0, [255, 255, 255, 255], "outside the lines");
+}
+
+#[test]
+fn read_graphics_data_round_trips_to_the_same_pixels() {
+    let drawn = render(&drawing_api::graphics_data(false));
+    let again = render(&drawing_api::graphics_data(true));
+    assert!(drawn.pixels().any(|p| p.0 != [255, 255, 255, 255]), "something is drawn");
+    let differing = drawn.pixels().zip(again.pixels()).filter(|(a, b)| a != b).count();
+    assert_eq!(differing, 0, "read → draw gives the same pixels");
+}

@@ -28,6 +28,7 @@
 mod bounds;
 mod commands;
 mod curves;
+mod data;
 mod gradient;
 mod hit;
 mod path;
@@ -36,8 +37,12 @@ mod style;
 
 /// The bitmap handle a bitmap fill records (defined in [`crate::bitmap`]).
 pub use crate::bitmap::BitmapId;
-pub use commands::{GraphicsError, GraphicsPathCommand, TriangleCulling};
+pub use commands::{GraphicsError, GraphicsPathCommand, PERSPECTIVE_SPLITS, TriangleCulling};
 pub use curves::control_point_through;
+pub use data::{
+    GraphicsBitmapFill, GraphicsData, GraphicsFill, GraphicsGradientFill, GraphicsPath,
+    GraphicsSolidFill, GraphicsStroke, GraphicsTrianglePath,
+};
 pub use path::{
     Contour, DEFAULT_TOLERANCE, FillPath, MAX_FLATTEN_STEPS, PathItem, PathSegment, StrokePath,
 };
@@ -231,11 +236,49 @@ impl Graphics {
         ratios: &[f64],
         options: &GradientOptions,
     ) {
-        let Some(stroke) = &self.stroke else { return };
+        if self.stroke.is_none() {
+            return;
+        }
         let Some(g) = Gradient::new(kind, colors, alphas, ratios, options) else { return };
+        self.set_line_paint(Fill::Gradient(g));
+    }
+
+    /// Paints lines drawn from now on with a bitmap instead of the line style's colour
+    /// (Flash `lineBitmapStyle(bitmap, matrix, repeat, smooth)`; Flash's defaults are no
+    /// matrix, `repeat = true`, `smooth = false`). `None` as matrix is the identity: bitmap
+    /// pixel (0, 0) at the local origin, as for `begin_bitmap_fill`. Thickness and the
+    /// rest of the line style stay.
+    ///
+    /// Ignored, as in Flash, when there is no line style or the matrix is not finite.
+    pub fn line_bitmap_style(
+        &mut self,
+        bitmap: BitmapId,
+        matrix: Option<Matrix>,
+        repeat: bool,
+        smooth: bool,
+    ) {
+        let matrix = matrix.unwrap_or_default();
+        if !matrix.is_finite() {
+            return;
+        }
+        self.set_line_paint(Fill::Bitmap(BitmapFill { bitmap, matrix, repeat, smooth, uv: false }));
+    }
+
+    /// Paints lines drawn from now on with `paint`, keeping the line style; nothing without
+    /// a line style.
+    fn set_line_paint(&mut self, paint: Fill) {
+        let Some(stroke) = &self.stroke else { return };
         let style = stroke.style;
-        self.stroke =
-            Some(ActiveStroke { style, paint: Fill::Gradient(g), item: None, contour_open: false });
+        self.stroke = Some(ActiveStroke { style, paint, item: None, contour_open: false });
+        self.bump();
+    }
+
+    /// Replaces this drawing with a copy of `source` (Flash `copyFrom`): its paths, and its
+    /// state too, so drawing goes on as it would in `source`: the pen, the fill in
+    /// progress and the line style (gradient or bitmap paint included). The copy gets a
+    /// version of its own, so caches keyed by this drawing see the change.
+    pub fn copy_from(&mut self, source: &Graphics) {
+        self.clone_from(source);
         self.bump();
     }
 
@@ -318,6 +361,7 @@ impl Graphics {
             matrix,
             repeat,
             smooth,
+            uv: false,
         }));
         self.start_fill(fill);
     }
@@ -363,6 +407,44 @@ impl Graphics {
             if let Some(PathItem::Fill(fp)) = f.item.map(|i| &mut self.items[i]) {
                 fp.rule = rule;
             }
+        }
+    }
+
+    /// Appends a finished fill item of closed line contours on top of everything drawn so
+    /// far, with its hit-test index and bounds, and makes the active fill and stroke start
+    /// new items so what they draw next paints above it.
+    fn push_fill_item(&mut self, fill: Fill, rule: FillRule, contours: Vec<Contour>) {
+        let mut index = ItemIndex::default();
+        let mut all = Extent::EMPTY;
+        for (ci, c) in contours.iter().enumerate() {
+            for (k, (from, seg)) in c.segments_from().enumerate() {
+                let mut e = Extent::EMPTY;
+                e.add_point(from);
+                e.add_segment(from, seg);
+                index.push(ci, k, &e);
+                all.union(&e);
+            }
+        }
+        if all.is_empty() {
+            return;
+        }
+        self.items.push(PathItem::Fill(FillPath { fill, rule, contours }));
+        self.index.push(index);
+        self.rect_extent.union(&all);
+        self.bounds_extent.union(&all);
+        self.detach_items();
+    }
+
+    /// Makes the active fill and stroke open new items (and new contours) on their next
+    /// segment.
+    fn detach_items(&mut self) {
+        if let Some(f) = &mut self.fill {
+            f.item = None;
+            f.contour_open = false;
+        }
+        if let Some(s) = &mut self.stroke {
+            s.item = None;
+            s.contour_open = false;
         }
     }
 

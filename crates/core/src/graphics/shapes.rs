@@ -66,6 +66,54 @@ impl Graphics {
         self.arc(x + rx, y + ry, rx, ry, 2);
     }
 
+    /// A rectangle whose four corners each have their own radius (Flash
+    /// `drawRoundRectComplex(x, y, width, height, topLeftRadius, topRightRadius,
+    /// bottomLeftRadius, bottomRightRadius)`). Unlike `draw_round_rect`, these are radii,
+    /// not diameters. Each is clamped to half the shorter side so the corners fit; zero,
+    /// negative or non-finite radii give square corners. Corners are quarter circles of two
+    /// quadratic curves each, drawn clockwise from (x + top_left, y), where the pen ends.
+    /// A negative width or height mirrors the box (the radii keep their corner names on the
+    /// mirrored box); non-finite position or size drops the call.
+    #[allow(clippy::too_many_arguments)]
+    pub fn draw_round_rect_complex(
+        &mut self,
+        x: f64,
+        y: f64,
+        w: f64,
+        h: f64,
+        top_left: f64,
+        top_right: f64,
+        bottom_left: f64,
+        bottom_right: f64,
+    ) {
+        if ![x, y, w, h, x + w, y + h].iter().all(|v| v.is_finite()) {
+            return;
+        }
+        let (x, w) = if w < 0.0 { (x + w, -w) } else { (x, w) };
+        let (y, h) = if h < 0.0 { (y + h, -h) } else { (y, h) };
+        let limit = w.min(h) / 2.0;
+        let fit = |r: f64| if r.is_finite() && r > 0.0 { r.min(limit) } else { 0.0 };
+        let (tl, tr, bl, br) = (fit(top_left), fit(top_right), fit(bottom_left), fit(bottom_right));
+        let (r, b) = (x + w, y + h);
+        self.move_to(x + tl, y);
+        self.line_to(r - tr, y);
+        if tr > 0.0 {
+            self.arc(r - tr, y + tr, tr, tr, 3);
+        }
+        self.line_to(r, b - br);
+        if br > 0.0 {
+            self.arc(r - br, b - br, br, br, 0);
+        }
+        self.line_to(x + bl, b);
+        if bl > 0.0 {
+            self.arc(x + bl, b - bl, bl, bl, 1);
+        }
+        self.line_to(x, y + tl);
+        if tl > 0.0 {
+            self.arc(x + tl, y + tl, tl, tl, 2);
+        }
+    }
+
     /// A circle of radius `r` centred at (x, y): eight quadratic curves starting and ending at
     /// (x + r, y), clockwise on screen. A negative radius draws the same circle; non-finite
     /// input drops the call.

@@ -342,6 +342,25 @@ pub struct BitmapFill {
     pub repeat: bool,
     /// Smooth (bilinear) rather than nearest-neighbour sampling.
     pub smooth: bool,
+    /// Whether `matrix` starts from uv space (0..1 across the whole bitmap, as
+    /// `draw_triangles`' uvtData) rather than from bitmap pixels; renderers, which know the
+    /// bitmap's size, get the pixel matrix from [`BitmapFill::pixel_matrix`].
+    pub uv: bool,
+}
+
+impl BitmapFill {
+    /// Bitmap pixels to local space for a bitmap of `width` × `height` pixels: `matrix`
+    /// itself, or for a uv-space fill the pixel-to-uv scaling followed by it. `None` for a
+    /// uv-space fill of an empty bitmap, which has no pixel to map.
+    pub fn pixel_matrix(&self, width: u32, height: u32) -> Option<Matrix> {
+        if !self.uv {
+            return Some(self.matrix);
+        }
+        if width == 0 || height == 0 {
+            return None;
+        }
+        Some(Matrix::scaling(1.0 / f64::from(width), 1.0 / f64::from(height)).then(&self.matrix))
+    }
 }
 
 /// How a fill path, or a stroke, is painted.

@@ -623,7 +623,8 @@ fn bitmap_fill_is_recorded() {
             bitmap: BitmapId(7),
             matrix: Matrix::IDENTITY,
             repeat: true,
-            smooth: false
+            smooth: false,
+            uv: false
         }))
     );
     g.draw_rect(0.0, 0.0, 10.0, 10.0);
@@ -717,23 +718,23 @@ fn draw_triangles_with_indices_and_culling() {
     g.begin_fill(0, 1.0);
     // A unit square of two triangles, one clockwise on screen and one anticlockwise.
     let v = [0.0, 0.0, 10.0, 0.0, 10.0, 10.0, 0.0, 10.0];
-    g.draw_triangles(&v, Some(&[0, 1, 2, 0, 2, 3]), TriangleCulling::None).unwrap();
+    g.draw_triangles(&v, Some(&[0, 1, 2, 0, 2, 3]), None, TriangleCulling::None).unwrap();
     assert_eq!(fills(&g)[0].contours.len(), 2);
     assert!(g.hit_test(p(8.0, 2.0)) && g.hit_test(p(2.0, 8.0)));
     let mut c = Graphics::new();
     c.begin_fill(0, 1.0);
-    c.draw_triangles(&v, Some(&[0, 1, 2, 0, 3, 2]), TriangleCulling::Positive).unwrap();
+    c.draw_triangles(&v, Some(&[0, 1, 2, 0, 3, 2]), None, TriangleCulling::Positive).unwrap();
     assert_eq!(fills(&c)[0].contours.len(), 1);
     assert!(!c.hit_test(p(8.0, 2.0)), "clockwise (0,1,2) culled");
     assert!(c.hit_test(p(2.0, 8.0)));
     let mut n = Graphics::new();
     n.begin_fill(0, 1.0);
-    n.draw_triangles(&v, Some(&[0, 1, 2, 0, 3, 2]), TriangleCulling::Negative).unwrap();
+    n.draw_triangles(&v, Some(&[0, 1, 2, 0, 3, 2]), None, TriangleCulling::Negative).unwrap();
     assert!(n.hit_test(p(8.0, 2.0)) && !n.hit_test(p(2.0, 8.0)));
     // Without indices, vertices go three at a time.
     let mut w = Graphics::new();
     w.begin_fill(0, 1.0);
-    w.draw_triangles(&v[..6], None, TriangleCulling::None).unwrap();
+    w.draw_triangles(&v[..6], None, None, TriangleCulling::None).unwrap();
     assert_eq!(fills(&w)[0].contours.len(), 1);
 }
 
@@ -743,26 +744,266 @@ fn draw_triangles_bad_input_is_an_error() {
     g.begin_fill(0, 1.0);
     let v0 = g.version();
     assert_eq!(
-        g.draw_triangles(&[0.0, 0.0, 1.0], None, TriangleCulling::None),
+        g.draw_triangles(&[0.0, 0.0, 1.0], None, None, TriangleCulling::None),
         Err(GraphicsError::OddVertexData { len: 3 })
     );
     assert_eq!(
-        g.draw_triangles(&[0.0; 8], None, TriangleCulling::None),
+        g.draw_triangles(&[0.0; 8], None, None, TriangleCulling::None),
         Err(GraphicsError::IncompleteTriangle { count: 4 })
     );
     assert_eq!(
-        g.draw_triangles(&[0.0; 6], Some(&[0, 1]), TriangleCulling::None),
+        g.draw_triangles(&[0.0; 6], Some(&[0, 1]), None, TriangleCulling::None),
         Err(GraphicsError::IncompleteTriangle { count: 2 })
     );
-    let e = g.draw_triangles(&[0.0; 6], Some(&[0, 1, 3]), TriangleCulling::None);
-    assert_eq!(e, Err(GraphicsError::IndexOutOfRange { index: 3, vertices: 3 }));
-    assert!(e.unwrap_err().to_string().contains("out of range"));
+    let e = g.draw_triangles(&[0.0; 6], None, Some(&[0.0; 5]), TriangleCulling::None);
+    assert_eq!(e, Err(GraphicsError::UvtLength { len: 5, vertices: 3 }));
+    assert!(e.unwrap_err().to_string().contains("2 (u, v) or 3 (u, v, t)"));
     assert_eq!(g.version(), v0);
     assert!(g.is_empty());
     // Empty input is fine and draws nothing; a triangle with NaN is skipped.
-    g.draw_triangles(&[], None, TriangleCulling::None).unwrap();
-    g.draw_triangles(&[0.0, 0.0, f64::NAN, 0.0, 1.0, 1.0], None, TriangleCulling::None).unwrap();
+    g.draw_triangles(&[], None, None, TriangleCulling::None).unwrap();
+    g.draw_triangles(&[0.0, 0.0, f64::NAN, 0.0, 1.0, 1.0], None, None, TriangleCulling::None)
+        .unwrap();
     assert!(g.is_empty());
+}
+
+#[test]
+fn overlapping_triangles_do_not_cut_holes() {
+    // Two triangles over the same square, wound opposite ways: each is filled solid, so
+    // the overlap stays filled (even-odd would leave it empty, non-zero as drawn would too).
+    let mut g = Graphics::new();
+    g.begin_fill(0xFF0000, 1.0);
+    let v = [0.0, 0.0, 10.0, 0.0, 10.0, 10.0, 0.0, 10.0];
+    g.draw_triangles(&v, Some(&[0, 1, 2, 0, 2, 1]), None, TriangleCulling::None).unwrap();
+    assert!(g.hit_test(p(8.0, 2.0)), "the doubly covered corner is inside");
+    let f = fills(&g);
+    assert_eq!(f.len(), 1);
+    assert_eq!(f[0].rule, FillRule::NonZero);
+    assert_eq!(f[0].contours.len(), 2);
+    assert_eq!(g.rect(), Some(Rectangle::new(0.0, 0.0, 10.0, 10.0)));
+    assert_eq!(g.pen(), p(0.0, 0.0));
+}
+
+#[test]
+fn draw_triangles_stops_at_a_bad_index() {
+    // Flash draws the triangles before the first index past the vertex list, then stops.
+    let mut g = Graphics::new();
+    g.begin_fill(0, 1.0);
+    g.line_style(2.0, 0x0000FF, 1.0);
+    let v = [0.0, 0.0, 10.0, 0.0, 10.0, 10.0, 0.0, 10.0];
+    g.draw_triangles(&v, Some(&[0, 1, 2, 0, 9, 3, 0, 2, 3]), None, TriangleCulling::None).unwrap();
+    assert_eq!(fills(&g)[0].contours.len(), 1);
+    assert!(g.hit_test(p(8.0, 2.0)));
+    assert!(!g.hit_test(p(2.0, 8.0)), "nothing from the bad triangle on");
+    let s = strokes(&g);
+    assert_eq!(s.len(), 1, "the edges, above the fill");
+    assert_eq!(s[0].contours.len(), 1);
+    assert!(matches!(g.paths()[0], PathItem::Fill(_)));
+    // Bounds know the triangle and its outline.
+    assert_eq!(g.bounds(), Some(Rectangle::new(-1.0, -1.0, 12.0, 12.0)));
+}
+
+#[test]
+fn uv_triangles_map_their_uv_corners() {
+    let mut g = Graphics::new();
+    g.begin_bitmap_fill(BitmapId(3), Some(Matrix::scaling(5.0, 5.0)), false, true);
+    // The whole bitmap (uv 0..1) onto the square 20..60 by two triangles.
+    let v = [20.0, 20.0, 60.0, 20.0, 60.0, 60.0, 20.0, 60.0];
+    let uv = [0.0, 0.0, 1.0, 0.0, 1.0, 1.0, 0.0, 1.0];
+    g.draw_triangles(&v, Some(&[0, 1, 2, 0, 2, 3]), Some(&uv), TriangleCulling::None).unwrap();
+    let f = fills(&g);
+    assert_eq!(f.len(), 2, "one affine map per triangle");
+    for fp in &f {
+        let Fill::Bitmap(b) = &fp.fill else { panic!("a bitmap fill") };
+        assert!(b.uv && !b.repeat && b.smooth);
+        assert_eq!(b.matrix, Matrix::new(40.0, 0.0, 0.0, 40.0, 20.0, 20.0));
+        // A 4×4 bitmap: its pixel (2, 2) is the square's centre.
+        let m = b.pixel_matrix(4, 4).unwrap();
+        assert_eq!(m.transform_point(p(2.0, 2.0)), p(40.0, 40.0));
+        assert_eq!(b.pixel_matrix(0, 4), None);
+    }
+    // A rotated uv triangle: uv (1,0) at (0,0), (1,1) at (10,0), (0,0) at (0,10).
+    let mut r = Graphics::new();
+    r.begin_bitmap_fill(BitmapId(3), None, true, false);
+    let uv = [1.0, 0.0, 1.0, 1.0, 0.0, 0.0];
+    r.draw_triangles(&v[..6], None, None, TriangleCulling::None).unwrap();
+    r.draw_triangles(&[0.0, 0.0, 10.0, 0.0, 0.0, 10.0], None, Some(&uv), TriangleCulling::None)
+        .unwrap();
+    let Fill::Bitmap(b) = &fills(&r)[1].fill else { panic!() };
+    for (uv, xy) in [((1.0, 0.0), (0.0, 0.0)), ((1.0, 1.0), (10.0, 0.0)), ((0.0, 0.0), (0.0, 10.0))]
+    {
+        assert_eq!(b.matrix.transform_point(p(uv.0, uv.1)), p(xy.0, xy.1));
+    }
+    // Collinear uv corners have no map: no fill, but the call succeeds.
+    let mut c = Graphics::new();
+    c.begin_bitmap_fill(BitmapId(3), None, true, false);
+    c.draw_triangles(&v[..6], None, Some(&[0.0, 0.0, 0.5, 0.5, 1.0, 1.0]), TriangleCulling::None)
+        .unwrap();
+    assert!(c.is_empty());
+    // A solid fill ignores uv data.
+    let mut s = Graphics::new();
+    s.begin_fill(0, 1.0);
+    s.draw_triangles(&v[..6], None, Some(&[0.0; 9]), TriangleCulling::None).unwrap();
+    assert_eq!(fills(&s)[0].fill, Fill::solid(0, 1.0));
+}
+
+#[test]
+fn uvt_triangles_are_perspective_correct() {
+    // t = 1/z: the far corner (t = 0.25) is four times as far. Along the edge from the
+    // near corner (uv 0, t 1) to the far one (uv 1, t 0.25), the screen midpoint shows
+    // u = (0.5·0 + 0.5·0.25·1) / (0.5·1 + 0.5·0.25) = 0.2, not the affine 0.5.
+    let mut g = Graphics::new();
+    g.begin_bitmap_fill(BitmapId(1), None, false, false);
+    let v = [0.0, 0.0, 80.0, 0.0, 0.0, 80.0];
+    let uvt = [0.0, 0.0, 1.0, 1.0, 0.0, 0.25, 0.0, 1.0, 1.0];
+    g.draw_triangles(&v, None, Some(&uvt), TriangleCulling::None).unwrap();
+    let f = fills(&g);
+    assert_eq!(f.len(), PERSPECTIVE_SPLITS * PERSPECTIVE_SPLITS);
+    let probe = p(40.0, 0.0);
+    let piece = f
+        .iter()
+        .find(|fp| {
+            fp.contours[0].start == probe || fp.contours[0].segments_from().any(|(q, _)| q == probe)
+        })
+        .expect("a piece has a corner at the edge midpoint");
+    let Fill::Bitmap(b) = &piece.fill else { panic!() };
+    let uv = b.matrix.inverse().unwrap().transform_point(probe);
+    assert!((uv.x - 0.2).abs() < 1e-12 && uv.y.abs() < 1e-12, "{uv:?}");
+    assert!(g.hit_test(p(10.0, 10.0)) && !g.hit_test(p(60.0, 60.0)));
+    // A corner at or behind the eye (t ≤ 0) is not filled.
+    let mut b = Graphics::new();
+    b.begin_bitmap_fill(BitmapId(1), None, false, false);
+    let uvt = [0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0, 1.0];
+    b.draw_triangles(&v, None, Some(&uvt), TriangleCulling::None).unwrap();
+    assert!(b.is_empty());
+}
+
+#[test]
+fn round_rect_complex_has_four_radii() {
+    let mut g = Graphics::new();
+    g.begin_fill(0, 1.0);
+    // Radii, not diameters: top-left 0 is square, bottom-right 40 is clamped to 25.
+    g.draw_round_rect_complex(0.0, 0.0, 100.0, 50.0, 0.0, 10.0, 20.0, 40.0);
+    g.end_fill();
+    assert!(near(g.rect().unwrap(), Rectangle::new(0.0, 0.0, 100.0, 50.0)), "{:?}", g.rect());
+    assert!(g.hit_test(p(0.5, 0.5)), "the square corner is filled to its tip");
+    assert!(!g.hit_test(p(99.0, 1.0)), "the top-right corner is cut (radius 10)");
+    assert!(g.hit_test(p(97.0, 8.0)));
+    // Bottom-right radius 25: the corner's centre is (75, 25); (95, 45) lies outside it.
+    assert!(!g.hit_test(p(95.0, 45.0)));
+    assert!(g.hit_test(p(90.0, 40.0)));
+    // Bottom-left radius 20, centre (20, 30): (3, 47) is outside, (8, 40) inside.
+    assert!(!g.hit_test(p(3.0, 47.0)) && g.hit_test(p(8.0, 40.0)));
+    let c = &fills(&g)[0].contours[0];
+    assert!(c.is_closed());
+    assert_eq!(c.start, p(0.0, 0.0));
+    // Three round corners of two curves each, four sides.
+    assert_eq!(c.segments.iter().filter(|s| matches!(s, PathSegment::Quad { .. })).count(), 6);
+    assert_eq!(g.pen(), p(0.0, 0.0));
+    // Bad input: non-finite size drops the call, bad radii are square corners.
+    let mut h = Graphics::new();
+    h.begin_fill(0, 1.0);
+    h.draw_round_rect_complex(0.0, 0.0, f64::NAN, 5.0, 1.0, 1.0, 1.0, 1.0);
+    assert!(h.is_empty());
+    h.draw_round_rect_complex(0.0, 0.0, 10.0, 10.0, f64::NAN, -3.0, f64::INFINITY, 0.0);
+    assert!(h.hit_test(p(0.1, 0.1)) && h.hit_test(p(9.9, 9.9)) && h.hit_test(p(0.1, 9.9)));
+    // A negative width mirrors the box.
+    let mut m = Graphics::new();
+    m.begin_fill(0, 1.0);
+    m.draw_round_rect_complex(10.0, 0.0, -10.0, 10.0, 2.0, 2.0, 2.0, 2.0);
+    assert!(near(m.rect().unwrap(), Rectangle::new(0.0, 0.0, 10.0, 10.0)), "{:?}", m.rect());
+}
+
+#[test]
+fn copy_from_copies_paths_and_state() {
+    let mut src = Graphics::new();
+    src.line_style(2.0, 0xFF0000, 1.0);
+    src.begin_fill(0x00FF00, 1.0);
+    src.move_to(0.0, 0.0);
+    src.line_to(10.0, 0.0);
+    src.line_to(10.0, 10.0);
+    let mut dst = Graphics::new();
+    dst.begin_fill(0, 1.0);
+    dst.draw_rect(50.0, 50.0, 5.0, 5.0);
+    let before = dst.version();
+    dst.copy_from(&src);
+    assert_ne!(dst.version(), before);
+    assert_ne!(dst.version(), src.version(), "a version of its own");
+    assert_eq!(dst.paths(), src.paths());
+    assert_eq!(dst.pen(), p(10.0, 10.0));
+    assert_eq!(dst.current_fill(), src.current_fill());
+    assert_eq!(dst.current_line_style(), src.current_line_style());
+    // Drawing goes on as in the source: end_fill closes the copied contour.
+    dst.end_fill();
+    src.end_fill();
+    assert_eq!(dst.paths(), src.paths());
+    assert!(!dst.hit_test(p(52.0, 52.0)), "the old drawing is gone");
+}
+
+#[test]
+fn draw_path_codes_stop_at_an_unknown_code() {
+    let mut g = Graphics::new();
+    g.line_style(1.0, 0, 1.0);
+    // move, line, an unknown 9, then a line that must not run.
+    g.draw_path_codes(&[1, 2, 9, 2], &[0.0, 0.0, 10.0, 0.0, 10.0, 10.0], FillRule::EvenOdd);
+    let s = strokes(&g);
+    assert_eq!(s[0].contours[0].segments, vec![PathSegment::Line { to: p(10.0, 0.0) }]);
+    assert_eq!(g.pen(), p(10.0, 0.0));
+    // Known codes work as their typed commands; 0 reads nothing; 4 and 5 skip two numbers.
+    let mut a = Graphics::new();
+    a.line_style(1.0, 0, 1.0);
+    a.draw_path_codes(
+        &[0, 4, 5, 3, 6],
+        &[
+            9.0, 9.0, 1.0, 1.0, 9.0, 9.0, 5.0, 1.0, 6.0, 2.0, 7.0, 1.0, 8.0, 3.0, 9.0, 4.0, 10.0,
+            1.0,
+        ],
+        FillRule::EvenOdd,
+    );
+    let mut b = Graphics::new();
+    b.line_style(1.0, 0, 1.0);
+    b.move_to(1.0, 1.0);
+    b.line_to(5.0, 1.0);
+    b.curve_to(6.0, 2.0, 7.0, 1.0);
+    b.cubic_curve_to(8.0, 3.0, 9.0, 4.0, 10.0, 1.0);
+    assert_eq!(a.paths(), b.paths());
+    // A negative code is unknown too.
+    let mut n = Graphics::new();
+    n.line_style(1.0, 0, 1.0);
+    n.draw_path_codes(&[-1, 2], &[5.0, 5.0], FillRule::EvenOdd);
+    assert!(n.is_empty());
+}
+
+#[test]
+fn line_bitmap_style_paints_lines_with_a_bitmap() {
+    let mut g = Graphics::new();
+    // No line style: ignored.
+    g.line_bitmap_style(BitmapId(2), None, true, false);
+    assert!(g.current_line_style().is_none());
+    g.line_style(6.0, 0xFF0000, 1.0);
+    g.line_bitmap_style(BitmapId(2), Some(Matrix::scaling(3.0, 3.0)), false, true);
+    g.line_bitmap_style(
+        BitmapId(2),
+        Some(Matrix::new(f64::NAN, 0.0, 0.0, 1.0, 0.0, 0.0)),
+        true,
+        true,
+    );
+    g.line_to(20.0, 0.0);
+    let s = strokes(&g);
+    assert_eq!(s[0].style.thickness, 6.0, "the line style stays");
+    assert_eq!(
+        s[0].paint,
+        Fill::Bitmap(BitmapFill {
+            bitmap: BitmapId(2),
+            matrix: Matrix::scaling(3.0, 3.0),
+            repeat: false,
+            smooth: true,
+            uv: false
+        }),
+        "the non-finite matrix is ignored"
+    );
+    assert_eq!(g.bounds(), Some(Rectangle::new(-3.0, -3.0, 26.0, 6.0)));
+    assert!(g.hit_test(p(10.0, 2.5)));
 }
 
 #[test]

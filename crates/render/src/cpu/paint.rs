@@ -84,7 +84,8 @@ impl Source {
             },
             Fill::Bitmap(b) => {
                 let pixmap = bitmap(b)?;
-                Some(Source::Bitmap(pixmap, b.matrix.then(device), b.repeat, b.smooth))
+                let to_local = b.pixel_matrix(pixmap.width(), pixmap.height())?;
+                Some(Source::Bitmap(pixmap, to_local.then(device), b.repeat, b.smooth))
             }
         }
     }

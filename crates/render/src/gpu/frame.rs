@@ -589,7 +589,8 @@ impl FrameBuilder {
             }
             Fill::Bitmap(b) => {
                 let Some(data) = list.bitmaps.get(b.bitmap) else { return };
-                let Some(to_bitmap) = b.matrix.then(device).inverse() else { return };
+                let Some(to_local) = b.pixel_matrix(data.width(), data.height()) else { return };
+                let Some(to_bitmap) = to_local.then(device).inverse() else { return };
                 let m = mesh_to_device.then(&to_bitmap);
                 let params = [
                     f64::from(data.width()),
