@@ -4,7 +4,7 @@
 mod noise;
 mod ops;
 
-pub use noise::PerlinOptions;
+pub use noise::{MAX_OCTAVES, PerlinOptions};
 pub use ops::{PixelRect, ThresholdOp, blend_over};
 
 use crate::geom::Rectangle;
