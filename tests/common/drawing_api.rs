@@ -6,10 +6,8 @@ use kinetica::Stage;
 use kinetica::bitmap::{BitmapData, BitmapId};
 use kinetica::graphics::TriangleCulling;
 
-#[path = "../golden/scenes.rs"]
-#[allow(dead_code)]
-mod scenes;
-pub use scenes::{gfx, sprite};
+// The including test crate has the golden scenes' helpers at its root.
+use super::scenes::{gfx, sprite};
 
 /// Red, green, blue and yellow: the four quadrants of [`quadrants`].
 pub const QUADRANT_COLOURS: [u32; 4] = [0xFF0000, 0x00FF00, 0x0000FF, 0xFFFF00];
@@ -157,8 +155,11 @@ pub fn graphics_data(round_trip: bool) -> Stage {
     st
 }
 
+/// A named scene builder.
+pub type Scene = (&'static str, fn() -> Stage);
+
 /// Every scene here, by name.
-pub const SCENES: &[(&str, fn() -> Stage)] = &[
+pub const SCENES: &[Scene] = &[
     ("triangles_overlap", triangles_overlap),
     ("triangles_uv", triangles_uv),
     ("triangles_perspective", triangles_perspective),
