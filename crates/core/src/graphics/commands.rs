@@ -291,8 +291,9 @@ impl Graphics {
     }
 }
 
-/// Pieces per edge a perspective-mapped triangle is split into: 64 affine pieces keep
-/// the texture within about a pixel of the true projection for the book's 3D scenes.
+/// Pieces per edge a perspective-mapped triangle is split into (so 64 affine pieces per
+/// triangle). Each piece's corners are exact; inside a piece the map is affine, so the
+/// error grows with how much t varies across the triangle.
 pub const PERSPECTIVE_SPLITS: usize = 8;
 
 /// The closed contour a, b, c wound clockwise on screen, so that a non-zero fill of many

@@ -5,6 +5,8 @@
 //! - [`PathItem`], [`FillPath`], [`StrokePath`], [`Contour`], [`PathSegment`]: the model renderers
 //!   read, in paint order.
 //! - [`LineStyle`], [`Fill`], [`Gradient`] and the Flash style enums.
+//! - [`GraphicsData`] and its parts: a drawing as data, for
+//!   [`Graphics::draw_graphics_data`] and [`Graphics::read_graphics_data`].
 //!
 //! ```
 //! use kinetica_core::{Graphics, Point, Rectangle};
@@ -90,7 +92,8 @@ struct ActiveStroke {
 ///   the previous one the same way. A fill never ended is still drawn, as closed.
 /// - [`move_to`](Self::move_to) inside a fill starts a new contour; the fill treats the
 ///   previous one as closed, but no closing stroke is drawn for it.
-/// - Fills are even-odd unless [`draw_path`](Self::draw_path) asks for non-zero.
+/// - Fills are even-odd unless [`draw_path`](Self::draw_path) asks for non-zero;
+///   [`draw_triangles`](Self::draw_triangles) fills each triangle solid.
 /// - A command with a non-finite coordinate is dropped whole: no segment, no pen move.
 ///
 /// Every accepted call bumps [`version`](Self::version), so renderers can cache by it.
