@@ -581,3 +581,59 @@ impl DisplayList {
         }
     }
 }
+
+impl DisplayList {
+    /// The drawing of `id` as data (Flash `DisplayObject.graphics.readGraphicsData(recurse)`,
+    /// see [`Graphics::read_graphics_data`](crate::Graphics::read_graphics_data)); with
+    /// `recurse`, each child's data follows, depth first, bottom child first. Each
+    /// object's data is in its own coordinates: no child transform is applied (not checked
+    /// against Flash Player, which documents only that children are included).
+    pub fn read_graphics_data(
+        &self,
+        id: ObjectId,
+        recurse: bool,
+    ) -> Result<Vec<crate::graphics::GraphicsData>, DisplayError> {
+        let mut out = Vec::new();
+        let mut stack = vec![id];
+        while let Some(next) = stack.pop() {
+            let o = self.get(next)?;
+            out.extend(o.graphics().read_graphics_data());
+            if recurse {
+                stack.extend(o.children().iter().rev());
+            }
+        }
+        Ok(out)
+    }
+}
+
+#[cfg(test)]
+mod read_graphics_data_tests {
+    use super::*;
+
+    #[test]
+    fn recursion_adds_the_children_depth_first() {
+        let mut list = DisplayList::new();
+        let [parent, a, b, a_child] = [(); 4].map(|()| list.create_sprite());
+        list.add_child(parent, a).unwrap();
+        list.add_child(parent, b).unwrap();
+        list.add_child(a, a_child).unwrap();
+        let colours = [(parent, 1), (a, 2), (b, 4), (a_child, 3)];
+        for (id, colour) in colours {
+            let g = list.get_mut(id).unwrap().graphics_mut();
+            g.begin_fill(colour, 1.0);
+            g.draw_rect(0.0, 0.0, 1.0, 1.0);
+        }
+        let fills = |data: Vec<crate::graphics::GraphicsData>| -> Vec<u32> {
+            data.iter()
+                .filter_map(|d| match d {
+                    crate::graphics::GraphicsData::SolidFill(f) => Some(f.color),
+                    _ => None,
+                })
+                .collect()
+        };
+        assert_eq!(fills(list.read_graphics_data(parent, false).unwrap()), [1]);
+        assert_eq!(fills(list.read_graphics_data(parent, true).unwrap()), [1, 2, 3, 4]);
+        list.remove_child(parent, a).unwrap();
+        assert_eq!(fills(list.read_graphics_data(parent, true).unwrap()), [1, 4]);
+    }
+}

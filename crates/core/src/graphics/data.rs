@@ -319,8 +319,10 @@ impl Graphics {
     /// its fill entry, one path (fill rule as its winding, open contours closed by a
     /// line) and [`GraphicsData::EndFill`]; each run of lines is its
     /// [`GraphicsStroke`], one path, and `GraphicsStroke(NaN)` to end it. The current
-    /// fill and line style themselves are not part of the data. `recurse` (children's
-    /// drawings in Flash) belongs to the display list; a drawing alone has no children.
+    /// fill and line style themselves are not part of the data. Flash's `recurse`
+    /// (children's drawings too) is
+    /// [`DisplayList::read_graphics_data`](crate::display::DisplayList::read_graphics_data),
+    /// since a drawing alone has no children.
     pub fn read_graphics_data(&self) -> Vec<GraphicsData> {
         let mut out = Vec::new();
         for item in self.paths() {
