@@ -360,7 +360,7 @@ fn random_commands_render_on_the_gpu_backend() {
         .run(&ops(), |ops| {
             let stage = build(&ops);
             let list = stage.render_list();
-            // A frame may report `TooManyPaths` or a wgpu error as an `Err`; only a panic
+            // A frame may report a wgpu error (an oversized mesh) as an `Err`; only a panic
             // is a failure here.
             let _ = gpu.borrow_mut().render(&list);
             Ok(())

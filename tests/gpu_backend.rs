@@ -467,3 +467,59 @@ fn gpu_errors_keep_their_message_and_cause() {
     assert!(matches!(&e, RenderError::Gpu(g) if matches!(**g, GpuError::NoAdapter(_))));
     assert!(std::error::Error::source(&e).is_none(), "transparent: the GpuError's own source");
 }
+
+/// 20,000 2×2 objects in a 400×200 grid, one per cell, each its own display object:
+/// `kind` 0 solid squares, 1 gradient squares (one ramp, 20,000 drawings), 2 bitmap sprites
+/// of one BitmapData.
+fn grid_of_20k(kind: u32) -> Stage {
+    let mut stage: Stage = Stage::new(400.0, 200.0);
+    stage.set_quality(StageQuality::Low);
+    let root = stage.root();
+    let mut bunny = kinetica::bitmap::BitmapData::new(2, 2, true, 0xFF30_A0F0).unwrap();
+    bunny.set_pixel32(1.0, 0.0, 0x80FF_2000);
+    let key = stage.bitmaps_mut().insert(bunny);
+    for i in 0..20_000_u32 {
+        let id = if kind == 2 {
+            stage.display_mut().create_bitmap(kinetica::display::BitmapRef::new(key, 2, 2))
+        } else {
+            let s = stage.create_shape();
+            let g = stage.get_mut(s).unwrap().graphics_mut();
+            if kind == 0 {
+                g.begin_fill(i.wrapping_mul(2_654_435_761) & 0xFF_FFFF, 1.0);
+            } else {
+                g.begin_gradient_fill(
+                    GradientType::Linear,
+                    &[0xFF0000, 0x0000FF],
+                    &[1.0, 1.0],
+                    &[0.0, 255.0],
+                    &GradientOptions::with_matrix(Matrix::gradient_box(2.0, 2.0, 0.0, 0.0, 0.0)),
+                );
+            }
+            g.draw_rect(0.0, 0.0, 2.0, 2.0);
+            g.end_fill();
+            s
+        };
+        stage.add_child(root, id).unwrap();
+        let o = stage.get_mut(id).unwrap();
+        o.set_position(f64::from(i % 200) * 2.0, f64::from(i / 200) * 2.0);
+    }
+    stage
+}
+
+#[test]
+fn frames_past_the_old_path_cap_draw_every_object() {
+    let Some(mut r) = gpu() else { return };
+    for kind in [0, 1, 2] {
+        let stage = grid_of_20k(kind);
+        let list = stage.render_list();
+        let expected = CpuRenderer::new().render(&list).unwrap();
+        let actual = r.render(&list).unwrap();
+        let c = compare(&expected, &actual, Tolerance::new(2, 0));
+        assert!(c.passed, "kind {kind}: {c:?}");
+        // The last object drawn is there: the bottom-right cell is not the background.
+        assert_ne!(actual.get_pixel(399, 199).0, [255, 255, 255, 255], "kind {kind}");
+        let stats = r.last_frame_stats();
+        assert_eq!(stats.records, 20_000, "kind {kind}");
+        assert_eq!(stats.draw_calls, 1, "kind {kind}: one paint, one draw: {stats:?}");
+    }
+}

@@ -7,13 +7,14 @@
 //! A variant whose single frame takes longer than `BUNNYMARK_MAX_FRAME_MS` (default 1500)
 //! is not sampled at that count, so the suite stays bounded: its one timed frame is printed
 //! and, when `BUNNYMARK_SINGLE_FRAMES` names a file, appended there as `id<TAB>nanoseconds`
-//! for `bench-report`.
+//! for `bench-report`. Each GPU variant's draw calls and uploads per frame are printed and,
+//! when `BENCH_GPU_STATS` names a file, appended there for `bench-report` too.
 // criterion's macros generate undocumented public items.
 #![allow(missing_docs)]
 
 use criterion::{BenchmarkId, Criterion, SamplingMode, criterion_group, criterion_main};
 use kinetica_bench::bunnymark::{DirectBunnies, KineticaBunnies, Mode, kinetica_frame};
-use kinetica_render::Renderer;
+use kinetica_render::{FrameStats, Renderer};
 use std::time::{Duration, Instant};
 
 fn counts() -> Vec<usize> {
@@ -78,6 +79,23 @@ fn note(id: &str, skip: &Skip) {
     }
 }
 
+/// Prints a GPU frame's draw calls and uploads and, when `BENCH_GPU_STATS` names a file,
+/// appends them there as `id<TAB>draw_calls<TAB>uploads<TAB>upload_bytes<TAB>records`.
+fn note_stats(id: &str, stats: &FrameStats) {
+    eprintln!(
+        "{id}: {} draw calls, {} uploads ({} bytes), {} records",
+        stats.draw_calls, stats.uploads, stats.upload_bytes, stats.records
+    );
+    if let Ok(path) = std::env::var("BENCH_GPU_STATS") {
+        use std::io::Write;
+        let file = std::fs::OpenOptions::new().create(true).append(true).open(&path);
+        if let Ok(mut f) = file {
+            let FrameStats { draw_calls, uploads, upload_bytes, records } = *stats;
+            let _ = writeln!(f, "{id}\t{draw_calls}\t{uploads}\t{upload_bytes}\t{records}");
+        }
+    }
+}
+
 fn bunnymark(c: &mut Criterion) {
     let mut backends = vec![Renderer::cpu()];
     match Renderer::gpu() {
@@ -109,6 +127,9 @@ fn bunnymark(c: &mut Criterion) {
                 if let Some(skip) = check(|| kinetica_frame(&mut bunnies, backend)) {
                     note(&format!("bunnymark_{}/{id}/{n}", mode.name()), &skip);
                     continue;
+                }
+                if let Some(stats) = backend.last_frame_stats() {
+                    note_stats(&format!("bunnymark_{}/{id}/{n}", mode.name()), &stats);
                 }
                 group.bench_function(BenchmarkId::new(&id, n), |b| {
                     b.iter(|| kinetica_frame(&mut bunnies, backend).expect("frame renders"))

@@ -385,4 +385,25 @@ mod tests {
             assert!(kinetica_frame(&mut k, &mut cpu).is_ok());
         }
     }
+
+    #[test]
+    fn ten_thousand_sprites_go_out_in_at_most_two_draws_on_the_gpu() {
+        let Some(gpu) = kinetica_test_support::gpu_or_skip("Bunnymark batching") else {
+            return;
+        };
+        let mut r: Renderer = gpu.into();
+        for mode in Mode::ALL {
+            let mut b = KineticaBunnies::new(mode, 10_000);
+            kinetica_frame(&mut b, &mut r).unwrap();
+            kinetica_frame(&mut b, &mut r).unwrap();
+            let stats = r.last_frame_stats().expect("the GPU backend counts");
+            assert_eq!(stats.records, 10_000, "{}", mode.name());
+            assert!(stats.draw_calls <= 2, "{}: {stats:?}", mode.name());
+            // A moving frame writes only the records (40 rows of 256, in runs) and the
+            // globals: meshes, batches, ramps and the bitmap stay where they are.
+            let rows = 10_000_usize.div_ceil(256) * 256 * 24 * 4;
+            assert!(stats.upload_bytes <= rows + 16, "{}: {stats:?}", mode.name());
+            assert!(stats.uploads <= 4, "{}: {stats:?}", mode.name());
+        }
+    }
 }

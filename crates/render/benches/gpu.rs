@@ -7,11 +7,18 @@
 //! (c) one large path (a closed wavy ring of 10,000 cubic curves), filled and stroked: the
 //!     CPU side of a frame with the cache off, which tessellates it every time, against
 //!     building the same lyon path and calling lyon's tessellators directly.
+//! (d) 100,000 moving bitmap sprites (one BitmapData) and 100,000 moving solid circles: the
+//!     CPU side of a frame (move + render list + [`GpuRenderer::prepare`]) against the floor
+//!     of moving and building the render list alone. The frame's draw calls and uploads are
+//!     printed and, when `BENCH_GPU_STATS` names a file, appended there as
+//!     `id<TAB>draw_calls<TAB>uploads<TAB>upload_bytes<TAB>records` for `bench-report`.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use kinetica_core::graphics::{GradientOptions, GradientType};
+use kinetica_core::bitmap::BitmapData;
+use kinetica_core::display::BitmapRef;
 use kinetica_core::{Matrix, ObjectId, Stage};
-use kinetica_render::{CpuRenderer, GpuRenderer};
+use kinetica_render::{CpuRenderer, FrameStats, GpuRenderer};
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -71,6 +78,7 @@ fn cache_vs_retessellation(c: &mut Criterion) {
         gpu.draw_calls_last_frame()
     );
     assert_eq!(gpu.tessellations_last_frame(), 0, "moving circles must not re-tessellate");
+    note_stats("gpu_10k_moving_circles_cpu_frame/cached", &gpu.last_frame_stats());
     group.bench_function("cached", |b| {
         b.iter(|| {
             frame += 1;
@@ -257,12 +265,79 @@ fn large_path(c: &mut Criterion) {
     group.finish();
 }
 
+/// Prints a frame's counts and appends them to `BENCH_GPU_STATS` when it names a file.
+fn note_stats(id: &str, stats: &FrameStats) {
+    eprintln!(
+        "{id}: {} draw calls, {} uploads ({} bytes), {} records",
+        stats.draw_calls, stats.uploads, stats.upload_bytes, stats.records
+    );
+    if let Ok(path) = std::env::var("BENCH_GPU_STATS") {
+        use std::io::Write;
+        let file = std::fs::OpenOptions::new().create(true).append(true).open(&path);
+        if let Ok(mut f) = file {
+            let FrameStats { draw_calls, uploads, upload_bytes, records } = *stats;
+            let _ = writeln!(f, "{id}\t{draw_calls}\t{uploads}\t{upload_bytes}\t{records}");
+        }
+    }
+}
+
+/// `n` 26×37 bitmap sprites of one BitmapData at random places on 800×600.
+fn sprites(n: usize) -> (Stage, Vec<ObjectId>) {
+    let mut stage: Stage = Stage::new(800.0, 600.0);
+    let root = stage.root();
+    let bunny = BitmapData::new(26, 37, true, 0xFFE0_A040).expect("26×37 is a valid size");
+    let key = stage.bitmaps_mut().insert(bunny);
+    let mut rng = Lcg(5);
+    let mut ids = Vec::with_capacity(n);
+    for _ in 0..n {
+        let s = stage.display_mut().create_bitmap(BitmapRef::new(key, 26, 37));
+        stage.add_child(root, s).expect("root is a container");
+        stage.get_mut(s).expect("just made").set_position(rng.next() * 800.0, rng.next() * 600.0);
+        ids.push(s);
+    }
+    (stage, ids)
+}
+
+fn cpu_side_100k(c: &mut Criterion) {
+    let Ok(mut gpu) = GpuRenderer::new_headless() else { return };
+    let scenes: [(&str, fn(usize) -> (Stage, Vec<ObjectId>)); 2] = [
+        ("gpu_100k_moving_bitmaps_cpu_frame", sprites),
+        ("gpu_100k_moving_circles_cpu_frame", circles),
+    ];
+    for (name, make) in scenes {
+        let (mut stage, ids) = make(100_000);
+        let mut group = c.benchmark_group(name);
+        let mut frame = 0;
+        // Two frames fill the caches: meshes, batch buffers, the bitmap texture.
+        gpu.prepare(&stage.render_list(), &Matrix::IDENTITY);
+        move_all(&mut stage, &ids, 0);
+        gpu.prepare(&stage.render_list(), &Matrix::IDENTITY);
+        note_stats(&format!("{name}/prepare"), &gpu.last_frame_stats());
+        assert_eq!(gpu.tessellations_last_frame(), 0, "moving must not re-tessellate");
+        group.bench_function("prepare", |b| {
+            b.iter(|| {
+                frame += 1;
+                move_all(&mut stage, &ids, frame);
+                black_box(gpu.prepare(&stage.render_list(), &Matrix::IDENTITY))
+            })
+        });
+        group.bench_function("render_list_only (floor)", |b| {
+            b.iter(|| {
+                frame += 1;
+                move_all(&mut stage, &ids, frame);
+                black_box(stage.render_list().items.len())
+            })
+        });
+        group.finish();
+    }
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default()
         .sample_size(10)
         .warm_up_time(Duration::from_millis(500))
         .measurement_time(Duration::from_secs(3));
-    targets = cache_vs_retessellation, gpu_vs_cpu_frame, large_path
+    targets = cache_vs_retessellation, gpu_vs_cpu_frame, large_path, cpu_side_100k
 }
 criterion_main!(benches);

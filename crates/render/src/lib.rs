@@ -22,6 +22,7 @@ pub mod gpu;
 pub mod limits;
 mod raster;
 mod renderer;
+mod stats;
 mod stroke;
 
 pub use cpu::CpuRenderer;
@@ -32,5 +33,6 @@ pub use error::{MAX_DIMENSION, RenderError};
 pub use gpu::{GpuError, GpuRenderer};
 pub use kinetica_core as core;
 pub use renderer::{Backend, Renderer, UnknownBackend};
+pub use stats::FrameStats;
 /// The tiny-skia the CPU backend draws with, for [`Renderer::render_into`]'s pixmap.
 pub use tiny_skia;

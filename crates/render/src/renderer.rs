@@ -289,6 +289,16 @@ impl Renderer {
         }
     }
 
+    /// Draw calls and uploads of the last frame on the GPU backend
+    /// ([`GpuRenderer::last_frame_stats`]); `None` on the CPU backend, which issues neither.
+    pub fn last_frame_stats(&self) -> Option<crate::FrameStats> {
+        match &self.inner {
+            Inner::Cpu(_) => None,
+            #[cfg(feature = "gpu")]
+            Inner::Gpu(g) => Some(g.last_frame_stats()),
+        }
+    }
+
     /// The CPU backend, when that is what draws.
     pub fn as_cpu_mut(&mut self) -> Option<&mut CpuRenderer> {
         match &mut self.inner {
@@ -358,6 +368,7 @@ mod tests {
         assert_eq!(r.fallback_reason(), None);
         assert_eq!(r.sample_count(StageQuality::Best), 1);
         assert!(r.as_cpu_mut().is_some());
+        assert_eq!(r.last_frame_stats(), None, "the CPU backend counts no GPU commands");
         let mut cpu = CpuRenderer::new();
         assert_eq!(r.render(&list).unwrap(), cpu.render(&list).unwrap());
         assert_eq!(r.render_scaled(&list, 2.0).unwrap(), cpu.render_scaled(&list, 2.0).unwrap());

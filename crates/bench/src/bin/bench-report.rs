@@ -618,6 +618,8 @@ fn run() -> Result<(), String> {
          machine's noise.\n",
     );
 
+    gpu_frame_section(&mut ctx, &mut md, &args.criterion.join("gpu_frame_stats.tsv"));
+
     // 4. Interaction.
     let _ = writeln!(
         md,
@@ -710,9 +712,8 @@ fn run() -> Result<(), String> {
     if !ctx.errors.is_empty() {
         let _ = writeln!(
             md,
-            "- **Frames the GPU backend refused**: {}. The backend keeps one record per path in \
-             a float texture whose size the device limits; past that count it returns an error \
-             instead of drawing part of the frame.",
+            "- **Frames the GPU backend refused**: {}: the backend returned these errors \
+             instead of a frame.",
             ctx.errors.iter().map(|(id, e)| format!("`{id}` ({e})")).collect::<Vec<_>>().join(", ")
         );
     }
@@ -766,6 +767,101 @@ fn run() -> Result<(), String> {
     Ok(())
 }
 
+/// One frame's GPU commands as the benches wrote them to `gpu_frame_stats.tsv`.
+struct FrameCounts {
+    draw_calls: usize,
+    uploads: usize,
+    upload_bytes: usize,
+    records: usize,
+}
+
+/// The benches' `id<TAB>draw_calls<TAB>uploads<TAB>upload_bytes<TAB>records` lines, in file
+/// order (a later line for the same id wins); none when the file is absent.
+fn read_frame_counts(path: &Path) -> Vec<(String, FrameCounts)> {
+    let text = std::fs::read_to_string(path).unwrap_or_default();
+    let mut out: Vec<(String, FrameCounts)> = Vec::new();
+    for line in text.lines() {
+        let f: Vec<&str> = line.split('\t').collect();
+        let n = |i: usize| f.get(i).and_then(|v| v.trim().parse::<usize>().ok());
+        let (Some(draw_calls), Some(uploads), Some(upload_bytes), Some(records)) =
+            (n(1), n(2), n(3), n(4))
+        else {
+            continue;
+        };
+        let counts = FrameCounts { draw_calls, uploads, upload_bytes, records };
+        out.retain(|(id, _)| id != f[0]);
+        out.push((f[0].to_string(), counts));
+    }
+    out
+}
+
+/// Section 3b: the GPU backend's CPU side per frame at 100,000 objects against the floor of
+/// building the render list, and every GPU frame's draw calls and uploads.
+fn gpu_frame_section(ctx: &mut Ctx, md: &mut String, counts: &Path) {
+    let _ = writeln!(
+        md,
+        "\n### 3b. GPU backend: CPU side and commands per frame\n\nThe CPU side of a frame is \
+         what a real GPU waits for: move every object, build the render list, then \
+         `GpuRenderer::prepare` (records, batches and their uploads, meshes from the \
+         tessellation cache), without the adapter's rasterisation. The floor is moving and \
+         building the render list alone. Bench: `cargo bench -p kinetica-render --features gpu \
+         --bench gpu -- 100k`.\n\n| what | Kinetica | baseline (same run) | Kinetica vs baseline |\n|---|---|---|---|"
+    );
+    let scenes = [
+        ("gpu_100k_moving_bitmaps_cpu_frame", "100,000 moving bitmap sprites (one BitmapData)"),
+        ("gpu_100k_moving_circles_cpu_frame", "100,000 moving solid circles, tessellation cache on"),
+    ];
+    let mut per_object = Vec::new();
+    for (id, what) in scenes {
+        let (k, floor) = (format!("{id}/prepare"), format!("{id}/render_list_only (floor)"));
+        ctx.row(
+            md,
+            &format!("CPU side of a frame, {what}"),
+            &k,
+            &floor,
+            "move + render list (floor)",
+            "on top of the render list, every object gets its 96-byte record (device matrix, \
+             colour transform, paint), its cached mesh, and a comparison with the record the \
+             GPU already holds before the changed rows are written; the floor stops at the list.",
+        );
+        if let (Some(&k), Some(&f)) = (ctx.medians.get(&k), ctx.medians.get(&floor)) {
+            per_object.push(format!(
+                "{what}: {:.0} ns an object in all, {:.0} ns of it past the floor",
+                k / 100_000.0,
+                (k - f) / 100_000.0
+            ));
+        }
+    }
+    if !per_object.is_empty() {
+        let _ = writeln!(
+            md,
+            "\nPer object (target: at most 100 ns, 10 ms for 100,000): {}.",
+            per_object.join("; ")
+        );
+    }
+    let frames = read_frame_counts(counts);
+    if frames.is_empty() {
+        return;
+    }
+    let _ = writeln!(
+        md,
+        "\nDraw calls and uploads of one GPU frame after the first (which fills the caches), as \
+         the benches counted them with `GpuRenderer::last_frame_stats`: consecutive objects of one \
+         paint share a draw, and a moving frame writes only the records that changed.\n\n\
+         | frame | records | draw calls | uploads | upload bytes |\n|---|---|---|---|---|"
+    );
+    for (id, c) in &frames {
+        let _ = writeln!(
+            md,
+            "| `{id}` | {} | {} | {} | {} |",
+            fmt_count(c.records),
+            fmt_count(c.draw_calls),
+            fmt_count(c.uploads),
+            fmt_count(c.upload_bytes)
+        );
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -812,5 +908,19 @@ mod tests {
         assert!(text.contains("two\n") && !text.contains("one\n"));
         assert_eq!(text.matches(BEGIN).count(), 1);
         std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn frame_counts_parse_and_the_last_line_for_an_id_wins() {
+        let path = std::env::temp_dir().join(format!("frame_counts_{}.tsv", std::process::id()));
+        std::fs::write(&path, "a/1\t2\t3\t40\t5\nbad line\nb\t1\t1\t1\t1\na/1\t7\t3\t40\t5\n")
+            .unwrap();
+        let counts = read_frame_counts(&path);
+        std::fs::remove_file(&path).ok();
+        let ids: Vec<&str> = counts.iter().map(|(id, _)| id.as_str()).collect();
+        assert_eq!(ids, ["b", "a/1"]);
+        let a = &counts[1].1;
+        assert_eq!((a.draw_calls, a.uploads, a.upload_bytes, a.records), (7, 3, 40, 5));
+        assert!(read_frame_counts(Path::new("/nonexistent/gpu_frame_stats.tsv")).is_empty());
     }
 }

@@ -19,14 +19,6 @@ pub enum GpuError {
     DeviceLost,
     /// wgpu reported a validation or out-of-memory error during the frame.
     Wgpu(String),
-    /// The frame has more paths than the device's record texture holds (256 per texel row;
-    /// over 500,000 on every adapter); the frame shows only the background.
-    TooManyPaths {
-        /// Paths in the frame.
-        paths: usize,
-        /// Most this device draws in one frame.
-        max: usize,
-    },
     /// Reading the frame back failed.
     Readback(String),
     /// The size or scale was invalid, as for the CPU backend.
@@ -44,9 +36,6 @@ impl fmt::Display for GpuError {
             GpuError::RequestDevice(why) => write!(f, "the GPU adapter refused a device: {why}"),
             GpuError::DeviceLost => write!(f, "the GPU device was lost"),
             GpuError::Wgpu(why) => write!(f, "wgpu error: {why}"),
-            GpuError::TooManyPaths { paths, max } => {
-                write!(f, "{paths} paths in one frame; this device draws at most {max}")
-            }
             GpuError::Readback(why) => write!(f, "reading the frame back failed: {why}"),
             GpuError::Render(e) => e.fmt(f),
         }

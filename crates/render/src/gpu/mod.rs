@@ -3,11 +3,14 @@
 //! Paths are tessellated by lyon and cached per Graphics (while the scale stays within
 //! [`SCALE_BAND`] of the one they were made for), so a frame where only transforms and
 //! colour transforms change tessellates nothing. Each path becomes a mesh plus
-//! a small record (matrix, colour transform, paint) in a float texture; the WGSL programs in
+//! a small record (matrix, colour transform, paint) in a float texture, in as many pages of
+//! the device's tallest texture as the frame needs, so no frame is too large; the WGSL programs in
 //! `crates/render/shaders/` apply the matrix, colour transform and paint per pixel, with the
 //! CPU backend's arithmetic (gradients sampled at pixel centres through Flash's 256-entry
 //! ramp, premultiplied blending on encoded values). Consecutive solid paths share one draw,
-//! and so do consecutive gradient paths (their ramps are rows of one atlas texture).
+//! so do consecutive gradient paths (their ramps are rows of one atlas texture, one row per
+//! distinct ramp), and so do consecutive bitmaps of one BitmapData; paint order is kept.
+//! [`GpuRenderer::last_frame_stats`] counts the draws and uploads.
 //! Anti-aliasing is MSAA, chosen by the list's [`StageQuality`].
 //!
 //! Without any adapter [`GpuRenderer::new_headless`] returns [`GpuError::NoAdapter`];
@@ -37,9 +40,10 @@ use kinetica_core::render_list::RenderList;
 use kinetica_core::stage::StageQuality;
 use pipelines::{PaintKind, Pipelines};
 use ramps::RampAtlas;
+use crate::FrameStats;
 use resources::{
-    Attachment, GroupBuffers, PaintTexture, RECORDS_PER_ROW, Records, attachment, bind_texture,
-    build_group, paint_texture, read_texture, read_texture_rows,
+    Attachment, GroupBuffers, PaintTexture, Records, attachment, bind_texture, build_group,
+    paint_texture, read_texture, read_texture_rows,
 };
 use std::collections::HashMap;
 use std::hash::{Hash, Hasher};
@@ -48,18 +52,22 @@ use std::hash::{Hash, Hasher};
 /// it does on the CPU.
 pub const HEADLESS_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
-/// One batch of the frame: a run of elements sharing a pipeline and paint texture.
+/// One batch of the frame: a run of elements sharing a pipeline, paint texture and record
+/// page.
 struct Draw {
     kind: PaintKind,
     group: u64,
     paint: Option<PaintKey>,
+    /// The record page the run's records are on.
+    page: usize,
+    /// The run's first record, counted within its page.
     first_record: u32,
 }
 
 #[derive(Clone, Copy, PartialEq, Eq, Hash)]
 enum PaintKey {
-    /// The gradient ramp atlas.
-    Ramps,
+    /// A page of the gradient ramp atlas.
+    Ramps(u32),
     Bitmap(BitmapId),
     /// A texture the frame builder made (text, filtered layers).
     Layer(u64),
@@ -77,19 +85,20 @@ pub struct GpuRenderer {
     /// backend's code, which draws the same pixels.
     blur: Option<blur::BlurPipelines>,
     globals: wgpu::Buffer,
-    records: Option<Records>,
+    records: Records,
+    /// The most rows one record page has: the device's tallest texture (smaller in tests,
+    /// to exercise pages).
+    record_page_rows: u32,
     frames: FrameBuilder,
     frame: u64,
     groups: HashMap<u64, GroupBuffers>,
     textures: HashMap<PaintKey, PaintTexture>,
-    ramps: Option<RampAtlas>,
+    ramps: RampAtlas,
     msaa: Option<Attachment>,
     resolve: Option<Attachment>,
-    draws_last_frame: usize,
+    stats: FrameStats,
     texels_last_frame: usize,
     blur_passes_last_frame: usize,
-    /// Paths dropped from the last frame because the record texture could not hold them.
-    overflow: Option<(usize, usize)>,
 }
 
 impl std::fmt::Debug for GpuRenderer {
@@ -143,6 +152,7 @@ impl GpuRenderer {
         // these pipelines with a validation error, and filters then run on the CPU.
         let (blur, refused) = gpu.scoped(|| blur::BlurPipelines::new(&gpu.device));
         let blur = refused.is_none().then_some(blur);
+        let tallest = gpu.device.limits().max_texture_dimension_2d;
         GpuRenderer {
             gpu,
             owns_device,
@@ -150,18 +160,18 @@ impl GpuRenderer {
             pipelines,
             blur,
             globals,
-            records: None,
+            records: Records { pages: Vec::new() },
+            record_page_rows: tallest,
             frames: FrameBuilder::default(),
             frame: 0,
             groups: HashMap::new(),
             textures: HashMap::new(),
-            ramps: None,
+            ramps: RampAtlas::new(tallest),
             msaa: None,
             resolve: None,
-            draws_last_frame: 0,
+            stats: FrameStats::default(),
             texels_last_frame: 0,
             blur_passes_last_frame: 0,
-            overflow: None,
         }
     }
 
@@ -219,9 +229,16 @@ impl GpuRenderer {
     }
 
     /// How many draw calls the last frame issued (consecutive solid paths share one, and so
-    /// do consecutive gradient paths).
+    /// do consecutive gradient paths and consecutive bitmaps of one BitmapData); the same as
+    /// [`last_frame_stats`](Self::last_frame_stats)`().draw_calls`.
     pub fn draw_calls_last_frame(&self) -> usize {
-        self.draws_last_frame
+        self.stats.draw_calls
+    }
+
+    /// Draw calls, uploads and records of the last frame drawn or
+    /// [prepared](Self::prepare); see [`FrameStats`].
+    pub fn last_frame_stats(&self) -> FrameStats {
+        self.stats
     }
 
     /// Turns the tessellation cache off (every frame tessellates everything) or back on; for
@@ -322,11 +339,12 @@ impl GpuRenderer {
     /// and batches, and their uploads. [`render_to_view`](Self::render_to_view) does this
     /// and then encodes and submits the draws; benchmarks time it alone.
     ///
-    /// Returns the number of draw calls the frame would issue.
+    /// Returns the number of draw calls the frame would issue (also in
+    /// [`last_frame_stats`](Self::last_frame_stats), with the uploads it made).
     pub fn prepare(&mut self, list: &RenderList<'_>, view: &Matrix) -> usize {
         let target = ((list.width * view.a).ceil() as u32, (list.height * view.d).ceil() as u32);
         let draws = self.prepare_draws(list, view, target).len();
-        self.draws_last_frame = draws;
+        self.stats.draw_calls = draws;
         draws
     }
 
@@ -368,43 +386,56 @@ impl GpuRenderer {
         });
         let mut made: HashMap<u64, frame::LayerTexels> =
             made.into_iter().map(|l| (l.key, l)).collect();
-        let max = RECORDS_PER_ROW * self.gpu.device.limits().max_texture_dimension_2d as usize;
-        self.overflow = None;
-        if elements.len() > max {
-            self.overflow = Some((elements.len(), max));
-            elements.clear();
-        }
-        if let Err(max) =
-            RampAtlas::assign(&mut self.ramps, &self.gpu, &self.pipelines, &mut elements)
-        {
-            self.overflow = Some((elements.len(), max));
-            elements.clear();
-        }
-        Records::upload(&mut self.records, &self.gpu, &self.pipelines, &self.globals, &elements);
+        let mut stats = FrameStats { records: elements.len(), ..FrameStats::default() };
+        let ramp_pages = self.ramps.assign(&self.gpu, &self.pipelines, &mut elements, &mut stats);
+        let page_rows = self.record_page_rows;
+        self.records.upload(
+            &self.gpu,
+            &self.pipelines,
+            &self.globals,
+            &elements,
+            page_rows,
+            &mut stats,
+        );
+        let per_page = Records::page_capacity(page_rows);
+        let ramp_page = |i: usize| ramp_pages.get(i).copied().unwrap_or(0);
+        // A run's vertices must fit one buffer.
+        let max_vertices = self.gpu.device.limits().max_buffer_size as usize
+            / std::mem::size_of::<pipelines::Vertex>();
         let mut draws = Vec::new();
         let mut start = 0;
         while start < elements.len() {
-            let kind = elements[start].paint.kind();
+            let first = &elements[start];
+            let kind = first.paint.kind();
+            let page_end = (start / per_page + 1) * per_page;
+            let mut vertices = first.mesh.vertices.len();
             let mut end = start + 1;
-            if kind != PaintKind::Bitmap {
-                while end < elements.len() && elements[end].paint.kind() == kind {
-                    end += 1;
-                }
+            while end < elements.len().min(page_end)
+                && same_paint(&first.paint, &elements[end].paint)
+                && (kind != PaintKind::Gradient || ramp_page(end) == ramp_page(start))
+                && vertices + elements[end].mesh.vertices.len() <= max_vertices
+            {
+                vertices += elements[end].mesh.vertices.len();
+                end += 1;
             }
             let run = &elements[start..end];
-            let signature: Vec<u64> = run.iter().map(|e| e.mesh.id).collect();
             let mut hasher = std::collections::hash_map::DefaultHasher::new();
-            signature.hash(&mut hasher);
+            for e in run {
+                e.mesh.id.hash(&mut hasher);
+            }
             let group = hasher.finish();
+            let same_meshes = |g: &GroupBuffers| {
+                g.signature.len() == run.len()
+                    && g.signature.iter().zip(run).all(|(&id, e)| id == e.mesh.id)
+            };
             let entry = self.groups.entry(group);
             let buffers = match entry {
-                std::collections::hash_map::Entry::Occupied(o)
-                    if o.get().signature == signature =>
-                {
+                std::collections::hash_map::Entry::Occupied(o) if same_meshes(o.get()) => {
                     o.into_mut()
                 }
                 e => {
-                    let built = build_group(&self.gpu.device, run, signature);
+                    let signature = run.iter().map(|e| e.mesh.id).collect();
+                    let built = build_group(&self.gpu.device, run, signature, &mut stats);
                     match e {
                         std::collections::hash_map::Entry::Occupied(mut o) => {
                             o.insert(built);
@@ -417,14 +448,14 @@ impl GpuRenderer {
             buffers.frame = frame;
             let paint = match run[0].paint {
                 PaintSource::Solid => None,
-                PaintSource::Gradient { .. } => Some(PaintKey::Ramps),
+                PaintSource::Gradient { .. } => Some(PaintKey::Ramps(ramp_page(start))),
                 PaintSource::Bitmap(key) => {
                     let k = PaintKey::Bitmap(key);
                     let Some(data) = list.bitmaps.get(key) else {
                         start = end;
                         continue;
                     };
-                    self.texels_last_frame += self.upload_bitmap(k, data);
+                    self.texels_last_frame += self.upload_bitmap(k, data, &mut stats);
                     if let Some(t) = self.textures.get_mut(&k) {
                         t.frame = frame;
                     }
@@ -452,6 +483,7 @@ impl GpuRenderer {
                             ),
                         };
                         self.texels_last_frame += (l.width * l.height) as usize;
+                        stats.upload(l.rgba.len());
                         self.textures.insert(k, t);
                     }
                     let Some(t) = self.textures.get_mut(&k) else {
@@ -462,9 +494,11 @@ impl GpuRenderer {
                     Some(k)
                 }
             };
-            draws.push(Draw { kind, group, paint, first_record: start as u32 });
+            let (page, first_record) = (start / per_page, (start % per_page) as u32);
+            draws.push(Draw { kind, group, paint, page, first_record });
             start = end;
         }
+        self.stats = stats;
         self.groups.retain(|_, g| g.frame == frame);
         self.textures.retain(|_, t| t.frame == frame);
         draws
@@ -475,7 +509,12 @@ impl GpuRenderer {
     /// written.
     ///
     /// [`BitmapData::changed_since`]: kinetica_core::bitmap::BitmapData::changed_since
-    fn upload_bitmap(&mut self, k: PaintKey, data: &kinetica_core::bitmap::BitmapData) -> usize {
+    fn upload_bitmap(
+        &mut self,
+        k: PaintKey,
+        data: &kinetica_core::bitmap::BitmapData,
+        stats: &mut FrameStats,
+    ) -> usize {
         use kinetica_core::bitmap::Changes;
         let (w, h) = (data.width(), data.height());
         let texels = |x: u32, y: u32, rw: u32, rh: u32| -> Vec<u8> {
@@ -514,12 +553,14 @@ impl GpuRenderer {
                 wgpu::Extent3d { width: rw, height: rh, depth_or_array_layers: 1 },
             );
             t.version = data.version();
+            stats.upload((rw * rh * 4) as usize);
             return (rw * rh) as usize;
         }
         let mut t =
             paint_texture(&self.gpu, &self.pipelines, w, h, &texels(0, 0, w, h), data.version());
         t.source = data.instance_id();
         self.textures.insert(k, t);
+        stats.upload((w * h * 4) as usize);
         (w * h) as usize
     }
 
@@ -534,9 +575,6 @@ impl GpuRenderer {
         let oom = self.gpu.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
         let validation = self.gpu.device.push_error_scope(wgpu::ErrorFilter::Validation);
         self.encode(list, target, size, format, view);
-        if let Some((paths, max)) = self.overflow {
-            return Err(GpuError::TooManyPaths { paths, max });
-        }
         let caught = pollster::block_on(validation.pop()).or(pollster::block_on(oom.pop()));
         // A lost device fails validation too; report the loss, which is what to act on.
         if self.gpu.is_lost() {
@@ -561,6 +599,7 @@ impl GpuRenderer {
         let srgb = u32::from(format.is_srgb());
         let globals: [u32; 4] = [(w as f32).to_bits(), (h as f32).to_bits(), srgb, 0];
         self.gpu.queue.write_buffer(&self.globals, 0, bytemuck::cast_slice(&globals));
+        self.stats.upload(std::mem::size_of_val(&globals));
         for kind in [PaintKind::Solid, PaintKind::Gradient, PaintKind::Bitmap] {
             self.pipelines.get(&self.gpu.device, format, samples, kind);
         }
@@ -605,14 +644,15 @@ impl GpuRenderer {
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
-            if let Some(records) = &self.records {
-                pass.set_bind_group(0, &records.bind_group, &[]);
-            }
             let mut current = None;
+            let mut bound_page = None;
+            let mut issued = 0;
             for d in &draws {
-                let (Some(group), Some(pipeline)) =
-                    (self.groups.get(&d.group), self.pipelines.built(format, samples, d.kind))
-                else {
+                let (Some(group), Some(pipeline), Some(records)) = (
+                    self.groups.get(&d.group),
+                    self.pipelines.built(format, samples, d.kind),
+                    self.records.pages.get(d.page),
+                ) else {
                     continue;
                 };
                 if current != Some(d.kind) {
@@ -621,21 +661,26 @@ impl GpuRenderer {
                 }
                 match d.paint {
                     None => {}
-                    Some(PaintKey::Ramps) => {
-                        let Some(atlas) = &self.ramps else { continue };
-                        pass.set_bind_group(1, &atlas.bind_group, &[]);
+                    Some(PaintKey::Ramps(page)) => {
+                        let Some(ramps) = self.ramps.bind_group(page) else { continue };
+                        pass.set_bind_group(1, ramps, &[]);
                     }
                     Some(k) => {
                         let Some(t) = self.textures.get(&k) else { continue };
                         pass.set_bind_group(1, &t.bind_group, &[]);
                     }
                 }
+                if bound_page != Some(d.page) {
+                    pass.set_bind_group(0, &records.bind_group, &[]);
+                    bound_page = Some(d.page);
+                }
                 pass.set_vertex_buffer(0, group.vertices.slice(..));
                 pass.set_index_buffer(group.indices.slice(..), wgpu::IndexFormat::Uint32);
                 pass.draw_indexed(0..group.index_count, 0, d.first_record..d.first_record + 1);
+                issued += 1;
             }
+            self.stats.draw_calls = issued;
         }
-        self.draws_last_frame = draws.len();
         self.gpu.queue.submit([encoder.finish()]);
     }
 
@@ -667,5 +712,118 @@ impl GpuRenderer {
             return Err(GpuError::Wgpu(e));
         }
         self.check_errors()
+    }
+}
+
+/// Whether two elements may share a draw: the same pipeline and the same paint texture
+/// (solid paths always, gradients on the ramp atlas, bitmaps of one BitmapData, or the same
+/// layer texture).
+fn same_paint(a: &PaintSource<'_>, b: &PaintSource<'_>) -> bool {
+    match (a, b) {
+        (PaintSource::Solid, PaintSource::Solid)
+        | (PaintSource::Gradient { .. }, PaintSource::Gradient { .. }) => true,
+        (PaintSource::Bitmap(x), PaintSource::Bitmap(y)) => x == y,
+        (PaintSource::Layer(x), PaintSource::Layer(y)) => x == y,
+        _ => false,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use kinetica_core::Stage;
+    use kinetica_core::graphics::{GradientOptions, GradientType};
+
+    fn gpu() -> Option<GpuRenderer> {
+        match GpuRenderer::new_headless() {
+            Ok(r) => Some(r),
+            Err(e) if std::env::var_os("KINETICA_SKIP_GPU").is_some() => {
+                eprintln!("SKIPPING GPU unit test (KINETICA_SKIP_GPU set): {e}");
+                None
+            }
+            Err(e) => panic!("the GPU unit tests need an adapter: {e}"),
+        }
+    }
+
+    /// 3,000 small shapes in a grid: solid squares, gradient squares with 40 distinct ramps
+    /// (each used many times), and sprites of two bitmaps, interleaved in runs.
+    fn crowd() -> Stage {
+        let mut stage: Stage = Stage::new(300.0, 200.0);
+        let root = stage.root();
+        let mut bitmaps = Vec::new();
+        for c in [0xFF20_C040_u32, 0x80E0_4010] {
+            let mut data = kinetica_core::bitmap::BitmapData::new(3, 3, true, c).unwrap();
+            data.set_pixel32(1.0, 1.0, 0xFFFF_FFFF);
+            bitmaps.push(stage.bitmaps_mut().insert(data));
+        }
+        for i in 0..3000_u32 {
+            let (x, y) = (f64::from(i % 75) * 4.0, f64::from(i / 75) * 5.0);
+            let id = match (i / 7) % 4 {
+                0 | 1 => {
+                    let s = stage.create_shape();
+                    let g = stage.get_mut(s).unwrap().graphics_mut();
+                    if (i / 7) % 4 == 0 {
+                        g.begin_fill(i.wrapping_mul(2_654_435_761) & 0xFF_FFFF, 1.0);
+                    } else {
+                        let m = Matrix::gradient_box(3.0, 3.0, 0.0, 0.0, 0.0);
+                        g.begin_gradient_fill(
+                            GradientType::Linear,
+                            &[0xFF0000 + (i % 40), 0x0000FF],
+                            &[1.0, 1.0],
+                            &[0.0, 255.0],
+                            &GradientOptions::with_matrix(m),
+                        );
+                    }
+                    g.draw_rect(0.0, 0.0, 3.0, 3.0);
+                    g.end_fill();
+                    s
+                }
+                k => {
+                    let key = bitmaps[k as usize - 2];
+                    let r = kinetica_core::display::BitmapRef::new(key, 3, 3);
+                    stage.display_mut().create_bitmap(r)
+                }
+            };
+            stage.add_child(root, id).unwrap();
+            stage.get_mut(id).unwrap().set_position(x, y);
+        }
+        stage
+    }
+
+    #[test]
+    fn record_and_ramp_pages_draw_what_one_page_draws() {
+        let Some(mut whole) = gpu() else { return };
+        let Some(mut paged) = gpu() else { return };
+        // 2 rows of 256 records and 8 ramps a page: 3,000 records need 6 record pages and
+        // the 40 distinct ramps 5 ramp pages.
+        paged.record_page_rows = 2;
+        paged.ramps = RampAtlas::new(8);
+        let stage = crowd();
+        let list = stage.render_list();
+        let expected = whole.render(&list).unwrap();
+        assert_eq!(paged.render(&list).unwrap(), expected);
+        assert_eq!(paged.records.pages.len(), 6);
+        let (one, many) = (whole.last_frame_stats(), paged.last_frame_stats());
+        assert_eq!((one.records, many.records), (3000, 3000));
+        // Pages split runs, they never merge them.
+        assert!(many.draw_calls > one.draw_calls, "{one:?} {many:?}");
+        // A second frame of the same list finds every ramp and record in place.
+        assert_eq!(paged.render(&list).unwrap(), expected);
+        let again = paged.last_frame_stats();
+        assert_eq!(again.uploads, 1, "only the globals: {again:?}");
+    }
+
+    #[test]
+    fn runs_break_only_where_the_paint_changes() {
+        let Some(mut r) = gpu() else { return };
+        let stage = crowd();
+        let list = stage.render_list();
+        r.render(&list).unwrap();
+        // The items cycle solid, gradient, bitmap A, bitmap B in runs of 7: one draw a run.
+        let runs = 3000_usize.div_ceil(7);
+        let stats = r.last_frame_stats();
+        assert_eq!(stats.draw_calls, runs, "{stats:?}");
+        // Identical ramps share rows: 40 distinct ramps, one upload of their rows.
+        assert_eq!(r.ramps.distinct_ramps(), 40);
     }
 }

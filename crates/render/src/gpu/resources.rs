@@ -5,6 +5,7 @@ use super::context::Gpu;
 use super::error::GpuError;
 use super::frame::{Element, RECORD_FLOATS};
 use super::pipelines::{Pipelines, Vertex};
+use crate::FrameStats;
 use crate::raster::demultiply_rgba;
 use image::RgbaImage;
 use wgpu::util::DeviceExt;
@@ -29,11 +30,19 @@ pub(crate) struct PaintTexture {
     pub frame: u64,
 }
 
+/// The frame's records, in pages: each page is one float texture of up to the device's
+/// tallest texture in rows, so a frame of any size fits (a draw never spans two pages).
 pub(crate) struct Records {
-    pub texture: wgpu::Texture,
+    pub pages: Vec<RecordPage>,
+}
+
+/// One texture of records and the bind group that shows it to the shaders.
+pub(crate) struct RecordPage {
+    texture: wgpu::Texture,
     pub bind_group: wgpu::BindGroup,
-    pub rows: usize,
-    pub uploaded: Vec<f32>,
+    rows: usize,
+    /// What the texture holds, row by row, so unchanged rows are not written again.
+    uploaded: Vec<f32>,
 }
 
 pub(crate) struct Attachment {
@@ -145,10 +154,13 @@ pub(crate) fn attachment<'s>(
     slot.as_ref().expect("just filled")
 }
 
+/// The vertex and index buffers of one batch: every mesh of `run`, its vertices tagged with
+/// their element's place in the run (added to the draw's first record in the shader).
 pub(crate) fn build_group(
     device: &wgpu::Device,
     run: &[Element<'_>],
     signature: Vec<u64>,
+    stats: &mut FrameStats,
 ) -> GroupBuffers {
     let vertex_count: usize = run.iter().map(|e| e.mesh.vertices.len()).sum();
     let index_count: usize = run.iter().map(|e| e.mesh.indices.len()).sum();
@@ -165,6 +177,8 @@ pub(crate) fn build_group(
         contents: bytemuck::cast_slice(&vertices),
         usage: wgpu::BufferUsages::VERTEX,
     });
+    stats.upload(vertex_count * std::mem::size_of::<Vertex>());
+    stats.upload(index_count * 4);
     let index_count = indices.len() as u32;
     let indices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
         label: Some("kinetica indices"),
@@ -227,65 +241,120 @@ const RECORD_TEXELS: usize = RECORD_FLOATS / 4;
 const ROW_FLOATS: usize = RECORDS_PER_ROW * RECORD_FLOATS;
 
 impl Records {
-    /// Writes the frame's records, only the rows that differ from what the texture holds.
+    /// Records one page holds when a page has at most `page_rows` rows.
+    pub(crate) fn page_capacity(page_rows: u32) -> usize {
+        RECORDS_PER_ROW * page_rows.max(1) as usize
+    }
+
+    /// Writes the frame's records, page by page (`page_rows` rows at most in each), writing
+    /// only the runs of rows that differ from what the textures hold; counts the writes in
+    /// `stats`.
     pub(crate) fn upload(
-        slot: &mut Option<Records>,
+        &mut self,
         gpu: &Gpu,
         pipelines: &Pipelines,
         globals: &wgpu::Buffer,
         elements: &[Element<'_>],
+        page_rows: u32,
+        stats: &mut FrameStats,
     ) {
-        let rows = elements.len().div_ceil(RECORDS_PER_ROW).max(1);
-        let device = &gpu.device;
-        if slot.as_ref().is_none_or(|r| r.rows < rows) {
-            let rows = rows.next_power_of_two();
-            let texture = device.create_texture(&wgpu::TextureDescriptor {
-                label: Some("kinetica records"),
-                size: wgpu::Extent3d {
-                    width: (RECORDS_PER_ROW * RECORD_TEXELS) as u32,
-                    height: rows as u32,
-                    depth_or_array_layers: 1,
+        let capacity = Records::page_capacity(page_rows);
+        // An empty frame still binds one (empty) page.
+        let pages = elements.len().div_ceil(capacity).max(1);
+        self.pages.truncate(pages);
+        for p in 0..pages {
+            let chunk = &elements[p * capacity..((p + 1) * capacity).min(elements.len())];
+            let rows = chunk.len().div_ceil(RECORDS_PER_ROW).max(1);
+            if self.pages.get(p).is_none_or(|page| page.rows < rows) {
+                let rows = rows.next_power_of_two().min(page_rows.max(1) as usize).max(rows);
+                let page = RecordPage::new(&gpu.device, pipelines, globals, rows);
+                if p < self.pages.len() {
+                    self.pages[p] = page;
+                } else {
+                    self.pages.push(page);
+                }
+            }
+            self.pages[p].write(gpu, chunk, stats);
+        }
+    }
+}
+
+impl RecordPage {
+    fn new(
+        device: &wgpu::Device,
+        pipelines: &Pipelines,
+        globals: &wgpu::Buffer,
+        rows: usize,
+    ) -> RecordPage {
+        let texture = device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("kinetica records"),
+            size: wgpu::Extent3d {
+                width: (RECORDS_PER_ROW * RECORD_TEXELS) as u32,
+                height: rows as u32,
+                depth_or_array_layers: 1,
+            },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: wgpu::TextureFormat::Rgba32Float,
+            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+            view_formats: &[],
+        });
+        let view = texture.create_view(&Default::default());
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("kinetica globals"),
+            layout: &pipelines.globals_layout,
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: globals.as_entire_binding() },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: wgpu::BindingResource::TextureView(&view),
                 },
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format: wgpu::TextureFormat::Rgba32Float,
-                usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
-                view_formats: &[],
-            });
-            let view = texture.create_view(&Default::default());
-            let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some("kinetica globals"),
-                layout: &pipelines.globals_layout,
-                entries: &[
-                    wgpu::BindGroupEntry { binding: 0, resource: globals.as_entire_binding() },
-                    wgpu::BindGroupEntry {
-                        binding: 1,
-                        resource: wgpu::BindingResource::TextureView(&view),
-                    },
-                ],
-            });
-            *slot = Some(Records { texture, bind_group, rows, uploaded: Vec::new() });
+            ],
+        });
+        // NaN never equals itself, so every row of a new page counts as changed and is
+        // written once before any draw reads it.
+        let uploaded = vec![f32::NAN; rows * ROW_FLOATS];
+        RecordPage { texture, bind_group, rows, uploaded }
+    }
+
+    /// Brings the texture up to `records`, one write per run of consecutive changed rows.
+    /// Rows past the frame's records keep whatever they held: no draw reads them.
+    fn write(&mut self, gpu: &Gpu, records: &[Element<'_>], stats: &mut FrameStats) {
+        let used = records.len().div_ceil(RECORDS_PER_ROW);
+        let mut changed = vec![false; used];
+        for (row, (chunk, flag)) in records.chunks(RECORDS_PER_ROW).zip(&mut changed).enumerate()
+        {
+            let held = &mut self.uploaded[row * ROW_FLOATS..(row + 1) * ROW_FLOATS];
+            for (e, slot) in chunk.iter().zip(held.chunks_exact_mut(RECORD_FLOATS)) {
+                // Compared as bits: a NaN-free record equal to what is held needs no write.
+                if bytemuck::cast_slice::<f32, u32>(slot)
+                    != bytemuck::cast_slice::<f32, u32>(&e.record)
+                {
+                    slot.copy_from_slice(&e.record);
+                    *flag = true;
+                }
+            }
         }
-        let Some(records) = slot.as_mut() else { return };
-        let mut data: Vec<f32> = Vec::with_capacity(rows * ROW_FLOATS);
-        for e in elements {
-            data.extend_from_slice(&e.record);
-        }
-        data.resize(rows * ROW_FLOATS, 0.0);
-        for row in 0..rows {
-            let span = row * ROW_FLOATS..(row + 1) * ROW_FLOATS;
-            if records.uploaded.get(span.clone()) == Some(&data[span.clone()]) {
+        let mut row = 0;
+        while row < used {
+            if !changed[row] {
+                row += 1;
                 continue;
             }
+            let first = row;
+            while row < used && changed[row] {
+                row += 1;
+            }
+            let floats = &self.uploaded[first * ROW_FLOATS..row * ROW_FLOATS];
             gpu.queue.write_texture(
                 wgpu::TexelCopyTextureInfo {
-                    texture: &records.texture,
+                    texture: &self.texture,
                     mip_level: 0,
-                    origin: wgpu::Origin3d { x: 0, y: row as u32, z: 0 },
+                    origin: wgpu::Origin3d { x: 0, y: first as u32, z: 0 },
                     aspect: wgpu::TextureAspect::All,
                 },
-                bytemuck::cast_slice(&data[span]),
+                bytemuck::cast_slice(floats),
                 wgpu::TexelCopyBufferLayout {
                     offset: 0,
                     bytes_per_row: Some((ROW_FLOATS * 4) as u32),
@@ -293,11 +362,11 @@ impl Records {
                 },
                 wgpu::Extent3d {
                     width: (RECORDS_PER_ROW * RECORD_TEXELS) as u32,
-                    height: 1,
+                    height: (row - first) as u32,
                     depth_or_array_layers: 1,
                 },
             );
+            stats.upload(floats.len() * 4);
         }
-        records.uploaded = data;
     }
 }
