@@ -145,6 +145,11 @@ fn walk<'a>(
         Close(usize),
     }
     let mut items = Vec::new();
+    // The whole stage draws about one item per object: reserving that once spares a large
+    // list the copies of growing by doubling (a subtree's list grows as it goes).
+    if start == display.root() {
+        items.reserve(display.len());
+    }
     let mut groups: Vec<FilterGroup<'a>> = Vec::new();
     let mut stack = vec![Step::Visit(start, matrix, color_transform)];
     while let Some(step) = stack.pop() {

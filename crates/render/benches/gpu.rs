@@ -14,9 +14,9 @@
 //!     `id<TAB>draw_calls<TAB>uploads<TAB>upload_bytes<TAB>records` for `bench-report`.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use kinetica_core::graphics::{GradientOptions, GradientType};
 use kinetica_core::bitmap::BitmapData;
 use kinetica_core::display::BitmapRef;
+use kinetica_core::graphics::{GradientOptions, GradientType};
 use kinetica_core::{Matrix, ObjectId, Stage};
 use kinetica_render::{CpuRenderer, FrameStats, GpuRenderer};
 use std::hint::black_box;
@@ -281,6 +281,9 @@ fn note_stats(id: &str, stats: &FrameStats) {
     }
 }
 
+/// Makes a stage of `n` objects and their ids.
+type Scene = fn(usize) -> (Stage, Vec<ObjectId>);
+
 /// `n` 26×37 bitmap sprites of one BitmapData at random places on 800×600.
 fn sprites(n: usize) -> (Stage, Vec<ObjectId>) {
     let mut stage: Stage = Stage::new(800.0, 600.0);
@@ -300,7 +303,7 @@ fn sprites(n: usize) -> (Stage, Vec<ObjectId>) {
 
 fn cpu_side_100k(c: &mut Criterion) {
     let Ok(mut gpu) = GpuRenderer::new_headless() else { return };
-    let scenes: [(&str, fn(usize) -> (Stage, Vec<ObjectId>)); 2] = [
+    let scenes: [(&str, Scene); 2] = [
         ("gpu_100k_moving_bitmaps_cpu_frame", sprites),
         ("gpu_100k_moving_circles_cpu_frame", circles),
     ];
@@ -338,6 +341,6 @@ criterion_group! {
         .sample_size(10)
         .warm_up_time(Duration::from_millis(500))
         .measurement_time(Duration::from_secs(3));
-    targets = cache_vs_retessellation, gpu_vs_cpu_frame, large_path, cpu_side_100k
+    targets = cache_vs_retessellation, cpu_side_100k, gpu_vs_cpu_frame, large_path
 }
 criterion_main!(benches);

@@ -289,8 +289,8 @@ impl Renderer {
         }
     }
 
-    /// Draw calls and uploads of the last frame on the GPU backend
-    /// ([`GpuRenderer::last_frame_stats`]); `None` on the CPU backend, which issues neither.
+    /// Draw calls and uploads of the last frame on the GPU backend (`GpuRenderer`'s
+    /// `last_frame_stats`); `None` on the CPU backend, which issues neither.
     pub fn last_frame_stats(&self) -> Option<crate::FrameStats> {
         match &self.inner {
             Inner::Cpu(_) => None,

@@ -1,8 +1,8 @@
 //! What one frame cost the GPU backend in commands: draw calls and uploads, for tests that
 //! pin batching down and benchmarks that report it.
 
-/// Counts of the last frame the GPU backend drew (or prepared with
-/// [`GpuRenderer::prepare`](crate::GpuRenderer::prepare)).
+/// Counts of the last frame the GPU backend drew (or prepared with `GpuRenderer::prepare`),
+/// from `GpuRenderer::last_frame_stats` or [`Renderer::last_frame_stats`](crate::Renderer::last_frame_stats).
 ///
 /// A draw call is one `draw_indexed` in the stage pass: consecutive paths that share a
 /// paint kind (solid, gradient) go out in one, and so do consecutive bitmaps or bitmap
@@ -11,8 +11,7 @@
 /// largest buffer. An upload is one `write_buffer`/`write_texture` or one buffer or texture
 /// created with data (records, gradient ramps, bitmaps, text and filter layers, vertex and
 /// index buffers of changed batches, the frame's globals); `upload_bytes` is their total
-/// size. Filter shader passes are counted by
-/// [`GpuRenderer::blur_passes_last_frame`](crate::GpuRenderer::blur_passes_last_frame), not
+/// size. Filter shader passes are counted by `GpuRenderer::blur_passes_last_frame`, not
 /// here.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct FrameStats {

@@ -809,7 +809,10 @@ fn gpu_frame_section(ctx: &mut Ctx, md: &mut String, counts: &Path) {
     );
     let scenes = [
         ("gpu_100k_moving_bitmaps_cpu_frame", "100,000 moving bitmap sprites (one BitmapData)"),
-        ("gpu_100k_moving_circles_cpu_frame", "100,000 moving solid circles, tessellation cache on"),
+        (
+            "gpu_100k_moving_circles_cpu_frame",
+            "100,000 moving solid circles, tessellation cache on",
+        ),
     ];
     let mut per_object = Vec::new();
     for (id, what) in scenes {

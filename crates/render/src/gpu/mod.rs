@@ -31,6 +31,7 @@ mod tessellate;
 pub use cache::SCALE_BAND;
 pub use error::GpuError;
 
+use crate::FrameStats;
 use context::Gpu;
 use frame::{Element, FrameBuilder, PaintSource};
 use image::RgbaImage;
@@ -40,7 +41,6 @@ use kinetica_core::render_list::RenderList;
 use kinetica_core::stage::StageQuality;
 use pipelines::{PaintKind, Pipelines};
 use ramps::RampAtlas;
-use crate::FrameStats;
 use resources::{
     Attachment, GroupBuffers, PaintTexture, Records, attachment, bind_texture, build_group,
     paint_texture, read_texture, read_texture_rows,
@@ -97,6 +97,8 @@ pub struct GpuRenderer {
     msaa: Option<Attachment>,
     resolve: Option<Attachment>,
     stats: FrameStats,
+    /// The memory of the last frame's element list (always empty between frames).
+    spare: Vec<Element<'static>>,
     texels_last_frame: usize,
     blur_passes_last_frame: usize,
 }
@@ -170,6 +172,7 @@ impl GpuRenderer {
             msaa: None,
             resolve: None,
             stats: FrameStats::default(),
+            spare: Vec::new(),
             texels_last_frame: 0,
             blur_passes_last_frame: 0,
         }
@@ -370,7 +373,10 @@ impl GpuRenderer {
         let frame = self.frame;
         self.texels_last_frame = 0;
         self.blur_passes_last_frame = 0;
-        let mut elements: Vec<Element<'_>> = Vec::new();
+        // The last frame's element list, emptied, so a large frame reuses its memory
+        // instead of growing a fresh list (copies and page faults at 100,000 elements).
+        let mut elements: Vec<Element<'_>> = recycle(std::mem::take(&mut self.spare));
+        elements.reserve(list.items.len());
         let mut made = Vec::new();
         let textures = &self.textures;
         let has_layer = |k: u64| textures.contains_key(&PaintKey::Layer(k));
@@ -399,23 +405,26 @@ impl GpuRenderer {
         );
         let per_page = Records::page_capacity(page_rows);
         let ramp_page = |i: usize| ramp_pages.get(i).copied().unwrap_or(0);
-        // A run's vertices must fit one buffer.
-        let max_vertices = self.gpu.device.limits().max_buffer_size as usize
-            / std::mem::size_of::<pipelines::Vertex>();
+        // A run's vertices, and its indices, must each fit one buffer.
+        let max_buffer = self.gpu.device.limits().max_buffer_size as usize;
+        let max_vertices = max_buffer / std::mem::size_of::<pipelines::Vertex>();
+        let max_indices = max_buffer / 4;
         let mut draws = Vec::new();
         let mut start = 0;
         while start < elements.len() {
             let first = &elements[start];
             let kind = first.paint.kind();
             let page_end = (start / per_page + 1) * per_page;
-            let mut vertices = first.mesh.vertices.len();
+            let (mut vertices, mut indices) = (first.mesh.vertices.len(), first.mesh.indices.len());
             let mut end = start + 1;
             while end < elements.len().min(page_end)
                 && same_paint(&first.paint, &elements[end].paint)
                 && (kind != PaintKind::Gradient || ramp_page(end) == ramp_page(start))
                 && vertices + elements[end].mesh.vertices.len() <= max_vertices
+                && indices + elements[end].mesh.indices.len() <= max_indices
             {
                 vertices += elements[end].mesh.vertices.len();
+                indices += elements[end].mesh.indices.len();
                 end += 1;
             }
             let run = &elements[start..end];
@@ -499,6 +508,7 @@ impl GpuRenderer {
             start = end;
         }
         self.stats = stats;
+        self.spare = recycle(elements);
         self.groups.retain(|_, g| g.frame == frame);
         self.textures.retain(|_, t| t.frame == frame);
         draws
@@ -715,6 +725,14 @@ impl GpuRenderer {
     }
 }
 
+/// An element list emptied and retyped to another lifetime, keeping its allocation: the
+/// collect of an empty `filter_map` over the same element type runs in place.
+// `filter` would keep the lifetime: the `filter_map` is what retypes the (empty) list.
+#[allow(clippy::unnecessary_filter_map)]
+fn recycle<'a>(list: Vec<Element<'_>>) -> Vec<Element<'a>> {
+    list.into_iter().filter_map(|_| None).collect()
+}
+
 /// Whether two elements may share a draw: the same pipeline and the same paint texture
 /// (solid paths always, gradients on the ramp atlas, bitmaps of one BitmapData, or the same
 /// layer texture).
@@ -788,6 +806,19 @@ mod tests {
             stage.get_mut(id).unwrap().set_position(x, y);
         }
         stage
+    }
+
+    #[test]
+    fn recycled_element_lists_keep_their_memory() {
+        let mut list = Vec::with_capacity(1000);
+        list.push(frame::Element {
+            mesh: std::sync::Arc::new(tessellate::Mesh::rect(1.0, 1.0)),
+            record: [0.0; frame::RECORD_FLOATS],
+            paint: PaintSource::Solid,
+        });
+        let recycled = recycle(list);
+        assert!(recycled.is_empty());
+        assert!(recycled.capacity() >= 1000, "{}", recycled.capacity());
     }
 
     #[test]

@@ -221,12 +221,7 @@ impl RampAtlas {
     }
 
     /// Writes the queued rows, one write per run of consecutive rows of a page.
-    fn write_fresh(
-        &self,
-        gpu: &Gpu,
-        mut fresh: Vec<(Slot, Arc<Ramp>)>,
-        stats: &mut FrameStats,
-    ) {
+    fn write_fresh(&self, gpu: &Gpu, mut fresh: Vec<(Slot, Arc<Ramp>)>, stats: &mut FrameStats) {
         fresh.sort_unstable_by_key(|(s, _)| (s.page, s.row));
         fresh.dedup_by_key(|(s, _)| *s);
         let mut start = 0;

@@ -323,8 +323,7 @@ impl RecordPage {
     fn write(&mut self, gpu: &Gpu, records: &[Element<'_>], stats: &mut FrameStats) {
         let used = records.len().div_ceil(RECORDS_PER_ROW);
         let mut changed = vec![false; used];
-        for (row, (chunk, flag)) in records.chunks(RECORDS_PER_ROW).zip(&mut changed).enumerate()
-        {
+        for (row, (chunk, flag)) in records.chunks(RECORDS_PER_ROW).zip(&mut changed).enumerate() {
             let held = &mut self.uploaded[row * ROW_FLOATS..(row + 1) * ROW_FLOATS];
             for (e, slot) in chunk.iter().zip(held.chunks_exact_mut(RECORD_FLOATS)) {
                 // Compared as bits: a NaN-free record equal to what is held needs no write.
