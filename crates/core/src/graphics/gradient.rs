@@ -57,36 +57,48 @@ impl Gradient {
     }
 
     /// The straight (non-premultiplied) `0xAARRGGBB` colour at local point `p`, or `None`
-    /// as for [`position_at`](Self::position_at).
-    ///
-    /// Stops are placed at `ratio / 255`; before the first and after the last the end
-    /// colours hold. Between two stops colour channels blend in sRGB (`Rgb`) or in linear
-    /// light (`LinearRgb`), and alpha blends linearly.
+    /// as for [`position_at`](Self::position_at), by the rule of
+    /// [`color_at_position`](Self::color_at_position).
     pub fn color_at(&self, p: Point) -> Option<u32> {
         Some(self.color_at_position(self.position_at(p)?))
     }
 
     /// Flash's 256-entry lookup table: entry `i` is the straight `0xAARRGGBB` colour at
-    /// position `i / 255`. Both renderers sample gradients through it, as Flash does.
+    /// position `i / 255`. Both renderers colour every gradient pixel with the entry at its
+    /// position rounded to the nearest `1/255`, with no blending between entries, as Flash
+    /// does.
     pub fn ramp(&self) -> [u32; 256] {
         std::array::from_fn(|i| self.color_at_position(i as f64 / 255.0))
     }
 
     /// The straight `0xAARRGGBB` colour at gradient position `t` (0..=1); transparent black
     /// when the gradient has no stops.
+    ///
+    /// Flash's rule, with ratio `r = t · 255` and the stops' ratios as given (never sorted
+    /// or collapsed): the colour comes from the *first* consecutive pair of stops `(j, j+1)`
+    /// whose range covers it, `ratio[j] ≤ r ≤ ratio[j+1]`, blended at
+    /// `(r − ratio[j]) / (ratio[j+1] − ratio[j])` (stop `j`'s colour when the two ratios are
+    /// equal). Before the first ratio the first colour holds; where no pair covers `r`
+    /// the last colour holds. So repeated ratios make hard bands, a decreasing pair covers
+    /// nothing (the next pair starts from the lower ratio, one step on), and with ratios
+    /// `[0, 0, 255, 255]` the end of the table is the third colour — the first stop at 255,
+    /// reached by the pair that ends there — not the fourth. Channels blend in sRGB (`Rgb`)
+    /// or in linear light (`LinearRgb`); alpha blends linearly.
     pub fn color_at_position(&self, t: f64) -> u32 {
         let t = t * 255.0;
         let stops = &self.stops;
         let (Some(first), Some(last)) = (stops.first(), stops.last()) else { return 0 };
-        let (a, b, f) = if t <= f64::from(first.ratio) {
-            (first, first, 0.0)
-        } else if t >= f64::from(last.ratio) {
-            (last, last, 0.0)
-        } else {
-            let i = stops.iter().rposition(|s| f64::from(s.ratio) <= t).unwrap_or(0);
-            let (a, b) = (&stops[i], &stops[(i + 1).min(stops.len() - 1)]);
-            let span = f64::from(b.ratio) - f64::from(a.ratio);
-            (a, b, if span > 0.0 { (t - f64::from(a.ratio)) / span } else { 0.0 })
+        let covering = stops.windows(2).find(|w| {
+            let (lo, hi) = (f64::from(w[0].ratio), f64::from(w[1].ratio));
+            lo <= t && t <= hi
+        });
+        let (a, b, f) = match covering {
+            _ if t < f64::from(first.ratio) => (first, first, 0.0),
+            Some([a, b]) => {
+                let span = f64::from(b.ratio) - f64::from(a.ratio);
+                (a, b, if span > 0.0 { (t - f64::from(a.ratio)) / span } else { 0.0 })
+            }
+            _ => (last, last, 0.0),
         };
         let channel = |shift: u32| {
             let (ca, cb) = (f64::from(a.color >> shift & 0xFF), f64::from(b.color >> shift & 0xFF));
@@ -153,6 +165,52 @@ mod tests {
         assert_eq!(g.position_in_square(Point::new(-2000.0, 0.0)), 0.0);
         assert_eq!(g.position_in_square(Point::new(0.0, 0.0)), 0.5);
         assert_eq!(g.position_in_square(Point::new(f64::NAN, 0.0)), 0.0);
+    }
+
+    #[test]
+    fn repeated_ratios_make_bands_and_pad_with_the_first_colour_at_255() {
+        let m = Matrix::gradient_box(100.0, 100.0, 0.0, 0.0, 0.0);
+        let colors = [0x112233, 0x0000FF, 0xFC4D4D, 0x00529B];
+        let g = gradient(GradientType::Linear, &colors, &[1.0; 4], &[0.0, 0.0, 255.0, 255.0], m);
+        let ramp = g.ramp();
+        // The pair ending at 255 covers it first: the third colour, not the last.
+        assert_eq!(ramp[255], 0xFFFC4D4D);
+        // The zero-width first pair covers entry 0 with its first colour.
+        assert_eq!(ramp[0], 0xFF112233);
+        assert_eq!(ramp[1] & 0xFF, 0xFE, "{:x}", ramp[1]);
+        // A repeated ratio in the middle is a hard band.
+        let g = gradient(
+            GradientType::Linear,
+            &[0xFF0000, 0x00FF00, 0x0000FF, 0xFFFFFF],
+            &[1.0; 4],
+            &[0.0, 128.0, 128.0, 255.0],
+            m,
+        );
+        let ramp = g.ramp();
+        assert_eq!(ramp[128], 0xFF00FF00);
+        assert_eq!(ramp[129] & 0xFFFF00, 0x020200, "{:x}", ramp[129]);
+    }
+
+    #[test]
+    fn decreasing_ratios_are_not_collapsed() {
+        let m = Matrix::gradient_box(100.0, 100.0, 0.0, 0.0, 0.0);
+        let g = gradient(
+            GradientType::Linear,
+            &[0x000000, 0x000000, 0x0000FF, 0xFF0000],
+            &[1.0; 4],
+            &[0.0, 200.0, 100.0, 255.0],
+            m,
+        );
+        let ramp = g.ramp();
+        // 0..=200 from the first pair; from 201 the pair (100 → 255) at 101/155, not
+        // (200 → 255) at 1/55 as collapsed ratios would give.
+        assert_eq!(ramp[200], 0xFF000000);
+        assert_eq!(ramp[201], 0xFFA60059, "{:x}", ramp[201]);
+        // Past every range the last colour holds.
+        let colors = [0xFF, 0xFF00, 0xFF0000];
+        let g = gradient(GradientType::Linear, &colors, &[1.0; 3], &[0.0, 200.0, 100.0], m);
+        assert_eq!(g.ramp()[230], 0xFFFF0000);
+        assert_eq!(g.ramp()[100] & 0xFFFF, 0x8080, "{:x}", g.ramp()[100]);
     }
 
     #[test]

@@ -7,6 +7,12 @@ use crate::geom::Matrix;
 /// Widest stroke Flash accepts; thicker requests are clamped to it.
 pub const MAX_THICKNESS: f64 = 255.0;
 
+/// How close to the edge circle a radial gradient's focal point may come: Flash clamps
+/// `focalPointRatio` to ±0.98, which is why 0.985, 0.99 and 0.995 draw identically while 0.9
+/// does not (the clamp lies in 0.9..=0.985; 0.98 is the value Flash players' open
+/// reimplementations use). It keeps the focus off the circle, where positions blow up.
+pub const MAX_FOCAL_POINT_RATIO: f64 = 0.98;
+
 /// How the ends of open strokes look (Flash `CapsStyle`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]
 pub enum CapsStyle {
@@ -99,7 +105,7 @@ pub(crate) fn clamp_alpha(alpha: f64) -> f64 {
 /// tail with the `with_*` methods; [`Default`] is `lineStyle(0)`: a black opaque hairline.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LineStyle {
-    /// Whole units from 0 to 255; 0 is a hairline, 1 px wide at any scale.
+    /// 0 to 255 in whole twips (1/20 unit); only 0 is a hairline, 1 px wide at any scale.
     pub thickness: f64,
     /// 24-bit RGB colour.
     pub color: u32,
@@ -126,13 +132,14 @@ impl Default for LineStyle {
 impl LineStyle {
     /// A style with Flash's rules applied and Flash's defaults for the rest.
     ///
-    /// - `thickness` is rounded to a whole number and clamped to 0..=255; 0, negatives and NaN
-    ///   give a hairline (`thickness == 0`), as does −∞, while +∞ gives 255.
+    /// - `thickness` is rounded to the nearest twip (1/20 unit, as Flash stores it) and
+    ///   clamped to 0..=255, so `0.1` stays 2 twips wide; only what rounds to 0 (0, under
+    ///   1/40, negatives, NaN, −∞) gives a hairline (`thickness == 0`), while +∞ gives 255.
     /// - `color` keeps only its low 24 bits, so `0xFFFFFFFF` is white.
     /// - `alpha` is clamped to 0..=1; NaN gives 1.
     pub fn new(thickness: f64, color: u32, alpha: f64) -> Self {
         let thickness =
-            if thickness.is_nan() { 0.0 } else { thickness.round().clamp(0.0, MAX_THICKNESS) };
+            if thickness.is_nan() { 0.0 } else { (thickness * 20.0).round().clamp(0.0, MAX_THICKNESS * 20.0) / 20.0 };
         LineStyle {
             thickness,
             color: color & 0xFF_FFFF,
@@ -229,7 +236,8 @@ pub struct GradientOptions {
     pub spread: SpreadMethod,
     /// Colour space of the blend.
     pub interpolation: InterpolationMethod,
-    /// Radial only: where the focal point sits on the horizontal axis, −1 to 1.
+    /// Radial only: where the focal point sits on the horizontal axis, −1 to 1 (clamped to
+    /// ±[`MAX_FOCAL_POINT_RATIO`] when the gradient is built).
     pub focal_point_ratio: f64,
 }
 
@@ -262,8 +270,8 @@ impl GradientOptions {
         self.interpolation = interpolation;
         self
     }
-    /// These options with `focal_point_ratio` (radial gradients; −1 to 1, clamped when the
-    /// gradient is built).
+    /// These options with `focal_point_ratio` (radial gradients; clamped to
+    /// ±[`MAX_FOCAL_POINT_RATIO`] when the gradient is built).
     #[must_use]
     pub fn with_focal_point_ratio(mut self, ratio: f64) -> Self {
         self.focal_point_ratio = ratio;
@@ -276,7 +284,8 @@ impl GradientOptions {
 pub struct Gradient {
     /// Linear or radial.
     pub kind: GradientType,
-    /// The colours in order, ratios never decreasing.
+    /// The colours in the order given, ratios as given (Flash keeps repeated and decreasing
+    /// ratios; [`Gradient::ramp`] reads them by Flash's rule).
     pub stops: Vec<GradientStop>,
     /// Gradient square to local space.
     pub matrix: Matrix,
@@ -284,7 +293,7 @@ pub struct Gradient {
     pub spread: SpreadMethod,
     /// Colour space of the blend.
     pub interpolation: InterpolationMethod,
-    /// Focal point, −1 to 1 (radial only).
+    /// Focal point, ±[`MAX_FOCAL_POINT_RATIO`] (radial only).
     pub focal_point_ratio: f64,
 }
 
@@ -293,8 +302,9 @@ impl Gradient {
     /// nothing: arrays of different lengths, no colours, or a non-finite matrix.
     ///
     /// Colours keep their low 24 bits; alphas clamp to 0..=1 (NaN gives 1); ratios round and
-    /// clamp to 0..=255 (NaN gives 0), and each is raised to at least the one before so the
-    /// stops stay in order; the focal point clamps to −1..=1 (NaN gives 0).
+    /// clamp to 0..=255 (NaN gives 0) and stay in the order given, repeated or decreasing
+    /// ones included, as Flash keeps them; the focal point clamps to
+    /// ±[`MAX_FOCAL_POINT_RATIO`] (NaN gives 0), the one place both renderers take it from.
     pub fn new(
         kind: GradientType,
         colors: &[u32],
@@ -308,15 +318,13 @@ impl Gradient {
         if !options.matrix.is_finite() {
             return None;
         }
-        let mut last = 0u8;
         let stops = colors
             .iter()
             .zip(alphas)
             .zip(ratios)
             .map(|((&color, &alpha), &ratio)| {
                 let r = if ratio.is_nan() { 0.0 } else { ratio.round().clamp(0.0, 255.0) };
-                last = last.max(r as u8);
-                GradientStop { ratio: last, color: color & 0xFF_FFFF, alpha: clamp_alpha(alpha) }
+                GradientStop { ratio: r as u8, color: color & 0xFF_FFFF, alpha: clamp_alpha(alpha) }
             })
             .collect();
         let focal = options.focal_point_ratio;
@@ -326,7 +334,11 @@ impl Gradient {
             matrix: options.matrix,
             spread: options.spread,
             interpolation: options.interpolation,
-            focal_point_ratio: if focal.is_nan() { 0.0 } else { focal.clamp(-1.0, 1.0) },
+            focal_point_ratio: if focal.is_nan() {
+                0.0
+            } else {
+                focal.clamp(-MAX_FOCAL_POINT_RATIO, MAX_FOCAL_POINT_RATIO)
+            },
         })
     }
 }
@@ -389,9 +401,13 @@ mod tests {
         // Chapter 4: zero or negative is a hairline.
         assert!(LineStyle::new(0.0, 0, 1.0).is_hairline());
         assert!(LineStyle::new(-3.0, 0, 1.0).is_hairline());
-        assert!(LineStyle::new(0.4, 0, 1.0).is_hairline());
-        assert_eq!(LineStyle::new(2.5, 0, 1.0).thickness, 3.0);
-        assert_eq!(LineStyle::new(2.4, 0, 1.0).thickness, 2.0);
+        // Flash keeps twips: 0.1 is 2 twips, not a hairline; under half a twip rounds to 0.
+        assert_eq!(LineStyle::new(0.1, 0, 1.0).thickness, 0.1);
+        assert!(!LineStyle::new(0.4, 0, 1.0).is_hairline());
+        assert!(LineStyle::new(0.02, 0, 1.0).is_hairline());
+        assert_eq!(LineStyle::new(0.03, 0, 1.0).thickness, 0.05);
+        assert_eq!(LineStyle::new(2.5, 0, 1.0).thickness, 2.5);
+        assert_eq!(LineStyle::new(2.47, 0, 1.0).thickness, 2.45);
         assert_eq!(LineStyle::new(300.0, 0, 1.0).thickness, 255.0);
         assert_eq!(LineStyle::new(f64::INFINITY, 0, 1.0).thickness, 255.0);
         assert!(LineStyle::new(f64::NEG_INFINITY, 0, 1.0).is_hairline());
@@ -439,6 +455,22 @@ mod tests {
     }
 
     #[test]
+    fn focal_point_clamps_near_the_edge() {
+        let focal = |r: f64| {
+            let o = GradientOptions::default().with_focal_point_ratio(r);
+            Gradient::new(GradientType::Radial, &[0, 1], &[1.0; 2], &[0.0, 255.0], &o)
+                .unwrap()
+                .focal_point_ratio
+        };
+        // Flash draws 0.985, 0.99 and 0.995 alike; 0.9 is its own.
+        assert_eq!(focal(0.985), 0.98);
+        assert_eq!(focal(0.995), 0.98);
+        assert_eq!(focal(-0.99), -0.98);
+        assert_eq!(focal(0.9), 0.9);
+        assert_eq!(focal(f64::NAN), 0.0);
+    }
+
+    #[test]
     fn gradient_mismatched_arrays_give_nothing() {
         // Chapter 4: three colours, two alphas.
         let o = GradientOptions::default();
@@ -464,11 +496,12 @@ mod tests {
         )
         .unwrap();
         let ratios: Vec<u8> = g.stops.iter().map(|s| s.ratio).collect();
-        assert_eq!(ratios, vec![0, 128, 128, 255]);
+        // Decreasing ratios are kept as given: Flash does not collapse them.
+        assert_eq!(ratios, vec![0, 128, 100, 255]);
         let alphas: Vec<f64> = g.stops.iter().map(|s| s.alpha).collect();
         assert_eq!(alphas, vec![1.0, 0.0, 1.0, 0.5]);
         assert_eq!(g.stops[0].color, 0xFF_FFFF);
-        assert_eq!(g.focal_point_ratio, 1.0);
+        assert_eq!(g.focal_point_ratio, MAX_FOCAL_POINT_RATIO);
         assert_eq!(g.matrix, Matrix::IDENTITY);
         assert_eq!(g.spread, SpreadMethod::Pad);
         assert_eq!(g.interpolation, InterpolationMethod::Rgb);

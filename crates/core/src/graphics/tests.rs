@@ -117,8 +117,9 @@ fn zero_or_negative_thickness_is_a_hairline() {
 #[test]
 fn thickness_is_rounded_and_clamped() {
     let mut g = Graphics::new();
-    g.line_style(2.6, 0, 1.0);
-    assert_eq!(g.current_line_style().unwrap().thickness, 3.0);
+    // Flash keeps whole twips: 2.63 is 2.65 px.
+    g.line_style(2.63, 0, 1.0);
+    assert_eq!(g.current_line_style().unwrap().thickness, 2.65);
     g.line_style(1000.0, 0, 1.0);
     assert_eq!(g.current_line_style().unwrap().thickness, 255.0);
     g.line_style(f64::INFINITY, 0, 1.0);
@@ -1181,5 +1182,5 @@ fn gradient_options_builders_reach_the_gradient() {
         (gr.spread, gr.interpolation),
         (SpreadMethod::Reflect, InterpolationMethod::LinearRgb)
     );
-    assert_eq!(gr.focal_point_ratio, 1.0, "clamped to the edge");
+    assert_eq!(gr.focal_point_ratio, 0.98, "clamped short of the edge, as Flash does");
 }

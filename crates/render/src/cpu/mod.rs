@@ -3,6 +3,7 @@
 pub mod filters;
 mod paint;
 mod path;
+mod scan;
 
 use crate::error::RenderError;
 use crate::limits::{self, MAX_FILTER_DEPTH, MAX_FILTERS};
@@ -465,7 +466,11 @@ impl<'a> Context<'a> {
             FillRule::EvenOdd => tiny_skia::FillRule::EvenOdd,
             FillRule::NonZero => tiny_skia::FillRule::Winding,
         };
-        target.fill_path(&path, &paint, rule, Transform::identity(), None);
+        if self.anti_alias {
+            target.fill_path(&path, &paint, rule, Transform::identity(), None);
+        } else {
+            scan::fill(target, &path, rule, &paint);
+        }
     }
 
     fn stroke(
@@ -514,8 +519,21 @@ impl<'a> Context<'a> {
             return;
         }
         let Some(source) = self.source(&s.paint, device, ct, area) else { return };
+        let ts = paint::transform(&path_transform);
+        if !self.anti_alias && plan.stroke.width > 0.0 {
+            // Without anti-aliasing a stroke is its outline filled by the same pixel-centre
+            // rule as fills (hairlines keep tiny-skia's 1-px line algorithm).
+            let scale = tiny_skia::PathStroker::compute_resolution_scale(&ts);
+            let Some(outline) = path.stroke(&plan.stroke, scale).and_then(|o| o.transform(ts))
+            else {
+                return;
+            };
+            let Some(paint) = self.paint(&source, &Matrix::IDENTITY) else { return };
+            scan::fill(target, &outline, tiny_skia::FillRule::Winding, &paint);
+            return;
+        }
         let Some(paint) = self.paint(&source, &path_transform) else { return };
-        target.stroke_path(&path, &paint, &plan.stroke, paint::transform(&path_transform), None);
+        target.stroke_path(&path, &paint, &plan.stroke, ts, None);
     }
 }
 

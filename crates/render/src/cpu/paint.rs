@@ -4,15 +4,10 @@
 use crate::raster::{coverage_alpha, premultiply};
 use kinetica_core::bitmap::BitmapData;
 use kinetica_core::geom::color;
-use kinetica_core::graphics::{
-    BitmapFill, Fill, Gradient, GradientType, InterpolationMethod, SpreadMethod,
-};
+use kinetica_core::graphics::{BitmapFill, Fill, Gradient, GradientType, SpreadMethod};
 use kinetica_core::{ColorTransform, Matrix, Point};
 use std::rc::Rc;
-use tiny_skia::{
-    Color, FilterQuality, GradientStop, LinearGradient, Pattern, Pixmap, RadialGradient, Rect,
-    Shader, SpreadMode, Transform,
-};
+use tiny_skia::{Color, FilterQuality, Pattern, Pixmap, Rect, Shader, SpreadMode, Transform};
 
 /// Converts a kinetica matrix to tiny-skia's `f32` transform.
 pub(crate) fn transform(m: &Matrix) -> Transform {
@@ -44,17 +39,15 @@ pub(crate) fn mask_pixmap(mask: &kinetica_core::text::TextMask, argb: u32) -> Op
 
 /// A fill's paint source.
 ///
-/// Gradients blended in sRGB go to tiny-skia's own gradient shaders, which interpolate
-/// straight colours and premultiply afterwards exactly as Flash does; they differ from
-/// Flash's 256-entry ramp only by that ramp's quantisation (under one level per channel).
-/// Linear-RGB gradients, and colour transforms that would clamp a stop, are rendered per
-/// device pixel through [`Gradient::ramp`] instead, which is exact for every case.
+/// Gradients are coloured per device pixel from Flash's 256-entry table
+/// ([`Gradient::ramp`]), by the pixel centre's position rounded to the nearest entry, with
+/// no blending between entries: that is what Flash shows, in every mode (linear, radial,
+/// focal; pad, reflect, repeat; sRGB or linear-RGB blends), and it matches the GPU
+/// backend's ramp texture texel for texel. tiny-skia's own gradient shaders interpolate
+/// between stops continuously, so they are not used.
 pub(crate) enum Source {
     /// One colour.
     Solid(Color),
-    /// A gradient tiny-skia draws itself: stops (colour transform applied) and the
-    /// gradient-square-to-device matrix.
-    Gradient(GradientSpec),
     /// Device-space pixels and where their top-left lands.
     Pixels(Pixmap, Point),
     /// A bitmap fill: pixels, bitmap-to-device matrix, tiling and smoothing.
@@ -78,10 +71,7 @@ impl Source {
                 (a > 0)
                     .then(|| Source::Solid(Color::from_rgba8(r as u8, g as u8, b as u8, a as u8)))
             }
-            Fill::Gradient(gradient) => match GradientSpec::new(gradient, device, ct) {
-                Some(spec) => Some(Source::Gradient(spec)),
-                None => gradient_pixels(gradient, device, ct, area),
-            },
+            Fill::Gradient(gradient) => gradient_pixels(gradient, device, ct, area),
             Fill::Bitmap(b) => {
                 let pixmap = bitmap(b)?;
                 Some(Source::Bitmap(pixmap, b.matrix.then(device), b.repeat, b.smooth))
@@ -95,7 +85,6 @@ impl Source {
         let undo = path_transform.inverse()?;
         Some(match self {
             Source::Solid(c) => Shader::SolidColor(*c),
-            Source::Gradient(spec) => spec.shader(&spec.to_device.then(&undo))?,
             Source::Pixels(pm, at) => Pattern::new(
                 pm.as_ref(),
                 SpreadMode::Pad,
@@ -114,85 +103,11 @@ impl Source {
     }
 }
 
-/// A gradient in the form tiny-skia's shaders take.
-pub(crate) struct GradientSpec {
-    kind: GradientType,
-    focal: f64,
-    spread: SpreadMode,
-    stops: Vec<GradientStop>,
-    to_device: Matrix,
-}
-
-impl GradientSpec {
-    /// `None` where tiny-skia cannot match Flash exactly: linear-RGB blending, or a colour
-    /// transform that clamps some stop (clamping does not commute with interpolation).
-    fn new(g: &Gradient, device: &Matrix, ct: &ColorTransform) -> Option<GradientSpec> {
-        let to_device = g.matrix.then(device);
-        // A collapsed matrix is left to the per-pixel path, which draws nothing for it.
-        if g.interpolation != InterpolationMethod::Rgb
-            || g.stops.is_empty()
-            || to_device.inverse().is_none()
-        {
-            return None;
-        }
-        let in_range = |v: f64, m: f64, o: f64| (0.0..=255.0).contains(&(v * m + o));
-        let mut stops = Vec::with_capacity(g.stops.len());
-        for s in &g.stops {
-            let (r, gr, b) = color::extract24(s.color);
-            let a = s.alpha * 255.0;
-            let exact = in_range(f64::from(r), ct.red_multiplier, ct.red_offset)
-                && in_range(f64::from(gr), ct.green_multiplier, ct.green_offset)
-                && in_range(f64::from(b), ct.blue_multiplier, ct.blue_offset)
-                && in_range(a, ct.alpha_multiplier, ct.alpha_offset);
-            if !exact {
-                return None;
-            }
-            let ch = |v: f64, m: f64, o: f64| ((v * m + o) / 255.0) as f32;
-            let c = Color::from_rgba(
-                ch(f64::from(r), ct.red_multiplier, ct.red_offset),
-                ch(f64::from(gr), ct.green_multiplier, ct.green_offset),
-                ch(f64::from(b), ct.blue_multiplier, ct.blue_offset),
-                ch(a, ct.alpha_multiplier, ct.alpha_offset),
-            )?;
-            stops.push(GradientStop::new(f32::from(s.ratio) / 255.0, c));
-        }
-        let spread = match g.spread {
-            SpreadMethod::Pad => SpreadMode::Pad,
-            SpreadMethod::Reflect => SpreadMode::Reflect,
-            SpreadMethod::Repeat => SpreadMode::Repeat,
-        };
-        Some(GradientSpec { kind: g.kind, focal: g.focal_point_ratio, spread, stops, to_device })
-    }
-
-    /// The shader with gradient-square coordinates mapped by `square_to_path`.
-    fn shader(&self, square_to_path: &Matrix) -> Option<Shader<'static>> {
-        const R: f32 = 819.2;
-        let ts = transform(square_to_path);
-        let stops = self.stops.clone();
-        match self.kind {
-            GradientType::Linear => LinearGradient::new(
-                tiny_skia::Point::from_xy(-R, 0.0),
-                tiny_skia::Point::from_xy(R, 0.0),
-                stops,
-                self.spread,
-                ts,
-            ),
-            GradientType::Radial => {
-                let focus = tiny_skia::Point::from_xy(self.focal as f32 * R, 0.0);
-                RadialGradient::new(
-                    focus,
-                    0.0,
-                    tiny_skia::Point::from_xy(0.0, 0.0),
-                    R,
-                    stops,
-                    self.spread,
-                    ts,
-                )
-            }
-        }
-    }
-}
-
+/// The gradient over the device rectangle `area`, one ramp entry per pixel centre.
+///
+/// Positions are computed per pixel from the gradient square coordinates of the row's first
+/// centre plus whole steps of the inverse matrix's columns (exact, no accumulated drift),
+/// and quantised as the GPU shader does: `round(t · 255)`.
 fn gradient_pixels(
     g: &Gradient,
     device: &Matrix,
@@ -206,11 +121,41 @@ fn gradient_pixels(
         ((area.right().ceil() - x0).max(1.0) as u32, (area.bottom().ceil() - y0).max(1.0) as u32);
     let mut pm = Pixmap::new(w, h)?;
     let width = w as usize;
-    for (i, px) in pm.pixels_mut().iter_mut().enumerate() {
-        let centre =
-            Point::new(x0 as f64 + (i % width) as f64 + 0.5, y0 as f64 + (i / width) as f64 + 0.5);
-        let t = g.position_in_square(to_square.transform_point(centre));
-        *px = ramp[(t * 255.0).round().clamp(0.0, 255.0) as usize];
+    let origin = to_square.transform_point(Point::new(f64::from(x0) + 0.5, f64::from(y0) + 0.5));
+    let index = |t: f64| (t * 255.0 + 0.5) as usize;
+    for (j, row) in pm.pixels_mut().chunks_exact_mut(width).enumerate() {
+        let j = j as f64;
+        let (rx, ry) = (origin.x + j * to_square.c, origin.y + j * to_square.d);
+        match (g.kind, g.focal_point_ratio == 0.0, g.spread) {
+            // The common cases without a per-pixel match: a padded linear ramp, and a padded
+            // radial one from its centre.
+            (GradientType::Linear, _, SpreadMethod::Pad) => {
+                const SPAN: f64 = 2.0 * HALF_SIZE;
+                for (i, px) in row.iter_mut().enumerate() {
+                    let gx = rx + i as f64 * to_square.a;
+                    let t = ((gx + HALF_SIZE) / SPAN).clamp(0.0, 1.0);
+                    *px = ramp[index(t).min(255)];
+                }
+            }
+            (GradientType::Radial, true, SpreadMethod::Pad) => {
+                for (i, px) in row.iter_mut().enumerate() {
+                    let i = i as f64;
+                    let (gx, gy) = (rx + i * to_square.a, ry + i * to_square.b);
+                    let t = ((gx * gx + gy * gy).sqrt() / HALF_SIZE).min(1.0);
+                    *px = ramp[index(t).min(255)];
+                }
+            }
+            _ => {
+                for (i, px) in row.iter_mut().enumerate() {
+                    let i = i as f64;
+                    let p = Point::new(rx + i * to_square.a, ry + i * to_square.b);
+                    *px = ramp[index(g.position_in_square(p)).min(255)];
+                }
+            }
+        }
     }
-    Some(Source::Pixels(pm, Point::new(x0 as f64, y0 as f64)))
+    Some(Source::Pixels(pm, Point::new(f64::from(x0), f64::from(y0))))
 }
+
+/// Half the side of Flash's gradient square.
+const HALF_SIZE: f64 = 819.2;
