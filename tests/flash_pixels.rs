@@ -178,11 +178,9 @@ fn pixel_hinted_odd_widths_at_whole_x_are_crisp() {
 fn ramp_stage(colors: &[u32], ratios: &[f64]) -> (Stage, Gradient) {
     let mut st: Stage = Stage::new(320.0, 20.0);
     let s = shape(&mut st, 32.0, 0.0);
-    let options =
-        GradientOptions::with_matrix(Matrix::gradient_box(256.0, 20.0, 0.0, 0.0, 0.0));
+    let options = GradientOptions::with_matrix(Matrix::gradient_box(256.0, 20.0, 0.0, 0.0, 0.0));
     let alphas = vec![1.0; colors.len()];
-    let gradient =
-        Gradient::new(GradientType::Linear, colors, &alphas, ratios, &options).unwrap();
+    let gradient = Gradient::new(GradientType::Linear, colors, &alphas, ratios, &options).unwrap();
     let g = graphics(&mut st, s);
     g.begin_gradient_fill(GradientType::Linear, colors, &alphas, ratios, &options);
     g.draw_rect(-32.0, 0.0, 320.0, 20.0);
@@ -197,7 +195,8 @@ fn repeated_ratios_keep_hard_bands_and_pad_with_the_first_colour_at_255() {
         // Past the end Flash pads with 0xFC4D4D, the first stop at 255, not the last.
         assert_eq!(rgb(&img, 310, 10), 0xFC4D4D, "{backend}");
     }
-    let (st, _) = ramp_stage(&[0x000000, 0xFFFFFF, 0x0000FF, 0xFF0000], &[0.0, 128.0, 128.0, 255.0]);
+    let (st, _) =
+        ramp_stage(&[0x000000, 0xFFFFFF, 0x0000FF, 0xFF0000], &[0.0, 128.0, 128.0, 255.0]);
     for (backend, img) in renders(&st) {
         // A hard band at 128: near-white ends the first pair, near-blue starts the next.
         let (before, after) = (rgb(&img, 32 + 126, 10), rgb(&img, 32 + 131, 10));
@@ -210,7 +209,8 @@ fn repeated_ratios_keep_hard_bands_and_pad_with_the_first_colour_at_255() {
 fn decreasing_ratios_are_read_as_given() {
     // [0, 200, 100, 255]: from 201 on the colour comes from the pair (100 → 255), so it starts
     // two thirds of the way to red; collapsed ratios would start near blue.
-    let (st, g) = ramp_stage(&[0x000000, 0x000000, 0x0000FF, 0xFF0000], &[0.0, 200.0, 100.0, 255.0]);
+    let (st, g) =
+        ramp_stage(&[0x000000, 0x000000, 0x0000FF, 0xFF0000], &[0.0, 200.0, 100.0, 255.0]);
     assert_eq!(g.ramp()[201], 0xFFA60059);
     for (backend, img) in renders(&st) {
         let after = rgb(&img, 32 + 202, 10);
@@ -220,8 +220,8 @@ fn decreasing_ratios_are_read_as_given() {
 }
 
 /// Every interior pixel of a gradient-filled rect is one entry of the gradient's ramp: the
-/// entry at its centre's position rounded to 1/255 (±1 entry on the GPU, whose positions
-/// are `f32`).
+/// entry at its centre's position rounded to 1/255 (±1 entry: both backends compute common
+/// cases in `f32`), never a blend between entries.
 fn assert_pixels_are_ramp_entries(kind: GradientType, focal: f64, spread: SpreadMethod) {
     let mut st: Stage = Stage::new(120.0, 120.0);
     let s = shape(&mut st, 0.0, 0.0);
@@ -237,7 +237,7 @@ fn assert_pixels_are_ramp_entries(kind: GradientType, focal: f64, spread: Spread
     g.draw_rect(0.0, 0.0, 120.0, 120.0);
     g.end_fill();
     for (backend, img) in renders(&st) {
-        let slack: i64 = if backend == "gpu" { 1 } else { 0 };
+        let slack: i64 = 1;
         for y in (2..118).step_by(3) {
             for x in (2..118).step_by(3) {
                 let p = Point::new(f64::from(x) + 0.5, f64::from(y) + 0.5);

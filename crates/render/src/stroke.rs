@@ -50,7 +50,7 @@ pub(crate) fn plan(style: &LineStyle, device: &Matrix, view_scale: f64) -> Strok
         LineScaleMode::Horizontal => t * sx,
     };
     // NaN widths (a degenerate matrix) fall to the hairline too, which draws nothing wrong.
-    let thin = !(device_width >= view_scale);
+    let thin = device_width.is_nan() || device_width < view_scale;
     let (width, device_space) = if style.is_hairline() || thin {
         // 0 asks tiny-skia for its exact hairline.
         (if view_scale == 1.0 { 0.0 } else { view_scale }, true)

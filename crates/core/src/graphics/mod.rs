@@ -43,8 +43,8 @@ pub use path::{
 };
 pub use style::{
     BitmapFill, CapsStyle, Fill, FillRule, Gradient, GradientOptions, GradientStop, GradientType,
-    InterpolationMethod, JointStyle, LineScaleMode, LineStyle, MAX_FOCAL_POINT_RATIO, MAX_THICKNESS,
-    SpreadMethod,
+    InterpolationMethod, JointStyle, LineScaleMode, LineStyle, MAX_FOCAL_POINT_RATIO,
+    MAX_THICKNESS, SpreadMethod,
 };
 
 use crate::geom::{Matrix, Point, Rectangle};

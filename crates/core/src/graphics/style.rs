@@ -138,8 +138,11 @@ impl LineStyle {
     /// - `color` keeps only its low 24 bits, so `0xFFFFFFFF` is white.
     /// - `alpha` is clamped to 0..=1; NaN gives 1.
     pub fn new(thickness: f64, color: u32, alpha: f64) -> Self {
-        let thickness =
-            if thickness.is_nan() { 0.0 } else { (thickness * 20.0).round().clamp(0.0, MAX_THICKNESS * 20.0) / 20.0 };
+        let thickness = if thickness.is_nan() {
+            0.0
+        } else {
+            (thickness * 20.0).round().clamp(0.0, MAX_THICKNESS * 20.0) / 20.0
+        };
         LineStyle {
             thickness,
             color: color & 0xFF_FFFF,

@@ -106,8 +106,8 @@ impl Source {
 /// The gradient over the device rectangle `area`, one ramp entry per pixel centre.
 ///
 /// Positions are computed per pixel from the gradient square coordinates of the row's first
-/// centre plus whole steps of the inverse matrix's columns (exact, no accumulated drift),
-/// and quantised as the GPU shader does: `round(t · 255)`.
+/// centre plus whole steps of the inverse matrix's first column (no accumulated drift), and
+/// quantised as the GPU shader does: `floor(t · 255 + 0.5)`.
 fn gradient_pixels(
     g: &Gradient,
     device: &Matrix,
@@ -123,34 +123,43 @@ fn gradient_pixels(
     let width = w as usize;
     let origin = to_square.transform_point(Point::new(f64::from(x0) + 0.5, f64::from(y0) + 0.5));
     let index = |t: f64| (t * 255.0 + 0.5) as usize;
+    // The padded linear and centred radial cases (most gradients) compute a row of indices
+    // in `f32` first, a loop the compiler vectorises, then look them up; `f32` is what the
+    // GPU shader computes in too.
+    let (a, b) = (to_square.a as f32, to_square.b as f32);
+    let mut indices = vec![0u8; width];
     for (j, row) in pm.pixels_mut().chunks_exact_mut(width).enumerate() {
         let j = j as f64;
         let (rx, ry) = (origin.x + j * to_square.c, origin.y + j * to_square.d);
-        match (g.kind, g.focal_point_ratio == 0.0, g.spread) {
-            // The common cases without a per-pixel match: a padded linear ramp, and a padded
-            // radial one from its centre.
+        let fast = match (g.kind, g.focal_point_ratio == 0.0, g.spread) {
             (GradientType::Linear, _, SpreadMethod::Pad) => {
-                const SPAN: f64 = 2.0 * HALF_SIZE;
-                for (i, px) in row.iter_mut().enumerate() {
-                    let gx = rx + i as f64 * to_square.a;
-                    let t = ((gx + HALF_SIZE) / SPAN).clamp(0.0, 1.0);
-                    *px = ramp[index(t).min(255)];
+                let (rx, scale) = ((rx + HALF_SIZE) as f32, (1.0 / (2.0 * HALF_SIZE)) as f32);
+                for (i, k) in indices.iter_mut().enumerate() {
+                    let t = ((rx + i as f32 * a) * scale).clamp(0.0, 1.0);
+                    *k = (t * 255.0 + 0.5) as u8;
                 }
+                true
             }
             (GradientType::Radial, true, SpreadMethod::Pad) => {
-                for (i, px) in row.iter_mut().enumerate() {
-                    let i = i as f64;
-                    let (gx, gy) = (rx + i * to_square.a, ry + i * to_square.b);
-                    let t = ((gx * gx + gy * gy).sqrt() / HALF_SIZE).min(1.0);
-                    *px = ramp[index(t).min(255)];
+                let (rx, ry, scale) = (rx as f32, ry as f32, (1.0 / HALF_SIZE) as f32);
+                for (i, k) in indices.iter_mut().enumerate() {
+                    let (gx, gy) = (rx + i as f32 * a, ry + i as f32 * b);
+                    let t = ((gx * gx + gy * gy).sqrt() * scale).min(1.0);
+                    *k = (t * 255.0 + 0.5) as u8;
                 }
+                true
             }
-            _ => {
-                for (i, px) in row.iter_mut().enumerate() {
-                    let i = i as f64;
-                    let p = Point::new(rx + i * to_square.a, ry + i * to_square.b);
-                    *px = ramp[index(g.position_in_square(p)).min(255)];
-                }
+            _ => false,
+        };
+        if fast {
+            for (px, &k) in row.iter_mut().zip(&indices) {
+                *px = ramp[usize::from(k)];
+            }
+        } else {
+            for (i, px) in row.iter_mut().enumerate() {
+                let i = i as f64;
+                let p = Point::new(rx + i * to_square.a, ry + i * to_square.b);
+                *px = ramp[index(g.position_in_square(p)).min(255)];
             }
         }
     }

@@ -41,8 +41,7 @@ fn edges(path: &Path) -> Vec<Edge> {
     let mut out = Vec::new();
     let (mut start, mut at) = ((0.0, 0.0), (0.0, 0.0));
     let mut push = |a: (f64, f64), b: (f64, f64)| {
-        if a.1 != b.1 && a.0.is_finite() && a.1.is_finite() && b.0.is_finite() && b.1.is_finite()
-        {
+        if a.1 != b.1 && a.0.is_finite() && a.1.is_finite() && b.0.is_finite() && b.1.is_finite() {
             let (top, bottom, winding) = if a.1 < b.1 { (a, b, 1) } else { (b, a, -1) };
             out.push(Edge { top, bottom, winding });
         }
@@ -226,7 +225,9 @@ mod tests {
         let circle = PathBuilder::from_circle(20.0, 20.0, 10.0).unwrap();
         let n = covered(&circle, FillRule::Winding).len() as f64;
         assert!((n - std::f64::consts::PI * 100.0).abs() < 12.0, "{n}");
-        assert!(covered(&PathBuilder::from_circle(-50.0, 20.0, 5.0).unwrap(), FillRule::Winding)
-            .is_empty());
+        assert!(
+            covered(&PathBuilder::from_circle(-50.0, 20.0, 5.0).unwrap(), FillRule::Winding)
+                .is_empty()
+        );
     }
 }
