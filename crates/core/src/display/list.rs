@@ -92,6 +92,10 @@ pub struct DisplayList {
     pub(crate) mouse: Point,
     pending: Vec<TreeEvent>,
     watch: [bool; 4],
+    /// Bumped by every change that can move what the pointer hits (mutable access to any
+    /// object, any container change), so the hit index knows when it is stale.
+    pub(crate) revision: u64,
+    pub(crate) hit_index: super::hit_index::HitIndex,
 }
 
 impl Default for DisplayList {
@@ -115,6 +119,8 @@ impl DisplayList {
             mouse: Point::ZERO,
             pending: Vec::new(),
             watch: [false; 4],
+            revision: 0,
+            hit_index: Default::default(),
         }
     }
 
@@ -187,9 +193,16 @@ impl DisplayList {
         self.objects.get(id).ok_or(DisplayError::StaleId)
     }
 
-    /// Write access to an object's properties.
+    /// Write access to an object's properties. Counts as a change to the tree (the pointer's
+    /// hit index is rebuilt before it is used again), whether or not anything is written.
     pub fn get_mut(&mut self, id: ObjectId) -> Result<&mut DisplayObject, DisplayError> {
+        self.touch();
         self.objects.get_mut(id).ok_or(DisplayError::StaleId)
+    }
+
+    /// Records a change that may alter what the pointer hits.
+    pub(crate) fn touch(&mut self) {
+        self.revision = self.revision.wrapping_add(1);
     }
 
     fn container(&self, id: ObjectId) -> Result<&DisplayObject, DisplayError> {
@@ -297,6 +310,7 @@ impl DisplayList {
             let from = list.iter().position(|&k| k == child).ok_or(DisplayError::NotAChild)?;
             let moved = list.remove(from);
             list.insert(index, moved);
+            self.touch();
             return Ok(());
         }
         if index > len {
@@ -312,6 +326,7 @@ impl DisplayList {
         }
         self.objects[parent].children.insert(index, child);
         self.objects[child].parent = Some(parent);
+        self.touch();
         self.record_added(child);
         Ok(())
     }
@@ -379,6 +394,7 @@ impl DisplayList {
             }
         } else {
             self.objects[parent].children.drain(start..end);
+            self.touch();
             for &c in &removed {
                 self.objects[c].parent = None;
             }
@@ -449,6 +465,7 @@ impl DisplayList {
         } else if from > index {
             list[index..=from].rotate_right(1);
         }
+        self.touch();
         Ok(())
     }
 
@@ -465,6 +482,7 @@ impl DisplayList {
         let i = self.get_child_index(parent, a)?;
         let j = self.get_child_index(parent, b)?;
         self.objects[parent].children.swap(i, j);
+        self.touch();
         Ok(())
     }
 
@@ -481,6 +499,7 @@ impl DisplayList {
         self.get_child_at(parent, i)?;
         self.get_child_at(parent, j)?;
         self.objects[parent].children.swap(i, j);
+        self.touch();
         Ok(())
     }
 
@@ -518,6 +537,7 @@ impl DisplayList {
         for &k in &ids {
             self.objects.remove(k);
         }
+        self.touch();
         Ok(ids)
     }
 
@@ -563,6 +583,7 @@ impl DisplayList {
             list.remove(i);
         }
         self.objects[child].parent = None;
+        self.touch();
     }
 
     fn record_added(&mut self, child: ObjectId) {

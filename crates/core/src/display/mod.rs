@@ -18,6 +18,7 @@
 //! - Tree changes record Flash's ADDED / REMOVED / ADDED_TO_STAGE / REMOVED_FROM_STAGE events
 //!   for the [`Stage`](crate::stage::Stage) to deliver (only for types someone listens to).
 
+mod hit_index;
 mod list;
 mod object;
 mod spatial;

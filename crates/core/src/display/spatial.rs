@@ -122,7 +122,7 @@ impl DisplayList {
         }
     }
 
-    fn own_hit(&self, id: ObjectId, local: Point) -> bool {
+    pub(super) fn own_hit(&self, id: ObjectId, local: Point) -> bool {
         let o = &self.objects[id];
         match o.kind {
             ObjectKind::Bitmap => o.bitmap.is_some_and(|b| {
@@ -246,6 +246,7 @@ impl DisplayList {
         if !target.is_finite() || target < 0.0 {
             return Ok(());
         }
+        self.touch();
         let o = &mut self.objects[id];
         let rad = o.rotation.to_radians();
         let (s, c) = (rad.sin().abs(), rad.cos().abs());
@@ -372,7 +373,27 @@ impl DisplayList {
     /// The mouse target under the stage point `p`: the topmost visible content, resolved to
     /// the sprite that receives the event under Flash's rules (`mouse_enabled`,
     /// `mouse_children`, `hit_area`). The stage root when nothing else is hit.
+    ///
+    /// Answered from the spatial index when it is current for this tree (see
+    /// [`update_mouse_index`](Self::update_mouse_index)), else by walking every object; both
+    /// give the same object.
     pub fn mouse_target(&self, p: Point) -> ObjectId {
+        self.indexed_mouse_target(p).unwrap_or_else(|| self.mouse_target_walk(p))
+    }
+
+    /// Whether the sprite `id`, tested as a whole, is hit: its live `hit_area`'s shape at the
+    /// stage point `p` (hidden or not, as Flash), else its own visible branch at `local`.
+    pub(super) fn whole_sprite_hit(&self, id: ObjectId, p: Point, local: Point) -> bool {
+        match self.objects[id].hit_area {
+            Some(area) if self.is_alive(area) => {
+                self.global_to_local(area, p).is_ok_and(|q| self.shape_hit_subtree(area, q, false))
+            }
+            _ => self.shape_hit_subtree(id, local, true),
+        }
+    }
+
+    /// [`mouse_target`](Self::mouse_target) by testing every object, top down.
+    pub(super) fn mouse_target_walk(&self, p: Point) -> ObjectId {
         struct Frame {
             id: ObjectId,
             enabled: bool,
@@ -386,14 +407,6 @@ impl DisplayList {
             next: self.objects[root].children.len(),
             local: p,
         }];
-        let hit_area_or_subtree = |id: ObjectId, local: Point| -> bool {
-            match self.objects[id].hit_area {
-                Some(area) if self.is_alive(area) => self
-                    .global_to_local(area, p)
-                    .is_ok_and(|q| self.shape_hit_subtree(area, q, false)),
-                _ => self.shape_hit_subtree(id, local, true),
-            }
-        };
         while let Some(top) = stack.last_mut() {
             if top.next == 0 {
                 let done = stack.pop().expect("non-empty");
@@ -412,7 +425,7 @@ impl DisplayList {
             let Some(local) = co.parent_to_local(q) else { continue };
             if co.kind.is_interactive() {
                 if co.mouse_enabled && (!co.mouse_children || co.hit_area.is_some()) {
-                    if hit_area_or_subtree(c, local) {
+                    if self.whole_sprite_hit(c, p, local) {
                         return c;
                     }
                 } else if co.mouse_children {

@@ -197,6 +197,7 @@ impl<S> Stage<S> {
         }
         self.display.set_mouse_position(p);
         self.apply_drag();
+        self.display.update_mouse_index();
         let target = self.display.mouse_target(p);
         let root = self.display.root();
         let new = (target != root).then_some(target);
@@ -205,6 +206,7 @@ impl<S> Stage<S> {
             self.input.hover = new;
             self.hover_change(state, old, new);
             // Over/out listeners may have moved things: look again.
+            self.display.update_mouse_index();
             return Some(self.display.mouse_target(p));
         }
         Some(target)
@@ -219,6 +221,7 @@ impl<S> Stage<S> {
             return;
         }
         let root = self.display.root();
+        self.display.update_mouse_index();
         let target = self.display.mouse_target(self.display.mouse_position());
         let new = (target != root).then_some(target);
         let old = self.input.hover.filter(|&o| self.display.is_alive(o));
