@@ -1,6 +1,7 @@
 //! Display-list speed: a pointer move over 10,000 and 100,000 circle sprites (hit test +
-//! dispatch), one
-//! frame with 10,000 ENTER_FRAME listeners, and chapter 15's z-sort of 1,000 children by
+//! dispatch) through the spatial index and, in the same run, with it turned off (the linear
+//! walk); the index's rebuild and the every-sprite-moves case (move all, then one pointer move);
+//! one frame with 10,000 ENTER_FRAME listeners, and chapter 15's z-sort of 1,000 children by
 //! `set_child_index`. Each group carries a plain-Vec baseline doing the same work.
 // criterion's macros generate undocumented public items.
 #![allow(missing_docs)]
@@ -31,16 +32,16 @@ fn pointer_move(c: &mut Criterion) {
     g.finish();
 }
 
-fn pointer_move_at(
-    g: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
-    n: usize,
-) {
+/// `n` circle sprites on a grid inside one container, a MOUSE_MOVE listener on the stage, and
+/// the two pointer positions (between circles: a miss, the walk's worst case).
+fn circle_stage(n: usize) -> (Stage<u64>, Vec<ObjectId>, [(f64, f64); 2]) {
     let side = grid_side(n);
     let extent = 20.0 + side as f64 * 10.0;
     let mut stage: Stage<u64> = Stage::new(extent, extent);
     let root = stage.root();
     let container = stage.create_sprite();
     stage.add_child(root, container).unwrap();
+    let mut ids = Vec::with_capacity(n);
     for i in 0..n {
         let s = stage.create_sprite();
         let o = stage.get_mut(s).unwrap();
@@ -50,17 +51,37 @@ fn pointer_move_at(
         let (x, y) = centre(i, side);
         o.set_position(x, y);
         stage.add_child(container, s).unwrap();
+        ids.push(s);
     }
     stage.add_event_listener(root, EventType::MouseMove, |n: &mut u64, _s, _e| {
         *n += 1;
         Ok(())
     });
-    let mut count = 0u64;
-    // Between circles (a miss), so every sprite is tested: the worst case.
+    // Between circles (a miss), so the walk tests every sprite: its worst case.
     let mid = 5.0 + (side / 2) as f64 * 10.0;
-    let points = [(mid, mid), (mid + 10.0, mid - 10.0)];
+    (stage, ids, [(mid, mid), (mid + 10.0, mid - 10.0)])
+}
+
+fn pointer_move_at(
+    g: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    n: usize,
+) {
+    let side = grid_side(n);
+    let (mut stage, _, points) = circle_stage(n);
+    let mut count = 0u64;
     let mut k = 0;
+    // The tree holds still, so after the first two moves every move answers from the index.
     g.bench_function(BenchmarkId::new("stage", n), |b| {
+        b.iter(|| {
+            let (x, y) = points[k & 1];
+            k += 1;
+            stage.pointer_move(x, y);
+            stage.process_input(&mut count);
+        })
+    });
+    // Same-run baseline: the same stage with the index off, every sprite tested.
+    stage.display_mut().set_mouse_index_enabled(false);
+    g.bench_function(BenchmarkId::new("stage_linear_walk", n), |b| {
         b.iter(|| {
             let (x, y) = points[k & 1];
             k += 1;
@@ -83,6 +104,50 @@ fn pointer_move_at(
             cb(&mut count, black_box(hit));
         })
     });
+}
+
+/// What the index costs when it cannot be kept: its full rebuild over 100,000 sprites, and a
+/// frame where every sprite moves and then the pointer moves once (indexed stage vs the same
+/// stage with the index off).
+fn pointer_index_costs(c: &mut Criterion) {
+    const M: usize = 100_000;
+    let mut g = c.benchmark_group("pointer_index");
+    let (mut stage, ids, points) = circle_stage(M);
+    g.bench_function(BenchmarkId::new("rebuild", M), |b| {
+        b.iter(|| stage.display_mut().rebuild_mouse_index())
+    });
+    let mut count = 0u64;
+    let mut k = 0usize;
+    for (name, on) in
+        [("move_all_then_pointer_move", true), ("move_all_then_pointer_move_linear_walk", false)]
+    {
+        stage.display_mut().set_mouse_index_enabled(on);
+        g.bench_function(BenchmarkId::new(name, M), |b| {
+            b.iter(|| {
+                let (x, y) = points[k & 1];
+                let dx = if k & 1 == 0 { 0.05 } else { -0.05 };
+                k += 1;
+                for &s in &ids {
+                    let o = stage.get_mut(s).unwrap();
+                    o.set_x(o.x() + dx);
+                }
+                stage.pointer_move(x, y);
+                stage.process_input(&mut count);
+            })
+        });
+    }
+    // Moving the sprites alone, so the pointer's share of the two rows above can be read off.
+    g.bench_function(BenchmarkId::new("move_all_only", M), |b| {
+        b.iter(|| {
+            let dx = if k & 1 == 0 { 0.05 } else { -0.05 };
+            k += 1;
+            for &s in &ids {
+                let o = stage.get_mut(s).unwrap();
+                o.set_x(o.x() + dx);
+            }
+        })
+    });
+    g.finish();
 }
 
 fn enter_frame(c: &mut Criterion) {
@@ -175,5 +240,5 @@ fn z_sort(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, pointer_move, enter_frame, z_sort);
+criterion_group!(benches, pointer_move, pointer_index_costs, enter_frame, z_sort);
 criterion_main!(benches);
