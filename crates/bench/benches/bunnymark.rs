@@ -1,8 +1,9 @@
 //! Bunnymark at 800×600, three sprite modes, on the CPU and GPU backends, against a plain
-//! `Vec` + direct tiny-skia loop in the same group. One iteration is one whole frame: update
+//! `Vec` + direct tiny-skia loop and the floor (a plain Rust loop blending the prerendered
+//! 26×37 sprite at whole pixels) in the same group. One iteration is one whole frame: update
 //! every sprite, then render (the GPU frame includes the readback a headless frame needs).
 //!
-//! Counts default to 1,000 / 10,000 / 100,000; `BUNNYMARK_COUNTS=1000,5000` overrides them,
+//! Counts default to 1,000 / 10,000 / 100,000 / 200,000; `BUNNYMARK_COUNTS=1000,5000` overrides them,
 //! `BUNNYMARK_MODES=circle,bitmap` picks modes. A frame the backend refuses is not sampled.
 //! A variant whose single frame takes longer than `BUNNYMARK_MAX_FRAME_MS` (default 1500)
 //! is not sampled at that count, so the suite stays bounded: its one timed frame is printed
@@ -12,7 +13,9 @@
 #![allow(missing_docs)]
 
 use criterion::{BenchmarkId, Criterion, SamplingMode, criterion_group, criterion_main};
-use kinetica_bench::bunnymark::{DirectBunnies, KineticaBunnies, Mode, kinetica_frame};
+use kinetica_bench::bunnymark::{
+    DirectBunnies, FloorBunnies, KineticaBunnies, Mode, kinetica_frame,
+};
 use kinetica_render::Renderer;
 use std::time::{Duration, Instant};
 
@@ -20,7 +23,7 @@ fn counts() -> Vec<usize> {
     std::env::var("BUNNYMARK_COUNTS")
         .ok()
         .map(|s| s.split(',').filter_map(|n| n.trim().parse().ok()).collect())
-        .unwrap_or_else(|| vec![1_000, 10_000, 100_000])
+        .unwrap_or_else(|| vec![1_000, 10_000, 100_000, 200_000])
 }
 
 fn max_frame() -> Duration {
@@ -78,6 +81,26 @@ fn note(id: &str, skip: &Skip) {
     }
 }
 
+/// The floor row: what blending every sprite costs with nothing else in the way.
+fn floor_variant(
+    group: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    mode: Mode,
+    n: usize,
+) {
+    let mut floor = FloorBunnies::new(mode, n);
+    let skip = check(|| {
+        floor.frame();
+        Ok(())
+    });
+    if let Some(skip) = skip {
+        note(&format!("bunnymark_{}/plain_blend_floor (baseline)/{n}", mode.name()), &skip);
+    } else {
+        group.bench_function(BenchmarkId::new("plain_blend_floor (baseline)", n), |b| {
+            b.iter(|| floor.frame())
+        });
+    }
+}
+
 fn bunnymark(c: &mut Criterion) {
     let mut backends = vec![Renderer::cpu()];
     match Renderer::gpu() {
@@ -103,6 +126,7 @@ fn bunnymark(c: &mut Criterion) {
                     b.iter(|| direct.frame())
                 });
             }
+            floor_variant(&mut group, mode, n);
             for backend in &mut backends {
                 let id = format!("kinetica_{}", backend.backend());
                 let mut bunnies = KineticaBunnies::new(mode, n);

@@ -343,6 +343,85 @@ impl DirectBunnies {
     }
 }
 
+/// Premultiplied RGBA8 source-over of one pixel: `dst = src + dst · (1 − src alpha)`, each
+/// channel rounded to nearest (the exact `x / 255` rounding, by the add-and-shift identity).
+#[inline]
+pub fn blend_over(dst: &mut [u8; 4], src: [u8; 4]) {
+    let inv = 255 - u32::from(src[3]);
+    for (d, s) in dst.iter_mut().zip(src) {
+        let t = u32::from(*d) * inv + 128;
+        *d = s.saturating_add(((t + (t >> 8)) >> 8) as u8);
+    }
+}
+
+/// The floor under every Bunnymark frame: the same motion in a plain `Vec`, then the
+/// 26 × 37 sprite, rasterised once, blended at whole pixels into an 800 × 600 premultiplied
+/// RGBA buffer by a plain Rust loop (no tiny-skia, no display list, no transform). Nothing
+/// that draws each sprite can do less per frame, so it is the baseline Kinetica's frames are
+/// reported as a multiple of.
+pub struct FloorBunnies {
+    motion: Vec<Motion>,
+    rng: Pcg32,
+    /// The sprite's premultiplied pixels, row by row.
+    sprite: Vec<[u8; 4]>,
+    sprite_w: usize,
+    sprite_h: usize,
+    buffer: Vec<[u8; 4]>,
+}
+
+impl FloorBunnies {
+    /// `n` sprites of `mode`, with the same start as [`KineticaBunnies::new`]. The sprite
+    /// picture is the one [`DirectBunnies`] draws, rasterised once into a 26 × 37 image.
+    pub fn new(mode: Mode, n: usize) -> FloorBunnies {
+        let mut rng = Pcg32::new(0xB0AA);
+        let motion = spawn_all(n, &mut rng);
+        let (w, h) = (SPRITE_W as u32, SPRITE_H as u32);
+        let mut image = Pixmap::new(w, h).expect("26 × 37 is valid");
+        match DirectBunnies::new(mode, 0).sprite {
+            Sprite::Bitmap(p) => image = p,
+            Sprite::Shape(path, paint) => {
+                image.fill_path(&path, &paint, FillRule::Winding, Transform::identity(), None)
+            }
+        }
+        let sprite =
+            image.pixels().iter().map(|p| [p.red(), p.green(), p.blue(), p.alpha()]).collect();
+        FloorBunnies {
+            motion,
+            rng,
+            sprite,
+            sprite_w: image.width() as usize,
+            sprite_h: image.height() as usize,
+            buffer: vec![[0; 4]; WIDTH as usize * HEIGHT as usize],
+        }
+    }
+
+    /// One whole frame: update, clear to white, blend every sprite.
+    pub fn frame(&mut self) {
+        for m in &mut self.motion {
+            m.step(&mut self.rng);
+        }
+        self.buffer.fill([255; 4]);
+        let (bw, bh) = (WIDTH as usize, HEIGHT as usize);
+        for m in &self.motion {
+            // Whole pixels, as the direct baseline blits bitmaps; clipped to the buffer.
+            let (x0, y0) = (m.x as usize, m.y as usize);
+            let w = self.sprite_w.min(bw.saturating_sub(x0));
+            for row in 0..self.sprite_h.min(bh.saturating_sub(y0)) {
+                let src = &self.sprite[row * self.sprite_w..][..w];
+                let dst = &mut self.buffer[(y0 + row) * bw + x0..][..w];
+                for (d, &s) in dst.iter_mut().zip(src) {
+                    blend_over(d, s);
+                }
+            }
+        }
+    }
+
+    /// The frame buffer: 800 × 600 premultiplied RGBA pixels, row by row.
+    pub fn buffer(&self) -> &[[u8; 4]] {
+        &self.buffer
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -383,6 +462,52 @@ mod tests {
             assert_eq!(k.len(), 50);
             let mut cpu = Renderer::cpu();
             assert!(kinetica_frame(&mut k, &mut cpu).is_ok());
+        }
+    }
+
+    #[test]
+    fn blend_over_is_premultiplied_source_over() {
+        let mut d = [200, 100, 50, 255];
+        blend_over(&mut d, [0, 0, 0, 0]);
+        assert_eq!(d, [200, 100, 50, 255], "transparent leaves the pixel");
+        blend_over(&mut d, [10, 20, 30, 255]);
+        assert_eq!(d, [10, 20, 30, 255], "opaque replaces it");
+        let mut d = [255, 255, 255, 255];
+        blend_over(&mut d, [64, 0, 0, 128]);
+        // 64 + 255·127/255 = 191; alpha 128 + 127 = 255.
+        assert_eq!(d, [191, 127, 127, 255]);
+        for v in 0..=255u32 {
+            let mut d = [v as u8; 4];
+            blend_over(&mut d, [0, 0, 0, 100]);
+            assert_eq!(u32::from(d[0]), (v * 155 + 127) / 255, "exact rounding at {v}");
+        }
+    }
+
+    #[test]
+    fn floor_draws_what_direct_tiny_skia_draws() {
+        for mode in Mode::ALL {
+            let mut f = FloorBunnies::new(mode, 40);
+            let mut d = DirectBunnies::new(mode, 40);
+            f.frame();
+            // The shape modes' baseline fills a path at a sub-pixel offset; compare its
+            // motion there, and its pixels only where both blit whole-pixel images.
+            d.frame();
+            assert_eq!(f.motion, d.motion);
+            if mode != Mode::Bitmap {
+                continue;
+            }
+            let worst = f
+                .buffer()
+                .iter()
+                .zip(d.pixmap.pixels())
+                .map(|(a, b)| {
+                    let b = [b.red(), b.green(), b.blue(), b.alpha()];
+                    a.iter().zip(b).map(|(&x, y)| x.abs_diff(y)).max().unwrap_or(0)
+                })
+                .max()
+                .unwrap_or(0);
+            assert!(worst <= 1, "floor and tiny-skia differ by {worst} in a channel");
+            assert!(f.buffer().iter().any(|p| *p != [255; 4]), "something was drawn");
         }
     }
 }

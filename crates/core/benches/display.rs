@@ -1,4 +1,4 @@
-//! Display-list speed: a pointer move over 10,000 and 100,000 circle sprites (hit test +
+//! Display-list speed: a pointer move over 10,000, 100,000 and 200,000 circle sprites (hit test +
 //! dispatch) through the spatial index and, in the same run, with it turned off (the linear
 //! walk); the index's rebuild and the every-sprite-moves case (move all, then one pointer move);
 //! one frame with 10,000 ENTER_FRAME listeners, and chapter 15's z-sort of 1,000 children by
@@ -26,7 +26,7 @@ fn grid_side(n: usize) -> usize {
 
 fn pointer_move(c: &mut Criterion) {
     let mut g = c.benchmark_group("pointer_move");
-    for n in [N, 100_000] {
+    for n in [N, 100_000, 200_000] {
         pointer_move_at(&mut g, n);
     }
     g.finish();

@@ -116,7 +116,7 @@ struct Ctx {
 impl Ctx {
     fn get(&mut self, id: &str) -> Option<f64> {
         let v = self.medians.get(id).copied();
-        if v.is_none() {
+        if v.is_none() && !self.missing.iter().any(|m| m == id) {
             self.missing.push(id.to_string());
         }
         v
@@ -376,9 +376,153 @@ fn merge(file: &Path, body: &str) -> Result<(), String> {
     std::fs::write(file, new).map_err(|e| format!("{}: {e}", file.display()))
 }
 
-const BUNNY_COUNTS: [usize; 3] = [1_000, 10_000, 100_000];
+const BUNNY_COUNTS: [usize; 4] = [1_000, 10_000, 100_000, 200_000];
+/// Sprite counts of the pointer-move growth plot.
+const POINTER_COUNTS: [usize; 3] = [10_000, 100_000, 200_000];
 const PHYSICS: [usize; 5] = [100, 1000, 5000, 10_000, 20_000];
 const GRAVITY: [usize; 4] = [500, 1000, 2000, 5000];
+
+/// A Bunnymark time: sampled median, else the one timed frame of a variant too slow to sample.
+fn bunny_time(ctx: &Ctx, id: &str) -> Option<f64> {
+    ctx.medians.get(id).or(ctx.single.get(id)).copied()
+}
+
+/// The Bunnymark frames as multiples of the floor (a plain loop blending the prerendered
+/// sprite at whole pixels), each beside it, with the reason generated for every mode whose
+/// Kinetica frame is slower.
+fn floor_table(ctx: &mut Ctx, md: &mut String) {
+    let _ = writeln!(
+        md,
+        "**Against the floor.** The floor is the least work that puts every sprite on screen: the \
+         same motion in a plain `Vec`, then a plain Rust loop blending the 26×37 sprite, \
+         rendered once beforehand, at whole pixels into an 800×600 premultiplied RGBA buffer \
+         (source-over, no tiny-skia, no transform). Kinetica's frame as a multiple of it:\n\n\
+         | mode | objects | plain blend loop (floor) | Kinetica CPU | CPU ÷ floor | Kinetica GPU ({}) | GPU ÷ floor |\n|---|---|---|---|---|---|---|",
+        ctx.adapter
+    );
+    let ratio = |k: Option<f64>, f: Option<f64>| match (k, f) {
+        (Some(k), Some(f)) => format!("{:.1}×", k / f),
+        _ => "–".into(),
+    };
+    for mode in Mode::ALL {
+        let g = format!("bunnymark_{}", mode.name());
+        for n in BUNNY_COUNTS {
+            let f = bunny_time(ctx, &format!("{g}/plain_blend_floor (baseline)/{n}"));
+            let c = bunny_time(ctx, &format!("{g}/kinetica_cpu/{n}"));
+            let gg = bunny_time(ctx, &format!("{g}/kinetica_gpu/{n}"));
+            let t = |v: Option<f64>| v.map_or("not run".into(), fmt_time);
+            let _ = writeln!(
+                md,
+                "| {} | {} | {} | {} | {} | {} | {} |",
+                mode.name(),
+                fmt_count(n),
+                t(f),
+                t(c),
+                ratio(c, f),
+                t(gg),
+                ratio(gg, f)
+            );
+        }
+        // The reason is stated per mode, at the count the other Bunnymark reasons use.
+        let f = bunny_time(ctx, &format!("{g}/plain_blend_floor (baseline)/10000"));
+        for be in ["cpu", "gpu"] {
+            let k = bunny_time(ctx, &format!("{g}/kinetica_{be}/10000"));
+            if let (Some(k), Some(f)) = (k, f)
+                && verdict(k, f).1
+            {
+                let what = if mode == Mode::Bitmap {
+                    "a bitmap drawn through a transform with Flash's pixel snapping"
+                } else {
+                    "a vector shape rasterised from its path every frame"
+                };
+                ctx.slower.push(format!(
+                    "- **Bunnymark {} on the {} backend, 10,000 sprites** ({:.1}× the plain blend floor): \
+                     the floor blends a prerendered 26×37 image at whole pixels and does nothing \
+                     else; each Kinetica sprite is a display object walked into the render list and \
+                     {what}, and the frame also pays what the reasons below name.",
+                    mode.name(),
+                    be.to_uppercase(),
+                    k / f
+                ));
+            }
+        }
+    }
+    md.push('\n');
+}
+
+/// Section 4: the pointer move through the spatial index, beside the plain `Vec` loop and
+/// beside the same stage with the index off; the index's rebuild, and the frame where every
+/// sprite moves, beside the walk.
+fn interaction_section(ctx: &mut Ctx, md: &mut String, figs: &Path) {
+    let _ = writeln!(
+        md,
+        "\n### 4. Interaction\n\nOne pointer move (worst case for a walk: a miss between circles, then MOUSE_MOVE dispatch). The stage answers from a grid of its hit candidates' stage boxes, rebuilt when the tree changed; \"linear walk\" is the same stage with the index off, testing every sprite. Bench: `cargo bench -p kinetica-core --bench display -- pointer`.\n\n| what | Kinetica | baseline (same run) | Kinetica vs baseline |\n|---|---|---|---|"
+    );
+    let why_hit = "the stage walks containers with Flash's mouse_enabled/mouse_children rules, hit-tests the sprite's real Graphics through its inverse matrix and dispatches a MouseEvent with capture and bubble phases; the baseline knows every shape is a circle at a known centre.";
+    for n in POINTER_COUNTS {
+        ctx.row(
+            md,
+            &format!("pointer move, {} sprites", fmt_count(n)),
+            &format!("pointer_move/stage/{n}"),
+            &format!("pointer_move/baseline_vec/{n}"),
+            "plain Vec distance loop",
+            why_hit,
+        );
+        ctx.row(
+            md,
+            &format!("pointer move, {} sprites, index vs linear walk", fmt_count(n)),
+            &format!("pointer_move/stage/{n}"),
+            &format!("pointer_move/stage_linear_walk/{n}"),
+            "same stage, index off",
+            "–",
+        );
+    }
+    let p = "pointer_index";
+    ctx.row(
+        md,
+        "rebuild of the index, 100,000 sprites",
+        &format!("{p}/rebuild/100000"),
+        "pointer_move/stage_linear_walk/100000",
+        "one pointer move by linear walk",
+        "a rebuild visits every sprite as the walk does, and also composes its stage matrix, transforms its bounds and files it into the grid; that is why the stage walks on the first query after a change and rebuilds only on the second (a scene that changes every frame never pays it).",
+    );
+    ctx.row(
+        md,
+        "move all 100,000 sprites, then one pointer move",
+        &format!("{p}/move_all_then_pointer_move/100000"),
+        &format!("{p}/move_all_then_pointer_move_linear_walk/100000"),
+        "same, index off",
+        "the first query after a change walks the tree, so this is the walk plus the check that the tree changed; a difference here is the shared machine's noise.",
+    );
+    let _ = writeln!(
+        md,
+        "\nMoving the 100,000 sprites alone takes {} (`{p}/move_all_only/100000`), so the pointer's share of the two rows above is their difference from it.",
+        ctx.medians
+            .get(&format!("{p}/move_all_only/100000"))
+            .map_or("–".into(), |&t| fmt_time(t))
+    );
+    let lines = [
+        series(ctx, "Kinetica stage (index)", "pointer_move/stage", &POINTER_COUNTS),
+        series(
+            ctx,
+            "Kinetica stage, linear walk",
+            "pointer_move/stage_linear_walk",
+            &POINTER_COUNTS,
+        ),
+        series(ctx, "Vec distance loop (baseline)", "pointer_move/baseline_vec", &POINTER_COUNTS),
+    ];
+    if plot(
+        &figs.join("interaction.svg"),
+        "Pointer move: hit test + dispatch",
+        &ctx.caption("kinetica-core (no renderer)"),
+        &lines,
+        false,
+    )
+    .is_ok()
+    {
+        md.push_str("\n![pointer move](performance/interaction.svg)\n");
+    }
+}
 
 fn main() {
     if let Err(e) = run() {
@@ -482,6 +626,12 @@ fn run() -> Result<(), String> {
             series(&ctx, "Kinetica CPU (tiny-skia)", &format!("{g}/kinetica_cpu"), &BUNNY_COUNTS),
             series(
                 &ctx,
+                "plain blend loop (floor)",
+                &format!("{g}/plain_blend_floor (baseline)"),
+                &BUNNY_COUNTS,
+            ),
+            series(
+                &ctx,
                 &format!("Kinetica GPU ({})", ctx.adapter),
                 &format!("{g}/kinetica_gpu"),
                 &BUNNY_COUNTS,
@@ -503,6 +653,7 @@ fn run() -> Result<(), String> {
     for i in images {
         let _ = writeln!(md, "{i}\n");
     }
+    floor_table(&mut ctx, &mut md);
     md.push_str("\n**Largest count with update + render under 16.7 ms** (60 fps), found by a doubling + bisection search in `bench-report` (median of 7 frames per probe, after 3 warm-up frames; search capped at ");
     let _ = writeln!(
         md,
@@ -619,41 +770,7 @@ fn run() -> Result<(), String> {
     );
 
     // 4. Interaction.
-    let _ = writeln!(
-        md,
-        "\n### 4. Interaction\n\nOne pointer move (hit test of every sprite, worst case: a miss, then MOUSE_MOVE dispatch). Bench: `cargo bench -p kinetica-core --bench display -- pointer_move`.\n\n| what | Kinetica | baseline (same run) | Kinetica vs baseline |\n|---|---|---|---|"
-    );
-    let why_hit = "the stage hit-tests each sprite's real Graphics through its inverse matrix (bounds first, then the path), walks containers with Flash's mouse_enabled/mouse_children rules and dispatches a MouseEvent with capture and bubble phases; the baseline knows every shape is a circle at a known centre.";
-    for n in [10_000usize, 100_000] {
-        ctx.row(
-            &mut md,
-            &format!("pointer move, {} sprites", fmt_count(n)),
-            &format!("pointer_move/stage/{n}"),
-            &format!("pointer_move/baseline_vec/{n}"),
-            "plain Vec distance loop",
-            why_hit,
-        );
-    }
-    let lines = [
-        series(&ctx, "Kinetica stage", "pointer_move/stage", &[10_000, 100_000]),
-        series(
-            &ctx,
-            "Vec distance loop (baseline)",
-            "pointer_move/baseline_vec",
-            &[10_000, 100_000],
-        ),
-    ];
-    if plot(
-        &figs.join("interaction.svg"),
-        "Pointer move: hit test + dispatch",
-        &ctx.caption("kinetica-core (no renderer)"),
-        &lines,
-        false,
-    )
-    .is_ok()
-    {
-        md.push_str("\n![pointer move](performance/interaction.svg)\n");
-    }
+    interaction_section(&mut ctx, &mut md, &figs);
 
     // 5. Physics.
     let _ = writeln!(
