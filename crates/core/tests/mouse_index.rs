@@ -82,18 +82,18 @@ fn op() -> impl Strategy<Value = Op> {
     let i = any::<usize>();
     prop_oneof![
         4 => (coord(), coord()).prop_map(|(x, y)| Op::Move(x, y)),
-        3 => (i.clone(), -6.0..6.0f64, -6.0..6.0f64).prop_map(|(n, x, y)| Op::PointAt(n, x, y)),
-        2 => i.clone().prop_map(Op::BringToPointer),
-        2 => (i.clone(), coord(), coord()).prop_map(|(n, x, y)| Op::SetPosition(n, x, y)),
-        1 => (i.clone(), -180.0..180.0f64).prop_map(|(n, r)| Op::SetRotation(n, r)),
-        1 => i.clone().prop_map(Op::ToggleVisible),
-        1 => i.clone().prop_map(Op::ToggleMouseEnabled),
-        1 => i.clone().prop_map(Op::ToggleMouseChildren),
-        1 => (i.clone(), i.clone()).prop_map(|(a, b)| Op::Reparent(a, b)),
-        1 => i.clone().prop_map(Op::Remove),
-        1 => (i.clone(), 0u8..6).prop_map(|(n, s)| Op::Redraw(n, s)),
-        1 => (i.clone(), prop::option::of(i.clone())).prop_map(|(a, b)| Op::SetHitArea(a, b)),
-        1 => i.clone().prop_map(Op::Dispose),
+        3 => (i, -6.0..6.0f64, -6.0..6.0f64).prop_map(|(n, x, y)| Op::PointAt(n, x, y)),
+        2 => i.prop_map(Op::BringToPointer),
+        2 => (i, coord(), coord()).prop_map(|(n, x, y)| Op::SetPosition(n, x, y)),
+        1 => (i, -180.0..180.0f64).prop_map(|(n, r)| Op::SetRotation(n, r)),
+        1 => i.prop_map(Op::ToggleVisible),
+        1 => i.prop_map(Op::ToggleMouseEnabled),
+        1 => i.prop_map(Op::ToggleMouseChildren),
+        1 => (i, i).prop_map(|(a, b)| Op::Reparent(a, b)),
+        1 => i.prop_map(Op::Remove),
+        1 => (i, 0u8..6).prop_map(|(n, s)| Op::Redraw(n, s)),
+        1 => (i, prop::option::of(i)).prop_map(|(a, b)| Op::SetHitArea(a, b)),
+        1 => i.prop_map(Op::Dispose),
         1 => i.prop_map(Op::SetChildIndexBottom),
     ]
 }
@@ -180,14 +180,12 @@ fn build(stage: &mut Stage<Log>, nodes: &[Node]) -> Vec<ObjectId> {
         stage.add_event_listener(root, kind, move |log: &mut Log, st, e| {
             log.push((e.kind(), e.target_object(), None));
             // An over listener that moves its target makes the stage look again.
-            if kind == EventType::MouseOver {
-                if let Some(t) = e.target_object().filter(|&t| t != st.root()) {
-                    if let Ok(o) = st.get_mut(t) {
-                        if o.x() > 100.0 {
-                            o.set_x(o.x() - 7.0);
-                        }
-                    }
-                }
+            if kind == EventType::MouseOver
+                && let Some(t) = e.target_object().filter(|&t| t != st.root())
+                && let Ok(o) = st.get_mut(t)
+                && o.x() > 100.0
+            {
+                o.set_x(o.x() - 7.0);
             }
             Ok(())
         });
