@@ -410,7 +410,12 @@ impl FloorBunnies {
                 let src = &self.sprite[row * self.sprite_w..][..w];
                 let dst = &mut self.buffer[(y0 + row) * bw + x0..][..w];
                 for (d, &s) in dst.iter_mut().zip(src) {
-                    blend_over(d, s);
+                    // Opaque and clear pixels need no arithmetic: the least work, as a floor.
+                    match s[3] {
+                        0 => {}
+                        255 => *d = s,
+                        _ => blend_over(d, s),
+                    }
                 }
             }
         }

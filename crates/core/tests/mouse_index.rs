@@ -344,6 +344,7 @@ fn index_is_rebuilt_only_after_changes() {
     assert_eq!(ask(&mut stage, 10.0), s);
     assert!(stage.display().mouse_index_is_current(), "the second one builds");
     assert_eq!(ask(&mut stage, 60.0), root);
+    assert_eq!(ask(&mut stage, 10.0), s);
     assert!(stage.display().mouse_index_is_current(), "queries alone change nothing");
     // Moving the sprite must be seen, though nothing told the index directly.
     stage.get_mut(s).unwrap().set_x(100.0);
@@ -351,13 +352,19 @@ fn index_is_rebuilt_only_after_changes() {
     assert_eq!(ask(&mut stage, 120.0), s);
     assert_eq!(ask(&mut stage, 10.0), root);
     assert!(stage.display().mouse_index_is_current());
+    assert_eq!(ask(&mut stage, 10.0), root);
     // A new child on top, through a container method, is seen as well.
     let top = stage.create_sprite();
     let g = stage.get_mut(top).unwrap().graphics_mut();
     g.begin_fill(0, 1.0);
     g.draw_rect(100.0, 0.0, 50.0, 50.0);
     g.end_fill();
-    stage.display_mut().rebuild_mouse_index();
+    // The last build answered one query before `get_mut(top)`, so it did not pay: this tree
+    // needs 4 queries to be indexed, and the 2 after that make the build pay off.
+    for _ in 0..6 {
+        assert_eq!(ask(&mut stage, 120.0), s);
+    }
+    assert!(stage.display().mouse_index_is_current());
     stage.add_child(root, top).unwrap();
     assert!(!stage.display().mouse_index_is_current());
     assert_eq!(ask(&mut stage, 120.0), top);
@@ -367,6 +374,40 @@ fn index_is_rebuilt_only_after_changes() {
     assert_eq!(ask(&mut stage, 120.0), top);
     assert_eq!(ask(&mut stage, 120.0), top);
     assert!(!stage.display().mouse_index_is_current(), "disabled: always the walk");
+}
+
+/// A scene that changes between every two queries (a pointer move and the frame's hover
+/// check, say) wastes one build, then backs off and walks instead; once it holds still, it is
+/// indexed again.
+#[test]
+fn index_backs_off_when_builds_do_not_pay() {
+    let mut stage: Stage<()> = Stage::new(200.0, 200.0);
+    let root = stage.root();
+    let s = stage.create_sprite();
+    let g = stage.get_mut(s).unwrap().graphics_mut();
+    g.begin_fill(0, 1.0);
+    g.draw_rect(0.0, 0.0, 50.0, 50.0);
+    g.end_fill();
+    stage.add_child(root, s).unwrap();
+    let mut built = Vec::new();
+    for frame in 0..8 {
+        stage.get_mut(s).unwrap().set_x(f64::from(frame));
+        for _ in 0..2 {
+            stage.display_mut().update_mouse_index();
+            assert_eq!(stage.display().mouse_target(Point::new(40.0, 10.0)), s);
+        }
+        built.push(stage.display().mouse_index_is_current());
+    }
+    assert_eq!(built, [true, false, false, false, false, false, false, false]);
+    // Holding still: with the last frame's two queries, two more reach the backed-off count
+    // of 4 and build it; later ones use it.
+    let mut current = Vec::new();
+    for _ in 0..6 {
+        stage.display_mut().update_mouse_index();
+        assert_eq!(stage.display().mouse_target(Point::new(40.0, 10.0)), s);
+        current.push(stage.display().mouse_index_is_current());
+    }
+    assert_eq!(current, [false, true, true, true, true, true]);
 }
 
 /// A huge backdrop under many small sprites goes to the always-tested list and still loses

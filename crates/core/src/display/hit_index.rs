@@ -40,6 +40,13 @@ const MAX_CELLS_PER_UNIT: usize = 16;
 /// Most cells along one axis: bounds the grid's memory when objects are spread far apart.
 const MAX_AXIS_CELLS: usize = 1024;
 
+/// A rebuild costs about two walks, so an index has paid for itself once it answered this many
+/// queries.
+const PAYBACK_QUERIES: u32 = 2;
+
+/// Most queries on one unchanged tree before a rebuild, however often builds were wasted.
+const MAX_THRESHOLD: u32 = 64;
+
 /// The grid of units built for one tree revision.
 #[derive(Clone, Default)]
 pub(crate) struct HitIndex {
@@ -59,6 +66,11 @@ pub(crate) struct HitIndex {
     always: Vec<u32>,
     /// The revision the last stale queries saw, and how many there were.
     seen: Option<(u64, u32)>,
+    /// Queries on one changed tree before it is indexed: 2, doubled after each build that
+    /// went stale before it paid off, back to 2 after one that did.
+    threshold: u32,
+    /// Queries the current build has answered.
+    answered: u32,
     /// Off: every query walks the tree.
     disabled: bool,
 }
@@ -117,20 +129,36 @@ impl DisplayList {
     }
 
     /// Called before each pointer query (the stage does): rebuilds the index when the tree
-    /// changed since it was built and this is the second query to see the same changed tree.
+    /// changed since it was built and enough queries (at first 2) saw the same changed tree.
     /// The first query after a change walks the tree instead, so a scene that changes every
     /// frame pays the walk, not a rebuild it would use once; a scene that holds still pays
-    /// one rebuild and then answers from the index.
+    /// one rebuild and then answers from the index. A build that goes stale before it has
+    /// answered two queries doubles the count needed for the next one (up to 64), so a
+    /// scene that changes between every few queries settles on walking.
     pub fn update_mouse_index(&mut self) {
-        if self.hit_index.disabled || self.hit_index.built_for == Some(self.revision) {
+        let revision = self.revision;
+        let ix = &mut self.hit_index;
+        if ix.disabled {
             return;
         }
-        let n = match self.hit_index.seen {
-            Some((rev, n)) if rev == self.revision => n + 1,
+        if ix.built_for == Some(revision) {
+            ix.answered = ix.answered.saturating_add(1);
+            return;
+        }
+        if ix.built_for.take().is_some() {
+            // The build just went stale: did it pay for itself?
+            ix.threshold = if ix.answered >= PAYBACK_QUERIES {
+                2
+            } else {
+                (ix.threshold.max(2) * 2).min(MAX_THRESHOLD)
+            };
+        }
+        let n = match ix.seen {
+            Some((rev, n)) if rev == revision => n + 1,
             _ => 1,
         };
-        self.hit_index.seen = Some((self.revision, n));
-        if n >= 2 {
+        ix.seen = Some((revision, n));
+        if n >= ix.threshold.max(2) {
             self.rebuild_mouse_index();
         }
     }
@@ -147,6 +175,7 @@ impl DisplayList {
         index.fill(units);
         index.built_for = Some(self.revision);
         index.seen = None;
+        index.answered = 0;
         self.hit_index = index;
     }
 
@@ -242,6 +271,8 @@ impl DisplayList {
         }
         let root = self.root();
         let mut units = Vec::new();
+        // Many sprites may share one hit area: its branch is measured once.
+        let mut area_boxes = HashMap::new();
         let mut stack = vec![Frame {
             id: root,
             enabled: true,
@@ -267,7 +298,7 @@ impl DisplayList {
             let world = co.matrix().then(&parent_world);
             if co.kind.is_interactive() {
                 if co.mouse_enabled && (!co.mouse_children || co.hit_area.is_some()) {
-                    if let Some(bbox) = self.whole_sprite_box(c, &world) {
+                    if let Some(bbox) = self.whole_sprite_box(c, &world, &mut area_boxes) {
                         units.push(Unit { test: Test::Whole { sprite: c }, bbox });
                     }
                 } else if co.mouse_children {
@@ -311,12 +342,17 @@ impl DisplayList {
 
     /// The stage box of a sprite tested as a whole, matching `whole_sprite_hit`: its live hit
     /// area's whole branch (hidden parts count there), or else its own visible branch.
-    fn whole_sprite_box(&self, sprite: ObjectId, world: &Matrix) -> Option<[f64; 4]> {
+    fn whole_sprite_box(
+        &self,
+        sprite: ObjectId,
+        world: &Matrix,
+        area_boxes: &mut HashMap<ObjectId, Option<[f64; 4]>>,
+    ) -> Option<[f64; 4]> {
         match self.objects[sprite].hit_area {
-            Some(area) if self.is_alive(area) => {
+            Some(area) if self.is_alive(area) => *area_boxes.entry(area).or_insert_with(|| {
                 let m = self.concatenated_matrix(area).ok()?;
                 self.branch_box(area, &m, false)
-            }
+            }),
             _ => self.branch_box(sprite, world, true),
         }
     }
