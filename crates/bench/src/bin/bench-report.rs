@@ -410,16 +410,23 @@ fn floor_table(ctx: &mut Ctx, md: &mut String) {
             let f = bunny_time(ctx, &format!("{g}/plain_blend_floor (baseline)/{n}"));
             let c = bunny_time(ctx, &format!("{g}/kinetica_cpu/{n}"));
             let gg = bunny_time(ctx, &format!("{g}/kinetica_gpu/{n}"));
-            let t = |v: Option<f64>| v.map_or("not run".into(), fmt_time);
+            // A frame too slow to sample is marked as the single frame it is.
+            let t = |k: &str, v: Option<f64>| match v {
+                Some(v) if !ctx.medians.contains_key(&format!("{g}/{k}/{n}")) => {
+                    format!("≈ {} (one frame)", fmt_time(v))
+                }
+                Some(v) => fmt_time(v),
+                None => "not run".into(),
+            };
             let _ = writeln!(
                 md,
                 "| {} | {} | {} | {} | {} | {} | {} |",
                 mode.name(),
                 fmt_count(n),
-                t(f),
-                t(c),
+                t("plain_blend_floor (baseline)", f),
+                t("kinetica_cpu", c),
                 ratio(c, f),
-                t(gg),
+                t("kinetica_gpu", gg),
                 ratio(gg, f)
             );
         }
@@ -484,7 +491,7 @@ fn interaction_section(ctx: &mut Ctx, md: &mut String, figs: &Path) {
         &format!("{p}/rebuild/100000"),
         "pointer_move/stage_linear_walk/100000",
         "one pointer move by linear walk",
-        "a rebuild visits every sprite as the walk does, and also composes its stage matrix, transforms its bounds and files it into the grid; that is why the stage walks on the first query after a change and rebuilds only on the second (a scene that changes every frame never pays it).",
+        "a rebuild visits every sprite as the walk does, and also composes its stage matrix, transforms its bounds and files it into the grid; that is why the stage walks on the first query after a change and rebuilds only when a second one sees the same tree (more than two after builds that went stale unused), so a scene that changes every frame does not pay it every frame.",
     );
     ctx.row(
         md,
