@@ -17,7 +17,6 @@
 //! glyphs outside the box, so a clipped field costs what it shows.
 
 use ab_glyph::{Font, FontRef, GlyphId, PxScale, ScaleFont, point};
-use std::cell::OnceCell;
 use std::sync::OnceLock;
 
 /// Flash's gutter between a TextField's box and its text, in pixels.
@@ -143,8 +142,9 @@ pub struct TextField {
     x_shift: f64,
     width: f64,
     height: f64,
-    /// The layout of the current state, computed on first read after a change.
-    laid: OnceCell<Laid>,
+    /// The layout of the current state, computed on first read after a change (a `OnceLock`
+    /// so render lists holding fields can be drawn from several threads).
+    laid: OnceLock<Laid>,
     version: u64,
 }
 
@@ -192,7 +192,7 @@ impl TextField {
             x_shift: 0.0,
             width: 100.0,
             height: 100.0,
-            laid: OnceCell::new(),
+            laid: OnceLock::new(),
             version: 0,
         };
         t.relayout();
@@ -374,7 +374,7 @@ impl TextField {
 
     /// Marks the layout stale after a change made behind [`commit`](Self::commit).
     fn relayout(&mut self) {
-        self.laid = OnceCell::new();
+        self.laid = OnceLock::new();
         self.bump();
     }
 

@@ -102,10 +102,19 @@ enum Inner {
 }
 
 impl Renderer {
-    /// The CPU backend.
+    /// The CPU backend, drawing on as many threads as the machine has cores (at most 8);
+    /// see [`CpuRenderer`]'s threads section.
     #[must_use]
     pub fn cpu() -> Renderer {
         Renderer { inner: Inner::Cpu(CpuRenderer::new()), fallback: None }
+    }
+
+    /// The CPU backend drawing each frame in `threads` bands at once
+    /// ([`CpuRenderer::with_threads`]: 0 counts as 1, the single-pass draw). The pixels are
+    /// the same for every count.
+    #[must_use]
+    pub fn cpu_with_threads(threads: usize) -> Renderer {
+        Renderer { inner: Inner::Cpu(CpuRenderer::with_threads(threads)), fallback: None }
     }
 
     /// The GPU backend on its own headless device (the adapter from `WGPU_BACKEND` when set,

@@ -1,5 +1,7 @@
 //! The CPU backend: draws a render list with tiny-skia, headlessly.
 
+mod blit;
+mod cache;
 pub mod filters;
 mod paint;
 mod path;
@@ -25,17 +27,156 @@ use tiny_skia::{Color, FilterQuality, Paint, Pixmap, PixmapPaint, Rect, Transfor
 /// Draws render lists into pixels on the CPU.
 ///
 /// It holds no GPU state and no caches that change the output, so the same list always gives
-/// the same pixels.
-#[derive(Debug, Default)]
+/// the same pixels, however many threads draw it.
+///
+/// # Threads
+///
+/// With more than one thread ([`with_threads`](Self::with_threads)) a frame is split into
+/// that many horizontal bands of rows, drawn at the same time on rayon's thread pool; each
+/// band draws only the items whose device bounds (grown by stroke widths, anti-aliasing and
+/// filter reach) touch its rows. Every band draws into a frame of the target's full size, in
+/// unchanged device coordinates, and keeps only its own rows: tiny-skia clips paths to the
+/// frame and samples shaders at device positions, so an item gives the same bytes in a band
+/// as in one whole-frame draw (a band-sized frame with a row offset would round gradients,
+/// patterns and clipped edges differently). One thread is the plain single-pass draw.
+#[derive(Debug)]
 pub struct CpuRenderer {
-    _private: (),
+    threads: usize,
+    /// Full-size frames for the bands after the first (which draws into the target itself),
+    /// kept between frames so a banded draw allocates nothing once warm.
+    scratch: Vec<Pixmap>,
+    /// Layers of small vector items ([`set_raster_cache`](Self::set_raster_cache)); `None`
+    /// draws every item straight onto the frame.
+    cache: Option<cache::RasterCache>,
 }
 
+pub use cache::MAX_LAYER_ERROR;
+
+impl Default for CpuRenderer {
+    fn default() -> Self {
+        CpuRenderer::with_threads(default_threads())
+    }
+}
+
+/// The default thread count: the machine's parallelism, at most 8 (beyond that the rows a
+/// band redraws for items crossing its edges outweigh the gain at common stage sizes).
+fn default_threads() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get().min(8))
+}
+
+/// The largest band count [`CpuRenderer::with_threads`] accepts; more is clamped to it.
+pub const MAX_THREADS: usize = 64;
+
 impl CpuRenderer {
-    /// A renderer.
+    /// A renderer drawing on as many threads as the machine has cores (at most 8).
     #[must_use]
     pub fn new() -> Self {
         CpuRenderer::default()
+    }
+
+    /// A renderer drawing each frame in `threads` bands at once (see [Threads](#threads)).
+    /// 0 counts as 1, which draws on the calling thread alone; more than [`MAX_THREADS`] is
+    /// clamped. The pixels are the same for every count.
+    #[must_use]
+    pub fn with_threads(threads: usize) -> Self {
+        CpuRenderer {
+            threads: threads.clamp(1, MAX_THREADS),
+            scratch: Vec::new(),
+            cache: Some(cache::RasterCache::default()),
+        }
+    }
+
+    /// Turns the raster cache on (the default) or off.
+    ///
+    /// With it on, a vector item without filters whose drawing is small (its layer at most
+    /// 128 px a side, at most 256 segments, no bitmap fills) is drawn into a premultiplied
+    /// layer once and blitted from then on, while its drawing, the linear part of its
+    /// matrix, the sub-pixel part of its position, its colour transform and the quality stay
+    /// the same; identical drawings on different objects share a layer, as Flash's
+    /// `cacheAsBitmap` reuses a shape's pixels. Such items are drawn through their layer on
+    /// the first frame too, so a frame's pixels do not depend on what is cached; they differ
+    /// from the item drawn straight onto the frame by at most [`MAX_LAYER_ERROR`] levels per
+    /// channel (the rounding of the layer's own pixels), and not at all where an opaque
+    /// item covers a pixel fully. Off, every item is drawn straight onto the frame.
+    pub fn set_raster_cache(&mut self, on: bool) {
+        match (on, self.cache.is_some()) {
+            (true, false) => self.cache = Some(cache::RasterCache::default()),
+            (false, true) => self.cache = None,
+            _ => {}
+        }
+    }
+
+    /// Whether the raster cache is on.
+    #[must_use]
+    pub fn raster_cache(&self) -> bool {
+        self.cache.is_some()
+    }
+
+    /// The layer of every top-level item the raster cache takes (`None` for the others),
+    /// made now where the cache has none.
+    fn layers(&mut self, list: &RenderList<'_>, view: &Matrix) -> Vec<Option<cache::Placed>> {
+        let Some(cache) = self.cache.as_mut() else { return Vec::new() };
+        let n = list.items.len();
+        cache.begin_frame(n);
+        // Items inside filtered groups are drawn off-screen with their group.
+        let mut depth = vec![0i32; n + 1];
+        for g in &list.groups {
+            depth[g.start.min(n)] += 1;
+            depth[g.end.min(n)] -= 1;
+        }
+        let memo = BitmapMemo::default();
+        let top = Context::new(list, view, (1, 1), &memo);
+        let mut open = 0;
+        let mut out = Vec::with_capacity(n);
+        for (i, item) in list.items.iter().enumerate() {
+            open += depth[i];
+            let device = item.matrix.then(view);
+            let RenderContent::Graphics { graphics, .. } = item.content else {
+                out.push(None);
+                continue;
+            };
+            if open > 0 || !device.is_finite() || !limits::drawable(graphics) {
+                out.push(None);
+                continue;
+            }
+            let reach = item_pad(item, &device, top.view_scale);
+            let Some(plan) = cache.plan(item, &device, reach, top.anti_alias, top.view_scale)
+            else {
+                out.push(None);
+                continue;
+            };
+            let pixmap = match cache.get(&plan.key) {
+                Some(pm) => pm,
+                None => {
+                    let Some(mut pm) = Pixmap::new(plan.size.0.max(1), plan.size.1.max(1)) else {
+                        out.push(None);
+                        continue;
+                    };
+                    let sub = Context {
+                        clip: Rect::from_xywh(0.0, 0.0, pm.width() as f32, pm.height() as f32),
+                        ..top
+                    };
+                    sub.content(&mut pm, item, &plan.local);
+                    let pm = std::sync::Arc::new(pm);
+                    cache.insert(plan.key, std::sync::Arc::clone(&pm));
+                    pm
+                }
+            };
+            out.push(Some(cache::Placed { pixmap, at: plan.at }));
+        }
+        out
+    }
+
+    /// How many bands a frame is drawn in at once.
+    #[must_use]
+    pub fn threads(&self) -> usize {
+        self.threads
+    }
+
+    /// Sets the band count, as [`with_threads`](Self::with_threads).
+    pub fn set_threads(&mut self, threads: usize) {
+        self.threads = threads.clamp(1, MAX_THREADS);
+        self.scratch.truncate(self.threads - 1);
     }
 
     /// Renders `list` at the stage's size on its background colour.
@@ -88,10 +229,52 @@ impl CpuRenderer {
     /// Draws every item over what `target` already holds (no background), mapping stage
     /// coordinates through `view`.
     pub fn draw_over(&mut self, list: &RenderList<'_>, target: &mut Pixmap, view: &Matrix) {
-        let memo = BitmapMemo::default();
-        let ctx = Context::new(list, view, (target.width(), target.height()), &memo);
-        let mut next_group = 0;
-        ctx.range(target, list, 0..list.items.len(), &mut next_group, view);
+        let (w, h) = (target.width(), target.height());
+        // Bands thinner than this redraw too much of the items crossing their edges.
+        const MIN_BAND_ROWS: u32 = 16;
+        let bands = (self.threads as u32).min(h / MIN_BAND_ROWS).max(1);
+        let layers = self.layers(list, view);
+        let layers = &layers[..];
+        if bands == 1 || list.items.is_empty() {
+            draw_band(list, target, view, None, layers);
+            return;
+        }
+        let edges: Vec<u32> = (0..=bands).map(|k| k * h / bands).collect();
+        self.scratch.retain(|p| p.width() == w && p.height() == h);
+        while self.scratch.len() < bands as usize - 1 {
+            match Pixmap::new(w, h) {
+                Some(p) => self.scratch.push(p),
+                // No memory for another frame: fewer bands still give the same pixels.
+                None => break,
+            }
+        }
+        let bands = self.scratch.len() + 1;
+        let edges: Vec<u32> = if bands == edges.len() - 1 {
+            edges
+        } else {
+            (0..=bands as u32).map(|k| k * h / bands as u32).collect()
+        };
+        let row_bytes = w as usize * 4;
+        // Each scratch frame starts with its band's rows of the target (what the items are
+        // drawn over); the rest of it is never read back, so it is left as it is.
+        for (k, pm) in self.scratch.iter_mut().enumerate() {
+            let (a, b) = (edges[k + 1] as usize * row_bytes, edges[k + 2] as usize * row_bytes);
+            pm.data_mut()[a..b].copy_from_slice(&target.data()[a..b]);
+        }
+        {
+            let mut jobs: Vec<(&mut Pixmap, (u32, u32))> = Vec::with_capacity(bands);
+            jobs.push((&mut *target, (edges[0], edges[1])));
+            for (k, pm) in self.scratch.iter_mut().enumerate() {
+                jobs.push((pm, (edges[k + 1], edges[k + 2])));
+            }
+            use rayon::prelude::*;
+            jobs.into_par_iter()
+                .for_each(|(pm, rows)| draw_band(list, pm, view, Some(rows), layers));
+        }
+        for (k, pm) in self.scratch.iter().enumerate() {
+            let (a, b) = (edges[k + 1] as usize * row_bytes, edges[k + 2] as usize * row_bytes);
+            target.data_mut()[a..b].copy_from_slice(&pm.data()[a..b]);
+        }
     }
 
     /// The CPU-filtered pixels of one filtered item or group, as a premultiplied pixmap and
@@ -130,6 +313,25 @@ impl CpuRenderer {
     }
 }
 
+/// Draws every item of `list` that can touch target rows `rows` (all items when `None`)
+/// over `target`, items with a layer in `layers` (by index) through it.
+fn draw_band(
+    list: &RenderList<'_>,
+    target: &mut Pixmap,
+    view: &Matrix,
+    rows: Option<(u32, u32)>,
+    layers: &[Option<cache::Placed>],
+) {
+    let memo = BitmapMemo::default();
+    let ctx = Context {
+        rows,
+        layers,
+        ..Context::new(list, view, (target.width(), target.height()), &memo)
+    };
+    let mut next_group = 0;
+    ctx.range(target, list, 0..list.items.len(), &mut next_group, view);
+}
+
 /// Premultiplied copies of the BitmapData one draw call shows without a colour transform,
 /// converted once per bitmap however many objects and fills show it. It lives for one draw,
 /// so a changed bitmap can never be drawn stale.
@@ -145,6 +347,13 @@ struct Context<'a> {
     clip: Option<Rect>,
     /// How many filtered groups enclose what is being drawn ([`MAX_FILTER_DEPTH`]).
     depth: usize,
+    /// The band of target rows (top, one past the bottom) this context keeps: items that
+    /// cannot touch it are skipped. `None` draws everything (whole frames, off-screen
+    /// layers).
+    rows: Option<(u32, u32)>,
+    /// Raster-cache layers of the top-level items, by item index (empty off-screen and
+    /// with the cache off).
+    layers: &'a [Option<cache::Placed>],
 }
 
 impl<'a> Context<'a> {
@@ -161,6 +370,8 @@ impl<'a> Context<'a> {
             view_scale: raster::view_scale(view),
             clip: Rect::from_xywh(0.0, 0.0, w as f32, h as f32),
             depth: 0,
+            rows: None,
+            layers: &[],
         }
     }
 
@@ -217,13 +428,44 @@ impl<'a> Context<'a> {
                 }
                 continue;
             }
+            if let Some(Some(layer)) = self.layers.get(i) {
+                let src = Pixmap::as_ref(&layer.pixmap);
+                blit::blit(&mut target.as_mut(), src, layer.at, self.rows);
+                i += 1;
+                continue;
+            }
             let item = &list.items[i];
             let device = item.matrix.then(view);
-            if device.is_finite() {
+            if device.is_finite() && self.touches_band(item, &device) {
                 self.item(target, item, &device);
             }
             i += 1;
         }
+    }
+
+    /// Whether `item`, drawn through `device`, can touch this context's band of rows: its
+    /// device bounds grown by every stroke's reach, two pixels of anti-aliasing and its
+    /// filters' reach. Anything that cannot be bounded (text, whose glyphs may leave the
+    /// field's box) counts as touching, so culling never drops pixels.
+    fn touches_band(&self, item: &RenderItem<'_>, device: &Matrix) -> bool {
+        let Some((top, bottom)) = self.rows else { return true };
+        let local = match item.content {
+            RenderContent::Graphics { graphics, .. } => graphics.rect(),
+            RenderContent::Bitmap(_) => content_bounds(item),
+            RenderContent::Text(_) => return true,
+        };
+        let Some(mut dev) = local.and_then(|r| device_rect(&r, device)) else { return true };
+        let pad = item_pad(item, device, self.view_scale);
+        dev.inflate(pad, pad);
+        if !item.filters.is_empty() && item.filters.len() <= MAX_FILTERS {
+            let scaled: Vec<_> =
+                item.filters.iter().map(|f| raster::scaled_filter(f, self.view_scale)).collect();
+            dev = BitmapFilter::list_reach(&scaled).grow(dev);
+        }
+        if !(dev.y.is_finite() && dev.height.is_finite()) {
+            return true;
+        }
+        dev.bottom() >= f64::from(top) && dev.y <= f64::from(bottom)
     }
 
     /// Draws a filtered container's branch off-screen and runs its filters on the result.
@@ -237,7 +479,7 @@ impl<'a> Context<'a> {
     ) {
         let size = (target.width(), target.height());
         match self.group_layer(size, list, g, next_group, view, true) {
-            Ok((x0, y0, pm)) => composite(target, x0, y0, &pm),
+            Ok((x0, y0, pm)) => composite(target, x0, y0, &pm, self.rows),
             // Nothing to filter, or past the size limit: the branch is drawn unfiltered
             // (still consuming its inner groups), as Flash drops filters it cannot hold.
             Err(next) => {
@@ -304,6 +546,8 @@ impl<'a> Context<'a> {
         let sub = Context {
             clip: Rect::from_xywh(0.0, 0.0, pm.width() as f32, pm.height() as f32),
             depth: self.depth + 1,
+            rows: None,
+            layers: &[],
             ..*self
         };
         let local_view = view.then(&Matrix::translation(-x0, -y0));
@@ -328,7 +572,7 @@ impl<'a> Context<'a> {
     /// without filters, as Flash drops filters past its bitmap limit.
     fn filtered(&self, target: &mut Pixmap, item: &RenderItem<'_>, device: &Matrix) {
         match self.filtered_layer((target.width(), target.height()), item, device, true) {
-            Some((x0, y0, pm)) => composite(target, x0, y0, &pm),
+            Some((x0, y0, pm)) => composite(target, x0, y0, &pm, self.rows),
             None => self.content(target, item, device),
         }
     }
@@ -349,6 +593,8 @@ impl<'a> Context<'a> {
         let (x0, y0, mut pm) = offscreen(target, dev, reach, &filters)?;
         let sub = Context {
             clip: Rect::from_xywh(0.0, 0.0, pm.width() as f32, pm.height() as f32),
+            rows: None,
+            layers: &[],
             ..*self
         };
         let local_device = device.then(&Matrix::translation(-x0, -y0));
@@ -390,14 +636,7 @@ impl<'a> Context<'a> {
                 if !device_rect(&rect, &placed).is_some_and(|r| limits::in_range(&r)) {
                     return;
                 }
-                target.draw_pixmap(
-                    0,
-                    0,
-                    Pixmap::as_ref(&pm),
-                    &paint,
-                    paint::transform(&placed),
-                    None,
-                );
+                self.draw_pixmap(target, &pm, &paint, &placed);
             }
             RenderContent::Text(t) => self.text(target, t, device, ct),
         }
@@ -424,7 +663,22 @@ impl<'a> Context<'a> {
             return;
         }
         let paint = PixmapPaint { quality: FilterQuality::Bilinear, ..PixmapPaint::default() };
-        target.draw_pixmap(0, 0, pm.as_ref(), &paint, paint::transform(&placed), None);
+        self.draw_pixmap(target, &pm, &paint, &placed);
+    }
+
+    /// Draws premultiplied `pm` through `placed`: a direct blit ([`blit`]) when that only
+    /// moves it by whole pixels, which is byte-exact with tiny-skia's pattern draw and
+    /// skips its shader pipeline; tiny-skia's pattern draw otherwise.
+    fn draw_pixmap(&self, target: &mut Pixmap, pm: &Pixmap, paint: &PixmapPaint, placed: &Matrix) {
+        let ts = paint::transform(placed);
+        match blit::whole_pixel_offset(&ts) {
+            Some(at)
+                if paint.opacity == 1.0 && paint.blend_mode == tiny_skia::BlendMode::SourceOver =>
+            {
+                blit::blit(&mut target.as_mut(), pm.as_ref(), at, self.rows);
+            }
+            _ => target.draw_pixmap(0, 0, pm.as_ref(), paint, ts, None),
+        }
     }
 
     fn paint<'s>(&self, source: &'s Source, path_transform: &Matrix) -> Option<Paint<'s>> {
@@ -546,16 +800,42 @@ fn offscreen(
     Some((x0, y0, Pixmap::new(w as u32, h as u32)?))
 }
 
-/// Draws a premultiplied layer at a whole target pixel.
-fn composite(target: &mut Pixmap, x0: f64, y0: f64, pm: &Pixmap) {
-    target.draw_pixmap(
-        x0 as i32,
-        y0 as i32,
-        pm.as_ref(),
-        &PixmapPaint::default(),
-        Transform::identity(),
-        None,
-    );
+/// Draws a premultiplied layer at a whole target pixel (a direct blit: byte-exact with
+/// tiny-skia's `draw_pixmap` there), touching only target rows in `rows`.
+fn composite(target: &mut Pixmap, x0: f64, y0: f64, pm: &Pixmap, rows: Option<(u32, u32)>) {
+    blit::blit(&mut target.as_mut(), pm.as_ref(), (x0 as i32, y0 as i32), rows);
+}
+
+/// How far past its geometry an item can draw, in device pixels: two pixels of
+/// anti-aliasing, or its widest stroke's reach plus those two.
+fn item_pad(item: &RenderItem<'_>, device: &Matrix, view_scale: f64) -> f64 {
+    let mut pad = 2.0;
+    if let RenderContent::Graphics { graphics, .. } = item.content {
+        for p in graphics.paths() {
+            if let PathItem::Stroke(s) = p {
+                pad = f64::max(pad, stroke_reach(s, device, view_scale) + 2.0);
+            }
+        }
+    }
+    pad
+}
+
+/// How far, in device pixels, a stroke can reach from its centre line: half its device
+/// width (hairlines 1 px), one pixel of hinting, times the miter limit for miter joins
+/// and √2 for square caps.
+fn stroke_reach(s: &kinetica_core::graphics::StrokePath, device: &Matrix, view_scale: f64) -> f64 {
+    let plan = stroke::plan(&s.style, device, view_scale);
+    let width = f64::from(plan.stroke.width);
+    let reach = if plan.device_space {
+        width.max(1.0)
+    } else {
+        width * device.a.hypot(device.b).max(device.c.hypot(device.d))
+    };
+    let corner = match s.style.joints {
+        kinetica_core::graphics::JointStyle::Miter => s.style.miter_limit.max(1.5),
+        _ => 1.5,
+    };
+    (reach / 2.0 + 1.0) * corner + 1.0
 }
 
 /// The device-space box of a local rectangle.
