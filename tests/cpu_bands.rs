@@ -86,42 +86,64 @@ fn thread_counts_are_clamped_and_reported() {
     assert!(CpuRenderer::new().threads() >= 1);
 }
 
-/// The largest per-channel difference between two images of one size.
-fn max_diff(a: &image::RgbaImage, b: &image::RgbaImage) -> u8 {
-    a.as_raw().iter().zip(b.as_raw()).map(|(x, y)| x.abs_diff(*y)).max().unwrap_or(0)
+/// The largest per-channel difference between two images of one size, and the fraction
+/// of pixels with some channel more than 2 levels off.
+fn diff(a: &image::RgbaImage, b: &image::RgbaImage) -> (u8, f64) {
+    let mut max = 0;
+    let mut outliers = 0usize;
+    for (p, q) in a.pixels().zip(b.pixels()) {
+        let d = p.0.iter().zip(q.0).map(|(x, y)| x.abs_diff(y)).max().unwrap_or(0);
+        max = max.max(d);
+        outliers += usize::from(d > 2);
+    }
+    (max, outliers as f64 / f64::from(a.width() * a.height()).max(1.0))
+}
+
+/// Draws `list` with the raster cache off and on (cold, then warm): the warm frame must
+/// equal the cold one byte for byte, and both stay within the cache's stated error.
+fn assert_cache_within_error(what: &str, list: &RenderList<'_>) {
+    use kinetica::render::cpu::{MAX_LAYER_ERROR, MAX_LAYER_OUTLIERS};
+    let direct = CpuRenderer::with_threads(1);
+    assert!(!direct.raster_cache(), "the cache is off by default");
+    let want = CpuRenderer::with_threads(1).render(list).expect("renders");
+    let mut cached = CpuRenderer::with_threads(2);
+    cached.set_raster_cache(true);
+    assert!(cached.raster_cache());
+    let cold = cached.render(list).expect("renders");
+    let warm = cached.render(list).expect("renders");
+    assert!(cold.as_raw() == warm.as_raw(), "{what}: a warm cache changed the pixels");
+    let (max, outliers) = diff(&cold, &want);
+    assert!(max <= MAX_LAYER_ERROR, "{what}: cached layers differ by {max} levels");
+    assert!(outliers <= MAX_LAYER_OUTLIERS, "{what}: {outliers} of the pixels differ past 2");
 }
 
 #[test]
 fn raster_cache_stays_within_its_stated_error() {
-    let limit = kinetica::render::cpu::MAX_LAYER_ERROR;
     for scene in scenes::SCENES {
         let stage = (scene.build)();
-        let list = stage.render_list();
-        let mut direct = CpuRenderer::with_threads(1);
-        direct.set_raster_cache(false);
-        assert!(!direct.raster_cache());
-        let want = direct.render(&list).expect("renders");
-        let mut cached = CpuRenderer::with_threads(1);
-        assert!(cached.raster_cache());
-        let cold = cached.render(&list).expect("renders");
-        let warm = cached.render(&list).expect("renders");
-        assert!(cold.as_raw() == warm.as_raw(), "{}: a warm cache changed the pixels", scene.name);
-        let d = max_diff(&cold, &want);
-        assert!(d <= limit, "{}: cached layers differ by {d} levels (limit {limit})", scene.name);
+        assert_cache_within_error(scene.name, &stage.render_list());
+    }
+    let script = InputScript::parse("").expect("an empty script parses");
+    for (id, seed, frames) in
+        [("ch08-spring1", 1, 5), ("ch12-node-garden", 5, 30), ("ch15-fireworks", 1, 40)]
+    {
+        let mut demo = kinetica_demos::find(id).expect("demo in the catalog").create(seed).unwrap();
+        demo.run_script(&script, frames);
+        assert_cache_within_error(id, &demo.render_list());
     }
 }
 
 #[test]
 fn a_shape_moved_by_whole_pixels_reuses_its_layer_exactly() {
     use kinetica::Stage;
-    // The same circle at x = 10.25 and at x = 30.25: the second frame reuses the layer of
-    // the first, and must give what a fresh renderer gives for it.
+    // The same circle at x = 10.25 and at x = 30.25 (both exact in binary): the second
+    // frame reuses the layer of the first, and must give what a fresh renderer gives.
     let frame = |x: f64| {
         let mut stage: Stage = Stage::new(64.0, 32.0);
         let s = stage.create_shape();
         stage.add_child(stage.root(), s).unwrap();
         let o = stage.get_mut(s).unwrap();
-        o.set_position(x, 6.3);
+        o.set_position(x, 6.25);
         let g = o.graphics_mut();
         g.begin_fill(0x3366FF, 0.7);
         g.draw_circle(8.0, 8.0, 7.5);
@@ -130,9 +152,12 @@ fn a_shape_moved_by_whole_pixels_reuses_its_layer_exactly() {
     };
     let (a, b) = (frame(10.25), frame(30.25));
     let mut r = CpuRenderer::with_threads(1);
+    r.set_raster_cache(true);
     let first = r.render(&a.render_list()).expect("renders");
     let second = r.render(&b.render_list()).expect("renders");
-    let fresh = CpuRenderer::with_threads(1).render(&b.render_list()).expect("renders");
+    let mut fresh = CpuRenderer::with_threads(1);
+    fresh.set_raster_cache(true);
+    let fresh = fresh.render(&b.render_list()).expect("renders");
     assert!(second.as_raw() == fresh.as_raw());
     // The moved picture is the first one shifted by 20 pixels.
     for y in 0..32 {

@@ -11,9 +11,11 @@
 //! frame never depend on what earlier frames left in the cache.
 //!
 //! Exactness: a layer composited source-over differs from drawing the item straight onto
-//! the frame by the rounding of the layer's own 8-bit pixels (within 1 level per channel per
-//! overlapping path of the drawing; the tests hold it to [`MAX_LAYER_ERROR`]), and not at
-//! all where the item is opaque and fully covers a pixel.
+//! the frame by the rounding of the layer's own 8-bit pixels (within 2 levels per channel),
+//! and, because tiny-skia's anti-aliasing samples `f32` geometry on sub-scanlines, a layer
+//! reused at another position now and then covers an edge pixel by one sub-sample more or
+//! less (up to [`MAX_LAYER_ERROR`] levels, on at most [`MAX_LAYER_OUTLIERS`] of the pixels).
+//! So the cache is opt-in (`CpuRenderer::set_raster_cache`); the default draw is exact.
 
 use kinetica_core::graphics::{Fill, Graphics, PathItem};
 use kinetica_core::render_list::{GraphicsKey, RenderContent, RenderItem};
@@ -23,10 +25,14 @@ use std::hash::{Hash, Hasher};
 use std::sync::Arc;
 use tiny_skia::Pixmap;
 
-/// The most a cached layer's pixel may differ from the item drawn straight onto the frame,
-/// in levels per channel, for the drawings the cache takes (at most two overlapping paths
-/// of partial coverage; the tests check the golden scenes against it).
-pub const MAX_LAYER_ERROR: u8 = 2;
+/// The most a pixel drawn through a cached layer may differ from the item drawn straight
+/// onto the frame, in levels per channel (an edge pixel covered by one sub-scanline more or
+/// less); the tests check the golden scenes and demos against it.
+pub const MAX_LAYER_ERROR: u8 = 32;
+
+/// The largest fraction of a frame's pixels that may differ by more than 2 levels when
+/// drawn through cached layers.
+pub const MAX_LAYER_OUTLIERS: f64 = 0.002;
 
 /// Largest layer side, in pixels: larger items are drawn straight onto the frame (they are
 /// rarely many, and their layers would crowd out the small sprites the cache is for).

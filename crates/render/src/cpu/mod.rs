@@ -26,8 +26,10 @@ use tiny_skia::{Color, FilterQuality, Paint, Pixmap, PixmapPaint, Rect, Transfor
 
 /// Draws render lists into pixels on the CPU.
 ///
-/// It holds no GPU state and no caches that change the output, so the same list always gives
-/// the same pixels, however many threads draw it.
+/// It holds no GPU state, and nothing it keeps between frames (band frames, the opt-in
+/// raster cache) makes a frame depend on earlier ones, so the same list always gives the
+/// same pixels, however many threads draw it. With the default settings every fast path is
+/// byte-exact with tiny-skia's general draw (docs/cpu-backend.md).
 ///
 /// # Threads
 ///
@@ -50,7 +52,7 @@ pub struct CpuRenderer {
     cache: Option<cache::RasterCache>,
 }
 
-pub use cache::MAX_LAYER_ERROR;
+pub use cache::{MAX_LAYER_ERROR, MAX_LAYER_OUTLIERS};
 
 impl Default for CpuRenderer {
     fn default() -> Self {
@@ -79,14 +81,10 @@ impl CpuRenderer {
     /// clamped. The pixels are the same for every count.
     #[must_use]
     pub fn with_threads(threads: usize) -> Self {
-        CpuRenderer {
-            threads: threads.clamp(1, MAX_THREADS),
-            scratch: Vec::new(),
-            cache: Some(cache::RasterCache::default()),
-        }
+        CpuRenderer { threads: threads.clamp(1, MAX_THREADS), scratch: Vec::new(), cache: None }
     }
 
-    /// Turns the raster cache on (the default) or off.
+    /// Turns the raster cache on or off (the default).
     ///
     /// With it on, a vector item without filters whose drawing is small (its layer at most
     /// 128 px a side, at most 256 segments, no bitmap fills) is drawn into a premultiplied
@@ -94,10 +92,14 @@ impl CpuRenderer {
     /// matrix, the sub-pixel part of its position, its colour transform and the quality stay
     /// the same; identical drawings on different objects share a layer, as Flash's
     /// `cacheAsBitmap` reuses a shape's pixels. Such items are drawn through their layer on
-    /// the first frame too, so a frame's pixels do not depend on what is cached; they differ
-    /// from the item drawn straight onto the frame by at most [`MAX_LAYER_ERROR`] levels per
-    /// channel (the rounding of the layer's own pixels), and not at all where an opaque
-    /// item covers a pixel fully. Off, every item is drawn straight onto the frame.
+    /// the first frame too, so a frame's pixels do not depend on what is cached. They are not
+    /// byte-exact with the item drawn straight onto the frame, which is why the cache is off
+    /// by default: the layer's own 8-bit pixels round once more (within 2 levels per
+    /// channel), and a layer drawn at one position and reused at another whole-pixel offset
+    /// carries its `f32` geometry's rounding, so an anti-aliased edge pixel now and then
+    /// lands on a different sub-scanline (up to [`MAX_LAYER_ERROR`] levels, on at most
+    /// [`MAX_LAYER_OUTLIERS`] of the pixels past 2 levels, as the tests check). Off, every
+    /// item is drawn straight onto the frame.
     pub fn set_raster_cache(&mut self, on: bool) {
         match (on, self.cache.is_some()) {
             (true, false) => self.cache = Some(cache::RasterCache::default()),
