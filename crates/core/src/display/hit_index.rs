@@ -12,8 +12,8 @@
 //! The index is valid for one tree revision: every mutable access to an object and every
 //! container change bumps [`DisplayList`]'s revision, and a stale index is never consulted.
 
-use super::spatial::{text_box, transform_rect};
-use super::{DisplayList, ObjectId, ObjectKind};
+use super::spatial::transform_rect;
+use super::{DisplayList, ObjectId};
 use crate::geom::{Matrix, Point, Rectangle};
 use std::collections::HashMap;
 
@@ -325,19 +325,10 @@ impl DisplayList {
         }
     }
 
-    /// The local box `own_hit` can pass in; `None` when it never passes.
+    /// The local box `own_hit` can pass in; `None` when it never passes. `Graphics::hit_test`
+    /// rejects anything outside the stroke-inclusive bounds, so those bounds are the box.
     fn own_hit_box(&self, id: ObjectId) -> Option<Rectangle> {
-        let o = &self.objects[id];
-        match o.kind {
-            ObjectKind::Bitmap => {
-                o.bitmap.map(|b| Rectangle::new(0.0, 0.0, f64::from(b.width), f64::from(b.height)))
-            }
-            ObjectKind::TextField => o.text.as_deref().map(text_box),
-            ObjectKind::Stage => None,
-            _ if o.graphics.is_empty() => None,
-            // Graphics::hit_test rejects anything outside its stroke-inclusive bounds.
-            _ => o.graphics.bounds(),
-        }
+        self.own_content(id, true)
     }
 
     /// The stage box of a sprite tested as a whole, matching `whole_sprite_hit`: its live hit

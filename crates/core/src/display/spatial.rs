@@ -109,7 +109,7 @@ impl DisplayList {
         Ok(self.global_to_local(id, self.mouse)?.y)
     }
 
-    fn own_content(&self, id: ObjectId, strokes: bool) -> Option<Rectangle> {
+    pub(super) fn own_content(&self, id: ObjectId, strokes: bool) -> Option<Rectangle> {
         let o = &self.objects[id];
         match o.kind {
             ObjectKind::Bitmap => {

@@ -140,17 +140,7 @@ fn content_hash(g: &Graphics) -> u64 {
 }
 
 fn color_bits(ct: &ColorTransform) -> [u64; 8] {
-    [
-        ct.red_multiplier,
-        ct.green_multiplier,
-        ct.blue_multiplier,
-        ct.alpha_multiplier,
-        ct.red_offset,
-        ct.green_offset,
-        ct.blue_offset,
-        ct.alpha_offset,
-    ]
-    .map(f64::to_bits)
+    ct.fields().map(f64::to_bits)
 }
 
 impl RasterCache {
