@@ -720,9 +720,10 @@ fn run() -> Result<(), String> {
         Graphics or a bitmap reference, matrix, colour transform), rebuilds the render list every \
         frame (composing matrices, colour transforms and filters per item) and draws each sprite \
         through the generic path: the CPU backend converts each Graphics to a tiny-skia path and \
-        fills it with Flash's rules, and converts the shared BitmapData from ARGB to a \
-        premultiplied pixmap once per frame (no cache survives a frame), then draws each sprite \
-        through a transform at sub-pixel positions. The \
+        fills it with Flash's rules (gradients per pixel from the 256-entry ramp), in bands of \
+        rows on both cores; bitmaps at whole pixels are blended directly, without a pattern \
+        shader (which is why the bitmap rows beat the baseline), other bitmaps go through a \
+        transform. The \
         baseline knows all sprites are alike: one prebuilt path or pixmap, bitmaps blitted at whole \
         pixels. The GPU backend runs on llvmpipe, which rasterises on these same 2 CPU cores, with \
         MSAA and an 800×600 readback every frame; on real graphics hardware the GPU column is \
