@@ -14,6 +14,19 @@ pub(crate) struct StrokePlan {
     pub device_space: bool,
 }
 
+impl StrokePlan {
+    /// The widest the planned pen can be in device pixels under `device` (at least 1 px for
+    /// hairlines): what both backends pad an item's bounds by before culling it.
+    pub fn device_width(&self, device: &Matrix) -> f64 {
+        let w = f64::from(self.stroke.width);
+        if self.device_space {
+            w.max(1.0)
+        } else {
+            w * device.a.hypot(device.b).max(device.c.hypot(device.d))
+        }
+    }
+}
+
 /// Flash's device width of a `Normal` stroke of thickness 1 under `device`: the quadratic
 /// mean of the matrix's two axis scales, `√((|a,b|² + |c,d|²) / 2)`. The pen stays round and
 /// of one width in device pixels however the object is stretched or skewed; the mean is not

@@ -844,13 +844,7 @@ fn item_pad(item: &RenderItem<'_>, device: &Matrix, view_scale: f64) -> f64 {
 /// width (hairlines 1 px), one pixel of hinting, times the miter limit for miter joins
 /// and √2 for square caps.
 fn stroke_reach(s: &kinetica_core::graphics::StrokePath, device: &Matrix, view_scale: f64) -> f64 {
-    let plan = stroke::plan(&s.style, device, view_scale);
-    let width = f64::from(plan.stroke.width);
-    let reach = if plan.device_space {
-        width.max(1.0)
-    } else {
-        width * device.a.hypot(device.b).max(device.c.hypot(device.d))
-    };
+    let reach = stroke::plan(&s.style, device, view_scale).device_width(device);
     let corner = match s.style.joints {
         kinetica_core::graphics::JointStyle::Miter => s.style.miter_limit.max(1.5),
         _ => 1.5,

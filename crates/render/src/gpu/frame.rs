@@ -459,13 +459,7 @@ impl FrameBuilder {
         let pad = match path {
             PathItem::Fill(_) => 0.0,
             PathItem::Stroke(s) => {
-                let plan = stroke::plan(&s.style, device, view_scale);
-                let w = f64::from(plan.stroke.width);
-                let reach = if plan.device_space {
-                    w.max(1.0)
-                } else {
-                    w * device.a.hypot(device.b).max(device.c.hypot(device.d))
-                };
+                let reach = stroke::plan(&s.style, device, view_scale).device_width(device);
                 let miter = if s.style.joints == kinetica_core::graphics::JointStyle::Miter {
                     s.style.miter_limit
                 } else {
