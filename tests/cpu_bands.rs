@@ -1,8 +1,7 @@
 //! The CPU backend's banded drawing and raster cache: every golden scene (at 1×, and some
 //! at 2×) and a set of demos (filters, bitmaps, text, gradients, many overlapping strokes)
-//! drawn with 2, 3 and 7 threads must equal the 1-thread draw byte for byte; a warm raster
-//! cache must give the bytes of a cold one; and the cache's layers must stay within
-//! `MAX_LAYER_ERROR` of drawing straight onto the frame.
+//! drawn with 2, 3 and 7 threads must equal the 1-thread draw byte for byte, and frames
+//! drawn with the raster cache (cold or warm) must equal frames drawn without it.
 
 #[path = "golden/scenes.rs"]
 #[allow(dead_code)]
@@ -86,58 +85,120 @@ fn thread_counts_are_clamped_and_reported() {
     assert!(CpuRenderer::new().threads() >= 1);
 }
 
-/// The largest per-channel difference between two images of one size, and the fraction
-/// of pixels with some channel more than 2 levels off.
-fn diff(a: &image::RgbaImage, b: &image::RgbaImage) -> (u8, f64) {
-    let mut max = 0;
-    let mut outliers = 0usize;
-    for (p, q) in a.pixels().zip(b.pixels()) {
-        let d = p.0.iter().zip(q.0).map(|(x, y)| x.abs_diff(y)).max().unwrap_or(0);
-        max = max.max(d);
-        outliers += usize::from(d > 2);
+/// Draws `list` with the raster cache off and on (cold, then warm, on 1 and 2 threads): all
+/// must be the same bytes.
+fn assert_cache_exact(what: &str, list: &RenderList<'_>) {
+    let mut direct = CpuRenderer::with_threads(1);
+    direct.set_raster_cache(false);
+    assert!(!direct.raster_cache());
+    let want = direct.render(list).expect("renders");
+    for threads in [1, 2] {
+        let mut cached = CpuRenderer::with_threads(threads);
+        assert!(cached.raster_cache(), "the cache is on by default");
+        for pass in ["cold", "warm"] {
+            let got = cached.render(list).expect("renders");
+            assert!(got.as_raw() == want.as_raw(), "{what}: {pass} cache, {threads} threads");
+        }
     }
-    (max, outliers as f64 / f64::from(a.width() * a.height()).max(1.0))
-}
-
-/// Draws `list` with the raster cache off and on (cold, then warm): the warm frame must
-/// equal the cold one byte for byte, and both stay within the cache's stated error.
-fn assert_cache_within_error(what: &str, list: &RenderList<'_>) {
-    use kinetica::render::cpu::{MAX_LAYER_ERROR, MAX_LAYER_OUTLIERS};
-    let direct = CpuRenderer::with_threads(1);
-    assert!(!direct.raster_cache(), "the cache is off by default");
-    let want = CpuRenderer::with_threads(1).render(list).expect("renders");
-    let mut cached = CpuRenderer::with_threads(2);
-    cached.set_raster_cache(true);
-    assert!(cached.raster_cache());
-    let cold = cached.render(list).expect("renders");
-    let warm = cached.render(list).expect("renders");
-    assert!(cold.as_raw() == warm.as_raw(), "{what}: a warm cache changed the pixels");
-    let (max, outliers) = diff(&cold, &want);
-    assert!(max <= MAX_LAYER_ERROR, "{what}: cached layers differ by {max} levels");
-    assert!(outliers <= MAX_LAYER_OUTLIERS, "{what}: {outliers} of the pixels differ past 2");
 }
 
 #[test]
-fn raster_cache_stays_within_its_stated_error() {
+fn raster_cache_is_byte_exact_on_goldens_and_demos() {
     for scene in scenes::SCENES {
         let stage = (scene.build)();
-        assert_cache_within_error(scene.name, &stage.render_list());
+        assert_cache_exact(scene.name, &stage.render_list());
     }
     let script = InputScript::parse("").expect("an empty script parses");
-    for (id, seed, frames) in
-        [("ch08-spring1", 1, 5), ("ch12-node-garden", 5, 30), ("ch15-fireworks", 1, 40)]
-    {
+    for (id, seed, frames) in [
+        ("ch08-spring1", 1, 5),
+        ("ch12-node-garden", 5, 30),
+        ("ch15-fireworks", 1, 40),
+        ("ch02-test", 1, 10),
+    ] {
         let mut demo = kinetica_demos::find(id).expect("demo in the catalog").create(seed).unwrap();
         demo.run_script(&script, frames);
-        assert_cache_within_error(id, &demo.render_list());
+        assert_cache_exact(id, &demo.render_list());
+    }
+}
+
+/// A small xorshift generator, so the scene is the same on every run.
+struct Rng(u32);
+
+impl Rng {
+    fn next(&mut self) -> u32 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 17;
+        self.0 ^= self.0 << 5;
+        self.0
+    }
+
+    fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * f64::from(self.next() >> 8) / f64::from(1u32 << 24)
     }
 }
 
 #[test]
-fn a_shape_moved_by_whole_pixels_reuses_its_layer_exactly() {
+fn moving_shapes_are_byte_identical_with_the_cache_on_and_off() {
+    use kinetica::Stage;
+    use kinetica::core::ColorTransform;
+    let mut rng = Rng(0xC0FF_EE11);
+    let mut stage: Stage = Stage::new(320.0, 240.0);
+    let root = stage.root();
+    let mut ids = Vec::new();
+    for k in 0..300u32 {
+        let s = stage.create_shape();
+        stage.add_child(root, s).unwrap();
+        let (color, alpha) =
+            (rng.next() & 0xFF_FFFF, [1.0, 0.5, rng.range(0.0, 1.0)][k as usize % 3]);
+        let size = rng.range(2.0, 40.0);
+        let o = stage.get_mut(s).unwrap();
+        let g = o.graphics_mut();
+        g.begin_fill(color, alpha);
+        match k % 5 {
+            0 => g.draw_circle(size / 2.0, size / 2.0, size / 2.0),
+            1 => g.draw_rect(0.0, 0.0, size, size * 0.6),
+            2 => g.draw_ellipse(0.0, 0.0, size, size * 0.5),
+            3 => g.draw_round_rect(0.0, 0.0, size, size, size / 3.0, Some(size / 4.0)),
+            _ => {
+                g.move_to(0.0, 0.0);
+                g.line_to(size, size * 0.3);
+                g.curve_to(size, size, size * 0.2, size);
+                g.line_to(0.0, 0.0);
+            }
+        }
+        g.end_fill();
+        if k % 7 == 0 {
+            o.set_rotation(rng.range(0.0, 360.0));
+        }
+        if k % 11 == 0 {
+            o.set_scale_x(rng.range(0.5, 2.0));
+        }
+        if k % 13 == 0 {
+            o.set_color_transform(ColorTransform::new(0.5, 1.0, 0.8, 0.7, 30.0, 0.0, -20.0, 0.0));
+        }
+        ids.push(s);
+    }
+    let mut direct = CpuRenderer::with_threads(1);
+    direct.set_raster_cache(false);
+    let mut cached = CpuRenderer::with_threads(2);
+    for frame in 0..12 {
+        for &id in &ids {
+            // Positions in twips, across the frame and past its edges.
+            let (x, y) = (rng.range(-30.0, 330.0), rng.range(-30.0, 250.0));
+            stage.get_mut(id).unwrap().set_position(x, y);
+        }
+        let list = stage.render_list();
+        let want = direct.render(&list).expect("renders");
+        let got = cached.render(&list).expect("renders");
+        assert!(got.as_raw() == want.as_raw(), "frame {frame}");
+    }
+}
+
+#[test]
+fn a_shape_moved_by_whole_pixels_reuses_its_coverage_exactly() {
     use kinetica::Stage;
     // The same circle at x = 10.25 and at x = 30.25 (both exact in binary): the second
-    // frame reuses the layer of the first, and must give what a fresh renderer gives.
+    // frame reuses the coverage of the first, and must give what the direct draw gives.
     let frame = |x: f64| {
         let mut stage: Stage = Stage::new(64.0, 32.0);
         let s = stage.create_shape();
@@ -152,11 +213,10 @@ fn a_shape_moved_by_whole_pixels_reuses_its_layer_exactly() {
     };
     let (a, b) = (frame(10.25), frame(30.25));
     let mut r = CpuRenderer::with_threads(1);
-    r.set_raster_cache(true);
     let first = r.render(&a.render_list()).expect("renders");
     let second = r.render(&b.render_list()).expect("renders");
     let mut fresh = CpuRenderer::with_threads(1);
-    fresh.set_raster_cache(true);
+    fresh.set_raster_cache(false);
     let fresh = fresh.render(&b.render_list()).expect("renders");
     assert!(second.as_raw() == fresh.as_raw());
     // The moved picture is the first one shifted by 20 pixels.

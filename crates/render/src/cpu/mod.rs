@@ -1,7 +1,7 @@
 //! The CPU backend: draws a render list with tiny-skia, headlessly.
 
 mod blit;
-mod cache;
+mod coverage;
 pub mod filters;
 mod paint;
 mod path;
@@ -27,9 +27,9 @@ use tiny_skia::{Color, FilterQuality, Paint, Pixmap, PixmapPaint, Rect, Transfor
 
 /// Draws render lists into pixels on the CPU.
 ///
-/// It holds no GPU state, and nothing it keeps between frames (band frames, the opt-in
-/// raster cache) makes a frame depend on earlier ones, so the same list always gives the
-/// same pixels, however many threads draw it. With the default settings every fast path is
+/// It holds no GPU state, and nothing it keeps between frames (band frames, the raster
+/// cache) makes a frame depend on earlier ones, so the same list always gives the same
+/// pixels, however many threads draw it and whatever the cache holds. Every fast path is
 /// byte-exact with tiny-skia's general draw (docs/cpu-backend.md).
 ///
 /// # Threads
@@ -48,12 +48,10 @@ pub struct CpuRenderer {
     /// Full-size frames for the bands after the first (which draws into the target itself),
     /// kept between frames so a banded draw allocates nothing once warm.
     scratch: Vec<Pixmap>,
-    /// Layers of small vector items ([`set_raster_cache`](Self::set_raster_cache)); `None`
-    /// draws every item straight onto the frame.
-    cache: Option<cache::RasterCache>,
+    /// Coverage of solid fills ([`set_raster_cache`](Self::set_raster_cache)); `None` draws
+    /// every item straight onto the frame.
+    cache: Option<coverage::CoverageCache>,
 }
-
-pub use cache::{MAX_LAYER_ERROR, MAX_LAYER_OUTLIERS};
 
 impl Default for CpuRenderer {
     fn default() -> Self {
@@ -82,28 +80,27 @@ impl CpuRenderer {
     /// clamped. The pixels are the same for every count.
     #[must_use]
     pub fn with_threads(threads: usize) -> Self {
-        CpuRenderer { threads: threads.clamp(1, MAX_THREADS), scratch: Vec::new(), cache: None }
+        CpuRenderer {
+            threads: threads.clamp(1, MAX_THREADS),
+            scratch: Vec::new(),
+            cache: Some(coverage::CoverageCache::default()),
+        }
     }
 
-    /// Turns the raster cache on or off (the default).
+    /// Turns the raster cache on (the default) or off.
     ///
-    /// With it on, a vector item without filters whose drawing is small (its layer at most
-    /// 128 px a side, at most 256 segments, no bitmap fills) is drawn into a premultiplied
-    /// layer once and blitted from then on, while its drawing, the linear part of its
-    /// matrix, the sub-pixel part of its position, its colour transform and the quality stay
-    /// the same; identical drawings on different objects share a layer, as Flash's
-    /// `cacheAsBitmap` reuses a shape's pixels. Such items are drawn through their layer on
-    /// the first frame too, so a frame's pixels do not depend on what is cached. They are not
-    /// byte-exact with the item drawn straight onto the frame, which is why the cache is off
-    /// by default: the layer's own 8-bit pixels round once more (within 2 levels per
-    /// channel), and a layer drawn at one position and reused at another whole-pixel offset
-    /// carries its `f32` geometry's rounding, so an anti-aliased edge pixel now and then
-    /// lands on a different sub-scanline (up to [`MAX_LAYER_ERROR`] levels, on at most
-    /// [`MAX_LAYER_OUTLIERS`] of the pixels past 2 levels, as the tests check). Off, every
-    /// item is drawn straight onto the frame.
+    /// The cache keeps the anti-aliased coverage of solid fills (lines and quadratic curves,
+    /// at most 256 px a side, inside the frame) between frames, keyed by the exact
+    /// fixed-point geometry tiny-skia rasterises, relative to whole pixels: a shape that did
+    /// not change, drawn under the same linear transform, or many objects with the same
+    /// drawing at the same sub-pixel phase, reuse one coverage, as Flash's `cacheAsBitmap`
+    /// reuses a shape's pixels. Compositing it repeats tiny-skia's pixel arithmetic, so the
+    /// frame is byte-identical to drawing every item straight onto it (docs/cpu-backend.md
+    /// says why); off, every item is. Coverage unused for a while is dropped, and the cache
+    /// stays under a fixed budget of bytes.
     pub fn set_raster_cache(&mut self, on: bool) {
         match (on, self.cache.is_some()) {
-            (true, false) => self.cache = Some(cache::RasterCache::default()),
+            (true, false) => self.cache = Some(coverage::CoverageCache::default()),
             (false, true) => self.cache = None,
             _ => {}
         }
@@ -115,59 +112,50 @@ impl CpuRenderer {
         self.cache.is_some()
     }
 
-    /// The layer of every top-level item the raster cache takes (`None` for the others),
-    /// made now where the cache has none.
-    fn layers(&mut self, list: &RenderList<'_>, view: &Matrix) -> Vec<Option<cache::Placed>> {
-        let Some(cache) = self.cache.as_mut() else { return Vec::new() };
+    /// Which top-level items are drawn through cached coverage, made now where the cache has
+    /// none (empty with the cache off or without anti-aliasing).
+    fn plan(
+        &mut self,
+        list: &RenderList<'_>,
+        view: &Matrix,
+        frame: (u32, u32),
+    ) -> coverage::FramePlan {
+        let Some(cache) = self.cache.as_mut() else { return coverage::FramePlan::default() };
+        if list.quality == StageQuality::Low {
+            return coverage::FramePlan::default();
+        }
         let n = list.items.len();
-        cache.begin_frame(n);
+        cache.begin_frame();
         // Items inside filtered groups are drawn off-screen with their group.
         let mut depth = vec![0i32; n + 1];
         for g in &list.groups {
             depth[g.start.min(n)] += 1;
             depth[g.end.min(n)] -= 1;
         }
-        let memo = BitmapMemo::default();
-        let top = Context::new(list, view, (1, 1), &memo);
+        let mut plan = coverage::FramePlan::with_capacity(n);
         let mut open = 0;
-        let mut out = Vec::with_capacity(n);
         for (i, item) in list.items.iter().enumerate() {
             open += depth[i];
-            let device = item.matrix.then(view);
             let RenderContent::Graphics { graphics, .. } = item.content else {
-                out.push(None);
+                plan.push_direct();
                 continue;
             };
-            if open > 0 || !device.is_finite() || !limits::drawable(graphics) {
-                out.push(None);
+            let device = item.matrix.then(view);
+            if open > 0
+                || !item.filters.is_empty()
+                || !device.is_finite()
+                || !limits::drawable(graphics)
+            {
+                plan.push_direct();
                 continue;
             }
-            let reach = item_pad(item, &device, top.view_scale);
-            let Some(plan) = cache.plan(item, &device, reach, top.anti_alias, top.view_scale)
-            else {
-                out.push(None);
-                continue;
-            };
-            let pixmap = match cache.get(&plan.key) {
-                Some(pm) => pm,
-                None => {
-                    let Some(mut pm) = Pixmap::new(plan.size.0.max(1), plan.size.1.max(1)) else {
-                        out.push(None);
-                        continue;
-                    };
-                    let sub = Context {
-                        clip: Rect::from_xywh(0.0, 0.0, pm.width() as f32, pm.height() as f32),
-                        ..top
-                    };
-                    sub.content(&mut pm, item, &plan.local);
-                    let pm = std::sync::Arc::new(pm);
-                    cache.insert(plan.key, std::sync::Arc::clone(&pm));
-                    pm
-                }
-            };
-            out.push(Some(cache::Placed { pixmap, at: plan.at }));
+            let ct = &item.color_transform;
+            plan.push(graphics.paths().iter().map(|p| match p {
+                PathItem::Fill(f) => cache.fill(f, paint::solid_color(&f.fill, ct), &device, frame),
+                PathItem::Stroke(_) => None,
+            }));
         }
-        out
+        plan
     }
 
     /// How many bands a frame is drawn in at once.
@@ -236,10 +224,10 @@ impl CpuRenderer {
         // Bands thinner than this redraw too much of the items crossing their edges.
         const MIN_BAND_ROWS: u32 = 16;
         let bands = (self.threads as u32).min(h / MIN_BAND_ROWS).max(1);
-        let layers = self.layers(list, view);
-        let layers = &layers[..];
+        let plan = self.plan(list, view, (w, h));
+        let plan = &plan;
         if bands == 1 || list.items.is_empty() {
-            draw_band(list, target, view, None, layers);
+            draw_band(list, target, view, None, plan);
             return;
         }
         let edges: Vec<u32> = (0..=bands).map(|k| k * h / bands).collect();
@@ -271,8 +259,7 @@ impl CpuRenderer {
                 jobs.push((pm, (edges[k + 1], edges[k + 2])));
             }
             use rayon::prelude::*;
-            jobs.into_par_iter()
-                .for_each(|(pm, rows)| draw_band(list, pm, view, Some(rows), layers));
+            jobs.into_par_iter().for_each(|(pm, rows)| draw_band(list, pm, view, Some(rows), plan));
         }
         for (k, pm) in self.scratch.iter().enumerate() {
             let (a, b) = (edges[k + 1] as usize * row_bytes, edges[k + 2] as usize * row_bytes);
@@ -317,18 +304,18 @@ impl CpuRenderer {
 }
 
 /// Draws every item of `list` that can touch target rows `rows` (all items when `None`)
-/// over `target`, items with a layer in `layers` (by index) through it.
+/// over `target`, items that `plan` holds through their cached coverage.
 fn draw_band(
     list: &RenderList<'_>,
     target: &mut Pixmap,
     view: &Matrix,
     rows: Option<(u32, u32)>,
-    layers: &[Option<cache::Placed>],
+    plan: &coverage::FramePlan,
 ) {
     let memo = BitmapMemo::default();
     let ctx = Context {
         rows,
-        layers,
+        plan,
         ..Context::new(list, view, (target.width(), target.height()), &memo)
     };
     let mut next_group = 0;
@@ -354,9 +341,9 @@ struct Context<'a> {
     /// cannot touch it are skipped. `None` draws everything (whole frames, off-screen
     /// layers).
     rows: Option<(u32, u32)>,
-    /// Raster-cache layers of the top-level items, by item index (empty off-screen and
-    /// with the cache off).
-    layers: &'a [Option<cache::Placed>],
+    /// The top-level items drawn through cached coverage ([`coverage::NO_PLAN`] off-screen
+    /// and with the cache off).
+    plan: &'a coverage::FramePlan,
 }
 
 impl<'a> Context<'a> {
@@ -374,7 +361,7 @@ impl<'a> Context<'a> {
             clip: Rect::from_xywh(0.0, 0.0, w as f32, h as f32),
             depth: 0,
             rows: None,
-            layers: &[],
+            plan: &coverage::NO_PLAN,
         }
     }
 
@@ -431,9 +418,11 @@ impl<'a> Context<'a> {
                 }
                 continue;
             }
-            if let Some(Some(layer)) = self.layers.get(i) {
-                let src = Pixmap::as_ref(&layer.pixmap);
-                blit::blit(&mut target.as_mut(), src, layer.at, self.rows);
+            if let Some(fills) = self.plan.item(i) {
+                let size = (target.width(), target.height());
+                for f in fills {
+                    coverage::composite(target.data_mut(), size, f, self.rows);
+                }
                 i += 1;
                 continue;
             }
@@ -550,7 +539,7 @@ impl<'a> Context<'a> {
             clip: Rect::from_xywh(0.0, 0.0, pm.width() as f32, pm.height() as f32),
             depth: self.depth + 1,
             rows: None,
-            layers: &[],
+            plan: &coverage::NO_PLAN,
             ..*self
         };
         let local_view = view.then(&Matrix::translation(-x0, -y0));
@@ -597,7 +586,7 @@ impl<'a> Context<'a> {
         let sub = Context {
             clip: Rect::from_xywh(0.0, 0.0, pm.width() as f32, pm.height() as f32),
             rows: None,
-            layers: &[],
+            plan: &coverage::NO_PLAN,
             ..*self
         };
         let local_device = device.then(&Matrix::translation(-x0, -y0));

@@ -37,6 +37,14 @@ pub(crate) fn mask_pixmap(mask: &kinetica_core::text::TextMask, argb: u32) -> Op
     Some(pm)
 }
 
+/// The colour of a solid fill through `ct` (`None` for other fills), the one both the
+/// direct draw and the coverage cache paint with.
+pub(crate) fn solid_color(fill: &Fill, ct: &ColorTransform) -> Option<Color> {
+    let Fill::Solid { color, alpha } = fill else { return None };
+    let (a, r, g, b) = color::extract32(ct.apply(color::argb(*color, *alpha)));
+    Some(Color::from_rgba8(r as u8, g as u8, b as u8, a as u8))
+}
+
 /// A fill's paint source.
 ///
 /// Gradients are coloured per device pixel from Flash's 256-entry table
@@ -66,10 +74,8 @@ impl Source {
         bitmap: impl Fn(&BitmapFill) -> Option<Rc<Pixmap>>,
     ) -> Option<Source> {
         match fill {
-            Fill::Solid { color, alpha } => {
-                let (a, r, g, b) = color::extract32(ct.apply(color::argb(*color, *alpha)));
-                (a > 0)
-                    .then(|| Source::Solid(Color::from_rgba8(r as u8, g as u8, b as u8, a as u8)))
+            Fill::Solid { .. } => {
+                solid_color(fill, ct).filter(|c| c.alpha() > 0.0).map(Source::Solid)
             }
             Fill::Gradient(gradient) => gradient_pixels(gradient, device, ct, area),
             Fill::Bitmap(b) => {

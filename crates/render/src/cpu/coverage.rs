@@ -1,0 +1,816 @@
+//! The exact raster cache: anti-aliased coverage of solid fills, rasterised once and
+//! composited with tiny-skia's own pixel arithmetic, as Flash's `cacheAsBitmap` reuses a
+//! shape while its drawing and scale stay the same.
+//!
+//! # Why a cached coverage is exact
+//!
+//! The CPU backend fills a path by mapping its points to device space (`f64`, then `f32`)
+//! and handing them to tiny-skia with an identity transform. For a path that lies inside the
+//! frame (so tiny-skia does not clip it), made of lines and y-monotonic quadratic curves
+//! (so tiny-skia does not chop a curve at a y extremum, the one place it computes new points
+//! in `f32`), tiny-skia's anti-aliased fill uses the `f32` points only through:
+//!
+//! - their bounds, floored and ceiled to whole pixels (the region it walks);
+//! - `(v · 256) as i32`, the 24.8 fixed-point value of each coordinate at 4× supersampling
+//!   (`edge.rs`: `LineEdge::new`, `QuadraticEdge::new`); everything after that is integer
+//!   arithmetic (forward differencing, `>> 10`, rounding by `+ 32 >> 6`) that commutes with
+//!   adding a multiple of 256, i.e. with moving the path by whole pixels;
+//! - differences of coordinates (the "nearly zero" size check, the monotonicity test), which
+//!   are the same wherever the path is, because moving an `f32` by a whole pixel `o` with
+//!   `0 ≤ o ≤ v` is exact.
+//!
+//! So the coverage is a function of the fixed-point points relative to the floored bounds,
+//! the verbs, the fill rule and the size of the walked region: that tuple is the cache key,
+//! compared in full (the hash only finds the bucket). Two objects whose keys are equal get
+//! the same coverage, shifted by whole pixels, whatever their `f32` bits; it is captured by
+//! filling the path moved to the origin into a [`Mask`], which runs the same rasteriser and
+//! stores the very alpha values the colour pipeline would receive.
+//!
+//! Compositing ([`composite`]) repeats tiny-skia's `lowp` pipeline for a solid colour:
+//! coverage 255 is a plain store of the colour (opaque) or `SourceOverRgba`; other coverage
+//! is `lerp_1_float` (opaque colours, which tiny-skia strength-reduces to `Source`) or
+//! `scale_1_float` then `source_over`, all with `div255(v) = (v + 255) >> 8`. The unit tests
+//! compare it with tiny-skia filling the same paths over varied backdrops for every alpha,
+//! and `tests/cpu_bands.rs` compares whole frames with the cache on and off.
+//!
+//! Everything else (strokes, gradient and bitmap fills, cubic curves, curves tiny-skia would
+//! chop, paths touching the frame's edge, items in filtered groups, `StageQuality::Low`) is
+//! drawn as before.
+
+use kinetica_core::graphics::{Contour, FillPath, FillRule, PathSegment};
+use kinetica_core::{Matrix, Point};
+use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
+use std::sync::Arc;
+use tiny_skia::{Color, Mask, PathBuilder, PremultipliedColorU8, Transform};
+
+/// Largest coverage side in pixels: bigger fills are drawn straight onto the frame (they are
+/// few, and their coverage would crowd out the sprites the cache is for).
+pub(crate) const MAX_SIDE: u32 = 256;
+
+/// Most points in one cached fill, which bounds the cost of building and comparing its key.
+const MAX_POINTS: usize = 512;
+
+/// Bytes of coverage the cache keeps. Past it, new coverage is used for the frame that made
+/// it but not kept, so a frame of many different shapes cannot grow the cache without bound.
+const BUDGET_BYTES: usize = 32 << 20;
+
+/// Frames an entry may go unused before it is dropped.
+const MAX_IDLE_FRAMES: u64 = 120;
+
+/// The largest frame side tiny-skia fills in one piece (past it, it draws in tiles, moving
+/// the path by tile offsets in `f32`).
+const MAX_FRAME_SIDE: u32 = 8191;
+
+/// tiny-skia's `SCALAR_NEARLY_ZERO`: paths this thin or thinner are not filled at all.
+const NEARLY_ZERO: f32 = 1.0 / 4096.0;
+
+/// A fill's anti-aliased coverage: one byte per pixel, tiny-skia's alpha for that pixel.
+#[derive(Debug)]
+pub(crate) struct Coverage {
+    width: u32,
+    height: u32,
+    data: Box<[u8]>,
+    /// Per row, the columns `lo..hi` holding every non-zero byte (`lo == hi` when none).
+    spans: Box<[(u32, u32)]>,
+}
+
+impl Coverage {
+    fn from_mask(mask: Mask) -> Coverage {
+        let (width, height) = (mask.width(), mask.height());
+        let data = mask.take().into_boxed_slice();
+        let spans = data
+            .chunks_exact(width as usize)
+            .map(|row| {
+                let lo = row.iter().position(|&c| c != 0).unwrap_or(row.len());
+                let hi = row.iter().rposition(|&c| c != 0).map_or(lo, |i| i + 1);
+                (lo as u32, hi as u32)
+            })
+            .collect();
+        Coverage { width, height, data, spans }
+    }
+
+    fn bytes(&self) -> usize {
+        self.data.len() + self.spans.len() * 8 + 64
+    }
+}
+
+/// One cached fill placed on a frame: its coverage, the target pixel of the coverage's
+/// top-left corner and the premultiplied solid colour.
+#[derive(Debug, Clone)]
+pub(crate) struct Placed {
+    coverage: Arc<Coverage>,
+    at: (u32, u32),
+    color: PremultipliedColorU8,
+}
+
+/// A fast hasher for key words (FxHash's multiply-rotate): keys are compared in full, so the
+/// hash only has to spread them.
+#[derive(Default, Clone, Copy)]
+struct WordHasher(u64);
+
+impl Hasher for WordHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+
+    // `[u32]` hashes its words as one byte slice: take them four bytes at a time.
+    fn write(&mut self, bytes: &[u8]) {
+        let mut words = bytes.chunks_exact(4);
+        for w in &mut words {
+            self.write_u32(u32::from_le_bytes([w[0], w[1], w[2], w[3]]));
+        }
+        for &b in words.remainder() {
+            self.write_u32(u32::from(b));
+        }
+    }
+
+    fn write_u32(&mut self, v: u32) {
+        self.0 = (self.0.rotate_left(5) ^ u64::from(v)).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+
+    fn write_usize(&mut self, v: usize) {
+        self.write_u32(v as u32);
+        self.write_u32((v as u64 >> 32) as u32);
+    }
+}
+
+struct Entry {
+    coverage: Arc<Coverage>,
+    last_frame: u64,
+}
+
+/// Coverage kept between frames, by exact key.
+#[derive(Default)]
+pub(crate) struct CoverageCache {
+    entries: HashMap<Box<[u32]>, Entry, BuildHasherDefault<WordHasher>>,
+    bytes: usize,
+    frame: u64,
+    /// Scratch: the key being built and the fill's device points.
+    key: Vec<u32>,
+    points: Vec<(f32, f32)>,
+}
+
+impl std::fmt::Debug for CoverageCache {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("CoverageCache")
+            .field("entries", &self.entries.len())
+            .field("bytes", &self.bytes)
+            .finish()
+    }
+}
+
+/// Verb codes in a key.
+const MOVE: u32 = 0;
+const LINE: u32 = 1;
+const QUAD: u32 = 2;
+
+/// tiny-skia's test for a quadratic that may be chopped at a y extremum
+/// (`path_geometry::is_not_monotonic`). Its inputs are differences of coordinates, so its
+/// answer does not depend on where the curve is.
+fn is_not_monotonic(a: f32, b: f32, c: f32) -> bool {
+    let ab = a - b;
+    let mut bc = b - c;
+    if ab < 0.0 {
+        bc = -bc;
+    }
+    ab == 0.0 || bc < 0.0
+}
+
+/// tiny-skia's fixed-point value of a device coordinate at 4× supersampling.
+fn fixed(v: f32) -> i32 {
+    (v * 256.0) as i32
+}
+
+impl CoverageCache {
+    /// Starts a frame: entries idle for [`MAX_IDLE_FRAMES`] are dropped (checked every few
+    /// frames, so the sweep costs nothing per frame).
+    pub(crate) fn begin_frame(&mut self) {
+        self.frame += 1;
+        if self.frame.is_multiple_of(16) {
+            let frame = self.frame;
+            self.entries.retain(|_, e| e.last_frame + MAX_IDLE_FRAMES >= frame);
+            self.bytes = self.entries.values().map(|e| e.coverage.bytes()).sum();
+        }
+    }
+
+    /// How many coverages the cache holds.
+    #[cfg(test)]
+    pub(crate) fn len(&self) -> usize {
+        self.entries.len()
+    }
+
+    /// The cached drawing of fill `f` through finite `device` on a `frame`-sized target, in
+    /// `color` (the fill's solid colour after the colour transform, `None` when it has
+    /// none): `Some(Some(_))` to composite, `Some(None)` when tiny-skia would draw nothing (a
+    /// fully transparent colour), `None` when the fill is drawn straight onto the frame.
+    pub(crate) fn fill(
+        &mut self,
+        f: &FillPath,
+        color: Option<Color>,
+        device: &Matrix,
+        frame: (u32, u32),
+    ) -> Option<Option<Placed>> {
+        let color = color?;
+        if color.alpha() == 0.0 {
+            return Some(None);
+        }
+        if frame.0 > MAX_FRAME_SIDE || frame.1 > MAX_FRAME_SIDE {
+            return None;
+        }
+        let (at, size) = self.build_key(&f.contours, f.rule, device, frame)?;
+        let frame_no = self.frame;
+        let coverage = match self.entries.get_mut(&self.key[..]) {
+            Some(e) => {
+                e.last_frame = frame_no;
+                Arc::clone(&e.coverage)
+            }
+            None => {
+                let c = self.rasterise(at, size, f)?;
+                let c = Arc::new(c);
+                if self.bytes + c.bytes() <= BUDGET_BYTES {
+                    self.bytes += c.bytes();
+                    let entry = Entry { coverage: Arc::clone(&c), last_frame: frame_no };
+                    self.entries.insert(self.key.clone().into_boxed_slice(), entry);
+                }
+                c
+            }
+        };
+        Some(Some(Placed { coverage, at, color: color.premultiply().to_color_u8() }))
+    }
+
+    /// Maps the fill's points to device `f32` exactly as `path::build` does and writes its
+    /// key; returns the floored bounds' corner and the walked region's size, or `None` when
+    /// the fill is not one the cache can reproduce exactly.
+    fn build_key(
+        &mut self,
+        contours: &[Contour],
+        rule: FillRule,
+        device: &Matrix,
+        (fw, fh): (u32, u32),
+    ) -> Option<((u32, u32), (u32, u32))> {
+        self.key.clear();
+        self.points.clear();
+        let map = |p: Point| {
+            let q = device.transform_point(p);
+            (q.x as f32, q.y as f32)
+        };
+        let mut quads = 0usize;
+        for c in contours.iter().filter(|c| !c.segments.is_empty()) {
+            self.key.push(MOVE);
+            self.points.push(map(c.start));
+            for s in &c.segments {
+                match *s {
+                    PathSegment::Line { to } => {
+                        self.key.push(LINE);
+                        self.points.push(map(to));
+                    }
+                    PathSegment::Quad { ctrl, to } => {
+                        self.key.push(QUAD);
+                        self.points.push(map(ctrl));
+                        self.points.push(map(to));
+                        quads += 1;
+                    }
+                    // The cubic edge walker is not checked for exactness here.
+                    PathSegment::Cubic { .. } => return None,
+                }
+            }
+            if self.points.len() > MAX_POINTS {
+                return None;
+            }
+        }
+        let (first, rest) = self.points.split_first()?;
+        let (mut l, mut t, mut r, mut b) = (first.0, first.1, first.0, first.1);
+        for &(x, y) in rest {
+            if !(x.is_finite() && y.is_finite()) {
+                return None;
+            }
+            (l, t, r, b) = (l.min(x), t.min(y), r.max(x), b.max(y));
+        }
+        if !(first.0.is_finite() && first.1.is_finite()) {
+            return None;
+        }
+        // tiny-skia fills nothing this thin; the direct draw says so itself.
+        if (r - l).abs() <= NEARLY_ZERO || (b - t).abs() <= NEARLY_ZERO {
+            return None;
+        }
+        // The walked region, as tiny-skia rounds it out; it must lie inside the frame, or
+        // tiny-skia clips the edges.
+        let (il, it, ir, ib) = (l.floor(), t.floor(), r.ceil(), b.ceil());
+        if !(il >= 0.0 && it >= 0.0 && ir <= fw as f32 && ib <= fh as f32) {
+            return None;
+        }
+        let (w, h) = ((ir - il) as u32, (ib - it) as u32);
+        if w > MAX_SIDE || h > MAX_SIDE {
+            return None;
+        }
+        if quads > 0 {
+            // Walk the verbs again to find each quad's three points.
+            let mut i = 0;
+            for &verb in &self.key {
+                match verb {
+                    MOVE | LINE => i += 1,
+                    _ => {
+                        let (a, b, c) =
+                            (self.points[i - 1].1, self.points[i].1, self.points[i + 1].1);
+                        // tiny-skia chops a curve that turns in y, computing the new points
+                        // in `f32` at the device position; a curve starting with a flat
+                        // tangent (`a == b`) passes that test too, but is kept as it is.
+                        if is_not_monotonic(a, b, c) && a - b != 0.0 {
+                            return None;
+                        }
+                        i += 2;
+                    }
+                }
+            }
+        }
+        let (ox, oy) = (il as i32 * 256, it as i32 * 256);
+        let rule = match rule {
+            FillRule::EvenOdd => 0,
+            FillRule::NonZero => 1,
+        };
+        self.key.extend([rule, w, h]);
+        for &(x, y) in &self.points {
+            self.key.push((fixed(x) - ox) as u32);
+            self.key.push((fixed(y) - oy) as u32);
+        }
+        Some(((il as u32, it as u32), (w, h)))
+    }
+
+    /// The coverage of the fill whose points are in `self.points`, moved by `-at` (exact),
+    /// filled by tiny-skia into a mask of the walked region's `size`.
+    fn rasterise(&self, at: (u32, u32), size: (u32, u32), f: &FillPath) -> Option<Coverage> {
+        let (dx, dy) = (at.0 as f32, at.1 as f32);
+        let mut pb = PathBuilder::new();
+        let mut pts = self.points.iter().map(|&(x, y)| (x - dx, y - dy));
+        let mut verbs = self.key.iter();
+        // The verbs are followed by the key's other words: stop at the contour structure.
+        for c in f.contours.iter().filter(|c| !c.segments.is_empty()) {
+            let _ = verbs.next();
+            let (x, y) = pts.next()?;
+            pb.move_to(x, y);
+            for _ in &c.segments {
+                match verbs.next()? {
+                    &LINE => {
+                        let (x, y) = pts.next()?;
+                        pb.line_to(x, y);
+                    }
+                    _ => {
+                        let ((cx, cy), (x, y)) = (pts.next()?, pts.next()?);
+                        pb.quad_to(cx, cy, x, y);
+                    }
+                }
+            }
+            pb.close();
+        }
+        let path = pb.finish()?;
+        let mut mask = Mask::new(size.0, size.1)?;
+        let rule = match f.rule {
+            FillRule::EvenOdd => tiny_skia::FillRule::EvenOdd,
+            FillRule::NonZero => tiny_skia::FillRule::Winding,
+        };
+        mask.fill_path(&path, rule, true, Transform::identity());
+        Some(Coverage::from_mask(mask))
+    }
+}
+
+/// tiny-skia's 8-bit coverage after its round trip through `f32`
+/// (`current_coverage = c / 255`, then `lowp::from_float`).
+#[inline(always)]
+fn pipeline_coverage(c: u8) -> u32 {
+    (((c as f32) * (1.0 / 255.0)) * 255.0 + 0.5) as u32
+}
+
+/// `lowp::div255`.
+#[inline(always)]
+fn div255(v: u32) -> u32 {
+    (v + 255) >> 8
+}
+
+/// Draws `p` onto RGBA8 premultiplied `data` (a `width × height` frame), touching only rows
+/// in `rows` (all when `None`): byte for byte what tiny-skia's fill of the same path in the
+/// same colour gives there.
+pub(crate) fn composite(
+    data: &mut [u8],
+    (width, height): (u32, u32),
+    p: &Placed,
+    rows: Option<(u32, u32)>,
+) {
+    let cov = &*p.coverage;
+    let (x0, y0) = p.at;
+    let (lo_row, hi_row) = rows.map_or((0, height), |(a, b)| (a, b.min(height)));
+    let first = y0.max(lo_row);
+    let last = (y0 + cov.height).min(hi_row);
+    let s = [p.color.red(), p.color.green(), p.color.blue(), p.color.alpha()];
+    let s32 = s.map(u32::from);
+    let opaque = s[3] == 255;
+    for ty in first..last {
+        let cy = (ty - y0) as usize;
+        let (lo, hi) = cov.spans[cy];
+        // Coverage never reaches past the frame (the fill lies inside it); `min` guards.
+        let hi = hi.min(width.saturating_sub(x0));
+        if lo >= hi {
+            continue;
+        }
+        let crow = &cov.data[cy * cov.width as usize..][lo as usize..hi as usize];
+        let start = (ty as usize * width as usize + (x0 + lo) as usize) * 4;
+        let drow = &mut data[start..start + crow.len() * 4];
+        if opaque {
+            for (d, &c) in drow.chunks_exact_mut(4).zip(crow) {
+                match c {
+                    0 => {}
+                    // tiny-skia memsets opaque runs of a solid colour in `Source` mode.
+                    255 => d.copy_from_slice(&s),
+                    c => {
+                        let c = pipeline_coverage(c);
+                        for (d, &s) in d.iter_mut().zip(&s32) {
+                            *d = div255(u32::from(*d) * (255 - c) + s * c) as u8;
+                        }
+                    }
+                }
+            }
+        } else {
+            let inv = 255 - s32[3];
+            for (d, &c) in drow.chunks_exact_mut(4).zip(crow) {
+                match c {
+                    0 => {}
+                    // `SourceOverRgba`.
+                    255 => {
+                        for (d, &s) in d.iter_mut().zip(&s32) {
+                            *d = (s + div255(u32::from(*d) * inv)) as u8;
+                        }
+                    }
+                    // `scale_1_float`, then `source_over`.
+                    c => {
+                        let c = pipeline_coverage(c);
+                        let sa = div255(s32[3] * c);
+                        let inv = 255 - sa;
+                        for (k, (d, &s)) in d.iter_mut().zip(&s32).enumerate() {
+                            let s = if k == 3 { sa } else { div255(s * c) };
+                            *d = (s + div255(u32::from(*d) * inv)) as u8;
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// The cached fills of one frame's top-level items, by item index.
+#[derive(Debug, Default)]
+pub(crate) struct FramePlan {
+    /// Per item, the range of [`placed`](Self::placed) it draws (`None`: drawn directly).
+    items: Vec<Option<(u32, u32)>>,
+    placed: Vec<Placed>,
+}
+
+/// The plan of a frame drawn without the cache, and of off-screen layers.
+pub(crate) static NO_PLAN: FramePlan = FramePlan { items: Vec::new(), placed: Vec::new() };
+
+impl FramePlan {
+    /// A plan with room for `n` items.
+    pub(crate) fn with_capacity(n: usize) -> FramePlan {
+        FramePlan { items: Vec::with_capacity(n), placed: Vec::with_capacity(n) }
+    }
+
+    /// The fills item `i` is drawn with, when it is drawn through the cache.
+    pub(crate) fn item(&self, i: usize) -> Option<&[Placed]> {
+        let (a, b) = (*self.items.get(i)?)?;
+        self.placed.get(a as usize..b as usize)
+    }
+
+    /// Records the next item: drawn directly, or through the fills `fills` gives, all or
+    /// nothing (`None` from any of them draws the whole item directly).
+    pub(crate) fn push(&mut self, fills: impl Iterator<Item = Option<Option<Placed>>>) {
+        let start = self.placed.len();
+        for f in fills {
+            match f {
+                Some(Some(p)) => self.placed.push(p),
+                Some(None) => {}
+                None => {
+                    self.placed.truncate(start);
+                    self.items.push(None);
+                    return;
+                }
+            }
+        }
+        self.items.push(Some((start as u32, self.placed.len() as u32)));
+    }
+
+    /// Records the next item as drawn directly.
+    pub(crate) fn push_direct(&mut self) {
+        self.items.push(None);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use kinetica_core::ColorTransform;
+    use kinetica_core::graphics::Fill as KFill;
+    use tiny_skia::{Paint, Pixmap};
+
+    /// A small xorshift generator, so the cases are the same on every run.
+    struct Rng(u32);
+
+    impl Rng {
+        fn next(&mut self) -> u32 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 17;
+            self.0 ^= self.0 << 5;
+            self.0
+        }
+
+        /// Uniform in `[lo, hi)`.
+        fn range(&mut self, lo: f64, hi: f64) -> f64 {
+            lo + (hi - lo) * f64::from(self.next() >> 8) / f64::from(1u32 << 24)
+        }
+    }
+
+    /// A backdrop of varied premultiplied pixels: opaque, transparent and in between.
+    fn backdrop(w: u32, h: u32, rng: &mut Rng) -> Pixmap {
+        let mut pm = Pixmap::new(w, h).unwrap();
+        for p in pm.pixels_mut() {
+            let v = rng.next();
+            let a = match v & 3 {
+                0 => 255,
+                1 => 0,
+                _ => (v >> 24) as u8,
+            };
+            let c = |k: u32| ((((v >> k) & 0xFF) * u32::from(a)) / 255) as u8;
+            *p = PremultipliedColorU8::from_rgba(c(0), c(8), c(16), a).unwrap();
+        }
+        pm
+    }
+
+    /// A contour from `start` through `segments`.
+    fn contour(start: (f64, f64), segments: Vec<PathSegment>) -> Contour {
+        let mut c = Contour::new(Point::new(start.0, start.1));
+        c.segments = segments;
+        c
+    }
+
+    fn line(x: f64, y: f64) -> PathSegment {
+        PathSegment::Line { to: Point::new(x, y) }
+    }
+
+    fn quad(cx: f64, cy: f64, x: f64, y: f64) -> PathSegment {
+        PathSegment::Quad { ctrl: Point::new(cx, cy), to: Point::new(x, y) }
+    }
+
+    /// The drawing API's circle: eight 45° quadratic curves.
+    fn circle(cx: f64, cy: f64, r: f64) -> Contour {
+        let mut g = kinetica_core::graphics::Graphics::default();
+        g.begin_fill(0, 1.0);
+        g.draw_circle(cx, cy, r);
+        g.end_fill();
+        match &g.paths()[0] {
+            kinetica_core::graphics::PathItem::Fill(f) => f.contours[0].clone(),
+            kinetica_core::graphics::PathItem::Stroke(_) => unreachable!(),
+        }
+    }
+
+    /// One of a few shape kinds, about `size` across, near the origin.
+    fn shape(kind: u32, size: f64, rng: &mut Rng) -> Vec<Contour> {
+        match kind % 4 {
+            0 => vec![circle(size / 2.0, size / 2.0, size / 2.0)],
+            1 => {
+                // A star: self-crossing, so the fill rule matters.
+                let pts: Vec<_> = (0..5)
+                    .map(|i| {
+                        let a = f64::from(i * 2) * std::f64::consts::TAU / 5.0;
+                        (size / 2.0 * (1.0 + a.cos()), size / 2.0 * (1.0 + a.sin()))
+                    })
+                    .collect();
+                vec![contour(pts[0], pts[1..].iter().map(|&(x, y)| line(x, y)).collect())]
+            }
+            2 => {
+                // A rectangle with a hole.
+                let r = |x0: f64, y0: f64, x1: f64, y1: f64| {
+                    contour((x0, y0), vec![line(x1, y0), line(x1, y1), line(x0, y1)])
+                };
+                vec![
+                    r(0.0, 0.0, size, size * 0.7),
+                    r(size * 0.3, size * 0.2, size * 0.6, size * 0.5),
+                ]
+            }
+            _ => {
+                // A lens of two monotonic curves, plus a random triangle.
+                let t = |rng: &mut Rng| (rng.range(0.0, size), rng.range(0.0, size));
+                let (a, b, c) = (t(rng), t(rng), t(rng));
+                vec![
+                    contour(
+                        (0.0, 0.0),
+                        vec![quad(size, 0.0, size, size), quad(0.0, size, 0.0, 0.0)],
+                    ),
+                    contour(a, vec![line(b.0, b.1), line(c.0, c.1)]),
+                ]
+            }
+        }
+    }
+
+    /// tiny-skia filling the same device path the way the CPU backend does.
+    fn direct(target: &mut Pixmap, f: &FillPath, device: &Matrix, color: Color) {
+        let path =
+            crate::cpu::path::build(&f.contours, true, |p| device.transform_point(p)).unwrap();
+        let paint = Paint { shader: tiny_skia::Shader::SolidColor(color), ..Paint::default() };
+        let rule = match f.rule {
+            FillRule::EvenOdd => tiny_skia::FillRule::EvenOdd,
+            FillRule::NonZero => tiny_skia::FillRule::Winding,
+        };
+        target.fill_path(&path, &paint, rule, Transform::identity(), None);
+    }
+
+    fn fill_path(contours: Vec<Contour>, rule: FillRule, color: u32, alpha: f64) -> FillPath {
+        FillPath { fill: KFill::Solid { color, alpha }, rule, contours }
+    }
+
+    fn color_of(f: &FillPath) -> Option<Color> {
+        crate::cpu::paint::solid_color(&f.fill, &ColorTransform::default())
+    }
+
+    #[test]
+    fn composite_matches_tiny_skia_for_every_alpha_and_coverage() {
+        let mut rng = Rng(0x1234_5678);
+        let mut cache = CoverageCache::default();
+        let mut seen = [false; 256];
+        // Every 8-bit alpha, each with four shapes at random sub-pixel offsets, scales and
+        // rotations, over random backdrops.
+        for alpha in 1..=255u32 {
+            for k in 0..4 {
+                let size = rng.range(3.0, 30.0);
+                let rule = if rng.next() & 1 == 0 { FillRule::EvenOdd } else { FillRule::NonZero };
+                let f = fill_path(
+                    shape(k, size, &mut rng),
+                    rule,
+                    rng.next() & 0xFF_FFFF,
+                    f64::from(alpha) / 255.0,
+                );
+                // Rotated curves turn in y, which the cache leaves to the direct draw.
+                let angle = if k == 1 || k == 2 { rng.range(0.0, 6.3) } else { 0.0 };
+                let s = rng.range(0.5, 1.5);
+                // The shape's centre lands near the frame's centre, so it stays inside.
+                let (a, b) = (s * angle.cos(), s * angle.sin());
+                let (cx, cy) = (rng.range(38.0, 42.0), rng.range(38.0, 42.0));
+                let h = size / 2.0;
+                let device = Matrix::new(a, b, -b, a, cx - (a * h - b * h), cy - (b * h + a * h));
+                let base = backdrop(80, 80, &mut rng);
+                let mut want = base.clone();
+                let color = color_of(&f).unwrap();
+                direct(&mut want, &f, &device, color);
+                let Some(Some(p)) = cache.fill(&f, Some(color), &device, (80, 80)) else {
+                    panic!("alpha {alpha}, shape {k}: the cache should take this fill");
+                };
+                for &c in p.coverage.data.iter() {
+                    seen[usize::from(c)] = true;
+                }
+                let mut got = base.clone();
+                composite(got.data_mut(), (80, 80), &p, None);
+                assert!(got.data() == want.data(), "alpha {alpha}, shape {k}");
+            }
+        }
+        // tiny-skia supersamples 4 × 4, so partial coverage comes in sixteenths, less one
+        // where the last of the four sub-rows is full (`AlphaRuns`' 63): these cases meet
+        // every one of those values.
+        let partial: Vec<usize> = (1..255).filter(|&c| seen[c]).collect();
+        let reachable: Vec<usize> =
+            (1..255).filter(|&c| c % 16 == 0 || (c % 16 == 15 && c > 48)).collect();
+        assert_eq!(partial, reachable, "partial coverage values met");
+    }
+
+    #[test]
+    fn whole_pixel_moves_share_one_coverage_and_stay_exact() {
+        let mut rng = Rng(77);
+        let mut cache = CoverageCache::default();
+        let f = fill_path(vec![circle(13.0, 18.5, 12.0)], FillRule::EvenOdd, 0x3366FF, 1.0);
+        let color = color_of(&f).unwrap();
+        for (dx, dy) in [(0, 0), (1, 0), (7, 3), (40, 2), (100, 90), (3, 150)] {
+            let device = Matrix::translation(2.35 + f64::from(dx), 4.6 + f64::from(dy));
+            let base = backdrop(200, 200, &mut rng);
+            let mut want = base.clone();
+            direct(&mut want, &f, &device, color);
+            let Some(Some(p)) = cache.fill(&f, Some(color), &device, (200, 200)) else { panic!() };
+            let mut got = base.clone();
+            composite(got.data_mut(), (200, 200), &p, None);
+            assert!(got.data() == want.data(), "moved by ({dx}, {dy})");
+        }
+        // Different `f32` bits (the positions span several binades), one fixed-point key.
+        assert_eq!(cache.len(), 1);
+    }
+
+    #[test]
+    fn rows_limit_what_is_touched() {
+        let mut rng = Rng(5);
+        let mut cache = CoverageCache::default();
+        let f = fill_path(vec![circle(10.0, 10.0, 9.0)], FillRule::EvenOdd, 0xFF8800, 0.6);
+        let device = Matrix::translation(3.3, 2.7);
+        let Some(Some(p)) = cache.fill(&f, color_of(&f), &device, (30, 30)) else { panic!() };
+        let before = backdrop(30, 30, &mut rng);
+        let mut all = before.clone();
+        composite(all.data_mut(), (30, 30), &p, None);
+        let mut part = before.clone();
+        composite(part.data_mut(), (30, 30), &p, Some((8, 13)));
+        let row = |pm: &Pixmap, y: usize| pm.data()[y * 120..(y + 1) * 120].to_vec();
+        for y in 0..30 {
+            let want = if (8..13).contains(&y) { row(&all, y) } else { row(&before, y) };
+            assert_eq!(row(&part, y), want, "row {y}");
+        }
+    }
+
+    #[test]
+    fn fills_tiny_skia_would_clip_chop_or_skip_are_drawn_directly() {
+        let mut cache = CoverageCache::default();
+        let take = |cache: &mut CoverageCache, contours: Vec<Contour>, device: Matrix| {
+            let f = fill_path(contours, FillRule::EvenOdd, 0x102030, 1.0);
+            cache.fill(&f, color_of(&f), &device, (50, 50)).is_some()
+        };
+        let at = |x, y| Matrix::translation(x, y);
+        assert!(take(&mut cache, vec![circle(5.0, 5.0, 4.0)], at(10.0, 10.0)));
+        // Touching or crossing the frame's edge: tiny-skia clips.
+        assert!(!take(&mut cache, vec![circle(5.0, 5.0, 4.0)], at(-2.0, 10.0)));
+        assert!(!take(&mut cache, vec![circle(5.0, 5.0, 4.0)], at(41.5, 10.0)));
+        assert!(!take(&mut cache, vec![circle(5.0, 5.0, 4.0)], at(10.0, 42.0)));
+        // A curve with a y extremum inside: tiny-skia chops it in `f32`.
+        assert!(!take(
+            &mut cache,
+            vec![contour((0.0, 0.0), vec![quad(5.0, 10.0, 10.0, 0.0)])],
+            at(10.0, 10.0)
+        ));
+        // Cubic curves and lines too thin to fill.
+        let cubic = PathSegment::Cubic {
+            ctrl1: Point::new(3.0, 8.0),
+            ctrl2: Point::new(6.0, 8.0),
+            to: Point::new(9.0, 0.0),
+        };
+        assert!(!take(&mut cache, vec![contour((0.0, 0.0), vec![cubic])], at(10.0, 10.0)));
+        assert!(!take(&mut cache, vec![contour((0.0, 0.0), vec![line(9.0, 0.0)])], at(10.0, 10.0)));
+        // Larger than the cache takes.
+        let big = vec![contour((0.0, 0.0), vec![line(300.0, 0.0), line(300.0, 5.0)])];
+        let f = fill_path(big, FillRule::EvenOdd, 0, 1.0);
+        assert!(cache.fill(&f, color_of(&f), &at(1.0, 1.0), (400, 400)).is_none());
+        // A transparent colour draws nothing, and gradient fills are not taken.
+        let f = fill_path(vec![circle(5.0, 5.0, 4.0)], FillRule::EvenOdd, 0, 0.0);
+        assert!(matches!(cache.fill(&f, color_of(&f), &at(10.0, 10.0), (50, 50)), Some(None)));
+        assert!(cache.fill(&f, None, &at(10.0, 10.0), (50, 50)).is_none());
+    }
+
+    #[test]
+    fn a_sprite_scene_is_drawn_through_the_cache() {
+        use kinetica_core::Stage;
+        let mut stage: Stage = Stage::new(200.0, 150.0);
+        let root = stage.root();
+        let mut rng = Rng(9);
+        for _ in 0..50 {
+            let s = stage.create_sprite();
+            let o = stage.get_mut(s).unwrap();
+            o.set_position(rng.range(0.0, 170.0), rng.range(0.0, 110.0));
+            let g = o.graphics_mut();
+            g.begin_fill(0x3366FF, 1.0);
+            g.draw_circle(13.0, 18.5, 12.0);
+            g.end_fill();
+            stage.add_child(root, s).unwrap();
+        }
+        let list = stage.render_list();
+        let mut r = crate::cpu::CpuRenderer::with_threads(1);
+        let mut pm = Pixmap::new(200, 150).unwrap();
+        r.draw(&list, &mut pm, &Matrix::IDENTITY);
+        let plan = r.plan(&list, &Matrix::IDENTITY, (200, 150));
+        assert_eq!(plan.items.len(), 50);
+        assert!(plan.items.iter().all(Option::is_some), "every circle is drawn from coverage");
+        let held = r.cache.as_ref().map_or(0, CoverageCache::len);
+        assert!((1..=50).contains(&held), "{held} coverages");
+    }
+
+    #[test]
+    fn idle_coverage_is_dropped_and_the_budget_holds() {
+        let mut cache = CoverageCache::default();
+        let f = |r: f64| fill_path(vec![circle(r, r, r)], FillRule::EvenOdd, 0, 1.0);
+        for k in 0..50 {
+            let f = f(2.0 + f64::from(k) * 0.1);
+            assert!(
+                cache.fill(&f, color_of(&f), &Matrix::translation(1.0, 1.0), (50, 50)).is_some()
+            );
+        }
+        assert_eq!(cache.len(), 50);
+        for _ in 0..=MAX_IDLE_FRAMES + 16 {
+            cache.begin_frame();
+        }
+        assert_eq!(cache.len(), 0, "unused coverage is dropped");
+        assert_eq!(cache.bytes, 0);
+        // Big fills past the budget are drawn through coverage but not kept.
+        let side = 250.0;
+        let big = fill_path(
+            vec![contour((0.0, 0.0), vec![line(side, 0.0), line(side, side)])],
+            FillRule::EvenOdd,
+            0,
+            1.0,
+        );
+        let per = (side as usize + 1) * (side as usize + 1);
+        for k in 0..(BUDGET_BYTES / per + 20) {
+            let device =
+                Matrix::translation(1.0 + (k % 200) as f64 / 200.0, 1.0 + (k / 200) as f64 / 200.0);
+            assert!(matches!(cache.fill(&big, color_of(&big), &device, (300, 300)), Some(Some(_))));
+        }
+        assert!(cache.bytes <= BUDGET_BYTES);
+    }
+}
