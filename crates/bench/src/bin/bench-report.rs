@@ -721,7 +721,8 @@ fn run() -> Result<(), String> {
         frame (composing matrices, colour transforms and filters per item) and draws each sprite \
         through the generic path: the CPU backend converts each Graphics to a tiny-skia path and \
         fills it with Flash's rules (gradients per pixel from the 256-entry ramp), in bands of \
-        rows on both cores; bitmaps at whole pixels are blended directly, without a pattern \
+        rows on both cores; solid fills reuse their cached anti-aliased coverage, byte-exact \
+        with tiny-skia's fill (which is why the circle rows beat the baseline); bitmaps at whole pixels are blended directly, without a pattern \
         shader (which is why the bitmap rows beat the baseline), other bitmaps go through a \
         transform. The \
         baseline knows all sprites are alike: one prebuilt path or pixmap, bitmaps blitted at whole \

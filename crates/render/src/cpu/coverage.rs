@@ -42,7 +42,7 @@ use kinetica_core::{Matrix, Point};
 use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
 use std::sync::Arc;
-use tiny_skia::{Color, Mask, PathBuilder, PremultipliedColorU8, Transform};
+use tiny_skia::{Color, Mask, PathBuilder, Pixmap, PremultipliedColorU8, Transform};
 
 /// Largest coverage side in pixels: bigger fills are drawn straight onto the frame (they are
 /// few, and their coverage would crowd out the sprites the cache is for).
@@ -73,25 +73,35 @@ pub(crate) struct Coverage {
     data: Box<[u8]>,
     /// Per row, the columns `lo..hi` holding every non-zero byte (`lo == hi` when none).
     spans: Box<[(u32, u32)]>,
+    /// Per row, the first run of full coverage (`a..b`, empty when none): an opaque colour
+    /// is stored there as a plain fill, as tiny-skia memsets it.
+    full: Box<[(u32, u32)]>,
 }
 
 impl Coverage {
     fn from_mask(mask: Mask) -> Coverage {
         let (width, height) = (mask.width(), mask.height());
         let data = mask.take().into_boxed_slice();
-        let spans = data
-            .chunks_exact(width as usize)
+        let rows = || data.chunks_exact(width as usize);
+        let spans = rows()
             .map(|row| {
                 let lo = row.iter().position(|&c| c != 0).unwrap_or(row.len());
                 let hi = row.iter().rposition(|&c| c != 0).map_or(lo, |i| i + 1);
                 (lo as u32, hi as u32)
             })
             .collect();
-        Coverage { width, height, data, spans }
+        let full = rows()
+            .map(|row| {
+                let a = row.iter().position(|&c| c == 255).unwrap_or(0);
+                let b = a + row[a..].iter().take_while(|&&c| c == 255).count();
+                (a as u32, b as u32)
+            })
+            .collect();
+        Coverage { width, height, data, spans, full }
     }
 
     fn bytes(&self) -> usize {
-        self.data.len() + self.spans.len() * 8 + 64
+        self.data.len() + self.spans.len() * 16 + 64
     }
 }
 
@@ -251,6 +261,8 @@ impl CoverageCache {
     ) -> Option<((u32, u32), (u32, u32))> {
         self.key.clear();
         self.points.clear();
+        // The verb count leads, so keys of different verb lists never read alike.
+        self.key.push(0);
         let map = |p: Point| {
             let q = device.transform_point(p);
             (q.x as f32, q.y as f32)
@@ -304,10 +316,12 @@ impl CoverageCache {
         if w > MAX_SIDE || h > MAX_SIDE {
             return None;
         }
+        let verbs = self.key.len() - 1;
+        self.key[0] = verbs as u32;
         if quads > 0 {
             // Walk the verbs again to find each quad's three points.
             let mut i = 0;
-            for &verb in &self.key {
+            for &verb in &self.key[1..] {
                 match verb {
                     MOVE | LINE => i += 1,
                     _ => {
@@ -343,8 +357,8 @@ impl CoverageCache {
         let (dx, dy) = (at.0 as f32, at.1 as f32);
         let mut pb = PathBuilder::new();
         let mut pts = self.points.iter().map(|&(x, y)| (x - dx, y - dy));
-        let mut verbs = self.key.iter();
-        // The verbs are followed by the key's other words: stop at the contour structure.
+        // The key's verbs follow its verb count; the contours say where they end.
+        let mut verbs = self.key[1..].iter();
         for c in f.contours.iter().filter(|c| !c.segments.is_empty()) {
             let _ = verbs.next();
             let (x, y) = pts.next()?;
@@ -387,68 +401,93 @@ fn div255(v: u32) -> u32 {
     (v + 255) >> 8
 }
 
-/// Draws `p` onto RGBA8 premultiplied `data` (a `width × height` frame), touching only rows
-/// in `rows` (all when `None`): byte for byte what tiny-skia's fill of the same path in the
-/// same colour gives there.
-pub(crate) fn composite(
-    data: &mut [u8],
-    (width, height): (u32, u32),
-    p: &Placed,
-    rows: Option<(u32, u32)>,
-) {
+/// Draws `p` onto `target`, touching only rows in `rows` (all when `None`): byte for byte
+/// what tiny-skia's fill of the same path in the same colour gives there.
+pub(crate) fn composite(target: &mut Pixmap, p: &Placed, rows: Option<(u32, u32)>) {
+    let (width, height) = (target.width(), target.height());
     let cov = &*p.coverage;
     let (x0, y0) = p.at;
     let (lo_row, hi_row) = rows.map_or((0, height), |(a, b)| (a, b.min(height)));
     let first = y0.max(lo_row);
     let last = (y0 + cov.height).min(hi_row);
-    let s = [p.color.red(), p.color.green(), p.color.blue(), p.color.alpha()];
-    let s32 = s.map(u32::from);
-    let opaque = s[3] == 255;
+    let opaque = p.color.alpha() == 255;
+    // Coverage never reaches past the frame (the fill lies inside it); `min` guards.
+    let max_x = width.saturating_sub(x0);
     for ty in first..last {
         let cy = (ty - y0) as usize;
         let (lo, hi) = cov.spans[cy];
-        // Coverage never reaches past the frame (the fill lies inside it); `min` guards.
-        let hi = hi.min(width.saturating_sub(x0));
+        let hi = hi.min(max_x);
         if lo >= hi {
             continue;
         }
-        let crow = &cov.data[cy * cov.width as usize..][lo as usize..hi as usize];
-        let start = (ty as usize * width as usize + (x0 + lo) as usize) * 4;
-        let drow = &mut data[start..start + crow.len() * 4];
-        if opaque {
-            for (d, &c) in drow.chunks_exact_mut(4).zip(crow) {
-                match c {
-                    0 => {}
-                    // tiny-skia memsets opaque runs of a solid colour in `Source` mode.
-                    255 => d.copy_from_slice(&s),
-                    c => {
-                        let c = pipeline_coverage(c);
-                        for (d, &s) in d.iter_mut().zip(&s32) {
-                            *d = div255(u32::from(*d) * (255 - c) + s * c) as u8;
-                        }
+        let row = &cov.data[cy * cov.width as usize..][..hi as usize];
+        let base = ty as usize * width as usize + x0 as usize;
+        let (a, b) = cov.full[cy];
+        let (a, b) = (a.clamp(lo, hi), b.clamp(lo, hi));
+        if opaque && a < b {
+            blend_run(target.data_mut(), base, row, lo, a, p.color);
+            let px = &mut target.pixels_mut()[base + a as usize..base + b as usize];
+            px.fill(p.color);
+            blend_run(target.data_mut(), base, row, b, hi, p.color);
+        } else {
+            blend_run(target.data_mut(), base, row, lo, hi, p.color);
+        }
+    }
+}
+
+/// Blends columns `from..to` of coverage row `row` in colour `color` onto the frame row
+/// starting at pixel `base` of RGBA8 `data`, pixel by pixel as tiny-skia's pipeline does.
+#[inline(always)]
+fn blend_run(
+    data: &mut [u8],
+    base: usize,
+    row: &[u8],
+    from: u32,
+    to: u32,
+    color: PremultipliedColorU8,
+) {
+    if from >= to {
+        return;
+    }
+    let s = [color.red(), color.green(), color.blue(), color.alpha()];
+    let s32 = s.map(u32::from);
+    let crow = &row[from as usize..to as usize];
+    let start = (base + from as usize) * 4;
+    let drow = &mut data[start..start + crow.len() * 4];
+    if s[3] == 255 {
+        for (d, &c) in drow.chunks_exact_mut(4).zip(crow) {
+            match c {
+                0 => {}
+                // tiny-skia memsets opaque runs of a solid colour in `Source` mode.
+                255 => d.copy_from_slice(&s),
+                // `lerp_1_float`.
+                c => {
+                    let c = pipeline_coverage(c);
+                    for (d, &s) in d.iter_mut().zip(&s32) {
+                        *d = div255(u32::from(*d) * (255 - c) + s * c) as u8;
                     }
                 }
             }
-        } else {
-            let inv = 255 - s32[3];
-            for (d, &c) in drow.chunks_exact_mut(4).zip(crow) {
-                match c {
-                    0 => {}
-                    // `SourceOverRgba`.
-                    255 => {
-                        for (d, &s) in d.iter_mut().zip(&s32) {
-                            *d = (s + div255(u32::from(*d) * inv)) as u8;
-                        }
+        }
+    } else {
+        let inv = 255 - s32[3];
+        for (d, &c) in drow.chunks_exact_mut(4).zip(crow) {
+            match c {
+                0 => {}
+                // `SourceOverRgba`.
+                255 => {
+                    for (d, &s) in d.iter_mut().zip(&s32) {
+                        *d = (s + div255(u32::from(*d) * inv)) as u8;
                     }
-                    // `scale_1_float`, then `source_over`.
-                    c => {
-                        let c = pipeline_coverage(c);
-                        let sa = div255(s32[3] * c);
-                        let inv = 255 - sa;
-                        for (k, (d, &s)) in d.iter_mut().zip(&s32).enumerate() {
-                            let s = if k == 3 { sa } else { div255(s * c) };
-                            *d = (s + div255(u32::from(*d) * inv)) as u8;
-                        }
+                }
+                // `scale_1_float`, then `source_over`.
+                c => {
+                    let c = pipeline_coverage(c);
+                    let sa = div255(s32[3] * c);
+                    let inv = 255 - sa;
+                    for (k, (d, &s)) in d.iter_mut().zip(&s32).enumerate() {
+                        let s = if k == 3 { sa } else { div255(s * c) };
+                        *d = (s + div255(u32::from(*d) * inv)) as u8;
                     }
                 }
             }
@@ -508,7 +547,7 @@ mod tests {
     use super::*;
     use kinetica_core::ColorTransform;
     use kinetica_core::graphics::Fill as KFill;
-    use tiny_skia::{Paint, Pixmap};
+    use tiny_skia::Paint;
 
     /// A small xorshift generator, so the cases are the same on every run.
     struct Rng(u32);
@@ -665,7 +704,7 @@ mod tests {
                     seen[usize::from(c)] = true;
                 }
                 let mut got = base.clone();
-                composite(got.data_mut(), (80, 80), &p, None);
+                composite(&mut got, &p, None);
                 assert!(got.data() == want.data(), "alpha {alpha}, shape {k}");
             }
         }
@@ -691,7 +730,7 @@ mod tests {
             direct(&mut want, &f, &device, color);
             let Some(Some(p)) = cache.fill(&f, Some(color), &device, (200, 200)) else { panic!() };
             let mut got = base.clone();
-            composite(got.data_mut(), (200, 200), &p, None);
+            composite(&mut got, &p, None);
             assert!(got.data() == want.data(), "moved by ({dx}, {dy})");
         }
         // Different `f32` bits (the positions span several binades), one fixed-point key.
@@ -707,9 +746,9 @@ mod tests {
         let Some(Some(p)) = cache.fill(&f, color_of(&f), &device, (30, 30)) else { panic!() };
         let before = backdrop(30, 30, &mut rng);
         let mut all = before.clone();
-        composite(all.data_mut(), (30, 30), &p, None);
+        composite(&mut all, &p, None);
         let mut part = before.clone();
-        composite(part.data_mut(), (30, 30), &p, Some((8, 13)));
+        composite(&mut part, &p, Some((8, 13)));
         let row = |pm: &Pixmap, y: usize| pm.data()[y * 120..(y + 1) * 120].to_vec();
         for y in 0..30 {
             let want = if (8..13).contains(&y) { row(&all, y) } else { row(&before, y) };

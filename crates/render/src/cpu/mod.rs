@@ -419,9 +419,8 @@ impl<'a> Context<'a> {
                 continue;
             }
             if let Some(fills) = self.plan.item(i) {
-                let size = (target.width(), target.height());
                 for f in fills {
-                    coverage::composite(target.data_mut(), size, f, self.rows);
+                    coverage::composite(target, f, self.rows);
                 }
                 i += 1;
                 continue;
