@@ -723,17 +723,23 @@ mod tests {
         let mut cache = CoverageCache::default();
         let f = fill_path(vec![circle(13.0, 18.5, 12.0)], FillRule::EvenOdd, 0x3366FF, 1.0);
         let color = color_of(&f).unwrap();
-        for (dx, dy) in [(0, 0), (1, 0), (7, 3), (40, 2), (100, 90), (3, 150)] {
+        // Positions across many `f32` binades (each a coarser grid), up to tiny-skia's
+        // largest untiled frame.
+        let moves = [(0, 0), (1, 0), (7, 3), (40, 2), (100, 30), (3, 60), (250, 7)]
+            .into_iter()
+            .chain([500, 1000, 1013, 2040, 4090, 8150].map(|x| (x, 11)));
+        let (fw, fh) = (8191, 100);
+        let base = backdrop(fw, fh, &mut rng);
+        for (dx, dy) in moves {
             let device = Matrix::translation(2.35 + f64::from(dx), 4.6 + f64::from(dy));
-            let base = backdrop(200, 200, &mut rng);
             let mut want = base.clone();
             direct(&mut want, &f, &device, color);
-            let Some(Some(p)) = cache.fill(&f, Some(color), &device, (200, 200)) else { panic!() };
+            let Some(Some(p)) = cache.fill(&f, Some(color), &device, (fw, fh)) else { panic!() };
             let mut got = base.clone();
             composite(&mut got, &p, None);
             assert!(got.data() == want.data(), "moved by ({dx}, {dy})");
         }
-        // Different `f32` bits (the positions span several binades), one fixed-point key.
+        // Different `f32` bits, one fixed-point key: every position shares one coverage.
         assert_eq!(cache.len(), 1);
     }
 
