@@ -116,7 +116,9 @@ fn gradient_pixels(
     area: Rect,
 ) -> Option<Source> {
     let to_square = g.matrix.then(device).inverse()?;
-    let ramp = g.ramp().map(|c| premultiply(ct.apply(c)));
+    // The identity leaves every entry as it is; skipping it saves 256 transforms a gradient.
+    let identity = ct.is_identity();
+    let ramp = g.ramp().map(|c| premultiply(if identity { c } else { ct.apply(c) }));
     let (x0, y0) = (area.left().floor().max(0.0), area.top().floor().max(0.0));
     let (w, h) =
         ((area.right().ceil() - x0).max(1.0) as u32, (area.bottom().ceil() - y0).max(1.0) as u32);
