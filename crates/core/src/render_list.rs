@@ -140,9 +140,15 @@ fn walk<'a>(
     color_transform: ColorTransform,
     ignore_start: bool,
 ) -> (Vec<RenderItem<'a>>, Vec<FilterGroup<'a>>) {
-    enum Step {
-        Visit(ObjectId, Matrix, ColorTransform),
-        Close(usize),
+    /// A container whose children are being walked: the next child to visit, the
+    /// container's matrix and colour transform (its children's parent values), and the
+    /// filter group to close once its last descendant is listed.
+    struct Open<'a> {
+        children: &'a [ObjectId],
+        next: usize,
+        matrix: Matrix,
+        ct: ColorTransform,
+        close: Option<usize>,
     }
     let mut items = Vec::new();
     // The whole stage draws about one item per object: reserving that once spares a large
@@ -151,13 +157,25 @@ fn walk<'a>(
         items.reserve(display.len());
     }
     let mut groups: Vec<FilterGroup<'a>> = Vec::new();
-    let mut stack = vec![Step::Visit(start, matrix, color_transform)];
-    while let Some(step) = stack.pop() {
-        let (id, parent_matrix, parent_ct) = match step {
-            Step::Visit(id, m, ct) => (id, m, ct),
-            Step::Close(g) => {
-                groups[g].end = items.len();
-                continue;
+    // Only containers go on the stack (not every child with its parent's transforms), so
+    // a wide stage costs no stack traffic per object.
+    let mut open: Vec<Open<'a>> = Vec::new();
+    let mut next = Some((start, matrix, color_transform));
+    loop {
+        let (id, parent_matrix, parent_ct) = match next.take() {
+            Some(visit) => visit,
+            None => {
+                let Some(top) = open.last_mut() else { break };
+                if let Some(&child) = top.children.get(top.next) {
+                    top.next += 1;
+                    (child, top.matrix, top.ct)
+                } else {
+                    if let Some(g) = top.close {
+                        groups[g].end = items.len();
+                    }
+                    open.pop();
+                    continue;
+                }
             }
         };
         let Ok(obj) = display.get(id) else { continue };
@@ -192,7 +210,9 @@ fn walk<'a>(
             None => None,
         };
         let filters: &'a [BitmapFilter] = if own { obj.filters() } else { &[] };
-        let group = !filters.is_empty() && !obj.children().is_empty();
+        let children = obj.children();
+        let group = !filters.is_empty() && !children.is_empty();
+        let mut close = None;
         if group {
             groups.push(FilterGroup {
                 object: id,
@@ -201,7 +221,7 @@ fn walk<'a>(
                 matrix,
                 filters,
             });
-            stack.push(Step::Close(groups.len() - 1));
+            close = Some(groups.len() - 1);
         }
         if let Some(content) = content {
             items.push(RenderItem {
@@ -212,10 +232,9 @@ fn walk<'a>(
                 content,
             });
         }
-        // Children are pushed in reverse so the first child is drawn first, above the
-        // container's own graphics.
-        for &child in obj.children().iter().rev() {
-            stack.push(Step::Visit(child, matrix, ct));
+        // The children are drawn in order after the container's own graphics, above it.
+        if !children.is_empty() {
+            open.push(Open { children, next: 0, matrix, ct, close });
         }
     }
     (items, groups)
