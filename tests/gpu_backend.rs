@@ -43,7 +43,7 @@ fn only_changed_drawings_or_big_scale_changes_tessellate() {
     let a = circle(&mut stage, 20.0, 20.0, 0xFF0000);
     let b = circle(&mut stage, 60.0, 60.0, 0x0000FF);
     r.render(&stage.render_list()).unwrap();
-    assert_eq!(r.tessellations_last_frame(), 2, "first frame tessellates both");
+    assert_eq!(r.tessellations_last_frame(), 1, "two equal circles share one mesh");
     let o = stage.get_mut(a).unwrap();
     o.set_position(30.0, 40.0);
     o.set_rotation(45.0);
@@ -522,4 +522,81 @@ fn frames_past_the_old_path_cap_draw_every_object() {
         assert_eq!(stats.records, 20_000, "kind {kind}");
         assert_eq!(stats.draw_calls, 1, "kind {kind}: one paint, one draw: {stats:?}");
     }
+}
+
+/// `n` solid circles in a 40-wide grid, each its own Shape and colour, circle `i` of radius
+/// `radius(i)` (equal radii give equal commands), on a low-quality stage so the CPU and GPU
+/// pixels agree exactly.
+fn same_circles(n: u32, radius: impl Fn(u32) -> f64) -> Stage {
+    let mut stage: Stage = Stage::new(400.0, 200.0);
+    stage.set_quality(StageQuality::Low);
+    let root = stage.root();
+    for i in 0..n {
+        let s = stage.create_shape();
+        stage.add_child(root, s).unwrap();
+        let o = stage.get_mut(s).unwrap();
+        // Neighbours overlap, so paint order shows.
+        o.set_position(f64::from(i % 40) * 9.5 + 8.0, f64::from(i / 40) * 9.0 + 8.0);
+        let g = o.graphics_mut();
+        g.begin_fill(i.wrapping_mul(2_654_435_761) & 0xFF_FFFF, 1.0);
+        g.draw_circle(0.0, 0.0, radius(i));
+        g.end_fill();
+    }
+    stage
+}
+
+#[test]
+fn identical_drawings_share_one_mesh_and_draw_instanced() {
+    let Some(mut r) = gpu() else { return };
+    let stage = same_circles(800, |_| 6.0);
+    let list = stage.render_list();
+    let expected = CpuRenderer::new().render(&list).unwrap();
+    let actual = r.render(&list).unwrap();
+    let c = compare(&expected, &actual, Tolerance::new(2, 0));
+    assert!(c.passed, "{c:?}");
+    assert_eq!(r.tessellations_last_frame(), 1, "800 equal circles, one tessellation");
+    let first = r.last_frame_stats();
+    assert_eq!((first.draw_calls, first.records), (1, 800), "one instanced draw: {first:?}");
+    // The upload is one circle's vertices and indices, not 800 copies: besides them only
+    // the records (4 rows of 256 records of 96 bytes) and the globals (16 bytes).
+    let mesh_bytes = first.upload_bytes - 4 * 256 * 96 - 16;
+    assert!(mesh_bytes < 4096, "{first:?}");
+    // Moving them uploads records only: the instanced batch's buffers are kept.
+    let mut stage = stage;
+    let ids: Vec<ObjectId> = stage.get(stage.root()).unwrap().children().to_vec();
+    for &id in &ids {
+        let o = stage.get_mut(id).unwrap();
+        let x = o.x();
+        o.set_x(x + 1.0);
+    }
+    let list = stage.render_list();
+    let actual = r.render(&list).unwrap();
+    assert_eq!(r.tessellations_last_frame(), 0);
+    let moved = r.last_frame_stats();
+    assert_eq!(moved.uploads, 2, "records and globals: {moved:?}");
+    let c = compare(&CpuRenderer::new().render(&list).unwrap(), &actual, Tolerance::new(2, 0));
+    assert!(c.passed, "{c:?}");
+}
+
+#[test]
+fn a_different_mesh_breaks_an_instanced_run_and_keeps_paint_order() {
+    let Some(mut r) = gpu() else { return };
+    // 300 equal circles, a bigger one over its neighbours, 299 equal ones again: an
+    // instanced draw, the odd circle, another instanced draw.
+    let stage = same_circles(600, |i| if i == 300 { 9.0 } else { 6.0 });
+    let list = stage.render_list();
+    let expected = CpuRenderer::new().render(&list).unwrap();
+    let actual = r.render(&list).unwrap();
+    let c = compare(&expected, &actual, Tolerance::new(2, 0));
+    assert!(c.passed, "paint order as on the CPU: {c:?}");
+    assert_eq!(r.tessellations_last_frame(), 2);
+    assert_eq!(r.last_frame_stats().draw_calls, 3, "{:?}", r.last_frame_stats());
+    // Short stretches of one mesh stay in one concatenated batch: 40 equal circles with
+    // every fifth one bigger is still one draw.
+    let stage = same_circles(40, |i| if i % 5 == 0 { 9.0 } else { 6.0 });
+    let list = stage.render_list();
+    let actual = r.render(&list).unwrap();
+    assert_eq!(r.last_frame_stats().draw_calls, 1, "{:?}", r.last_frame_stats());
+    let c = compare(&CpuRenderer::new().render(&list).unwrap(), &actual, Tolerance::new(2, 0));
+    assert!(c.passed, "{c:?}");
 }

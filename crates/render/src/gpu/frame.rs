@@ -2,10 +2,10 @@
 //! cache) plus a record of its matrix, colour transform and paint, grouped into batches.
 
 use super::blur::GpuFilter;
-use super::cache::{MeshSpace, TessellationCache};
+use super::cache::{LocalBox, MeshSpace, ShareKey, TessellationCache};
 use super::filter_key::FilterKey;
 use super::pipelines::PaintKind;
-use super::tessellate::{self, DEVICE_TOLERANCE, Mesh, Pen};
+use super::tessellate::{self, DEVICE_TOLERANCE, Mesh, MeshRef, MeshSource, Pen};
 use crate::CpuRenderer;
 use crate::limits::{self, MAX_FILTERS};
 use crate::raster::{self, LayerOf};
@@ -18,7 +18,6 @@ use kinetica_core::render_list::{GraphicsKey, RenderContent, RenderList};
 use kinetica_core::{ColorTransform, Matrix, Point};
 use std::collections::HashMap;
 use std::hash::{Hash, Hasher};
-use std::sync::Arc;
 
 /// Floats per record: six RGBA32F texels (see `shaders/common.wgsl`).
 pub(crate) const RECORD_FLOATS: usize = 24;
@@ -59,7 +58,7 @@ impl PaintSource<'_> {
 
 /// One mesh drawn with one record.
 pub(crate) struct Element<'a> {
-    pub mesh: Arc<Mesh>,
+    pub mesh: MeshRef,
     pub record: [f32; RECORD_FLOATS],
     pub paint: PaintSource<'a>,
 }
@@ -68,7 +67,11 @@ pub(crate) struct Element<'a> {
 #[derive(Default)]
 pub(crate) struct FrameBuilder {
     pub cache: TessellationCache,
-    quads: HashMap<(u32, u32), Arc<Mesh>>,
+    quads: HashMap<(u32, u32), Mesh>,
+    /// The quad `quad` gave last.
+    last_quad: Option<MeshRef>,
+    /// Gradient elements the last build made (none: the ramp pass can skip the frame).
+    pub gradients: usize,
     /// Where each kept filtered layer lies (left, top, width, height), by key, and the frame
     /// it was last drawn in.
     layer_places: HashMap<u64, (LayerPlace, u64)>,
@@ -135,6 +138,10 @@ fn hairline_coverage(width: f64, linear: &Matrix, anti_alias: bool) -> Option<f6
 
 /// The larger axis scale of a matrix: what decides how finely curves must be flattened.
 fn scale_of(m: &Matrix) -> f64 {
+    // `hypot(x, ±0)` is `|x|` exactly, so an axis-aligned matrix skips the two hypots.
+    if m.b == 0.0 && m.c == 0.0 {
+        return m.a.abs().max(m.d.abs());
+    }
     m.a.hypot(m.b).max(m.c.hypot(m.d))
 }
 
@@ -219,6 +226,10 @@ impl FrameBuilder {
         let list = cx.list;
         let view = cx.view;
         self.cache.begin_frame();
+        self.gradients = 0;
+        // Sprites mostly show one BitmapData after another: the last one looked up, and the
+        // last quad, spare a hash lookup each per sprite.
+        let mut last_bitmap: Option<(BitmapId, &kinetica_core::bitmap::BitmapData)> = None;
         let (mut i, mut next_group) = (0, 0);
         while i < list.items.len() {
             if let Some(g) = list.groups.get(next_group).filter(|g| g.start == i) {
@@ -247,8 +258,8 @@ impl FrameBuilder {
             if !device.is_finite() {
                 continue;
             }
-            if let RenderContent::Graphics { graphics, .. } = item.content
-                && !limits::drawable(graphics)
+            if let RenderContent::Graphics { graphics, key } = item.content
+                && !self.cache.drawable(key, graphics)
             {
                 continue;
             }
@@ -267,14 +278,19 @@ impl FrameBuilder {
                     }
                 }
                 RenderContent::Bitmap(b) => {
-                    let Some(data) = list.bitmaps.get(b.id) else { continue };
+                    let data = match last_bitmap {
+                        Some((id, data)) if id == b.id => data,
+                        _ => {
+                            let Some(data) = list.bitmaps.get(b.id) else { continue };
+                            last_bitmap = Some((b.id, data));
+                            data
+                        }
+                    };
                     let (w, h) = (data.width(), data.height());
                     let params =
                         [f64::from(w), f64::from(h), 0.0, if b.smoothing { 1.0 } else { 0.0 }];
                     let placed = raster::snap(&device, b.pixel_snapping);
-                    if !device_extent(&[(0.0, 0.0), (f64::from(w), f64::from(h))], &placed, 0.0)
-                        .is_some_and(|r| limits::in_range(&r))
-                    {
+                    if !quad_in_range(f64::from(w), f64::from(h), &placed) {
                         continue;
                     }
                     cx.out.push(Element {
@@ -294,8 +310,26 @@ impl FrameBuilder {
         self.layer_places.retain(|_, (_, f)| *f == frame);
     }
 
-    fn quad(&mut self, w: u32, h: u32) -> Arc<Mesh> {
-        self.quads.entry((w, h)).or_insert_with(|| Arc::new(Mesh::rect(w as f32, h as f32))).clone()
+    fn quad(&mut self, w: u32, h: u32) -> MeshRef {
+        let source = MeshSource::Quad { width: w, height: h };
+        if let Some(r) = self.last_quad
+            && r.source == source
+        {
+            return r;
+        }
+        let mesh = self.quads.entry((w, h)).or_insert_with(|| Mesh::rect(w as f32, h as f32));
+        let r = mesh.handle(source);
+        self.last_quad = Some(r);
+        r
+    }
+
+    /// The mesh an element of this frame names, for building its batch.
+    pub(crate) fn mesh_of(&self, r: &MeshRef) -> Option<&Mesh> {
+        let mesh = match r.source {
+            MeshSource::Path { object, index } => self.cache.peek(object, index as usize),
+            MeshSource::Quad { width, height } => self.quads.get(&(width, height)),
+        };
+        mesh.filter(|m| m.id == r.id)
     }
 
     /// A filtered item or group: its CPU-filtered pixels as a layer at a whole pixel. False
@@ -449,7 +483,9 @@ impl FrameBuilder {
         device: &Matrix,
         ct: &ColorTransform,
     ) {
-        let (list, view_scale, anti_alias) = (cx.list, cx.view_scale(), cx.anti_alias());
+        let (list, anti_alias) = (cx.list, cx.anti_alias());
+        // Only strokes need it (two hypots and a root): fills skip it.
+        let view_scale = || cx.view_scale();
         let scale = scale_of(device);
         // Thin strokes are drawn as hairlines with their alpha scaled by this, as tiny-skia
         // does: the colour transform's alpha terms carry it into every paint's shader.
@@ -459,7 +495,7 @@ impl FrameBuilder {
         let pad = match path {
             PathItem::Fill(_) => 0.0,
             PathItem::Stroke(s) => {
-                let reach = stroke::plan(&s.style, device, view_scale).device_width(device);
+                let reach = stroke::plan(&s.style, device, view_scale()).device_width(device);
                 let miter = if s.style.joints == kinetica_core::graphics::JointStyle::Miter {
                     s.style.miter_limit
                 } else {
@@ -472,7 +508,13 @@ impl FrameBuilder {
             PathItem::Fill(f) => &f.contours,
             PathItem::Stroke(s) => &s.contours,
         };
-        let Some(extent) = contour_extent(contours, device, pad) else { return };
+        let extent = if device.b == 0.0 && device.c == 0.0 {
+            let local = self.cache.local_box(key, index, contours);
+            local.and_then(|b| box_extent(&b, device, pad))
+        } else {
+            contour_extent(contours, device, pad)
+        };
+        let Some(extent) = extent else { return };
         if !limits::in_range(&extent) {
             return;
         }
@@ -482,14 +524,23 @@ impl FrameBuilder {
                 if !(scale > 0.0 && scale.is_finite()) {
                     return;
                 }
-                let mesh = self.cache.mesh(key, index, MeshSpace::Local { scale }, || {
-                    let tolerance = DEVICE_TOLERANCE * coarse / scale;
+                let tolerance = DEVICE_TOLERANCE * coarse / scale;
+                let rule = match f.rule {
+                    kinetica_core::graphics::FillRule::EvenOdd => 0,
+                    kinetica_core::graphics::FillRule::NonZero => 1,
+                };
+                let share = ShareKey {
+                    contours: &f.contours,
+                    params: [1, rule, tolerance.to_bits(), 0, 0, 0],
+                };
+                let space = MeshSpace::Local { scale };
+                let mesh = self.cache.mesh(key, index, space, Some(share), || {
                     tessellate::fill(&f.contours, f.rule, tolerance, &|p| p)
                 });
                 (mesh, *device, &f.fill)
             }
             PathItem::Stroke(s) => {
-                let plan = stroke::plan(&s.style, device, view_scale);
+                let plan = stroke::plan(&s.style, device, view_scale());
                 let width = f64::from(plan.stroke.width);
                 let contours = &s.contours;
                 let hinted = plan.device_space && s.style.pixel_hinting;
@@ -518,10 +569,23 @@ impl FrameBuilder {
                     joints: s.style.joints,
                     miter_limit: s.style.miter_limit,
                 };
+                // Everything the stroke tessellators read besides the contours and the
+                // space (which holds the linear part and, when hinted, the translation).
+                let share = |kind: u64, tolerance: f64| ShareKey {
+                    contours,
+                    params: [
+                        kind,
+                        width.to_bits(),
+                        s.style.caps as u64,
+                        s.style.joints as u64,
+                        s.style.miter_limit.to_bits(),
+                        tolerance.to_bits(),
+                    ],
+                };
                 let path_linear = if plan.device_space { Matrix::IDENTITY } else { linear };
                 if let Some(cov) = hairline_coverage(width, &path_linear, anti_alias) {
                     coverage = cov;
-                    let mesh = self.cache.mesh(key, index, space, || {
+                    let mesh = self.cache.mesh(key, index, space, Some(share(2, 0.0)), || {
                         tessellate::hairline(contours, s.style.caps, &map)
                     });
                     (mesh, to_device, &s.paint)
@@ -529,15 +593,19 @@ impl FrameBuilder {
                     if !(scale > 0.0 && scale.is_finite()) {
                         return;
                     }
-                    let mesh = self.cache.mesh(key, index, MeshSpace::Local { scale }, || {
-                        let tolerance = DEVICE_TOLERANCE * coarse / scale;
-                        tessellate::stroke(contours, &pen, tolerance, &|p| p)
-                    });
+                    let tolerance = DEVICE_TOLERANCE * coarse / scale;
+                    let space = MeshSpace::Local { scale };
+                    let mesh =
+                        self.cache.mesh(key, index, space, Some(share(3, tolerance)), || {
+                            tessellate::stroke(contours, &pen, tolerance, &|p| p)
+                        });
                     (mesh, *device, &s.paint)
                 } else {
-                    let mesh = self.cache.mesh(key, index, space, || {
-                        tessellate::stroke(contours, &pen, DEVICE_TOLERANCE * coarse, &map)
-                    });
+                    let tolerance = DEVICE_TOLERANCE * coarse;
+                    let mesh =
+                        self.cache.mesh(key, index, space, Some(share(4, tolerance)), || {
+                            tessellate::stroke(contours, &pen, tolerance, &map)
+                        });
                     (mesh, to_device, &s.paint)
                 }
             }
@@ -575,6 +643,7 @@ impl FrameBuilder {
                 };
                 // p1, the ramp's atlas row, is filled in once rows are assigned.
                 let params = [gradient.focal_point_ratio, 0.0, kind, spread];
+                self.gradients += 1;
                 Element {
                     mesh,
                     record: record(&mesh_to_device, ct, [m.a, m.b, m.c, m.d], [m.tx, m.ty], params),
@@ -620,6 +689,47 @@ fn device_extent(
     Some(r)
 }
 
+/// Whether the `w`×`h` quad through `device` lies in the coordinate range, as
+/// [`device_extent`] and [`limits::in_range`] decide. An axis-aligned matrix whose corners
+/// map to finite points needs only two of them: `x'` then depends on `x` alone and `y'` on
+/// `y` alone, so the four corners' extremes are those two points' coordinates.
+fn quad_in_range(w: f64, h: f64, device: &Matrix) -> bool {
+    if device.b == 0.0 && device.c == 0.0 {
+        let p = device.transform_point(Point::new(0.0, 0.0));
+        let q = device.transform_point(Point::new(w, h));
+        if p.is_finite() && q.is_finite() {
+            let r = kinetica_core::Rectangle::from_edges(
+                p.x.min(q.x),
+                p.y.min(q.y),
+                p.x.max(q.x),
+                p.y.max(q.y),
+            );
+            return limits::in_range(&r);
+        }
+    }
+    device_extent(&[(0.0, 0.0), (w, h)], device, 0.0).is_some_and(|r| limits::in_range(&r))
+}
+
+/// What [`contour_extent`] gives for an axis-aligned `device` (`b` and `c` zero), from the
+/// points' local box: `a·x + c·y + tx` is then monotonic in `x` alone (rounding included),
+/// so the extreme device coordinates are those of the box's extreme points, and all points
+/// map to finite values exactly when the box's corners do.
+fn box_extent(b: &LocalBox, device: &Matrix, pad: f64) -> Option<kinetica_core::Rectangle> {
+    let p = device.transform_point(b.lo);
+    let q = device.transform_point(b.hi);
+    if !(p.is_finite() && q.is_finite()) {
+        return None;
+    }
+    let (x0, x1) = (p.x.min(q.x), p.x.max(q.x));
+    let (y0, y1) = (p.y.min(q.y), p.y.max(q.y));
+    Some(kinetica_core::Rectangle::new(
+        x0 - pad,
+        y0 - pad,
+        x1 - x0 + 2.0 * pad,
+        y1 - y0 + 2.0 * pad,
+    ))
+}
+
 /// The device box of every point of `contours` (curve control points included, as the CPU
 /// backend's tiny-skia bounds) through `device`, grown by `pad`; `None` for no point or a
 /// non-finite one.
@@ -659,4 +769,85 @@ fn contour_extent(
             hi.y - lo.y + 2.0 * pad,
         )
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use kinetica_core::graphics::{Contour, PathSegment};
+
+    /// A small deterministic generator of awkward numbers: signed zeros, huge and tiny
+    /// values, ordinary ones.
+    struct Lcg(u64);
+
+    impl Lcg {
+        fn unit(&mut self) -> f64 {
+            self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (self.0 >> 11) as f64 / (1u64 << 53) as f64
+        }
+
+        fn value(&mut self) -> f64 {
+            let u = self.unit();
+            match (self.unit() * 8.0) as u32 {
+                0 => 0.0,
+                1 => -0.0,
+                2 => (u - 0.5) * 1e300,
+                3 => (u - 0.5) * 1e-300,
+                4 => (u - 0.5) * 4e9,
+                _ => (u - 0.5) * 2000.0,
+            }
+        }
+    }
+
+    fn same(a: Option<kinetica_core::Rectangle>, b: Option<kinetica_core::Rectangle>) -> bool {
+        match (a, b) {
+            // Values equal (a zero's sign may differ: `a·x + (±0)`), NaN nowhere.
+            (Some(a), Some(b)) => {
+                [a.x, a.y, a.width, a.height] == [b.x, b.y, b.width, b.height]
+                    && limits::in_range(&a) == limits::in_range(&b)
+            }
+            (None, None) => true,
+            _ => false,
+        }
+    }
+
+    /// The fast extents of axis-aligned matrices give what the point-by-point walks give,
+    /// for sizes and matrices up to overflow.
+    #[test]
+    fn axis_aligned_extents_match_the_point_walks() {
+        let mut rng = Lcg(3);
+        for _ in 0..20_000 {
+            let device = Matrix::new(rng.value(), 0.0, -0.0, rng.value(), rng.value(), rng.value());
+            let mut c = Contour::new(Point::new(rng.value(), rng.value()));
+            for _ in 0..(rng.unit() * 4.0) as usize {
+                let p = Point::new(rng.value(), rng.value());
+                let q = Point::new(rng.value(), rng.value());
+                c.segments.push(if rng.unit() < 0.5 {
+                    PathSegment::Line { to: p }
+                } else {
+                    PathSegment::Quad { ctrl: p, to: q }
+                });
+            }
+            let contours = [c];
+            let pad = if rng.unit() < 0.5 { 0.0 } else { rng.unit() * 10.0 };
+            let slow = contour_extent(&contours, &device, pad);
+            let local = super::super::cache::local_box_of(&contours);
+            let fast = local.and_then(|b| box_extent(&b, &device, pad));
+            assert!(same(slow, fast), "{device:?} {contours:?}: {slow:?} vs {fast:?}");
+            let (w, h) = ((rng.unit() * 3000.0).floor(), (rng.unit() * 3000.0).floor());
+            let walked = device_extent(&[(0.0, 0.0), (w, h)], &device, 0.0)
+                .is_some_and(|r| limits::in_range(&r));
+            assert_eq!(quad_in_range(w, h, &device), walked, "{device:?} {w}×{h}");
+        }
+    }
+
+    #[test]
+    fn the_axis_aligned_scale_is_the_hypot_scale() {
+        let mut rng = Lcg(9);
+        for _ in 0..10_000 {
+            let m = Matrix::new(rng.value(), 0.0, 0.0, rng.value(), 0.0, 0.0);
+            let hypot = m.a.hypot(m.b).max(m.c.hypot(m.d));
+            assert_eq!(scale_of(&m).to_bits(), hypot.to_bits(), "{m:?}");
+        }
+    }
 }

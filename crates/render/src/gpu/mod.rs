@@ -46,7 +46,6 @@ use resources::{
     paint_texture, read_texture, read_texture_rows,
 };
 use std::collections::HashMap;
-use std::hash::{Hash, Hasher};
 
 /// The format of the headless target: plain UNORM, so blending works on encoded values as
 /// it does on the CPU.
@@ -62,6 +61,24 @@ struct Draw {
     page: usize,
     /// The run's first record, counted within its page.
     first_record: u32,
+    /// 1 for a batch of concatenated meshes (each vertex carries its element's place in
+    /// the run); for an instanced run of one mesh, the number of instances (one record
+    /// each, from `first_record` on).
+    instances: u32,
+}
+
+/// The fewest consecutive items of one mesh drawn as an instanced run of their own inside a
+/// longer run of one paint; shorter stretches stay in the concatenated batch around them,
+/// so a mixed run still costs one draw, and only long stretches (where copying vertices
+/// every time the batch changes would matter) add one.
+const MIN_INSTANCES: usize = 256;
+
+/// A batch's key: its meshes' ids mixed in order (FxHash's multiply-rotate; a collision
+/// costs only a rebuild, as the stored ids are compared too).
+fn signature_hash(run: &[Element<'_>]) -> u64 {
+    run.iter().fold(run.len() as u64, |h, e| {
+        (h.rotate_left(5) ^ e.mesh.id).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95)
+    })
 }
 
 #[derive(Clone, Copy, PartialEq, Eq, Hash)]
@@ -342,12 +359,17 @@ impl GpuRenderer {
     /// and batches, and their uploads. [`render_to_view`](Self::render_to_view) does this
     /// and then encodes and submits the draws; benchmarks time it alone.
     ///
-    /// Returns the number of draw calls the frame would issue (also in
+    /// The uploads are submitted (an empty submission), so their staging memory is reused
+    /// as in a drawn frame. Returns the number of draw calls the frame would issue (also in
     /// [`last_frame_stats`](Self::last_frame_stats), with the uploads it made).
     pub fn prepare(&mut self, list: &RenderList<'_>, view: &Matrix) -> usize {
         let target = ((list.width * view.a).ceil() as u32, (list.height * view.d).ceil() as u32);
         let draws = self.prepare_draws(list, view, target).len();
         self.stats.draw_calls = draws;
+        // The uploads go to the queue as a frame's would: without a submission wgpu keeps
+        // every write's staging memory, and a caller preparing frame after frame (as the
+        // benchmarks do) would pile up fresh memory, page faults included, forever.
+        self.gpu.queue.submit(std::iter::empty());
         draws
     }
 
@@ -393,7 +415,11 @@ impl GpuRenderer {
         let mut made: HashMap<u64, frame::LayerTexels> =
             made.into_iter().map(|l| (l.key, l)).collect();
         let mut stats = FrameStats { records: elements.len(), ..FrameStats::default() };
-        let ramp_pages = self.ramps.assign(&self.gpu, &self.pipelines, &mut elements, &mut stats);
+        // A frame without gradients still lets the atlas free last frame's rows, but need
+        // not look at each of its elements.
+        let gradients: &mut [Element<'_>] =
+            if self.frames.gradients > 0 { &mut elements } else { &mut [] };
+        let ramp_pages = self.ramps.assign(&self.gpu, &self.pipelines, gradients, &mut stats);
         let page_rows = self.record_page_rows;
         self.records.upload(
             &self.gpu,
@@ -415,27 +441,56 @@ impl GpuRenderer {
             let first = &elements[start];
             let kind = first.paint.kind();
             let page_end = (start / per_page + 1) * per_page;
-            let (mut vertices, mut indices) = (first.mesh.vertices.len(), first.mesh.indices.len());
-            let mut end = start + 1;
-            while end < elements.len().min(page_end)
-                && same_paint(&first.paint, &elements[end].paint)
-                && (kind != PaintKind::Gradient || ramp_page(end) == ramp_page(start))
-                && vertices + elements[end].mesh.vertices.len() <= max_vertices
-                && indices + elements[end].mesh.indices.len() <= max_indices
-            {
-                vertices += elements[end].mesh.vertices.len();
-                indices += elements[end].mesh.indices.len();
-                end += 1;
-            }
+            let limit = elements.len().min(page_end);
+            let compatible = |k: usize| {
+                same_paint(&first.paint, &elements[k].paint)
+                    && (kind != PaintKind::Gradient || ramp_page(k) == ramp_page(start))
+            };
+            let same_mesh_from = |k: usize| {
+                let id = elements[k].mesh.id;
+                let mut r = k + 1;
+                while r < limit && elements[r].mesh.id == id && compatible(r) {
+                    r += 1;
+                }
+                r
+            };
+            let same_end = same_mesh_from(start);
+            // One mesh for the whole run, or a long stretch of one: an instanced draw, the
+            // mesh's buffers once and one record per instance.
+            let instanced =
+                same_end - start >= MIN_INSTANCES || same_end == limit || !compatible(same_end);
+            let end = if instanced {
+                same_end
+            } else {
+                // Different meshes: their vertices concatenated into one batch, up to the
+                // next long stretch of one mesh (drawn instanced on its own).
+                let (mut vertices, mut indices) = (0, 0);
+                let mut end = start;
+                'run: while end < limit && compatible(end) {
+                    let stretch = same_mesh_from(end);
+                    if end > start && stretch - end >= MIN_INSTANCES {
+                        break;
+                    }
+                    while end < stretch {
+                        let mesh = &elements[end].mesh;
+                        let (v, i) = (mesh.vertices as usize, mesh.indices as usize);
+                        if end > start && (vertices + v > max_vertices || indices + i > max_indices)
+                        {
+                            break 'run;
+                        }
+                        vertices += v;
+                        indices += i;
+                        end += 1;
+                    }
+                }
+                end
+            };
             let run = &elements[start..end];
-            let mut hasher = std::collections::hash_map::DefaultHasher::new();
-            for e in run {
-                e.mesh.id.hash(&mut hasher);
-            }
-            let group = hasher.finish();
+            let meshes = if instanced { &run[..1] } else { run };
+            let group = signature_hash(meshes);
             let same_meshes = |g: &GroupBuffers| {
-                g.signature.len() == run.len()
-                    && g.signature.iter().zip(run).all(|(&id, e)| id == e.mesh.id)
+                g.signature.len() == meshes.len()
+                    && g.signature.iter().zip(meshes).all(|(&id, e)| id == e.mesh.id)
             };
             let entry = self.groups.entry(group);
             let buffers = match entry {
@@ -443,8 +498,11 @@ impl GpuRenderer {
                     o.into_mut()
                 }
                 e => {
-                    let signature = run.iter().map(|e| e.mesh.id).collect();
-                    let built = build_group(&self.gpu.device, run, signature, &mut stats);
+                    let signature = meshes.iter().map(|e| e.mesh.id).collect();
+                    let frames = &self.frames;
+                    let mesh_of = |r: &tessellate::MeshRef| frames.mesh_of(r);
+                    let built =
+                        build_group(&self.gpu.device, meshes, mesh_of, signature, &mut stats);
                     match e {
                         std::collections::hash_map::Entry::Occupied(mut o) => {
                             o.insert(built);
@@ -454,6 +512,7 @@ impl GpuRenderer {
                     }
                 }
             };
+            let instances = if instanced { run.len() as u32 } else { 1 };
             buffers.frame = frame;
             let paint = match run[0].paint {
                 PaintSource::Solid => None,
@@ -504,7 +563,7 @@ impl GpuRenderer {
                 }
             };
             let (page, first_record) = (start / per_page, (start % per_page) as u32);
-            draws.push(Draw { kind, group, paint, page, first_record });
+            draws.push(Draw { kind, group, paint, page, first_record, instances });
             start = end;
         }
         self.stats = stats;
@@ -686,7 +745,11 @@ impl GpuRenderer {
                 }
                 pass.set_vertex_buffer(0, group.vertices.slice(..));
                 pass.set_index_buffer(group.indices.slice(..), wgpu::IndexFormat::Uint32);
-                pass.draw_indexed(0..group.index_count, 0, d.first_record..d.first_record + 1);
+                pass.draw_indexed(
+                    0..group.index_count,
+                    0,
+                    d.first_record..d.first_record + d.instances,
+                );
                 issued += 1;
             }
             self.stats.draw_calls = issued;
@@ -812,7 +875,8 @@ mod tests {
     fn recycled_element_lists_keep_their_memory() {
         let mut list = Vec::with_capacity(1000);
         list.push(frame::Element {
-            mesh: std::sync::Arc::new(tessellate::Mesh::rect(1.0, 1.0)),
+            mesh: tessellate::Mesh::rect(1.0, 1.0)
+                .handle(tessellate::MeshSource::Quad { width: 1, height: 1 }),
             record: [0.0; frame::RECORD_FLOATS],
             paint: PaintSource::Solid,
         });

@@ -5,6 +5,7 @@ use super::context::Gpu;
 use super::error::GpuError;
 use super::frame::{Element, RECORD_FLOATS};
 use super::pipelines::{Pipelines, Vertex};
+use super::tessellate::{Mesh, MeshRef};
 use crate::FrameStats;
 use crate::raster::demultiply_rgba;
 use image::RgbaImage;
@@ -156,22 +157,26 @@ pub(crate) fn attachment<'s>(
 
 /// The vertex and index buffers of one batch: every mesh of `run`, its vertices tagged with
 /// their element's place in the run (added to the draw's first record in the shader).
-pub(crate) fn build_group(
+/// `mesh_of` finds each element's mesh (one that cannot be found adds nothing).
+pub(crate) fn build_group<'m>(
     device: &wgpu::Device,
     run: &[Element<'_>],
+    mesh_of: impl Fn(&MeshRef) -> Option<&'m Mesh>,
     signature: Vec<u64>,
     stats: &mut FrameStats,
 ) -> GroupBuffers {
-    let vertex_count: usize = run.iter().map(|e| e.mesh.vertices.len()).sum();
-    let index_count: usize = run.iter().map(|e| e.mesh.indices.len()).sum();
+    let vertex_count: usize = run.iter().map(|e| e.mesh.vertices as usize).sum();
+    let index_count: usize = run.iter().map(|e| e.mesh.indices as usize).sum();
     let mut vertices = Vec::with_capacity(vertex_count);
     let mut indices = Vec::with_capacity(index_count);
     for (item, e) in run.iter().enumerate() {
+        let Some(mesh) = mesh_of(&e.mesh) else { continue };
         let base = vertices.len() as u32;
         vertices
-            .extend(e.mesh.vertices.iter().map(|&position| Vertex { position, item: item as u32 }));
-        indices.extend(e.mesh.indices.iter().map(|i| i + base));
+            .extend(mesh.vertices.iter().map(|&position| Vertex { position, item: item as u32 }));
+        indices.extend(mesh.indices.iter().map(|i| i + base));
     }
+    let (vertex_count, index_count) = (vertices.len(), indices.len());
     let vertices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
         label: Some("kinetica vertices"),
         contents: bytemuck::cast_slice(&vertices),

@@ -26,6 +26,32 @@ pub(crate) struct Mesh {
     pub indices: Vec<u32>,
 }
 
+/// Where a frame's element finds its mesh again, should its batch need building: the
+/// tessellation cache's path slot, or the frame builder's quad of that size. Both keep the
+/// mesh at least until the next frame is built.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum MeshSource {
+    /// Path `index` of `object`'s drawing, in the tessellation cache.
+    Path { object: kinetica_core::ObjectId, index: u32 },
+    /// The `width`×`height` quad.
+    Quad { width: u32, height: u32 },
+}
+
+/// A mesh as a frame's elements name it: its id and sizes inline, so batching reads no
+/// mesh and touches no reference count per element (at 100,000 elements of 100,000
+/// distinct meshes those cache misses cost more than everything else).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct MeshRef {
+    /// [`Mesh::id`].
+    pub id: u64,
+    /// Its number of vertices.
+    pub vertices: u32,
+    /// Its number of indices.
+    pub indices: u32,
+    /// Where it is kept.
+    pub source: MeshSource,
+}
+
 fn next_id() -> u64 {
     static NEXT: AtomicU64 = AtomicU64::new(1);
     NEXT.fetch_add(1, Ordering::Relaxed)
@@ -42,6 +68,17 @@ impl Mesh {
             id: next_id(),
             vertices: vec![[0.0, 0.0], [w, 0.0], [w, h], [0.0, h]],
             indices: vec![0, 1, 2, 0, 2, 3],
+        }
+    }
+
+    /// This mesh's [`MeshRef`], found again at `source`.
+    pub(crate) fn handle(&self, source: MeshSource) -> MeshRef {
+        let count = |n: usize| u32::try_from(n).unwrap_or(u32::MAX);
+        MeshRef {
+            id: self.id,
+            vertices: count(self.vertices.len()),
+            indices: count(self.indices.len()),
+            source,
         }
     }
 
