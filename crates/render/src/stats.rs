@@ -8,10 +8,13 @@
 /// paint kind (solid, gradient) go out in one, and so do consecutive bitmaps or bitmap
 /// fills of the same BitmapData; a draw is split only where the paint changes, where a
 /// record page or ramp page ends, or where the run's vertices would pass the device's
-/// largest buffer. An upload is one `write_buffer`/`write_texture` or one buffer or texture
-/// created with data (records, gradient ramps, bitmaps, text and filter layers, vertex and
-/// index buffers of changed batches, the frame's globals); `upload_bytes` is their total
-/// size. Filter shader passes are counted by `GpuRenderer::blur_passes_last_frame`, not
+/// largest buffer. A run whose items all use one mesh (sprites of one size, drawings with
+/// equal commands) is one instanced draw, however long, and inside a longer run a stretch
+/// of 256 or more items of one mesh is an instanced draw of its own. An upload is one
+/// `write_buffer`/`write_texture` or one buffer or texture created with data (records,
+/// gradient ramps, bitmaps, text and filter layers, vertex and index buffers of changed
+/// batches, which for an instanced draw hold its one mesh, the frame's globals);
+/// `upload_bytes` is their total size. Filter shader passes are counted by `GpuRenderer::blur_passes_last_frame`, not
 /// here.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct FrameStats {

@@ -949,8 +949,10 @@ fn gpu_frame_section(ctx: &mut Ctx, md: &mut String, counts: &Path) {
             &floor,
             "move + render list (floor)",
             "on top of the render list, every object gets its 96-byte record (device matrix, \
-             colour transform, paint), its cached mesh, and a comparison with the record the \
-             GPU already holds before the changed rows are written; the floor stops at the list.",
+             colour transform, paint) and a comparison with the record the GPU already holds, \
+             and every record of a moving scene is written (9.6 MB a frame); meshes come from \
+             the cache by a flat table and runs of one mesh go out as one instanced draw, so \
+             no vertex is copied; the floor stops at the list.",
         );
         if let (Some(&k), Some(&f)) = (ctx.medians.get(&k), ctx.medians.get(&floor)) {
             per_object.push(format!(

@@ -123,14 +123,20 @@ impl BitmapRef {
 /// Numeric setters ignore NaN and infinities (a silent no-op, documented per setter), so a bad
 /// value can never poison a transform.
 #[derive(Clone)]
+// Laid out in this order (hot first): what the render list reads of every object every frame
+// (kind, visibility, transform, colour transform, content, children, filters) and what a
+// position setter writes sit together in the first few cache lines, instead of wherever the
+// compiler puts them among the names, the mouse flags and the drawing's style state. At
+// 100,000 objects the render list is bound by those cache lines.
+#[repr(C)]
 pub struct DisplayObject {
     pub(crate) kind: ObjectKind,
-    pub(crate) name: String,
-    pub(crate) parent: Option<ObjectId>,
-    pub(crate) children: Vec<ObjectId>,
-    pub(crate) graphics: Graphics,
-    pub(crate) bitmap: Option<BitmapRef>,
-    pub(crate) text: Option<Box<TextField>>,
+    pub(crate) visible: bool,
+    pub(crate) snap: PixelSnap,
+    pub(crate) mouse_enabled: bool,
+    pub(crate) mouse_children: bool,
+    pub(crate) button_mode: bool,
+    pub(crate) double_click_enabled: bool,
     pub(crate) x: f64,
     pub(crate) y: f64,
     /// Degrees, normalised to (−180, 180].
@@ -140,15 +146,15 @@ pub struct DisplayObject {
     /// Radians between the y axis's angle and the x axis's angle; non-zero only after a
     /// skewing `transform.matrix` was assigned.
     pub(crate) skew: f64,
-    pub(crate) visible: bool,
     pub(crate) color_transform: ColorTransform,
+    pub(crate) bitmap: Option<BitmapRef>,
+    pub(crate) text: Option<Box<TextField>>,
+    pub(crate) children: Vec<ObjectId>,
     pub(crate) filters: Vec<BitmapFilter>,
-    pub(crate) mouse_enabled: bool,
-    pub(crate) mouse_children: bool,
-    pub(crate) button_mode: bool,
-    pub(crate) double_click_enabled: bool,
+    pub(crate) graphics: Graphics,
+    pub(crate) parent: Option<ObjectId>,
     pub(crate) hit_area: Option<ObjectId>,
-    pub(crate) snap: PixelSnap,
+    pub(crate) name: String,
 }
 
 impl std::fmt::Debug for DisplayObject {

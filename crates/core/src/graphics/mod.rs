@@ -101,11 +101,14 @@ struct ActiveStroke {
 /// Bounds are kept up to date as segments arrive, so [`bounds`](Self::bounds) and
 /// [`rect`](Self::rect) cost O(1) and recording stays linear.
 #[derive(Debug, Clone, Default)]
+// `items` and `version` first: all a frame reads of an unchanged drawing, next to the
+// display object's hot fields (see `DisplayObject`).
+#[repr(C)]
 pub struct Graphics {
     items: Vec<PathItem>,
+    version: u64,
     /// Spatial summary of each item, parallel to `items`, for fast hit tests.
     index: Vec<ItemIndex>,
-    version: u64,
     pen: Point,
     fill: Option<ActiveFill>,
     stroke: Option<ActiveStroke>,

@@ -516,7 +516,8 @@ mod tests {
         let mb = cache.mesh(b, 0, local, share(&copy, params), rect).unwrap();
         let mc = cache.mesh(c, 0, local, share(&other, params), rect).unwrap();
         // Another scale (inside the band, but a different flattening) is not shared.
-        let md = cache.mesh(d, 0, MeshSpace::Local { scale: 1.5 }, share(&copy, params), rect).unwrap();
+        let md =
+            cache.mesh(d, 0, MeshSpace::Local { scale: 1.5 }, share(&copy, params), rect).unwrap();
         cache.end_frame();
         assert_eq!(ma.id, mb.id, "equal contours and parameters: one mesh");
         assert_ne!(ma.id, mc.id, "different contours");
@@ -533,7 +534,8 @@ mod tests {
         // -0.0 and 0.0 are different contours to the tessellator, so to the cache.
         let signed = contours(5.0, -0.0);
         let zero = contours(5.0, 0.0);
-        let m1 = cache.mesh(GraphicsKey { version: 2, ..c }, 0, local, share(&signed, params), rect);
+        let m1 =
+            cache.mesh(GraphicsKey { version: 2, ..c }, 0, local, share(&signed, params), rect);
         let m2 = cache.mesh(GraphicsKey { version: 2, ..d }, 0, local, share(&zero, params), rect);
         cache.end_frame();
         assert_ne!(m1.unwrap().id, m2.unwrap().id);

@@ -56,11 +56,36 @@ impl PaintSource<'_> {
     }
 }
 
-/// One mesh drawn with one record.
+/// One mesh drawn with one record (kept beside it in [`Elements::records`]).
 pub(crate) struct Element<'a> {
     pub mesh: MeshRef,
-    pub record: [f32; RECORD_FLOATS],
     pub paint: PaintSource<'a>,
+}
+
+/// One record's floats (see [`record`]).
+pub(crate) type Record = [f32; RECORD_FLOATS];
+
+/// What the frame builder makes of one drawn thing, before it is filed.
+pub(crate) struct Drawn<'a> {
+    pub mesh: MeshRef,
+    pub record: Record,
+    pub paint: PaintSource<'a>,
+}
+
+/// A frame's elements and their records, in drawing order, side by side: batching reads
+/// only the elements (72 bytes each) and the upload only the records (96 bytes each), each
+/// one contiguous pass instead of two strided ones over 168-byte elements.
+#[derive(Default)]
+pub(crate) struct Elements<'a> {
+    pub items: Vec<Element<'a>>,
+    pub records: Vec<Record>,
+}
+
+impl<'a> Elements<'a> {
+    pub(crate) fn push(&mut self, d: Drawn<'a>) {
+        self.items.push(Element { mesh: d.mesh, paint: d.paint });
+        self.records.push(d.record);
+    }
 }
 
 /// Builds frames; owns what persists between them on the CPU side.
@@ -194,8 +219,8 @@ pub(crate) struct FrameContext<'f, 'a> {
     pub target: (u32, u32),
     /// The frame number, for what layers and caches keep.
     pub frame: u64,
-    /// The frame's elements, in drawing order.
-    pub out: &'f mut Vec<Element<'a>>,
+    /// The frame's elements and records, in drawing order.
+    pub out: &'f mut Elements<'a>,
     /// Pixels of layers made this frame, for the renderer to upload.
     pub layers: &'f mut Vec<LayerTexels>,
     /// Whether the renderer already holds the texture of a layer key.
@@ -293,7 +318,7 @@ impl FrameBuilder {
                     if !quad_in_range(f64::from(w), f64::from(h), &placed) {
                         continue;
                     }
-                    cx.out.push(Element {
+                    cx.out.push(Drawn {
                         mesh: self.quad(w, h),
                         record: record(&placed, ct, [1.0, 0.0, 0.0, 1.0], [0.0, 0.0], params),
                         paint: PaintSource::Bitmap(b.id),
@@ -397,18 +422,10 @@ impl FrameBuilder {
         true
     }
 
-    fn push_layer(
-        &mut self,
-        out: &mut Vec<Element<'_>>,
-        key: u64,
-        x0: i32,
-        y0: i32,
-        w: u32,
-        h: u32,
-    ) {
+    fn push_layer(&mut self, out: &mut Elements<'_>, key: u64, x0: i32, y0: i32, w: u32, h: u32) {
         let at = Matrix::translation(f64::from(x0), f64::from(y0));
         let params = [f64::from(w), f64::from(h), 0.0, 0.0];
-        out.push(Element {
+        out.push(Drawn {
             mesh: self.quad(w, h),
             record: record(
                 &at,
@@ -461,7 +478,7 @@ impl FrameBuilder {
             return;
         }
         let params = [f64::from(w), f64::from(h), 0.0, 1.0];
-        cx.out.push(Element {
+        cx.out.push(Drawn {
             mesh: self.quad(w, h),
             record: record(
                 &placed,
@@ -626,7 +643,7 @@ impl FrameBuilder {
             Fill::Solid { color, alpha } => {
                 let (a, r, g, b) = color::extract32(color::argb(*color, *alpha));
                 let straight = [r, g, b, a].map(f64::from);
-                Element {
+                Drawn {
                     mesh,
                     record: record(&mesh_to_device, ct, straight, [0.0; 2], [0.0; 4]),
                     paint: PaintSource::Solid,
@@ -644,7 +661,7 @@ impl FrameBuilder {
                 // p1, the ramp's atlas row, is filled in once rows are assigned.
                 let params = [gradient.focal_point_ratio, 0.0, kind, spread];
                 self.gradients += 1;
-                Element {
+                Drawn {
                     mesh,
                     record: record(&mesh_to_device, ct, [m.a, m.b, m.c, m.d], [m.tx, m.ty], params),
                     paint: PaintSource::Gradient { key, index, gradient },
@@ -661,7 +678,7 @@ impl FrameBuilder {
                     if b.repeat { 1.0 } else { 0.0 },
                     if b.smooth { 1.0 } else { 0.0 },
                 ];
-                Element {
+                Drawn {
                     mesh,
                     record: record(&mesh_to_device, ct, [m.a, m.b, m.c, m.d], [m.tx, m.ty], params),
                     paint: PaintSource::Bitmap(b.bitmap),

@@ -10,6 +10,9 @@
 //! ramp, premultiplied blending on encoded values). Consecutive solid paths share one draw,
 //! so do consecutive gradient paths (their ramps are rows of one atlas texture, one row per
 //! distinct ramp), and so do consecutive bitmaps of one BitmapData; paint order is kept.
+//! Drawings with equal commands share one cached mesh, and a run of items using one mesh
+//! (sprites, Bunnymark's circles) is one instanced draw: the mesh's buffers once, one record
+//! per instance, so no vertex is copied per object.
 //! [`GpuRenderer::last_frame_stats`] counts the draws and uploads.
 //! Anti-aliasing is MSAA, chosen by the list's [`StageQuality`].
 //!
@@ -116,6 +119,8 @@ pub struct GpuRenderer {
     stats: FrameStats,
     /// The memory of the last frame's element list (always empty between frames).
     spare: Vec<Element<'static>>,
+    /// The memory of the last frame's records.
+    spare_records: Vec<frame::Record>,
     texels_last_frame: usize,
     blur_passes_last_frame: usize,
 }
@@ -190,6 +195,7 @@ impl GpuRenderer {
             resolve: None,
             stats: FrameStats::default(),
             spare: Vec::new(),
+            spare_records: Vec::new(),
             texels_last_frame: 0,
             blur_passes_last_frame: 0,
         }
@@ -397,8 +403,13 @@ impl GpuRenderer {
         self.blur_passes_last_frame = 0;
         // The last frame's element list, emptied, so a large frame reuses its memory
         // instead of growing a fresh list (copies and page faults at 100,000 elements).
-        let mut elements: Vec<Element<'_>> = recycle(std::mem::take(&mut self.spare));
-        elements.reserve(list.items.len());
+        let mut built = frame::Elements {
+            items: recycle(std::mem::take(&mut self.spare)),
+            records: std::mem::take(&mut self.spare_records),
+        };
+        built.records.clear();
+        built.items.reserve(list.items.len());
+        built.records.reserve(list.items.len());
         let mut made = Vec::new();
         let textures = &self.textures;
         let has_layer = |k: u64| textures.contains_key(&PaintKey::Layer(k));
@@ -407,25 +418,27 @@ impl GpuRenderer {
             view: *view,
             target,
             frame,
-            out: &mut elements,
+            out: &mut built,
             layers: &mut made,
             has_layer: &has_layer,
             gpu_filters: self.blur.is_some(),
         });
+        let frame::Elements { items: elements, mut records } = built;
         let mut made: HashMap<u64, frame::LayerTexels> =
             made.into_iter().map(|l| (l.key, l)).collect();
         let mut stats = FrameStats { records: elements.len(), ..FrameStats::default() };
         // A frame without gradients still lets the atlas free last frame's rows, but need
         // not look at each of its elements.
-        let gradients: &mut [Element<'_>] =
-            if self.frames.gradients > 0 { &mut elements } else { &mut [] };
-        let ramp_pages = self.ramps.assign(&self.gpu, &self.pipelines, gradients, &mut stats);
+        let (gradients, gradient_records): (&[Element<'_>], &mut [frame::Record]) =
+            if self.frames.gradients > 0 { (&elements, &mut records) } else { (&[], &mut []) };
+        let ramp_pages =
+            self.ramps.assign(&self.gpu, &self.pipelines, gradients, gradient_records, &mut stats);
         let page_rows = self.record_page_rows;
         self.records.upload(
             &self.gpu,
             &self.pipelines,
             &self.globals,
-            &elements,
+            &records,
             page_rows,
             &mut stats,
         );
@@ -568,6 +581,7 @@ impl GpuRenderer {
         }
         self.stats = stats;
         self.spare = recycle(elements);
+        self.spare_records = records;
         self.groups.retain(|_, g| g.frame == frame);
         self.textures.retain(|_, t| t.frame == frame);
         draws
@@ -877,7 +891,6 @@ mod tests {
         list.push(frame::Element {
             mesh: tessellate::Mesh::rect(1.0, 1.0)
                 .handle(tessellate::MeshSource::Quad { width: 1, height: 1 }),
-            record: [0.0; frame::RECORD_FLOATS],
             paint: PaintSource::Solid,
         });
         let recycled = recycle(list);

@@ -5,7 +5,7 @@
 //! gradients.
 
 use super::context::Gpu;
-use super::frame::{Element, PaintSource};
+use super::frame::{Element, PaintSource, Record};
 use super::pipelines::Pipelines;
 use crate::FrameStats;
 use kinetica_core::render_list::GraphicsKey;
@@ -132,7 +132,8 @@ impl RampAtlas {
         &mut self,
         gpu: &Gpu,
         pipelines: &Pipelines,
-        elements: &mut [Element<'_>],
+        elements: &[Element<'_>],
+        records: &mut [Record],
         stats: &mut FrameStats,
     ) -> Vec<u32> {
         self.frame += 1;
@@ -140,7 +141,7 @@ impl RampAtlas {
         let mut pages: Vec<u32> = Vec::new();
         // Rows filled this frame, written after the pass in runs of consecutive rows.
         let mut fresh: Vec<(Slot, Arc<Ramp>)> = Vec::new();
-        for (i, e) in elements.iter_mut().enumerate() {
+        for (i, (e, record)) in elements.iter().zip(records.iter_mut()).enumerate() {
             let PaintSource::Gradient { key, index, gradient } = e.paint else { continue };
             let slot = match self.by_path.get_mut(&(key, index)) {
                 Some((slot, seen)) => {
@@ -169,7 +170,7 @@ impl RampAtlas {
             {
                 *seen = frame;
             }
-            e.record[ROW_FLOAT] = slot.row as f32;
+            record[ROW_FLOAT] = slot.row as f32;
             if slot.page != 0 || !pages.is_empty() {
                 pages.resize(i, 0);
                 pages.push(slot.page);

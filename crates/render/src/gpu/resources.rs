@@ -3,7 +3,7 @@
 
 use super::context::Gpu;
 use super::error::GpuError;
-use super::frame::{Element, RECORD_FLOATS};
+use super::frame::{Element, RECORD_FLOATS, Record};
 use super::pipelines::{Pipelines, Vertex};
 use super::tessellate::{Mesh, MeshRef};
 use crate::FrameStats;
@@ -259,16 +259,16 @@ impl Records {
         gpu: &Gpu,
         pipelines: &Pipelines,
         globals: &wgpu::Buffer,
-        elements: &[Element<'_>],
+        records: &[Record],
         page_rows: u32,
         stats: &mut FrameStats,
     ) {
         let capacity = Records::page_capacity(page_rows);
         // An empty frame still binds one (empty) page.
-        let pages = elements.len().div_ceil(capacity).max(1);
+        let pages = records.len().div_ceil(capacity).max(1);
         self.pages.truncate(pages);
         for p in 0..pages {
-            let chunk = &elements[p * capacity..((p + 1) * capacity).min(elements.len())];
+            let chunk = &records[p * capacity..((p + 1) * capacity).min(records.len())];
             let rows = chunk.len().div_ceil(RECORDS_PER_ROW).max(1);
             if self.pages.get(p).is_none_or(|page| page.rows < rows) {
                 let rows = rows.next_power_of_two().min(page_rows.max(1) as usize).max(rows);
@@ -325,17 +325,17 @@ impl RecordPage {
 
     /// Brings the texture up to `records`, one write per run of consecutive changed rows.
     /// Rows past the frame's records keep whatever they held: no draw reads them.
-    fn write(&mut self, gpu: &Gpu, records: &[Element<'_>], stats: &mut FrameStats) {
+    fn write(&mut self, gpu: &Gpu, records: &[Record], stats: &mut FrameStats) {
         let used = records.len().div_ceil(RECORDS_PER_ROW);
         let mut changed = vec![false; used];
         for (row, (chunk, flag)) in records.chunks(RECORDS_PER_ROW).zip(&mut changed).enumerate() {
             let held = &mut self.uploaded[row * ROW_FLOATS..(row + 1) * ROW_FLOATS];
-            for (e, slot) in chunk.iter().zip(held.chunks_exact_mut(RECORD_FLOATS)) {
+            for (record, slot) in chunk.iter().zip(held.chunks_exact_mut(RECORD_FLOATS)) {
                 // Compared as bits: a NaN-free record equal to what is held needs no write.
                 if bytemuck::cast_slice::<f32, u32>(slot)
-                    != bytemuck::cast_slice::<f32, u32>(&e.record)
+                    != bytemuck::cast_slice::<f32, u32>(record)
                 {
-                    slot.copy_from_slice(&e.record);
+                    slot.copy_from_slice(record);
                     *flag = true;
                 }
             }
