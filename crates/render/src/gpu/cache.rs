@@ -69,6 +69,8 @@ struct PathSlot {
     /// The local box of every point of the path, control points included, measured once per
     /// version: `Some(None)` when the path has no point or a non-finite one.
     bounds: Option<Option<LocalBox>>,
+    /// For a solid fill, its straight ARGB colour, noted the first time it is drawn.
+    solid: Option<u32>,
 }
 
 struct Entry {
@@ -257,6 +259,34 @@ impl TessellationCache {
     /// of every object every frame.
     pub(crate) fn drawable(&mut self, key: GraphicsKey, graphics: &Graphics) -> bool {
         *self.entry(key).drawable.get_or_insert_with(|| limits::drawable(graphics))
+    }
+
+    /// Notes that path `index` of `key` is a solid fill of colour `argb`.
+    pub(crate) fn note_solid_fill(&mut self, key: GraphicsKey, index: usize, argb: u32) {
+        self.slot(key, index).solid = Some(argb);
+    }
+
+    /// The box and colour of path `index` of `key` when it is a solid fill whose box was
+    /// measured (this version); stamps the entry as drawn.
+    pub(crate) fn solid_fill(&mut self, key: GraphicsKey, index: usize) -> Option<(LocalBox, u32)> {
+        let slot = self.slot(key, index);
+        Some((slot.bounds??, slot.solid?))
+    }
+
+    /// The cached mesh of path `index` of `key` when it serves `space` (`Some(None)`: the
+    /// path tessellated to nothing); `None` when it must be looked up or made by
+    /// [`mesh`](Self::mesh), and always when the cache is off.
+    pub(crate) fn cached_mesh(
+        &mut self,
+        key: GraphicsKey,
+        index: usize,
+        space: &MeshSpace,
+    ) -> Option<Option<MeshRef>> {
+        if self.disabled {
+            return None;
+        }
+        let s = self.slot(key, index).mesh.as_ref()?;
+        s.space.serves(space).then(|| s.mesh.as_ref().map(|(_, r)| *r))
     }
 
     /// The mesh the cache holds for path `index` of `object`, without touching the entry.

@@ -491,6 +491,45 @@ impl FrameBuilder {
         });
     }
 
+    /// A solid fill drawn before, whose version, box and mesh the cache holds, under an
+    /// axis-aligned matrix: drawn from the cache alone, without reading the drawing's path
+    /// (at 100,000 objects that read is a cache miss per object, a third of the frame).
+    /// Gives what the full path below gives for it: the same extent from the same box, the
+    /// same mesh, the same record. False when something is not cached (the full path runs).
+    fn known_solid_fill(
+        &mut self,
+        cx: &mut FrameContext<'_, '_>,
+        key: GraphicsKey,
+        index: usize,
+        device: &Matrix,
+        ct: &ColorTransform,
+    ) -> bool {
+        if device.b != 0.0 || device.c != 0.0 {
+            return false;
+        }
+        let Some((local, argb)) = self.cache.solid_fill(key, index) else { return false };
+        let Some(extent) = box_extent(&local, device, 0.0) else { return true };
+        if !limits::in_range(&extent) {
+            return true;
+        }
+        let scale = scale_of(device);
+        if !(scale > 0.0 && scale.is_finite()) {
+            return true;
+        }
+        let Some(mesh) = self.cache.cached_mesh(key, index, &MeshSpace::Local { scale }) else {
+            return false;
+        };
+        let Some(mesh) = mesh else { return true };
+        let (a, r, g, b) = color::extract32(argb);
+        let straight = [r, g, b, a].map(f64::from);
+        cx.out.push(Drawn {
+            mesh,
+            record: record(device, ct, straight, [0.0; 2], [0.0; 4]),
+            paint: PaintSource::Solid,
+        });
+        true
+    }
+
     fn path<'a>(
         &mut self,
         cx: &mut FrameContext<'_, 'a>,
@@ -500,6 +539,9 @@ impl FrameBuilder {
         device: &Matrix,
         ct: &ColorTransform,
     ) {
+        if self.known_solid_fill(cx, key, index, device, ct) {
+            return;
+        }
         let (list, anti_alias) = (cx.list, cx.anti_alias());
         // Only strokes need it (two hypots and a root): fills skip it.
         let view_scale = || cx.view_scale();
@@ -641,7 +683,11 @@ impl FrameBuilder {
         };
         let element = match paint {
             Fill::Solid { color, alpha } => {
-                let (a, r, g, b) = color::extract32(color::argb(*color, *alpha));
+                let argb = color::argb(*color, *alpha);
+                if matches!(path, PathItem::Fill(_)) {
+                    self.cache.note_solid_fill(key, index, argb);
+                }
+                let (a, r, g, b) = color::extract32(argb);
                 let straight = [r, g, b, a].map(f64::from);
                 Drawn {
                     mesh,
