@@ -3,8 +3,9 @@
 
 use super::context::Gpu;
 use super::error::GpuError;
-use super::frame::{Element, RECORD_FLOATS};
+use super::frame::{Element, RECORD_FLOATS, Record};
 use super::pipelines::{Pipelines, Vertex};
+use super::tessellate::{Mesh, MeshRef};
 use crate::FrameStats;
 use crate::raster::demultiply_rgba;
 use image::RgbaImage;
@@ -156,22 +157,26 @@ pub(crate) fn attachment<'s>(
 
 /// The vertex and index buffers of one batch: every mesh of `run`, its vertices tagged with
 /// their element's place in the run (added to the draw's first record in the shader).
-pub(crate) fn build_group(
+/// `mesh_of` finds each element's mesh (one that cannot be found adds nothing).
+pub(crate) fn build_group<'m>(
     device: &wgpu::Device,
     run: &[Element<'_>],
+    mesh_of: impl Fn(&MeshRef) -> Option<&'m Mesh>,
     signature: Vec<u64>,
     stats: &mut FrameStats,
 ) -> GroupBuffers {
-    let vertex_count: usize = run.iter().map(|e| e.mesh.vertices.len()).sum();
-    let index_count: usize = run.iter().map(|e| e.mesh.indices.len()).sum();
+    let vertex_count: usize = run.iter().map(|e| e.mesh.vertices as usize).sum();
+    let index_count: usize = run.iter().map(|e| e.mesh.indices as usize).sum();
     let mut vertices = Vec::with_capacity(vertex_count);
     let mut indices = Vec::with_capacity(index_count);
     for (item, e) in run.iter().enumerate() {
+        let Some(mesh) = mesh_of(&e.mesh) else { continue };
         let base = vertices.len() as u32;
         vertices
-            .extend(e.mesh.vertices.iter().map(|&position| Vertex { position, item: item as u32 }));
-        indices.extend(e.mesh.indices.iter().map(|i| i + base));
+            .extend(mesh.vertices.iter().map(|&position| Vertex { position, item: item as u32 }));
+        indices.extend(mesh.indices.iter().map(|i| i + base));
     }
+    let (vertex_count, index_count) = (vertices.len(), indices.len());
     let vertices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
         label: Some("kinetica vertices"),
         contents: bytemuck::cast_slice(&vertices),
@@ -254,16 +259,16 @@ impl Records {
         gpu: &Gpu,
         pipelines: &Pipelines,
         globals: &wgpu::Buffer,
-        elements: &[Element<'_>],
+        records: &[Record],
         page_rows: u32,
         stats: &mut FrameStats,
     ) {
         let capacity = Records::page_capacity(page_rows);
         // An empty frame still binds one (empty) page.
-        let pages = elements.len().div_ceil(capacity).max(1);
+        let pages = records.len().div_ceil(capacity).max(1);
         self.pages.truncate(pages);
         for p in 0..pages {
-            let chunk = &elements[p * capacity..((p + 1) * capacity).min(elements.len())];
+            let chunk = &records[p * capacity..((p + 1) * capacity).min(records.len())];
             let rows = chunk.len().div_ceil(RECORDS_PER_ROW).max(1);
             if self.pages.get(p).is_none_or(|page| page.rows < rows) {
                 let rows = rows.next_power_of_two().min(page_rows.max(1) as usize).max(rows);
@@ -320,17 +325,17 @@ impl RecordPage {
 
     /// Brings the texture up to `records`, one write per run of consecutive changed rows.
     /// Rows past the frame's records keep whatever they held: no draw reads them.
-    fn write(&mut self, gpu: &Gpu, records: &[Element<'_>], stats: &mut FrameStats) {
+    fn write(&mut self, gpu: &Gpu, records: &[Record], stats: &mut FrameStats) {
         let used = records.len().div_ceil(RECORDS_PER_ROW);
         let mut changed = vec![false; used];
         for (row, (chunk, flag)) in records.chunks(RECORDS_PER_ROW).zip(&mut changed).enumerate() {
             let held = &mut self.uploaded[row * ROW_FLOATS..(row + 1) * ROW_FLOATS];
-            for (e, slot) in chunk.iter().zip(held.chunks_exact_mut(RECORD_FLOATS)) {
+            for (record, slot) in chunk.iter().zip(held.chunks_exact_mut(RECORD_FLOATS)) {
                 // Compared as bits: a NaN-free record equal to what is held needs no write.
                 if bytemuck::cast_slice::<f32, u32>(slot)
-                    != bytemuck::cast_slice::<f32, u32>(&e.record)
+                    != bytemuck::cast_slice::<f32, u32>(record)
                 {
-                    slot.copy_from_slice(&e.record);
+                    slot.copy_from_slice(record);
                     *flag = true;
                 }
             }
