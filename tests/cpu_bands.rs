@@ -121,27 +121,17 @@ fn raster_cache_is_byte_exact_on_goldens_and_demos() {
     }
 }
 
-/// A small xorshift generator, so the scene is the same on every run.
-struct Rng(u32);
-
-impl Rng {
-    fn next(&mut self) -> u32 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 17;
-        self.0 ^= self.0 << 5;
-        self.0
-    }
-
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * f64::from(self.next() >> 8) / f64::from(1u32 << 24)
-    }
+/// Uniform in `[lo, hi)`.
+fn range(rng: &mut kinetica::core::stage::Pcg32, lo: f64, hi: f64) -> f64 {
+    lo + (hi - lo) * rng.next_f64()
 }
 
 #[test]
 fn moving_shapes_are_byte_identical_with_the_cache_on_and_off() {
     use kinetica::Stage;
     use kinetica::core::ColorTransform;
-    let mut rng = Rng(0xC0FF_EE11);
+    // The project's seeded generator, so the scene is the same on every run.
+    let mut rng = kinetica::core::stage::Pcg32::new(0xC0FF_EE11);
     let mut stage: Stage = Stage::new(320.0, 240.0);
     let root = stage.root();
     let mut ids = Vec::new();
@@ -149,8 +139,8 @@ fn moving_shapes_are_byte_identical_with_the_cache_on_and_off() {
         let s = stage.create_shape();
         stage.add_child(root, s).unwrap();
         let (color, alpha) =
-            (rng.next() & 0xFF_FFFF, [1.0, 0.5, rng.range(0.0, 1.0)][k as usize % 3]);
-        let size = rng.range(2.0, 40.0);
+            (rng.next_u32() & 0xFF_FFFF, [1.0, 0.5, range(&mut rng, 0.0, 1.0)][k as usize % 3]);
+        let size = range(&mut rng, 2.0, 40.0);
         let o = stage.get_mut(s).unwrap();
         let g = o.graphics_mut();
         g.begin_fill(color, alpha);
@@ -168,10 +158,10 @@ fn moving_shapes_are_byte_identical_with_the_cache_on_and_off() {
         }
         g.end_fill();
         if k % 7 == 0 {
-            o.set_rotation(rng.range(0.0, 360.0));
+            o.set_rotation(range(&mut rng, 0.0, 360.0));
         }
         if k % 11 == 0 {
-            o.set_scale_x(rng.range(0.5, 2.0));
+            o.set_scale_x(range(&mut rng, 0.5, 2.0));
         }
         if k % 13 == 0 {
             o.set_color_transform(ColorTransform::new(0.5, 1.0, 0.8, 0.7, 30.0, 0.0, -20.0, 0.0));
@@ -184,7 +174,7 @@ fn moving_shapes_are_byte_identical_with_the_cache_on_and_off() {
     for frame in 0..12 {
         for &id in &ids {
             // Positions in twips, across the frame and past its edges.
-            let (x, y) = (rng.range(-30.0, 330.0), rng.range(-30.0, 250.0));
+            let (x, y) = (range(&mut rng, -30.0, 330.0), range(&mut rng, -30.0, 250.0));
             stage.get_mut(id).unwrap().set_position(x, y);
         }
         let list = stage.render_list();

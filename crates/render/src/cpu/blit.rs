@@ -91,6 +91,7 @@ pub(crate) fn blit(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::cpu::testing::{Rng, backdrop};
     use tiny_skia::{FilterQuality, Pixmap, PixmapPaint};
 
     /// A pixmap whose pixel `(s, a)` is premultiplied colour `s` at alpha `a` for every
@@ -107,27 +108,11 @@ mod tests {
         pm
     }
 
-    /// A target of varied premultiplied pixels, different for each `seed`.
-    fn backdrop(w: u32, h: u32, seed: u32) -> Pixmap {
-        let mut pm = Pixmap::new(w, h).unwrap();
-        let mut state = seed.wrapping_mul(2_654_435_761).wrapping_add(1);
-        for p in pm.pixels_mut() {
-            state ^= state << 13;
-            state ^= state >> 17;
-            state ^= state << 5;
-            let a = (state >> 24) as u8;
-            let a = if state & 3 == 0 { 255 } else { a };
-            let c = |k: u32| ((((state >> k) & 0xFF) * u32::from(a)) / 255) as u8;
-            *p = PremultipliedColorU8::from_rgba(c(0), c(8), c(16), a).unwrap();
-        }
-        pm
-    }
-
     #[test]
     fn blend_matches_tiny_skia_for_every_source_pixel() {
         let src = every_source();
         for seed in 0..6 {
-            let mut expected = backdrop(256, 256, seed);
+            let mut expected = backdrop(256, 256, &mut Rng::seeded(seed));
             let mut actual = expected.clone();
             // Bilinear too: tiny-skia drops it for whole-pixel moves, and so does the blit.
             let quality =
@@ -141,9 +126,9 @@ mod tests {
 
     #[test]
     fn offsets_and_clipping_match_tiny_skia() {
-        let src = backdrop(23, 17, 99);
+        let src = backdrop(23, 17, &mut Rng::seeded(99));
         for &(x, y) in &[(0, 0), (5, 3), (-7, -4), (30, 20), (35, 2), (-30, 0), (3, 25)] {
-            let mut expected = backdrop(40, 30, 7);
+            let mut expected = backdrop(40, 30, &mut Rng::seeded(7));
             let mut actual = expected.clone();
             let ts = Transform::from_translate(x as f32, y as f32);
             expected.draw_pixmap(0, 0, src.as_ref(), &PixmapPaint::default(), ts, None);
@@ -155,8 +140,8 @@ mod tests {
 
     #[test]
     fn rows_limit_what_is_touched() {
-        let src = backdrop(10, 10, 3);
-        let before = backdrop(20, 20, 4);
+        let src = backdrop(10, 10, &mut Rng::seeded(3));
+        let before = backdrop(20, 20, &mut Rng::seeded(4));
         let mut all = before.clone();
         blit(&mut all.as_mut(), src.as_ref(), (2, 2), None);
         let mut part = before.clone();

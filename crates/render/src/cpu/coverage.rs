@@ -545,42 +545,10 @@ impl FramePlan {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::cpu::testing::{Rng, backdrop};
     use kinetica_core::ColorTransform;
     use kinetica_core::graphics::Fill as KFill;
     use tiny_skia::Paint;
-
-    /// A small xorshift generator, so the cases are the same on every run.
-    struct Rng(u32);
-
-    impl Rng {
-        fn next(&mut self) -> u32 {
-            self.0 ^= self.0 << 13;
-            self.0 ^= self.0 >> 17;
-            self.0 ^= self.0 << 5;
-            self.0
-        }
-
-        /// Uniform in `[lo, hi)`.
-        fn range(&mut self, lo: f64, hi: f64) -> f64 {
-            lo + (hi - lo) * f64::from(self.next() >> 8) / f64::from(1u32 << 24)
-        }
-    }
-
-    /// A backdrop of varied premultiplied pixels: opaque, transparent and in between.
-    fn backdrop(w: u32, h: u32, rng: &mut Rng) -> Pixmap {
-        let mut pm = Pixmap::new(w, h).unwrap();
-        for p in pm.pixels_mut() {
-            let v = rng.next();
-            let a = match v & 3 {
-                0 => 255,
-                1 => 0,
-                _ => (v >> 24) as u8,
-            };
-            let c = |k: u32| ((((v >> k) & 0xFF) * u32::from(a)) / 255) as u8;
-            *p = PremultipliedColorU8::from_rgba(c(0), c(8), c(16), a).unwrap();
-        }
-        pm
-    }
 
     /// A contour from `start` through `segments`.
     fn contour(start: (f64, f64), segments: Vec<PathSegment>) -> Contour {

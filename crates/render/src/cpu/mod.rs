@@ -6,6 +6,8 @@ pub mod filters;
 mod paint;
 mod path;
 mod scan;
+#[cfg(test)]
+mod testing;
 
 use crate::error::RenderError;
 use crate::limits::{self, MAX_FILTER_DEPTH, MAX_FILTERS};
