@@ -11,7 +11,7 @@ use image::RgbaImage;
 use kinetica_core::Matrix;
 use kinetica_core::display::PixelSnapping;
 use kinetica_core::filters::BitmapFilter;
-use kinetica_core::geom::color;
+use kinetica_core::geom::{color, rounding};
 use kinetica_core::render_list::RenderList;
 use kinetica_core::text::TextField;
 use tiny_skia::{Pixmap, PremultipliedColorU8};
@@ -111,7 +111,7 @@ pub(crate) fn snap(device: &Matrix, mode: PixelSnapping) -> Matrix {
         PixelSnapping::Auto => axis_aligned_unit,
     };
     if snapped {
-        Matrix { tx: device.tx.round(), ty: device.ty.round(), ..*device }
+        Matrix { tx: rounding::round(device.tx), ty: rounding::round(device.ty), ..*device }
     } else {
         *device
     }

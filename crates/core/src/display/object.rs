@@ -3,7 +3,7 @@
 use super::{Graphics, ObjectId};
 use crate::bitmap::BitmapId;
 use crate::filters::BitmapFilter;
-use crate::geom::{ColorTransform, Matrix, Point};
+use crate::geom::{ColorTransform, Matrix, Point, rounding};
 use crate::text::TextField;
 
 /// Largest `|x|` or `|y|` an object may have, in pixels: Flash stores positions as 32-bit
@@ -44,8 +44,9 @@ impl PixelSnap {
             PixelSnap::Exact => v,
             PixelSnap::Twips => {
                 let t = v * 20.0;
-                let r = t.round();
-                let twips = if (t - r).abs() <= 1e-9 * r.abs().max(1.0) { r } else { t.trunc() };
+                let r = rounding::round(t);
+                let twips =
+                    if (t - r).abs() <= 1e-9 * r.abs().max(1.0) { r } else { rounding::trunc(t) };
                 twips * 0.05
             }
         }

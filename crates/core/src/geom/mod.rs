@@ -5,6 +5,7 @@ mod color_transform;
 mod matrix;
 mod point;
 mod rectangle;
+pub mod rounding;
 
 pub use color_transform::ColorTransform;
 pub use matrix::{Matrix, MatrixError};

@@ -256,6 +256,8 @@ impl FrameBuilder {
         // last quad, spare a hash lookup each per sprite.
         let mut last_bitmap: Option<(BitmapId, &kinetica_core::bitmap::BitmapData)> = None;
         let (mut i, mut next_group) = (0, 0);
+        let bits = |m: &Matrix| [m.a, m.b, m.c, m.d, m.tx, m.ty].map(f64::to_bits);
+        let identity_view = bits(&view) == bits(&Matrix::IDENTITY);
         while i < list.items.len() {
             if let Some(g) = list.groups.get(next_group).filter(|g| g.start == i) {
                 let this = next_group;
@@ -279,7 +281,9 @@ impl FrameBuilder {
             let item = &list.items[i];
             let index = i;
             i += 1;
-            let device = item.matrix.then(&view);
+            // Through the identity the product is the item's matrix itself (a render list's
+            // matrices are already products, so even signed zeros agree): skip the multiply.
+            let device = if identity_view { item.matrix } else { item.matrix.then(&view) };
             if !device.is_finite() {
                 continue;
             }
