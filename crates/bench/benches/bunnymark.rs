@@ -17,8 +17,12 @@ use criterion::{BenchmarkId, Criterion, SamplingMode, criterion_group, criterion
 use kinetica_bench::bunnymark::{
     DirectBunnies, FloorBunnies, KineticaBunnies, Mode, kinetica_frame,
 };
-use kinetica_render::{FrameStats, Renderer};
+use kinetica_render::Renderer;
 use std::time::{Duration, Instant};
+
+#[path = "../../render/benches/support/stats.rs"]
+mod stats;
+use stats::note_stats;
 
 fn counts() -> Vec<usize> {
     std::env::var("BUNNYMARK_COUNTS")
@@ -78,23 +82,6 @@ fn note(id: &str, skip: &Skip) {
         let file = std::fs::OpenOptions::new().create(true).append(true).open(&path);
         if let Ok(mut f) = file {
             let _ = writeln!(f, "{id}\t{value}");
-        }
-    }
-}
-
-/// Prints a GPU frame's draw calls and uploads and, when `BENCH_GPU_STATS` names a file,
-/// appends them there as `id<TAB>draw_calls<TAB>uploads<TAB>upload_bytes<TAB>records`.
-fn note_stats(id: &str, stats: &FrameStats) {
-    eprintln!(
-        "{id}: {} draw calls, {} uploads ({} bytes), {} records",
-        stats.draw_calls, stats.uploads, stats.upload_bytes, stats.records
-    );
-    if let Ok(path) = std::env::var("BENCH_GPU_STATS") {
-        use std::io::Write;
-        let file = std::fs::OpenOptions::new().create(true).append(true).open(&path);
-        if let Ok(mut f) = file {
-            let FrameStats { draw_calls, uploads, upload_bytes, records } = *stats;
-            let _ = writeln!(f, "{id}\t{draw_calls}\t{uploads}\t{upload_bytes}\t{records}");
         }
     }
 }

@@ -18,9 +18,13 @@ use kinetica_core::bitmap::BitmapData;
 use kinetica_core::display::BitmapRef;
 use kinetica_core::graphics::{GradientOptions, GradientType};
 use kinetica_core::{Matrix, ObjectId, Stage};
-use kinetica_render::{CpuRenderer, FrameStats, GpuRenderer};
+use kinetica_render::{CpuRenderer, GpuRenderer};
 use std::hint::black_box;
 use std::time::Duration;
+
+#[path = "support/stats.rs"]
+mod stats;
+use stats::note_stats;
 
 /// A small deterministic generator so both variants draw the same scene.
 struct Lcg(u64);
@@ -263,22 +267,6 @@ fn large_path(c: &mut Criterion) {
         })
     });
     group.finish();
-}
-
-/// Prints a frame's counts and appends them to `BENCH_GPU_STATS` when it names a file.
-fn note_stats(id: &str, stats: &FrameStats) {
-    eprintln!(
-        "{id}: {} draw calls, {} uploads ({} bytes), {} records",
-        stats.draw_calls, stats.uploads, stats.upload_bytes, stats.records
-    );
-    if let Ok(path) = std::env::var("BENCH_GPU_STATS") {
-        use std::io::Write;
-        let file = std::fs::OpenOptions::new().create(true).append(true).open(&path);
-        if let Ok(mut f) = file {
-            let FrameStats { draw_calls, uploads, upload_bytes, records } = *stats;
-            let _ = writeln!(f, "{id}\t{draw_calls}\t{uploads}\t{upload_bytes}\t{records}");
-        }
-    }
 }
 
 /// Makes a stage of `n` objects and their ids.
