@@ -37,6 +37,7 @@
 //! chop, paths touching the frame's edge, items in filtered groups, `StageQuality::Low`) is
 //! drawn as before.
 
+use super::aa::Spans;
 use kinetica_core::graphics::{Contour, FillPath, FillRule, PathSegment};
 use kinetica_core::{Matrix, Point};
 use std::collections::HashMap;
@@ -425,34 +426,28 @@ pub(crate) fn composite(target: &mut Pixmap, p: &Placed, rows: Option<(u32, u32)
         let (a, b) = cov.full[cy];
         let (a, b) = (a.clamp(lo, hi), b.clamp(lo, hi));
         if opaque && a < b {
-            blend_run(target.data_mut(), base, row, lo, a, p.color);
+            blend(target.data_mut(), base + lo as usize, &row[lo as usize..a as usize], p.color);
             let px = &mut target.pixels_mut()[base + a as usize..base + b as usize];
             px.fill(p.color);
-            blend_run(target.data_mut(), base, row, b, hi, p.color);
+            blend(target.data_mut(), base + b as usize, &row[b as usize..hi as usize], p.color);
         } else {
-            blend_run(target.data_mut(), base, row, lo, hi, p.color);
+            blend(target.data_mut(), base + lo as usize, &row[lo as usize..hi as usize], p.color);
         }
     }
 }
 
-/// Blends columns `from..to` of coverage row `row` in colour `color` onto the frame row
-/// starting at pixel `base` of RGBA8 `data`, pixel by pixel as tiny-skia's pipeline does.
+/// Blends coverage `cov` in colour `color` onto the pixels of RGBA8 `data` starting at
+/// pixel `at`, pixel by pixel as tiny-skia's pipeline does. Every coverage path (cached
+/// fills, per-frame strokes and fills) composites through this one function.
 #[inline(always)]
-fn blend_run(
-    data: &mut [u8],
-    base: usize,
-    row: &[u8],
-    from: u32,
-    to: u32,
-    color: PremultipliedColorU8,
-) {
-    if from >= to {
+pub(crate) fn blend(data: &mut [u8], at: usize, cov: &[u8], color: PremultipliedColorU8) {
+    if cov.is_empty() {
         return;
     }
     let s = [color.red(), color.green(), color.blue(), color.alpha()];
     let s32 = s.map(u32::from);
-    let crow = &row[from as usize..to as usize];
-    let start = (base + from as usize) * 4;
+    let crow = cov;
+    let start = at * 4;
     let drow = &mut data[start..start + crow.len() * 4];
     if s[3] == 255 {
         for (d, &c) in drow.chunks_exact_mut(4).zip(crow) {
@@ -492,6 +487,26 @@ fn blend_run(
                 }
             }
         }
+    }
+}
+
+/// Draws per-frame coverage `spans` in `color` onto `target`, touching only rows in `rows`
+/// (all when `None`): byte for byte what tiny-skia's fill of the same path gives there.
+pub(crate) fn composite_spans(
+    target: &mut Pixmap,
+    spans: &Spans,
+    color: PremultipliedColorU8,
+    rows: Option<(u32, u32)>,
+) {
+    let width = target.width() as usize;
+    let runs = match rows {
+        Some((a, b)) => spans.rows(a, b),
+        None => &spans.runs[..],
+    };
+    let data = target.data_mut();
+    for r in runs {
+        let cov = &spans.data[r.start as usize..][..r.len as usize];
+        blend(data, r.y as usize * width + r.x as usize, cov, color);
     }
 }
 

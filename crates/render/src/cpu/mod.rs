@@ -1,7 +1,9 @@
 //! The CPU backend: draws a render list with tiny-skia, headlessly.
 
+mod aa;
 mod blit;
 mod coverage;
+mod edges;
 pub mod filters;
 mod paint;
 mod path;
@@ -228,8 +230,9 @@ impl CpuRenderer {
         let bands = (self.threads as u32).min(h / MIN_BAND_ROWS).max(1);
         let plan = self.plan(list, view, (w, h));
         let plan = &plan;
+        let exact = self.cache.is_some();
         if bands == 1 || list.items.is_empty() {
-            draw_band(list, target, view, None, plan);
+            draw_band(list, target, view, None, plan, exact);
             return;
         }
         let edges: Vec<u32> = (0..=bands).map(|k| k * h / bands).collect();
@@ -261,7 +264,8 @@ impl CpuRenderer {
                 jobs.push((pm, (edges[k + 1], edges[k + 2])));
             }
             use rayon::prelude::*;
-            jobs.into_par_iter().for_each(|(pm, rows)| draw_band(list, pm, view, Some(rows), plan));
+            jobs.into_par_iter()
+                .for_each(|(pm, rows)| draw_band(list, pm, view, Some(rows), plan, exact));
         }
         for (k, pm) in self.scratch.iter().enumerate() {
             let (a, b) = (edges[k + 1] as usize * row_bytes, edges[k + 2] as usize * row_bytes);
@@ -313,11 +317,13 @@ fn draw_band(
     view: &Matrix,
     rows: Option<(u32, u32)>,
     plan: &coverage::FramePlan,
+    exact: bool,
 ) {
     let memo = BitmapMemo::default();
     let ctx = Context {
         rows,
         plan,
+        exact,
         ..Context::new(list, view, (target.width(), target.height()), &memo)
     };
     let mut next_group = 0;
@@ -346,6 +352,15 @@ struct Context<'a> {
     /// The top-level items drawn through cached coverage ([`coverage::NO_PLAN`] off-screen
     /// and with the cache off).
     plan: &'a coverage::FramePlan,
+    /// Whether solid anti-aliased fills and strokes are rasterised by Kinetica's exact
+    /// scan converter ([`aa`]) and composited per touched pixel, rather than by tiny-skia
+    /// (same bytes; off with the raster cache, so the two can be compared).
+    exact: bool,
+}
+
+thread_local! {
+    /// Coverage of the solid fill or stroke being drawn directly, kept between draws.
+    static DIRECT_SPANS: RefCell<aa::Spans> = RefCell::new(aa::Spans::default());
 }
 
 impl<'a> Context<'a> {
@@ -364,7 +379,32 @@ impl<'a> Context<'a> {
             depth: 0,
             rows: None,
             plan: &coverage::NO_PLAN,
+            exact: true,
         }
+    }
+
+    /// Draws device-space `path` in solid `color` through the exact scan converter; false
+    /// when it refuses the path (it is then drawn by tiny-skia).
+    fn exact_fill(
+        &self,
+        target: &mut Pixmap,
+        path: &tiny_skia::Path,
+        rule: tiny_skia::FillRule,
+        color: Color,
+    ) -> bool {
+        if !self.exact || !self.anti_alias {
+            return false;
+        }
+        let frame = (target.width(), target.height());
+        DIRECT_SPANS.with(|spans| {
+            let mut spans = spans.borrow_mut();
+            if !aa::fill(path, rule, frame, &mut spans) {
+                return false;
+            }
+            let color = color.premultiply().to_color_u8();
+            coverage::composite_spans(target, &spans, color, self.rows);
+            true
+        })
     }
 
     /// The bitmap under `key` as premultiplied pixels through `ct`; shared within this draw
@@ -713,6 +753,11 @@ impl<'a> Context<'a> {
             FillRule::NonZero => tiny_skia::FillRule::Winding,
         };
         if self.anti_alias {
+            if let Source::Solid(c) = source
+                && self.exact_fill(target, &path, rule, c)
+            {
+                return;
+            }
             target.fill_path(&path, &paint, rule, Transform::identity(), None);
         } else {
             scan::fill(target, &path, rule, &paint);
@@ -778,9 +823,44 @@ impl<'a> Context<'a> {
             scan::fill(target, &outline, tiny_skia::FillRule::Winding, &paint);
             return;
         }
+        if let Source::Solid(c) = source
+            && let Some(outline) = exact_outline(&path, &plan.stroke, ts)
+        {
+            // tiny-skia would stroke to this outline and fill it by the winding rule.
+            let Some(outline) = outline else { return };
+            if self.exact_fill(target, &outline, tiny_skia::FillRule::Winding, c) {
+                return;
+            }
+        }
         let Some(paint) = self.paint(&source, &path_transform) else { return };
         target.stroke_path(&path, &paint, &plan.stroke, ts, None);
     }
+}
+
+/// The device-space outline tiny-skia's anti-aliased `stroke_path` fills for `path`
+/// stroked by `stroke` through `ts` (`Some(None)`: it draws nothing), or `None` for strokes
+/// it draws otherwise: hairlines and sub-pixel widths (its 1-px line algorithm, decided
+/// here with a margin so no borderline stroke is taken) and dashes.
+fn exact_outline(
+    path: &tiny_skia::Path,
+    stroke: &tiny_skia::Stroke,
+    ts: Transform,
+) -> Option<Option<tiny_skia::Path>> {
+    if stroke.dash.is_some() || !(stroke.width > 0.0 && stroke.width.is_finite()) {
+        return None;
+    }
+    // tiny-skia treats a stroke as a hairline when both device axes of its width measure
+    // at most 1 by `max + min / 2`.
+    let w = f64::from(stroke.width);
+    let len = |x: f64, y: f64| x.abs().max(y.abs()) + x.abs().min(y.abs()) / 2.0;
+    let (sx, ky, kx, sy) = (f64::from(ts.sx), f64::from(ts.ky), f64::from(ts.kx), f64::from(ts.sy));
+    let (l0, l1) = (len(w * sx, w * ky), len(w * kx, w * sy));
+    if !(l0.is_finite() && l1.is_finite()) || (l0 <= 1.01 && l1 <= 1.01) {
+        return None;
+    }
+    let scale = tiny_skia::PathStroker::compute_resolution_scale(&ts);
+    let Some(outline) = path.stroke(stroke, scale) else { return Some(None) };
+    Some(if ts.is_identity() { Some(outline) } else { outline.transform(ts) })
 }
 
 /// Largest off-screen region, in pixels, a filtered item is drawn into (Flash's BitmapData
