@@ -216,3 +216,79 @@ fn a_shape_moved_by_whole_pixels_reuses_its_coverage_exactly() {
         }
     }
 }
+
+#[test]
+fn strokes_and_solid_fills_are_byte_identical_with_frame_coverage_on_and_off() {
+    use kinetica::Stage;
+    use kinetica::core::ColorTransform;
+    use kinetica::core::graphics::{CapsStyle, JointStyle, LineScaleMode, LineStyle};
+    // Strokes of every cap, joint, width and alpha (hairlines and sub-pixel widths among
+    // them, which stay on tiny-skia), quadratic and cubic curves crossing the frame and its
+    // edges, large and cubic solid fills the cache does not hold, under rotations, scales
+    // and colour transforms: drawn with the per-frame coverage (1, 2 and 3 threads) and
+    // without it, the bytes must be the same.
+    let mut rng = kinetica::core::stage::Pcg32::new(0x5712_0CE5);
+    let (w, h) = (400.0, 300.0);
+    let mut stage: Stage = Stage::new(w, h);
+    let root = stage.root();
+    for k in 0..400u32 {
+        let s = stage.create_shape();
+        stage.add_child(root, s).unwrap();
+        let o = stage.get_mut(s).unwrap();
+        let g = o.graphics_mut();
+        let color = rng.next_u32() & 0xFF_FFFF;
+        let alpha = [1.0, 0.6, range(&mut rng, 0.0, 1.0)][k as usize % 3];
+        let mut p = || (range(&mut rng, -40.0, w + 40.0), range(&mut rng, -40.0, h + 40.0));
+        if k % 4 == 3 {
+            g.begin_fill(color, alpha);
+            let (a, b, c, d) = (p(), p(), p(), p());
+            g.move_to(a.0, a.1);
+            g.cubic_curve_to(b.0, b.1, c.0, c.1, d.0, d.1);
+            g.curve_to(a.0, d.1, b.0, a.1);
+            g.end_fill();
+        } else {
+            let thickness = [2.0, 0.0, 0.5, 1.0, 3.5, 9.0][k as usize % 6];
+            let style = LineStyle::new(thickness, color, alpha)
+                .with_caps([CapsStyle::Round, CapsStyle::None, CapsStyle::Square][k as usize % 3])
+                .with_joints(
+                    [JointStyle::Round, JointStyle::Bevel, JointStyle::Miter][k as usize % 3],
+                )
+                .with_scale_mode(if k % 5 == 0 {
+                    LineScaleMode::None
+                } else {
+                    LineScaleMode::Normal
+                })
+                .with_pixel_hinting(k % 7 == 0);
+            g.line_style_with(style);
+            let (a, b, c, d) = (p(), p(), p(), p());
+            g.move_to(a.0, a.1);
+            g.curve_to(b.0, b.1, c.0, c.1);
+            if k % 2 == 0 {
+                g.cubic_curve_to(d.0, d.1, a.0, c.1, b.0, d.1);
+            } else {
+                g.line_to(d.0, d.1);
+            }
+        }
+        if k % 9 == 0 {
+            o.set_rotation(range(&mut rng, 0.0, 360.0));
+        }
+        if k % 10 == 0 {
+            o.set_scale_x(range(&mut rng, 0.3, 1.7));
+            o.set_scale_y(range(&mut rng, 0.3, 1.7));
+        }
+        if k % 13 == 0 {
+            o.set_color_transform(ColorTransform::new(0.5, 1.0, 0.8, 0.7, 30.0, 0.0, -20.0, 0.0));
+        }
+    }
+    let list = stage.render_list();
+    let mut direct = CpuRenderer::with_threads(1);
+    direct.set_raster_cache(false);
+    let want = direct.render(&list).expect("renders");
+    for threads in [1, 2, 3] {
+        let mut r = CpuRenderer::with_threads(threads);
+        for pass in 0..2 {
+            let got = r.render(&list).expect("renders");
+            assert!(got.as_raw() == want.as_raw(), "{threads} threads, pass {pass}");
+        }
+    }
+}

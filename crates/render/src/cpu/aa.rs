@@ -72,6 +72,16 @@ impl Spans {
         self.data.clear();
     }
 
+    /// Bytes of coverage held now.
+    pub(crate) fn bytes(&self) -> usize {
+        self.data.len() + self.runs.len() * std::mem::size_of::<Run>()
+    }
+
+    /// Bytes of memory reserved.
+    pub(crate) fn held_bytes(&self) -> usize {
+        self.data.capacity() + self.runs.capacity() * std::mem::size_of::<Run>()
+    }
+
     /// The runs on rows `top..bottom`.
     pub(crate) fn rows(&self, top: u32, bottom: u32) -> &[Run] {
         let a = self.runs.partition_point(|r| r.y < top);
@@ -153,6 +163,21 @@ impl Rows<'_> {
         let (lo, hi) = (self.lo, self.hi);
         let y = self.row as u32;
         let acc = &mut self.acc[..];
+        if hi - lo <= 2 * SPLIT_GAP {
+            // Narrow rows (most of a thin stroke's) are one run: a gap inside costs less to
+            // skip when blending than to find here.
+            self.out.runs.push(Run {
+                y,
+                x: self.bounds.left + lo as u32,
+                start: self.out.data.len() as u32,
+                len: (hi - lo) as u32,
+            });
+            self.out.data.extend_from_slice(&acc[lo..hi]);
+            acc[lo..hi].fill(0);
+            self.lo = usize::MAX;
+            self.hi = 0;
+            return;
+        }
         let mut i = lo;
         while i < hi {
             if acc[i] == 0 {

@@ -393,8 +393,20 @@ impl CoverageCache {
 /// (`current_coverage = c / 255`, then `lowp::from_float`).
 #[inline(always)]
 fn pipeline_coverage(c: u8) -> u32 {
-    (((c as f32) * (1.0 / 255.0)) * 255.0 + 0.5) as u32
+    u32::from(PIPELINE_COVERAGE[usize::from(c)])
 }
+
+/// [`pipeline_coverage`] for every byte, computed once at compile time with the same `f32`
+/// arithmetic.
+static PIPELINE_COVERAGE: [u8; 256] = {
+    let mut t = [0u8; 256];
+    let mut c = 0;
+    while c < 256 {
+        t[c] = (((c as f32) * (1.0 / 255.0)) * 255.0 + 0.5) as u32 as u8;
+        c += 1;
+    }
+    t
+};
 
 /// `lowp::div255`.
 #[inline(always)]
@@ -510,50 +522,98 @@ pub(crate) fn composite_spans(
     }
 }
 
-/// The cached fills of one frame's top-level items, by item index.
+/// How one of an item's paths is drawn from coverage.
+#[derive(Debug, Clone)]
+pub(crate) enum Op {
+    /// A cached fill.
+    Cached(Placed),
+    /// Coverage rasterised for this frame: [`FramePlan::spans`]`[index]` in `color`.
+    Frame { index: u32, color: PremultipliedColorU8 },
+}
+
+/// What an item's path needs before the plan is final.
+#[derive(Debug, Clone)]
+pub(crate) enum Pending {
+    /// Drawn from the cache (or nothing to draw).
+    Ready(Option<Placed>),
+    /// Job `index` of the frame's rasterisation pass, in `color`.
+    Job { index: u32, color: PremultipliedColorU8 },
+}
+
+/// How each of one frame's top-level items is drawn: from coverage (cached, or rasterised
+/// once for the frame before the bands draw) or directly.
 #[derive(Debug, Default)]
 pub(crate) struct FramePlan {
-    /// Per item, the range of [`placed`](Self::placed) it draws (`None`: drawn directly).
+    /// Per item, the range of [`ops`](Self::ops) it draws (`None`: drawn directly).
     items: Vec<Option<(u32, u32)>>,
-    placed: Vec<Placed>,
+    ops: Vec<Op>,
+    /// The frame's rasterised coverage, by job; kept by the renderer between frames so its
+    /// memory is reused.
+    pub(crate) spans: Vec<Spans>,
 }
 
 /// The plan of a frame drawn without the cache, and of off-screen layers.
-pub(crate) static NO_PLAN: FramePlan = FramePlan { items: Vec::new(), placed: Vec::new() };
+pub(crate) static NO_PLAN: FramePlan =
+    FramePlan { items: Vec::new(), ops: Vec::new(), spans: Vec::new() };
 
 impl FramePlan {
-    /// A plan with room for `n` items.
-    pub(crate) fn with_capacity(n: usize) -> FramePlan {
-        FramePlan { items: Vec::with_capacity(n), placed: Vec::with_capacity(n) }
+    /// A plan with room for `n` items, its coverage in `spans`' buffers.
+    pub(crate) fn with_capacity(n: usize, spans: Vec<Spans>) -> FramePlan {
+        FramePlan { items: Vec::with_capacity(n), ops: Vec::with_capacity(n), spans }
     }
 
-    /// The fills item `i` is drawn with, when it is drawn through the cache.
-    pub(crate) fn item(&self, i: usize) -> Option<&[Placed]> {
+    /// How item `i` is drawn, when it is drawn from coverage.
+    pub(crate) fn item(&self, i: usize) -> Option<&[Op]> {
         let (a, b) = (*self.items.get(i)?)?;
-        self.placed.get(a as usize..b as usize)
+        self.ops.get(a as usize..b as usize)
     }
 
-    /// Records the next item: drawn directly, or through the fills `fills` gives, all or
-    /// nothing (`None` from any of them draws the whole item directly).
-    pub(crate) fn push(&mut self, fills: impl Iterator<Item = Option<Option<Placed>>>) {
-        let start = self.placed.len();
-        for f in fills {
-            match f {
-                Some(Some(p)) => self.placed.push(p),
-                Some(None) => {}
-                None => {
-                    self.placed.truncate(start);
-                    self.items.push(None);
-                    return;
-                }
+    /// Records the next item, drawn through `paths` (each ready, or waiting for job `j`,
+    /// which `done(j)` says whether it succeeded): all or nothing, a refused job draws the
+    /// whole item directly.
+    pub(crate) fn push(&mut self, paths: &[Pending], done: impl Fn(u32) -> bool) {
+        if paths.iter().any(|p| matches!(*p, Pending::Job { index, .. } if !done(index))) {
+            self.items.push(None);
+            return;
+        }
+        let start = self.ops.len();
+        for p in paths {
+            match p {
+                Pending::Ready(Some(placed)) => self.ops.push(Op::Cached(placed.clone())),
+                Pending::Ready(None) => {}
+                &Pending::Job { index, color } => self.ops.push(Op::Frame { index, color }),
             }
         }
-        self.items.push(Some((start as u32, self.placed.len() as u32)));
+        self.items.push(Some((start as u32, self.ops.len() as u32)));
     }
 
     /// Records the next item as drawn directly.
     pub(crate) fn push_direct(&mut self) {
         self.items.push(None);
+    }
+
+    /// Draws `op` onto `target`, rows `rows` only.
+    pub(crate) fn draw(&self, target: &mut Pixmap, op: &Op, rows: Option<(u32, u32)>) {
+        match op {
+            Op::Cached(p) => composite(target, p, rows),
+            &Op::Frame { index, color } => {
+                if let Some(s) = self.spans.get(index as usize) {
+                    composite_spans(target, s, color, rows);
+                }
+            }
+        }
+    }
+
+    /// How many items are drawn from coverage rasterised for this frame.
+    #[cfg(test)]
+    pub(crate) fn frame_items(&self) -> usize {
+        self.items
+            .iter()
+            .flatten()
+            .filter(|&&(a, b)| {
+                self.ops[a as usize..b as usize].iter().any(|o| matches!(o, Op::Frame { .. }))
+            })
+            .count()
     }
 }
 
@@ -807,6 +867,63 @@ mod tests {
         assert!(plan.items.iter().all(Option::is_some), "every circle is drawn from coverage");
         let held = r.cache.as_ref().map_or(0, CoverageCache::len);
         assert!((1..=50).contains(&held), "{held} coverages");
+    }
+
+    #[test]
+    fn strokes_and_large_fills_are_drawn_from_frame_coverage() {
+        use kinetica_core::Stage;
+        let mut stage: Stage = Stage::new(300.0, 200.0);
+        let root = stage.root();
+        let mut rng = Rng(21);
+        let shape = |stage: &mut Stage| {
+            let s = stage.create_shape();
+            stage.add_child(root, s).unwrap();
+            s
+        };
+        // Ten 2-px curves across the frame, one too thin (a hairline), one large cubic fill
+        // and one gradient fill (tiny-skia's).
+        for _ in 0..10 {
+            let s = shape(&mut stage);
+            let g = stage.get_mut(s).unwrap().graphics_mut();
+            g.line_style(2.0, 0x3366FF, 1.0);
+            g.move_to(rng.range(5.0, 295.0), rng.range(5.0, 195.0));
+            g.curve_to(rng.range(5.0, 295.0), rng.range(5.0, 195.0), 150.0, 100.0);
+        }
+        let s = shape(&mut stage);
+        let g = stage.get_mut(s).unwrap().graphics_mut();
+        g.line_style(0.0, 0, 1.0);
+        g.move_to(10.0, 10.0);
+        g.line_to(200.0, 150.0);
+        let s = shape(&mut stage);
+        let g = stage.get_mut(s).unwrap().graphics_mut();
+        g.begin_fill(0xFF0000, 0.5);
+        g.move_to(10.0, 10.0);
+        g.cubic_curve_to(290.0, 10.0, 290.0, 190.0, 10.0, 190.0);
+        g.end_fill();
+        let s = shape(&mut stage);
+        let g = stage.get_mut(s).unwrap().graphics_mut();
+        g.begin_gradient_fill(
+            kinetica_core::graphics::GradientType::Linear,
+            &[0, 0xFFFFFF],
+            &[1.0, 1.0],
+            &[0.0, 255.0],
+            &kinetica_core::graphics::GradientOptions::default(),
+        );
+        g.draw_rect(20.0, 20.0, 50.0, 50.0);
+        g.end_fill();
+        let list = stage.render_list();
+        let mut r = crate::cpu::CpuRenderer::with_threads(2);
+        let plan = r.plan(&list, &Matrix::IDENTITY, (300, 200));
+        assert_eq!(plan.items.len(), 13);
+        assert_eq!(plan.frame_items(), 11, "the ten curves and the cubic fill");
+        assert!(plan.items[10].is_none(), "the hairline is tiny-skia's");
+        assert!(plan.items[12].is_none(), "the gradient is tiny-skia's");
+        assert!(plan.spans[..11].iter().all(|s| !s.runs.is_empty()));
+        // Off, every item is drawn directly.
+        r.set_raster_cache(false);
+        let plan = r.plan(&list, &Matrix::IDENTITY, (300, 200));
+        assert_eq!(plan.frame_items(), 0);
+        assert!(plan.items.iter().all(Option::is_none));
     }
 
     #[test]

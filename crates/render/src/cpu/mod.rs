@@ -55,6 +55,52 @@ pub struct CpuRenderer {
     /// Coverage of solid fills ([`set_raster_cache`](Self::set_raster_cache)); `None` draws
     /// every item straight onto the frame.
     cache: Option<coverage::CoverageCache>,
+    /// Buffers of the coverage rasterised per frame, reused between frames.
+    spans: Vec<aa::Spans>,
+}
+
+/// Most bytes of coverage one frame rasterises ahead of its bands; past it, items are drawn
+/// directly (the same pixels), so a frame of many large strokes stays bounded.
+const FRAME_BUDGET_BYTES: usize = 64 << 20;
+
+/// Most bytes of coverage buffers kept between frames.
+const FRAME_KEEP_BYTES: usize = 16 << 20;
+
+/// A solid path to rasterise before the bands draw.
+enum Job {
+    /// A device-space path filled by `rule`.
+    Fill { path: tiny_skia::Path, rule: tiny_skia::FillRule },
+    /// A path stroked through `ts`, as tiny-skia's `stroke_path` strokes it.
+    Stroke { path: tiny_skia::Path, stroke: tiny_skia::Stroke, ts: Transform },
+}
+
+impl Job {
+    /// Rasterises the job into `out`; false when it is drawn directly instead (refused by
+    /// the scan converter, or past the frame's budget, which `used` counts).
+    fn run(
+        &self,
+        frame: (u32, u32),
+        out: &mut aa::Spans,
+        used: &std::sync::atomic::AtomicUsize,
+    ) -> bool {
+        let ok = match self {
+            Job::Fill { path, rule } => aa::fill(path, *rule, frame, out),
+            Job::Stroke { path, stroke, ts } => match outline(path, stroke, *ts) {
+                Some(o) => aa::fill(&o, tiny_skia::FillRule::Winding, frame, out),
+                None => {
+                    out.clear();
+                    true
+                }
+            },
+        };
+        let bytes = out.bytes();
+        let total = used.fetch_add(bytes, std::sync::atomic::Ordering::Relaxed) + bytes;
+        if !ok || total > FRAME_BUDGET_BYTES {
+            out.clear();
+            return false;
+        }
+        true
+    }
 }
 
 impl Default for CpuRenderer {
@@ -88,6 +134,7 @@ impl CpuRenderer {
             threads: threads.clamp(1, MAX_THREADS),
             scratch: Vec::new(),
             cache: Some(coverage::CoverageCache::default()),
+            spans: Vec::new(),
         }
     }
 
@@ -124,9 +171,12 @@ impl CpuRenderer {
         view: &Matrix,
         frame: (u32, u32),
     ) -> coverage::FramePlan {
-        let Some(cache) = self.cache.as_mut() else { return coverage::FramePlan::default() };
+        let spans = std::mem::take(&mut self.spans);
+        let Some(cache) = self.cache.as_mut() else {
+            return coverage::FramePlan::with_capacity(0, spans);
+        };
         if list.quality == StageQuality::Low {
-            return coverage::FramePlan::default();
+            return coverage::FramePlan::with_capacity(0, spans);
         }
         let n = list.items.len();
         cache.begin_frame();
@@ -136,12 +186,17 @@ impl CpuRenderer {
             depth[g.start.min(n)] += 1;
             depth[g.end.min(n)] -= 1;
         }
-        let mut plan = coverage::FramePlan::with_capacity(n);
+        let memo = BitmapMemo::default();
+        let ctx = Context::new(list, view, frame, &memo);
+        // Per item, its paths' range of `pending` (`None`: drawn directly).
+        let mut items: Vec<Option<(usize, usize)>> = Vec::with_capacity(n);
+        let mut pending: Vec<coverage::Pending> = Vec::new();
+        let mut jobs: Vec<Job> = Vec::new();
         let mut open = 0;
         for (i, item) in list.items.iter().enumerate() {
             open += depth[i];
             let RenderContent::Graphics { graphics, .. } = item.content else {
-                plan.push_direct();
+                items.push(None);
                 continue;
             };
             let device = item.matrix.then(view);
@@ -150,16 +205,83 @@ impl CpuRenderer {
                 || !device.is_finite()
                 || !limits::drawable(graphics)
             {
-                plan.push_direct();
+                items.push(None);
                 continue;
             }
             let ct = &item.color_transform;
-            plan.push(graphics.paths().iter().map(|p| match p {
-                PathItem::Fill(f) => cache.fill(f, paint::solid_color(&f.fill, ct), &device, frame),
-                PathItem::Stroke(_) => None,
-            }));
+            let start = pending.len();
+            let mut all = true;
+            for p in graphics.paths() {
+                let ready = match p {
+                    PathItem::Fill(f) => {
+                        cache.fill(f, paint::solid_color(&f.fill, ct), &device, frame)
+                    }
+                    PathItem::Stroke(_) => None,
+                };
+                if let Some(r) = ready {
+                    pending.push(coverage::Pending::Ready(r));
+                    continue;
+                }
+                let job = match p {
+                    PathItem::Fill(f) => ctx.fill_job(f, &device, ct),
+                    PathItem::Stroke(s) => ctx.stroke_job(s, &device, ct),
+                };
+                match job {
+                    Some(Some((job, color))) => {
+                        let index = jobs.len() as u32;
+                        jobs.push(job);
+                        let color = color.premultiply().to_color_u8();
+                        pending.push(coverage::Pending::Job { index, color });
+                    }
+                    Some(None) => pending.push(coverage::Pending::Ready(None)),
+                    None => {
+                        all = false;
+                        break;
+                    }
+                }
+            }
+            if all {
+                items.push(Some((start, pending.len())));
+            } else {
+                pending.truncate(start);
+                items.push(None);
+            }
+        }
+        // Every job's coverage, once for the frame, on the renderer's threads.
+        let mut spans = spans;
+        if spans.len() < jobs.len() {
+            spans.resize_with(jobs.len(), aa::Spans::default);
+        }
+        let budget = std::sync::atomic::AtomicUsize::new(0);
+        let done: Vec<bool> = if self.threads > 1 && jobs.len() > 1 {
+            use rayon::prelude::*;
+            spans[..jobs.len()]
+                .par_iter_mut()
+                .zip(&jobs)
+                .map(|(sp, job)| job.run(frame, sp, &budget))
+                .collect()
+        } else {
+            spans.iter_mut().zip(&jobs).map(|(sp, job)| job.run(frame, sp, &budget)).collect()
+        };
+        let mut plan = coverage::FramePlan::with_capacity(n, spans);
+        for item in items {
+            match item {
+                Some((a, b)) => plan.push(&pending[a..b], |j| done[j as usize]),
+                None => plan.push_direct(),
+            }
         }
         plan
+    }
+
+    /// Takes the frame's coverage buffers back for the next frame, dropping them when they
+    /// have grown past [`FRAME_KEEP_BYTES`].
+    fn keep_spans(&mut self, plan: coverage::FramePlan) {
+        let mut spans = plan.spans;
+        let held: usize = spans.iter().map(aa::Spans::held_bytes).sum();
+        if held > FRAME_KEEP_BYTES {
+            spans = Vec::new();
+        }
+        self.spans = spans;
     }
 
     /// How many bands a frame is drawn in at once.
@@ -228,11 +350,12 @@ impl CpuRenderer {
         // Bands thinner than this redraw too much of the items crossing their edges.
         const MIN_BAND_ROWS: u32 = 16;
         let bands = (self.threads as u32).min(h / MIN_BAND_ROWS).max(1);
-        let plan = self.plan(list, view, (w, h));
-        let plan = &plan;
+        let plan_owned = self.plan(list, view, (w, h));
+        let plan = &plan_owned;
         let exact = self.cache.is_some();
         if bands == 1 || list.items.is_empty() {
             draw_band(list, target, view, None, plan, exact);
+            self.keep_spans(plan_owned);
             return;
         }
         let edges: Vec<u32> = (0..=bands).map(|k| k * h / bands).collect();
@@ -271,6 +394,7 @@ impl CpuRenderer {
             let (a, b) = (edges[k + 1] as usize * row_bytes, edges[k + 2] as usize * row_bytes);
             target.data_mut()[a..b].copy_from_slice(&pm.data()[a..b]);
         }
+        self.keep_spans(plan_owned);
     }
 
     /// The CPU-filtered pixels of one filtered item or group, as a premultiplied pixmap and
@@ -460,9 +584,9 @@ impl<'a> Context<'a> {
                 }
                 continue;
             }
-            if let Some(fills) = self.plan.item(i) {
-                for f in fills {
-                    coverage::composite(target, f, self.rows);
+            if let Some(ops) = self.plan.item(i) {
+                for op in ops {
+                    self.plan.draw(target, op, self.rows);
                 }
                 i += 1;
                 continue;
@@ -733,6 +857,21 @@ impl<'a> Context<'a> {
         Source::new(fill, device, ct, area, |b| self.bitmap(b.bitmap, ct))
     }
 
+    /// The device path of fill `f` and its paint source; `None` when nothing is drawn.
+    fn fill_setup(
+        &self,
+        f: &kinetica_core::graphics::FillPath,
+        device: &Matrix,
+        ct: &ColorTransform,
+    ) -> Option<(tiny_skia::Path, Source)> {
+        let path = path::build(&f.contours, true, |p| device.transform_point(p))?;
+        if !limits::rect_in_range(&path.bounds()) {
+            return None;
+        }
+        let source = self.source(&f.fill, device, ct, path.bounds())?;
+        Some((path, source))
+    }
+
     fn fill(
         &self,
         target: &mut Pixmap,
@@ -740,18 +879,9 @@ impl<'a> Context<'a> {
         device: &Matrix,
         ct: &ColorTransform,
     ) {
-        let Some(path) = path::build(&f.contours, true, |p| device.transform_point(p)) else {
-            return;
-        };
-        if !limits::rect_in_range(&path.bounds()) {
-            return;
-        }
-        let Some(source) = self.source(&f.fill, device, ct, path.bounds()) else { return };
+        let Some((path, source)) = self.fill_setup(f, device, ct) else { return };
         let Some(paint) = self.paint(&source, &Matrix::IDENTITY) else { return };
-        let rule = match f.rule {
-            FillRule::EvenOdd => tiny_skia::FillRule::EvenOdd,
-            FillRule::NonZero => tiny_skia::FillRule::Winding,
-        };
+        let rule = tiny_rule(f.rule);
         if self.anti_alias {
             if let Source::Solid(c) = source
                 && self.exact_fill(target, &path, rule, c)
@@ -764,13 +894,31 @@ impl<'a> Context<'a> {
         }
     }
 
-    fn stroke(
+    /// Fill `f` as a job for the frame's rasterisation pass, with its colour: `Some(None)`
+    /// when it draws nothing, `None` when it is not a solid anti-aliased fill.
+    fn fill_job(
         &self,
-        target: &mut Pixmap,
+        f: &kinetica_core::graphics::FillPath,
+        device: &Matrix,
+        ct: &ColorTransform,
+    ) -> Option<Option<(Job, Color)>> {
+        paint::solid_color(&f.fill, ct)?;
+        if !self.anti_alias {
+            return None;
+        }
+        let Some((path, source)) = self.fill_setup(f, device, ct) else { return Some(None) };
+        let Source::Solid(c) = source else { return None };
+        Some(Some((Job::Fill { path, rule: tiny_rule(f.rule) }, c)))
+    }
+
+    /// What stroke `s` draws through `device`: its path, stroke, the transform from the
+    /// path to device space and the paint source; `None` when nothing is drawn.
+    fn stroke_setup(
+        &self,
         s: &kinetica_core::graphics::StrokePath,
         device: &Matrix,
         ct: &ColorTransform,
-    ) {
+    ) -> Option<(tiny_skia::Path, stroke::StrokePlan, Matrix, Source)> {
         let plan = stroke::plan(&s.style, device, self.view_scale);
         let width = f64::from(plan.stroke.width);
         let (built, path_transform) = if plan.device_space {
@@ -782,34 +930,43 @@ impl<'a> Context<'a> {
         } else {
             (path::build(&s.contours, false, |p| p), *device)
         };
-        let Some(path) = built else { return };
+        let path = built?;
         // The paint must cover the stroke's outline in device space.
         let reach = if plan.device_space {
             width.max(1.0)
         } else {
             width * (device.a.hypot(device.b).max(device.c.hypot(device.d)))
         };
-        let Some(bounds) = path.bounds().transform(paint::transform(&path_transform)) else {
-            return;
-        };
+        let bounds = path.bounds().transform(paint::transform(&path_transform))?;
         let pad = (reach / 2.0 + 1.0) as f32
             * if s.style.joints == kinetica_core::graphics::JointStyle::Miter {
                 s.style.miter_limit as f32
             } else {
                 1.0
             };
-        let Some(area) = Rect::from_ltrb(
+        let area = Rect::from_ltrb(
             bounds.left() - pad,
             bounds.top() - pad,
             bounds.right() + pad,
             bounds.bottom() + pad,
-        ) else {
+        )?;
+        if !limits::rect_in_range(&area) {
+            return None;
+        }
+        let source = self.source(&s.paint, device, ct, area)?;
+        Some((path, plan, path_transform, source))
+    }
+
+    fn stroke(
+        &self,
+        target: &mut Pixmap,
+        s: &kinetica_core::graphics::StrokePath,
+        device: &Matrix,
+        ct: &ColorTransform,
+    ) {
+        let Some((path, plan, path_transform, source)) = self.stroke_setup(s, device, ct) else {
             return;
         };
-        if !limits::rect_in_range(&area) {
-            return;
-        }
-        let Some(source) = self.source(&s.paint, device, ct, area) else { return };
         let ts = paint::transform(&path_transform);
         if !self.anti_alias && plan.stroke.width > 0.0 {
             // Without anti-aliasing a stroke is its outline filled by the same pixel-centre
@@ -824,10 +981,11 @@ impl<'a> Context<'a> {
             return;
         }
         if let Source::Solid(c) = source
-            && let Some(outline) = exact_outline(&path, &plan.stroke, ts)
+            && self.exact
+            && strokable(&plan.stroke, ts)
         {
             // tiny-skia would stroke to this outline and fill it by the winding rule.
-            let Some(outline) = outline else { return };
+            let Some(outline) = outline(&path, &plan.stroke, ts) else { return };
             if self.exact_fill(target, &outline, tiny_skia::FillRule::Winding, c) {
                 return;
             }
@@ -835,19 +993,43 @@ impl<'a> Context<'a> {
         let Some(paint) = self.paint(&source, &path_transform) else { return };
         target.stroke_path(&path, &paint, &plan.stroke, ts, None);
     }
+
+    /// Stroke `s` as a job for the frame's rasterisation pass, as [`fill_job`](Self::fill_job).
+    fn stroke_job(
+        &self,
+        s: &kinetica_core::graphics::StrokePath,
+        device: &Matrix,
+        ct: &ColorTransform,
+    ) -> Option<Option<(Job, Color)>> {
+        paint::solid_color(&s.paint, ct)?;
+        if !self.anti_alias {
+            return None;
+        }
+        let Some((path, plan, path_transform, source)) = self.stroke_setup(s, device, ct) else {
+            return Some(None);
+        };
+        let Source::Solid(c) = source else { return None };
+        let ts = paint::transform(&path_transform);
+        if !strokable(&plan.stroke, ts) {
+            return None;
+        }
+        Some(Some((Job::Stroke { path, stroke: plan.stroke, ts }, c)))
+    }
 }
 
-/// The device-space outline tiny-skia's anti-aliased `stroke_path` fills for `path`
-/// stroked by `stroke` through `ts` (`Some(None)`: it draws nothing), or `None` for strokes
-/// it draws otherwise: hairlines and sub-pixel widths (its 1-px line algorithm, decided
-/// here with a margin so no borderline stroke is taken) and dashes.
-fn exact_outline(
-    path: &tiny_skia::Path,
-    stroke: &tiny_skia::Stroke,
-    ts: Transform,
-) -> Option<Option<tiny_skia::Path>> {
+fn tiny_rule(rule: FillRule) -> tiny_skia::FillRule {
+    match rule {
+        FillRule::EvenOdd => tiny_skia::FillRule::EvenOdd,
+        FillRule::NonZero => tiny_skia::FillRule::Winding,
+    }
+}
+
+/// Whether tiny-skia's anti-aliased `stroke_path` strokes `stroke` through `ts` by filling
+/// its outline: not for hairlines and sub-pixel widths (its 1-px line algorithm, decided
+/// here with a margin so no borderline stroke is taken) nor dashes.
+fn strokable(stroke: &tiny_skia::Stroke, ts: Transform) -> bool {
     if stroke.dash.is_some() || !(stroke.width > 0.0 && stroke.width.is_finite()) {
-        return None;
+        return false;
     }
     // tiny-skia treats a stroke as a hairline when both device axes of its width measure
     // at most 1 by `max + min / 2`.
@@ -855,12 +1037,19 @@ fn exact_outline(
     let len = |x: f64, y: f64| x.abs().max(y.abs()) + x.abs().min(y.abs()) / 2.0;
     let (sx, ky, kx, sy) = (f64::from(ts.sx), f64::from(ts.ky), f64::from(ts.kx), f64::from(ts.sy));
     let (l0, l1) = (len(w * sx, w * ky), len(w * kx, w * sy));
-    if !(l0.is_finite() && l1.is_finite()) || (l0 <= 1.01 && l1 <= 1.01) {
-        return None;
-    }
+    l0.is_finite() && l1.is_finite() && (l0 > 1.01 || l1 > 1.01)
+}
+
+/// The device-space outline tiny-skia's `stroke_path` fills for a [`strokable`] stroke
+/// (`None`: it draws nothing).
+fn outline(
+    path: &tiny_skia::Path,
+    stroke: &tiny_skia::Stroke,
+    ts: Transform,
+) -> Option<tiny_skia::Path> {
     let scale = tiny_skia::PathStroker::compute_resolution_scale(&ts);
-    let Some(outline) = path.stroke(stroke, scale) else { return Some(None) };
-    Some(if ts.is_identity() { Some(outline) } else { outline.transform(ts) })
+    let outline = path.stroke(stroke, scale)?;
+    if ts.is_identity() { Some(outline) } else { outline.transform(ts) }
 }
 
 /// Largest off-screen region, in pixels, a filtered item is drawn into (Flash's BitmapData
