@@ -64,29 +64,41 @@ pub(crate) struct Run {
 pub(crate) struct Spans {
     pub runs: Vec<Run>,
     pub data: Vec<u8>,
+    /// The first walked row.
+    top: u32,
+    /// Per walked row, the index of its first run, then the run count: a band finds its
+    /// rows' runs without searching.
+    row_first: Vec<u32>,
 }
 
 impl Spans {
     pub(crate) fn clear(&mut self) {
         self.runs.clear();
         self.data.clear();
+        self.row_first.clear();
     }
 
     /// Bytes of coverage held now.
     pub(crate) fn bytes(&self) -> usize {
-        self.data.len() + self.runs.len() * std::mem::size_of::<Run>()
+        self.data.len() + self.runs.len() * std::mem::size_of::<Run>() + self.row_first.len() * 4
     }
 
     /// Bytes of memory reserved.
     pub(crate) fn held_bytes(&self) -> usize {
-        self.data.capacity() + self.runs.capacity() * std::mem::size_of::<Run>()
+        self.data.capacity()
+            + self.runs.capacity() * std::mem::size_of::<Run>()
+            + self.row_first.capacity() * 4
     }
 
     /// The runs on rows `top..bottom`.
     pub(crate) fn rows(&self, top: u32, bottom: u32) -> &[Run] {
-        let a = self.runs.partition_point(|r| r.y < top);
-        let b = a + self.runs[a..].partition_point(|r| r.y < bottom);
-        &self.runs[a..b]
+        let n = self.row_first.len().saturating_sub(1);
+        let at = |y: u32| (y.saturating_sub(self.top) as usize).min(n);
+        let (a, b) = (at(top), at(bottom));
+        if a >= b {
+            return &[];
+        }
+        &self.runs[self.row_first[a] as usize..self.row_first[b] as usize]
     }
 }
 
@@ -207,62 +219,54 @@ impl Rows<'_> {
     }
 
     /// Adds the span `x..x + width` of supersampled row `y` (both in supersampled frame
-    /// units); false when it reaches outside the bounds.
+    /// units) to the accumulator; false when it reaches outside the bounds. The caller
+    /// flushes each pixel row when its fourth sub-row is done.
+    #[inline(always)]
     fn span(&mut self, x: u32, y: u32, width: u32) -> bool {
-        let row = i64::from(y >> 2);
         let super_left = self.bounds.left << 2;
         // tiny-skia's own tolerance for curves that stray left of their bounds: the span is
         // clamped at the left edge by keeping its right end's absolute value as its width.
         let (x, width) =
             if x >= super_left { (x - super_left, width) } else { (0, x.wrapping_add(width)) };
-        if row != self.row {
-            self.flush();
-            self.row = row;
-        }
         let Some(stop) = x.checked_add(width) else { return false };
-        let (mut fb, mut fe) = (x & 3, stop & 3);
-        let mut n = (stop >> 2) as i64 - (x >> 2) as i64 - 1;
-        if n < 0 {
-            fb = fe - fb;
-            n = 0;
-            fe = 0;
-        } else if fb == 0 {
-            n += 1;
-        } else {
-            fb = 4 - fb;
-        }
-        let full = 64 - (((y & 3) + 1) >> 2) as u16;
+        let (p0, p1) = ((x >> 2) as usize, (stop >> 2) as usize);
+        let (fb, fe) = (x & 3, stop & 3);
         let w = self.bounds.width as usize;
-        let mut p = (x >> 2) as usize;
-        let first = p;
+        let acc = &mut self.acc[..w];
+        // Sixteenths of partial coverage add with tiny-skia's clamp of 256 to 255; the
+        // stop pixel adds plainly (it never meets that clamp in a valid walk).
+        let add = |a: &mut u8, v: u32| {
+            let t = u32::from(*a) + v;
+            *a = (t - (t >> 8)) as u8;
+        };
+        if p0 == p1 {
+            let Some(a) = acc.get_mut(p0) else { return false };
+            add(a, (fe - fb) << 4);
+            self.lo = self.lo.min(p0);
+            self.hi = self.hi.max(p0 + 1);
+            return true;
+        }
+        if p1 > w || (fe != 0 && p1 >= w) {
+            return false;
+        }
+        let mut p = p0;
         if fb != 0 {
-            if p >= w {
-                return false;
-            }
-            let v = u16::from(self.acc[p]) + (fb << 4) as u16;
-            self.acc[p] = (v - (v >> 8)) as u8;
+            add(&mut acc[p], (4 - fb) << 4);
             p += 1;
         }
-        if n > 0 {
-            let n = n as usize;
-            if p + n > w {
-                return false;
-            }
-            for a in &mut self.acc[p..p + n] {
-                let v = u16::from(*a) + full;
-                *a = (v - (v >> 8)) as u8;
-            }
-            p += n;
+        // Whole pixels: 64 sixteenths, 63 on the fourth sub-row (so four sum to 255).
+        let full = 64 - (((y & 3) + 1) >> 2) as u16;
+        for a in &mut acc[p..p1] {
+            let t = u16::from(*a) + full;
+            *a = (t - (t >> 8)) as u8;
         }
+        let mut end = p1;
         if fe != 0 {
-            if p >= w {
-                return false;
-            }
-            self.acc[p] = self.acc[p].wrapping_add((fe << 4) as u8);
-            p += 1;
+            acc[p1] = acc[p1].wrapping_add((fe << 4) as u8);
+            end += 1;
         }
-        self.lo = self.lo.min(first);
-        self.hi = self.hi.max(p);
+        self.lo = self.lo.min(p0);
+        self.hi = self.hi.max(end);
         true
     }
 }
@@ -293,6 +297,7 @@ fn walk(
     if acc.len() < b.width as usize + 1 {
         acc.resize(b.width as usize + 1, 0);
     }
+    out.top = b.top;
     let mut rows = Rows {
         acc: &mut acc[..],
         out,
@@ -345,13 +350,20 @@ fn walk(
                 return false;
             }
         }
+        if y & 3 == 3 {
+            rows.row = i64::from(y >> 2);
+            let first = rows.out.runs.len() as u32;
+            rows.out.row_first.push(first);
+            rows.flush();
+        }
         y += 1;
         if y >= stop_y {
             break;
         }
         list.insert_starting(cur, y as i32);
     }
-    rows.flush();
+    let count = rows.out.runs.len() as u32;
+    rows.out.row_first.push(count);
     true
 }
 

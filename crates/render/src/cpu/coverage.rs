@@ -408,12 +408,6 @@ static PIPELINE_COVERAGE: [u8; 256] = {
     t
 };
 
-/// `lowp::div255`.
-#[inline(always)]
-fn div255(v: u32) -> u32 {
-    (v + 255) >> 8
-}
-
 /// Draws `p` onto `target`, touching only rows in `rows` (all when `None`): byte for byte
 /// what tiny-skia's fill of the same path in the same colour gives there.
 pub(crate) fn composite(target: &mut Pixmap, p: &Placed, rows: Option<(u32, u32)>) {
@@ -451,55 +445,72 @@ pub(crate) fn composite(target: &mut Pixmap, p: &Placed, rows: Option<(u32, u32)
 /// Blends coverage `cov` in colour `color` onto the pixels of RGBA8 `data` starting at
 /// pixel `at`, pixel by pixel as tiny-skia's pipeline does. Every coverage path (cached
 /// fills, per-frame strokes and fills) composites through this one function.
+///
+/// The four channels are computed at once in 16-bit lanes of a `u64`: every intermediate
+/// (`d · (255 − c) + s · c ≤ 255²`, plus 255 for `div255`) fits a lane, so each lane holds
+/// exactly the per-channel `u32` result, and the final `as u8` keeps each lane's low byte.
 #[inline(always)]
 pub(crate) fn blend(data: &mut [u8], at: usize, cov: &[u8], color: PremultipliedColorU8) {
     if cov.is_empty() {
         return;
     }
     let s = [color.red(), color.green(), color.blue(), color.alpha()];
-    let s32 = s.map(u32::from);
-    let crow = cov;
+    let sl = lanes(s);
     let start = at * 4;
-    let drow = &mut data[start..start + crow.len() * 4];
+    let drow = &mut data[start..start + cov.len() * 4];
     if s[3] == 255 {
-        for (d, &c) in drow.chunks_exact_mut(4).zip(crow) {
+        for (d, &c) in drow.chunks_exact_mut(4).zip(cov) {
             match c {
                 0 => {}
                 // tiny-skia memsets opaque runs of a solid colour in `Source` mode.
                 255 => d.copy_from_slice(&s),
                 // `lerp_1_float`.
                 c => {
-                    let c = pipeline_coverage(c);
-                    for (d, &s) in d.iter_mut().zip(&s32) {
-                        *d = div255(u32::from(*d) * (255 - c) + s * c) as u8;
-                    }
+                    let c = u64::from(pipeline_coverage(c));
+                    let dl = lanes([d[0], d[1], d[2], d[3]]);
+                    d.copy_from_slice(&unlanes(div255_lanes(dl * (255 - c) + sl * c)));
                 }
             }
         }
     } else {
-        let inv = 255 - s32[3];
-        for (d, &c) in drow.chunks_exact_mut(4).zip(crow) {
+        let inv = 255 - u64::from(s[3]);
+        for (d, &c) in drow.chunks_exact_mut(4).zip(cov) {
             match c {
                 0 => {}
                 // `SourceOverRgba`.
                 255 => {
-                    for (d, &s) in d.iter_mut().zip(&s32) {
-                        *d = (s + div255(u32::from(*d) * inv)) as u8;
-                    }
+                    let dl = lanes([d[0], d[1], d[2], d[3]]);
+                    d.copy_from_slice(&unlanes(sl + div255_lanes(dl * inv)));
                 }
                 // `scale_1_float`, then `source_over`.
                 c => {
-                    let c = pipeline_coverage(c);
-                    let sa = div255(s32[3] * c);
-                    let inv = 255 - sa;
-                    for (k, (d, &s)) in d.iter_mut().zip(&s32).enumerate() {
-                        let s = if k == 3 { sa } else { div255(s * c) };
-                        *d = (s + div255(u32::from(*d) * inv)) as u8;
-                    }
+                    let c = u64::from(pipeline_coverage(c));
+                    let sc = div255_lanes(sl * c);
+                    let inv = 255 - (sc >> 48);
+                    let dl = lanes([d[0], d[1], d[2], d[3]]);
+                    d.copy_from_slice(&unlanes(sc + div255_lanes(dl * inv)));
                 }
             }
         }
     }
+}
+
+/// RGBA bytes in the 16-bit lanes of a `u64`, red lowest.
+#[inline(always)]
+fn lanes(p: [u8; 4]) -> u64 {
+    u64::from(p[0]) | u64::from(p[1]) << 16 | u64::from(p[2]) << 32 | u64::from(p[3]) << 48
+}
+
+/// Each lane's low byte, as RGBA bytes.
+#[inline(always)]
+fn unlanes(v: u64) -> [u8; 4] {
+    [v as u8, (v >> 16) as u8, (v >> 32) as u8, (v >> 48) as u8]
+}
+
+/// tiny-skia's `lowp::div255` (`(v + 255) >> 8`) in every lane.
+#[inline(always)]
+fn div255_lanes(v: u64) -> u64 {
+    ((v + 0x00FF_00FF_00FF_00FF) >> 8) & 0x00FF_00FF_00FF_00FF
 }
 
 /// Draws per-frame coverage `spans` in `color` onto `target`, touching only rows in `rows`
