@@ -240,7 +240,8 @@ impl Rows<'_> {
             *a = (t - (t >> 8)) as u8;
         };
         if p0 == p1 {
-            let Some(a) = acc.get_mut(p0) else { return false };
+            // Within one pixel the span's end lies right of its start (its width is not 0).
+            let Some(a) = acc.get_mut(p0).filter(|_| fe > fb) else { return false };
             add(a, (fe - fb) << 4);
             self.lo = self.lo.min(p0);
             self.hi = self.hi.max(p0 + 1);

@@ -149,6 +149,10 @@ impl CpuRenderer {
     /// frame is byte-identical to drawing every item straight onto it (docs/cpu-backend.md
     /// says why); off, every item is. Coverage unused for a while is dropped, and the cache
     /// stays under a fixed budget of bytes.
+    ///
+    /// With it on, solid anti-aliased strokes and the solid fills the cache does not keep are
+    /// rasterised once per frame by Kinetica's exact scan converter, in parallel over items,
+    /// and each band composites its rows of them; off, they too are drawn by tiny-skia.
     pub fn set_raster_cache(&mut self, on: bool) {
         match (on, self.cache.is_some()) {
             (true, false) => self.cache = Some(coverage::CoverageCache::default()),
