@@ -192,19 +192,28 @@ impl Rows<'_> {
         }
         let mut i = lo;
         while i < hi {
+            // Zeros are skipped eight at a time where they run long.
+            while i + 8 <= hi && acc[i..i + 8] == [0u8; 8] {
+                i += 8;
+            }
+            if i >= hi {
+                break;
+            }
             if acc[i] == 0 {
                 i += 1;
                 continue;
             }
             let start = i;
-            let mut end = i + 1;
-            i += 1;
-            while i < hi && i - end < SPLIT_GAP {
-                if acc[i] != 0 {
-                    end = i + 1;
+            // The run ends before the first stretch of `SPLIT_GAP` zeros (or the row's end).
+            let end = loop {
+                while i < hi && acc[i] != 0 {
+                    i += 1;
+                }
+                if i >= hi || acc[i..(i + SPLIT_GAP).min(hi)].iter().all(|&b| b == 0) {
+                    break i;
                 }
                 i += 1;
-            }
+            };
             self.out.runs.push(Run {
                 y,
                 x: self.bounds.left + start as u32,
@@ -212,6 +221,7 @@ impl Rows<'_> {
                 len: (end - start) as u32,
             });
             self.out.data.extend_from_slice(&acc[start..end]);
+            i = end;
         }
         acc[lo..hi].fill(0);
         self.lo = usize::MAX;
