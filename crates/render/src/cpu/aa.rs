@@ -469,41 +469,50 @@ mod tests {
     const W: u32 = 160;
     const H: u32 = 120;
 
-    /// Our coverage of `path` as a frame-sized mask; `None` when refused.
-    fn ours(path: &Path, rule: FillRule) -> Option<Vec<u8>> {
+    /// Our coverage of `path` on a `w × h` frame as a frame-sized mask; `None` when refused.
+    fn ours(path: &Path, rule: FillRule, (w, h): (u32, u32)) -> Option<Vec<u8>> {
         let mut spans = Spans::default();
-        if !fill(path, rule, (W, H), &mut spans) {
+        if !fill(path, rule, (w, h), &mut spans) {
             return None;
         }
-        let mut m = vec![0u8; (W * H) as usize];
+        let mut m = vec![0u8; (w * h) as usize];
         let mut last = (0, 0);
         for r in &spans.runs {
             assert!((r.y, r.x) >= last, "runs in row order");
             last = (r.y, r.x + r.len);
-            let at = (r.y * W + r.x) as usize;
+            let at = (r.y * w + r.x) as usize;
             m[at..at + r.len as usize]
                 .copy_from_slice(&spans.data[r.start as usize..(r.start + r.len) as usize]);
+        }
+        // The per-row index finds the same runs as a scan.
+        for y in 0..h {
+            let n = spans.runs.iter().filter(|r| r.y == y).count();
+            assert_eq!(spans.rows(y, y + 1).len(), n, "row {y}");
         }
         Some(m)
     }
 
-    fn theirs(path: &Path, rule: FillRule) -> Vec<u8> {
-        let mut mask = Mask::new(W, H).unwrap();
+    fn theirs(path: &Path, rule: FillRule, (w, h): (u32, u32)) -> Vec<u8> {
+        let mut mask = Mask::new(w, h).unwrap();
         mask.fill_path(path, rule, true, Transform::identity());
         mask.data().to_vec()
     }
 
     /// Asserts equality where we take the path, and counts how often we did.
     fn check(path: &Path, what: &str, taken: &mut usize) {
+        check_in(path, what, taken, (W, H));
+    }
+
+    fn check_in(path: &Path, what: &str, taken: &mut usize, frame: (u32, u32)) {
         for rule in [FillRule::Winding, FillRule::EvenOdd] {
-            if let Some(m) = ours(path, rule) {
-                let t = theirs(path, rule);
+            if let Some(m) = ours(path, rule, frame) {
+                let t = theirs(path, rule, frame);
                 if m != t {
                     let i = m.iter().zip(&t).position(|(a, b)| a != b).unwrap();
                     panic!(
                         "{what} {rule:?}: pixel ({}, {}) ours {} tiny-skia {}",
-                        i as u32 % W,
-                        i as u32 / W,
+                        i as u32 % frame.0,
+                        i as u32 / frame.0,
                         m[i],
                         t[i]
                     );
@@ -617,6 +626,38 @@ mod tests {
             check(&outline, &format!("stroke {k}"), &mut taken);
             assert!(taken > before, "stroke {k} was refused");
         }
+    }
+
+    #[test]
+    fn frame_spanning_strokes_match_tiny_skia_byte_for_byte() {
+        // The vector bench's curves: 2-px round-capped quadratic strokes across 800 × 600.
+        let (w, h) = (800u32, 600u32);
+        let mut rng = Rng(0xBE7C4);
+        let mut taken = 0;
+        let stroke = Stroke {
+            width: 2.0,
+            line_cap: LineCap::Round,
+            line_join: LineJoin::Round,
+            ..Stroke::default()
+        };
+        for k in 0..60 {
+            let mut p = || pt(&mut rng, 2.0, f64::from(w) - 2.0, 2.0, f64::from(h) - 2.0);
+            let (a, b, c) = (p(), p(), p());
+            let mut pb = PathBuilder::new();
+            pb.move_to(a.0, a.1);
+            pb.quad_to(b.0, b.1, c.0, c.1);
+            let outline = pb.finish().unwrap().stroke(&stroke, 1.0).unwrap();
+            check_in(&outline, &format!("frame stroke {k}"), &mut taken, (w, h));
+        }
+        assert_eq!(taken, 120);
+        // Coordinates far past the frame are refused, never walked.
+        let mut pb = PathBuilder::new();
+        pb.move_to(1.0, 1.0);
+        pb.line_to(3.0e30, 5.0);
+        pb.line_to(2.0, 1.0e30);
+        let mut spans = Spans::default();
+        assert!(!fill(&pb.finish().unwrap(), FillRule::Winding, (w, h), &mut spans));
+        assert!(spans.runs.is_empty());
     }
 
     #[test]
