@@ -176,18 +176,6 @@ const MOVE: u32 = 0;
 const LINE: u32 = 1;
 const QUAD: u32 = 2;
 
-/// tiny-skia's test for a quadratic that may be chopped at a y extremum
-/// (`path_geometry::is_not_monotonic`). Its inputs are differences of coordinates, so its
-/// answer does not depend on where the curve is.
-fn is_not_monotonic(a: f32, b: f32, c: f32) -> bool {
-    let ab = a - b;
-    let mut bc = b - c;
-    if ab < 0.0 {
-        bc = -bc;
-    }
-    ab == 0.0 || bc < 0.0
-}
-
 /// tiny-skia's fixed-point value of a device coordinate at 4× supersampling.
 fn fixed(v: f32) -> i32 {
     (v * 256.0) as i32
@@ -331,7 +319,7 @@ impl CoverageCache {
                         // tiny-skia chops a curve that turns in y, computing the new points
                         // in `f32` at the device position; a curve starting with a flat
                         // tangent (`a == b`) passes that test too, but is kept as it is.
-                        if is_not_monotonic(a, b, c) && a - b != 0.0 {
+                        if super::edges::turns(a, b, c) && a - b != 0.0 {
                             return None;
                         }
                         i += 2;

@@ -451,8 +451,10 @@ fn merge_vertical(e: &Edge, prev: &mut Edge) -> Merge {
     Merge::No
 }
 
-/// tiny-skia's monotonicity test: false only when `b` lies strictly between `a` and `c`.
-fn turns(a: f32, b: f32, c: f32) -> bool {
+/// tiny-skia's monotonicity test (`path_geometry::is_not_monotonic`): false only when `b`
+/// lies strictly between `a` and `c`. Its inputs are differences of coordinates, so its
+/// answer does not depend on where the curve is (the raster cache relies on that).
+pub(crate) fn turns(a: f32, b: f32, c: f32) -> bool {
     let ab = a - b;
     let mut bc = b - c;
     if ab < 0.0 {
