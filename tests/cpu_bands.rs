@@ -173,7 +173,7 @@ fn moving_shapes_are_byte_identical_with_the_cache_on_and_off() {
     let mut cached = CpuRenderer::with_threads(2);
     for frame in 0..12 {
         for &id in &ids {
-            // Positions in twips, across the frame and past its edges.
+            // Positions across the frame and past its edges (snapped to twips).
             let (x, y) = (range(&mut rng, -30.0, 330.0), range(&mut rng, -30.0, 250.0));
             stage.get_mut(id).unwrap().set_position(x, y);
         }
@@ -238,7 +238,10 @@ fn strokes_and_solid_fills_are_byte_identical_with_frame_coverage_on_and_off() {
         let g = o.graphics_mut();
         let color = rng.next_u32() & 0xFF_FFFF;
         let alpha = [1.0, 0.6, range(&mut rng, 0.0, 1.0)][k as usize % 3];
-        let mut p = || (range(&mut rng, -40.0, w + 40.0), range(&mut rng, -40.0, h + 40.0));
+        // A third of the shapes stay well inside the frame, where the exact scan converter
+        // (not tiny-skia) draws them; the rest cross the edges as well.
+        let m = if k % 3 == 1 { 30.0 } else { -40.0 };
+        let mut p = || (range(&mut rng, m, w - m), range(&mut rng, m, h - m));
         if k % 4 == 3 {
             g.begin_fill(color, alpha);
             let (a, b, c, d) = (p(), p(), p(), p());

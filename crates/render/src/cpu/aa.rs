@@ -36,11 +36,12 @@ use super::edges::{self, Edge};
 use std::cell::RefCell;
 use tiny_skia::{FillRule, Path};
 
-/// The largest frame side tiny-skia fills in one piece.
-const MAX_FRAME_SIDE: u32 = 8191;
+/// The largest frame side tiny-skia fills in one piece (past it, it draws in tiles, moving
+/// the path by tile offsets in `f32`).
+pub(super) const MAX_FRAME_SIDE: u32 = 8191;
 
-/// tiny-skia's `SCALAR_NEARLY_ZERO`.
-const NEARLY_ZERO: f32 = 1.0 / 4096.0;
+/// tiny-skia's `SCALAR_NEARLY_ZERO`: paths this thin or thinner are not filled at all.
+pub(super) const NEARLY_ZERO: f32 = 1.0 / 4096.0;
 
 /// Runs of zero coverage at least this long split a row's coverage into two runs, so that a
 /// curve crossing a row twice does not store (or blend) the gap between.
@@ -683,6 +684,7 @@ mod tests {
         let path = PathBuilder::from_circle(50.0, 50.0, 20.0).unwrap();
         assert!(fill(&path, FillRule::Winding, (W, H), &mut spans));
         assert!(spans.rows(0, 30).is_empty());
+        assert!(!spans.rows(35, 40).is_empty());
         assert!(spans.rows(35, 40).iter().all(|r| (35..40).contains(&r.y)));
         assert_eq!(spans.rows(0, H).len(), spans.runs.len());
     }

@@ -91,7 +91,7 @@ pub(crate) fn blit(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::cpu::testing::{Rng, backdrop};
+    use crate::cpu::testing::{Rng, assert_rows_only, backdrop};
     use tiny_skia::{FilterQuality, Pixmap, PixmapPaint};
 
     /// A pixmap whose pixel `(s, a)` is premultiplied colour `s` at alpha `a` for every
@@ -146,11 +146,7 @@ mod tests {
         blit(&mut all.as_mut(), src.as_ref(), (2, 2), None);
         let mut part = before.clone();
         blit(&mut part.as_mut(), src.as_ref(), (2, 2), Some((5, 8)));
-        let row = |pm: &Pixmap, y: usize| pm.data()[y * 80..(y + 1) * 80].to_vec();
-        for y in 0..20 {
-            let want = if (5..8).contains(&y) { row(&all, y) } else { row(&before, y) };
-            assert_eq!(row(&part, y), want, "row {y}");
-        }
+        assert_rows_only(&before, &all, &part, (5, 8));
     }
 
     #[test]

@@ -37,7 +37,8 @@
 //! chop, paths touching the frame's edge, items in filtered groups, `StageQuality::Low`) is
 //! drawn as before.
 
-use super::aa::Spans;
+use super::aa::{MAX_FRAME_SIDE, NEARLY_ZERO, Spans};
+use super::edges::dot6;
 use kinetica_core::graphics::{Contour, FillPath, FillRule, PathSegment};
 use kinetica_core::{Matrix, Point};
 use std::collections::HashMap;
@@ -58,13 +59,6 @@ const BUDGET_BYTES: usize = 32 << 20;
 
 /// Frames an entry may go unused before it is dropped.
 const MAX_IDLE_FRAMES: u64 = 120;
-
-/// The largest frame side tiny-skia fills in one piece (past it, it draws in tiles, moving
-/// the path by tile offsets in `f32`).
-const MAX_FRAME_SIDE: u32 = 8191;
-
-/// tiny-skia's `SCALAR_NEARLY_ZERO`: paths this thin or thinner are not filled at all.
-const NEARLY_ZERO: f32 = 1.0 / 4096.0;
 
 /// A fill's anti-aliased coverage: one byte per pixel, tiny-skia's alpha for that pixel.
 #[derive(Debug)]
@@ -175,11 +169,6 @@ impl std::fmt::Debug for CoverageCache {
 const MOVE: u32 = 0;
 const LINE: u32 = 1;
 const QUAD: u32 = 2;
-
-/// tiny-skia's fixed-point value of a device coordinate at 4× supersampling.
-fn fixed(v: f32) -> i32 {
-    (v * 256.0) as i32
-}
 
 impl CoverageCache {
     /// Starts a frame: entries idle for [`MAX_IDLE_FRAMES`] are dropped (checked every few
@@ -334,8 +323,8 @@ impl CoverageCache {
         };
         self.key.extend([rule, w, h]);
         for &(x, y) in &self.points {
-            self.key.push((fixed(x) - ox) as u32);
-            self.key.push((fixed(y) - oy) as u32);
+            self.key.push((dot6(x) - ox) as u32);
+            self.key.push((dot6(y) - oy) as u32);
         }
         Some(((il as u32, it as u32), (w, h)))
     }
@@ -368,11 +357,7 @@ impl CoverageCache {
         }
         let path = pb.finish()?;
         let mut mask = Mask::new(size.0, size.1)?;
-        let rule = match f.rule {
-            FillRule::EvenOdd => tiny_skia::FillRule::EvenOdd,
-            FillRule::NonZero => tiny_skia::FillRule::Winding,
-        };
-        mask.fill_path(&path, rule, true, Transform::identity());
+        mask.fill_path(&path, super::tiny_rule(f.rule), true, Transform::identity());
         Some(Coverage::from_mask(mask))
     }
 }
@@ -619,7 +604,7 @@ impl FramePlan {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::cpu::testing::{Rng, backdrop};
+    use crate::cpu::testing::{Rng, assert_rows_only, backdrop};
     use kinetica_core::ColorTransform;
     use kinetica_core::graphics::Fill as KFill;
     use tiny_skia::Paint;
@@ -695,11 +680,7 @@ mod tests {
         let path =
             crate::cpu::path::build(&f.contours, true, |p| device.transform_point(p)).unwrap();
         let paint = Paint { shader: tiny_skia::Shader::SolidColor(color), ..Paint::default() };
-        let rule = match f.rule {
-            FillRule::EvenOdd => tiny_skia::FillRule::EvenOdd,
-            FillRule::NonZero => tiny_skia::FillRule::Winding,
-        };
-        target.fill_path(&path, &paint, rule, Transform::identity(), None);
+        target.fill_path(&path, &paint, crate::cpu::tiny_rule(f.rule), Transform::identity(), None);
     }
 
     fn fill_path(contours: Vec<Contour>, rule: FillRule, color: u32, alpha: f64) -> FillPath {
@@ -797,11 +778,7 @@ mod tests {
         composite(&mut all, &p, None);
         let mut part = before.clone();
         composite(&mut part, &p, Some((8, 13)));
-        let row = |pm: &Pixmap, y: usize| pm.data()[y * 120..(y + 1) * 120].to_vec();
-        for y in 0..30 {
-            let want = if (8..13).contains(&y) { row(&all, y) } else { row(&before, y) };
-            assert_eq!(row(&part, y), want, "row {y}");
-        }
+        assert_rows_only(&before, &all, &part, (8, 13));
     }
 
     #[test]

@@ -91,7 +91,7 @@ fn mul16(a: i32, b: i32) -> i32 {
 
 /// The 26.6 supersampled value of a device coordinate.
 #[inline]
-fn dot6(v: f32) -> i32 {
+pub(super) fn dot6(v: f32) -> i32 {
     (v * 256.0) as i32
 }
 

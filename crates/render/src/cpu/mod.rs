@@ -66,6 +66,9 @@ const FRAME_BUDGET_BYTES: usize = 64 << 20;
 /// Most bytes of coverage buffers kept between frames.
 const FRAME_KEEP_BYTES: usize = 16 << 20;
 
+/// Bytes of coverage a thread keeps between fills drawn straight onto the frame.
+const DIRECT_KEEP_BYTES: usize = 4 << 20;
+
 /// A solid path to rasterise before the bands draw.
 enum Job {
     /// A device-space path filled by `rule`.
@@ -277,13 +280,19 @@ impl CpuRenderer {
         plan
     }
 
-    /// Takes the frame's coverage buffers back for the next frame, dropping them when they
-    /// have grown past [`FRAME_KEEP_BYTES`].
+    /// Takes the frame's coverage buffers back for the next frame, keeping at most
+    /// [`FRAME_KEEP_BYTES`] of them.
     fn keep_spans(&mut self, plan: coverage::FramePlan) {
         let mut spans = plan.spans;
-        let held: usize = spans.iter().map(aa::Spans::held_bytes).sum();
-        if held > FRAME_KEEP_BYTES {
-            spans = Vec::new();
+        // Past the budget, buffers are let go one by one, so a large scene still reuses most.
+        let mut kept = 0;
+        for s in &mut spans {
+            let bytes = s.held_bytes();
+            if kept + bytes > FRAME_KEEP_BYTES {
+                *s = aa::Spans::default();
+            } else {
+                kept += bytes;
+            }
         }
         self.spans = spans;
     }
@@ -420,7 +429,9 @@ impl CpuRenderer {
         run_filters: bool,
     ) -> Option<(i32, i32, Pixmap)> {
         let memo = BitmapMemo::default();
-        let ctx = Context::new(list, view, target, &memo);
+        // With the raster cache off, every fill is tiny-skia's here too.
+        let ctx =
+            Context { exact: self.cache.is_some(), ..Context::new(list, view, target, &memo) };
         let (x0, y0, pm) = match of {
             LayerOf::Item(i) => {
                 let item = list.items.get(i)?;
@@ -531,6 +542,10 @@ impl<'a> Context<'a> {
             }
             let color = color.premultiply().to_color_u8();
             coverage::composite_spans(target, &spans, color, self.rows);
+            // One huge fill must not pin its coverage on this thread for good.
+            if spans.held_bytes() > DIRECT_KEEP_BYTES {
+                *spans = aa::Spans::default();
+            }
             true
         })
     }
@@ -899,7 +914,8 @@ impl<'a> Context<'a> {
     }
 
     /// Fill `f` as a job for the frame's rasterisation pass, with its colour: `Some(None)`
-    /// when it draws nothing, `None` when it is not a solid anti-aliased fill.
+    /// when it draws nothing, `None` when it is not a solid fill. Only anti-aliased frames
+    /// are planned.
     fn fill_job(
         &self,
         f: &kinetica_core::graphics::FillPath,
@@ -907,9 +923,6 @@ impl<'a> Context<'a> {
         ct: &ColorTransform,
     ) -> Option<Option<(Job, Color)>> {
         paint::solid_color(&f.fill, ct)?;
-        if !self.anti_alias {
-            return None;
-        }
         let Some((path, source)) = self.fill_setup(f, device, ct) else { return Some(None) };
         let Source::Solid(c) = source else { return None };
         Some(Some((Job::Fill { path, rule: tiny_rule(f.rule) }, c)))
@@ -975,11 +988,7 @@ impl<'a> Context<'a> {
         if !self.anti_alias && plan.stroke.width > 0.0 {
             // Without anti-aliasing a stroke is its outline filled by the same pixel-centre
             // rule as fills (hairlines keep tiny-skia's 1-px line algorithm).
-            let scale = tiny_skia::PathStroker::compute_resolution_scale(&ts);
-            let Some(outline) = path.stroke(&plan.stroke, scale).and_then(|o| o.transform(ts))
-            else {
-                return;
-            };
+            let Some(outline) = outline(&path, &plan.stroke, ts) else { return };
             let Some(paint) = self.paint(&source, &Matrix::IDENTITY) else { return };
             scan::fill(target, &outline, tiny_skia::FillRule::Winding, &paint);
             return;
@@ -988,11 +997,16 @@ impl<'a> Context<'a> {
             && self.exact
             && strokable(&plan.stroke, ts)
         {
-            // tiny-skia would stroke to this outline and fill it by the winding rule.
+            // tiny-skia would stroke to this outline and fill it by the winding rule, so a
+            // refused outline is filled by tiny-skia as it is rather than stroked again.
             let Some(outline) = outline(&path, &plan.stroke, ts) else { return };
-            if self.exact_fill(target, &outline, tiny_skia::FillRule::Winding, c) {
-                return;
+            if !self.exact_fill(target, &outline, tiny_skia::FillRule::Winding, c)
+                && let Some(paint) = self.paint(&source, &Matrix::IDENTITY)
+            {
+                let rule = tiny_skia::FillRule::Winding;
+                target.fill_path(&outline, &paint, rule, Transform::identity(), None);
             }
+            return;
         }
         let Some(paint) = self.paint(&source, &path_transform) else { return };
         target.stroke_path(&path, &paint, &plan.stroke, ts, None);
@@ -1006,9 +1020,6 @@ impl<'a> Context<'a> {
         ct: &ColorTransform,
     ) -> Option<Option<(Job, Color)>> {
         paint::solid_color(&s.paint, ct)?;
-        if !self.anti_alias {
-            return None;
-        }
         let Some((path, plan, path_transform, source)) = self.stroke_setup(s, device, ct) else {
             return Some(None);
         };
@@ -1021,6 +1032,7 @@ impl<'a> Context<'a> {
     }
 }
 
+/// tiny-skia's name for a Flash fill rule.
 fn tiny_rule(rule: FillRule) -> tiny_skia::FillRule {
     match rule {
         FillRule::EvenOdd => tiny_skia::FillRule::EvenOdd,
@@ -1044,8 +1056,8 @@ fn strokable(stroke: &tiny_skia::Stroke, ts: Transform) -> bool {
     l0.is_finite() && l1.is_finite() && (l0 > 1.01 || l1 > 1.01)
 }
 
-/// The device-space outline tiny-skia's `stroke_path` fills for a [`strokable`] stroke
-/// (`None`: it draws nothing).
+/// The device-space outline tiny-skia's `stroke_path` fills for a [`strokable`] stroke, and
+/// that the low-quality path fills by the pixel-centre rule (`None`: nothing is drawn).
 fn outline(
     path: &tiny_skia::Path,
     stroke: &tiny_skia::Stroke,

@@ -39,3 +39,18 @@ pub(crate) fn backdrop(w: u32, h: u32, rng: &mut Rng) -> Pixmap {
     }
     pm
 }
+
+/// Asserts that `part`, drawn like `all` over `before` but only on rows `rows`, equals
+/// `all` on those rows and is still `before` everywhere else.
+pub(crate) fn assert_rows_only(before: &Pixmap, all: &Pixmap, part: &Pixmap, rows: (u32, u32)) {
+    let stride = before.width() as usize * 4;
+    let row = |pm: &Pixmap, y: usize| pm.data()[y * stride..(y + 1) * stride].to_vec();
+    for y in 0..before.height() as usize {
+        let want = if (rows.0 as usize..rows.1 as usize).contains(&y) {
+            row(all, y)
+        } else {
+            row(before, y)
+        };
+        assert_eq!(row(part, y), want, "row {y}");
+    }
+}
