@@ -559,8 +559,8 @@ fn identical_drawings_share_one_mesh_and_draw_instanced() {
     assert_eq!((first.draw_calls, first.records), (1, 800), "one instanced draw: {first:?}");
     // The upload is one circle's vertices and indices, not 800 copies: besides them only
     // the records (4 rows of 256 records of 96 bytes) and the globals (16 bytes).
-    let mesh_bytes = first.upload_bytes - 4 * 256 * 96 - 16;
-    assert!(mesh_bytes < 4096, "{first:?}");
+    let mesh_bytes = first.upload_bytes.checked_sub(4 * 256 * 96 + 16);
+    assert!(mesh_bytes.is_some_and(|b| b < 4096), "{first:?}");
     // Moving them uploads records only: the instanced batch's buffers are kept.
     let mut stage = stage;
     let ids: Vec<ObjectId> = stage.get(stage.root()).unwrap().children().to_vec();

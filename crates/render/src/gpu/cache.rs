@@ -158,7 +158,10 @@ impl Entries {
             if free {
                 let place = &mut self.flat[i];
                 if place.is_none() {
-                    *place = Some((id, make()));
+                    // An id that waited in the map while another held its slot moves in with
+                    // its entry (meshes, box) instead of starting over.
+                    let entry = self.overflow.remove(&id).unwrap_or_else(make);
+                    *place = Some((id, entry));
                 }
                 return &mut place.as_mut().expect("just filled").1;
             }
@@ -166,7 +169,7 @@ impl Entries {
         self.overflow.entry(id).or_insert_with(make)
     }
 
-    /// Keeps the entries `keep` accepts; returns whether any was dropped.
+    /// The entry of `id`, if it has one.
     fn get(&self, id: ObjectId) -> Option<&Entry> {
         let i = (id.data().as_ffi() & 0xFFFF_FFFF) as usize;
         match self.flat.get(i) {
@@ -175,6 +178,7 @@ impl Entries {
         }
     }
 
+    /// Keeps the entries `keep` accepts; returns whether any was dropped.
     fn retain(&mut self, mut keep: impl FnMut(&Entry) -> bool) -> bool {
         let mut dropped = false;
         for place in &mut self.flat {
@@ -614,8 +618,15 @@ mod tests {
         let mut bad = contours(5.0, 2.0);
         bad[0].segments.push(PathSegment::Line { to: Point::new(f64::NAN, 0.0) });
         assert_eq!(cache.local_box(next, 2, &bad), None, "a non-finite point");
-        let g = Graphics::new();
-        assert!(cache.drawable(next, &g));
+        assert!(cache.drawable(next, &Graphics::new()));
+        // Too many segments to draw: the same version keeps its answer, a new one measures.
+        let mut huge = Graphics::new();
+        huge.line_style(1.0, 0, 1.0);
+        for i in 0..=crate::limits::MAX_PATH_SEGMENTS {
+            huge.line_to(i as f64, 1.0);
+        }
+        assert!(cache.drawable(next, &huge), "kept for its version");
+        assert!(!cache.drawable(GraphicsKey { version: 3, ..k }, &huge), "measured anew");
         cache.end_frame();
     }
 

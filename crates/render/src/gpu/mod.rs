@@ -76,8 +76,9 @@ struct Draw {
 /// every time the batch changes would matter) add one.
 const MIN_INSTANCES: usize = 256;
 
-/// A batch's key: its meshes' ids mixed in order (FxHash's multiply-rotate; a collision
-/// costs only a rebuild, as the stored ids are compared too).
+/// A batch's key: its meshes' ids mixed in order (FxHash's multiply-rotate). The stored ids
+/// are compared too: a collision with an older frame's batch costs a rebuild, one within
+/// the frame moves the later run to the next key.
 fn signature_hash(run: &[Element<'_>]) -> u64 {
     run.iter().fold(run.len() as u64, |h, e| {
         (h.rotate_left(5) ^ e.mesh.id).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95)
@@ -500,11 +501,16 @@ impl GpuRenderer {
             };
             let run = &elements[start..end];
             let meshes = if instanced { &run[..1] } else { run };
-            let group = signature_hash(meshes);
             let same_meshes = |g: &GroupBuffers| {
                 g.signature.len() == meshes.len()
                     && g.signature.iter().zip(meshes).all(|(&id, e)| id == e.mesh.id)
             };
+            // Two runs of this frame whose keys collide must not share (and overwrite) one
+            // batch: the later one probes on to the next free or matching key.
+            let mut group = signature_hash(meshes);
+            while self.groups.get(&group).is_some_and(|g| g.frame == frame && !same_meshes(g)) {
+                group = group.wrapping_add(1);
+            }
             let entry = self.groups.entry(group);
             let buffers = match entry {
                 std::collections::hash_map::Entry::Occupied(o) if same_meshes(o.get()) => {
