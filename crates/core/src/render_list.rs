@@ -99,7 +99,9 @@ impl<'a> RenderList<'a> {
     ///
     /// Invisible objects and their subtrees are skipped; so is any object whose effective
     /// alpha multiplier and offset make it fully transparent, and any whose matrix holds a
-    /// non-finite number. The walk is iterative, so depth is limited only by memory.
+    /// non-finite number. The walk is iterative, so depth is limited only by memory. A stage
+    /// whose root holds [`SPLIT_CHILDREN`] children or more is walked on two threads when the
+    /// machine has two cores (each half of the root's children on one), with the same result.
     pub fn new(
         display: &'a DisplayList,
         bitmaps: &'a BitmapLibrary,
@@ -133,6 +135,10 @@ impl<'a> RenderList<'a> {
 /// Flattens the tree under `start`, with `matrix` and `color_transform` as the parent's.
 /// With `ignore_start`, `start`'s own transform, colour transform, visibility and filters
 /// are skipped.
+///
+/// The stage's own walk, when the root holds at least [`SPLIT_CHILDREN`] children and the
+/// machine has a second core, walks the first and second halves of the root's children at
+/// the same time and joins the two lists: the same list, item for item.
 fn walk<'a>(
     display: &'a DisplayList,
     start: ObjectId,
@@ -140,49 +146,127 @@ fn walk<'a>(
     color_transform: ColorTransform,
     ignore_start: bool,
 ) -> (Vec<RenderItem<'a>>, Vec<FilterGroup<'a>>) {
-    /// A container whose children are being walked: the next child to visit, the
-    /// container's matrix and colour transform (its children's parent values), and the
-    /// filter group to close once its last descendant is listed.
-    struct Open<'a> {
-        children: &'a [ObjectId],
-        next: usize,
-        matrix: Matrix,
-        ct: ColorTransform,
-        close: Option<usize>,
-    }
-    let mut items = Vec::new();
+    let mut walk = Walk::new(display, start, ignore_start);
     // The whole stage draws about one item per object: reserving that once spares a large
     // list the copies of growing by doubling (a subtree's list grows as it goes).
     if start == display.root() {
-        items.reserve(display.len());
+        walk.items.reserve(display.len());
     }
-    let mut groups: Vec<FilterGroup<'a>> = Vec::new();
-    // Only containers go on the stack (not every child with its parent's transforms), so
-    // a wide stage costs no stack traffic per object.
-    let mut open: Vec<Open<'a>> = Vec::new();
-    let mut next = Some((start, matrix, color_transform));
-    loop {
-        let (id, parent_matrix, parent_ct) = match next.take() {
-            Some(visit) => visit,
-            None => {
-                let Some(top) = open.last_mut() else { break };
-                if let Some(&child) = top.children.get(top.next) {
-                    top.next += 1;
-                    (child, top.matrix, top.ct)
-                } else {
-                    if let Some(g) = top.close {
-                        groups[g].end = items.len();
-                    }
-                    open.pop();
-                    continue;
+    let Some(top) = walk.visit(start, matrix, color_transform) else {
+        return (walk.items, walk.groups);
+    };
+    let split = start == display.root()
+        && !ignore_start
+        && top.close.is_none()
+        && top.children.len() >= SPLIT_CHILDREN
+        && two_cores();
+    if !split {
+        walk.open.push(top);
+        walk.run();
+        return (walk.items, walk.groups);
+    }
+    let (first, second) = top.children.split_at(top.children.len() / 2);
+    let mut other = Walk::new(display, start, ignore_start);
+    other.items.reserve(second.len());
+    std::thread::scope(|s| {
+        let done = s.spawn(|| {
+            other.open.push(Open { children: second, ..top });
+            other.run();
+        });
+        walk.open.push(Open { children: first, ..top });
+        walk.run();
+        if let Err(panic) = done.join() {
+            std::panic::resume_unwind(panic);
+        }
+    });
+    let base = walk.items.len();
+    walk.items.extend_from_slice(&other.items);
+    walk.groups.extend(other.groups.into_iter().map(|g| FilterGroup {
+        start: g.start + base,
+        end: g.end + base,
+        ..g
+    }));
+    (walk.items, walk.groups)
+}
+
+/// The fewest children of the root for the stage's walk to take two threads: below it, the
+/// second thread costs more than it saves.
+pub const SPLIT_CHILDREN: usize = 8192;
+
+/// Whether the machine runs two threads at once (asked once).
+fn two_cores() -> bool {
+    static CORES: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+    *CORES.get_or_init(|| std::thread::available_parallelism().map_or(1, |n| n.get())) >= 2
+}
+
+/// A container whose children are being walked: the next child to visit, the container's
+/// matrix and colour transform (its children's parent values), and the filter group to
+/// close once its last descendant is listed.
+#[derive(Clone, Copy)]
+struct Open<'a> {
+    children: &'a [ObjectId],
+    next: usize,
+    matrix: Matrix,
+    ct: ColorTransform,
+    close: Option<usize>,
+}
+
+/// One walk's lists and the containers it is inside.
+struct Walk<'a> {
+    display: &'a DisplayList,
+    start: ObjectId,
+    ignore_start: bool,
+    items: Vec<RenderItem<'a>>,
+    groups: Vec<FilterGroup<'a>>,
+    /// Only containers go on the stack (not every child with its parent's transforms), so
+    /// a wide stage costs no stack traffic per object.
+    open: Vec<Open<'a>>,
+}
+
+impl<'a> Walk<'a> {
+    fn new(display: &'a DisplayList, start: ObjectId, ignore_start: bool) -> Self {
+        Walk {
+            display,
+            start,
+            ignore_start,
+            items: Vec::new(),
+            groups: Vec::new(),
+            open: Vec::new(),
+        }
+    }
+
+    /// Visits every child left in the open containers, depth first, in paint order.
+    fn run(&mut self) {
+        while let Some(top) = self.open.last_mut() {
+            if let Some(&child) = top.children.get(top.next) {
+                top.next += 1;
+                let (matrix, ct) = (top.matrix, top.ct);
+                if let Some(open) = self.visit(child, matrix, ct) {
+                    self.open.push(open);
                 }
+            } else {
+                if let Some(g) = top.close {
+                    self.groups[g].end = self.items.len();
+                }
+                self.open.pop();
             }
-        };
-        let Ok(obj) = display.get(id) else { continue };
+        }
+    }
+
+    /// Lists object `id` under its parent's matrix and colour transform (its item, and its
+    /// group when it is a filtered container); returns it as a container to walk into when
+    /// it is drawn and has children.
+    fn visit(
+        &mut self,
+        id: ObjectId,
+        parent_matrix: Matrix,
+        parent_ct: ColorTransform,
+    ) -> Option<Open<'a>> {
+        let obj = self.display.get(id).ok()?;
         // `BitmapData.draw` ignores the source's own transform and visibility.
-        let own = !(ignore_start && id == start);
+        let own = !(self.ignore_start && id == self.start);
         if own && !obj.visible() {
-            continue;
+            return None;
         }
         let matrix = if obj.kind() == ObjectKind::Stage || !own {
             parent_matrix
@@ -196,7 +280,7 @@ fn walk<'a>(
         }
         let invisible = ct.alpha_multiplier <= 0.0 && ct.alpha_offset <= 0.0;
         if invisible || !matrix.is_finite() {
-            continue;
+            return None;
         }
         let content = match obj.bitmap() {
             Some(b) => Some(RenderContent::Bitmap(b)),
@@ -214,17 +298,12 @@ fn walk<'a>(
         let group = !filters.is_empty() && !children.is_empty();
         let mut close = None;
         if group {
-            groups.push(FilterGroup {
-                object: id,
-                start: items.len(),
-                end: items.len(),
-                matrix,
-                filters,
-            });
-            close = Some(groups.len() - 1);
+            let start = self.items.len();
+            self.groups.push(FilterGroup { object: id, start, end: start, matrix, filters });
+            close = Some(self.groups.len() - 1);
         }
         if let Some(content) = content {
-            items.push(RenderItem {
+            self.items.push(RenderItem {
                 object: id,
                 matrix,
                 color_transform: ct,
@@ -233,11 +312,8 @@ fn walk<'a>(
             });
         }
         // The children are drawn in order after the container's own graphics, above it.
-        if !children.is_empty() {
-            open.push(Open { children, next: 0, matrix, ct, close });
-        }
+        (!children.is_empty()).then_some(Open { children, next: 0, matrix, ct, close })
     }
-    (items, groups)
 }
 
 impl<'a> RenderList<'a> {
@@ -287,6 +363,87 @@ mod tests {
         let g = stage.get_mut(id).unwrap().graphics_mut();
         g.begin_fill(0xFF0000, 1.0);
         g.draw_rect(0.0, 0.0, 10.0, 10.0);
+    }
+
+    /// Every item's object, matrix and colour transform (as bits), filter count and content
+    /// key, and every group's object and range.
+    fn summary(
+        list: &RenderList<'_>,
+    ) -> (Vec<(ObjectId, Vec<u64>, usize, u64)>, Vec<(ObjectId, usize, usize)>) {
+        let items = list
+            .items
+            .iter()
+            .map(|i| {
+                let m = i.matrix;
+                let mut bits: Vec<u64> =
+                    [m.a, m.b, m.c, m.d, m.tx, m.ty].iter().map(|v| v.to_bits()).collect();
+                bits.extend(i.color_transform.fields().iter().map(|v| v.to_bits()));
+                let content = match i.content {
+                    RenderContent::Graphics { key, .. } => key.version,
+                    RenderContent::Bitmap(_) => u64::MAX,
+                    RenderContent::Text(_) => u64::MAX - 1,
+                };
+                (i.object, bits, i.filters.len(), content)
+            })
+            .collect();
+        let groups = list.groups.iter().map(|g| (g.object, g.start, g.end)).collect();
+        (items, groups)
+    }
+
+    #[test]
+    fn a_wide_stage_walked_on_two_threads_lists_what_one_thread_lists() {
+        let mut stage: Stage = Stage::new(100.0, 100.0);
+        let root = stage.root();
+        let n = SPLIT_CHILDREN * 2 + 7;
+        for i in 0..n {
+            // Shapes, with now and then a faded or hidden one, a nested sprite, and filtered
+            // containers (groups) on both sides of the middle.
+            let id = if i % 97 == 0 {
+                let outer = stage.create_sprite();
+                draw_square(&mut stage, outer);
+                let inner = stage.create_shape();
+                draw_square(&mut stage, inner);
+                stage.add_child(outer, inner).unwrap();
+                stage.get_mut(inner).unwrap().set_position(3.0, 4.0);
+                if i % 2 == 0 {
+                    let blur = crate::filters::BlurFilter::new(2.0, 2.0, 1);
+                    stage.get_mut(outer).unwrap().set_filters(vec![blur.into()]);
+                }
+                outer
+            } else {
+                let s = stage.create_shape();
+                draw_square(&mut stage, s);
+                s
+            };
+            stage.add_child(root, id).unwrap();
+            let o = stage.get_mut(id).unwrap();
+            o.set_position(i as f64 * 0.01, (i % 13) as f64);
+            o.set_rotation((i % 7) as f64 * 10.0);
+            match i % 31 {
+                0 => o.set_alpha(0.0),
+                1 => o.set_visible(false),
+                2 => o.set_alpha(0.5),
+                _ => {}
+            }
+        }
+        assert!(two_cores() || std::thread::available_parallelism().is_err());
+        let split = stage.render_list();
+        // The same tree walked as a `BitmapData.draw` of the stage, which never splits.
+        let display = stage.display();
+        let whole = RenderList::of_object(
+            display,
+            stage.bitmaps(),
+            root,
+            Matrix::IDENTITY,
+            ColorTransform::IDENTITY,
+            100.0,
+            100.0,
+        );
+        let (a, b) = (summary(&split), summary(&whole));
+        let middle = a.0.len() / 2;
+        assert!(a.1.iter().filter(|g| g.1 > middle).count() > 20, "groups past the middle");
+        assert!(a.0.len() > n * 9 / 10, "{}", a.0.len());
+        assert!(a == b, "the split walk lists the same items and groups");
     }
 
     #[test]
