@@ -114,7 +114,7 @@ impl Default for CpuRenderer {
 
 /// The default thread count: the machine's parallelism, at most 8 (beyond that the rows a
 /// band redraws for items crossing its edges outweigh the gain at common stage sizes).
-fn default_threads() -> usize {
+pub(crate) fn default_threads() -> usize {
     std::thread::available_parallelism().map_or(1, |n| n.get().min(8))
 }
 

@@ -17,6 +17,7 @@ use kinetica_core::render_list::GraphicsKey;
 use slotmap::Key;
 use std::collections::HashMap;
 use std::hash::{Hash, Hasher};
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Weak};
 
 /// Which space a mesh was tessellated in, and so which transforms it stays valid for.
@@ -75,7 +76,9 @@ struct PathSlot {
 
 struct Entry {
     version: u64,
-    frame: u64,
+    /// The last frame that drew it. Atomic so that threads building parts of one frame
+    /// through a shared cache ([`TessellationCache::stamp`]) can mark what they drew.
+    frame: AtomicU64,
     /// [`limits::drawable`] of this version, once asked.
     drawable: Option<bool>,
     /// Path 0 lies in the entry itself (most drawings have one path): no pointer to chase
@@ -87,7 +90,13 @@ struct Entry {
 
 impl Entry {
     fn new(version: u64, frame: u64) -> Entry {
-        Entry { version, frame, drawable: None, first: PathSlot::default(), more: Vec::new() }
+        Entry {
+            version,
+            frame: AtomicU64::new(frame),
+            drawable: None,
+            first: PathSlot::default(),
+            more: Vec::new(),
+        }
     }
 
     fn path(&mut self, index: usize) -> &mut PathSlot {
@@ -179,10 +188,10 @@ impl Entries {
     }
 
     /// Keeps the entries `keep` accepts; returns whether any was dropped.
-    fn retain(&mut self, mut keep: impl FnMut(&Entry) -> bool) -> bool {
+    fn retain(&mut self, mut keep: impl FnMut(&mut Entry) -> bool) -> bool {
         let mut dropped = false;
         for place in &mut self.flat {
-            if place.as_ref().is_some_and(|(_, e)| !keep(e)) {
+            if place.as_mut().is_some_and(|(_, e)| !keep(e)) {
                 *place = None;
                 dropped = true;
             }
@@ -224,7 +233,7 @@ impl TessellationCache {
     /// any more, and publishes the count.
     pub(crate) fn end_frame(&mut self) {
         let frame = self.frame;
-        let dropped = self.entries.retain(|e| e.frame == frame);
+        let dropped = self.entries.retain(|e| *e.frame.get_mut() == frame);
         // Only when some mesh may have gone (replaced, or its objects left or changed): a
         // steady frame skips the walk.
         if dropped || std::mem::take(&mut self.released) {
@@ -254,8 +263,21 @@ impl TessellationCache {
             *entry = Entry::new(key.version, frame);
             self.released = true;
         }
-        entry.frame = frame;
+        *entry.frame.get_mut() = frame;
         entry
+    }
+
+    /// The entry of `key` when it holds this very version; changes nothing.
+    fn current(&self, key: GraphicsKey) -> Option<&Entry> {
+        self.entries.get(key.object).filter(|e| e.version == key.version)
+    }
+
+    /// What the cache holds for this version of `key`, read through one lookup without
+    /// changing anything (but the mark of having been drawn, [`Known::stamp`]); `None` when
+    /// it holds nothing for this version.
+    pub(crate) fn known(&self, key: GraphicsKey) -> Option<Known<'_>> {
+        let entry = self.current(key)?;
+        Some(Known { entry, disabled: self.disabled, frame: self.frame })
     }
 
     /// Whether drawing `key` (whose commands are `graphics`) is within the segment limit
@@ -268,29 +290,6 @@ impl TessellationCache {
     /// Notes that path `index` of `key` is a solid fill of colour `argb`.
     pub(crate) fn note_solid_fill(&mut self, key: GraphicsKey, index: usize, argb: u32) {
         self.slot(key, index).solid = Some(argb);
-    }
-
-    /// The box and colour of path `index` of `key` when it is a solid fill whose box was
-    /// measured (this version); stamps the entry as drawn.
-    pub(crate) fn solid_fill(&mut self, key: GraphicsKey, index: usize) -> Option<(LocalBox, u32)> {
-        let slot = self.slot(key, index);
-        Some((slot.bounds??, slot.solid?))
-    }
-
-    /// The cached mesh of path `index` of `key` when it serves `space` (`Some(None)`: the
-    /// path tessellated to nothing); `None` when it must be looked up or made by
-    /// [`mesh`](Self::mesh), and always when the cache is off.
-    pub(crate) fn cached_mesh(
-        &mut self,
-        key: GraphicsKey,
-        index: usize,
-        space: &MeshSpace,
-    ) -> Option<Option<MeshRef>> {
-        if self.disabled {
-            return None;
-        }
-        let s = self.slot(key, index).mesh.as_ref()?;
-        s.space.serves(space).then(|| s.mesh.as_ref().map(|(_, r)| *r))
     }
 
     /// The mesh the cache holds for path `index` of `object`, without touching the entry.
@@ -383,6 +382,45 @@ impl TessellationCache {
         let handle = mesh.as_ref().map(|(_, h)| *h);
         self.slot(key, index).mesh = Some(Slot { space, mesh });
         handle
+    }
+}
+
+/// One drawing's entry as the cache holds it for the version asked about, read only
+/// ([`TessellationCache::known`]).
+#[derive(Clone, Copy)]
+pub(crate) struct Known<'c> {
+    entry: &'c Entry,
+    disabled: bool,
+    frame: u64,
+}
+
+impl Known<'_> {
+    /// What [`TessellationCache::drawable`] gave this version, once asked.
+    pub(crate) fn drawable(&self) -> Option<bool> {
+        self.entry.drawable
+    }
+
+    /// Marks the entry as drawn this frame, as [`TessellationCache::drawable`] does; safe
+    /// from threads sharing the cache.
+    pub(crate) fn stamp(&self) {
+        self.entry.frame.store(self.frame, Ordering::Relaxed);
+    }
+
+    /// The box and colour of path `index` when it is a solid fill whose box was measured.
+    pub(crate) fn solid_fill(&self, index: usize) -> Option<(LocalBox, u32)> {
+        let slot = self.entry.peek(index)?;
+        Some((slot.bounds??, slot.solid?))
+    }
+
+    /// The cached mesh of path `index` when it serves `space` (`Some(None)`: the path
+    /// tessellated to nothing); `None` when it must be looked up or made by
+    /// [`TessellationCache::mesh`], and always when the cache is off.
+    pub(crate) fn cached_mesh(&self, index: usize, space: &MeshSpace) -> Option<Option<MeshRef>> {
+        if self.disabled {
+            return None;
+        }
+        let s = self.entry.peek(index)?.mesh.as_ref()?;
+        s.space.serves(space).then(|| s.mesh.as_ref().map(|(_, r)| *r))
     }
 }
 

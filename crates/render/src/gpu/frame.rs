@@ -2,7 +2,7 @@
 //! cache) plus a record of its matrix, colour transform and paint, grouped into batches.
 
 use super::blur::GpuFilter;
-use super::cache::{LocalBox, MeshSpace, ShareKey, TessellationCache};
+use super::cache::{Known, LocalBox, MeshSpace, ShareKey, TessellationCache};
 use super::filter_key::FilterKey;
 use super::pipelines::PaintKind;
 use super::tessellate::{self, DEVICE_TOLERANCE, Mesh, MeshRef, MeshSource, Pen};
@@ -24,11 +24,11 @@ pub(crate) const RECORD_FLOATS: usize = 24;
 
 /// What a draw's paint texture is.
 #[derive(Debug, Clone, Copy)]
-pub(crate) enum PaintSource<'a> {
+pub(crate) enum PaintSource {
     /// No texture.
     Solid,
-    /// Path `index` of drawing `key` is painted by `gradient`.
-    Gradient { key: GraphicsKey, index: usize, gradient: &'a Gradient },
+    /// The gradient at this index of the frame's [`Elements::gradients`].
+    Gradient(u32),
     /// The bitmap with this library key.
     Bitmap(BitmapId),
     /// A texture the frame made on the CPU (text, a filtered layer), by key.
@@ -46,47 +46,80 @@ pub(crate) struct LayerTexels {
     pub gpu: Option<super::blur::GpuFilter>,
 }
 
-impl PaintSource<'_> {
+/// A gradient element's paint: path `index` of drawing `key` is painted by `gradient`.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct GradientPaint<'a> {
+    pub key: GraphicsKey,
+    pub index: usize,
+    pub gradient: &'a Gradient,
+}
+
+impl PaintSource {
     pub(crate) fn kind(&self) -> PaintKind {
         match self {
             PaintSource::Solid => PaintKind::Solid,
-            PaintSource::Gradient { .. } => PaintKind::Gradient,
+            PaintSource::Gradient(_) => PaintKind::Gradient,
             PaintSource::Bitmap(_) | PaintSource::Layer(_) => PaintKind::Bitmap,
         }
     }
 }
 
 /// One mesh drawn with one record (kept beside it in [`Elements::records`]).
-pub(crate) struct Element<'a> {
+#[derive(Clone, Copy)]
+pub(crate) struct Element {
     pub mesh: MeshRef,
-    pub paint: PaintSource<'a>,
+    pub paint: PaintSource,
 }
 
 /// One record's floats (see [`record`]).
 pub(crate) type Record = [f32; RECORD_FLOATS];
 
 /// What the frame builder makes of one drawn thing, before it is filed.
-pub(crate) struct Drawn<'a> {
+pub(crate) struct Drawn {
     pub mesh: MeshRef,
     pub record: Record,
-    pub paint: PaintSource<'a>,
+    pub paint: PaintSource,
 }
 
 /// A frame's elements and their records, in drawing order, side by side: batching reads
-/// only the elements (72 bytes each) and the upload only the records (96 bytes each), each
-/// one contiguous pass instead of two strided ones over 168-byte elements.
+/// only the elements (48 bytes each) and the upload only the records (96 bytes each), each
+/// one contiguous pass instead of two strided ones over wider elements. What the few
+/// gradient elements paint with lies beside them, so that an element stays small.
 #[derive(Default)]
 pub(crate) struct Elements<'a> {
-    pub items: Vec<Element<'a>>,
+    pub items: Vec<Element>,
     pub records: Vec<Record>,
+    pub gradients: Vec<GradientPaint<'a>>,
 }
 
 impl<'a> Elements<'a> {
-    pub(crate) fn push(&mut self, d: Drawn<'a>) {
+    pub(crate) fn push(&mut self, d: Drawn) {
         self.items.push(Element { mesh: d.mesh, paint: d.paint });
         self.records.push(d.record);
     }
+
+    /// The paint of a gradient element about to be pushed, as that element's paint.
+    fn gradient(&mut self, paint: GradientPaint<'a>) -> PaintSource {
+        self.gradients.push(paint);
+        PaintSource::Gradient(u32::try_from(self.gradients.len() - 1).unwrap_or(u32::MAX))
+    }
+
+    fn truncate(&mut self, len: usize) {
+        self.items.truncate(len);
+        self.records.truncate(len);
+    }
+
+    /// The same lists, emptied, for another frame's lifetime (their memory kept).
+    pub(crate) fn recycle<'b>(mut self) -> Elements<'b> {
+        self.items.clear();
+        self.records.clear();
+        Elements { items: self.items, records: self.records, gradients: Vec::new() }
+    }
 }
+
+/// The fewest items one thread of a shared build takes: below it, handing a part of the
+/// frame to another thread costs more than it saves.
+const MIN_ITEMS_PER_THREAD: usize = 2048;
 
 /// Builds frames; owns what persists between them on the CPU side.
 #[derive(Default)]
@@ -95,11 +128,16 @@ pub(crate) struct FrameBuilder {
     quads: HashMap<(u32, u32), Mesh>,
     /// The quad `quad` gave last.
     last_quad: Option<MeshRef>,
-    /// Gradient elements the last build made (none: the ramp pass can skip the frame).
-    pub gradients: usize,
     /// Where each kept filtered layer lies (left, top, width, height), by key, and the frame
     /// it was last drawn in.
     layer_places: HashMap<u64, (LayerPlace, u64)>,
+    /// How many threads may build one frame (0 and 1: the calling thread alone).
+    pub threads: usize,
+    /// The lists the other threads of a shared build filled last frame, kept for their
+    /// memory.
+    spares: Vec<Elements<'static>>,
+    /// Items the last frame built on several threads (0 when it was built in order alone).
+    pub shared_last_frame: usize,
 }
 
 /// A layer's left, top, width and height in target pixels.
@@ -170,6 +208,7 @@ fn scale_of(m: &Matrix) -> f64 {
     m.a.hypot(m.b).max(m.c.hypot(m.d))
 }
 
+/// A record's floats from its parts (non-finite values as 0).
 fn record(
     mesh_to_device: &Matrix,
     ct: &ColorTransform,
@@ -243,6 +282,11 @@ impl FrameContext<'_, '_> {
 }
 
 impl FrameBuilder {
+    /// A builder that may use `threads` threads per frame.
+    pub(crate) fn with_threads(threads: usize) -> FrameBuilder {
+        FrameBuilder { threads, ..FrameBuilder::default() }
+    }
+
     /// Appends the draws of `cx.list`, seen through `cx.view` onto a `cx.target`-sized
     /// image, to `cx.out`. Filtered items and groups are drawn and filtered by the CPU
     /// backend into layers, and text by the shared glyph rasteriser; their pixels go to
@@ -251,13 +295,16 @@ impl FrameBuilder {
         let list = cx.list;
         let view = cx.view;
         self.cache.begin_frame();
-        self.gradients = 0;
         // Sprites mostly show one BitmapData after another: the last one looked up, and the
         // last quad, spare a hash lookup each per sprite.
         let mut last_bitmap: Option<(BitmapId, &kinetica_core::bitmap::BitmapData)> = None;
-        let (mut i, mut next_group) = (0, 0);
         let bits = |m: &Matrix| [m.a, m.b, m.c, m.d, m.tx, m.ty].map(f64::to_bits);
         let identity_view = bits(&view) == bits(&Matrix::IDENTITY);
+        // A list without filtered groups may start on several threads; the items they could
+        // not build from the cache alone, and everything after, are built here in order.
+        let start = if list.groups.is_empty() { self.build_shared(cx, identity_view) } else { 0 };
+        self.shared_last_frame = start;
+        let (mut i, mut next_group) = (start, 0);
         while i < list.items.len() {
             if let Some(g) = list.groups.get(next_group).filter(|g| g.start == i) {
                 let this = next_group;
@@ -316,17 +363,9 @@ impl FrameBuilder {
                         }
                     };
                     let (w, h) = (data.width(), data.height());
-                    let params =
-                        [f64::from(w), f64::from(h), 0.0, if b.smoothing { 1.0 } else { 0.0 }];
-                    let placed = raster::snap(&device, b.pixel_snapping);
-                    if !quad_in_range(f64::from(w), f64::from(h), &placed) {
-                        continue;
-                    }
-                    cx.out.push(Drawn {
-                        mesh: self.quad(w, h),
-                        record: record(&placed, ct, [1.0, 0.0, 0.0, 1.0], [0.0, 0.0], params),
-                        paint: PaintSource::Bitmap(b.id),
-                    });
+                    let Some(record) = bitmap_record(&device, &b, w, h, ct) else { continue };
+                    let mesh = self.quad(w, h);
+                    cx.out.push(Drawn { mesh, record, paint: PaintSource::Bitmap(b.id) });
                 }
                 RenderContent::Text(t) => {
                     self.text(cx, item.object, t, &device, ct);
@@ -337,6 +376,126 @@ impl FrameBuilder {
         // Forget places of layers not drawn this frame (the renderer drops their textures).
         let frame = cx.frame;
         self.layer_places.retain(|_, (_, f)| *f == frame);
+    }
+
+    /// Builds the frame's first items on up to [`threads`](Self::threads) threads at once,
+    /// each taking an equal share of the list in order and reading the cache without changing
+    /// it (see [`build_run`](Self::build_run)). The first share goes straight to `cx.out`;
+    /// the others follow it for as long as each share before them was built whole. Returns
+    /// the first item left to build in order, on this thread: the frame's draws are the
+    /// same as one thread's, element for element.
+    fn build_shared(&mut self, cx: &mut FrameContext<'_, '_>, identity_view: bool) -> usize {
+        let (list, view) = (cx.list, cx.view);
+        let n = list.items.len();
+        let parts = self.threads.min(n / MIN_ITEMS_PER_THREAD);
+        if parts < 2 {
+            return 0;
+        }
+        let end = |k: usize| (k + 1) * n / parts;
+        let mut spares: Vec<Elements<'_>> =
+            std::mem::take(&mut self.spares).into_iter().map(Elements::recycle).collect();
+        spares.resize_with(parts - 1, Elements::default);
+        let this = &*self;
+        let out = &mut *cx.out;
+        let (first, rest) = rayon::join(
+            || this.build_run(list, &view, identity_view, 0..end(0), out),
+            || {
+                use rayon::prelude::*;
+                spares
+                    .par_iter_mut()
+                    .enumerate()
+                    .map(|(k, part)| {
+                        this.build_run(list, &view, identity_view, end(k)..end(k + 1), part)
+                    })
+                    .collect::<Vec<usize>>()
+            },
+        );
+        let mut reached = first;
+        for (k, part) in spares.iter().enumerate() {
+            if reached < end(k) {
+                break;
+            }
+            // Shares never hold gradients (their indices would need moving).
+            debug_assert!(part.gradients.is_empty());
+            cx.out.items.extend_from_slice(&part.items);
+            cx.out.records.extend_from_slice(&part.records);
+            reached = rest[k];
+        }
+        self.spares = spares.into_iter().map(Elements::recycle).collect();
+        reached
+    }
+
+    /// Builds `items[range]` into `out` from what the cache already holds, changing nothing
+    /// but the cache's marks of what this frame drew: bitmaps, and drawings whose paths are
+    /// all solid fills with their meshes and boxes cached ([`known_solid_fill`]). Stops at
+    /// the first item that needs more (a first look at a drawing, a tessellation, a filter,
+    /// text, a gradient, a stroke, a new quad size), leaving nothing of it in `out`, and
+    /// returns its index (`range.end` when every item was built). What it builds is what
+    /// [`build`](Self::build) builds for the same items.
+    fn build_run<'a>(
+        &self,
+        list: &RenderList<'a>,
+        view: &Matrix,
+        identity_view: bool,
+        range: std::ops::Range<usize>,
+        out: &mut Elements<'a>,
+    ) -> usize {
+        let mut last_bitmap: Option<(BitmapId, &kinetica_core::bitmap::BitmapData)> = None;
+        let mut last_quad: Option<MeshRef> = None;
+        for index in range.clone() {
+            let item = &list.items[index];
+            let device = if identity_view { item.matrix } else { item.matrix.then(view) };
+            if !device.is_finite() {
+                continue;
+            }
+            let ct = &item.color_transform;
+            match item.content {
+                RenderContent::Graphics { graphics, key } => {
+                    let Some(known) = self.cache.known(key) else { return index };
+                    let Some(drawable) = known.drawable() else { return index };
+                    known.stamp();
+                    if !drawable {
+                        continue;
+                    }
+                    if !item.filters.is_empty() {
+                        return index;
+                    }
+                    let mark = out.items.len();
+                    for path in 0..graphics.paths().len() {
+                        if !known_solid_fill(known, path, &device, ct, out) {
+                            out.truncate(mark);
+                            return index;
+                        }
+                    }
+                }
+                RenderContent::Bitmap(b) => {
+                    if !item.filters.is_empty() {
+                        return index;
+                    }
+                    let data = match last_bitmap {
+                        Some((id, data)) if id == b.id => data,
+                        _ => {
+                            let Some(data) = list.bitmaps.get(b.id) else { continue };
+                            last_bitmap = Some((b.id, data));
+                            data
+                        }
+                    };
+                    let (w, h) = (data.width(), data.height());
+                    let Some(record) = bitmap_record(&device, &b, w, h, ct) else { continue };
+                    let source = MeshSource::Quad { width: w, height: h };
+                    let mesh = match last_quad {
+                        Some(r) if r.source == source => r,
+                        _ => {
+                            let Some(mesh) = self.quads.get(&(w, h)) else { return index };
+                            *last_quad.insert(mesh.handle(source))
+                        }
+                    };
+                    out.push(Drawn { mesh, record, paint: PaintSource::Bitmap(b.id) });
+                }
+                RenderContent::Text(_) => return index,
+            }
+        }
+        range.end
     }
 
     fn quad(&mut self, w: u32, h: u32) -> MeshRef {
@@ -495,45 +654,6 @@ impl FrameBuilder {
         });
     }
 
-    /// A solid fill drawn before, whose version, box and mesh the cache holds, under an
-    /// axis-aligned matrix: drawn from the cache alone, without reading the drawing's path
-    /// (at 100,000 objects that read is a cache miss per object, a third of the frame).
-    /// Gives what the full path below gives for it: the same extent from the same box, the
-    /// same mesh, the same record. False when something is not cached (the full path runs).
-    fn known_solid_fill(
-        &mut self,
-        cx: &mut FrameContext<'_, '_>,
-        key: GraphicsKey,
-        index: usize,
-        device: &Matrix,
-        ct: &ColorTransform,
-    ) -> bool {
-        if device.b != 0.0 || device.c != 0.0 {
-            return false;
-        }
-        let Some((local, argb)) = self.cache.solid_fill(key, index) else { return false };
-        let Some(extent) = box_extent(&local, device, 0.0) else { return true };
-        if !limits::in_range(&extent) {
-            return true;
-        }
-        let scale = scale_of(device);
-        if !(scale > 0.0 && scale.is_finite()) {
-            return true;
-        }
-        let Some(mesh) = self.cache.cached_mesh(key, index, &MeshSpace::Local { scale }) else {
-            return false;
-        };
-        let Some(mesh) = mesh else { return true };
-        let (a, r, g, b) = color::extract32(argb);
-        let straight = [r, g, b, a].map(f64::from);
-        cx.out.push(Drawn {
-            mesh,
-            record: record(device, ct, straight, [0.0; 2], [0.0; 4]),
-            paint: PaintSource::Solid,
-        });
-        true
-    }
-
     fn path<'a>(
         &mut self,
         cx: &mut FrameContext<'_, 'a>,
@@ -543,7 +663,9 @@ impl FrameBuilder {
         device: &Matrix,
         ct: &ColorTransform,
     ) {
-        if self.known_solid_fill(cx, key, index, device, ct) {
+        if let Some(known) = self.cache.known(key)
+            && known_solid_fill(known, index, device, ct, cx.out)
+        {
             return;
         }
         let (list, anti_alias) = (cx.list, cx.anti_alias());
@@ -710,11 +832,10 @@ impl FrameBuilder {
                 };
                 // p1, the ramp's atlas row, is filled in once rows are assigned.
                 let params = [gradient.focal_point_ratio, 0.0, kind, spread];
-                self.gradients += 1;
                 Drawn {
                     mesh,
                     record: record(&mesh_to_device, ct, [m.a, m.b, m.c, m.d], [m.tx, m.ty], params),
-                    paint: PaintSource::Gradient { key, index, gradient },
+                    paint: cx.out.gradient(GradientPaint { key, index, gradient }),
                 }
             }
             Fill::Bitmap(b) => {
@@ -737,6 +858,60 @@ impl FrameBuilder {
         };
         cx.out.push(element);
     }
+}
+
+/// A solid fill drawn before, whose version, box and mesh the cache holds, under an
+/// axis-aligned matrix: drawn from the cache alone, without reading the drawing's path (at
+/// 100,000 objects that read is a cache miss per object, a third of the frame). Gives what
+/// [`FrameBuilder::path`] gives for it: the same extent from the same box, the same mesh,
+/// the same record. False when something is not cached (the full path must run); the
+/// cache is only read.
+fn known_solid_fill(
+    known: Known<'_>,
+    index: usize,
+    device: &Matrix,
+    ct: &ColorTransform,
+    out: &mut Elements<'_>,
+) -> bool {
+    if device.b != 0.0 || device.c != 0.0 {
+        return false;
+    }
+    let Some((local, argb)) = known.solid_fill(index) else { return false };
+    let Some(extent) = box_extent(&local, device, 0.0) else { return true };
+    if !limits::in_range(&extent) {
+        return true;
+    }
+    let scale = scale_of(device);
+    if !(scale > 0.0 && scale.is_finite()) {
+        return true;
+    }
+    let Some(mesh) = known.cached_mesh(index, &MeshSpace::Local { scale }) else {
+        return false;
+    };
+    let Some(mesh) = mesh else { return true };
+    let (a, r, g, b) = color::extract32(argb);
+    let straight = [r, g, b, a].map(f64::from);
+    out.push(Drawn {
+        mesh,
+        record: record(device, ct, straight, [0.0; 2], [0.0; 4]),
+        paint: PaintSource::Solid,
+    });
+    true
+}
+
+/// The record of bitmap `b`, `w`×`h` pixels, drawn through `device` (snapped as the bitmap
+/// asks); `None` when its quad leaves the coordinate range.
+fn bitmap_record(
+    device: &Matrix,
+    b: &kinetica_core::display::BitmapRef,
+    w: u32,
+    h: u32,
+    ct: &ColorTransform,
+) -> Option<Record> {
+    let params = [f64::from(w), f64::from(h), 0.0, if b.smoothing { 1.0 } else { 0.0 }];
+    let placed = raster::snap(device, b.pixel_snapping);
+    quad_in_range(f64::from(w), f64::from(h), &placed)
+        .then(|| record(&placed, ct, [1.0, 0.0, 0.0, 1.0], [0.0, 0.0], params))
 }
 
 /// The device box of local points `pts` through `device`, grown by `pad` on each side;

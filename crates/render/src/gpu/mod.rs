@@ -79,7 +79,7 @@ const MIN_INSTANCES: usize = 256;
 /// A batch's key: its meshes' ids mixed in order (FxHash's multiply-rotate). The stored ids
 /// are compared too: a collision with an older frame's batch costs a rebuild, one within
 /// the frame moves the later run to the next key.
-fn signature_hash(run: &[Element<'_>]) -> u64 {
+fn signature_hash(run: &[Element]) -> u64 {
     run.iter().fold(run.len() as u64, |h, e| {
         (h.rotate_left(5) ^ e.mesh.id).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95)
     })
@@ -119,7 +119,7 @@ pub struct GpuRenderer {
     resolve: Option<Attachment>,
     stats: FrameStats,
     /// The memory of the last frame's element list (always empty between frames).
-    spare: Vec<Element<'static>>,
+    spare: Vec<Element>,
     /// The memory of the last frame's records.
     spare_records: Vec<frame::Record>,
     texels_last_frame: usize,
@@ -185,9 +185,9 @@ impl GpuRenderer {
             pipelines,
             blur,
             globals,
-            records: Records { pages: Vec::new() },
+            records: Records::default(),
             record_page_rows: tallest,
-            frames: FrameBuilder::default(),
+            frames: FrameBuilder::with_threads(crate::cpu::default_threads()),
             frame: 0,
             groups: HashMap::new(),
             textures: HashMap::new(),
@@ -266,6 +266,21 @@ impl GpuRenderer {
     /// [prepared](Self::prepare); see [`FrameStats`].
     pub fn last_frame_stats(&self) -> FrameStats {
         self.stats
+    }
+
+    /// How many threads may build one frame's draws (see [`set_threads`](Self::set_threads)).
+    pub fn threads(&self) -> usize {
+        self.frames.threads.max(1)
+    }
+
+    /// Lets up to `threads` threads (on rayon's pool) build each frame's draws; 0 and 1 build
+    /// on the calling thread alone. By default, as many as the machine has cores (at most
+    /// 8). A large frame of bitmaps and cached solid fills is cut into that many equal runs
+    /// of items built at once from what the caches hold; whatever needs more (a drawing
+    /// seen for the first time, a tessellation, a filter, text, gradients, strokes) is built
+    /// in order on the calling thread. The draws are the same for every count.
+    pub fn set_threads(&mut self, threads: usize) {
+        self.frames.threads = threads.min(crate::cpu::MAX_THREADS);
     }
 
     /// Turns the tessellation cache off (every frame tessellates everything) or back on; for
@@ -405,9 +420,11 @@ impl GpuRenderer {
         // The last frame's element list, emptied, so a large frame reuses its memory
         // instead of growing a fresh list (copies and page faults at 100,000 elements).
         let mut built = frame::Elements {
-            items: recycle(std::mem::take(&mut self.spare)),
+            items: std::mem::take(&mut self.spare),
             records: std::mem::take(&mut self.spare_records),
+            gradients: Vec::new(),
         };
+        built.items.clear();
         built.records.clear();
         built.items.reserve(list.items.len());
         built.records.reserve(list.items.len());
@@ -424,22 +441,29 @@ impl GpuRenderer {
             has_layer: &has_layer,
             gpu_filters: self.blur.is_some(),
         });
-        let frame::Elements { items: elements, mut records } = built;
+        let frame::Elements { items: elements, mut records, gradients } = built;
         let mut made: HashMap<u64, frame::LayerTexels> =
             made.into_iter().map(|l| (l.key, l)).collect();
         let mut stats = FrameStats { records: elements.len(), ..FrameStats::default() };
         // A frame without gradients still lets the atlas free last frame's rows, but need
         // not look at each of its elements.
-        let (gradients, gradient_records): (&[Element<'_>], &mut [frame::Record]) =
-            if self.frames.gradients > 0 { (&elements, &mut records) } else { (&[], &mut []) };
-        let ramp_pages =
-            self.ramps.assign(&self.gpu, &self.pipelines, gradients, gradient_records, &mut stats);
+        let (painted, gradient_records): (&[Element], &mut [frame::Record]) =
+            if gradients.is_empty() { (&[], &mut []) } else { (&elements, &mut records) };
+        let ramp_pages = self.ramps.assign(
+            &self.gpu,
+            &self.pipelines,
+            painted,
+            &gradients,
+            gradient_records,
+            &mut stats,
+        );
         let page_rows = self.record_page_rows;
-        self.records.upload(
+        // The list the pages held until now comes back, for the next frame to fill.
+        self.spare_records = self.records.upload(
             &self.gpu,
             &self.pipelines,
             &self.globals,
-            &records,
+            records,
             page_rows,
             &mut stats,
         );
@@ -535,7 +559,7 @@ impl GpuRenderer {
             buffers.frame = frame;
             let paint = match run[0].paint {
                 PaintSource::Solid => None,
-                PaintSource::Gradient { .. } => Some(PaintKey::Ramps(ramp_page(start))),
+                PaintSource::Gradient(_) => Some(PaintKey::Ramps(ramp_page(start))),
                 PaintSource::Bitmap(key) => {
                     let k = PaintKey::Bitmap(key);
                     let Some(data) = list.bitmaps.get(key) else {
@@ -586,8 +610,7 @@ impl GpuRenderer {
             start = end;
         }
         self.stats = stats;
-        self.spare = recycle(elements);
-        self.spare_records = records;
+        self.spare = elements;
         self.groups.retain(|_, g| g.frame == frame);
         self.textures.retain(|_, t| t.frame == frame);
         draws
@@ -808,21 +831,13 @@ impl GpuRenderer {
     }
 }
 
-/// An element list emptied and retyped to another lifetime, keeping its allocation: the
-/// collect of an empty `filter_map` over the same element type runs in place.
-// `filter` would keep the lifetime: the `filter_map` is what retypes the (empty) list.
-#[allow(clippy::unnecessary_filter_map)]
-fn recycle<'a>(list: Vec<Element<'_>>) -> Vec<Element<'a>> {
-    list.into_iter().filter_map(|_| None).collect()
-}
-
 /// Whether two elements may share a draw: the same pipeline and the same paint texture
 /// (solid paths always, gradients on the ramp atlas, bitmaps of one BitmapData, or the same
 /// layer texture).
-fn same_paint(a: &PaintSource<'_>, b: &PaintSource<'_>) -> bool {
+fn same_paint(a: &PaintSource, b: &PaintSource) -> bool {
     match (a, b) {
         (PaintSource::Solid, PaintSource::Solid)
-        | (PaintSource::Gradient { .. }, PaintSource::Gradient { .. }) => true,
+        | (PaintSource::Gradient(_), PaintSource::Gradient(_)) => true,
         (PaintSource::Bitmap(x), PaintSource::Bitmap(y)) => x == y,
         (PaintSource::Layer(x), PaintSource::Layer(y)) => x == y,
         _ => false,
@@ -891,17 +906,153 @@ mod tests {
         stage
     }
 
+    /// `n` small items in paint order, by `i % 8`: solid circles (0–2), sprites of one
+    /// bitmap (3), a fill under a stroke (4: a share builds the fill, then must give the
+    /// item back), gradient squares (5), rotated squares (6) and transparent-stroked circles
+    /// (7); item 5,000 is blurred.
+    fn mixed(n: u32) -> (Stage, Vec<kinetica_core::ObjectId>) {
+        let mut stage: Stage = Stage::new(400.0, 300.0);
+        let root = stage.root();
+        let data = kinetica_core::bitmap::BitmapData::new(3, 3, true, 0xFF20_C040).unwrap();
+        let bitmap = stage.bitmaps_mut().insert(data);
+        let mut ids = Vec::new();
+        for i in 0..n {
+            let id = if i % 8 == 3 {
+                let r = kinetica_core::display::BitmapRef::new(bitmap, 3, 3);
+                stage.display_mut().create_bitmap(r)
+            } else {
+                let s = stage.create_shape();
+                let g = stage.get_mut(s).unwrap().graphics_mut();
+                match i % 8 {
+                    4 | 7 => {
+                        g.line_style(1.0, 0x202020, if i % 8 == 4 { 1.0 } else { 0.5 });
+                        g.begin_fill(0x30A0F0, 1.0);
+                        g.draw_circle(0.0, 0.0, 2.0);
+                    }
+                    5 => {
+                        let m = Matrix::gradient_box(3.0, 3.0, 0.0, 0.0, 0.0);
+                        let o = GradientOptions::with_matrix(m);
+                        g.begin_gradient_fill(
+                            GradientType::Linear,
+                            &[0xFF0000, 0x0000FF],
+                            &[1.0, 1.0],
+                            &[0.0, 255.0],
+                            &o,
+                        );
+                        g.draw_rect(0.0, 0.0, 3.0, 3.0);
+                    }
+                    _ => {
+                        g.begin_fill(i.wrapping_mul(2_654_435_761) & 0xFF_FFFF, 1.0);
+                        g.draw_circle(0.0, 0.0, 2.0);
+                    }
+                }
+                g.end_fill();
+                if i % 8 == 6 {
+                    stage.get_mut(s).unwrap().set_rotation(30.0);
+                }
+                s
+            };
+            stage.add_child(root, id).unwrap();
+            let (x, y) = (f64::from(i % 130) * 3.0, f64::from(i / 130) * 3.0);
+            stage.get_mut(id).unwrap().set_position(x, y);
+            if i == 5000 {
+                let blur = kinetica_core::filters::BlurFilter::new(2.0, 2.0, 1);
+                stage.get_mut(id).unwrap().set_filters(vec![blur.into()]);
+            }
+            ids.push(id);
+        }
+        (stage, ids)
+    }
+
     #[test]
-    fn recycled_element_lists_keep_their_memory() {
-        let mut list = Vec::with_capacity(1000);
-        list.push(frame::Element {
-            mesh: tessellate::Mesh::rect(1.0, 1.0)
-                .handle(tessellate::MeshSource::Quad { width: 1, height: 1 }),
-            paint: PaintSource::Solid,
-        });
-        let recycled = recycle(list);
-        assert!(recycled.is_empty());
-        assert!(recycled.capacity() >= 1000, "{}", recycled.capacity());
+    fn a_frame_built_on_several_threads_draws_what_one_thread_draws() {
+        let Some(mut one) = gpu() else { return };
+        let Some(mut four) = gpu() else { return };
+        one.set_threads(1);
+        four.set_threads(4);
+        let (mut stage, ids) = mixed(12_000);
+        let root = stage.root();
+        for frame in 0..4_u32 {
+            if frame > 0 {
+                for &id in &ids {
+                    let o = stage.get_mut(id).unwrap();
+                    let (x, y) = (o.x(), o.y());
+                    o.set_position(x + 0.5, y + 0.25);
+                }
+            }
+            if frame == 2 {
+                // A drawing seen anew and a new object, both in the last share.
+                let g = stage.get_mut(ids[10_000]).unwrap().graphics_mut();
+                g.begin_fill(0xFF00FF, 1.0);
+                g.draw_rect(0.0, 0.0, 4.0, 4.0);
+                let s = stage.create_shape();
+                stage.get_mut(s).unwrap().graphics_mut().begin_fill(0x00FF00, 1.0);
+                stage.get_mut(s).unwrap().graphics_mut().draw_circle(0.0, 0.0, 3.0);
+                stage.add_child_at(root, s, 9_500).unwrap();
+                stage.get_mut(s).unwrap().set_position(200.0, 150.0);
+            }
+            let list = stage.render_list();
+            let expected = one.render(&list).unwrap();
+            assert!(four.render(&list).unwrap() == expected, "frame {frame}: pixels differ");
+            assert_eq!(one.last_frame_stats(), four.last_frame_stats(), "frame {frame}");
+            assert_eq!(one.frames.shared_last_frame, 0);
+            let shared = four.frames.shared_last_frame;
+            if frame == 0 {
+                assert_eq!(shared, 0, "nothing is known before the first frame");
+            } else {
+                // The first share stops at its first fill under a stroke (item 4).
+                assert_eq!(shared, 4, "frame {frame}");
+            }
+        }
+        // Without strokes, gradients or turns, the shares take the whole moving frame.
+        let (mut stage, ids) = same_kind(12_000);
+        for frame in 0..4 {
+            for &id in &ids {
+                let o = stage.get_mut(id).unwrap();
+                let x = o.x();
+                o.set_x(x + 0.5);
+            }
+            if frame == 2 {
+                // Redrawn in the last share: the shares before it are kept whole.
+                stage.get_mut(ids[11_000]).unwrap().graphics_mut().draw_rect(0.0, 0.0, 2.0, 2.0);
+            }
+            let list = stage.render_list();
+            let expected = one.render(&list).unwrap();
+            assert!(four.render(&list).unwrap() == expected, "frame {frame}: pixels differ");
+            assert_eq!(one.last_frame_stats(), four.last_frame_stats(), "frame {frame}");
+            let want = match frame {
+                0 => 0,
+                2 => 11_000,
+                _ => list.items.len(),
+            };
+            assert_eq!(four.frames.shared_last_frame, want, "frame {frame}");
+        }
+    }
+
+    /// `n` solid circles and sprites, alternating in runs of five.
+    fn same_kind(n: u32) -> (Stage, Vec<kinetica_core::ObjectId>) {
+        let (mut stage, _) = mixed(0);
+        let root = stage.root();
+        let data = kinetica_core::bitmap::BitmapData::new(3, 3, true, 0xFF20_C040).unwrap();
+        let bitmap = stage.bitmaps_mut().insert(data);
+        let mut ids = Vec::new();
+        for i in 0..n {
+            let id = if (i / 5) % 2 == 0 {
+                let s = stage.create_shape();
+                let g = stage.get_mut(s).unwrap().graphics_mut();
+                g.begin_fill(0x30A0F0, 1.0);
+                g.draw_circle(0.0, 0.0, 1.0 + f64::from(i % 3));
+                s
+            } else {
+                let r = kinetica_core::display::BitmapRef::new(bitmap, 3, 3);
+                stage.display_mut().create_bitmap(r)
+            };
+            stage.add_child(root, id).unwrap();
+            let (x, y) = (f64::from(i % 130) * 3.0, f64::from(i / 130) * 3.0);
+            stage.get_mut(id).unwrap().set_position(x, y);
+            ids.push(id);
+        }
+        (stage, ids)
     }
 
     #[test]

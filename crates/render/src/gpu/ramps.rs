@@ -5,7 +5,7 @@
 //! gradients.
 
 use super::context::Gpu;
-use super::frame::{Element, PaintSource, Record};
+use super::frame::{Element, GradientPaint, PaintSource, Record};
 use super::pipelines::Pipelines;
 use crate::FrameStats;
 use kinetica_core::render_list::GraphicsKey;
@@ -124,15 +124,16 @@ impl RampAtlas {
         self.pages.get(page as usize).map(|p| &p.bind_group)
     }
 
-    /// Gives every gradient in `elements` a row (uploading ramps not already held, keeping
-    /// those that are) and writes the row into its record; frees the rows no gradient of
-    /// this frame drew. Returns each element's ramp page, or an empty list when every
-    /// gradient is on page 0 (the common case, with no list to build).
+    /// Gives every gradient in `elements` (whose paints lie in `gradients`) a row (uploading
+    /// ramps not already held, keeping those that are) and writes the row into its record;
+    /// frees the rows no gradient of this frame drew. Returns each element's ramp page, or an
+    /// empty list when every gradient is on page 0 (the common case, with no list to build).
     pub(crate) fn assign(
         &mut self,
         gpu: &Gpu,
         pipelines: &Pipelines,
-        elements: &[Element<'_>],
+        elements: &[Element],
+        gradients: &[GradientPaint<'_>],
         records: &mut [Record],
         stats: &mut FrameStats,
     ) -> Vec<u32> {
@@ -142,7 +143,10 @@ impl RampAtlas {
         // Rows filled this frame, written after the pass in runs of consecutive rows.
         let mut fresh: Vec<(Slot, Arc<Ramp>)> = Vec::new();
         for (i, (e, record)) in elements.iter().zip(records.iter_mut()).enumerate() {
-            let PaintSource::Gradient { key, index, gradient } = e.paint else { continue };
+            let PaintSource::Gradient(g) = e.paint else { continue };
+            let Some(&GradientPaint { key, index, gradient }) = gradients.get(g as usize) else {
+                continue;
+            };
             let slot = match self.by_path.get_mut(&(key, index)) {
                 Some((slot, seen)) => {
                     *seen = frame;

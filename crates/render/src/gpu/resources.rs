@@ -33,8 +33,13 @@ pub(crate) struct PaintTexture {
 
 /// The frame's records, in pages: each page is one float texture of up to the device's
 /// tallest texture in rows, so a frame of any size fits (a draw never spans two pages).
+#[derive(Default)]
 pub(crate) struct Records {
     pub pages: Vec<RecordPage>,
+    /// The last frame's records, padded to whole rows: what the pages hold (each page its
+    /// share, up to its `held_rows`), so a new frame writes only the rows that differ
+    /// without keeping a copy of its own.
+    held: Vec<Record>,
 }
 
 /// One texture of records and the bind group that shows it to the shaders.
@@ -42,8 +47,9 @@ pub(crate) struct RecordPage {
     texture: wgpu::Texture,
     pub bind_group: wgpu::BindGroup,
     rows: usize,
-    /// What the texture holds, row by row, so unchanged rows are not written again.
-    uploaded: Vec<f32>,
+    /// How many of its first rows hold the page's share of [`Records::held`] (none when the
+    /// page is new), so unchanged rows are not written again.
+    held_rows: usize,
 }
 
 pub(crate) struct Attachment {
@@ -160,7 +166,7 @@ pub(crate) fn attachment<'s>(
 /// `mesh_of` finds each element's mesh (one that cannot be found adds nothing).
 pub(crate) fn build_group<'m>(
     device: &wgpu::Device,
-    run: &[Element<'_>],
+    run: &[Element],
     mesh_of: impl Fn(&MeshRef) -> Option<&'m Mesh>,
     signature: Vec<u64>,
     stats: &mut FrameStats,
@@ -253,22 +259,28 @@ impl Records {
 
     /// Writes the frame's records, page by page (`page_rows` rows at most in each), writing
     /// only the runs of rows that differ from what the textures hold; counts the writes in
-    /// `stats`.
+    /// `stats`. Keeps `records` (padded to whole rows) as what the pages hold, and gives
+    /// back the list it held before, emptied, for the next frame to fill.
     pub(crate) fn upload(
         &mut self,
         gpu: &Gpu,
         pipelines: &Pipelines,
         globals: &wgpu::Buffer,
-        records: &[Record],
+        mut records: Vec<Record>,
         page_rows: u32,
         stats: &mut FrameStats,
-    ) {
+    ) -> Vec<Record> {
         let capacity = Records::page_capacity(page_rows);
         // An empty frame still binds one (empty) page.
         let pages = records.len().div_ceil(capacity).max(1);
+        // Whole rows, so every run of rows is written straight from the list; the padding
+        // is never drawn.
+        records.resize(records.len().next_multiple_of(RECORDS_PER_ROW), [0.0; RECORD_FLOATS]);
         self.pages.truncate(pages);
         for p in 0..pages {
-            let chunk = &records[p * capacity..((p + 1) * capacity).min(records.len())];
+            let range = p * capacity..((p + 1) * capacity).min(records.len());
+            let chunk = &records[range.clone()];
+            let held = self.held.get(range.start..range.end.min(self.held.len())).unwrap_or(&[]);
             let rows = chunk.len().div_ceil(RECORDS_PER_ROW).max(1);
             if self.pages.get(p).is_none_or(|page| page.rows < rows) {
                 let rows = rows.next_power_of_two().min(page_rows.max(1) as usize).max(rows);
@@ -279,8 +291,11 @@ impl Records {
                     self.pages.push(page);
                 }
             }
-            self.pages[p].write(gpu, chunk, stats);
+            self.pages[p].write(gpu, chunk, held, stats);
         }
+        let mut spare = std::mem::replace(&mut self.held, records);
+        spare.clear();
+        spare
     }
 }
 
@@ -317,29 +332,28 @@ impl RecordPage {
                 },
             ],
         });
-        // NaN never equals itself, so every row of a new page counts as changed and is
-        // written once before any draw reads it.
-        let uploaded = vec![f32::NAN; rows * ROW_FLOATS];
-        RecordPage { texture, bind_group, rows, uploaded }
+        // A new page holds nothing yet: every row it shows is written before a draw reads it.
+        RecordPage { texture, bind_group, rows, held_rows: 0 }
     }
 
-    /// Brings the texture up to `records`, one write per run of consecutive changed rows.
-    /// Rows past the frame's records keep whatever they held: no draw reads them.
-    fn write(&mut self, gpu: &Gpu, records: &[Record], stats: &mut FrameStats) {
-        let used = records.len().div_ceil(RECORDS_PER_ROW);
-        let mut changed = vec![false; used];
-        for (row, (chunk, flag)) in records.chunks(RECORDS_PER_ROW).zip(&mut changed).enumerate() {
-            let held = &mut self.uploaded[row * ROW_FLOATS..(row + 1) * ROW_FLOATS];
-            for (record, slot) in chunk.iter().zip(held.chunks_exact_mut(RECORD_FLOATS)) {
-                // Compared as bits: a NaN-free record equal to what is held needs no write.
-                if bytemuck::cast_slice::<f32, u32>(slot)
-                    != bytemuck::cast_slice::<f32, u32>(record)
-                {
-                    slot.copy_from_slice(record);
-                    *flag = true;
-                }
-            }
+    /// Brings the texture up to `records` (whole rows), one write per run of consecutive
+    /// rows that differ from `held`, what its first `held_rows` rows hold. Rows past the
+    /// frame's records keep whatever they held: no draw reads them.
+    fn write(&mut self, gpu: &Gpu, records: &[Record], held: &[Record], stats: &mut FrameStats) {
+        let used = records.len() / RECORDS_PER_ROW;
+        let kept = self.held_rows.min(held.len() / RECORDS_PER_ROW);
+        // Compared as bits, so a row equal to what the texture holds is not written.
+        fn bits(r: &[Record]) -> &[u32] {
+            bytemuck::cast_slice(r)
         }
+        let changed: Vec<bool> = records
+            .chunks_exact(RECORDS_PER_ROW)
+            .enumerate()
+            .map(|(row, new)| {
+                row >= kept || bits(new) != bits(&held[row * RECORDS_PER_ROW..][..RECORDS_PER_ROW])
+            })
+            .collect();
+        self.held_rows = used;
         let mut row = 0;
         while row < used {
             if !changed[row] {
@@ -350,7 +364,8 @@ impl RecordPage {
             while row < used && changed[row] {
                 row += 1;
             }
-            let floats = &self.uploaded[first * ROW_FLOATS..row * ROW_FLOATS];
+            let floats: &[f32] =
+                bytemuck::cast_slice(&records[first * RECORDS_PER_ROW..row * RECORDS_PER_ROW]);
             gpu.queue.write_texture(
                 wgpu::TexelCopyTextureInfo {
                     texture: &self.texture,
