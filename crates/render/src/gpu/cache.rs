@@ -145,6 +145,8 @@ struct SharedMesh {
 #[derive(Default)]
 struct Entries {
     flat: Vec<Option<(ObjectId, Entry)>>,
+    /// How many places of `flat` hold an entry.
+    in_flat: usize,
     overflow: HashMap<ObjectId, Entry>,
 }
 
@@ -171,11 +173,17 @@ impl Entries {
                     // its entry (meshes, box) instead of starting over.
                     let entry = self.overflow.remove(&id).unwrap_or_else(make);
                     *place = Some((id, entry));
+                    self.in_flat += 1;
                 }
                 return &mut place.as_mut().expect("just filled").1;
             }
         }
         self.overflow.entry(id).or_insert_with(make)
+    }
+
+    /// How many entries there are.
+    fn len(&self) -> usize {
+        self.in_flat + self.overflow.len()
     }
 
     /// The entry of `id`, if it has one.
@@ -193,6 +201,7 @@ impl Entries {
         for place in &mut self.flat {
             if place.as_mut().is_some_and(|(_, e)| !keep(e)) {
                 *place = None;
+                self.in_flat -= 1;
                 dropped = true;
             }
         }
@@ -216,6 +225,9 @@ pub(crate) struct TessellationCache {
     /// Whether this frame let go of a mesh (a new version, a re-tessellation).
     released: bool,
     frame: u64,
+    /// Entries marked as drawn this frame, each counted once: when it reaches the entry
+    /// count, the frame drew every entry and none is dropped (no pass over them).
+    stamped: usize,
     this_frame: usize,
     last_frame: usize,
     /// When false every lookup tessellates afresh (the benchmark's baseline).
@@ -226,6 +238,7 @@ impl TessellationCache {
     /// Starts a frame: resets the tessellation count.
     pub(crate) fn begin_frame(&mut self) {
         self.frame += 1;
+        self.stamped = 0;
         self.this_frame = 0;
     }
 
@@ -233,7 +246,8 @@ impl TessellationCache {
     /// any more, and publishes the count.
     pub(crate) fn end_frame(&mut self) {
         let frame = self.frame;
-        let dropped = self.entries.retain(|e| *e.frame.get_mut() == frame);
+        let dropped = self.stamped < self.entries.len()
+            && self.entries.retain(|e| *e.frame.get_mut() == frame);
         // Only when some mesh may have gone (replaced, or its objects left or changed): a
         // steady frame skips the walk.
         if dropped || std::mem::take(&mut self.released) {
@@ -258,13 +272,25 @@ impl TessellationCache {
     /// The entry of `key`, stamped with this frame, and emptied when its version changed.
     fn entry(&mut self, key: GraphicsKey) -> &mut Entry {
         let frame = self.frame;
-        let entry = self.entries.get_or_insert(key.object, || Entry::new(key.version, frame));
+        // Made unmarked (no frame is 0), so that marking it counts.
+        let entry = self.entries.get_or_insert(key.object, || Entry::new(key.version, 0));
         if entry.version != key.version {
-            *entry = Entry::new(key.version, frame);
+            // Emptied, but still marked if it was this frame (an object listed twice).
+            let seen = *entry.frame.get_mut();
+            *entry = Entry::new(key.version, seen);
             self.released = true;
         }
-        *entry.frame.get_mut() = frame;
+        let mark = entry.frame.get_mut();
+        if *mark != frame {
+            *mark = frame;
+            self.stamped += 1;
+        }
         entry
+    }
+
+    /// Counts `n` entries that threads marked through [`Known::stamp`] this frame.
+    pub(crate) fn add_stamped(&mut self, n: usize) {
+        self.stamped += n;
     }
 
     /// The entry of `key` when it holds this very version; changes nothing.
@@ -401,9 +427,10 @@ impl Known<'_> {
     }
 
     /// Marks the entry as drawn this frame, as [`TessellationCache::drawable`] does; safe
-    /// from threads sharing the cache.
-    pub(crate) fn stamp(&self) {
-        self.entry.frame.store(self.frame, Ordering::Relaxed);
+    /// from threads sharing the cache. True when it was not marked yet: the caller then
+    /// owes the cache one [`TessellationCache::add_stamped`].
+    pub(crate) fn stamp(&self) -> bool {
+        self.entry.frame.swap(self.frame, Ordering::Relaxed) != self.frame
     }
 
     /// The box and colour of path `index` when it is a solid fill whose box was measured.
@@ -666,6 +693,41 @@ mod tests {
         assert!(cache.drawable(next, &huge), "kept for its version");
         assert!(!cache.drawable(GraphicsKey { version: 3, ..k }, &huge), "measured anew");
         cache.end_frame();
+    }
+
+    /// A frame that marks every entry skips the pass over them; one that misses any (however
+    /// often the others were marked, from one thread or through shared reads) drops it.
+    #[test]
+    fn entries_not_drawn_are_dropped_whatever_the_marks_count() {
+        let mut stage: Stage = Stage::new(10.0, 10.0);
+        let (a, b, c) = (key(&mut stage, 1), key(&mut stage, 1), key(&mut stage, 1));
+        let mut cache = TessellationCache::default();
+        let g = Graphics::new();
+        cache.begin_frame();
+        for k in [a, b, c] {
+            assert!(cache.drawable(k, &g));
+        }
+        cache.end_frame();
+        assert_eq!(cache.entries.len(), 3);
+        // a marked three times (twice through shared reads), b once, c not at all.
+        cache.begin_frame();
+        assert!(cache.drawable(a, &g));
+        let known = cache.known(a).unwrap();
+        assert!(!known.stamp(), "already marked this frame");
+        let n = usize::from(cache.known(b).unwrap().stamp()) + usize::from(known.stamp());
+        assert_eq!(n, 1, "only b was new");
+        cache.add_stamped(n);
+        assert!(cache.drawable(a, &g));
+        cache.end_frame();
+        assert_eq!(cache.entries.len(), 2);
+        assert!(cache.known(c).is_none(), "c was not drawn");
+        // A new version of a drawn entry, marked before and after it was emptied, counts once.
+        cache.begin_frame();
+        assert!(cache.drawable(a, &g));
+        assert!(cache.drawable(GraphicsKey { version: 2, ..a }, &g));
+        cache.end_frame();
+        assert_eq!(cache.entries.len(), 1, "b was not drawn");
+        assert!(cache.known(GraphicsKey { version: 2, ..a }).is_some());
     }
 
     /// An id whose slot another live id holds (a second stage drawn by one renderer) goes

@@ -397,7 +397,7 @@ impl FrameBuilder {
         spares.resize_with(parts - 1, Elements::default);
         let this = &*self;
         let out = &mut *cx.out;
-        let (first, rest) = rayon::join(
+        let ((first, mut stamped), rest) = rayon::join(
             || this.build_run(list, &view, identity_view, 0..end(0), out),
             || {
                 use rayon::prelude::*;
@@ -407,9 +407,12 @@ impl FrameBuilder {
                     .map(|(k, part)| {
                         this.build_run(list, &view, identity_view, end(k)..end(k + 1), part)
                     })
-                    .collect::<Vec<usize>>()
+                    .collect::<Vec<(usize, usize)>>()
             },
         );
+        // Every share's marks count, kept or not: its entries were marked.
+        stamped += rest.iter().map(|&(_, n)| n).sum::<usize>();
+        self.cache.add_stamped(stamped);
         let mut reached = first;
         for (k, part) in spares.iter().enumerate() {
             if reached < end(k) {
@@ -419,7 +422,7 @@ impl FrameBuilder {
             debug_assert!(part.gradients.is_empty());
             cx.out.items.extend_from_slice(&part.items);
             cx.out.records.extend_from_slice(&part.records);
-            reached = rest[k];
+            reached = rest[k].0;
         }
         self.spares = spares.into_iter().map(Elements::recycle).collect();
         reached
@@ -430,8 +433,9 @@ impl FrameBuilder {
     /// all solid fills with their meshes and boxes cached ([`known_solid_fill`]). Stops at
     /// the first item that needs more (a first look at a drawing, a tessellation, a filter,
     /// text, a gradient, a stroke, a new quad size), leaving nothing of it in `out`, and
-    /// returns its index (`range.end` when every item was built). What it builds is what
-    /// [`build`](Self::build) builds for the same items.
+    /// returns its index (`range.end` when every item was built), with how many cache
+    /// entries it marked as drawn. What it builds is what [`build`](Self::build) builds for
+    /// the same items.
     fn build_run<'a>(
         &self,
         list: &RenderList<'a>,
@@ -439,7 +443,8 @@ impl FrameBuilder {
         identity_view: bool,
         range: std::ops::Range<usize>,
         out: &mut Elements<'a>,
-    ) -> usize {
+    ) -> (usize, usize) {
+        let mut stamped = 0;
         let mut last_bitmap: Option<(BitmapId, &kinetica_core::bitmap::BitmapData)> = None;
         let mut last_quad: Option<MeshRef> = None;
         for index in range.clone() {
@@ -451,26 +456,26 @@ impl FrameBuilder {
             let ct = &item.color_transform;
             match item.content {
                 RenderContent::Graphics { graphics, key } => {
-                    let Some(known) = self.cache.known(key) else { return index };
-                    let Some(drawable) = known.drawable() else { return index };
-                    known.stamp();
+                    let Some(known) = self.cache.known(key) else { return (index, stamped) };
+                    let Some(drawable) = known.drawable() else { return (index, stamped) };
+                    stamped += usize::from(known.stamp());
                     if !drawable {
                         continue;
                     }
                     if !item.filters.is_empty() {
-                        return index;
+                        return (index, stamped);
                     }
                     let mark = out.items.len();
                     for path in 0..graphics.paths().len() {
                         if !known_solid_fill(known, path, &device, ct, out) {
                             out.truncate(mark);
-                            return index;
+                            return (index, stamped);
                         }
                     }
                 }
                 RenderContent::Bitmap(b) => {
                     if !item.filters.is_empty() {
-                        return index;
+                        return (index, stamped);
                     }
                     let data = match last_bitmap {
                         Some((id, data)) if id == b.id => data,
@@ -486,16 +491,18 @@ impl FrameBuilder {
                     let mesh = match last_quad {
                         Some(r) if r.source == source => r,
                         _ => {
-                            let Some(mesh) = self.quads.get(&(w, h)) else { return index };
+                            let Some(mesh) = self.quads.get(&(w, h)) else {
+                                return (index, stamped);
+                            };
                             *last_quad.insert(mesh.handle(source))
                         }
                     };
                     out.push(Drawn { mesh, record, paint: PaintSource::Bitmap(b.id) });
                 }
-                RenderContent::Text(_) => return index,
+                RenderContent::Text(_) => return (index, stamped),
             }
         }
-        range.end
+        (range.end, stamped)
     }
 
     fn quad(&mut self, w: u32, h: u32) -> MeshRef {
