@@ -365,11 +365,14 @@ mod tests {
         g.draw_rect(0.0, 0.0, 10.0, 10.0);
     }
 
-    /// Every item's object, matrix and colour transform (as bits), filter count and content
-    /// key, and every group's object and range.
-    fn summary(
-        list: &RenderList<'_>,
-    ) -> (Vec<(ObjectId, Vec<u64>, usize, u64)>, Vec<(ObjectId, usize, usize)>) {
+    /// An item as compared: object, matrix and colour transform (as bits), filter count,
+    /// content key.
+    type ItemSummary = (ObjectId, Vec<u64>, usize, u64);
+    /// A group as compared: object and range.
+    type GroupSummary = (ObjectId, usize, usize);
+
+    /// Every item's and every group's summary.
+    fn summary(list: &RenderList<'_>) -> (Vec<ItemSummary>, Vec<GroupSummary>) {
         let items = list
             .items
             .iter()

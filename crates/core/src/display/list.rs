@@ -189,12 +189,14 @@ impl DisplayList {
     }
 
     /// Read access to an object's properties.
+    #[inline]
     pub fn get(&self, id: ObjectId) -> Result<&DisplayObject, DisplayError> {
         self.objects.get(id).ok_or(DisplayError::StaleId)
     }
 
     /// Write access to an object's properties. Counts as a change to the tree (the pointer's
     /// hit index is rebuilt before it is used again), whether or not anything is written.
+    #[inline]
     pub fn get_mut(&mut self, id: ObjectId) -> Result<&mut DisplayObject, DisplayError> {
         self.touch();
         self.objects.get_mut(id).ok_or(DisplayError::StaleId)

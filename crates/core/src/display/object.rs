@@ -39,6 +39,7 @@ pub enum PixelSnap {
 
 impl PixelSnap {
     /// The value a position setter stores for `v` under this mode.
+    #[inline]
     pub fn apply(self, v: f64) -> f64 {
         match self {
             PixelSnap::Exact => v,
@@ -274,15 +275,18 @@ impl DisplayObject {
     }
 
     /// Horizontal position in the parent's space.
+    #[inline]
     pub fn x(&self) -> f64 {
         self.x
     }
     /// Vertical position in the parent's space (down is positive).
+    #[inline]
     pub fn y(&self) -> f64 {
         self.y
     }
     /// Sets `x`, snapped per [`PixelSnap`] and clamped to ±[`MAX_COORDINATE`]. Non-finite
     /// values are ignored.
+    #[inline]
     pub fn set_x(&mut self, x: f64) {
         if x.is_finite() && self.kind != ObjectKind::Stage {
             self.x = self.snap.apply(clamp_coordinate(x));
@@ -290,6 +294,7 @@ impl DisplayObject {
     }
     /// Sets `y`, snapped per [`PixelSnap`] and clamped to ±[`MAX_COORDINATE`]. Non-finite
     /// values are ignored.
+    #[inline]
     pub fn set_y(&mut self, y: f64) {
         if y.is_finite() && self.kind != ObjectKind::Stage {
             self.y = self.snap.apply(clamp_coordinate(y));
@@ -300,6 +305,7 @@ impl DisplayObject {
         Point::new(self.x, self.y)
     }
     /// Sets both coordinates; see [`set_x`](Self::set_x).
+    #[inline]
     pub fn set_position(&mut self, x: f64, y: f64) {
         self.set_x(x);
         self.set_y(y);

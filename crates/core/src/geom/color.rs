@@ -21,6 +21,7 @@ pub const fn extract24(rgb: u32) -> (u32, u32, u32) {
 ///
 /// Unsigned, so the alpha of `0xFFFF55F3` is 255 — what the book means; AS3's signed `>>`
 /// would give −1.
+#[inline]
 pub const fn extract32(argb: u32) -> (u32, u32, u32, u32) {
     let (r, g, b) = extract24(argb);
     (argb >> 24, r, g, b)

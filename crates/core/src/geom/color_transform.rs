@@ -89,6 +89,7 @@ impl ColorTransform {
     /// Combines with `second` so that applying the result equals applying `second` first and
     /// then `self` — the rule Flash uses when a parent's transform meets its child's
     /// (`parent.concat(&child)` is what the child's pixels get).
+    #[inline]
     pub fn concat(&mut self, second: &ColorTransform) {
         self.red_offset += self.red_multiplier * second.red_offset;
         self.green_offset += self.green_multiplier * second.green_offset;
@@ -120,6 +121,7 @@ impl ColorTransform {
 
     /// The eight numbers in Flash's constructor order: the four multipliers (red, green,
     /// blue, alpha), then the four offsets.
+    #[inline]
     pub fn fields(&self) -> [f64; 8] {
         [
             self.red_multiplier,

@@ -115,6 +115,7 @@ impl Matrix {
 
     /// The transform that applies `self` and then `m`, leaving both unchanged.
     #[must_use]
+    #[inline]
     pub fn then(&self, m: &Matrix) -> Matrix {
         Matrix {
             a: self.a * m.a + self.b * m.c,
@@ -160,11 +161,13 @@ impl Matrix {
     }
 
     /// Applies the whole transform to a point.
+    #[inline]
     pub fn transform_point(&self, p: Point) -> Point {
         Point::new(self.a * p.x + self.c * p.y + self.tx, self.b * p.x + self.d * p.y + self.ty)
     }
 
     /// Applies only the linear part (no translation), for vectors.
+    #[inline]
     pub fn delta_transform_point(&self, p: Point) -> Point {
         Point::new(self.a * p.x + self.c * p.y, self.b * p.x + self.d * p.y)
     }
@@ -195,6 +198,7 @@ impl Matrix {
     }
 
     /// Whether all six components are finite.
+    #[inline]
     pub fn is_finite(&self) -> bool {
         [self.a, self.b, self.c, self.d, self.tx, self.ty].iter().all(|v| v.is_finite())
     }

@@ -67,6 +67,7 @@ impl Point {
     }
 
     /// Whether both coordinates are finite numbers.
+    #[inline]
     pub fn is_finite(self) -> bool {
         self.x.is_finite() && self.y.is_finite()
     }

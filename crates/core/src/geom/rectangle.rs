@@ -26,6 +26,7 @@ impl Rectangle {
     }
 
     /// The rectangle spanning `left..right` and `top..bottom`.
+    #[inline]
     pub fn from_edges(left: f64, top: f64, right: f64, bottom: f64) -> Self {
         Rectangle::new(left, top, right - left, bottom - top)
     }

@@ -26,8 +26,12 @@ pub fn trunc(v: f64) -> f64 {
 pub fn round(v: f64) -> f64 {
     if v.abs() < INTEGRAL {
         let t = ((v as i64) as f64).copysign(v);
-        // `v - t` is the exact fraction: both share their integer bits.
-        if (v - t).abs() >= 0.5 { t + 1.0f64.copysign(v) } else { t }
+        // `v - t` is the exact fraction: both share their integer bits. The step away from
+        // zero is 1 or 0 (with `v`'s sign, so `-0.3` stays `-0.0`), computed rather than
+        // branched on: positions' fractions are random, and a branch on them mispredicts
+        // half the time.
+        let away = f64::from(u8::from((v - t).abs() >= 0.5)).copysign(v);
+        t + away
     } else {
         v
     }

@@ -108,14 +108,37 @@ impl<'a> Elements<'a> {
         self.items.truncate(len);
         self.records.truncate(len);
     }
+}
 
-    /// The same lists, emptied, for another frame's lifetime (their memory kept).
-    pub(crate) fn recycle<'b>(mut self) -> Elements<'b> {
-        self.items.clear();
-        self.records.clear();
-        Elements { items: self.items, records: self.records, gradients: Vec::new() }
+/// Where one share of a shared build writes: its own stretch of the frame's lists, as many
+/// places as it has items (most items make one element).
+struct Share<'s> {
+    items: &'s mut [Element],
+    records: &'s mut [Record],
+    len: usize,
+}
+
+impl Share<'_> {
+    /// Writes `d` into the next place; false when the stretch is full.
+    fn push(&mut self, d: Drawn) -> bool {
+        let Some(place) = self.items.get_mut(self.len) else { return false };
+        *place = Element { mesh: d.mesh, paint: d.paint };
+        self.records[self.len] = d.record;
+        self.len += 1;
+        true
     }
 }
+
+/// What a place of a frame's lists holds before a share writes it.
+const NO_ELEMENT: Element = Element {
+    mesh: MeshRef {
+        id: 0,
+        vertices: 0,
+        indices: 0,
+        source: MeshSource::Quad { width: 0, height: 0 },
+    },
+    paint: PaintSource::Solid,
+};
 
 /// The fewest items one thread of a shared build takes: below it, handing a part of the
 /// frame to another thread costs more than it saves.
@@ -133,9 +156,6 @@ pub(crate) struct FrameBuilder {
     layer_places: HashMap<u64, (LayerPlace, u64)>,
     /// How many threads may build one frame (0 and 1: the calling thread alone).
     pub threads: usize,
-    /// The lists the other threads of a shared build filled last frame, kept for their
-    /// memory.
-    spares: Vec<Elements<'static>>,
     /// Items the last frame built on several threads (0 when it was built in order alone).
     pub shared_last_frame: usize,
 }
@@ -243,7 +263,13 @@ fn record(
         params[2],
         params[3],
     ];
-    values.map(|v| if v.is_finite() { v as f32 } else { 0.0 })
+    // A plain loop: `array::map` with this closure was left as 24 calls through a function
+    // pointer, a tenth of a 100,000-sprite frame.
+    let mut floats = [0.0; RECORD_FLOATS];
+    for (f, v) in floats.iter_mut().zip(values) {
+        *f = if v.is_finite() { v as f32 } else { 0.0 };
+    }
+    floats
 }
 
 /// One frame's build: what every part of it reads (the list, the view from stage to target
@@ -258,7 +284,8 @@ pub(crate) struct FrameContext<'f, 'a> {
     pub target: (u32, u32),
     /// The frame number, for what layers and caches keep.
     pub frame: u64,
-    /// The frame's elements and records, in drawing order.
+    /// The frame's elements and records, in drawing order. It may come holding an earlier
+    /// frame's (for their memory): the build replaces them.
     pub out: &'f mut Elements<'a>,
     /// Pixels of layers made this frame, for the renderer to upload.
     pub layers: &'f mut Vec<LayerTexels>,
@@ -302,7 +329,12 @@ impl FrameBuilder {
         let identity_view = bits(&view) == bits(&Matrix::IDENTITY);
         // A list without filtered groups may start on several threads; the items they could
         // not build from the cache alone, and everything after, are built here in order.
-        let start = if list.groups.is_empty() { self.build_shared(cx, identity_view) } else { 0 };
+        let start = if list.groups.is_empty() {
+            self.build_shared(cx, identity_view)
+        } else {
+            cx.out.truncate(0);
+            0
+        };
         self.shared_last_frame = start;
         let (mut i, mut next_group) = (start, 0);
         while i < list.items.len() {
@@ -386,45 +418,58 @@ impl FrameBuilder {
     /// same as one thread's, element for element.
     fn build_shared(&mut self, cx: &mut FrameContext<'_, '_>, identity_view: bool) -> usize {
         let (list, view) = (cx.list, cx.view);
+        let out = &mut *cx.out;
         let n = list.items.len();
         let parts = self.threads.min(n / MIN_ITEMS_PER_THREAD);
         if parts < 2 {
+            out.truncate(0);
             return 0;
         }
-        let end = |k: usize| (k + 1) * n / parts;
-        let mut spares: Vec<Elements<'_>> =
-            std::mem::take(&mut self.spares).into_iter().map(Elements::recycle).collect();
-        spares.resize_with(parts - 1, Elements::default);
+        let start = |k: usize| k * n / parts;
+        // Share k writes where its elements land when every item before it made exactly
+        // one, so in the common frame nothing moves afterwards. The lists come with the
+        // last frame's elements still in them: only places past those are filled first.
+        out.items.resize(n, NO_ELEMENT);
+        out.records.resize(n, [0.0; RECORD_FLOATS]);
+        let (mut items, mut records) = (&mut out.items[..n], &mut out.records[..n]);
+        let mut shares = Vec::with_capacity(parts);
+        for k in 0..parts {
+            let size = start(k + 1) - start(k);
+            let (i, rest_i) = std::mem::take(&mut items).split_at_mut(size);
+            let (r, rest_r) = std::mem::take(&mut records).split_at_mut(size);
+            (items, records) = (rest_i, rest_r);
+            shares.push(Share { items: i, records: r, len: 0 });
+        }
         let this = &*self;
-        let out = &mut *cx.out;
-        let ((first, mut stamped), rest) = rayon::join(
-            || this.build_run(list, &view, identity_view, 0..end(0), out),
-            || {
-                use rayon::prelude::*;
-                spares
-                    .par_iter_mut()
-                    .enumerate()
-                    .map(|(k, part)| {
-                        this.build_run(list, &view, identity_view, end(k)..end(k + 1), part)
-                    })
-                    .collect::<Vec<(usize, usize)>>()
-            },
-        );
+        let done: Vec<(usize, usize)> = {
+            use rayon::prelude::*;
+            shares
+                .par_iter_mut()
+                .enumerate()
+                .map(|(k, share)| {
+                    this.build_run(list, &view, identity_view, start(k)..start(k + 1), share)
+                })
+                .collect()
+        };
+        let lens: Vec<usize> = shares.into_iter().map(|s| s.len).collect();
         // Every share's marks count, kept or not: its entries were marked.
-        stamped += rest.iter().map(|&(_, n)| n).sum::<usize>();
-        self.cache.add_stamped(stamped);
-        let mut reached = first;
-        for (k, part) in spares.iter().enumerate() {
-            if reached < end(k) {
+        self.cache.add_stamped(done.iter().map(|&(_, marked)| marked).sum());
+        // The shares are kept in order for as long as each one before was built whole; a
+        // share after one that made fewer elements than items moves down to follow it
+        // (never past its own start: a share makes at most one element per item).
+        let (mut filled, mut reached) = (0, 0);
+        for (k, (&(stop, _), &len)) in done.iter().zip(&lens).enumerate() {
+            if reached < start(k) {
                 break;
             }
-            // Shares never hold gradients (their indices would need moving).
-            debug_assert!(part.gradients.is_empty());
-            cx.out.items.extend_from_slice(&part.items);
-            cx.out.records.extend_from_slice(&part.records);
-            reached = rest[k].0;
+            if filled != start(k) {
+                out.items.copy_within(start(k)..start(k) + len, filled);
+                out.records.copy_within(start(k)..start(k) + len, filled);
+            }
+            filled += len;
+            reached = stop;
         }
-        self.spares = spares.into_iter().map(Elements::recycle).collect();
+        out.truncate(filled);
         reached
     }
 
@@ -442,7 +487,7 @@ impl FrameBuilder {
         view: &Matrix,
         identity_view: bool,
         range: std::ops::Range<usize>,
-        out: &mut Elements<'a>,
+        out: &mut Share<'_>,
     ) -> (usize, usize) {
         let mut stamped = 0;
         let mut last_bitmap: Option<(BitmapId, &kinetica_core::bitmap::BitmapData)> = None;
@@ -465,10 +510,15 @@ impl FrameBuilder {
                     if !item.filters.is_empty() {
                         return (index, stamped);
                     }
-                    let mark = out.items.len();
+                    let mark = out.len;
                     for path in 0..graphics.paths().len() {
-                        if !known_solid_fill(known, path, &device, ct, out) {
-                            out.truncate(mark);
+                        let pushed = match known_solid_fill(known, path, &device, ct) {
+                            Some(Some(d)) => out.push(d),
+                            Some(None) => true,
+                            None => false,
+                        };
+                        if !pushed {
+                            out.len = mark;
                             return (index, stamped);
                         }
                     }
@@ -497,7 +547,9 @@ impl FrameBuilder {
                             *last_quad.insert(mesh.handle(source))
                         }
                     };
-                    out.push(Drawn { mesh, record, paint: PaintSource::Bitmap(b.id) });
+                    if !out.push(Drawn { mesh, record, paint: PaintSource::Bitmap(b.id) }) {
+                        return (index, stamped);
+                    }
                 }
                 RenderContent::Text(_) => return (index, stamped),
             }
@@ -671,8 +723,11 @@ impl FrameBuilder {
         ct: &ColorTransform,
     ) {
         if let Some(known) = self.cache.known(key)
-            && known_solid_fill(known, index, device, ct, cx.out)
+            && let Some(drawn) = known_solid_fill(known, index, device, ct)
         {
+            if let Some(d) = drawn {
+                cx.out.push(d);
+            }
             return;
         }
         let (list, anti_alias) = (cx.list, cx.anti_alias());
@@ -871,39 +926,34 @@ impl FrameBuilder {
 /// axis-aligned matrix: drawn from the cache alone, without reading the drawing's path (at
 /// 100,000 objects that read is a cache miss per object, a third of the frame). Gives what
 /// [`FrameBuilder::path`] gives for it: the same extent from the same box, the same mesh,
-/// the same record. False when something is not cached (the full path must run); the
-/// cache is only read.
+/// the same record (`Some(None)`: nothing to draw). `None` when something is not cached
+/// (the full path must run); the cache is only read.
 fn known_solid_fill(
     known: Known<'_>,
     index: usize,
     device: &Matrix,
     ct: &ColorTransform,
-    out: &mut Elements<'_>,
-) -> bool {
+) -> Option<Option<Drawn>> {
     if device.b != 0.0 || device.c != 0.0 {
-        return false;
+        return None;
     }
-    let Some((local, argb)) = known.solid_fill(index) else { return false };
-    let Some(extent) = box_extent(&local, device, 0.0) else { return true };
+    let (local, argb) = known.solid_fill(index)?;
+    let Some(extent) = box_extent(&local, device, 0.0) else { return Some(None) };
     if !limits::in_range(&extent) {
-        return true;
+        return Some(None);
     }
     let scale = scale_of(device);
     if !(scale > 0.0 && scale.is_finite()) {
-        return true;
+        return Some(None);
     }
-    let Some(mesh) = known.cached_mesh(index, &MeshSpace::Local { scale }) else {
-        return false;
-    };
-    let Some(mesh) = mesh else { return true };
+    let mesh = known.cached_mesh(index, &MeshSpace::Local { scale })?;
     let (a, r, g, b) = color::extract32(argb);
     let straight = [r, g, b, a].map(f64::from);
-    out.push(Drawn {
+    Some(mesh.map(|mesh| Drawn {
         mesh,
         record: record(device, ct, straight, [0.0; 2], [0.0; 4]),
         paint: PaintSource::Solid,
-    });
-    true
+    }))
 }
 
 /// The record of bitmap `b`, `w`×`h` pixels, drawn through `device` (snapped as the bitmap

@@ -417,15 +417,14 @@ impl GpuRenderer {
         let frame = self.frame;
         self.texels_last_frame = 0;
         self.blur_passes_last_frame = 0;
-        // The last frame's element list, emptied, so a large frame reuses its memory
-        // instead of growing a fresh list (copies and page faults at 100,000 elements).
+        // The last frame's element and record lists, so a large frame reuses their memory
+        // instead of growing fresh lists (copies and page faults at 100,000 elements); the
+        // build replaces what they still hold.
         let mut built = frame::Elements {
             items: std::mem::take(&mut self.spare),
             records: std::mem::take(&mut self.spare_records),
             gradients: Vec::new(),
         };
-        built.items.clear();
-        built.records.clear();
         built.items.reserve(list.items.len());
         built.records.reserve(list.items.len());
         let mut made = Vec::new();
@@ -1006,7 +1005,7 @@ mod tests {
         }
         // Without strokes, gradients or turns, the shares take the whole moving frame.
         let (mut stage, ids) = same_kind(12_000);
-        for frame in 0..4 {
+        for frame in 0..5 {
             for &id in &ids {
                 let o = stage.get_mut(id).unwrap();
                 let x = o.x();
@@ -1015,6 +1014,13 @@ mod tests {
             if frame == 2 {
                 // Redrawn in the last share: the shares before it are kept whole.
                 stage.get_mut(ids[11_000]).unwrap().graphics_mut().draw_rect(0.0, 0.0, 2.0, 2.0);
+            }
+            if frame == 3 {
+                // Out of the coordinate range, so drawn as nothing: the first share makes
+                // fewer elements than items, and the later ones move down behind it.
+                for &i in &[10, 15, 2_000] {
+                    stage.get_mut(ids[i]).unwrap().set_x(2e8);
+                }
             }
             let list = stage.render_list();
             let expected = one.render(&list).unwrap();
@@ -1026,6 +1032,8 @@ mod tests {
                 _ => list.items.len(),
             };
             assert_eq!(four.frames.shared_last_frame, want, "frame {frame}");
+            let drawn = four.last_frame_stats().records;
+            assert_eq!(drawn, if frame >= 3 { list.items.len() - 3 } else { list.items.len() });
         }
     }
 

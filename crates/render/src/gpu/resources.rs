@@ -260,7 +260,8 @@ impl Records {
     /// Writes the frame's records, page by page (`page_rows` rows at most in each), writing
     /// only the runs of rows that differ from what the textures hold; counts the writes in
     /// `stats`. Keeps `records` (padded to whole rows) as what the pages hold, and gives
-    /// back the list it held before, emptied, for the next frame to fill.
+    /// back the list it held before, for the next frame to fill (it still holds that
+    /// frame's records, which the next build replaces).
     pub(crate) fn upload(
         &mut self,
         gpu: &Gpu,
@@ -293,9 +294,7 @@ impl Records {
             }
             self.pages[p].write(gpu, chunk, held, stats);
         }
-        let mut spare = std::mem::replace(&mut self.held, records);
-        spare.clear();
-        spare
+        std::mem::replace(&mut self.held, records)
     }
 }
 
