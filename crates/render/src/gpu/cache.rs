@@ -429,8 +429,17 @@ impl Known<'_> {
     /// Marks the entry as drawn this frame, as [`TessellationCache::drawable`] does; safe
     /// from threads sharing the cache. True when it was not marked yet: the caller then
     /// owes the cache one [`TessellationCache::add_stamped`].
+    ///
+    /// A load and a store, not a swap: a locked instruction per drawing costs a tenth of a
+    /// 100,000-circle frame. Two threads marking one entry at the same moment (an object
+    /// listed twice in one list) may then both count it, and the frame may keep an entry it
+    /// did not draw until a later frame drops it: memory for a while, never a wrong draw.
     pub(crate) fn stamp(&self) -> bool {
-        self.entry.frame.swap(self.frame, Ordering::Relaxed) != self.frame
+        let fresh = self.entry.frame.load(Ordering::Relaxed) != self.frame;
+        if fresh {
+            self.entry.frame.store(self.frame, Ordering::Relaxed);
+        }
+        fresh
     }
 
     /// The box and colour of path `index` when it is a solid fill whose box was measured.

@@ -229,6 +229,7 @@ fn scale_of(m: &Matrix) -> f64 {
 }
 
 /// A record's floats from its parts (non-finite values as 0).
+#[inline]
 fn record(
     mesh_to_device: &Matrix,
     ct: &ColorTransform,
@@ -928,6 +929,7 @@ impl FrameBuilder {
 /// [`FrameBuilder::path`] gives for it: the same extent from the same box, the same mesh,
 /// the same record (`Some(None)`: nothing to draw). `None` when something is not cached
 /// (the full path must run); the cache is only read.
+#[inline]
 fn known_solid_fill(
     known: Known<'_>,
     index: usize,
@@ -958,6 +960,7 @@ fn known_solid_fill(
 
 /// The record of bitmap `b`, `w`×`h` pixels, drawn through `device` (snapped as the bitmap
 /// asks); `None` when its quad leaves the coordinate range.
+#[inline]
 fn bitmap_record(
     device: &Matrix,
     b: &kinetica_core::display::BitmapRef,
@@ -1013,6 +1016,7 @@ fn quad_in_range(w: f64, h: f64, device: &Matrix) -> bool {
 /// points' local box: `a·x + c·y + tx` is then monotonic in `x` alone (rounding included),
 /// so the extreme device coordinates are those of the box's extreme points, and all points
 /// map to finite values exactly when the box's corners do.
+#[inline]
 fn box_extent(b: &LocalBox, device: &Matrix, pad: f64) -> Option<kinetica_core::Rectangle> {
     let p = device.transform_point(b.lo);
     let q = device.transform_point(b.hi);
