@@ -90,6 +90,9 @@ pub struct StageView {
     held_keys: BTreeSet<u32>,
     /// Take the keyboard on the first frame (a game's own window) instead of on a click.
     autofocus: bool,
+    /// Where the stage was shown last frame (its rectangle and layer), where this frame's
+    /// presses are tested, as egui tests them against last frame's widgets.
+    shown_at: Option<(Rect, egui::LayerId)>,
     /// Screen points per stage pixel, or `None` to fit the space given.
     zoom: Option<f32>,
     /// The last error, shown by hosts that have no console.
@@ -164,6 +167,7 @@ impl StageView {
             modifiers: Modifiers::NONE,
             held_keys: BTreeSet::new(),
             autofocus: false,
+            shown_at: None,
             zoom: None,
             last_error: None,
             elapsed: 0.0,
@@ -225,6 +229,31 @@ impl StageView {
     /// The fixed zoom, if one is set.
     pub fn zoom(&self) -> Option<f32> {
         self.zoom
+    }
+
+    /// Whether this frame's input presses the primary button on the stage (where it was
+    /// shown last frame, with no other layer over it), which gives the stage the keyboard
+    /// when it shows. A host that reads bare-key shortcuts before showing the stage asks
+    /// this, so that the keys following such a press in one slow frame go to the program
+    /// alone, as they would had the frames been quick.
+    pub fn takes_keys_this_frame(&self, ctx: &egui::Context) -> bool {
+        let Some((rect, layer)) = self.shown_at else { return false };
+        let presses: Vec<egui::Pos2> = ctx.input(|i| {
+            i.events
+                .iter()
+                .filter_map(|e| match e {
+                    Event::PointerButton {
+                        pos,
+                        button: PointerButton::Primary,
+                        pressed: true,
+                        ..
+                    } if rect.contains(*pos) => Some(*pos),
+                    _ => None,
+                })
+                .collect()
+        });
+        // Outside the input lock: the layer lookup takes egui's memory lock.
+        presses.into_iter().any(|pos| ctx.layer_id_at(pos) == Some(layer))
     }
 
     /// The stage's egui id (focus, memory).
@@ -317,10 +346,17 @@ impl StageView {
         };
         // Before the stage registers for focus: egui moves focus on Tab as widgets register.
         self.keep_keys(ui);
-        let response = ui.interact(fit.rect.intersect(area), self.id, Sense::click_and_drag());
-        if response.clicked() || response.drag_started() || self.autofocus {
+        let pressed = self.takes_keys_this_frame(ui.ctx());
+        let shown = fit.rect.intersect(area);
+        self.shown_at = Some((shown, ui.layer_id()));
+        let response = ui.interact(shown, self.id, Sense::click_and_drag());
+        if pressed || response.clicked() || response.drag_started() || self.autofocus {
             if !response.has_focus() {
                 response.request_focus();
+                // A slow frame can bring an arrow or Tab with the focusing click: it is the
+                // program's key, and egui must not move the focus on it at the frame's end
+                // (the lock filter only holds from the next frame).
+                ui.memory_mut(|m| m.move_focus(egui::FocusDirection::None));
             }
             self.autofocus = false;
         }

@@ -89,7 +89,7 @@ fn the_stage_fits_and_maps_the_pointer_to_stage_pixels() {
         shown.inputs,
         [PointerMove { x: 137.5, y: 100.0 }, PointerDown { x: 137.5, y: 100.0 }]
     );
-    assert!(!ctx.memory(|m| m.has_focus(view.id())));
+    assert!(ctx.memory(|m| m.has_focus(view.id())), "a press on the stage takes the keyboard");
     let release = Event::PointerButton {
         pos: p,
         button: egui::PointerButton::Primary,
@@ -98,7 +98,57 @@ fn the_stage_fits_and_maps_the_pointer_to_stage_pixels() {
     };
     let (shown, _) = frame(&ctx, &mut view, &mut game, 0.0, vec![release]);
     assert_eq!(shown.inputs, [kinetica_core::stage::StageInput::PointerUp { x: 137.5, y: 100.0 }]);
-    assert!(ctx.memory(|m| m.has_focus(view.id())), "a click on the stage takes the keyboard");
+    assert!(ctx.memory(|m| m.has_focus(view.id())), "and keeps it");
+}
+
+/// A slow frame brings the click that focuses the stage and the first arrow key together:
+/// the arrow is the program's key, and egui must not move the focus on it to the button at
+/// the stage's right (where Space would then press it).
+#[test]
+fn an_arrow_in_the_frame_of_the_focusing_click_stays_with_the_stage() {
+    let (ctx, mut view, mut game) = (egui::Context::default(), StageView::new(None), ball_game());
+    let id = view.id();
+    let mut run = |events: Vec<Event>| {
+        let input = egui::RawInput {
+            screen_rect: Some(Rect::from_min_size(Pos2::ZERO, vec2(1100.0, 400.0))),
+            events,
+            focused: true,
+            ..Default::default()
+        };
+        let mut shown = None;
+        let mut out = ctx.run_ui(input, |ui| {
+            egui::Panel::right("side").show(ui, |ui| {
+                let _ = ui.button("a button at the stage's right");
+            });
+            let panel = egui::CentralPanel::default().frame(egui::Frame::NONE);
+            shown = Some(panel.show(ui, |ui| view.show_dt(ui, &mut game, 0.0)).inner);
+        });
+        out.textures_delta.clear();
+        shown.expect("the panel ran").inputs
+    };
+    let p = pos2(300.0, 100.0);
+    let button = |pressed| Event::PointerButton {
+        pos: p,
+        button: egui::PointerButton::Primary,
+        pressed,
+        modifiers: Default::default(),
+    };
+    let arrow = |pressed| Event::Key {
+        key: egui::Key::ArrowRight,
+        physical_key: None,
+        pressed,
+        repeat: false,
+        modifiers: Default::default(),
+    };
+    // egui hit-tests against the widgets of the frame before.
+    run(vec![]);
+    let inputs = run(vec![Event::PointerMoved(p), button(true), button(false), arrow(true)]);
+    use kinetica_core::stage::StageInput::KeyDown;
+    assert!(inputs.iter().any(|i| matches!(i, KeyDown { key_code: 39, .. })), "{inputs:?}");
+    assert!(ctx.memory(|m| m.has_focus(id)), "the arrow did not take the focus away");
+    let inputs = run(vec![arrow(false), arrow(true)]);
+    assert_eq!(inputs.len(), 2, "{inputs:?}");
+    assert!(ctx.memory(|m| m.has_focus(id)));
 }
 
 #[test]

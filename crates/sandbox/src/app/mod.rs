@@ -472,7 +472,8 @@ impl SandboxApp {
     }
 
     fn shortcuts(&mut self, ctx: &egui::Context) {
-        let free = ctx.memory(|m| m.focused().is_none());
+        // A press on the stage earlier in this frame gives it the keys when it shows.
+        let free = ctx.memory(|m| m.focused().is_none()) && !self.view.takes_keys_this_frame(ctx);
         for c in help::read(ctx, free) {
             self.pending.push(match c {
                 Command::TogglePlay => Action::TogglePlay,
@@ -975,6 +976,14 @@ mod tests {
         h.frame(0.0, vec![key(Key::Space, true), key(Key::Space, false)]);
         assert!(h.app.view.clock().playing(), "bare Space went to the demo");
         assert_eq!(h.app.probe.key_inputs, keys_before + 2);
+        // One slow frame: Esc hands the keys back, then a click on the stage takes them
+        // again and Space follows; the Space is the demo's, not the app's pause.
+        h.frame(0.0, vec![key(Key::Escape, true)]);
+        assert!(!h.focused());
+        let keys_before = h.app.probe.key_inputs;
+        h.frame(0.0, vec![button(c, true), button(c, false), key(Key::Space, true)]);
+        assert!(h.focused() && h.app.view.clock().playing(), "Space went to the demo");
+        assert_eq!(h.app.probe.key_inputs, keys_before + 1);
         // F1 opens the help, whoever has the keys.
         h.frame(0.0, vec![key(Key::F1, true)]);
         // A new window sizes itself unseen on its first frame.
