@@ -950,10 +950,11 @@ fn gpu_frame_section(ctx: &mut Ctx, md: &mut String, counts: &Path) {
             &floor,
             "move + render list (floor)",
             "on top of the render list, every object gets its 96-byte record (device matrix, \
-             colour transform, paint) and a comparison with the record the GPU already holds, \
-             and every record of a moving scene is written (9.6 MB a frame); meshes come from \
-             the cache by a flat table and runs of one mesh go out as one instanced draw, so \
-             no vertex is copied; the floor stops at the list.",
+             colour transform, paint), built on both cores, and a comparison with the record \
+             the GPU already holds, and every record of a moving scene is written (9.6 MB a \
+             frame, copied once more into the adapter's staging memory); meshes come from the \
+             cache by a flat table and runs of one mesh go out as one instanced draw, so no \
+             vertex is copied; the floor stops at the list, which is also walked on both cores.",
         );
         if let (Some(&k), Some(&f)) = (ctx.medians.get(&k), ctx.medians.get(&floor)) {
             per_object.push(format!(
