@@ -10,7 +10,7 @@ use crate::CpuRenderer;
 use crate::limits::{self, MAX_FILTERS};
 use crate::raster::{self, LayerOf};
 use crate::stroke;
-use kinetica_core::bitmap::BitmapId;
+use kinetica_core::bitmap::{BitmapData, BitmapId, BitmapLibrary};
 use kinetica_core::filters::BitmapFilter;
 use kinetica_core::geom::color;
 use kinetica_core::graphics::{Fill, Gradient, GradientType, PathItem, SpreadMethod};
@@ -323,9 +323,7 @@ impl FrameBuilder {
         let list = cx.list;
         let view = cx.view;
         self.cache.begin_frame();
-        // Sprites mostly show one BitmapData after another: the last one looked up, and the
-        // last quad, spare a hash lookup each per sprite.
-        let mut last_bitmap: Option<(BitmapId, &kinetica_core::bitmap::BitmapData)> = None;
+        let mut last_bitmap = LastBitmap::default();
         let bits = |m: &Matrix| [m.a, m.b, m.c, m.d, m.tx, m.ty].map(f64::to_bits);
         let identity_view = bits(&view) == bits(&Matrix::IDENTITY);
         // A list without filtered groups may start on several threads; the items they could
@@ -387,14 +385,7 @@ impl FrameBuilder {
                     }
                 }
                 RenderContent::Bitmap(b) => {
-                    let data = match last_bitmap {
-                        Some((id, data)) if id == b.id => data,
-                        _ => {
-                            let Some(data) = list.bitmaps.get(b.id) else { continue };
-                            last_bitmap = Some((b.id, data));
-                            data
-                        }
-                    };
+                    let Some(data) = last_bitmap.get(list.bitmaps, b.id) else { continue };
                     let (w, h) = (data.width(), data.height());
                     let Some(record) = bitmap_record(&device, &b, w, h, ct) else { continue };
                     let mesh = self.quad(w, h);
@@ -491,7 +482,7 @@ impl FrameBuilder {
         out: &mut Share<'_>,
     ) -> (usize, usize) {
         let mut stamped = 0;
-        let mut last_bitmap: Option<(BitmapId, &kinetica_core::bitmap::BitmapData)> = None;
+        let mut last_bitmap = LastBitmap::default();
         let mut last_quad: Option<MeshRef> = None;
         for index in range.clone() {
             let item = &list.items[index];
@@ -528,14 +519,7 @@ impl FrameBuilder {
                     if !item.filters.is_empty() {
                         return (index, stamped);
                     }
-                    let data = match last_bitmap {
-                        Some((id, data)) if id == b.id => data,
-                        _ => {
-                            let Some(data) = list.bitmaps.get(b.id) else { continue };
-                            last_bitmap = Some((b.id, data));
-                            data
-                        }
-                    };
+                    let Some(data) = last_bitmap.get(list.bitmaps, b.id) else { continue };
                     let (w, h) = (data.width(), data.height());
                     let Some(record) = bitmap_record(&device, &b, w, h, ct) else { continue };
                     let source = MeshSource::Quad { width: w, height: h };
@@ -1072,6 +1056,25 @@ fn contour_extent(
             hi.y - lo.y + 2.0 * pad,
         )
     })
+}
+
+/// The BitmapData looked up last: sprites mostly show one after another, so a run of them
+/// spares a hash lookup each.
+#[derive(Default)]
+struct LastBitmap<'l>(Option<(BitmapId, &'l BitmapData)>);
+
+impl<'l> LastBitmap<'l> {
+    #[inline]
+    fn get(&mut self, library: &'l BitmapLibrary, id: BitmapId) -> Option<&'l BitmapData> {
+        match self.0 {
+            Some((last, data)) if last == id => Some(data),
+            _ => {
+                let data = library.get(id)?;
+                self.0 = Some((id, data));
+                Some(data)
+            }
+        }
+    }
 }
 
 #[cfg(test)]
