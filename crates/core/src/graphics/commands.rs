@@ -248,7 +248,7 @@ impl Graphics {
                 continue;
             }
             drawn.push([a, b, c]);
-            if self.fill.is_none() {
+            if self.cold.fill.is_none() {
                 continue;
             }
             match mapped {
@@ -259,7 +259,7 @@ impl Graphics {
                 None => solid.push(wound(a, b, c)),
             }
         }
-        if let Some(f) = &self.fill {
+        if let Some(f) = &self.cold.fill {
             let fill = f.fill.clone();
             if !solid.is_empty() {
                 self.push_fill_item(fill, FillRule::NonZero, solid);
@@ -270,8 +270,8 @@ impl Graphics {
         }
         if let Some(&[a, ..]) = drawn.last() {
             // The edges go to the line style only: the fill is recorded above.
-            let fill = self.fill.take();
-            if self.stroke.is_some() {
+            let fill = self.cold.fill.take();
+            if self.cold.stroke.is_some() {
                 for [a, b, c] in &drawn {
                     self.move_to(a.x, a.y);
                     self.line_to(b.x, b.y);
@@ -279,9 +279,9 @@ impl Graphics {
                     self.line_to(a.x, a.y);
                 }
             }
-            self.fill = fill;
-            self.pen = a;
-            if let Some(f) = &mut self.fill {
+            self.cold.fill = fill;
+            self.cold.pen = a;
+            if let Some(f) = &mut self.cold.fill {
                 f.start = a;
             }
             self.detach_items();

@@ -107,6 +107,14 @@ struct ActiveStroke {
 pub struct Graphics {
     items: Vec<PathItem>,
     version: u64,
+    /// Out of line: a frame reads only `items` and `version` of a drawing, and the rest
+    /// (some 370 bytes) would spread each display object over six more cache lines.
+    cold: Box<Cold>,
+}
+
+/// What a frame does not read: the hit-test index, the pen and its styles, the bounds.
+#[derive(Debug, Clone, Default)]
+struct Cold {
     /// Spatial summary of each item, parallel to `items`, for fast hit tests.
     index: Vec<ItemIndex>,
     pen: Point,
@@ -144,17 +152,17 @@ impl Graphics {
 
     /// Where the next segment starts.
     pub fn pen(&self) -> Point {
-        self.pen
+        self.cold.pen
     }
 
     /// The current line style, or `None` when lines are invisible.
     pub fn current_line_style(&self) -> Option<&LineStyle> {
-        self.stroke.as_ref().map(|s| &s.style)
+        self.cold.stroke.as_ref().map(|s| &s.style)
     }
 
     /// The fill being drawn, or `None` between `end_fill` and the next `begin_*fill`.
     pub fn current_fill(&self) -> Option<&Fill> {
-        self.fill.as_ref().map(|f| &f.fill)
+        self.cold.fill.as_ref().map(|f| &f.fill)
     }
 
     /// Local bounds with strokes included, as Flash's `getBounds(self)`; `None` when empty.
@@ -163,13 +171,13 @@ impl Graphics {
     /// (a hairline as 1 unit wide), which is exact for round caps and joins, Flash's
     /// defaults; square caps and miter joins can reach further.
     pub fn bounds(&self) -> Option<Rectangle> {
-        self.bounds_extent.to_rect()
+        self.cold.bounds_extent.to_rect()
     }
 
     /// Local bounds of the geometry without stroke widths, as Flash's `getRect(self)`;
     /// `None` when empty. Stroke-only paths count by their centre lines.
     pub fn rect(&self) -> Option<Rectangle> {
-        self.rect_extent.to_rect()
+        self.cold.rect_extent.to_rect()
     }
 
     /// Whether the drawn shape covers `p` (local coordinates), as
@@ -178,10 +186,10 @@ impl Graphics {
     /// (hairlines 1 unit wide; every stroke tested as round-capped and round-joined).
     /// A non-finite point hits nothing.
     pub fn hit_test(&self, p: Point) -> bool {
-        if !p.is_finite() || !self.bounds_extent.contains(p) {
+        if !p.is_finite() || !self.cold.bounds_extent.contains(p) {
             return false;
         }
-        self.items.iter().zip(&self.index).any(|(item, index)| match item {
+        self.items.iter().zip(&self.cold.index).any(|(item, index)| match item {
             PathItem::Fill(f) => index.fill_contains(&f.contours, f.rule, p),
             PathItem::Stroke(s) => index.stroke_contains(&s.contours, s.style.half_width(), p),
         })
@@ -220,13 +228,13 @@ impl Graphics {
     pub fn line_style_with(&mut self, style: LineStyle) {
         let style = style.normalized();
         let paint = Fill::solid(style.color, style.alpha);
-        self.stroke = Some(ActiveStroke { style, paint, item: None, contour_open: false });
+        self.cold.stroke = Some(ActiveStroke { style, paint, item: None, contour_open: false });
         self.bump();
     }
 
     /// Makes lines drawn from now on invisible, as Flash's `lineStyle()` with no arguments.
     pub fn clear_line_style(&mut self) {
-        self.stroke = None;
+        self.cold.stroke = None;
         self.bump();
     }
 
@@ -243,7 +251,7 @@ impl Graphics {
         ratios: &[f64],
         options: &GradientOptions,
     ) {
-        if self.stroke.is_none() {
+        if self.cold.stroke.is_none() {
             return;
         }
         let Some(g) = Gradient::new(kind, colors, alphas, ratios, options) else { return };
@@ -274,9 +282,9 @@ impl Graphics {
     /// Paints lines drawn from now on with `paint`, keeping the line style; nothing without
     /// a line style.
     fn set_line_paint(&mut self, paint: Fill) {
-        let Some(stroke) = &self.stroke else { return };
+        let Some(stroke) = &self.cold.stroke else { return };
         let style = stroke.style;
-        self.stroke = Some(ActiveStroke { style, paint, item: None, contour_open: false });
+        self.cold.stroke = Some(ActiveStroke { style, paint, item: None, contour_open: false });
         self.bump();
     }
 
@@ -295,12 +303,12 @@ impl Graphics {
         if !p.is_finite() {
             return;
         }
-        self.pen = p;
-        if let Some(f) = &mut self.fill {
+        self.cold.pen = p;
+        if let Some(f) = &mut self.cold.fill {
             f.start = p;
             f.contour_open = false;
         }
-        if let Some(s) = &mut self.stroke {
+        if let Some(s) = &mut self.cold.stroke {
             s.contour_open = false;
         }
         self.bump();
@@ -378,13 +386,13 @@ impl Graphics {
     /// the version.
     pub fn end_fill(&mut self) {
         self.close_fill();
-        self.fill = None;
+        self.cold.fill = None;
         self.bump();
     }
 
     fn close_fill(&mut self) {
-        let Some(f) = &self.fill else { return };
-        if f.item.is_some() && f.contour_open && self.pen != f.start {
+        let Some(f) = &self.cold.fill else { return };
+        if f.item.is_some() && f.contour_open && self.cold.pen != f.start {
             let start = f.start;
             self.segment(PathSegment::Line { to: start });
         }
@@ -392,15 +400,15 @@ impl Graphics {
 
     fn start_fill(&mut self, fill: Option<Fill>) {
         self.close_fill();
-        self.fill = fill.map(|fill| ActiveFill {
+        self.cold.fill = fill.map(|fill| ActiveFill {
             fill,
             rule: FillRule::EvenOdd,
             item: None,
-            start: self.pen,
+            start: self.cold.pen,
             contour_open: false,
         });
         // Strokes from here on paint above the new fill.
-        if let Some(s) = &mut self.stroke {
+        if let Some(s) = &mut self.cold.stroke {
             s.item = None;
             s.contour_open = false;
         }
@@ -409,7 +417,7 @@ impl Graphics {
 
     /// Sets the fill rule of the fill in progress (used by `draw_path`).
     fn set_fill_rule(&mut self, rule: FillRule) {
-        if let Some(f) = &mut self.fill {
+        if let Some(f) = &mut self.cold.fill {
             f.rule = rule;
             if let Some(PathItem::Fill(fp)) = f.item.map(|i| &mut self.items[i]) {
                 fp.rule = rule;
@@ -436,20 +444,20 @@ impl Graphics {
             return;
         }
         self.items.push(PathItem::Fill(FillPath { fill, rule, contours }));
-        self.index.push(index);
-        self.rect_extent.union(&all);
-        self.bounds_extent.union(&all);
+        self.cold.index.push(index);
+        self.cold.rect_extent.union(&all);
+        self.cold.bounds_extent.union(&all);
         self.detach_items();
     }
 
     /// Makes the active fill and stroke open new items (and new contours) on their next
     /// segment.
     fn detach_items(&mut self) {
-        if let Some(f) = &mut self.fill {
+        if let Some(f) = &mut self.cold.fill {
             f.item = None;
             f.contour_open = false;
         }
-        if let Some(s) = &mut self.stroke {
+        if let Some(s) = &mut self.cold.stroke {
             s.item = None;
             s.contour_open = false;
         }
@@ -460,44 +468,44 @@ impl Graphics {
         if !seg.is_finite() {
             return;
         }
-        let from = self.pen;
+        let from = self.cold.pen;
         let mut seg_ext = Extent::EMPTY;
         seg_ext.add_point(from);
         seg_ext.add_segment(from, &seg);
-        if let Some(f) = &mut self.fill {
+        if let Some(f) = &mut self.cold.fill {
             let idx = *f.item.get_or_insert_with(|| {
                 self.items.push(PathItem::Fill(FillPath {
                     fill: f.fill.clone(),
                     rule: f.rule,
                     contours: Vec::new(),
                 }));
-                self.index.push(ItemIndex::default());
+                self.cold.index.push(ItemIndex::default());
                 f.contour_open = false;
                 self.items.len() - 1
             });
             let (c, k) = push_into(&mut self.items[idx], &mut f.contour_open, from, seg);
-            self.index[idx].push(c, k, &seg_ext);
-            self.bounds_extent.union(&seg_ext);
+            self.cold.index[idx].push(c, k, &seg_ext);
+            self.cold.bounds_extent.union(&seg_ext);
         }
-        if let Some(s) = &mut self.stroke {
+        if let Some(s) = &mut self.cold.stroke {
             let idx = *s.item.get_or_insert_with(|| {
                 self.items.push(PathItem::Stroke(StrokePath {
                     style: s.style,
                     paint: s.paint.clone(),
                     contours: Vec::new(),
                 }));
-                self.index.push(ItemIndex::default());
+                self.cold.index.push(ItemIndex::default());
                 s.contour_open = false;
                 self.items.len() - 1
             });
             let (c, k) = push_into(&mut self.items[idx], &mut s.contour_open, from, seg);
-            self.index[idx].push(c, k, &seg_ext);
-            self.bounds_extent.union(&seg_ext.inflated(s.style.half_width()));
+            self.cold.index[idx].push(c, k, &seg_ext);
+            self.cold.bounds_extent.union(&seg_ext.inflated(s.style.half_width()));
         }
-        if self.fill.is_some() || self.stroke.is_some() {
-            self.rect_extent.union(&seg_ext);
+        if self.cold.fill.is_some() || self.cold.stroke.is_some() {
+            self.cold.rect_extent.union(&seg_ext);
         }
-        self.pen = seg.end();
+        self.cold.pen = seg.end();
         self.bump();
     }
 }
