@@ -3,7 +3,7 @@
 use super::{BitmapRef, DisplayObject, ObjectId, ObjectKind, PixelSnap};
 use crate::events::EventType;
 use crate::geom::Point;
-use slotmap::SlotMap;
+use slotmap::DenseSlotMap;
 use std::fmt;
 use std::ops::{Bound, RangeBounds};
 
@@ -86,7 +86,10 @@ pub(crate) struct TreeEvent {
 /// The arena of display objects and the tree rooted at the stage.
 #[derive(Debug, Clone)]
 pub struct DisplayList {
-    pub(crate) objects: SlotMap<ObjectId, DisplayObject>,
+    /// Dense: the objects lie packed in creation order and an id is checked against an
+    /// 8-byte slot of its own, so a frame that moves and lists 100,000 objects reads
+    /// consecutive memory instead of an extra cache line per object for the check.
+    pub(crate) objects: DenseSlotMap<ObjectId, DisplayObject>,
     root: ObjectId,
     snap: PixelSnap,
     pub(crate) mouse: Point,
@@ -110,7 +113,7 @@ const WATCHED: [EventType; 4] =
 impl DisplayList {
     /// A list holding only the stage root, with twip snapping on.
     pub fn new() -> Self {
-        let mut objects = SlotMap::with_key();
+        let mut objects = DenseSlotMap::with_key();
         let root = objects.insert(DisplayObject::new(ObjectKind::Stage, PixelSnap::Twips));
         DisplayList {
             objects,
