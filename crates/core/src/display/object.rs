@@ -16,10 +16,12 @@ pub const MAX_COORDINATE: f64 = 107_374_182.35;
 /// (Flash's own matrices are 16.16 fixed point and overflow near 32,768).
 pub const MAX_SCALE: f64 = 1_000_000.0;
 
+#[inline]
 fn clamp_coordinate(v: f64) -> f64 {
     v.clamp(-MAX_COORDINATE, MAX_COORDINATE)
 }
 
+#[inline]
 fn clamp_scale(v: f64) -> f64 {
     v.clamp(-MAX_SCALE, MAX_SCALE)
 }

@@ -79,8 +79,8 @@ struct Entry {
     /// The last frame that drew it. Atomic so that threads building parts of one frame
     /// through a shared cache ([`TessellationCache::stamp`]) can mark what they drew.
     frame: AtomicU64,
-    /// [`limits::drawable`] of this version, once asked.
-    drawable: Option<bool>,
+    /// This version's commands as measured the first time it was asked about.
+    measured: Option<Measured>,
     /// Path 0 lies in the entry itself (most drawings have one path): no pointer to chase
     /// per object per frame.
     first: PathSlot,
@@ -93,7 +93,7 @@ impl Entry {
         Entry {
             version,
             frame: AtomicU64::new(frame),
-            drawable: None,
+            measured: None,
             first: PathSlot::default(),
             more: Vec::new(),
         }
@@ -310,7 +310,11 @@ impl TessellationCache {
     /// ([`limits::drawable`]), counted once per version rather than walking every contour
     /// of every object every frame.
     pub(crate) fn drawable(&mut self, key: GraphicsKey, graphics: &Graphics) -> bool {
-        *self.entry(key).drawable.get_or_insert_with(|| limits::drawable(graphics))
+        let measure = || Measured {
+            drawable: limits::drawable(graphics),
+            paths: u32::try_from(graphics.paths().len()).unwrap_or(u32::MAX),
+        };
+        self.entry(key).measured.get_or_insert_with(measure).drawable
     }
 
     /// Notes that path `index` of `key` is a solid fill of colour `argb`.
@@ -411,6 +415,17 @@ impl TessellationCache {
     }
 }
 
+/// A version of a drawing as measured once: whether it is within the segment limit, and
+/// its number of paths (so a frame that finds everything cached reads nothing of the
+/// drawing itself, whose object's cache lines are long gone at 100,000 objects).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Measured {
+    /// [`limits::drawable`] of the commands.
+    pub drawable: bool,
+    /// How many paths they hold.
+    pub paths: u32,
+}
+
 /// One drawing's entry as the cache holds it for the version asked about, read only
 /// ([`TessellationCache::known`]).
 #[derive(Clone, Copy)]
@@ -421,9 +436,9 @@ pub(crate) struct Known<'c> {
 }
 
 impl Known<'_> {
-    /// What [`TessellationCache::drawable`] gave this version, once asked.
-    pub(crate) fn drawable(&self) -> Option<bool> {
-        self.entry.drawable
+    /// What [`TessellationCache::drawable`] measured of this version, once asked.
+    pub(crate) fn measured(&self) -> Option<Measured> {
+        self.entry.measured
     }
 
     /// Marks the entry as drawn this frame, as [`TessellationCache::drawable`] does; safe

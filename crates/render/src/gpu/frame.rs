@@ -492,18 +492,18 @@ impl FrameBuilder {
             }
             let ct = &item.color_transform;
             match item.content {
-                RenderContent::Graphics { graphics, key } => {
+                RenderContent::Graphics { key, .. } => {
                     let Some(known) = self.cache.known(key) else { return (index, stamped) };
-                    let Some(drawable) = known.drawable() else { return (index, stamped) };
+                    let Some(measured) = known.measured() else { return (index, stamped) };
                     stamped += usize::from(known.stamp());
-                    if !drawable {
+                    if !measured.drawable {
                         continue;
                     }
                     if !item.filters.is_empty() {
                         return (index, stamped);
                     }
                     let mark = out.len;
-                    for path in 0..graphics.paths().len() {
+                    for path in 0..measured.paths as usize {
                         let pushed = match known_solid_fill(known, path, &device, ct) {
                             Some(Some(d)) => out.push(d),
                             Some(None) => true,
