@@ -353,16 +353,36 @@ fn read_errors(path: &Path) -> std::collections::BTreeMap<String, String> {
 
 fn cpu_model() -> String {
     let info = std::fs::read_to_string("/proc/cpuinfo").unwrap_or_default();
-    let model = info
-        .lines()
-        .find_map(|l| {
-            l.strip_prefix("model name")
-                .and_then(|r| r.split_once(':'))
-                .map(|(_, m)| m.trim().to_string())
-        })
-        .unwrap_or_else(|| "unknown CPU".into());
     let cores = std::thread::available_parallelism().map_or(0, |n| n.get());
-    format!("{model}, {cores} cores")
+    describe_cpu(&info, cores)
+}
+
+/// The machine as the report names it: the model name, then its family, model and clock
+/// (a virtual machine's model name is often only "AMD EPYC", which spans CPUs twice apart
+/// in speed, so two reports are comparable only when these match), and the cores.
+fn describe_cpu(cpuinfo: &str, cores: usize) -> String {
+    let field = |name: &str| {
+        cpuinfo.lines().find_map(|l| {
+            let (key, value) = l.split_once(':')?;
+            (key.trim() == name).then(|| value.trim().to_string())
+        })
+    };
+    let model = field("model name").unwrap_or_else(|| "unknown CPU".into());
+    let mut detail = Vec::new();
+    if let Some(f) = field("cpu family") {
+        detail.push(format!("family {f}"));
+    }
+    if let Some(m) = field("model") {
+        detail.push(format!("model {m}"));
+    }
+    if let Some(mhz) = field("cpu MHz").and_then(|m| m.parse::<f64>().ok()) {
+        detail.push(format!("{mhz:.0} MHz"));
+    }
+    if detail.is_empty() {
+        format!("{model}, {cores} cores")
+    } else {
+        format!("{model} ({}), {cores} cores", detail.join(", "))
+    }
 }
 
 /// Replaces the text between the markers in `file` (appending the block when absent).
@@ -997,6 +1017,14 @@ fn gpu_frame_section(ctx: &mut Ctx, md: &mut String, counts: &Path) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_machine_is_named_with_its_family_model_and_clock() {
+        let info = "processor\t: 0\nvendor_id\t: AuthenticAMD\ncpu family\t: 23\nmodel\t\t: 1\n\
+                    model name\t: AMD EPYC\ncpu MHz\t\t: 1996.249\n";
+        assert_eq!(describe_cpu(info, 2), "AMD EPYC (family 23, model 1, 1996 MHz), 2 cores");
+        assert_eq!(describe_cpu("", 4), "unknown CPU, 4 cores");
+    }
 
     #[test]
     fn search_finds_the_boundary_of_a_linear_cost() {
