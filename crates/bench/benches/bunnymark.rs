@@ -135,12 +135,17 @@ fn bunnymark(c: &mut Criterion) {
             for backend in &mut backends {
                 let id = format!("kinetica_{}", backend.backend());
                 let mut bunnies = KineticaBunnies::new(mode, n);
-                if let Some(skip) = check(|| kinetica_frame(&mut bunnies, backend)) {
+                let skip = check(|| kinetica_frame(&mut bunnies, backend));
+                // A frame too slow to sample was still drawn: its draws and uploads count
+                // like any other's (a refused one drew nothing).
+                if !matches!(skip, Some(Skip::Failed(_)))
+                    && let Some(stats) = backend.last_frame_stats()
+                {
+                    note_stats(&format!("bunnymark_{}/{id}/{n}", mode.name()), &stats);
+                }
+                if let Some(skip) = skip {
                     note(&format!("bunnymark_{}/{id}/{n}", mode.name()), &skip);
                     continue;
-                }
-                if let Some(stats) = backend.last_frame_stats() {
-                    note_stats(&format!("bunnymark_{}/{id}/{n}", mode.name()), &stats);
                 }
                 group.bench_function(BenchmarkId::new(&id, n), |b| {
                     b.iter(|| kinetica_frame(&mut bunnies, backend).expect("frame renders"))
