@@ -226,6 +226,8 @@ fn large_path(c: &mut Criterion) {
     group.bench_function("kinetica_fill", |b| {
         b.iter(|| black_box(gpu.prepare(&fill_list, &Matrix::IDENTITY)))
     });
+    // One frame outside criterion: a filtered run skips the bench above.
+    black_box(gpu.prepare(&fill_list, &Matrix::IDENTITY));
     assert_eq!(gpu.tessellations_last_frame(), 1, "the cache is off: one tessellation a frame");
     // Baseline: what the backend asks of lyon, called directly (same tolerance, 0.1 px).
     group.bench_function("lyon_fill (baseline)", |b| {
