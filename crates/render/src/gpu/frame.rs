@@ -119,13 +119,18 @@ struct Share<'s> {
 }
 
 impl Share<'_> {
-    /// Writes `d` into the next place; false when the stretch is full.
-    fn push(&mut self, d: Drawn) -> bool {
-        let Some(place) = self.items.get_mut(self.len) else { return false };
-        *place = Element { mesh: d.mesh, paint: d.paint };
-        self.records[self.len] = d.record;
+    /// The next place, for the caller to fill and then [`keep`](Self::keep); `None` when
+    /// the stretch is full. Records are computed straight into their place: built apart
+    /// and moved in, each 96-byte record was copied twice more.
+    #[inline]
+    fn place(&mut self) -> Option<(&mut Element, &mut Record)> {
+        Some((self.items.get_mut(self.len)?, self.records.get_mut(self.len)?))
+    }
+
+    /// Keeps what the caller wrote into [`place`](Self::place).
+    #[inline]
+    fn keep(&mut self) {
         self.len += 1;
-        true
     }
 }
 
@@ -387,7 +392,10 @@ impl FrameBuilder {
                 RenderContent::Bitmap(b) => {
                     let Some(data) = last_bitmap.get(list.bitmaps, b.id) else { continue };
                     let (w, h) = (data.width(), data.height());
-                    let Some(record) = bitmap_record(&device, &b, w, h, ct) else { continue };
+                    let mut record = [0.0; RECORD_FLOATS];
+                    if !bitmap_record(&device, &b, w, h, ct, &mut record) {
+                        continue;
+                    }
                     let mesh = self.quad(w, h);
                     cx.out.push(Drawn { mesh, record, paint: PaintSource::Bitmap(b.id) });
                 }
@@ -504,14 +512,16 @@ impl FrameBuilder {
                     }
                     let mark = out.len;
                     for path in 0..measured.paths as usize {
-                        let pushed = match known_solid_fill(known, path, &device, ct) {
-                            Some(Some(d)) => out.push(d),
-                            Some(None) => true,
-                            None => false,
-                        };
-                        if !pushed {
+                        let (Some(found), Some((element, record))) =
+                            (known_solid_fill(known, path, &device), out.place())
+                        else {
                             out.len = mark;
                             return (index, stamped);
+                        };
+                        if let Some((mesh, straight)) = found {
+                            *element = Element { mesh, paint: PaintSource::Solid };
+                            *record = solid_record(&device, ct, straight);
+                            out.keep();
                         }
                     }
                 }
@@ -521,7 +531,10 @@ impl FrameBuilder {
                     }
                     let Some(data) = last_bitmap.get(list.bitmaps, b.id) else { continue };
                     let (w, h) = (data.width(), data.height());
-                    let Some(record) = bitmap_record(&device, &b, w, h, ct) else { continue };
+                    let Some((element, record)) = out.place() else { return (index, stamped) };
+                    if !bitmap_record(&device, &b, w, h, ct, record) {
+                        continue;
+                    }
                     let source = MeshSource::Quad { width: w, height: h };
                     let mesh = match last_quad {
                         Some(r) if r.source == source => r,
@@ -532,9 +545,8 @@ impl FrameBuilder {
                             *last_quad.insert(mesh.handle(source))
                         }
                     };
-                    if !out.push(Drawn { mesh, record, paint: PaintSource::Bitmap(b.id) }) {
-                        return (index, stamped);
-                    }
+                    *element = Element { mesh, paint: PaintSource::Bitmap(b.id) };
+                    out.keep();
                 }
                 RenderContent::Text(_) => return (index, stamped),
             }
@@ -708,10 +720,11 @@ impl FrameBuilder {
         ct: &ColorTransform,
     ) {
         if let Some(known) = self.cache.known(key)
-            && let Some(drawn) = known_solid_fill(known, index, device, ct)
+            && let Some(found) = known_solid_fill(known, index, device)
         {
-            if let Some(d) = drawn {
-                cx.out.push(d);
+            if let Some((mesh, straight)) = found {
+                let record = solid_record(device, ct, straight);
+                cx.out.push(Drawn { mesh, record, paint: PaintSource::Solid });
             }
             return;
         }
@@ -864,7 +877,7 @@ impl FrameBuilder {
                 let straight = [r, g, b, a].map(f64::from);
                 Drawn {
                     mesh,
-                    record: record(&mesh_to_device, ct, straight, [0.0; 2], [0.0; 4]),
+                    record: solid_record(&mesh_to_device, ct, straight),
                     paint: PaintSource::Solid,
                 }
             }
@@ -911,15 +924,14 @@ impl FrameBuilder {
 /// axis-aligned matrix: drawn from the cache alone, without reading the drawing's path (at
 /// 100,000 objects that read is a cache miss per object, a third of the frame). Gives what
 /// [`FrameBuilder::path`] gives for it: the same extent from the same box, the same mesh,
-/// the same record (`Some(None)`: nothing to draw). `None` when something is not cached
-/// (the full path must run); the cache is only read.
+/// and the straight colour of its [`solid_record`] (`Some(None)`: nothing to draw). `None`
+/// when something is not cached (the full path must run); the cache is only read.
 #[inline]
 fn known_solid_fill(
     known: Known<'_>,
     index: usize,
     device: &Matrix,
-    ct: &ColorTransform,
-) -> Option<Option<Drawn>> {
+) -> Option<Option<(MeshRef, [f64; 4])>> {
     if device.b != 0.0 || device.c != 0.0 {
         return None;
     }
@@ -934,16 +946,18 @@ fn known_solid_fill(
     }
     let mesh = known.cached_mesh(index, &MeshSpace::Local { scale })?;
     let (a, r, g, b) = color::extract32(argb);
-    let straight = [r, g, b, a].map(f64::from);
-    Some(mesh.map(|mesh| Drawn {
-        mesh,
-        record: record(device, ct, straight, [0.0; 2], [0.0; 4]),
-        paint: PaintSource::Solid,
-    }))
+    Some(mesh.map(|mesh| (mesh, [r, g, b, a].map(f64::from))))
 }
 
-/// The record of bitmap `b`, `w`×`h` pixels, drawn through `device` (snapped as the bitmap
-/// asks); `None` when its quad leaves the coordinate range.
+/// The record of a solid fill of straight colour `straight` (0–255 channels, RGBA).
+#[inline]
+fn solid_record(mesh_to_device: &Matrix, ct: &ColorTransform, straight: [f64; 4]) -> Record {
+    record(mesh_to_device, ct, straight, [0.0; 2], [0.0; 4])
+}
+
+/// Writes the record of bitmap `b`, `w`×`h` pixels, drawn through `device` (snapped as the
+/// bitmap asks) into `out`; false, leaving `out` as it was, when its quad leaves the
+/// coordinate range.
 #[inline]
 fn bitmap_record(
     device: &Matrix,
@@ -951,11 +965,15 @@ fn bitmap_record(
     w: u32,
     h: u32,
     ct: &ColorTransform,
-) -> Option<Record> {
+    out: &mut Record,
+) -> bool {
     let params = [f64::from(w), f64::from(h), 0.0, if b.smoothing { 1.0 } else { 0.0 }];
     let placed = raster::snap(device, b.pixel_snapping);
-    quad_in_range(f64::from(w), f64::from(h), &placed)
-        .then(|| record(&placed, ct, [1.0, 0.0, 0.0, 1.0], [0.0, 0.0], params))
+    let drawn = quad_in_range(f64::from(w), f64::from(h), &placed);
+    if drawn {
+        *out = record(&placed, ct, [1.0, 0.0, 0.0, 1.0], [0.0, 0.0], params);
+    }
+    drawn
 }
 
 /// The device box of local points `pts` through `device`, grown by `pad` on each side;
