@@ -518,9 +518,9 @@ impl FrameBuilder {
                             out.len = mark;
                             return (index, stamped);
                         };
-                        if let Some((mesh, straight)) = found {
+                        if let Some((mesh, argb)) = found {
                             *element = Element { mesh, paint: PaintSource::Solid };
-                            *record = solid_record(&device, ct, straight);
+                            *record = solid_record(&device, ct, argb);
                             out.keep();
                         }
                     }
@@ -722,8 +722,8 @@ impl FrameBuilder {
         if let Some(known) = self.cache.known(key)
             && let Some(found) = known_solid_fill(known, index, device)
         {
-            if let Some((mesh, straight)) = found {
-                let record = solid_record(device, ct, straight);
+            if let Some((mesh, argb)) = found {
+                let record = solid_record(device, ct, argb);
                 cx.out.push(Drawn { mesh, record, paint: PaintSource::Solid });
             }
             return;
@@ -873,11 +873,9 @@ impl FrameBuilder {
                 if matches!(path, PathItem::Fill(_)) {
                     self.cache.note_solid_fill(key, index, argb);
                 }
-                let (a, r, g, b) = color::extract32(argb);
-                let straight = [r, g, b, a].map(f64::from);
                 Drawn {
                     mesh,
-                    record: solid_record(&mesh_to_device, ct, straight),
+                    record: solid_record(&mesh_to_device, ct, argb),
                     paint: PaintSource::Solid,
                 }
             }
@@ -924,14 +922,14 @@ impl FrameBuilder {
 /// axis-aligned matrix: drawn from the cache alone, without reading the drawing's path (at
 /// 100,000 objects that read is a cache miss per object, a third of the frame). Gives what
 /// [`FrameBuilder::path`] gives for it: the same extent from the same box, the same mesh,
-/// and the straight colour of its [`solid_record`] (`Some(None)`: nothing to draw). `None`
+/// and the colour of its [`solid_record`] (`Some(None)`: nothing to draw). `None`
 /// when something is not cached (the full path must run); the cache is only read.
 #[inline]
 fn known_solid_fill(
     known: Known<'_>,
     index: usize,
     device: &Matrix,
-) -> Option<Option<(MeshRef, [f64; 4])>> {
+) -> Option<Option<(MeshRef, u32)>> {
     if device.b != 0.0 || device.c != 0.0 {
         return None;
     }
@@ -945,14 +943,14 @@ fn known_solid_fill(
         return Some(None);
     }
     let mesh = known.cached_mesh(index, &MeshSpace::Local { scale })?;
-    let (a, r, g, b) = color::extract32(argb);
-    Some(mesh.map(|mesh| (mesh, [r, g, b, a].map(f64::from))))
+    Some(mesh.map(|mesh| (mesh, argb)))
 }
 
-/// The record of a solid fill of straight colour `straight` (0–255 channels, RGBA).
+/// The record of a solid fill of colour `argb` (straight alpha).
 #[inline]
-fn solid_record(mesh_to_device: &Matrix, ct: &ColorTransform, straight: [f64; 4]) -> Record {
-    record(mesh_to_device, ct, straight, [0.0; 2], [0.0; 4])
+fn solid_record(mesh_to_device: &Matrix, ct: &ColorTransform, argb: u32) -> Record {
+    let (a, r, g, b) = color::extract32(argb);
+    record(mesh_to_device, ct, [r, g, b, a].map(f64::from), [0.0; 2], [0.0; 4])
 }
 
 /// Writes the record of bitmap `b`, `w`×`h` pixels, drawn through `device` (snapped as the
